@@ -1,0 +1,668 @@
+//! The 2-D flight model of SPEC.md section 1: six states, lift, drag and pitching moment, RK4, wind,
+//! the thrower's speed/angle relation, and the landing located inside the last step.
+//!
+//! Earth axes: x forward along the throw, z up, origin on the ground under the CG at release. State
+//! (x, z, theta, u, w, q). Angles are radians inside, degrees in [`Release`] and [`Sample`].
+//!
+//! *Architecture invariant*: time is data. The step is a field of [`Settings`]; nothing here reads a clock,
+//! does IO or panics on a model's answers.
+
+use crate::aero::{AeroError, AeroModel, Coefficients};
+use serde::Serialize;
+use std::f64::consts::PI;
+use std::fmt;
+
+/// Standard gravity used by the program, m/s^2.
+pub const G_MPS2: f64 = 9.81;
+/// Default air density, kg/m^3.
+pub const RHO_DEFAULT: f64 = 1.20;
+/// Default RK4 step in seconds: 0.03 mm range error on the men's model (README, benchmark `flight`).
+pub const DT_DEFAULT_S: f64 = 0.04;
+/// A flight that has not landed after this long ends with an error.
+pub const MAX_TIME_S: f64 = 60.0;
+
+/// The thrower's release speed at angle `psi_deg` given the nominal speed `vn_mps` at 35 deg
+/// (Viitasalo and Korjus 1988, as refitted in the paper).
+pub fn speed_angle_relation(vn_mps: f64, psi_deg: f64) -> f64 {
+    vn_mps - 0.02825 * (psi_deg - 35.0) - 0.00223 * (psi_deg * psi_deg - 35.0 * 35.0)
+}
+
+/// The release: the paper's R = R(VN, psi(0), alpha_K(0), q(0), z(0), Vw).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Release {
+    /// The nominal speed VN (when `speed_is_nominal`) or the release speed VK(0) itself, m/s.
+    pub speed_mps: f64,
+    /// True: `speed_mps` is VN and the speed/angle relation gives VK(0). False: it is VK(0).
+    pub speed_is_nominal: bool,
+    /// Release angle psi(0): direction of the CG velocity relative to earth, deg.
+    pub angle_deg: f64,
+    /// Attack angle alpha_K(0): javelin axis minus release angle, deg.
+    pub attack_deg: f64,
+    /// Pitch rate q(0), nose-up positive, deg/s.
+    pub pitch_rate_dps: f64,
+    /// CG height z(0), m.
+    pub height_m: f64,
+    /// Wind at 1 m height, tailwind positive, m/s.
+    pub wind_mps: f64,
+}
+
+impl Default for Release {
+    fn default() -> Self {
+        Release {
+            speed_mps: 30.0,
+            speed_is_nominal: true,
+            angle_deg: 35.0,
+            attack_deg: 0.0,
+            pitch_rate_dps: 0.0,
+            height_m: 1.8,
+            wind_mps: 0.0,
+        }
+    }
+}
+
+impl Release {
+    /// VK(0), the CG speed relative to earth at release.
+    pub fn release_speed_mps(&self) -> f64 {
+        if self.speed_is_nominal { speed_angle_relation(self.speed_mps, self.angle_deg) } else { self.speed_mps }
+    }
+}
+
+/// How the wind varies with height. The release's wind is the value at 1 m.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub enum WindProfile {
+    /// The same wind at every height (the spec's equations).
+    Uniform,
+    /// W(z) = W(1 m) * (z / 1 m)^exponent, with z held at 0.1 m or more (a neutral boundary layer has about 0.14).
+    PowerLaw {
+        /// The power-law exponent.
+        exponent: f64,
+    },
+}
+
+/// The air and gravity the flight happens in.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Environment {
+    /// Air density, kg/m^3.
+    pub rho_kgm3: f64,
+    /// Gravity, m/s^2.
+    pub g_mps2: f64,
+    /// Wind against height.
+    pub wind_profile: WindProfile,
+}
+
+impl Default for Environment {
+    fn default() -> Self {
+        Environment { rho_kgm3: RHO_DEFAULT, g_mps2: G_MPS2, wind_profile: WindProfile::Uniform }
+    }
+}
+
+/// Air density from the weather: temperature in deg C, sea-level pressure in hPa and the altitude of the
+/// field in m (ISA barometric formula to bring the pressure to the field; dry air, R = 287.05 J/(kg K)).
+pub fn air_density(temperature_c: f64, sea_level_pressure_hpa: f64, altitude_m: f64) -> f64 {
+    let p_pa = sea_level_pressure_hpa * 100.0 * (1.0 - 2.25577e-5 * altitude_m).powf(5.25588);
+    p_pa / (287.05 * (temperature_c + 273.15))
+}
+
+/// Integration settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Settings {
+    /// RK4 step, s.
+    pub dt_s: f64,
+    /// Give up when the flight has not landed by then, s.
+    pub max_time_s: f64,
+    /// Keep every sample (false: only the summary, for the optimiser and maps).
+    pub record_samples: bool,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings { dt_s: DT_DEFAULT_S, max_time_s: MAX_TIME_S, record_samples: true }
+    }
+}
+
+impl Settings {
+    /// The default settings without samples: what the optimiser and the maps use.
+    pub fn summary_only() -> Self {
+        Settings { record_samples: false, ..Settings::default() }
+    }
+}
+
+/// Which end of the javelin touched the ground first.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum End {
+    /// The tip: a valid throw.
+    Tip,
+    /// The tail: a flat landing (a foul under the rules).
+    Tail,
+}
+
+impl End {
+    /// "tip" or "tail".
+    pub fn as_str(self) -> &'static str {
+        match self {
+            End::Tip => "tip",
+            End::Tail => "tail",
+        }
+    }
+}
+
+/// Everything known at one instant of the flight.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct Sample {
+    /// Time since release, s.
+    pub t_s: f64,
+    /// CG distance, m.
+    pub x_m: f64,
+    /// CG height, m.
+    pub z_m: f64,
+    /// Inclination of the long axis, deg.
+    pub theta_deg: f64,
+    /// Horizontal CG velocity, m/s.
+    pub u_mps: f64,
+    /// Vertical CG velocity, m/s.
+    pub w_mps: f64,
+    /// Pitch rate, deg/s.
+    pub q_dps: f64,
+    /// Air speed V, m/s.
+    pub v_mps: f64,
+    /// Speed relative to earth VK, m/s.
+    pub vk_mps: f64,
+    /// Flight-path angle relative to air, deg.
+    pub psi_a_deg: f64,
+    /// Flight-path angle relative to earth (angle of climb), deg.
+    pub gamma_deg: f64,
+    /// Angle of attack relative to air, deg.
+    pub alpha_deg: f64,
+    /// Angle of attack relative to earth (theta - gamma), deg.
+    pub alpha_k_deg: f64,
+    /// Lift, N.
+    pub lift_n: f64,
+    /// Drag, N.
+    pub drag_n: f64,
+    /// Pitching moment about the CG, N m.
+    pub moment_nm: f64,
+    /// Lift coefficient.
+    pub cl: f64,
+    /// Drag coefficient.
+    pub cd: f64,
+    /// Moment coefficient about the model's reference point.
+    pub cm: f64,
+}
+
+/// The sample columns: name, unit and accessor, for CSV headers, graphs and JSON.
+pub const SAMPLE_COLUMNS: [(&str, &str, fn(&Sample) -> f64); 19] = [
+    ("t", "s", |s| s.t_s),
+    ("x", "m", |s| s.x_m),
+    ("z", "m", |s| s.z_m),
+    ("theta", "deg", |s| s.theta_deg),
+    ("u", "m/s", |s| s.u_mps),
+    ("w", "m/s", |s| s.w_mps),
+    ("q", "deg/s", |s| s.q_dps),
+    ("V", "m/s", |s| s.v_mps),
+    ("VK", "m/s", |s| s.vk_mps),
+    ("psi_a", "deg", |s| s.psi_a_deg),
+    ("gamma", "deg", |s| s.gamma_deg),
+    ("alpha", "deg", |s| s.alpha_deg),
+    ("alpha_K", "deg", |s| s.alpha_k_deg),
+    ("L", "N", |s| s.lift_n),
+    ("D", "N", |s| s.drag_n),
+    ("M", "N m", |s| s.moment_nm),
+    ("CL", "", |s| s.cl),
+    ("CD", "", |s| s.cd),
+    ("CM", "", |s| s.cm),
+];
+
+/// What a flight came to.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Summary {
+    /// The release speed VK(0) actually used, m/s.
+    pub release_speed_mps: f64,
+    /// Range R: x of the first contact point, m.
+    pub range_m: f64,
+    /// Which end touched first.
+    pub first_contact: End,
+    /// Time of first contact, s.
+    pub flight_time_s: f64,
+    /// theta at contact, deg.
+    pub landing_theta_deg: f64,
+    /// gamma (earth-relative path angle) at contact, deg.
+    pub landing_gamma_deg: f64,
+    /// Angle of attack (air-relative) at contact, deg.
+    pub landing_alpha_deg: f64,
+    /// Highest CG height, m.
+    pub apex_m: f64,
+    /// Distance at which the CG was highest, m.
+    pub apex_x_m: f64,
+    /// Integration steps taken (not counting the landing search).
+    pub steps: usize,
+    /// Steps in which the angle of attack was outside the model's table and was clamped.
+    pub clamped_steps: usize,
+}
+
+/// A whole flight: the summary and, when asked for, every step.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Flight {
+    /// The release that was flown.
+    pub release: Release,
+    /// The outcome.
+    pub summary: Summary,
+    /// One sample per step from release, the last one at contact (empty unless recorded).
+    pub samples: Vec<Sample>,
+}
+
+/// Why a flight could not be flown.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FlightError {
+    /// An input is not a usable number (e.g. NaN, or a release speed at or below zero).
+    BadRelease(String),
+    /// Some part of the javelin is at or below the ground at release.
+    BelowGround {
+        /// The end that is lowest.
+        end: End,
+        /// Its height, m.
+        height_m: f64,
+    },
+    /// The state stopped being finite.
+    NotFinite {
+        /// When, s.
+        t_s: f64,
+    },
+    /// No landing within the time limit.
+    NoLanding {
+        /// The limit, s.
+        max_time_s: f64,
+    },
+    /// The model could not give coefficients.
+    Aero(AeroError),
+}
+
+impl fmt::Display for FlightError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FlightError::BadRelease(m) => write!(f, "cannot be thrown: {m}"),
+            FlightError::BelowGround { end, height_m } => write!(
+                f,
+                "cannot be thrown: the {} is at {height_m:.3} m, at or below the ground at release (raise z(0) or reduce the inclination)",
+                end.as_str()
+            ),
+            FlightError::NotFinite { t_s } => {
+                write!(f, "the flight stopped being finite at t = {t_s:.3} s (the model or the release is unphysical)")
+            }
+            FlightError::NoLanding { max_time_s } => write!(f, "the javelin had not landed after {max_time_s} s"),
+            FlightError::Aero(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for FlightError {}
+
+impl From<AeroError> for FlightError {
+    fn from(e: AeroError) -> Self {
+        FlightError::Aero(e)
+    }
+}
+
+/// The state vector (x, z, theta, u, w, q), SI units and radians.
+pub type State = [f64; 6];
+
+/// Everything the right-hand side computes on the way, for the samples.
+#[derive(Debug, Clone, Copy, Default)]
+struct Aux {
+    v: f64,
+    psi_a: f64,
+    alpha: f64,
+    lift: f64,
+    drag: f64,
+    moment: f64,
+    c: Coefficients,
+    clamped: bool,
+}
+
+/// Wraps an angle to (-pi, pi].
+pub fn wrap_angle(a: f64) -> f64 {
+    let r = a.rem_euclid(2.0 * PI);
+    if r > PI { r - 2.0 * PI } else { r }
+}
+
+/// The right-hand side xi' = f(xi) for one model, release wind and environment.
+struct Dynamics<'a> {
+    model: &'a dyn AeroModel,
+    mass_kg: f64,
+    inertia: f64,
+    area: f64,
+    ref_len: f64,
+    cg_minus_ref: f64,
+    cmq: f64,
+    rho: f64,
+    g: f64,
+    wind_1m: f64,
+    profile: WindProfile,
+}
+
+impl<'a> Dynamics<'a> {
+    fn new(model: &'a dyn AeroModel, wind_1m: f64, env: &Environment) -> Self {
+        let j = model.javelin();
+        let r = model.reference();
+        Dynamics {
+            model,
+            mass_kg: j.mass_kg,
+            inertia: j.pitch_inertia_kgm2,
+            area: r.reference_area_m2,
+            ref_len: r.reference_length_m,
+            cg_minus_ref: j.cg_from_tip_m - r.moment_reference_from_tip_m,
+            cmq: r.pitch_damping_cmq,
+            rho: env.rho_kgm3,
+            g: env.g_mps2,
+            wind_1m,
+            profile: env.wind_profile,
+        }
+    }
+
+    fn wind_at(&self, z: f64) -> f64 {
+        match self.profile {
+            WindProfile::Uniform => self.wind_1m,
+            WindProfile::PowerLaw { exponent } => self.wind_1m * z.max(0.1).powf(exponent),
+        }
+    }
+
+    #[inline]
+    fn eval(&self, y: &State) -> Result<(State, Aux), AeroError> {
+        let [_, z, theta, u, w, q] = *y;
+        let ua = u - self.wind_at(z);
+        let v2 = ua * ua + w * w;
+        let v = v2.sqrt();
+        let psi_a = w.atan2(ua);
+        let alpha = wrap_angle(theta - psi_a);
+        let mut aux = Aux { v, psi_a, alpha, ..Aux::default() };
+        let (mut du, mut dw, mut dq) = (0.0, -self.g, 0.0);
+        if v > 1e-9 {
+            let look = self.model.coefficients(alpha, v)?;
+            let c = look.coefficients;
+            let qs = 0.5 * self.rho * v2 * self.area;
+            let lift = qs * c.cl;
+            let drag = qs * c.cd;
+            let (sa, ca) = alpha.sin_cos();
+            let normal = lift * ca + drag * sa;
+            let moment = qs * self.ref_len * c.cm
+                + normal * self.cg_minus_ref
+                + qs * self.ref_len * self.cmq * (q * self.ref_len / (2.0 * v));
+            let (sp, cp) = psi_a.sin_cos();
+            du = (-drag * cp - lift * sp) / self.mass_kg;
+            dw = (lift * cp - drag * sp) / self.mass_kg - self.g;
+            dq = moment / self.inertia;
+            aux.lift = lift;
+            aux.drag = drag;
+            aux.moment = moment;
+            aux.c = c;
+            aux.clamped = look.clamped_alpha;
+        }
+        Ok(([u, w, q, du, dw, dq], aux))
+    }
+
+    /// One classic RK4 step of size `h`; also returns what the first stage saw at `y` and whether any
+    /// stage clamped alpha.
+    fn rk4(&self, y: &State, h: f64) -> Result<(State, Aux, bool), AeroError> {
+        let (k1, aux) = self.eval(y)?;
+        let (k2, a2) = self.eval(&axpy(y, 0.5 * h, &k1))?;
+        let (k3, a3) = self.eval(&axpy(y, 0.5 * h, &k2))?;
+        let (k4, a4) = self.eval(&axpy(y, h, &k3))?;
+        let mut out = *y;
+        for i in 0..6 {
+            out[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+        Ok((out, aux, aux.clamped || a2.clamped || a3.clamped || a4.clamped))
+    }
+}
+
+#[inline]
+fn axpy(y: &State, h: f64, k: &State) -> State {
+    let mut o = *y;
+    for i in 0..6 {
+        o[i] += h * k[i];
+    }
+    o
+}
+
+/// Heights of the tip and tail for a state.
+fn end_heights(y: &State, to_tip: f64, to_tail: f64) -> (f64, f64) {
+    let s = y[2].sin();
+    (y[1] + to_tip * s, y[1] - to_tail * s)
+}
+
+/// The release state xi(0).
+pub fn initial_state(release: &Release) -> Result<State, FlightError> {
+    let fields = [
+        ("speed", release.speed_mps),
+        ("release angle", release.angle_deg),
+        ("attack angle", release.attack_deg),
+        ("pitch rate", release.pitch_rate_dps),
+        ("release height", release.height_m),
+        ("wind", release.wind_mps),
+    ];
+    if let Some((name, v)) = fields.iter().find(|(_, v)| !v.is_finite()) {
+        return Err(FlightError::BadRelease(format!("the {name} is not a finite number ({v})")));
+    }
+    let vk = release.release_speed_mps();
+    if vk <= 0.0 {
+        return Err(FlightError::BadRelease(format!(
+            "the release speed VK(0) is {vk:.3} m/s; it must be above 0 (the speed/angle relation lowers VN at steep angles)"
+        )));
+    }
+    let psi = release.angle_deg.to_radians();
+    let theta = psi + release.attack_deg.to_radians();
+    Ok([0.0, release.height_m, theta, vk * psi.cos(), vk * psi.sin(), release.pitch_rate_dps.to_radians()])
+}
+
+fn sample(t: f64, y: &State, a: &Aux) -> Sample {
+    let [x, z, theta, u, w, q] = *y;
+    let gamma = w.atan2(u);
+    Sample {
+        t_s: t,
+        x_m: x,
+        z_m: z,
+        theta_deg: theta.to_degrees(),
+        u_mps: u,
+        w_mps: w,
+        q_dps: q.to_degrees(),
+        v_mps: a.v,
+        vk_mps: (u * u + w * w).sqrt(),
+        psi_a_deg: a.psi_a.to_degrees(),
+        gamma_deg: gamma.to_degrees(),
+        alpha_deg: a.alpha.to_degrees(),
+        alpha_k_deg: wrap_angle(theta - gamma).to_degrees(),
+        lift_n: a.lift,
+        drag_n: a.drag,
+        moment_nm: a.moment,
+        cl: a.c.cl,
+        cd: a.c.cd,
+        cm: a.c.cm,
+    }
+}
+
+/// The top of the CG's path inside a step, from the cubic Hermite through (z, w) at both ends; `None`
+/// when w does not change sign from + to - in the step.
+fn apex_in_step(y0: &State, y1: &State, h: f64) -> Option<(f64, f64)> {
+    let (z0, w0, z1, w1) = (y0[1], y0[4], y1[1], y1[4]);
+    if !(w0 > 0.0 && w1 <= 0.0) {
+        return None;
+    }
+    // Hermite on s in [0, 1]: p(s) = h00 z0 + h10 h w0 + h01 z1 + h11 h w1. Solve p'(s) = 0.
+    let (m0, m1) = (h * w0, h * w1);
+    // p'(s) = a s^2 + b s + c
+    let a = 6.0 * z0 + 3.0 * m0 - 6.0 * z1 + 3.0 * m1;
+    let b = -6.0 * z0 - 4.0 * m0 + 6.0 * z1 - 2.0 * m1;
+    let c = m0;
+    let s = if a.abs() < 1e-14 {
+        -c / b
+    } else {
+        let disc = (b * b - 4.0 * a * c).max(0.0).sqrt();
+        let r1 = (-b + disc) / (2.0 * a);
+        let r2 = (-b - disc) / (2.0 * a);
+        if (0.0..=1.0).contains(&r1) { r1 } else { r2 }
+    }
+    .clamp(0.0, 1.0);
+    let (s2, s3) = (s * s, s * s * s);
+    let z = (2.0 * s3 - 3.0 * s2 + 1.0) * z0 + (s3 - 2.0 * s2 + s) * m0 + (-2.0 * s3 + 3.0 * s2) * z1 + (s3 - s2) * m1;
+    let x = y0[0] + s * (y1[0] - y0[0]);
+    Some((z, x))
+}
+
+/// Flies one release. The flight ends at the first contact of tip or tail with the ground, located inside
+/// the last step to better than a micrometre.
+pub fn simulate(
+    model: &dyn AeroModel,
+    release: &Release,
+    env: &Environment,
+    settings: &Settings,
+) -> Result<Flight, FlightError> {
+    let dt = settings.dt_s;
+    if !(dt.is_finite() && dt > 0.0) {
+        return Err(FlightError::BadRelease(format!("the step must be above 0, found {dt}")));
+    }
+    let j = model.javelin();
+    let (to_tip, to_tail) = (j.cg_to_tip_m(), j.cg_to_tail_m());
+    let mut y = initial_state(release)?;
+    let (tip0, tail0) = end_heights(&y, to_tip, to_tail);
+    if tip0 <= 0.0 || tail0 <= 0.0 {
+        let (end, height_m) = if tip0 <= tail0 { (End::Tip, tip0) } else { (End::Tail, tail0) };
+        return Err(FlightError::BelowGround { end, height_m });
+    }
+    let dynamics = Dynamics::new(model, release.wind_mps, env);
+    let mut samples = Vec::new();
+    if settings.record_samples {
+        samples.reserve((8.0 / dt) as usize + 2);
+    }
+    let (mut apex_m, mut apex_x_m) = (y[1], 0.0);
+    let mut t = 0.0;
+    let mut steps = 0usize;
+    let mut clamped_steps = 0usize;
+    let max_steps = (settings.max_time_s / dt).ceil() as usize;
+    loop {
+        if steps >= max_steps {
+            return Err(FlightError::NoLanding { max_time_s: settings.max_time_s });
+        }
+        let (y1, aux, clamped) = dynamics.rk4(&y, dt)?;
+        if settings.record_samples {
+            samples.push(sample(t, &y, &aux));
+        }
+        if !y1.iter().all(|v| v.is_finite()) {
+            return Err(FlightError::NotFinite { t_s: t + dt });
+        }
+        let (tip, tail) = end_heights(&y1, to_tip, to_tail);
+        if tip.min(tail) <= 0.0 {
+            let (h, yc) = locate_contact(&dynamics, &y, dt, to_tip, to_tail)?;
+            if let Some((z, x)) = apex_in_step(&y, &yc, h) {
+                if z > apex_m {
+                    (apex_m, apex_x_m) = (z, x);
+                }
+            }
+            let (tip, tail) = end_heights(&yc, to_tip, to_tail);
+            let end = if tip <= tail { End::Tip } else { End::Tail };
+            let (_, aux_c) = dynamics.eval(&yc)?;
+            let t_c = t + h;
+            let contact_x = match end {
+                End::Tip => yc[0] + to_tip * yc[2].cos(),
+                End::Tail => yc[0] - to_tail * yc[2].cos(),
+            };
+            if clamped {
+                clamped_steps += 1;
+            }
+            let last = sample(t_c, &yc, &aux_c);
+            if settings.record_samples {
+                samples.push(last);
+            }
+            return Ok(Flight {
+                release: *release,
+                summary: Summary {
+                    release_speed_mps: release.release_speed_mps(),
+                    range_m: contact_x,
+                    first_contact: end,
+                    flight_time_s: t_c,
+                    landing_theta_deg: last.theta_deg,
+                    landing_gamma_deg: last.gamma_deg,
+                    landing_alpha_deg: last.alpha_deg,
+                    apex_m,
+                    apex_x_m,
+                    steps: steps + 1,
+                    clamped_steps,
+                },
+                samples,
+            });
+        }
+        if let Some((z, x)) = apex_in_step(&y, &y1, dt) {
+            if z > apex_m {
+                (apex_m, apex_x_m) = (z, x);
+            }
+        }
+        if clamped {
+            clamped_steps += 1;
+        }
+        y = y1;
+        steps += 1;
+        t = steps as f64 * dt;
+    }
+}
+
+/// Finds h in (0, dt] where the lower end reaches the ground, by the Illinois variant of regula falsi on
+/// h -> min(tip z, tail z) after an RK4 step of size h from `y`. Returns h and the state there.
+fn locate_contact(
+    d: &Dynamics<'_>,
+    y: &State,
+    dt: f64,
+    to_tip: f64,
+    to_tail: f64,
+) -> Result<(f64, State), FlightError> {
+    let height = |s: &State| {
+        let (a, b) = end_heights(s, to_tip, to_tail);
+        a.min(b)
+    };
+    let (mut a, mut fa) = (0.0, height(y));
+    let mut sb = d.rk4(y, dt)?.0;
+    let (mut b, mut fb) = (dt, height(&sb));
+    let mut side = 0i8;
+    for _ in 0..100 {
+        if fb.abs() < 1e-10 || (b - a) < 1e-13 {
+            break;
+        }
+        let c = (a * fb - b * fa) / (fb - fa);
+        let c = if c > a && c < b { c } else { 0.5 * (a + b) };
+        let sc = d.rk4(y, c)?.0;
+        let fc = height(&sc);
+        if !fc.is_finite() {
+            return Err(FlightError::NotFinite { t_s: c });
+        }
+        if fc > 0.0 {
+            (a, fa) = (c, fc);
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
+        } else {
+            (b, fb, sb) = (c, fc, sc);
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    Ok((b, sb))
+}
+
+/// Integrates with fixed steps to `t_end` (a whole number of steps) without looking for the ground: for
+/// convergence checks and for screens that show the state at a given time.
+pub fn propagate(
+    model: &dyn AeroModel,
+    release: &Release,
+    env: &Environment,
+    t_end_s: f64,
+    dt_s: f64,
+) -> Result<State, FlightError> {
+    let d = Dynamics::new(model, release.wind_mps, env);
+    let mut y = initial_state(release)?;
+    let n = (t_end_s / dt_s).round() as usize;
+    for _ in 0..n {
+        y = d.rk4(&y, dt_s)?.0;
+    }
+    Ok(y)
+}

@@ -1,0 +1,307 @@
+//! The release inputs as data: names, HELP texts, usual ranges and hard limits (`help/inputs.toml`), and
+//! the sets of realistic inputs (`help/presets.toml`). One source for the input checks, the HELP screens
+//! and `javelin help`. Both files are compiled in.
+
+use crate::flight::Release;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::str::FromStr;
+use std::sync::OnceLock;
+
+/// A release variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Var {
+    /// VN (or VK(0) with the speed/angle relation off), m/s.
+    Speed,
+    /// psi(0), deg.
+    Angle,
+    /// alpha_K(0), deg.
+    Attack,
+    /// q(0), deg/s.
+    PitchRate,
+    /// z(0), m.
+    Height,
+    /// Vw, m/s.
+    Wind,
+}
+
+impl Var {
+    /// All six, in the order the input screen asks for them.
+    pub const ALL: [Var; 6] = [Var::Speed, Var::Angle, Var::Attack, Var::PitchRate, Var::Height, Var::Wind];
+
+    /// The key used on the command line and in the data files.
+    pub fn key(self) -> &'static str {
+        match self {
+            Var::Speed => "speed",
+            Var::Angle => "angle",
+            Var::Attack => "attack",
+            Var::PitchRate => "pitch-rate",
+            Var::Height => "height",
+            Var::Wind => "wind",
+        }
+    }
+
+    /// This variable's value in a release.
+    pub fn get(self, r: &Release) -> f64 {
+        match self {
+            Var::Speed => r.speed_mps,
+            Var::Angle => r.angle_deg,
+            Var::Attack => r.attack_deg,
+            Var::PitchRate => r.pitch_rate_dps,
+            Var::Height => r.height_m,
+            Var::Wind => r.wind_mps,
+        }
+    }
+
+    /// Sets this variable in a release.
+    pub fn set(self, r: &mut Release, v: f64) {
+        match self {
+            Var::Speed => r.speed_mps = v,
+            Var::Angle => r.angle_deg = v,
+            Var::Attack => r.attack_deg = v,
+            Var::PitchRate => r.pitch_rate_dps = v,
+            Var::Height => r.height_m = v,
+            Var::Wind => r.wind_mps = v,
+        }
+    }
+
+    /// Its description from `help/inputs.toml`.
+    pub fn spec(self) -> &'static InputSpec {
+        let all = &data().inputs;
+        // Tested: the data file has an entry for every variable (inputs::tests).
+        all.iter().find(|s| s.key == self.key()).unwrap_or(&all[0])
+    }
+}
+
+impl fmt::Display for Var {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.key())
+    }
+}
+
+impl FromStr for Var {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Var::ALL.into_iter().find(|v| v.key() == s).ok_or_else(|| {
+            format!("unknown variable '{s}': expected one of speed, angle, attack, pitch-rate, height, wind")
+        })
+    }
+}
+
+/// One input's HELP and limits.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct InputSpec {
+    /// Command-line key.
+    pub key: String,
+    /// Plain name.
+    pub name: String,
+    /// The paper's symbol.
+    pub symbol: String,
+    /// Unit.
+    pub unit: String,
+    /// Plain words.
+    pub plain: String,
+    /// The science.
+    pub science: String,
+    /// Usual range: a caution outside.
+    pub usual: [f64; 2],
+    /// Hard limits: refused outside.
+    pub limits: [f64; 2],
+    /// The lower limit itself is refused.
+    #[serde(default)]
+    pub lower_exclusive: bool,
+    /// Typical values, in words.
+    pub typical: String,
+}
+
+/// A set of realistic inputs.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Preset {
+    /// Name shown in the list.
+    pub name: String,
+    /// The javelin it is meant for.
+    pub model: String,
+    /// VN, m/s.
+    pub speed_mps: f64,
+    /// psi(0), deg.
+    pub angle_deg: f64,
+    /// alpha_K(0), deg.
+    pub attack_deg: f64,
+    /// q(0), deg/s.
+    pub pitch_rate_dps: f64,
+    /// z(0), m.
+    pub height_m: f64,
+    /// Vw, m/s.
+    pub wind_mps: f64,
+    /// One line about it.
+    pub note: String,
+}
+
+impl Preset {
+    /// The release it describes (speed/angle relation on).
+    pub fn release(&self) -> Release {
+        Release {
+            speed_mps: self.speed_mps,
+            speed_is_nominal: true,
+            angle_deg: self.angle_deg,
+            attack_deg: self.attack_deg,
+            pitch_rate_dps: self.pitch_rate_dps,
+            height_m: self.height_m,
+            wind_mps: self.wind_mps,
+        }
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct InputsFile {
+    #[allow(dead_code)]
+    format: i64,
+    input: Vec<InputSpec>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PresetsFile {
+    #[allow(dead_code)]
+    format: i64,
+    preset: Vec<Preset>,
+}
+
+struct Data {
+    inputs: Vec<InputSpec>,
+    presets: Vec<Preset>,
+}
+
+fn data() -> &'static Data {
+    static DATA: OnceLock<Data> = OnceLock::new();
+    DATA.get_or_init(|| {
+        // Compiled-in data, checked by the tests below: a failure here is a build defect, not user input.
+        let i: InputsFile = toml::from_str(include_str!("../help/inputs.toml")).expect("help/inputs.toml is valid");
+        let p: PresetsFile = toml::from_str(include_str!("../help/presets.toml")).expect("help/presets.toml is valid");
+        Data { inputs: i.input, presets: p.preset }
+    })
+}
+
+/// The sets of realistic inputs.
+pub fn presets() -> &'static [Preset] {
+    &data().presets
+}
+
+/// What the checks say about one value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Verdict {
+    /// Within the usual range.
+    Fine,
+    /// Allowed, but unusual: the user is asked to keep or re-enter it.
+    Caution(String),
+    /// Outside the hard limits.
+    Refused(String),
+}
+
+/// Checks one value against its usual range and hard limits.
+pub fn check(var: Var, value: f64) -> Verdict {
+    let s = var.spec();
+    let [lo, hi] = s.limits;
+    let below = if s.lower_exclusive { value <= lo } else { value < lo };
+    if !value.is_finite() || below || value > hi {
+        let low = if s.lower_exclusive { format!("above {lo}") } else { format!("at least {lo}") };
+        return Verdict::Refused(format!(
+            "{} {} = {value} {} is outside the limits: it must be {low} and at most {hi} {}",
+            s.name, s.symbol, s.unit, s.unit
+        ));
+    }
+    let [ulo, uhi] = s.usual;
+    if value < ulo || value > uhi {
+        return Verdict::Caution(format!(
+            "{} {} = {value} {} is unusual (usually {ulo} to {uhi} {})",
+            s.name, s.symbol, s.unit, s.unit
+        ));
+    }
+    Verdict::Fine
+}
+
+/// Checks every input of a release: the refusals (if any) and the cautions.
+pub fn check_release(r: &Release) -> Result<Vec<String>, Vec<String>> {
+    let mut cautions = Vec::new();
+    let mut refusals = Vec::new();
+    for v in Var::ALL {
+        match check(v, v.get(r)) {
+            Verdict::Fine => {}
+            Verdict::Caution(m) => cautions.push(m),
+            Verdict::Refused(m) => refusals.push(m),
+        }
+    }
+    if refusals.is_empty() { Ok(cautions) } else { Err(refusals) }
+}
+
+/// Parses what a user typed as a number, with a message that says what was expected.
+pub fn parse_value(var: Var, text: &str) -> Result<f64, String> {
+    let t = text.trim();
+    let s = var.spec();
+    match t.parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        _ => Err(format!("'{t}' is not a number: type {} in {}, e.g. {}", s.name.to_lowercase(), s.unit, s.usual[0])),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_variable_has_help_and_sane_ranges() {
+        for v in Var::ALL {
+            let s = v.spec();
+            assert_eq!(s.key, v.key());
+            assert!(s.limits[0] <= s.usual[0] && s.usual[0] < s.usual[1] && s.usual[1] <= s.limits[1], "{v}");
+            assert!(!s.plain.is_empty() && !s.science.is_empty());
+        }
+        assert!(presets().len() >= 5);
+        for p in presets() {
+            assert!(check_release(&p.release()).is_ok(), "{}", p.name);
+        }
+    }
+
+    #[test]
+    fn limits_follow_the_spec_table() {
+        let cases = [
+            (Var::Speed, 0.0, 'R'),
+            (Var::Speed, 0.1, 'C'),
+            (Var::Speed, 30.0, 'F'),
+            (Var::Speed, 50.0, 'C'),
+            (Var::Speed, 50.1, 'R'),
+            (Var::Angle, -10.0, 'C'),
+            (Var::Angle, -10.5, 'R'),
+            (Var::Angle, 80.0, 'C'),
+            (Var::Attack, 25.0, 'F'),
+            (Var::Attack, 61.0, 'R'),
+            (Var::PitchRate, -1000.0, 'C'),
+            (Var::PitchRate, 1001.0, 'R'),
+            (Var::Height, 0.19, 'R'),
+            (Var::Height, 1.8, 'F'),
+            (Var::Wind, -8.0, 'F'),
+            (Var::Wind, 9.0, 'C'),
+            (Var::Wind, 31.0, 'R'),
+        ];
+        for (var, v, want) in cases {
+            let got = match check(var, v) {
+                Verdict::Fine => 'F',
+                Verdict::Caution(_) => 'C',
+                Verdict::Refused(_) => 'R',
+            };
+            assert_eq!(got, want, "{var} = {v}");
+        }
+    }
+
+    #[test]
+    fn a_non_number_is_refused_with_what_was_expected() {
+        let e = parse_value(Var::Speed, "fast").unwrap_err();
+        assert!(e.contains("'fast' is not a number") && e.contains("m/s"), "{e}");
+        assert_eq!(parse_value(Var::Attack, " -5 "), Ok(-5.0));
+        assert!(parse_value(Var::Attack, "nan").is_err());
+    }
+}

@@ -1,0 +1,13 @@
+//! Javelin flight simulator: the pure core.
+//!
+//! The flight model ([`flight`]), the aerodynamic models ([`aero`], [`table`], [`plugin`]), model lookup
+//! ([`catalog`]) and the release inputs ([`inputs`]). Nothing here imports macroquad: the window lives in the
+//! binary behind the `gui` feature, so `cargo test --no-default-features` proves the core stands alone.
+#![warn(missing_docs)]
+
+pub mod aero;
+pub mod catalog;
+pub mod flight;
+pub mod inputs;
+pub mod plugin;
+pub mod table;
