@@ -1,1 +1,66 @@
-fn main() {}
+//! Benchmarks for SPEC.md section 8: one flight, one optimisation, range maps.
+//! Run with `cargo bench --no-default-features --bench flight`; figures go in the README.
+use criterion::{Criterion, criterion_group, criterion_main};
+use javelin::catalog;
+use javelin::flight::{Environment, Release, Settings, simulate};
+use javelin::inputs::Var;
+use javelin::optimise::{self, Axis, OptimiseOptions};
+use std::hint::black_box;
+use std::time::Duration;
+
+fn one_flight(c: &mut Criterion) {
+    let model = catalog::bundled("apollo-men-800").expect("bundled");
+    let release = Release::default();
+    let env = Environment::default();
+    // The default step's error against a converged answer (RK4 at 0.5 ms), printed beside the timing.
+    let at = |dt_s: f64| {
+        let s = Settings { dt_s, ..Settings::summary_only() };
+        simulate(&*model, &release, &env, &s).expect("flies").summary.range_m
+    };
+    let err_mm = (at(Settings::default().dt_s) - at(0.0005)).abs() * 1000.0;
+    println!("flight: default step {} s, range {:.4} m, error against converged {err_mm:.4} mm", Settings::default().dt_s, at(0.04));
+    let summary = Settings::summary_only();
+    c.bench_function("flight/apollo-men-800 summary", |b| {
+        b.iter(|| simulate(&*model, black_box(&release), &env, &summary).expect("flies").summary.range_m)
+    });
+    let full = Settings::default();
+    c.bench_function("flight/apollo-men-800 with samples", |b| {
+        b.iter(|| simulate(&*model, black_box(&release), &env, &full).expect("flies").samples.len())
+    });
+}
+
+fn optimisation(c: &mut Criterion) {
+    let env = Environment::default();
+    for (name, vn, z0) in [("apollo-men-800", 30.0, 1.8), ("aerodyne-ladies-600", 25.0, 1.7)] {
+        let model = catalog::bundled(name).expect("bundled");
+        let release = Release { speed_mps: vn, height_m: z0, ..Release::default() };
+        let opts = OptimiseOptions::default();
+        let free = [Var::Angle, Var::Attack, Var::PitchRate];
+        c.bench_function(&format!("optimise/{name} search"), |b| {
+            b.iter(|| optimise::search(&*model, black_box(&release), &env, &free, false, opts.max_flights).1)
+        });
+        c.bench_function(&format!("optimise/{name} with sensitivities"), |b| {
+            b.iter(|| optimise::optimise(&*model, black_box(&release), &env, &opts).expect("optimises").gain_m)
+        });
+    }
+}
+
+fn maps(c: &mut Criterion) {
+    let model = catalog::bundled("apollo-men-800").expect("bundled");
+    let env = Environment::default();
+    let base = Release::default();
+    let x = Axis { var: Var::Angle, from: 20.0, to: 50.0, n: 101 };
+    let y = Axis { var: Var::Attack, from: -15.0, to: 25.0, n: 101 };
+    let mut g = c.benchmark_group("map");
+    g.sample_size(10).measurement_time(Duration::from_secs(10));
+    g.bench_function("101x101 angle x attack, q fixed", |b| {
+        b.iter(|| optimise::range_map(&*model, &base, &env, x, y, false, &|_, _| {}).expect("maps").flights)
+    });
+    g.bench_function("101x101 angle x attack, q optimised", |b| {
+        b.iter(|| optimise::range_map(&*model, &base, &env, x, y, true, &|_, _| {}).expect("maps").flights)
+    });
+    g.finish();
+}
+
+criterion_group!(benches, one_flight, optimisation, maps);
+criterion_main!(benches);

@@ -16,8 +16,9 @@ use std::fmt;
 pub const G_MPS2: f64 = 9.81;
 /// Default air density, kg/m^3.
 pub const RHO_DEFAULT: f64 = 1.20;
-/// Default RK4 step in seconds: 0.03 mm range error on the men's model (README, benchmark `flight`).
-pub const DT_DEFAULT_S: f64 = 0.04;
+/// Default RK4 step in seconds: at most 0.2 mm range error on the bundled models and presets
+/// (test `default_step_is_within_a_millimetre`, benchmark `flight`).
+pub const DT_DEFAULT_S: f64 = 0.05;
 /// A flight that has not landed after this long ends with an error.
 pub const MAX_TIME_S: f64 = 60.0;
 
@@ -310,7 +311,8 @@ pub type State = [f64; 6];
 #[derive(Debug, Clone, Copy, Default)]
 struct Aux {
     v: f64,
-    psi_a: f64,
+    /// Air-relative horizontal velocity; psi_a = atan2(w, ua) is computed only for samples.
+    ua: f64,
     alpha: f64,
     lift: f64,
     drag: f64,
@@ -328,8 +330,8 @@ pub fn wrap_angle(a: f64) -> f64 {
 /// The right-hand side xi' = f(xi) for one model, release wind and environment.
 struct Dynamics<'a> {
     model: &'a dyn AeroModel,
-    mass_kg: f64,
-    inertia: f64,
+    inv_mass: f64,
+    inv_inertia: f64,
     area: f64,
     ref_len: f64,
     cg_minus_ref: f64,
@@ -346,8 +348,8 @@ impl<'a> Dynamics<'a> {
         let r = model.reference();
         Dynamics {
             model,
-            mass_kg: j.mass_kg,
-            inertia: j.pitch_inertia_kgm2,
+            inv_mass: 1.0 / j.mass_kg,
+            inv_inertia: 1.0 / j.pitch_inertia_kgm2,
             area: r.reference_area_m2,
             ref_len: r.reference_length_m,
             cg_minus_ref: j.cg_from_tip_m - r.moment_reference_from_tip_m,
@@ -372,30 +374,31 @@ impl<'a> Dynamics<'a> {
         let ua = u - self.wind_at(z);
         let v2 = ua * ua + w * w;
         let v = v2.sqrt();
-        let psi_a = w.atan2(ua);
-        let alpha = wrap_angle(theta - psi_a);
-        let mut aux = Aux { v, psi_a, alpha, ..Aux::default() };
         let (mut du, mut dw, mut dq) = (0.0, -self.g, 0.0);
+        let mut aux = Aux { v, ua, ..Aux::default() };
         if v > 1e-9 {
+            // Directions as cosines and sines: psi_a from the air-relative velocity, alpha = theta - psi_a by
+            // the difference formulas, so one atan2 gives alpha already wrapped to (-pi, pi].
+            let inv_v = 1.0 / v;
+            let (cp, sp) = (ua * inv_v, w * inv_v);
+            let (st, ct) = theta.sin_cos();
+            let (ca, sa) = (ct * cp + st * sp, st * cp - ct * sp);
+            let alpha = sa.atan2(ca);
             let look = self.model.coefficients(alpha, v)?;
             let c = look.coefficients;
             let qs = 0.5 * self.rho * v2 * self.area;
             let lift = qs * c.cl;
             let drag = qs * c.cd;
-            let (sa, ca) = alpha.sin_cos();
             let normal = lift * ca + drag * sa;
             let moment = qs * self.ref_len * c.cm
                 + normal * self.cg_minus_ref
-                + qs * self.ref_len * self.cmq * (q * self.ref_len / (2.0 * v));
-            let (sp, cp) = psi_a.sin_cos();
-            du = (-drag * cp - lift * sp) / self.mass_kg;
-            dw = (lift * cp - drag * sp) / self.mass_kg - self.g;
-            dq = moment / self.inertia;
-            aux.lift = lift;
-            aux.drag = drag;
-            aux.moment = moment;
-            aux.c = c;
-            aux.clamped = look.clamped_alpha;
+                + qs * self.ref_len * self.cmq * (0.5 * q * self.ref_len * inv_v);
+            du = (-drag * cp - lift * sp) * self.inv_mass;
+            dw = (lift * cp - drag * sp) * self.inv_mass - self.g;
+            dq = moment * self.inv_inertia;
+            aux = Aux { v, ua, alpha, lift, drag, moment, c, clamped: look.clamped_alpha };
+        } else {
+            aux.alpha = wrap_angle(theta);
         }
         Ok(([u, w, q, du, dw, dq], aux))
     }
@@ -467,7 +470,7 @@ fn sample(t: f64, y: &State, a: &Aux) -> Sample {
         q_dps: q.to_degrees(),
         v_mps: a.v,
         vk_mps: (u * u + w * w).sqrt(),
-        psi_a_deg: a.psi_a.to_degrees(),
+        psi_a_deg: w.atan2(a.ua).to_degrees(),
         gamma_deg: gamma.to_degrees(),
         alpha_deg: a.alpha.to_degrees(),
         alpha_k_deg: wrap_angle(theta - gamma).to_degrees(),
@@ -551,7 +554,7 @@ pub fn simulate(
         }
         let (tip, tail) = end_heights(&y1, to_tip, to_tail);
         if tip.min(tail) <= 0.0 {
-            let (h, yc) = locate_contact(&dynamics, &y, dt, to_tip, to_tail)?;
+            let (h, yc) = locate_contact(&dynamics, &y, &y1, dt, to_tip, to_tail)?;
             if let Some((z, x)) = apex_in_step(&y, &yc, h) {
                 if z > apex_m {
                     (apex_m, apex_x_m) = (z, x);
@@ -609,6 +612,7 @@ pub fn simulate(
 fn locate_contact(
     d: &Dynamics<'_>,
     y: &State,
+    y_end: &State,
     dt: f64,
     to_tip: f64,
     to_tail: f64,
@@ -618,11 +622,11 @@ fn locate_contact(
         a.min(b)
     };
     let (mut a, mut fa) = (0.0, height(y));
-    let mut sb = d.rk4(y, dt)?.0;
+    let mut sb = *y_end;
     let (mut b, mut fb) = (dt, height(&sb));
     let mut side = 0i8;
     for _ in 0..100 {
-        if fb.abs() < 1e-10 || (b - a) < 1e-13 {
+        if fb.abs() < 1e-9 || (b - a) < 1e-13 {
             break;
         }
         let c = (a * fb - b * fa) / (fb - fa);

@@ -7,7 +7,9 @@
 
 pub mod aero;
 pub mod catalog;
+pub mod dsc;
 pub mod flight;
 pub mod inputs;
+pub mod optimise;
 pub mod plugin;
 pub mod table;

@@ -107,6 +107,21 @@ pub struct SpeedTable {
     pub alpha_rad: Vec<f64>,
     /// Coefficients at each alpha.
     pub coefficients: Vec<Coefficients>,
+    /// 1 / the spacing of alpha when it is uniform (to 1e-9 relative): a direct index instead of a search.
+    pub inv_uniform_step: Option<f64>,
+}
+
+impl SpeedTable {
+    /// Builds a table, noticing a uniform alpha spacing.
+    pub fn new(airspeed_mps: f64, alpha_rad: Vec<f64>, coefficients: Vec<Coefficients>) -> SpeedTable {
+        let n = alpha_rad.len();
+        let step = if n >= 2 { (alpha_rad[n - 1] - alpha_rad[0]) / (n - 1) as f64 } else { 0.0 };
+        let uniform = n >= 2
+            && alpha_rad
+                .windows(2)
+                .all(|w| ((w[1] - w[0]) - step).abs() <= 1e-9 * step.abs());
+        SpeedTable { airspeed_mps, alpha_rad, coefficients, inv_uniform_step: uniform.then_some(1.0 / step) }
+    }
 }
 
 impl SpeedTable {
@@ -121,7 +136,10 @@ impl SpeedTable {
             return (c[last], alpha_rad > a[last]);
         }
         // a[0] < alpha < a[last], so 1 <= i <= last.
-        let i = a.partition_point(|&x| x <= alpha_rad);
+        let i = match self.inv_uniform_step {
+            Some(inv_step) => (((alpha_rad - a[0]) * inv_step) as usize + 1).clamp(1, last),
+            None => a.partition_point(|&x| x <= alpha_rad),
+        };
         let t = (alpha_rad - a[i - 1]) / (a[i] - a[i - 1]);
         let (lo, hi) = (c[i - 1], c[i]);
         (
@@ -342,7 +360,7 @@ fn check_tables(ck: &mut Checker<'_>, a: &RawAero) -> Vec<SpeedTable> {
             alpha_rad.push(alpha.to_radians());
             coefficients.push(Coefficients { cl, cd, cm });
         }
-        tables.push(SpeedTable { airspeed_mps: speed, alpha_rad, coefficients });
+        tables.push(SpeedTable::new(speed, alpha_rad, coefficients));
     }
     if several {
         for w in 1..tables.len() {

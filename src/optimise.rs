@@ -1,0 +1,354 @@
+//! The best release for a thrower, the sensitivity of the range to each input, and range maps
+//! (SPEC.md section 3). The thrower's VN, z(0) and wind are fixed; psi(0), alpha_K(0) and q(0) are free,
+//! unless held. The search is [`crate::dsc`] on the simulator's range.
+
+use crate::aero::AeroModel;
+use crate::dsc::{self, DscOptions};
+use crate::flight::{End, Environment, Release, Settings, simulate};
+use crate::inputs::{self, Var};
+use rayon::prelude::*;
+use serde::Serialize;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// The variables the optimiser may move.
+pub const FREE: [Var; 3] = [Var::Angle, Var::Attack, Var::PitchRate];
+
+/// What to optimise and how.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OptimiseOptions {
+    /// Variables held at the input's value.
+    pub hold: Vec<Var>,
+    /// Accept only tip-first landings.
+    pub valid_only: bool,
+    /// Stop after this many flights.
+    pub max_flights: usize,
+}
+
+impl Default for OptimiseOptions {
+    fn default() -> Self {
+        OptimiseOptions { hold: Vec::new(), valid_only: false, max_flights: 300 }
+    }
+}
+
+/// One release's range and how sensitive it is.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Point {
+    /// psi(0), deg.
+    pub angle_deg: f64,
+    /// alpha_K(0), deg.
+    pub attack_deg: f64,
+    /// q(0), deg/s.
+    pub pitch_rate_dps: f64,
+    /// The range, m.
+    pub range_m: f64,
+    /// Which end landed first.
+    pub first_contact: End,
+    /// dR/d(variable) by central differences, in m per unit of the variable, for all six inputs.
+    pub sensitivity: Vec<Sensitivity>,
+}
+
+/// dR/d(variable).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Sensitivity {
+    /// The variable.
+    pub var: Var,
+    /// m per unit of the variable (m per m/s, per deg, per deg/s, per m).
+    pub m_per_unit: f64,
+    /// The unit of the variable.
+    pub unit: &'static str,
+}
+
+/// The result of an optimisation.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Optimum {
+    /// The user's release.
+    pub input: Point,
+    /// The best release found.
+    pub optimum: Point,
+    /// optimum range minus input range, m.
+    pub gain_m: f64,
+    /// Flights used by the search (not counting the sensitivities).
+    pub evaluations: usize,
+    /// The best release after each stage: (angle, attack, pitch rate, range), for progress screens.
+    pub path: Vec<[f64; 4]>,
+    /// The variables held.
+    pub held: Vec<Var>,
+}
+
+/// Why an optimisation could not start.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OptimiseError(pub String);
+
+impl std::fmt::Display for OptimiseError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for OptimiseError {}
+
+fn unit_of(v: Var) -> &'static str {
+    match v {
+        Var::Speed | Var::Wind => "m/s",
+        Var::Angle | Var::Attack => "deg",
+        Var::PitchRate => "deg/s",
+        Var::Height => "m",
+    }
+}
+
+/// The scale of each free variable: one unit of the search's coordinates.
+fn scale_of(v: Var) -> f64 {
+    match v {
+        Var::PitchRate => 10.0,
+        _ => 2.0,
+    }
+}
+
+/// The range of a release, or `None` when it cannot be flown or breaks a hard limit.
+pub fn range_of(model: &dyn AeroModel, release: &Release, env: &Environment) -> Option<(f64, End)> {
+    if inputs::check_release(release).is_err() {
+        return None;
+    }
+    simulate(model, release, env, &Settings::summary_only()).ok().map(|f| (f.summary.range_m, f.summary.first_contact))
+}
+
+/// dR/dv for every input, by central differences (falls back to one side at a limit).
+pub fn sensitivities(model: &dyn AeroModel, release: &Release, env: &Environment) -> Vec<Sensitivity> {
+    Var::ALL
+        .iter()
+        .map(|&var| {
+            let h = match var {
+                Var::PitchRate => 1.0,
+                Var::Height => 0.01,
+                _ => 0.1,
+            };
+            let at = |dv: f64| {
+                let mut r = *release;
+                var.set(&mut r, var.get(release) + dv);
+                range_of(model, &r, env).map(|x| x.0)
+            };
+            let m_per_unit = match (at(h), at(-h), at(0.0)) {
+                (Some(p), Some(m), _) => (p - m) / (2.0 * h),
+                (Some(p), None, Some(c)) => (p - c) / h,
+                (None, Some(m), Some(c)) => (c - m) / h,
+                _ => f64::NAN,
+            };
+            Sensitivity { var, m_per_unit, unit: unit_of(var) }
+        })
+        .collect()
+}
+
+fn point(model: &dyn AeroModel, r: &Release, env: &Environment, range: (f64, End)) -> Point {
+    Point {
+        angle_deg: r.angle_deg,
+        attack_deg: r.attack_deg,
+        pitch_rate_dps: r.pitch_rate_dps,
+        range_m: range.0,
+        first_contact: range.1,
+        sensitivity: sensitivities(model, r, env),
+    }
+}
+
+/// The DSC search on the free variables of `release`; returns the best release, its range, flights used and
+/// the path. Used by [`optimise`] and by maps that optimise q(0) at every point.
+pub fn search(
+    model: &dyn AeroModel,
+    release: &Release,
+    env: &Environment,
+    free: &[Var],
+    valid_only: bool,
+    max_flights: usize,
+) -> (Release, usize, Vec<(Vec<f64>, f64)>) {
+    let to_release = |y: &[f64]| {
+        let mut r = *release;
+        for (v, yi) in free.iter().zip(y) {
+            v.set(&mut r, yi * scale_of(*v));
+        }
+        r
+    };
+    let objective = |y: &[f64]| match range_of(model, &to_release(y), env) {
+        Some((range, end)) if !valid_only || end == End::Tip => -range,
+        _ => f64::INFINITY,
+    };
+    let y0: Vec<f64> = free.iter().map(|v| v.get(release) / scale_of(*v)).collect();
+    let opts = DscOptions { initial_step: 1.0, step_tolerance: 0.02, max_evaluations: max_flights, shrink: 0.1 };
+    let res = dsc::minimise(objective, &y0, &opts);
+    (to_release(&res.x), res.evaluations, res.path)
+}
+
+/// Finds the release that throws furthest for this thrower, starting from `release`.
+pub fn optimise(
+    model: &dyn AeroModel,
+    release: &Release,
+    env: &Environment,
+    opts: &OptimiseOptions,
+) -> Result<Optimum, OptimiseError> {
+    let input_range = range_of(model, release, env).ok_or_else(|| {
+        let why = match inputs::check_release(release) {
+            Err(refusals) => refusals.join("; "),
+            Ok(_) => simulate(model, release, env, &Settings::summary_only())
+                .err()
+                .map_or_else(String::new, |e| e.to_string()),
+        };
+        OptimiseError(format!("the starting release cannot be flown: {why}"))
+    })?;
+    let free: Vec<Var> = FREE.into_iter().filter(|v| !opts.hold.contains(v)).collect();
+    let (best, evaluations, path) = if free.is_empty() {
+        (*release, 0, Vec::new())
+    } else {
+        search(model, release, env, &free, opts.valid_only, opts.max_flights)
+    };
+    let best_range = range_of(model, &best, env).unwrap_or(input_range);
+    let path = path
+        .iter()
+        .map(|(y, f)| {
+            let mut r = *release;
+            for (v, yi) in free.iter().zip(y) {
+                v.set(&mut r, yi * scale_of(*v));
+            }
+            [r.angle_deg, r.attack_deg, r.pitch_rate_dps, -f]
+        })
+        .collect();
+    Ok(Optimum {
+        input: point(model, release, env, input_range),
+        optimum: point(model, &best, env, best_range),
+        gain_m: best_range.0 - input_range.0,
+        evaluations,
+        path,
+        held: opts.hold.clone(),
+    })
+}
+
+/// One axis of a range map.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Axis {
+    /// The variable along it.
+    pub var: Var,
+    /// First value.
+    pub from: f64,
+    /// Last value.
+    pub to: f64,
+    /// Number of grid points (at least 2).
+    pub n: usize,
+}
+
+impl Axis {
+    /// The i-th grid value.
+    pub fn value(&self, i: usize) -> f64 {
+        self.from + (self.to - self.from) * i as f64 / (self.n.max(2) - 1) as f64
+    }
+
+    /// Parses `VAR:FROM:TO:N`.
+    pub fn parse(s: &str) -> Result<Axis, String> {
+        let parts: Vec<&str> = s.split(':').collect();
+        let [var, from, to, n] = parts[..] else {
+            return Err(format!("'{s}': expected VAR:FROM:TO:N, e.g. angle:20:50:31"));
+        };
+        let var: Var = var.parse()?;
+        let num = |t: &str, what: &str| t.parse::<f64>().map_err(|_| format!("'{s}': {what} '{t}' is not a number"));
+        let (from, to) = (num(from, "FROM")?, num(to, "TO")?);
+        let n: usize = n.parse().map_err(|_| format!("'{s}': N '{n}' is not a whole number"))?;
+        if !(2..=1001).contains(&n) {
+            return Err(format!("'{s}': N must be 2 to 1001, found {n}"));
+        }
+        if !(from.is_finite() && to.is_finite()) || from == to {
+            return Err(format!("'{s}': FROM and TO must be different numbers"));
+        }
+        Ok(Axis { var, from, to, n })
+    }
+}
+
+/// Range over a grid of two release variables.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RangeMap {
+    /// Columns.
+    pub x: Axis,
+    /// Rows.
+    pub y: Axis,
+    /// Row-major (y outer, x inner) ranges in m; `None` where the release cannot be thrown.
+    pub range_m: Vec<Option<f64>>,
+    /// Which end landed first at each point.
+    pub first_contact: Vec<Option<End>>,
+    /// q(0) at each point when it was optimised there.
+    pub pitch_rate_dps: Option<Vec<f64>>,
+    /// The release the other variables were taken from.
+    pub base: Release,
+    /// Flights flown in all.
+    pub flights: usize,
+}
+
+impl RangeMap {
+    /// The range at column i, row j.
+    pub fn at(&self, i: usize, j: usize) -> Option<f64> {
+        self.range_m[j * self.x.n + i]
+    }
+
+    /// The largest range on the grid and its (i, j).
+    pub fn best(&self) -> Option<(usize, usize, f64)> {
+        let mut best: Option<(usize, usize, f64)> = None;
+        for j in 0..self.y.n {
+            for i in 0..self.x.n {
+                if let Some(r) = self.at(i, j) {
+                    if best.is_none_or(|b| r > b.2) {
+                        best = Some((i, j, r));
+                    }
+                }
+            }
+        }
+        best
+    }
+}
+
+/// Computes a range map on all cores. `optimise_pitch_rate` runs a one-variable search on q(0) at every
+/// point. `progress(done, total)` is called from worker threads as rows finish.
+pub fn range_map(
+    model: &dyn AeroModel,
+    base: &Release,
+    env: &Environment,
+    x: Axis,
+    y: Axis,
+    optimise_pitch_rate: bool,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<RangeMap, String> {
+    if x.var == y.var {
+        return Err(format!("the two axes must be different variables, both are {}", x.var));
+    }
+    if optimise_pitch_rate && (x.var == Var::PitchRate || y.var == Var::PitchRate) {
+        return Err("q(0) cannot be both an axis and optimised at every point".into());
+    }
+    let done = AtomicUsize::new(0);
+    let flights = AtomicUsize::new(0);
+    let rows: Vec<Vec<(Option<(f64, End)>, f64)>> = (0..y.n)
+        .into_par_iter()
+        .map(|j| {
+            let row = (0..x.n)
+                .map(|i| {
+                    let mut r = *base;
+                    x.var.set(&mut r, x.value(i));
+                    y.var.set(&mut r, y.value(j));
+                    if optimise_pitch_rate {
+                        let (best, used, _) = search(model, &r, env, &[Var::PitchRate], false, 60);
+                        flights.fetch_add(used + 1, Ordering::Relaxed);
+                        (range_of(model, &best, env), best.pitch_rate_dps)
+                    } else {
+                        flights.fetch_add(1, Ordering::Relaxed);
+                        (range_of(model, &r, env), r.pitch_rate_dps)
+                    }
+                })
+                .collect();
+            let d = done.fetch_add(1, Ordering::Relaxed) + 1;
+            progress(d, y.n);
+            row
+        })
+        .collect();
+    let cells: Vec<(Option<(f64, End)>, f64)> = rows.into_iter().flatten().collect();
+    Ok(RangeMap {
+        x,
+        y,
+        range_m: cells.iter().map(|c| c.0.map(|v| v.0)).collect(),
+        first_contact: cells.iter().map(|c| c.0.map(|v| v.1)).collect(),
+        pitch_rate_dps: optimise_pitch_rate.then(|| cells.iter().map(|c| c.1).collect()),
+        base: *base,
+        flights: flights.into_inner(),
+    })
+}
