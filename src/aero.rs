@@ -102,6 +102,10 @@ pub trait AeroModel: Send + Sync {
     fn origin(&self) -> &str;
     /// What kind of model it is ("table", "plugin", ...).
     fn kind(&self) -> &'static str;
+    /// Lines about the model for `javelin models show` and `check` (its source, ABI version, ...).
+    fn notes(&self) -> Vec<String> {
+        Vec::new()
+    }
 }
 
 /// A problem with one field of a model's data, found while checking it.

@@ -87,7 +87,8 @@ impl std::fmt::Display for OptimiseError {
 
 impl std::error::Error for OptimiseError {}
 
-fn unit_of(v: Var) -> &'static str {
+/// The unit of a release variable.
+pub fn unit_of(v: Var) -> &'static str {
     match v {
         Var::Speed | Var::Wind => "m/s",
         Var::Angle | Var::Attack => "deg",

@@ -272,6 +272,13 @@ impl AeroModel for PluginModel {
     fn kind(&self) -> &'static str {
         "plugin"
     }
+
+    fn notes(&self) -> Vec<String> {
+        vec![format!(
+            "ABI version {}, coefficients probed at {} (alpha, speed) points: all finite",
+            self.abi_version, self.probed_points
+        )]
+    }
 }
 
 /// The plugin side's helper for [`export_javelin_model!`](crate::export_javelin_model): calls a Rust

@@ -420,4 +420,20 @@ impl AeroModel for TableModel {
     fn kind(&self) -> &'static str {
         "table"
     }
+
+    fn notes(&self) -> Vec<String> {
+        let (lo, hi) = self.alpha_range_rad();
+        let speeds: Vec<String> = self.tables.iter().map(|t| format!("{}", t.airspeed_mps)).collect();
+        vec![
+            format!("source: {}", if self.source.is_empty() { "(not given)" } else { &self.source }),
+            format!(
+                "{} table(s){}, alpha {:.1} to {:.1} deg{}",
+                self.tables.len(),
+                if self.tables.len() > 1 { format!(" at {} m/s", speeds.join(", ")) } else { String::new() },
+                lo.to_degrees(),
+                hi.to_degrees(),
+                if self.symmetric { " (symmetric)" } else { "" }
+            ),
+        ]
+    }
 }

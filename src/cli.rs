@@ -1,0 +1,540 @@
+//! The command line: `fly`, `optimise`, `map`, `models`, `help`, `shot`, `script`. Text, JSON and CSV
+//! output for scripts and tests. Errors go to stderr with a non-zero exit, never a panic.
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use javelin::catalog::{self, Model};
+use javelin::flight::{self, Environment, Flight, Release, SAMPLE_COLUMNS, Settings, WindProfile};
+use javelin::inputs::{self, Var};
+use javelin::optimise::{self, Axis, OptimiseOptions};
+use std::io::Write;
+use std::path::PathBuf;
+
+/// Javelin flight simulator. Without a subcommand it opens the window.
+#[derive(Parser, Debug)]
+#[command(name = "javelin", version, about, args_conflicts_with_subcommands = true, disable_help_subcommand = true)]
+pub struct Cli {
+    /// What to do (none: open the window).
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    /// Window only: write one line per frame (frame time) to this file.
+    #[arg(long, global = true, hide = true)]
+    pub frame_log: Option<PathBuf>,
+    /// Window only: replay this keystroke script through the real event path.
+    #[arg(long, hide = true)]
+    pub replay: Option<PathBuf>,
+    /// Window only: where `dump NAME` of a replayed script writes the window's read-back PNGs.
+    #[arg(long, hide = true)]
+    pub replay_out: Option<PathBuf>,
+}
+
+/// The subcommands.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Fly one release and print the summary (text, JSON) or every sample (CSV).
+    Fly {
+        #[command(flatten)]
+        release: ReleaseArgs,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+    },
+    /// Find the release angle, attack angle and pitch rate that throw furthest for this thrower.
+    #[command(alias = "optimize")]
+    Optimise {
+        #[command(flatten)]
+        release: ReleaseArgs,
+        /// Hold a variable at its input value (repeatable).
+        #[arg(long, value_enum)]
+        hold: Vec<Held>,
+        /// Accept only tip-first (valid) landings.
+        #[arg(long)]
+        valid_only: bool,
+        /// Flight budget of the search.
+        #[arg(long, default_value_t = 300)]
+        max_flights: usize,
+        /// Output format (text or json).
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+    },
+    /// Range over a grid of two release variables, e.g. `--x angle:20:50:31 --y attack:-10:20:31`.
+    Map {
+        /// Columns: VAR:FROM:TO:N with VAR one of speed, angle, attack, pitch-rate, height, wind.
+        #[arg(long, allow_hyphen_values = true)]
+        x: String,
+        /// Rows: VAR:FROM:TO:N.
+        #[arg(long, allow_hyphen_values = true)]
+        y: String,
+        #[command(flatten)]
+        release: ReleaseArgs,
+        /// Optimise q(0) at every grid point.
+        #[arg(long)]
+        optimise_pitch_rate: bool,
+        /// Write the map to FILE.csv or FILE.json (default: CSV on stdout).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// List, show or check javelin models.
+    Models {
+        #[command(subcommand)]
+        action: ModelsAction,
+    },
+    /// Print the HELP for one input, or for all of them and the sets of realistic inputs.
+    Help {
+        /// One of speed, angle, attack, pitch-rate, height, wind.
+        var: Option<String>,
+    },
+}
+
+/// `javelin models ...`
+#[derive(Subcommand, Debug)]
+pub enum ModelsAction {
+    /// Every model that can be found: bundled, then ./models and the user data directory.
+    List,
+    /// One model's javelin, reference values and tables.
+    Show {
+        /// A name from `models list`, or a path.
+        name: String,
+    },
+    /// Check model files (TOML or plugin libraries): exit 0 when all are valid, 1 with the errors when not.
+    Check {
+        /// Files to check.
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+    },
+}
+
+/// Output formats.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// A readable summary.
+    Text,
+    /// One JSON object.
+    Json,
+    /// The samples, one row per step.
+    Csv,
+}
+
+/// Variables the optimiser can hold.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Held {
+    /// psi(0)
+    Angle,
+    /// alpha_K(0)
+    Attack,
+    /// q(0)
+    PitchRate,
+}
+
+/// The release and the air, as flags shared by every command that flies.
+#[derive(Args, Debug, Clone)]
+pub struct ReleaseArgs {
+    /// Javelin: a name from `javelin models list`, a TOML file or a plugin library.
+    #[arg(long, default_value = catalog::DEFAULT_MODEL)]
+    pub model: String,
+    /// Nominal speed VN in m/s (the release speed itself with --fixed-speed).
+    #[arg(long, default_value_t = 30.0, allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Release angle psi(0) in deg.
+    #[arg(long, default_value_t = 35.0, allow_negative_numbers = true)]
+    pub angle: f64,
+    /// Attack angle alpha_K(0) in deg.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub attack: f64,
+    /// Pitch rate q(0) in deg/s, nose-up positive.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub pitch_rate: f64,
+    /// Release height z(0) of the CG in m.
+    #[arg(long, default_value_t = 1.8, allow_negative_numbers = true)]
+    pub height: f64,
+    /// Wind at 1 m in m/s, tailwind positive.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub wind: f64,
+    /// Air density in kg/m^3 (default 1.20; or give --temperature, --pressure, --altitude).
+    #[arg(long, allow_negative_numbers = true, conflicts_with_all = ["temperature", "pressure", "altitude"])]
+    pub rho: Option<f64>,
+    /// Air temperature in deg C (with --pressure and --altitude instead of --rho; default 20).
+    #[arg(long, allow_negative_numbers = true)]
+    pub temperature: Option<f64>,
+    /// Sea-level pressure in hPa (default 1013.25).
+    #[arg(long, allow_negative_numbers = true)]
+    pub pressure: Option<f64>,
+    /// Altitude of the field in m (default 0).
+    #[arg(long, allow_negative_numbers = true)]
+    pub altitude: Option<f64>,
+    /// Wind profile exponent: W(z) = W(1 m) z^a (default: uniform wind).
+    #[arg(long, allow_negative_numbers = true)]
+    pub wind_exponent: Option<f64>,
+    /// Take --speed as the release speed VK(0): the speed/angle relation off.
+    #[arg(long)]
+    pub fixed_speed: bool,
+    /// RK4 step in s.
+    #[arg(long, default_value_t = flight::DT_DEFAULT_S)]
+    pub dt: f64,
+}
+
+impl ReleaseArgs {
+    /// The release these flags describe.
+    pub fn release(&self) -> Release {
+        Release {
+            speed_mps: self.speed,
+            speed_is_nominal: !self.fixed_speed,
+            angle_deg: self.angle,
+            attack_deg: self.attack,
+            pitch_rate_dps: self.pitch_rate,
+            height_m: self.height,
+            wind_mps: self.wind,
+        }
+    }
+
+    /// The air, checked.
+    pub fn environment(&self) -> Result<Environment, String> {
+        let rho = match self.rho {
+            Some(r) => r,
+            None if self.temperature.is_some() || self.pressure.is_some() || self.altitude.is_some() => {
+                flight::air_density(
+                    self.temperature.unwrap_or(20.0),
+                    self.pressure.unwrap_or(1013.25),
+                    self.altitude.unwrap_or(0.0),
+                )
+            }
+            None => flight::RHO_DEFAULT,
+        };
+        if !(rho.is_finite() && rho > 0.0 && rho < 5.0) {
+            return Err(format!("air density {rho:.4} kg/m^3 is not usable: expected above 0 and below 5 (sea level is about 1.2)"));
+        }
+        if !(self.dt.is_finite() && self.dt > 0.0 && self.dt <= 0.5) {
+            return Err(format!("--dt {} is not usable: expected above 0 and at most 0.5 s", self.dt));
+        }
+        let wind_profile = match self.wind_exponent {
+            None => WindProfile::Uniform,
+            Some(a) if a.is_finite() && (0.0..=1.0).contains(&a) => WindProfile::PowerLaw { exponent: a },
+            Some(a) => return Err(format!("--wind-exponent {a} is not usable: expected 0 to 1 (about 0.14 in the open)")),
+        };
+        Ok(Environment { rho_kgm3: rho, wind_profile, ..Environment::default() })
+    }
+
+    /// The model, the release (checked against the hard limits; cautions printed) and the air.
+    pub fn resolve(&self) -> Result<(Model, Release, Environment), String> {
+        let model = catalog::find(&self.model).map_err(|e| e.to_string())?;
+        let release = self.release();
+        match inputs::check_release(&release) {
+            Ok(cautions) => {
+                for c in cautions {
+                    eprintln!("caution: {c}");
+                }
+            }
+            Err(refusals) => return Err(refusals.join("\n")),
+        }
+        Ok((model, release, self.environment()?))
+    }
+
+    fn settings(&self) -> Settings {
+        Settings { dt_s: self.dt, ..Settings::default() }
+    }
+}
+
+/// Runs a subcommand; `Err` is the message for stderr.
+pub fn run(command: Command) -> Result<(), String> {
+    match command {
+        Command::Fly { release, format } => fly(&release, format),
+        Command::Optimise { release, hold, valid_only, max_flights, format } => {
+            optimise_cmd(&release, &hold, valid_only, max_flights, format)
+        }
+        Command::Map { x, y, release, optimise_pitch_rate, out } => map_cmd(&x, &y, &release, optimise_pitch_rate, out),
+        Command::Models { action } => models(action),
+        Command::Help { var } => help(var.as_deref()),
+    }
+}
+
+fn out() -> std::io::StdoutLock<'static> {
+    std::io::stdout().lock()
+}
+
+fn write_or_fail(r: std::io::Result<()>) -> Result<(), String> {
+    r.map_err(|e| format!("cannot write the output: {e}"))
+}
+
+/// The readable summary of a flight.
+pub fn summary_text(model: &Model, f: &Flight) -> String {
+    let s = &f.summary;
+    let r = &f.release;
+    let landing = match s.first_contact {
+        flight::End::Tip => "tip first (valid throw)",
+        flight::End::Tail => "tail first (flat landing: a foul)",
+    };
+    let mut t = String::new();
+    t += &format!("javelin        {}\n", model.javelin().name);
+    t += &format!(
+        "release        VN {:.2} m/s -> VK(0) {:.2} m/s, psi(0) {:.1} deg, alpha_K(0) {:.1} deg, q(0) {:.1} deg/s, z(0) {:.2} m, wind {:.1} m/s\n",
+        r.speed_mps, s.release_speed_mps, r.angle_deg, r.attack_deg, r.pitch_rate_dps, r.height_m, r.wind_mps
+    );
+    if !r.speed_is_nominal {
+        t = t.replace("VN ", "VK(0) given ");
+    }
+    t += &format!("distance       {:.2} m\n", s.range_m);
+    t += &format!("landing        {landing}\n");
+    t += &format!(
+        "landing angle  theta {:.1} deg, gamma {:.1} deg, alpha {:.1} deg\n",
+        s.landing_theta_deg, s.landing_gamma_deg, s.landing_alpha_deg
+    );
+    t += &format!("flight time    {:.3} s\n", s.flight_time_s);
+    t += &format!("apex           {:.2} m at x = {:.1} m\n", s.apex_m, s.apex_x_m);
+    if s.clamped_steps > 0 {
+        t += &format!("note           alpha was outside the model's table in {} steps (clamped)\n", s.clamped_steps);
+    }
+    t
+}
+
+fn fly(args: &ReleaseArgs, format: Format) -> Result<(), String> {
+    let (model, release, env) = args.resolve()?;
+    let f = flight::simulate(&*model, &release, &env, &args.settings()).map_err(|e| e.to_string())?;
+    let mut o = out();
+    match format {
+        Format::Text => write_or_fail(write!(o, "{}", summary_text(&model, &f))),
+        Format::Json => {
+            let s = &f.summary;
+            let v = serde_json::json!({
+                "model": model.javelin().name,
+                "model_origin": model.origin(),
+                "release": f.release,
+                "release_speed_mps": s.release_speed_mps,
+                "range_m": s.range_m,
+                "first_contact": s.first_contact,
+                "flight_time_s": s.flight_time_s,
+                "landing_theta_deg": s.landing_theta_deg,
+                "landing_gamma_deg": s.landing_gamma_deg,
+                "landing_alpha_deg": s.landing_alpha_deg,
+                "apex_m": s.apex_m,
+                "apex_x_m": s.apex_x_m,
+                "steps": s.steps,
+                "clamped_steps": s.clamped_steps,
+                "rho_kgm3": env.rho_kgm3,
+                "dt_s": args.dt,
+            });
+            write_or_fail(writeln!(o, "{}", serde_json::to_string_pretty(&v).unwrap_or_default()))
+        }
+        Format::Csv => {
+            let header: Vec<String> = SAMPLE_COLUMNS
+                .iter()
+                .map(|(n, u, _)| if u.is_empty() { n.to_string() } else { format!("{n}_{}", unit_key(u)) })
+                .collect();
+            let mut text = header.join(",") + "\n";
+            for s in &f.samples {
+                let row: Vec<String> = SAMPLE_COLUMNS.iter().map(|(_, _, get)| format!("{}", get(s))).collect();
+                text += &row.join(",");
+                text.push('\n');
+            }
+            write_or_fail(o.write_all(text.as_bytes()))
+        }
+    }
+}
+
+/// A unit as it appears in a CSV column name: `m/s` -> `mps`, `deg/s` -> `dps`.
+fn unit_key(u: &str) -> String {
+    match u {
+        "m/s" => "mps".into(),
+        "deg/s" => "dps".into(),
+        "N m" => "nm".into(),
+        other => other.to_string(),
+    }
+}
+
+fn held_var(h: Held) -> Var {
+    match h {
+        Held::Angle => Var::Angle,
+        Held::Attack => Var::Attack,
+        Held::PitchRate => Var::PitchRate,
+    }
+}
+
+fn optimise_cmd(args: &ReleaseArgs, hold: &[Held], valid_only: bool, max_flights: usize, format: Format) -> Result<(), String> {
+    let (model, release, env) = args.resolve()?;
+    let opts = OptimiseOptions { hold: hold.iter().map(|h| held_var(*h)).collect(), valid_only, max_flights };
+    let o = optimise::optimise(&*model, &release, &env, &opts).map_err(|e| e.to_string())?;
+    let mut w = out();
+    match format {
+        Format::Json => {
+            let v = serde_json::json!({
+                "model": model.javelin().name,
+                "speed_mps": release.speed_mps,
+                "height_m": release.height_m,
+                "wind_mps": release.wind_mps,
+                "input": o.input,
+                "optimum": o.optimum,
+                "gain_m": o.gain_m,
+                "evaluations": o.evaluations,
+                "held": o.held,
+                "valid_only": valid_only,
+                "sensitivity": { "input": o.input.sensitivity, "optimum": o.optimum.sensitivity },
+            });
+            write_or_fail(writeln!(w, "{}", serde_json::to_string_pretty(&v).unwrap_or_default()))
+        }
+        Format::Text | Format::Csv => {
+            let mut t = format!(
+                "javelin {}: VN {:.2} m/s, z(0) {:.2} m, wind {:.1} m/s\n\n",
+                model.javelin().name,
+                release.speed_mps,
+                release.height_m,
+                release.wind_mps
+            );
+            t += "                      input    optimum\n";
+            t += &format!("psi(0)     deg    {:>9.2}  {:>9.2}\n", o.input.angle_deg, o.optimum.angle_deg);
+            t += &format!("alpha_K(0) deg    {:>9.2}  {:>9.2}\n", o.input.attack_deg, o.optimum.attack_deg);
+            t += &format!("q(0)       deg/s  {:>9.2}  {:>9.2}\n", o.input.pitch_rate_dps, o.optimum.pitch_rate_dps);
+            t += &format!("range      m      {:>9.2}  {:>9.2}\n", o.input.range_m, o.optimum.range_m);
+            t += &format!(
+                "landing            {:>9}  {:>9}\n",
+                o.input.first_contact.as_str(),
+                o.optimum.first_contact.as_str()
+            );
+            t += &format!("\ngain {:+.2} m in {} flights\n\nsensitivity dR/dx     input    optimum\n", o.gain_m, o.evaluations);
+            for (a, b) in o.input.sensitivity.iter().zip(&o.optimum.sensitivity) {
+                t += &format!("{:<11} m per {:<5} {:>8.3}  {:>9.3}\n", a.var.key(), a.unit, a.m_per_unit, b.m_per_unit);
+            }
+            write_or_fail(w.write_all(t.as_bytes()))
+        }
+    }
+}
+
+fn map_cmd(x: &str, y: &str, args: &ReleaseArgs, opt_q: bool, out_path: Option<PathBuf>) -> Result<(), String> {
+    let x = Axis::parse(x)?;
+    let y = Axis::parse(y)?;
+    let (model, release, env) = args.resolve()?;
+    let show = std::io::IsTerminal::is_terminal(&std::io::stderr());
+    let progress = |done: usize, total: usize| {
+        if show {
+            let filled = done * 30 / total.max(1);
+            eprint!("\rmap [{}{}] {done}/{total} rows", "#".repeat(filled), " ".repeat(30 - filled));
+        }
+    };
+    let map = optimise::range_map(&*model, &release, &env, x, y, opt_q, &progress)?;
+    if show {
+        eprintln!();
+    }
+    let json = out_path.as_ref().is_some_and(|p| p.extension().and_then(|e| e.to_str()) == Some("json"));
+    let text = if json {
+        serde_json::to_string_pretty(&map).unwrap_or_default()
+    } else {
+        let mut t = format!("{}_{},{}_{},range_m,first_contact", x.var, unit_key(optimise::unit_of(x.var)), y.var, unit_key(optimise::unit_of(y.var)));
+        if opt_q {
+            t += ",pitch_rate_dps";
+        }
+        t.push('\n');
+        for j in 0..y.n {
+            for i in 0..x.n {
+                let k = j * x.n + i;
+                let r = map.range_m[k].map_or(String::new(), |v| format!("{v:.4}"));
+                let e = map.first_contact[k].map_or("", |e| e.as_str());
+                t += &format!("{},{},{r},{e}", x.value(i), y.value(j));
+                if let Some(q) = &map.pitch_rate_dps {
+                    t += &format!(",{:.3}", q[k]);
+                }
+                t.push('\n');
+            }
+        }
+        t
+    };
+    match out_path {
+        Some(p) => std::fs::write(&p, text).map_err(|e| format!("{}: cannot write: {e}", p.display()))?,
+        None => write_or_fail(out().write_all(text.as_bytes()))?,
+    }
+    if let Some((i, j, r)) = map.best() {
+        eprintln!("best on the grid: {} = {}, {} = {} -> {r:.2} m ({} flights)", x.var, x.value(i), y.var, y.value(j), map.flights);
+    }
+    Ok(())
+}
+
+fn models(action: ModelsAction) -> Result<(), String> {
+    let mut o = out();
+    match action {
+        ModelsAction::List => {
+            let mut t = String::new();
+            for e in catalog::list() {
+                match catalog::find(if e.origin == "bundled" { &e.key } else { &e.origin }) {
+                    Ok(m) => t += &format!("{:<24} {:<36} {}\n", e.key, m.javelin().name, e.origin),
+                    Err(err) => t += &format!("{:<24} {:<36} {} (broken: {})\n", e.key, "?", e.origin, err),
+                }
+            }
+            write_or_fail(o.write_all(t.as_bytes()))
+        }
+        ModelsAction::Show { name } => {
+            let m = catalog::find(&name).map_err(|e| e.to_string())?;
+            write_or_fail(o.write_all(describe(&m).as_bytes()))
+        }
+        ModelsAction::Check { files } => {
+            let mut failed = 0;
+            for f in &files {
+                match catalog::load_path(f) {
+                    Ok(m) => {
+                        let _ = writeln!(o, "{}: ok: {}", f.display(), describe_short(&m));
+                    }
+                    Err(e) => {
+                        failed += 1;
+                        eprintln!("{e}");
+                    }
+                }
+            }
+            if failed > 0 { Err(format!("{failed} of {} model files are invalid", files.len())) } else { Ok(()) }
+        }
+    }
+}
+
+fn describe_short(m: &Model) -> String {
+    let j = m.javelin();
+    let mut s = format!("'{}' by {} ({}, {:.3} kg, {:.2} m)", j.name, j.maker, m.kind(), j.mass_kg, j.length_m);
+    for n in m.notes() {
+        s += &format!("; {n}");
+    }
+    s
+}
+
+fn describe(m: &Model) -> String {
+    let j = m.javelin();
+    let r = m.reference();
+    let mut t = format!("name                 {}\nmaker                {}\nrules                {}\n", j.name, j.maker, j.rules);
+    t += &format!("kind                 {}\norigin               {}\n", m.kind(), m.origin());
+    for n in m.notes() {
+        t += &format!("note                 {n}\n");
+    }
+    t += &format!("mass                 {} kg\nlength               {} m\ndiameter             {} m\n", j.mass_kg, j.length_m, j.diameter_m);
+    t += &format!("CG from tip          {} m\npitch inertia        {} kg m^2\n", j.cg_from_tip_m, j.pitch_inertia_kgm2);
+    t += &format!("reference area       {} m^2\nreference length     {} m\n", r.reference_area_m2, r.reference_length_m);
+    t += &format!("moment reference     {} m from tip\npitch damping Cmq    {}\n", r.moment_reference_from_tip_m, r.pitch_damping_cmq);
+    t += "\nalpha_deg      CL        CD        CM    (at 25 m/s)\n";
+    for a in (-2..=18).map(|i| f64::from(i) * 5.0) {
+        match m.coefficients(a.to_radians(), 25.0) {
+            Ok(l) => {
+                t += &format!("{a:>9.1} {:>9.5} {:>9.5} {:>9.5}\n", l.coefficients.cl, l.coefficients.cd, l.coefficients.cm)
+            }
+            Err(e) => t += &format!("{a:>9.1} error: {e}\n"),
+        }
+    }
+    t
+}
+
+fn help(var: Option<&str>) -> Result<(), String> {
+    let vars: Vec<Var> = match var {
+        Some(v) => vec![v.parse()?],
+        None => Var::ALL.to_vec(),
+    };
+    let mut t = String::new();
+    for v in &vars {
+        let s = v.spec();
+        let lo = if s.lower_exclusive { format!("above {}", s.limits[0]) } else { format!("{}", s.limits[0]) };
+        t += &format!("{} {} ({}), --{}\n", s.name, s.symbol, s.unit, s.key);
+        t += &format!("  {}\n", s.plain);
+        t += &format!("  Science: {}\n", s.science);
+        t += &format!("  Typical: {}\n", s.typical);
+        t += &format!("  Usual range {} to {} {} (a caution outside); limits {lo} to {} {}\n\n", s.usual[0], s.usual[1], s.unit, s.limits[1], s.unit);
+    }
+    if var.is_none() {
+        t += "Sets of realistic inputs (VN, psi(0), alpha_K(0), q(0), z(0), Vw):\n";
+        for p in inputs::presets() {
+            t += &format!(
+                "  {:<22} {:<20} {:>5.1} {:>5.1} {:>5.1} {:>6.1} {:>5.2} {:>5.1}  {}\n",
+                p.name, p.model, p.speed_mps, p.angle_deg, p.attack_deg, p.pitch_rate_dps, p.height_m, p.wind_mps, p.note
+            );
+        }
+    }
+    write_or_fail(out().write_all(t.as_bytes()))
+}

@@ -1,0 +1,60 @@
+//! Helpers shared by the integration tests: analytic models with known answers.
+#![allow(dead_code)]
+
+use javelin::aero::{AeroError, AeroModel, AeroReference, Coefficients, Javelin, Lookup};
+
+/// The men's javelin's body with coefficients from a closure.
+pub struct Analytic<F: Fn(f64, f64) -> Coefficients + Send + Sync> {
+    pub javelin: Javelin,
+    pub reference: AeroReference,
+    pub f: F,
+}
+
+pub fn men_body() -> (Javelin, AeroReference) {
+    (
+        Javelin {
+            name: "test body".into(),
+            maker: "tests".into(),
+            rules: String::new(),
+            mass_kg: 0.8,
+            length_m: 2.7,
+            diameter_m: 0.029,
+            cg_from_tip_m: 0.99,
+            pitch_inertia_kgm2: 0.42,
+        },
+        AeroReference {
+            reference_area_m2: 0.0783,
+            reference_length_m: 2.7,
+            moment_reference_from_tip_m: 0.99,
+            pitch_damping_cmq: 0.0,
+        },
+    )
+}
+
+pub fn analytic<F: Fn(f64, f64) -> Coefficients + Send + Sync>(f: F) -> Analytic<F> {
+    let (javelin, reference) = men_body();
+    Analytic { javelin, reference, f }
+}
+
+impl<F: Fn(f64, f64) -> Coefficients + Send + Sync> AeroModel for Analytic<F> {
+    fn javelin(&self) -> &Javelin {
+        &self.javelin
+    }
+    fn reference(&self) -> &AeroReference {
+        &self.reference
+    }
+    fn coefficients(&self, alpha_rad: f64, airspeed_mps: f64) -> Result<Lookup, AeroError> {
+        Ok(Lookup { coefficients: (self.f)(alpha_rad, airspeed_mps), clamped_alpha: false })
+    }
+    fn origin(&self) -> &str {
+        "tests"
+    }
+    fn kind(&self) -> &'static str {
+        "analytic"
+    }
+}
+
+/// A smooth, javelin-like model: lift and a nose-down moment growing with alpha, drag with alpha squared.
+pub fn smooth(alpha: f64, _v: f64) -> Coefficients {
+    Coefficients { cl: 0.5 * alpha.sin() * alpha.cos(), cd: 0.02 + 0.6 * alpha.sin().powi(2), cm: -0.04 * alpha.sin() }
+}
