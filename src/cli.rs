@@ -334,7 +334,7 @@ fn unit_key(u: &str) -> String {
     match u {
         "m/s" => "mps".into(),
         "deg/s" => "dps".into(),
-        "N m" => "nm".into(),
+        "N m" => "Nm".into(),
         other => other.to_string(),
     }
 }

@@ -1,0 +1,252 @@
+//! The DSC search on textbook functions, cross-checked against Nelder-Mead, and the best release of a
+//! thrower against an exhaustive grid refined locally.
+use javelin::catalog;
+use javelin::dsc::{DscOptions, minimise};
+use javelin::flight::{End, Environment, Release};
+use javelin::inputs::Var;
+use javelin::optimise::{self, Axis, OptimiseOptions, range_of};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+fn rosenbrock(x: &[f64]) -> f64 {
+    100.0 * (x[1] - x[0] * x[0]).powi(2) + (1.0 - x[0]).powi(2)
+}
+
+/// A quadratic rotated by 30 degrees with axes scaled 1 : 100, minimum at (2, -1).
+fn skewed(x: &[f64]) -> f64 {
+    let (c, s) = (30f64.to_radians().cos(), 30f64.to_radians().sin());
+    let (dx, dy) = (x[0] - 2.0, x[1] + 1.0);
+    let (p, q) = (c * dx + s * dy, -s * dx + c * dy);
+    p * p + 100.0 * q * q
+}
+
+/// Flat along x[2]: the minimum is the line (1, -2, anything).
+fn flat(x: &[f64]) -> f64 {
+    (x[0] - 1.0).powi(2) + 3.0 * (x[1] + 2.0).powi(2)
+}
+
+/// A short textbook Nelder-Mead (standard coefficients) for the cross-check of evaluation counts.
+fn nelder_mead(f: impl Fn(&[f64]) -> f64, x0: &[f64], tol: f64, max: usize) -> (Vec<f64>, usize) {
+    let n = x0.len();
+    let evals = std::cell::Cell::new(0usize);
+    let eval = |x: &[f64]| {
+        evals.set(evals.get() + 1);
+        f(x)
+    };
+    let mut simplex: Vec<(Vec<f64>, f64)> = vec![(x0.to_vec(), eval(x0))];
+    for i in 0..n {
+        let mut x = x0.to_vec();
+        x[i] += 0.1;
+        let fx = eval(&x);
+        simplex.push((x, fx));
+    }
+    while evals.get() < max {
+        simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
+        let spread = simplex.iter().map(|p| (p.1 - simplex[0].1).abs()).fold(0.0, f64::max);
+        let size = simplex.iter().map(|p| p.0.iter().zip(&simplex[0].0).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max)).fold(0.0, f64::max);
+        if spread < tol * tol && size < tol {
+            break;
+        }
+        let centroid: Vec<f64> = (0..n).map(|j| simplex[..n].iter().map(|p| p.0[j]).sum::<f64>() / n as f64).collect();
+        let worst = simplex[n].clone();
+        let at = |t: f64| -> Vec<f64> { (0..n).map(|j| centroid[j] + t * (worst.0[j] - centroid[j])).collect() };
+        let xr = at(-1.0);
+        let fr = eval(&xr);
+        if fr < simplex[0].1 {
+            let xe = at(-2.0);
+            let fe = eval(&xe);
+            simplex[n] = if fe < fr { (xe, fe) } else { (xr, fr) };
+        } else if fr < simplex[n - 1].1 {
+            simplex[n] = (xr, fr);
+        } else {
+            let xc = if fr < worst.1 { at(-0.5) } else { at(0.5) };
+            let fc = eval(&xc);
+            if fc < worst.1.min(fr) {
+                simplex[n] = (xc, fc);
+            } else {
+                let best = simplex[0].0.clone();
+                for p in simplex.iter_mut().skip(1) {
+                    p.0 = (0..n).map(|j| best[j] + 0.5 * (p.0[j] - best[j])).collect();
+                    p.1 = eval(&p.0);
+                }
+            }
+        }
+    }
+    simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
+    (simplex[0].0.clone(), evals.get())
+}
+
+fn dist(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>().sqrt()
+}
+
+#[test]
+fn dsc_finds_the_bottom_of_rosenbrocks_valley() {
+    let opts = DscOptions { initial_step: 0.1, step_tolerance: 1e-9, ..DscOptions::default() };
+    let r = minimise(rosenbrock, &[-1.2, 1.0], &opts);
+    assert!(dist(&r.x, &[1.0, 1.0]) < 1e-6, "{:?} after {} evaluations", r.x, r.evaluations);
+    let (nm, nm_evals) = nelder_mead(rosenbrock, &[-1.2, 1.0], 1e-9, 20_000);
+    assert!(dist(&nm, &[1.0, 1.0]) < 1e-5, "the cross-check itself converges: {nm:?}");
+    println!("Rosenbrock: DSC {} evaluations, Nelder-Mead {nm_evals}", r.evaluations);
+    assert!(r.evaluations < 2 * nm_evals, "DSC {} vs Nelder-Mead {nm_evals}", r.evaluations);
+    // The path starts at the start and never gets worse.
+    assert_eq!(r.path[0].0, vec![-1.2, 1.0]);
+    assert!(r.path.windows(2).all(|w| w[1].1 <= w[0].1));
+}
+
+#[test]
+fn dsc_follows_a_rotated_badly_scaled_quadratic() {
+    let opts = DscOptions { initial_step: 0.5, step_tolerance: 1e-9, ..DscOptions::default() };
+    let r = minimise(skewed, &[-3.0, 4.0], &opts);
+    assert!(dist(&r.x, &[2.0, -1.0]) < 1e-6, "{:?}", r.x);
+    let (_, nm_evals) = nelder_mead(skewed, &[-3.0, 4.0], 1e-9, 20_000);
+    println!("skewed quadratic: DSC {} evaluations, Nelder-Mead {nm_evals}", r.evaluations);
+    assert!(r.evaluations < 2 * nm_evals);
+}
+
+#[test]
+fn dsc_survives_a_flat_direction() {
+    let opts = DscOptions { initial_step: 0.3, step_tolerance: 1e-9, ..DscOptions::default() };
+    let r = minimise(flat, &[4.0, 3.0, 7.0], &opts);
+    assert!(r.value < 1e-12 && (r.x[0] - 1.0).abs() < 1e-6 && (r.x[1] + 2.0).abs() < 1e-6, "{:?}", r.x);
+    assert!((r.x[2] - 7.0).abs() < 1.0, "the flat direction is not wandered along: {}", r.x[2]);
+}
+
+#[test]
+fn dsc_stops_at_its_budget_and_treats_failures_as_worse() {
+    let opts = DscOptions { max_evaluations: 25, step_tolerance: 1e-12, ..DscOptions::default() };
+    let r = minimise(rosenbrock, &[-1.2, 1.0], &opts);
+    assert!(r.evaluations <= 25 + 1);
+    assert_eq!(r.stop, javelin::dsc::Stop::Budget);
+    // Infeasible beyond x > 0.5: the search stays in the feasible part.
+    let walled = |x: &[f64]| if x[0] > 0.5 { f64::NAN } else { (x[0] - 2.0).powi(2) };
+    let r = minimise(walled, &[0.0], &DscOptions::default());
+    assert!(r.x[0] <= 0.5 && r.x[0] > 0.45, "{:?}", r.x);
+}
+
+/// The best range by brute force: a coarse grid, then three finer grids around the best point.
+fn exhaustive(model: &dyn javelin::aero::AeroModel, base: &Release) -> (f64, [f64; 3]) {
+    let env = Environment::default();
+    let range = |a: f64, k: f64, q: f64| {
+        let r = Release { angle_deg: a, attack_deg: k, pitch_rate_dps: q, ..*base };
+        range_of(model, &r, &env).map_or(f64::NEG_INFINITY, |x| x.0)
+    };
+    let mut best = (f64::NEG_INFINITY, [0.0; 3]);
+    for a in (20..=45).map(f64::from) {
+        for k in (-6..=14).map(f64::from) {
+            for q in (-4..=10).map(|i| f64::from(i) * 5.0) {
+                let r = range(a, k, q);
+                if r > best.0 {
+                    best = (r, [a, k, q]);
+                }
+            }
+        }
+    }
+    let mut h = [0.5, 0.5, 2.5];
+    for _ in 0..5 {
+        let c = best.1;
+        for i in -2..=2 {
+            for j in -2..=2 {
+                for l in -2..=2 {
+                    let p = [c[0] + f64::from(i) * h[0], c[1] + f64::from(j) * h[1], c[2] + f64::from(l) * h[2]];
+                    let r = range(p[0], p[1], p[2]);
+                    if r > best.0 {
+                        best = (r, p);
+                    }
+                }
+            }
+        }
+        h = h.map(|v| v / 2.0);
+    }
+    best
+}
+
+#[test]
+fn the_optimum_release_is_within_a_centimetre_of_the_best_in_at_most_300_flights() {
+    for (name, vn, z0) in [("apollo-men-800", 30.0, 1.8), ("aerodyne-ladies-600", 25.0, 1.7)] {
+        let m = catalog::bundled(name).unwrap();
+        let input = Release { speed_mps: vn, height_m: z0, ..Release::default() };
+        let o = optimise::optimise(&*m, &input, &Environment::default(), &OptimiseOptions::default()).unwrap();
+        let (best, at) = exhaustive(&*m, &input);
+        println!("{name}: DSC {:.4} m in {} flights, grid {best:.4} m at {at:?}", o.optimum.range_m, o.evaluations);
+        assert!(o.evaluations <= 300);
+        assert!(o.optimum.range_m > best - 0.01, "{name}: {} vs {best}", o.optimum.range_m);
+        assert!(o.gain_m > 0.0 && (o.gain_m - (o.optimum.range_m - o.input.range_m)).abs() < 1e-12);
+        // At the optimum the free variables' sensitivities are near zero; at the input the angle's is not.
+        for s in &o.optimum.sensitivity {
+            if matches!(s.var, Var::Angle | Var::Attack) {
+                assert!(s.m_per_unit.abs() < 0.05, "{name}: dR/d{} = {} at the optimum", s.var, s.m_per_unit);
+            }
+        }
+        let speed = o.input.sensitivity.iter().find(|s| s.var == Var::Speed).unwrap();
+        assert!(speed.m_per_unit > 3.0 && speed.unit == "m/s");
+    }
+}
+
+#[test]
+fn held_variables_stay_and_valid_only_keeps_the_tip_first() {
+    let m = catalog::bundled("apollo-men-800").unwrap();
+    let input = Release { pitch_rate_dps: -15.0, ..Release::default() };
+    let opts = OptimiseOptions { hold: vec![Var::PitchRate, Var::Attack], ..OptimiseOptions::default() };
+    let o = optimise::optimise(&*m, &input, &Environment::default(), &opts).unwrap();
+    assert_eq!((o.optimum.pitch_rate_dps, o.optimum.attack_deg), (-15.0, 0.0));
+    assert!(o.optimum.angle_deg != 35.0 && o.gain_m > 0.0);
+    // The old-rules javelin, thrown nose-high, lands flat; with valid_only the optimum lands tip first.
+    let old = catalog::bundled("old-rules-men-800").unwrap();
+    let opts = OptimiseOptions { valid_only: true, ..OptimiseOptions::default() };
+    let o = optimise::optimise(&*old, &Release::default(), &Environment::default(), &opts).unwrap();
+    assert_eq!(o.optimum.first_contact, End::Tip);
+}
+
+#[test]
+fn an_unthrowable_start_is_a_clear_error() {
+    let m = catalog::bundled("apollo-men-800").unwrap();
+    let bad = Release { height_m: 0.3, angle_deg: 45.0, ..Release::default() };
+    let e = optimise::optimise(&*m, &bad, &Environment::default(), &OptimiseOptions::default()).unwrap_err();
+    assert!(e.to_string().contains("cannot be flown"), "{e}");
+}
+
+#[test]
+fn range_maps_cover_the_grid_in_parallel_and_report_progress() {
+    let m = catalog::bundled("apollo-men-800").unwrap();
+    let x = Axis { var: Var::Angle, from: 25.0, to: 45.0, n: 11 };
+    let y = Axis { var: Var::Attack, from: -5.0, to: 15.0, n: 9 };
+    let done = AtomicUsize::new(0);
+    let map = optimise::range_map(&*m, &Release::default(), &Environment::default(), x, y, false, &|d, total| {
+        assert_eq!(total, 9);
+        done.fetch_max(d, Ordering::Relaxed);
+    })
+    .unwrap();
+    assert_eq!(done.load(Ordering::Relaxed), 9);
+    assert_eq!(map.range_m.len(), 99);
+    assert_eq!(map.flights, 99);
+    for j in 0..y.n {
+        for i in 0..x.n {
+            let r = Release { angle_deg: x.value(i), attack_deg: y.value(j), ..Release::default() };
+            let want = range_of(&*m, &r, &Environment::default()).map(|v| v.0);
+            assert_eq!(map.at(i, j), want, "cell ({i}, {j}) equals a single flight");
+        }
+    }
+    let (i, j, best) = map.best().unwrap();
+    assert!(map.range_m.iter().flatten().all(|&r| r <= best));
+    assert_eq!(map.at(i, j), Some(best));
+    // With q optimised at each point every cell is at least as far as with q fixed.
+    let q = optimise::range_map(&*m, &Release::default(), &Environment::default(), x, y, true, &|_, _| {}).unwrap();
+    for k in 0..99 {
+        assert!(q.range_m[k].unwrap() >= map.range_m[k].unwrap() - 1e-9);
+    }
+    assert!(q.pitch_rate_dps.is_some());
+}
+
+#[test]
+fn map_axes_parse_and_refuse_nonsense() {
+    let a = Axis::parse("angle:20:50:31").unwrap();
+    assert_eq!((a.var, a.from, a.to, a.n), (Var::Angle, 20.0, 50.0, 31));
+    assert_eq!(a.value(30), 50.0);
+    assert!(Axis::parse("attack:-10:20:5").is_ok());
+    for bad in ["angle:20:50", "colour:1:2:3", "angle:x:50:3", "angle:20:50:1", "angle:20:20:5"] {
+        assert!(Axis::parse(bad).is_err(), "{bad}");
+    }
+    let m = catalog::bundled("apollo-men-800").unwrap();
+    let same = Axis { var: Var::Angle, from: 20.0, to: 40.0, n: 3 };
+    assert!(optimise::range_map(&*m, &Release::default(), &Environment::default(), same, same, false, &|_, _| {}).is_err());
+}
