@@ -18,7 +18,11 @@ fn one_flight(c: &mut Criterion) {
         simulate(&*model, &release, &env, &s).expect("flies").summary.range_m
     };
     let err_mm = (at(Settings::default().dt_s) - at(0.0005)).abs() * 1000.0;
-    println!("flight: default step {} s, range {:.4} m, error against converged {err_mm:.4} mm", Settings::default().dt_s, at(0.04));
+    println!(
+        "flight: default step {} s, range {:.4} m, error against converged {err_mm:.4} mm",
+        Settings::default().dt_s,
+        at(0.04)
+    );
     let summary = Settings::summary_only();
     c.bench_function("flight/apollo-men-800 summary", |b| {
         b.iter(|| simulate(&*model, black_box(&release), &env, &summary).expect("flies").summary.range_m)

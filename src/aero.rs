@@ -163,10 +163,9 @@ impl AeroReference {
     /// Checks the reference numbers: positive area and length, a finite moment point and damping.
     pub fn problems(&self) -> Vec<FieldProblem> {
         let mut out = Vec::new();
-        for (field, v) in [
-            ("aero.reference_area_m2", self.reference_area_m2),
-            ("aero.reference_length_m", self.reference_length_m),
-        ] {
+        for (field, v) in
+            [("aero.reference_area_m2", self.reference_area_m2), ("aero.reference_length_m", self.reference_length_m)]
+        {
             if !(v.is_finite() && v > 0.0) {
                 out.push(FieldProblem {
                     field: field.into(),
@@ -179,10 +178,7 @@ impl AeroReference {
             ("aero.pitch_damping_cmq", self.pitch_damping_cmq),
         ] {
             if !v.is_finite() {
-                out.push(FieldProblem {
-                    field: field.into(),
-                    message: format!("must be a finite number, found {v}"),
-                });
+                out.push(FieldProblem { field: field.into(), message: format!("must be a finite number, found {v}") });
             }
         }
         out

@@ -50,7 +50,11 @@ impl fmt::Display for ModelError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             ModelError::NotFound { name, searched } => {
-                write!(f, "no javelin model named '{name}' (looked in: {}); `javelin models list` shows them", searched.join(", "))
+                write!(
+                    f,
+                    "no javelin model named '{name}' (looked in: {}); `javelin models list` shows them",
+                    searched.join(", ")
+                )
             }
             ModelError::Io { path, message } => write!(f, "{}: cannot read: {message}", path.display()),
             ModelError::Data(e) => write!(f, "{e}"),
@@ -92,9 +96,7 @@ pub fn load_path(path: &Path) -> Result<Model, ModelError> {
     }
     let text = std::fs::read_to_string(path)
         .map_err(|e| ModelError::Io { path: path.to_path_buf(), message: e.to_string() })?;
-    TableModel::from_toml(&text, &path.display().to_string())
-        .map(|m| Arc::new(m) as Model)
-        .map_err(ModelError::Data)
+    TableModel::from_toml(&text, &path.display().to_string()).map(|m| Arc::new(m) as Model).map_err(ModelError::Data)
 }
 
 /// Finds a model: a bundled short name, a file stem in the model directories, or a path.

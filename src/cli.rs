@@ -200,7 +200,9 @@ impl ReleaseArgs {
             None => flight::RHO_DEFAULT,
         };
         if !(rho.is_finite() && rho > 0.0 && rho < 5.0) {
-            return Err(format!("air density {rho:.4} kg/m^3 is not usable: expected above 0 and below 5 (sea level is about 1.2)"));
+            return Err(format!(
+                "air density {rho:.4} kg/m^3 is not usable: expected above 0 and below 5 (sea level is about 1.2)"
+            ));
         }
         if !(self.dt.is_finite() && self.dt > 0.0 && self.dt <= 0.5) {
             return Err(format!("--dt {} is not usable: expected above 0 and at most 0.5 s", self.dt));
@@ -208,7 +210,9 @@ impl ReleaseArgs {
         let wind_profile = match self.wind_exponent {
             None => WindProfile::Uniform,
             Some(a) if a.is_finite() && (0.0..=1.0).contains(&a) => WindProfile::PowerLaw { exponent: a },
-            Some(a) => return Err(format!("--wind-exponent {a} is not usable: expected 0 to 1 (about 0.14 in the open)")),
+            Some(a) => {
+                return Err(format!("--wind-exponent {a} is not usable: expected 0 to 1 (about 0.14 in the open)"));
+            }
         };
         Ok(Environment { rho_kgm3: rho, wind_profile, ..Environment::default() })
     }
@@ -347,7 +351,13 @@ fn held_var(h: Held) -> Var {
     }
 }
 
-fn optimise_cmd(args: &ReleaseArgs, hold: &[Held], valid_only: bool, max_flights: usize, format: Format) -> Result<(), String> {
+fn optimise_cmd(
+    args: &ReleaseArgs,
+    hold: &[Held],
+    valid_only: bool,
+    max_flights: usize,
+    format: Format,
+) -> Result<(), String> {
     let (model, release, env) = args.resolve()?;
     let opts = OptimiseOptions { hold: hold.iter().map(|h| held_var(*h)).collect(), valid_only, max_flights };
     let o = optimise::optimise(&*model, &release, &env, &opts).map_err(|e| e.to_string())?;
@@ -387,7 +397,10 @@ fn optimise_cmd(args: &ReleaseArgs, hold: &[Held], valid_only: bool, max_flights
                 o.input.first_contact.as_str(),
                 o.optimum.first_contact.as_str()
             );
-            t += &format!("\ngain {:+.2} m in {} flights\n\nsensitivity dR/dx     input    optimum\n", o.gain_m, o.evaluations);
+            t += &format!(
+                "\ngain {:+.2} m in {} flights\n\nsensitivity dR/dx     input    optimum\n",
+                o.gain_m, o.evaluations
+            );
             for (a, b) in o.input.sensitivity.iter().zip(&o.optimum.sensitivity) {
                 t += &format!("{:<11} m per {:<5} {:>8.3}  {:>9.3}\n", a.var.key(), a.unit, a.m_per_unit, b.m_per_unit);
             }
@@ -415,7 +428,13 @@ fn map_cmd(x: &str, y: &str, args: &ReleaseArgs, opt_q: bool, out_path: Option<P
     let text = if json {
         serde_json::to_string_pretty(&map).unwrap_or_default()
     } else {
-        let mut t = format!("{}_{},{}_{},range_m,first_contact", x.var, unit_key(optimise::unit_of(x.var)), y.var, unit_key(optimise::unit_of(y.var)));
+        let mut t = format!(
+            "{}_{},{}_{},range_m,first_contact",
+            x.var,
+            unit_key(optimise::unit_of(x.var)),
+            y.var,
+            unit_key(optimise::unit_of(y.var))
+        );
         if opt_q {
             t += ",pitch_rate_dps";
         }
@@ -439,7 +458,14 @@ fn map_cmd(x: &str, y: &str, args: &ReleaseArgs, opt_q: bool, out_path: Option<P
         None => write_or_fail(out().write_all(text.as_bytes()))?,
     }
     if let Some((i, j, r)) = map.best() {
-        eprintln!("best on the grid: {} = {}, {} = {} -> {r:.2} m ({} flights)", x.var, x.value(i), y.var, y.value(j), map.flights);
+        eprintln!(
+            "best on the grid: {} = {}, {} = {} -> {r:.2} m ({} flights)",
+            x.var,
+            x.value(i),
+            y.var,
+            y.value(j),
+            map.flights
+        );
     }
     Ok(())
 }
@@ -491,20 +517,33 @@ fn describe_short(m: &Model) -> String {
 fn describe(m: &Model) -> String {
     let j = m.javelin();
     let r = m.reference();
-    let mut t = format!("name                 {}\nmaker                {}\nrules                {}\n", j.name, j.maker, j.rules);
+    let mut t = format!(
+        "name                 {}\nmaker                {}\nrules                {}\n",
+        j.name, j.maker, j.rules
+    );
     t += &format!("kind                 {}\norigin               {}\n", m.kind(), m.origin());
     for n in m.notes() {
         t += &format!("note                 {n}\n");
     }
-    t += &format!("mass                 {} kg\nlength               {} m\ndiameter             {} m\n", j.mass_kg, j.length_m, j.diameter_m);
+    t += &format!(
+        "mass                 {} kg\nlength               {} m\ndiameter             {} m\n",
+        j.mass_kg, j.length_m, j.diameter_m
+    );
     t += &format!("CG from tip          {} m\npitch inertia        {} kg m^2\n", j.cg_from_tip_m, j.pitch_inertia_kgm2);
-    t += &format!("reference area       {} m^2\nreference length     {} m\n", r.reference_area_m2, r.reference_length_m);
-    t += &format!("moment reference     {} m from tip\npitch damping Cmq    {}\n", r.moment_reference_from_tip_m, r.pitch_damping_cmq);
+    t +=
+        &format!("reference area       {} m^2\nreference length     {} m\n", r.reference_area_m2, r.reference_length_m);
+    t += &format!(
+        "moment reference     {} m from tip\npitch damping Cmq    {}\n",
+        r.moment_reference_from_tip_m, r.pitch_damping_cmq
+    );
     t += "\nalpha_deg      CL        CD        CM    (at 25 m/s)\n";
     for a in (-2..=18).map(|i| f64::from(i) * 5.0) {
         match m.coefficients(a.to_radians(), 25.0) {
             Ok(l) => {
-                t += &format!("{a:>9.1} {:>9.5} {:>9.5} {:>9.5}\n", l.coefficients.cl, l.coefficients.cd, l.coefficients.cm)
+                t += &format!(
+                    "{a:>9.1} {:>9.5} {:>9.5} {:>9.5}\n",
+                    l.coefficients.cl, l.coefficients.cd, l.coefficients.cm
+                )
             }
             Err(e) => t += &format!("{a:>9.1} error: {e}\n"),
         }
@@ -525,14 +564,25 @@ fn help(var: Option<&str>) -> Result<(), String> {
         t += &format!("  {}\n", s.plain);
         t += &format!("  Science: {}\n", s.science);
         t += &format!("  Typical: {}\n", s.typical);
-        t += &format!("  Usual range {} to {} {} (a caution outside); limits {lo} to {} {}\n\n", s.usual[0], s.usual[1], s.unit, s.limits[1], s.unit);
+        t += &format!(
+            "  Usual range {} to {} {} (a caution outside); limits {lo} to {} {}\n\n",
+            s.usual[0], s.usual[1], s.unit, s.limits[1], s.unit
+        );
     }
     if var.is_none() {
         t += "Sets of realistic inputs (VN, psi(0), alpha_K(0), q(0), z(0), Vw):\n";
         for p in inputs::presets() {
             t += &format!(
                 "  {:<22} {:<20} {:>5.1} {:>5.1} {:>5.1} {:>6.1} {:>5.2} {:>5.1}  {}\n",
-                p.name, p.model, p.speed_mps, p.angle_deg, p.attack_deg, p.pitch_rate_dps, p.height_m, p.wind_mps, p.note
+                p.name,
+                p.model,
+                p.speed_mps,
+                p.angle_deg,
+                p.attack_deg,
+                p.pitch_rate_dps,
+                p.height_m,
+                p.wind_mps,
+                p.note
             );
         }
     }

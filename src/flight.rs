@@ -191,8 +191,11 @@ pub struct Sample {
     pub cm: f64,
 }
 
-/// The sample columns: name, unit and accessor, for CSV headers, graphs and JSON.
-pub const SAMPLE_COLUMNS: [(&str, &str, fn(&Sample) -> f64); 19] = [
+/// One column of the flight record: name, unit (empty when none) and accessor.
+pub type Column = (&'static str, &'static str, fn(&Sample) -> f64);
+
+/// The sample columns, for CSV headers, graphs and JSON.
+pub const SAMPLE_COLUMNS: [Column; 19] = [
     ("t", "s", |s| s.t_s),
     ("x", "m", |s| s.x_m),
     ("z", "m", |s| s.z_m),

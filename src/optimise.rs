@@ -300,6 +300,9 @@ impl RangeMap {
     }
 }
 
+/// One grid point: the range and first contact (None: cannot be thrown), and the q(0) used.
+type Cell = (Option<(f64, End)>, f64);
+
 /// Computes a range map on all cores. `optimise_pitch_rate` runs a one-variable search on q(0) at every
 /// point. `progress(done, total)` is called from worker threads as rows finish.
 pub fn range_map(
@@ -319,7 +322,7 @@ pub fn range_map(
     }
     let done = AtomicUsize::new(0);
     let flights = AtomicUsize::new(0);
-    let rows: Vec<Vec<(Option<(f64, End)>, f64)>> = (0..y.n)
+    let rows: Vec<Vec<Cell>> = (0..y.n)
         .into_par_iter()
         .map(|j| {
             let row = (0..x.n)
@@ -342,7 +345,7 @@ pub fn range_map(
             row
         })
         .collect();
-    let cells: Vec<(Option<(f64, End)>, f64)> = rows.into_iter().flatten().collect();
+    let cells: Vec<Cell> = rows.into_iter().flatten().collect();
     Ok(RangeMap {
         x,
         y,

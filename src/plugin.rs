@@ -194,7 +194,8 @@ pub fn load(path: &Path) -> Result<PluginModel, PluginError> {
     let name = unsafe { c_string(d.name, "name") }.map_err(bad)?;
     // SAFETY: as above.
     let maker = unsafe { c_string(d.maker, "maker") }.map_err(bad)?;
-    let func = d.coefficients.ok_or_else(|| bad("the descriptor's `coefficients` is a null function pointer".into()))?;
+    let func =
+        d.coefficients.ok_or_else(|| bad("the descriptor's `coefficients` is a null function pointer".into()))?;
     let javelin = Javelin {
         name,
         maker,

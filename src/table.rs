@@ -116,10 +116,7 @@ impl SpeedTable {
     pub fn new(airspeed_mps: f64, alpha_rad: Vec<f64>, coefficients: Vec<Coefficients>) -> SpeedTable {
         let n = alpha_rad.len();
         let step = if n >= 2 { (alpha_rad[n - 1] - alpha_rad[0]) / (n - 1) as f64 } else { 0.0 };
-        let uniform = n >= 2
-            && alpha_rad
-                .windows(2)
-                .all(|w| ((w[1] - w[0]) - step).abs() <= 1e-9 * step.abs());
+        let uniform = n >= 2 && alpha_rad.windows(2).all(|w| ((w[1] - w[0]) - step).abs() <= 1e-9 * step.abs());
         SpeedTable { airspeed_mps, alpha_rad, coefficients, inv_uniform_step: uniform.then_some(1.0 / step) }
     }
 }
@@ -295,7 +292,11 @@ fn check_tables(ck: &mut Checker<'_>, a: &RawAero) -> Vec<SpeedTable> {
             Some(s) => {
                 let v = *s.get_ref();
                 if !(v.is_finite() && v >= 0.0) {
-                    ck.at(s.span(), format!("{tname}.airspeed_mps"), format!("must be a finite number >= 0, found {v}"));
+                    ck.at(
+                        s.span(),
+                        format!("{tname}.airspeed_mps"),
+                        format!("must be a finite number >= 0, found {v}"),
+                    );
                 }
                 v
             }
@@ -349,10 +350,18 @@ fn check_tables(ck: &mut Checker<'_>, a: &RawAero) -> Vec<SpeedTable> {
             }
             if let Some(p) = prev {
                 if alpha == p {
-                    ck.at(row.span(), field, format!("alpha {alpha} deg appears twice: alpha must be strictly increasing"));
+                    ck.at(
+                        row.span(),
+                        field,
+                        format!("alpha {alpha} deg appears twice: alpha must be strictly increasing"),
+                    );
                     continue;
                 } else if alpha < p {
-                    ck.at(row.span(), field, format!("alpha {alpha} deg comes after {p} deg: alpha must be strictly increasing"));
+                    ck.at(
+                        row.span(),
+                        field,
+                        format!("alpha {alpha} deg comes after {p} deg: alpha must be strictly increasing"),
+                    );
                     continue;
                 }
             }

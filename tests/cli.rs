@@ -27,7 +27,16 @@ fn fly_json_has_the_documented_keys() {
     let o = javelin(&["fly", "--format", "json"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
-    for key in ["model", "release_speed_mps", "range_m", "first_contact", "flight_time_s", "landing_theta_deg", "landing_gamma_deg", "apex_m"] {
+    for key in [
+        "model",
+        "release_speed_mps",
+        "range_m",
+        "first_contact",
+        "flight_time_s",
+        "landing_theta_deg",
+        "landing_gamma_deg",
+        "apex_m",
+    ] {
         assert!(v.get(key).is_some(), "missing {key}");
     }
     assert!((v["range_m"].as_f64().unwrap() - 90.614).abs() < 1.5e-3);
@@ -36,7 +45,22 @@ fn fly_json_has_the_documented_keys() {
 
 #[test]
 fn negative_values_parse_and_fixed_speed_means_release_speed() {
-    let o = javelin(&["fly", "--attack", "-5", "--pitch-rate", "-20", "--wind", "-2", "--angle", "40", "--fixed-speed", "--speed", "28", "--format", "json"]);
+    let o = javelin(&[
+        "fly",
+        "--attack",
+        "-5",
+        "--pitch-rate",
+        "-20",
+        "--wind",
+        "-2",
+        "--angle",
+        "40",
+        "--fixed-speed",
+        "--speed",
+        "28",
+        "--format",
+        "json",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(v["release"]["attack_deg"], -5.0);
@@ -52,7 +76,23 @@ fn fly_csv_has_a_header_with_units_and_one_row_per_sample() {
     let mut lines = text.lines();
     let header = lines.next().unwrap();
     assert_eq!(header.split(',').count(), 19);
-    for col in ["t_s", "x_m", "z_m", "theta_deg", "q_dps", "V_mps", "VK_mps", "alpha_deg", "alpha_K_deg", "L_N", "D_N", "M_Nm", "CL", "CD", "CM"] {
+    for col in [
+        "t_s",
+        "x_m",
+        "z_m",
+        "theta_deg",
+        "q_dps",
+        "V_mps",
+        "VK_mps",
+        "alpha_deg",
+        "alpha_K_deg",
+        "L_N",
+        "D_N",
+        "M_Nm",
+        "CL",
+        "CD",
+        "CM",
+    ] {
         assert!(header.split(',').any(|h| h == col), "column {col} in {header}");
     }
     let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();

@@ -128,7 +128,11 @@ fn landing_is_located_on_the_ground_to_a_micrometre() {
 
 #[test]
 fn speed_angle_relation_matches_its_formula() {
-    for (vn, psi, want) in [(30.0, 35.0, 30.0), (30.0, 45.0, 30.0 - 0.2825 - 0.00223 * 800.0), (25.0, 25.0, 25.0 + 0.2825 + 0.00223 * 600.0)] {
+    for (vn, psi, want) in [
+        (30.0, 35.0, 30.0),
+        (30.0, 45.0, 30.0 - 0.2825 - 0.00223 * 800.0),
+        (25.0, 25.0, 25.0 + 0.2825 + 0.00223 * 600.0),
+    ] {
         assert!((speed_angle_relation(vn, psi) - want).abs() < 1e-12);
         let r = Release { speed_mps: vn, angle_deg: psi, ..Release::default() };
         assert!((r.release_speed_mps() - want).abs() < 1e-12);
@@ -159,12 +163,18 @@ fn wind_changes_the_flight_through_the_air_relative_velocity() {
     let m = catalog::bundled("apollo-men-800").unwrap();
     let range = |w: f64, profile| {
         let env = Environment { wind_profile: profile, ..Environment::default() };
-        simulate(&*m, &Release { wind_mps: w, ..Release::default() }, &env, &Settings::default()).unwrap().summary.range_m
+        simulate(&*m, &Release { wind_mps: w, ..Release::default() }, &env, &Settings::default())
+            .unwrap()
+            .summary
+            .range_m
     };
     let calm = range(0.0, WindProfile::Uniform);
     assert!(range(3.0, WindProfile::Uniform) != calm && range(-3.0, WindProfile::Uniform) < calm);
     assert_eq!(range(3.0, WindProfile::PowerLaw { exponent: 0.0 }), range(3.0, WindProfile::Uniform));
-    assert!(range(-3.0, WindProfile::PowerLaw { exponent: 0.14 }) < range(-3.0, WindProfile::Uniform), "stronger headwind aloft");
+    assert!(
+        range(-3.0, WindProfile::PowerLaw { exponent: 0.14 }) < range(-3.0, WindProfile::Uniform),
+        "stronger headwind aloft"
+    );
 }
 
 #[test]
@@ -201,7 +211,10 @@ fn releases_that_cannot_be_flown_are_errors_that_say_which() {
     }
     // A model whose coefficients blow up.
     let wild = analytic(|a, _| Coefficients { cl: 1e308 * (1.0 + a.abs()), cd: 1e308, cm: 0.0 });
-    assert!(matches!(simulate(&wild, &Release::default(), &env, &Settings::default()), Err(FlightError::NotFinite { .. })));
+    assert!(matches!(
+        simulate(&wild, &Release::default(), &env, &Settings::default()),
+        Err(FlightError::NotFinite { .. })
+    ));
 }
 
 #[test]

@@ -42,7 +42,10 @@ fn nelder_mead(f: impl Fn(&[f64]) -> f64, x0: &[f64], tol: f64, max: usize) -> (
     while evals.get() < max {
         simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
         let spread = simplex.iter().map(|p| (p.1 - simplex[0].1).abs()).fold(0.0, f64::max);
-        let size = simplex.iter().map(|p| p.0.iter().zip(&simplex[0].0).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max)).fold(0.0, f64::max);
+        let size = simplex
+            .iter()
+            .map(|p| p.0.iter().zip(&simplex[0].0).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max))
+            .fold(0.0, f64::max);
         if spread < tol * tol && size < tol {
             break;
         }
@@ -248,5 +251,7 @@ fn map_axes_parse_and_refuse_nonsense() {
     }
     let m = catalog::bundled("apollo-men-800").unwrap();
     let same = Axis { var: Var::Angle, from: 20.0, to: 40.0, n: 3 };
-    assert!(optimise::range_map(&*m, &Release::default(), &Environment::default(), same, same, false, &|_, _| {}).is_err());
+    assert!(
+        optimise::range_map(&*m, &Release::default(), &Environment::default(), same, same, false, &|_, _| {}).is_err()
+    );
 }

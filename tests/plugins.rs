@@ -1,0 +1,179 @@
+//! Plugin javelins through the C ABI: the example plugins in Rust and C, and broken ones, loaded in-process.
+use javelin::catalog::{self, Model};
+use javelin::flight::{Environment, FlightError, Release, Settings, simulate};
+use javelin::inputs::Var;
+use javelin::optimise::{self, Axis};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+/// target/<profile>, found from this test executable (target/<profile>/deps/plugins-...).
+fn target_dir() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    exe.parent().unwrap().parent().unwrap().to_path_buf()
+}
+
+/// A Rust example plugin. `cargo test` builds the cdylib examples; when only this test was built, build it.
+fn rust_plugin(name: &str) -> PathBuf {
+    let path = target_dir().join("examples").join(format!("lib{name}.{}", std::env::consts::DLL_EXTENSION));
+    if !path.exists() {
+        let profile = target_dir().file_name().unwrap().to_str().unwrap().to_string();
+        let profile = if profile == "debug" { "test".to_string() } else { profile };
+        let st = Command::new(env!("CARGO"))
+            .args(["build", "--no-default-features", "--profile", &profile, "--example", name])
+            .status()
+            .unwrap();
+        assert!(st.success());
+    }
+    path
+}
+
+/// A C plugin compiled with the system compiler into this test run's own directory.
+fn c_plugin(source: &Path, flags: &[&str], out_name: &str) -> PathBuf {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    let dir = DIR.get_or_init(|| {
+        let d = target_dir().join(format!("c-plugins-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    });
+    let out = dir.join(format!("lib{out_name}.{}", std::env::consts::DLL_EXTENSION));
+    let st = Command::new("cc")
+        .args(["-shared", "-fPIC", "-O2", "-Wall", "-Iexamples/c_plugin", "-o"])
+        .arg(&out)
+        .arg(source)
+        .args(flags)
+        .arg("-lm")
+        .status()
+        .expect("a C compiler (cc) is installed");
+    assert!(st.success(), "cc {source:?} {flags:?}");
+    out
+}
+
+fn broken(flag: &str) -> Result<Model, String> {
+    let lib = c_plugin(Path::new("tests/plugins/broken.c"), &[&format!("-D{flag}")], &flag.to_lowercase());
+    catalog::load_path(&lib).map_err(|e| e.to_string())
+}
+
+#[test]
+fn a_plugin_serving_the_bundled_table_flies_the_same_range() {
+    let plugin = catalog::load_path(&rust_plugin("table_plugin")).unwrap();
+    let table = catalog::bundled("apollo-men-800").unwrap();
+    assert_eq!(plugin.kind(), "plugin");
+    assert_eq!(plugin.javelin().mass_kg, table.javelin().mass_kg);
+    assert_eq!(plugin.reference(), table.reference());
+    for r in
+        [Release::default(), Release { attack_deg: 8.0, pitch_rate_dps: -20.0, wind_mps: -3.0, ..Release::default() }]
+    {
+        let a = simulate(&*plugin, &r, &Environment::default(), &Settings::default()).unwrap().summary;
+        let b = simulate(&*table, &r, &Environment::default(), &Settings::default()).unwrap().summary;
+        assert!((a.range_m - b.range_m).abs() < 1e-9, "{} vs {}", a.range_m, b.range_m);
+        assert_eq!(a.first_contact, b.first_contact);
+    }
+}
+
+#[test]
+fn the_c_and_rust_example_plugins_load_and_fly() {
+    let c = catalog::load_path(&c_plugin(Path::new("examples/c_plugin/prototype.c"), &[], "prototype")).unwrap();
+    assert_eq!(c.javelin().name, "Prototype C-1 (men, C plugin)");
+    assert_eq!(c.javelin().maker, "Example Javelins Ltd");
+    let r = catalog::load_path(&rust_plugin("rust_plugin")).unwrap();
+    assert_eq!(r.javelin().name, "Prototype R-2 (men, Rust plugin)");
+    for m in [&c, &r] {
+        let s = simulate(&**m, &Release::default(), &Environment::default(), &Settings::default()).unwrap().summary;
+        assert!(s.range_m > 60.0 && s.range_m < 120.0, "{}: {}", m.javelin().name, s.range_m);
+        assert!(m.notes()[0].contains("ABI version 1"));
+    }
+}
+
+#[test]
+fn each_broken_plugin_gets_its_own_clear_error() {
+    let cases = [
+        ("WRONG_VERSION", "plugin ABI version 2, but this program speaks version 1"),
+        ("NO_SYMBOL", "does not export the symbol `javelin_model_v1`"),
+        ("ERROR_RETURN", "returned error code 7"),
+        ("NAN_ALPHA", "non-finite cd"),
+        ("NULL_NAME", "`name` is a null pointer"),
+        ("NULL_FN", "`coefficients` is a null function pointer"),
+        ("BAD_CG", "cg_from_tip_m: the CG must lie inside the javelin"),
+        ("NULL_DESC", "returned a null pointer"),
+    ];
+    for (flag, says) in cases {
+        let e = broken(flag).err().unwrap_or_else(|| panic!("{flag} should be refused"));
+        assert!(e.contains(says), "{flag}: {e}");
+        assert!(e.contains(&format!("lib{}.", flag.to_lowercase())), "{flag}: the message names the library: {e}");
+    }
+    // Probe failures name alpha and speed.
+    let e = broken("ERROR_RETURN").err().unwrap();
+    assert!(e.contains("alpha") && e.contains("air speed"), "{e}");
+    let e = catalog::load_path(Path::new("/nonexistent/libnothing.so")).err().unwrap().to_string();
+    assert!(e.contains("cannot load the library"), "{e}");
+}
+
+#[test]
+fn a_rust_panic_in_a_plugin_is_an_error_not_an_unwind() {
+    let e = catalog::load_path(&rust_plugin("panicking_plugin")).err().unwrap().to_string();
+    assert!(e.contains("returned error code -99"), "{e}");
+}
+
+#[test]
+fn an_error_during_a_flight_ends_that_flight_and_names_plugin_alpha_and_speed() {
+    let m = broken("LATE_ERROR").unwrap();
+    // A release at 35 m/s that slows through 28..29 m/s air speed.
+    let r = Release { speed_mps: 35.0, ..Release::default() };
+    match simulate(&*m, &r, &Environment::default(), &Settings::default()) {
+        Err(FlightError::Aero(e)) => {
+            let t = e.to_string();
+            assert!(t.contains("Broken") && t.contains("error code 3") && t.contains("air speed 28."), "{t}");
+        }
+        other => panic!("{other:?}"),
+    }
+    // The same model still flies a release that stays below 28 m/s.
+    let slow = Release { speed_mps: 22.0, ..Release::default() };
+    assert!(simulate(&*m, &slow, &Environment::default(), &Settings::default()).is_ok());
+}
+
+#[test]
+fn plugin_flights_from_many_threads_match_one_thread() {
+    let m = catalog::load_path(&c_plugin(Path::new("examples/c_plugin/prototype.c"), &[], "prototype_mt")).unwrap();
+    let x = Axis { var: Var::Angle, from: 25.0, to: 45.0, n: 9 };
+    let y = Axis { var: Var::Attack, from: -5.0, to: 15.0, n: 9 };
+    let parallel =
+        optimise::range_map(&*m, &Release::default(), &Environment::default(), x, y, false, &|_, _| {}).unwrap();
+    let serial: Vec<Option<f64>> = (0..9)
+        .flat_map(|j| (0..9).map(move |i| (i, j)))
+        .map(|(i, j)| {
+            let r = Release { angle_deg: x.value(i), attack_deg: y.value(j), ..Release::default() };
+            optimise::range_of(&*m, &r, &Environment::default()).map(|v| v.0)
+        })
+        .collect();
+    assert_eq!(parallel.range_m, serial);
+    let handles: Vec<_> = (0..4)
+        .map(|k| {
+            let m = m.clone();
+            std::thread::spawn(move || {
+                let r = Release { angle_deg: 30.0 + f64::from(k), ..Release::default() };
+                simulate(&*m, &r, &Environment::default(), &Settings::default()).unwrap().summary.range_m
+            })
+        })
+        .collect();
+    for (k, h) in handles.into_iter().enumerate() {
+        let r = Release { angle_deg: 30.0 + k as f64, ..Release::default() };
+        let one = simulate(&*m, &r, &Environment::default(), &Settings::default()).unwrap().summary.range_m;
+        assert_eq!(h.join().unwrap(), one);
+    }
+}
+
+#[test]
+fn models_check_reports_a_plugin() {
+    let lib = rust_plugin("rust_plugin");
+    let o = Command::new(env!("CARGO_BIN_EXE_javelin")).args(["models", "check"]).arg(&lib).output().unwrap();
+    let t = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(t.contains("Prototype R-2") && t.contains("ABI version 1") && t.contains("probed at 365"), "{t}");
+    let o = Command::new(env!("CARGO_BIN_EXE_javelin"))
+        .args(["fly", "--format", "json", "--model"])
+        .arg(&lib)
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+}
