@@ -78,6 +78,49 @@ pub enum Command {
         #[command(subcommand)]
         action: ModelsAction,
     },
+    /// Render one screen to PNG without a window.
+    ///
+    /// Screens: title, input, help, presets, flight, result, optimise, graph, map, isometric, compare, caution.
+    /// Graphs (--graph): forces, pitch-rate, speed, angles, height, coefficients, or any:COLUMN[:x] (e.g. any:alpha:x).
+    Shot {
+        /// The screen.
+        #[arg(long)]
+        screen: String,
+        #[command(flatten)]
+        release: ReleaseArgs,
+        /// Flight screen: the time of the flight to show, s (default: at landing).
+        #[arg(long)]
+        time: Option<f64>,
+        /// Graph screen: which graph.
+        #[arg(long)]
+        graph: Option<String>,
+        /// Input, help and caution screens: the variable (speed, angle, attack, pitch-rate, height, wind).
+        #[arg(long)]
+        var: Option<String>,
+        /// Black and white, as a printer would (white paper, black ink, dithered greys).
+        #[arg(long)]
+        bw: bool,
+        /// Which phase of the flashing colours (0 or 1).
+        #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u8).range(0..=1))]
+        flash_phase: u8,
+        /// Pixels per screen pixel (1 or 2).
+        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u8).range(1..=4))]
+        scale: u8,
+        /// The PNG to write.
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Drive the whole program headless with a keystroke script (key, type, wait, dump) on a virtual clock.
+    Script {
+        /// The script file.
+        file: PathBuf,
+        /// Where `dump NAME` writes NAME.png (and the program's own dumps go to DIR/dumps).
+        #[arg(long)]
+        out_dir: PathBuf,
+        /// Add this javelin (name or path) to the list and select it.
+        #[arg(long)]
+        model: Option<String>,
+    },
     /// Print the HELP for one input, or for all of them and the sets of realistic inputs.
     Help {
         /// One of speed, angle, attack, pitch-rate, height, wind.
@@ -247,6 +290,37 @@ pub fn run(command: Command) -> Result<(), String> {
         Command::Map { x, y, release, optimise_pitch_rate, out } => map_cmd(&x, &y, &release, optimise_pitch_rate, out),
         Command::Models { action } => models(action),
         Command::Help { var } => help(var.as_deref()),
+        Command::Shot { screen, release, time, graph, var, bw, flash_phase, scale, out } => {
+            let var = var.map(|v| v.parse::<Var>()).transpose()?;
+            let (_, r, env) = release.resolve()?;
+            let mut session = javelin::screens::Session::bundled();
+            session.select_model(&release.model)?;
+            session.release = r;
+            session.env = env;
+            let opts = javelin::script::ShotOptions { time_s: time, graph, var };
+            let app = javelin::script::shot(session, &screen, &opts)?;
+            let ink = if bw {
+                javelin::fb::Ink::BlackAndWhite
+            } else {
+                javelin::fb::Ink::Colour { phase: flash_phase.into() }
+            };
+            app.render().save_png(&out, ink, scale.into())?;
+            Ok(())
+        }
+        Command::Script { file, out_dir, model } => {
+            let text = std::fs::read_to_string(&file).map_err(|e| format!("{}: cannot read: {e}", file.display()))?;
+            let steps = javelin::script::parse(&text).map_err(|e| format!("{}: {e}", file.display()))?;
+            let mut session = javelin::screens::Session::bundled();
+            if let Some(m) = model {
+                session.select_model(&m)?;
+            }
+            let mut app = javelin::screens::App::new(session);
+            let written = javelin::script::run(&mut app, &steps, &out_dir)?;
+            for p in written {
+                println!("{}", p.display());
+            }
+            Ok(())
+        }
     }
 }
 

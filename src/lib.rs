@@ -8,8 +8,11 @@
 pub mod aero;
 pub mod catalog;
 pub mod dsc;
+pub mod fb;
 pub mod flight;
 pub mod inputs;
 pub mod optimise;
 pub mod plugin;
+pub mod screens;
+pub mod script;
 pub mod table;

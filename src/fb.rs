@@ -1,0 +1,442 @@
+//! The display: a 640 x 512 palette-indexed framebuffer with the BBC/Acorn 16 logical colours, an 8x8
+//! system font, hard-edged primitives, and PNG export in colour or as a black-and-white printer would.
+//!
+//! Screens draw logical colours; the flash phase is applied only when the frame is turned into pixels, so the
+//! same frame serves both phases, the window and the headless dumps.
+//!
+//! *Architecture invariant*: nothing here knows the window. Every pixel is a function of the drawing calls.
+
+use std::path::Path;
+
+/// Width in pixels.
+pub const W: usize = 640;
+/// Height in pixels.
+pub const H: usize = 512;
+
+/// Logical colours. 0-7 steady, 8-15 flashing pairs, as the Acorn default palette; like a BASIC program's
+/// VDU 19, this program gives colour 8 a steady dark grey and 15 a steady mid grey (used for grids).
+pub mod colour {
+    /// Black.
+    pub const BLACK: u8 = 0;
+    /// Red.
+    pub const RED: u8 = 1;
+    /// Green.
+    pub const GREEN: u8 = 2;
+    /// Yellow.
+    pub const YELLOW: u8 = 3;
+    /// Blue.
+    pub const BLUE: u8 = 4;
+    /// Magenta.
+    pub const MAGENTA: u8 = 5;
+    /// Cyan.
+    pub const CYAN: u8 = 6;
+    /// White.
+    pub const WHITE: u8 = 7;
+    /// Steady dark grey (VDU 19 on logical 8).
+    pub const DARK_GREY: u8 = 8;
+    /// Flashing red / cyan.
+    pub const FLASH_RED_CYAN: u8 = 9;
+    /// Flashing green / magenta.
+    pub const FLASH_GREEN_MAGENTA: u8 = 10;
+    /// Flashing yellow / blue: the variable being entered.
+    pub const FLASH: u8 = 11;
+    /// Flashing blue / yellow.
+    pub const FLASH_BLUE_YELLOW: u8 = 12;
+    /// Flashing magenta / green.
+    pub const FLASH_MAGENTA_GREEN: u8 = 13;
+    /// Flashing cyan / red.
+    pub const FLASH_CYAN_RED: u8 = 14;
+    /// Steady mid grey (VDU 19 on logical 15).
+    pub const GREY: u8 = 15;
+}
+
+const BLACK: [u8; 3] = [0, 0, 0];
+const RED: [u8; 3] = [255, 0, 0];
+const GREEN: [u8; 3] = [0, 255, 0];
+const YELLOW: [u8; 3] = [255, 255, 0];
+const BLUE: [u8; 3] = [0, 0, 255];
+const MAGENTA: [u8; 3] = [255, 0, 255];
+const CYAN: [u8; 3] = [0, 255, 255];
+const WHITE: [u8; 3] = [255, 255, 255];
+
+/// The physical colour of each logical colour in flash phase 0 and 1.
+pub const PALETTE: [[[u8; 3]; 2]; 16] = [
+    [BLACK, BLACK],
+    [RED, RED],
+    [GREEN, GREEN],
+    [YELLOW, YELLOW],
+    [BLUE, BLUE],
+    [MAGENTA, MAGENTA],
+    [CYAN, CYAN],
+    [WHITE, WHITE],
+    [[80, 80, 80], [80, 80, 80]],
+    [RED, CYAN],
+    [GREEN, MAGENTA],
+    [YELLOW, BLUE],
+    [BLUE, YELLOW],
+    [MAGENTA, GREEN],
+    [CYAN, RED],
+    [[150, 150, 150], [150, 150, 150]],
+];
+
+/// How long each flash phase lasts, s (the Acorn default mark/space of 25/50 s each).
+pub const FLASH_PERIOD_S: f64 = 0.5;
+
+/// The flash phase at time `t_s` of the program's clock.
+pub fn flash_phase(t_s: f64) -> usize {
+    ((t_s / FLASH_PERIOD_S).floor() as i64).rem_euclid(2) as usize
+}
+
+/// A palette-indexed frame.
+#[derive(Clone, PartialEq, Eq)]
+pub struct Frame {
+    px: Vec<u8>,
+}
+
+impl Default for Frame {
+    fn default() -> Self {
+        Frame::new()
+    }
+}
+
+impl std::fmt::Debug for Frame {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Frame({W}x{H})")
+    }
+}
+
+/// Colour or printer-style black and white.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ink {
+    /// The screen's colours in one flash phase.
+    Colour {
+        /// 0 or 1.
+        phase: usize,
+    },
+    /// White paper, black ink, colours as ordered-dither greys (phase 0).
+    BlackAndWhite,
+}
+
+const BAYER4: [[u8; 4]; 4] = [[0, 8, 2, 10], [12, 4, 14, 6], [3, 11, 1, 9], [15, 7, 13, 5]];
+
+impl Frame {
+    /// A black frame.
+    pub fn new() -> Frame {
+        Frame { px: vec![0; W * H] }
+    }
+
+    /// Fills the frame with one colour (VDU 16, CLG).
+    pub fn clear(&mut self, c: u8) {
+        self.px.fill(c);
+    }
+
+    /// The logical colour at (x, y).
+    pub fn get(&self, x: usize, y: usize) -> u8 {
+        self.px[y * W + x]
+    }
+
+    /// The logical colours, row by row from the top.
+    pub fn pixels(&self) -> &[u8] {
+        &self.px
+    }
+
+    /// Sets one pixel; off-screen points are ignored (hard clipping).
+    #[inline]
+    pub fn plot(&mut self, x: i32, y: i32, c: u8) {
+        if x >= 0 && y >= 0 && (x as usize) < W && (y as usize) < H {
+            self.px[y as usize * W + x as usize] = c;
+        }
+    }
+
+    /// A horizontal run from x0 to x1 inclusive.
+    pub fn hline(&mut self, x0: i32, x1: i32, y: i32, c: u8) {
+        if y < 0 || y >= H as i32 {
+            return;
+        }
+        let (a, b) = (x0.min(x1).max(0), x0.max(x1).min(W as i32 - 1));
+        if a > b {
+            return;
+        }
+        let row = y as usize * W;
+        self.px[row + a as usize..=row + b as usize].fill(c);
+    }
+
+    /// A one-pixel line (Bresenham).
+    pub fn line(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: u8) {
+        self.pattern_line(x0, y0, x1, y1, c, u32::MAX, 32);
+    }
+
+    /// A dashed line: `on` pixels drawn, `off` skipped.
+    pub fn dashed(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: u8, on: u32, off: u32) {
+        let len = (on + off).clamp(1, 32);
+        let mask = if on >= 32 { u32::MAX } else { (1u32 << on) - 1 };
+        self.pattern_line(x0, y0, x1, y1, c, mask, len);
+    }
+
+    fn pattern_line(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: u8, mask: u32, len: u32) {
+        // Far-off coordinates (a zoomed plot) are clamped so the loop stays bounded.
+        let lim = 4 * W as i32;
+        let (mut x0, mut y0) = (x0.clamp(-lim, lim), y0.clamp(-lim, lim));
+        let (x1, y1) = (x1.clamp(-lim, lim), y1.clamp(-lim, lim));
+        let (dx, dy) = ((x1 - x0).abs(), -(y1 - y0).abs());
+        let (sx, sy) = (if x0 < x1 { 1 } else { -1 }, if y0 < y1 { 1 } else { -1 });
+        let mut err = dx + dy;
+        let mut i = 0u32;
+        loop {
+            if mask >> (i % len) & 1 == 1 {
+                self.plot(x0, y0, c);
+            }
+            i += 1;
+            if x0 == x1 && y0 == y1 {
+                break;
+            }
+            let e2 = 2 * err;
+            if e2 >= dy {
+                err += dy;
+                x0 += sx;
+            }
+            if e2 <= dx {
+                err += dx;
+                y0 += sy;
+            }
+        }
+    }
+
+    /// A line `w` pixels thick (a square brush).
+    pub fn thick_line(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, w: i32, c: u8) {
+        let r = w / 2;
+        for oy in -r..=(w - 1 - r) {
+            for ox in -r..=(w - 1 - r) {
+                self.line(x0 + ox, y0 + oy, x1 + ox, y1 + oy, c);
+            }
+        }
+    }
+
+    /// A rectangle outline with corners (x0, y0) and (x1, y1) inclusive.
+    pub fn rect(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: u8) {
+        self.hline(x0, x1, y0, c);
+        self.hline(x0, x1, y1, c);
+        self.line(x0, y0, x0, y1, c);
+        self.line(x1, y0, x1, y1, c);
+    }
+
+    /// A filled rectangle with corners (x0, y0) and (x1, y1) inclusive.
+    pub fn fill_rect(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: u8) {
+        for y in y0.min(y1)..=y0.max(y1) {
+            self.hline(x0, x1, y, c);
+        }
+    }
+
+    /// A circle outline (midpoint algorithm).
+    pub fn circle(&mut self, cx: i32, cy: i32, r: i32, c: u8) {
+        let (mut x, mut y, mut d) = (r, 0, 1 - r);
+        while x >= y {
+            for (px, py) in [(x, y), (y, x), (-y, x), (-x, y), (-x, -y), (-y, -x), (y, -x), (x, -y)] {
+                self.plot(cx + px, cy + py, c);
+            }
+            y += 1;
+            if d < 0 {
+                d += 2 * y + 1;
+            } else {
+                x -= 1;
+                d += 2 * (y - x) + 1;
+            }
+        }
+    }
+
+    /// A filled disc.
+    pub fn disc(&mut self, cx: i32, cy: i32, r: i32, c: u8) {
+        for dy in -r..=r {
+            let dx = (((r * r - dy * dy) as f64).sqrt()) as i32;
+            self.hline(cx - dx, cx + dx, cy + dy, c);
+        }
+    }
+
+    /// An arc of radius `r` from angle `a0` to `a1` (radians, counter-clockwise on screen, 0 along +x).
+    pub fn arc(&mut self, cx: i32, cy: i32, r: f64, a0: f64, a1: f64, c: u8) {
+        let steps = ((a1 - a0).abs() * r).ceil().max(2.0) as usize;
+        let mut last = None;
+        for i in 0..=steps {
+            let a = a0 + (a1 - a0) * i as f64 / steps as f64;
+            let p = (cx + (r * a.cos()).round() as i32, cy - (r * a.sin()).round() as i32);
+            if let Some((lx, ly)) = last {
+                self.line(lx, ly, p.0, p.1, c);
+            }
+            last = Some(p);
+        }
+    }
+
+    /// A filled polygon (even-odd scanline fill).
+    pub fn fill_polygon(&mut self, pts: &[(f64, f64)], c: u8) {
+        if pts.len() < 3 {
+            return;
+        }
+        let ymin = pts.iter().map(|p| p.1).fold(f64::INFINITY, f64::min).floor().max(0.0) as i32;
+        let ymax = pts.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max).ceil().min(H as f64 - 1.0) as i32;
+        let mut xs = Vec::with_capacity(8);
+        for y in ymin..=ymax {
+            let yc = y as f64 + 0.5;
+            xs.clear();
+            for i in 0..pts.len() {
+                let (a, b) = (pts[i], pts[(i + 1) % pts.len()]);
+                if (a.1 <= yc) != (b.1 <= yc) {
+                    xs.push(a.0 + (yc - a.1) / (b.1 - a.1) * (b.0 - a.0));
+                }
+            }
+            xs.sort_by(f64::total_cmp);
+            for pair in xs.chunks(2) {
+                if let [x0, x1] = pair {
+                    let (a, b) = ((x0 + 0.5).floor() as i32, (x1 - 0.5).ceil() as i32);
+                    if a <= b {
+                        self.hline(a, b, y, c);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Text in the 8x8 system font with its top-left corner at pixel (x, y) (VDU 5 style), transparent
+    /// background; `scale` 1 or more. Characters outside ASCII print as '?'.
+    pub fn text(&mut self, x: i32, y: i32, s: &str, c: u8, scale: i32) {
+        let mut cx = x;
+        for ch in s.chars() {
+            let code = if ch.is_ascii() { ch as usize } else { '?' as usize };
+            let glyph = font8x8::legacy::BASIC_LEGACY[code];
+            for (row, bits) in glyph.iter().enumerate() {
+                for col in 0..8 {
+                    if bits >> col & 1 == 1 {
+                        for sy in 0..scale {
+                            for sx in 0..scale {
+                                self.plot(cx + col * scale + sx, y + row as i32 * scale + sy, c);
+                            }
+                        }
+                    }
+                }
+            }
+            cx += 8 * scale;
+        }
+    }
+
+    /// Text at character cell (col, row) of the 80 x 64 text grid (VDU 4 style).
+    pub fn print(&mut self, col: i32, row: i32, s: &str, c: u8) {
+        self.text(col * 8, row * 8, s, c, 1);
+    }
+
+    /// Text centred on x.
+    pub fn text_centred(&mut self, x: i32, y: i32, s: &str, c: u8, scale: i32) {
+        let w = s.chars().count() as i32 * 8 * scale;
+        self.text(x - w / 2, y, s, c, scale);
+    }
+
+    /// Text whose right edge is at x.
+    pub fn text_right(&mut self, x: i32, y: i32, s: &str, c: u8) {
+        let w = s.chars().count() as i32 * 8;
+        self.text(x - w, y, s, c, 1);
+    }
+
+    /// Physical RGB pixels (3 bytes each), `scale` times larger, in colour or black and white.
+    pub fn to_rgb(&self, ink: Ink, scale: usize) -> Vec<u8> {
+        let scale = scale.max(1);
+        let (w, h) = (W * scale, H * scale);
+        let mut out = vec![0u8; w * h * 3];
+        for y in 0..h {
+            for x in 0..w {
+                let c = self.px[(y / scale) * W + x / scale] as usize;
+                let rgb = match ink {
+                    Ink::Colour { phase } => PALETTE[c][phase & 1],
+                    Ink::BlackAndWhite => {
+                        // Ink density from the colour's brightness; anything lit is at least a light grey,
+                        // so that thin blue lines still print.
+                        let [r, g, b] = PALETTE[c][0];
+                        let lum = (0.30 * r as f64 + 0.59 * g as f64 + 0.11 * b as f64) / 255.0;
+                        let density = if c == 0 { 0.0 } else { 0.35 + 0.65 * lum };
+                        let threshold = (BAYER4[y % 4][x % 4] as f64 + 0.5) / 16.0;
+                        if density > threshold { BLACK } else { WHITE }
+                    }
+                };
+                out[(y * w + x) * 3..(y * w + x) * 3 + 3].copy_from_slice(&rgb);
+            }
+        }
+        out
+    }
+
+    /// RGBA pixels at 1x in one flash phase (for a window texture).
+    pub fn to_rgba(&self, phase: usize) -> Vec<u8> {
+        let mut out = Vec::with_capacity(W * H * 4);
+        for &c in &self.px {
+            let [r, g, b] = PALETTE[c as usize][phase & 1];
+            out.extend_from_slice(&[r, g, b, 255]);
+        }
+        out
+    }
+
+    /// Encodes a PNG.
+    pub fn png(&self, ink: Ink, scale: usize) -> Result<Vec<u8>, String> {
+        let scale = scale.max(1);
+        let rgb = self.to_rgb(ink, scale);
+        let img = image::RgbImage::from_raw((W * scale) as u32, (H * scale) as u32, rgb)
+            .ok_or_else(|| "internal: image size mismatch".to_string())?;
+        let mut bytes = Vec::new();
+        img.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
+            .map_err(|e| format!("cannot encode PNG: {e}"))?;
+        Ok(bytes)
+    }
+
+    /// Writes a PNG file; the message names the file when it cannot be written.
+    pub fn save_png(&self, path: &Path, ink: Ink, scale: usize) -> Result<(), String> {
+        let bytes = self.png(ink, scale)?;
+        std::fs::write(path, bytes).map_err(|e| format!("{}: cannot write the screen dump: {e}", path.display()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn primitives_are_clipped_and_exact() {
+        let mut f = Frame::new();
+        f.line(-10, -10, 700, 600, colour::WHITE);
+        assert_eq!(f.get(0, 0), colour::WHITE);
+        assert_eq!(f.get(100, 100), colour::WHITE);
+        f.fill_rect(10, 10, 12, 11, colour::RED);
+        let reds = f.pixels().iter().filter(|&&c| c == colour::RED).count();
+        assert_eq!(reds, 6);
+        f.clear(0);
+        f.fill_polygon(&[(10.0, 10.0), (20.0, 10.0), (20.0, 20.0), (10.0, 20.0)], colour::GREEN);
+        assert_eq!(f.pixels().iter().filter(|&&c| c == colour::GREEN).count(), 100);
+    }
+
+    #[test]
+    fn flashing_colours_alternate_and_steady_ones_do_not() {
+        let mut f = Frame::new();
+        f.plot(0, 0, colour::FLASH);
+        f.plot(1, 0, colour::GREEN);
+        let (a, b) = (f.to_rgba(0), f.to_rgba(1));
+        assert_eq!(&a[0..3], &[255, 255, 0]);
+        assert_eq!(&b[0..3], &[0, 0, 255]);
+        assert_eq!(&a[4..7], &b[4..7]);
+        assert_eq!(flash_phase(0.2), 0);
+        assert_eq!(flash_phase(0.7), 1);
+        assert_eq!(flash_phase(1.1), 0);
+    }
+
+    #[test]
+    fn black_and_white_is_white_paper_with_black_ink() {
+        let mut f = Frame::new();
+        f.fill_rect(0, 0, 3, 3, colour::WHITE);
+        let rgb = f.to_rgb(Ink::BlackAndWhite, 1);
+        assert_eq!(&rgb[0..3], &[0, 0, 0], "white on screen is black ink");
+        let far = (100 * W + 100) * 3;
+        assert_eq!(&rgb[far..far + 3], &[255, 255, 255], "black screen is white paper");
+        assert!(rgb.chunks(3).all(|p| p == [0, 0, 0] || p == [255, 255, 255]));
+    }
+
+    #[test]
+    fn text_uses_the_8x8_font() {
+        let mut f = Frame::new();
+        f.print(0, 0, "I", colour::WHITE);
+        let lit = (0..8).flat_map(|y| (0..8).map(move |x| (x, y))).filter(|&(x, y)| f.get(x, y) != 0).count();
+        assert!(lit > 6 && lit < 30, "{lit}");
+    }
+}

@@ -1,0 +1,96 @@
+//! One release, several javelins: trajectories overlaid and ranges side by side.
+
+use super::draw::{Field, footer, header};
+use super::{Command, Event, Key, Screen, Session};
+use crate::fb::{Frame, colour as c};
+use crate::flight::{Flight, Settings, simulate};
+
+const COLOURS: [u8; 5] = [c::YELLOW, c::CYAN, c::MAGENTA, c::GREEN, c::RED];
+
+/// The compare screen: every javelin of the session (up to five) with the session's release.
+pub struct CompareScreen;
+
+impl CompareScreen {
+    /// A new comparison.
+    pub fn new() -> CompareScreen {
+        CompareScreen
+    }
+}
+
+impl Default for CompareScreen {
+    fn default() -> Self {
+        CompareScreen::new()
+    }
+}
+
+impl Screen for CompareScreen {
+    fn name(&self) -> &'static str {
+        "compare"
+    }
+
+    fn event(&mut self, _s: &mut Session, ev: Event) -> Command {
+        match ev {
+            Event::Key(Key::Escape | Key::Enter) | Event::Char('q' | 'Q') => Command::Pop,
+            _ => Command::None,
+        }
+    }
+
+    fn draw(&self, s: &Session, f: &mut Frame) {
+        header(f, "COMPARE JAVELINS", "the same release for each");
+        let flights: Vec<(String, Result<Flight, String>)> = s
+            .models
+            .iter()
+            .take(5)
+            .map(|m| {
+                let r = simulate(&**m, &s.release, &s.env, &Settings::default()).map_err(|e| e.to_string());
+                (m.javelin().name.clone(), r)
+            })
+            .collect();
+        let ok = flights.iter().filter_map(|(_, r)| r.as_ref().ok());
+        let x_max = ok.clone().map(|f| f.summary.range_m).fold(20.0, f64::max);
+        let z_max = ok.map(|f| f.summary.apex_m).fold(5.0, f64::max);
+        let field = Field::fit(x_max, z_max + 2.0, [0, 150, 640, 490]);
+        field.draw(f);
+        let r = &s.release;
+        f.text(
+            12,
+            24,
+            &format!(
+                "VN {:.1} m/s  psi(0) {:.1}  alpha_K(0) {:.1}  q(0) {:.1}  z(0) {:.2}  Vw {:+.1}",
+                r.speed_mps, r.angle_deg, r.attack_deg, r.pitch_rate_dps, r.height_m, r.wind_mps
+            ),
+            c::WHITE,
+            1,
+        );
+        f.text(12, 42, "javelin                               range    landing  time   apex", c::GREY, 1);
+        for (i, (name, res)) in flights.iter().enumerate() {
+            let col = COLOURS[i % COLOURS.len()];
+            let y = 56 + 14 * i as i32;
+            f.fill_rect(12, y + 2, 24, y + 5, col);
+            let short: String = name.chars().take(34).collect();
+            match res {
+                Ok(fl) => {
+                    let sm = &fl.summary;
+                    f.text(
+                        30,
+                        y,
+                        &format!(
+                            "{short:<34} {:>7.2} m  {:<5}  {:>4.2} s {:>5.1} m",
+                            sm.range_m,
+                            sm.first_contact.as_str(),
+                            sm.flight_time_s,
+                            sm.apex_m
+                        ),
+                        col,
+                        1,
+                    );
+                    field.trace(f, fl, sm.flight_time_s, col, false);
+                    let (lx, ly) = field.at(sm.range_m, 0.0);
+                    f.line(lx as i32, ly as i32 - 6, lx as i32, ly as i32 + 4, col);
+                }
+                Err(e) => f.text(30, y, &format!("{short:<34} {}", e.chars().take(40).collect::<String>()), c::RED, 1),
+            }
+        }
+        footer(f, "Esc back");
+    }
+}

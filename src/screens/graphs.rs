@@ -1,0 +1,184 @@
+//! The graphs: the paper's "5-point, colour coded" plots of the last flight, with the previous flight
+//! overlaid (dashed) when there is one.
+
+use super::draw::{Curve, footer, header, plot};
+use super::{Command, Event, Key, Screen, Session};
+use crate::fb::{Frame, colour as c};
+use crate::flight::{Flight, SAMPLE_COLUMNS, Sample};
+
+/// A named graph: its title, x column and the y columns with their colours.
+pub struct GraphDef {
+    /// Short name for `shot --graph`.
+    pub key: &'static str,
+    /// Title.
+    pub title: &'static str,
+    /// Label of the y axis.
+    pub y_label: &'static str,
+    /// x column name (in [`SAMPLE_COLUMNS`]).
+    pub x: &'static str,
+    /// y column names.
+    pub ys: &'static [&'static str],
+}
+
+/// The fixed graphs; the last screen is the "any variable" graph.
+pub const GRAPHS: [GraphDef; 6] = [
+    GraphDef {
+        key: "forces",
+        title: "LIFT, DRAG AND PITCHING MOMENT",
+        y_label: "N, N m",
+        x: "t",
+        ys: &["L", "D", "M"],
+    },
+    GraphDef { key: "pitch-rate", title: "PITCH RATE", y_label: "q (deg/s)", x: "t", ys: &["q"] },
+    GraphDef { key: "speed", title: "AIR SPEED AND EARTH SPEED", y_label: "m/s", x: "t", ys: &["V", "VK"] },
+    GraphDef {
+        key: "angles",
+        title: "INCLINATION, PATH ANGLE, ANGLE OF ATTACK",
+        y_label: "deg",
+        x: "t",
+        ys: &["theta", "gamma", "alpha"],
+    },
+    GraphDef { key: "height", title: "HEIGHT AGAINST DISTANCE", y_label: "z (m)", x: "x", ys: &["z"] },
+    GraphDef {
+        key: "coefficients",
+        title: "AERODYNAMIC COEFFICIENTS",
+        y_label: "CL, CD, CM",
+        x: "t",
+        ys: &["CL", "CD", "CM"],
+    },
+];
+
+const COLOURS: [u8; 5] = [c::RED, c::GREEN, c::YELLOW, c::CYAN, c::MAGENTA];
+
+fn column(name: &str) -> Option<&'static crate::flight::Column> {
+    SAMPLE_COLUMNS.iter().find(|c| c.0 == name)
+}
+
+fn points(f: &Flight, x: &str, y: &str) -> Vec<(f64, f64)> {
+    match (column(x), column(y)) {
+        (Some(cx), Some(cy)) => f.samples.iter().map(|s: &Sample| ((cx.2)(s), (cy.2)(s))).collect(),
+        _ => Vec::new(),
+    }
+}
+
+/// The graphs screen: one of [`GRAPHS`], or index 6: any variable against time or distance.
+pub struct GraphScreen {
+    index: usize,
+    /// For the "any variable" graph: the column (index into SAMPLE_COLUMNS, from 1) and the x (t or x).
+    any_column: usize,
+    any_against_x: bool,
+    overlay: bool,
+}
+
+impl GraphScreen {
+    /// Graph number `index` (0 to 6).
+    pub fn new(index: usize) -> GraphScreen {
+        GraphScreen { index: index.min(GRAPHS.len()), any_column: 3, any_against_x: false, overlay: true }
+    }
+
+    /// A graph by its key (`forces`, `pitch-rate`, ... or `any:COLUMN[:x]`).
+    pub fn by_key(key: &str) -> Option<GraphScreen> {
+        if let Some(i) = GRAPHS.iter().position(|g| g.key == key) {
+            return Some(GraphScreen::new(i));
+        }
+        let rest = key.strip_prefix("any:")?;
+        let (name, against_x) = match rest.strip_suffix(":x") {
+            Some(n) => (n, true),
+            None => (rest, false),
+        };
+        let col = SAMPLE_COLUMNS.iter().position(|c| c.0 == name).filter(|&i| i > 0)?;
+        Some(GraphScreen { index: GRAPHS.len(), any_column: col, any_against_x: against_x, overlay: true })
+    }
+}
+
+impl Screen for GraphScreen {
+    fn name(&self) -> &'static str {
+        "graph"
+    }
+
+    fn event(&mut self, _s: &mut Session, ev: Event) -> Command {
+        let n = GRAPHS.len() + 1;
+        match ev {
+            Event::Key(Key::Right | Key::Tab) => self.index = (self.index + 1) % n,
+            Event::Key(Key::Left) => self.index = (self.index + n - 1) % n,
+            Event::Char(d @ '1'..='7') => self.index = d as usize - '1' as usize,
+            Event::Char('o' | 'O') => self.overlay = !self.overlay,
+            Event::Key(Key::Up) if self.index == GRAPHS.len() => {
+                self.any_column = if self.any_column <= 1 { SAMPLE_COLUMNS.len() - 1 } else { self.any_column - 1 }
+            }
+            Event::Key(Key::Down) if self.index == GRAPHS.len() => {
+                self.any_column = if self.any_column + 1 >= SAMPLE_COLUMNS.len() { 1 } else { self.any_column + 1 }
+            }
+            Event::Char('x' | 'X') if self.index == GRAPHS.len() => self.any_against_x = !self.any_against_x,
+            Event::Key(Key::Escape) | Event::Char('q' | 'Q') => return Command::Pop,
+            _ => {}
+        }
+        Command::None
+    }
+
+    fn draw(&self, s: &Session, f: &mut Frame) {
+        let Some(flight) = &s.flight else {
+            header(f, "GRAPHS", "");
+            f.text(20, 40, "No flight yet.", c::RED, 1);
+            return;
+        };
+        let (title, y_label, x, ys): (String, String, &str, Vec<&str>) = match GRAPHS.get(self.index) {
+            Some(g) => (g.title.into(), g.y_label.into(), g.x, g.ys.to_vec()),
+            None => {
+                let (name, unit, _) = SAMPLE_COLUMNS[self.any_column];
+                let x = if self.any_against_x { "x" } else { "t" };
+                let label = if unit.is_empty() { name.to_string() } else { format!("{name} ({unit})") };
+                (
+                    format!("{} AGAINST {}", name.to_uppercase(), if x == "t" { "TIME" } else { "DISTANCE" }),
+                    label,
+                    x,
+                    vec![name],
+                )
+            }
+        };
+        header(f, &format!("GRAPH {}: {title}", self.index + 1), &s.model().javelin().name);
+        let data: Vec<Vec<(f64, f64)>> = ys.iter().map(|y| points(flight, x, y)).collect();
+        let prev: Vec<Vec<(f64, f64)>> = match (&s.previous, self.overlay) {
+            (Some(p), true) => ys.iter().map(|y| points(p, x, y)).collect(),
+            _ => Vec::new(),
+        };
+        let mut curves: Vec<Curve<'_>> = Vec::new();
+        for (i, (y, pts)) in ys.iter().zip(&data).enumerate() {
+            let unit = column(y).map_or("", |c| c.1);
+            let name = if unit.is_empty() { y.to_string() } else { format!("{y} ({unit})") };
+            curves.push(Curve { name, colour: COLOURS[i % 5], points: pts, dashed: false });
+        }
+        for (i, (y, pts)) in ys.iter().zip(&prev).enumerate() {
+            curves.push(Curve { name: format!("{y} previous"), colour: COLOURS[i % 5], points: pts, dashed: true });
+        }
+        let x_label = if x == "t" { "time t (s)" } else { "distance x (m)" };
+        plot(f, [72, 44, 616, 420], x_label, &y_label, &curves);
+        let r = &flight.release;
+        f.text(
+            12,
+            452,
+            &format!(
+                "VN {:.1}  psi(0) {:.1}  alpha_K(0) {:.1}  q(0) {:.1}  z(0) {:.2}  Vw {:+.1}   R = {:.2} m",
+                r.speed_mps,
+                r.angle_deg,
+                r.attack_deg,
+                r.pitch_rate_dps,
+                r.height_m,
+                r.wind_mps,
+                flight.summary.range_m
+            ),
+            c::GREY,
+            1,
+        );
+        let names: Vec<String> = (1..=7).map(|i| i.to_string()).collect();
+        f.text(12, 468, &format!("graphs {}", names.join(" ")), c::WHITE, 1);
+        let hi = 12 + 8 * (7 + 2 * self.index as i32);
+        f.text(hi, 468, &names[self.index], c::FLASH, 1);
+        let keys = if self.index == GRAPHS.len() {
+            "Left/Right graph  Up/Down variable  X against t or x  O overlay  Esc back"
+        } else {
+            "Left/Right or 1-7 graph   O overlay previous flight   Esc back"
+        };
+        footer(f, keys);
+    }
+}

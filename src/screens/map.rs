@@ -1,0 +1,379 @@
+//! Range possibilities: the range over two release variables as a colour-banded contour map with a key,
+//! the optimum and the user's input marked, or as an isometric surface.
+
+use super::draw::{footer, header, label};
+use super::{Command, Event, Job, Key, MapKey, Screen, Session};
+use crate::fb::{Frame, colour as c};
+use crate::flight::End;
+use crate::inputs::Var;
+use crate::optimise::{Axis, RangeMap, range_map};
+use std::sync::Arc;
+
+/// The axis pairs the map can show (x, y), with their spans.
+pub const AXIS_PAIRS: [(Var, Var); 5] = [
+    (Var::Angle, Var::Attack),
+    (Var::Angle, Var::PitchRate),
+    (Var::Attack, Var::PitchRate),
+    (Var::Angle, Var::Speed),
+    (Var::Angle, Var::Wind),
+];
+
+/// Grid points per axis on screen.
+pub const GRID_N: usize = 41;
+
+/// The span of each variable on a map.
+pub fn span(v: Var) -> (f64, f64) {
+    match v {
+        Var::Speed => (18.0, 33.0),
+        Var::Angle => (20.0, 50.0),
+        Var::Attack => (-10.0, 20.0),
+        Var::PitchRate => (-60.0, 60.0),
+        Var::Height => (1.2, 2.4),
+        Var::Wind => (-8.0, 8.0),
+    }
+}
+
+/// Band colours, low to high.
+const BANDS: [u8; 8] = [c::BLUE, c::MAGENTA, c::RED, c::DARK_GREY, c::CYAN, c::GREEN, c::YELLOW, c::WHITE];
+
+/// Contour map or isometric surface.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MapView {
+    /// Colour-banded contour map.
+    Contour,
+    /// Isometric 3-D surface.
+    Isometric,
+}
+
+/// The range-map screen.
+pub struct MapScreen {
+    /// Which view.
+    pub view: MapView,
+    pair: usize,
+    optimise_q: bool,
+    job: Option<(MapKey, Job<Result<RangeMap, String>>)>,
+}
+
+impl MapScreen {
+    /// The contour map of psi(0) against alpha_K(0).
+    pub fn new() -> MapScreen {
+        MapScreen { view: MapView::Contour, pair: 0, optimise_q: false, job: None }
+    }
+
+    /// A given view.
+    pub fn with_view(view: MapView) -> MapScreen {
+        MapScreen { view, ..MapScreen::new() }
+    }
+
+    fn key(&self, s: &Session) -> MapKey {
+        MapKey { model: s.model_index, release: s.release, pair: self.pair, optimise_q: self.optimise_q }
+    }
+
+    fn current<'a>(&self, s: &'a Session) -> Option<&'a RangeMap> {
+        s.map.as_ref().filter(|(k, _)| *k == self.key(s)).map(|(_, m)| &**m)
+    }
+}
+
+impl Default for MapScreen {
+    fn default() -> Self {
+        MapScreen::new()
+    }
+}
+
+impl Screen for MapScreen {
+    fn name(&self) -> &'static str {
+        match self.view {
+            MapView::Contour => "map",
+            MapView::Isometric => "isometric",
+        }
+    }
+
+    fn event(&mut self, _s: &mut Session, ev: Event) -> Command {
+        match ev {
+            Event::Char('i' | 'I' | 'c' | 'C') | Event::Char(' ') => {
+                self.view = if self.view == MapView::Contour { MapView::Isometric } else { MapView::Contour }
+            }
+            Event::Key(Key::Tab | Key::Right) => self.pair = (self.pair + 1) % AXIS_PAIRS.len(),
+            Event::Key(Key::Left) => self.pair = (self.pair + AXIS_PAIRS.len() - 1) % AXIS_PAIRS.len(),
+            Event::Char('q' | 'Q')
+                if AXIS_PAIRS[self.pair].0 != Var::PitchRate && AXIS_PAIRS[self.pair].1 != Var::PitchRate =>
+            {
+                self.optimise_q = !self.optimise_q;
+            }
+            Event::Key(Key::Escape) => return Command::Pop,
+            _ => {}
+        }
+        Command::None
+    }
+
+    fn update(&mut self, s: &mut Session, _dt_s: f64) -> Command {
+        let key = self.key(s);
+        if self.current(s).is_some() {
+            return Command::None;
+        }
+        if self.job.as_ref().is_none_or(|(k, _)| *k != key) {
+            let (xv, yv) = AXIS_PAIRS[self.pair];
+            let (x, y) = (span(xv), span(yv));
+            let xa = Axis { var: xv, from: x.0, to: x.1, n: GRID_N };
+            let ya = Axis { var: yv, from: y.0, to: y.1, n: GRID_N };
+            let (model, release, env, opt_q) = (s.model().clone(), s.release, s.env, self.optimise_q);
+            let job = Job::start(s.background, GRID_N, move |progress| {
+                range_map(&*model, &release, &env, xa, ya, opt_q, &|d, _| progress(d))
+            });
+            self.job = Some((key.clone(), job));
+        }
+        if let Some((k, job)) = &mut self.job {
+            if let Some(res) = job.poll() {
+                match res {
+                    Ok(m) => s.map = Some((k.clone(), Arc::new(m.clone()))),
+                    Err(e) => s.say(e.clone()),
+                }
+                self.job = None;
+            }
+        }
+        Command::None
+    }
+
+    fn draw(&self, s: &Session, f: &mut Frame) {
+        let (xv, yv) = AXIS_PAIRS[self.pair];
+        let title = match self.view {
+            MapView::Contour => "RANGE POSSIBILITIES: CONTOUR MAP",
+            MapView::Isometric => "RANGE POSSIBILITIES: ISOMETRIC SURFACE",
+        };
+        header(f, title, &s.model().javelin().name);
+        let keys = "I contour/isometric   Tab axes   Q optimise q(0) at each point   Esc back";
+        let Some(map) = self.current(s) else {
+            let p = self.job.as_ref().map_or(0.0, |(_, j)| j.progress());
+            f.text(40, 200, &format!("Computing {GRID_N} x {GRID_N} ranges on all cores..."), c::FLASH, 1);
+            f.rect(40, 216, 600, 230, c::WHITE);
+            f.fill_rect(42, 218, 42 + (556.0 * p) as i32, 228, c::GREEN);
+            footer(f, keys);
+            return;
+        };
+        let valid: Vec<f64> = map.range_m.iter().flatten().copied().collect();
+        let lo = valid.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = valid.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        // Bands: eight of equal width between nice bounds.
+        let mut width = nice_width((hi - lo) / BANDS.len() as f64);
+        let mut base = (lo / width).floor() * width;
+        // A band boundary below lo can leave the top band short of hi: widen to the next step then.
+        while base + width * BANDS.len() as f64 <= hi {
+            width = nice_width(width * 1.01);
+            base = (lo / width).floor() * width;
+        }
+        let band = |r: f64| (((r - base) / width).floor().max(0.0) as usize).min(BANDS.len() - 1);
+        let sp = (xv.spec(), yv.spec());
+        f.text(
+            12,
+            22,
+            &format!(
+                "R over {} and {}; other inputs as entered{}",
+                sp.0.symbol,
+                sp.1.symbol,
+                if self.optimise_q { ", q(0) optimised at each point" } else { "" }
+            ),
+            c::WHITE,
+            1,
+        );
+        match self.view {
+            MapView::Contour => contour(f, s, map, &band),
+            MapView::Isometric => isometric(f, map, &band, base, width),
+        }
+        // The key.
+        let kx = 520;
+        f.text(kx, 40, "range (m)", c::WHITE, 1);
+        for (i, col) in BANDS.iter().enumerate().rev() {
+            let y = 56 + 16 * (BANDS.len() - 1 - i) as i32;
+            f.fill_rect(kx, y, kx + 20, y + 12, *col);
+            f.rect(kx, y, kx + 20, y + 12, c::GREY);
+            let a = base + width * i as f64;
+            let txt = if i == BANDS.len() - 1 { format!("> {}", label(a, width)) } else { label(a, width) };
+            f.text(kx + 26, y + 2, &txt, c::WHITE, 1);
+        }
+        let ky = 56 + 16 * BANDS.len() as i32 + 8;
+        f.fill_rect(kx, ky, kx + 20, ky + 12, c::BLACK);
+        f.rect(kx, ky, kx + 20, ky + 12, c::GREY);
+        f.text(kx + 26, ky + 2, "no throw", c::WHITE, 1);
+        f.text(kx, ky + 20, "x optimum", c::WHITE, 1);
+        f.text(kx, ky + 32, "o input", c::FLASH, 1);
+        f.text(kx, ky + 44, "/ tail first", c::GREY, 1);
+        if let Some((i, j, r)) = map.best() {
+            f.text(kx - 8, ky + 64, "best on grid", c::YELLOW, 1);
+            f.text(kx - 8, ky + 76, &format!("R {r:.2} m"), c::YELLOW, 1);
+            f.text(kx - 8, ky + 88, &format!("{} {:.1}", sp.0.symbol, map.x.value(i)), c::YELLOW, 1);
+            f.text(kx - 8, ky + 100, &format!("{} {:.1}", sp.1.symbol, map.y.value(j)), c::YELLOW, 1);
+        }
+        f.text(kx - 8, ky + 120, &format!("{} flights", map.flights), c::GREY, 1);
+        footer(f, keys);
+    }
+}
+
+fn nice_width(raw: f64) -> f64 {
+    if !(raw.is_finite() && raw > 0.0) {
+        return 1.0;
+    }
+    let mag = 10f64.powf(raw.log10().floor());
+    [1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0]
+        .iter()
+        .map(|m| m * mag)
+        .find(|w| *w >= raw)
+        .unwrap_or(10.0 * mag)
+}
+
+fn contour(f: &mut Frame, s: &Session, map: &RangeMap, band: &dyn Fn(f64) -> usize) {
+    let (x0, y0, x1, y1) = (64, 48, 496, 440);
+    let (nx, ny) = (map.x.n, map.y.n);
+    let cw = (x1 - x0) as f64 / nx as f64;
+    let ch = (y1 - y0) as f64 / ny as f64;
+    let cell = |i: usize, j: usize| -> (i32, i32, i32, i32) {
+        let xa = x0 as f64 + i as f64 * cw;
+        let ya = y1 as f64 - (j + 1) as f64 * ch;
+        (xa.round() as i32, ya.round() as i32, (xa + cw).round() as i32 - 1, (ya + ch).round() as i32 - 1)
+    };
+    let bands: Vec<Option<usize>> = map.range_m.iter().map(|r| r.map(band)).collect();
+    for j in 0..ny {
+        for i in 0..nx {
+            let (a, b, cc, d) = cell(i, j);
+            match bands[j * nx + i] {
+                Some(k) => f.fill_rect(a, b, cc, d, BANDS[k]),
+                None => f.fill_rect(a, b, cc, d, c::BLACK),
+            }
+            if map.first_contact[j * nx + i] == Some(End::Tail) {
+                f.line(a, d, cc, b, c::BLACK);
+            }
+        }
+    }
+    // Contour lines where the band changes.
+    for j in 0..ny {
+        for i in 0..nx {
+            let (a, b, cc, d) = cell(i, j);
+            let here = bands[j * nx + i];
+            if i + 1 < nx && bands[j * nx + i + 1] != here {
+                f.line(cc, b, cc, d, c::BLACK);
+            }
+            if j + 1 < ny && bands[(j + 1) * nx + i] != here {
+                f.line(a, b, cc, b, c::BLACK);
+            }
+        }
+    }
+    f.rect(x0 - 1, y0 - 1, x1, y1, c::WHITE);
+    // Axes: five labelled points each.
+    let (xs, ys) = (&map.x, &map.y);
+    for k in 0..5 {
+        let fx = k as f64 / 4.0;
+        let vx = xs.from + fx * (xs.to - xs.from);
+        let px = x0 + (fx * (x1 - x0) as f64) as i32;
+        f.line(px, y1, px, y1 + 4, c::WHITE);
+        f.text_centred(px, y1 + 7, &label(vx, (xs.to - xs.from) / 4.0), c::WHITE, 1);
+        let vy = ys.from + fx * (ys.to - ys.from);
+        let py = y1 - (fx * (y1 - y0) as f64) as i32;
+        f.line(x0 - 5, py, x0 - 1, py, c::WHITE);
+        f.text_right(x0 - 7, py - 3, &label(vy, (ys.to - ys.from) / 4.0), c::WHITE);
+    }
+    let (sx, sy) = (xs.var.spec(), ys.var.spec());
+    f.text_centred(
+        (x0 + x1) / 2,
+        y1 + 20,
+        &format!("{} {} ({})", sx.name.to_lowercase(), sx.symbol, sx.unit),
+        c::WHITE,
+        1,
+    );
+    f.text(4, y0 - 12, &format!("{} ({})", sy.symbol, sy.unit), c::WHITE, 1);
+    let to_px = |vx: f64, vy: f64| {
+        let fx = (vx - xs.from) / (xs.to - xs.from);
+        let fy = (vy - ys.from) / (ys.to - ys.from);
+        (x0 as f64 + fx * (x1 - x0) as f64, y1 as f64 - fy * (y1 - y0) as f64)
+    };
+    let inside = |p: (f64, f64)| p.0 >= x0 as f64 && p.0 <= x1 as f64 && p.1 >= y0 as f64 && p.1 <= y1 as f64;
+    // The optimum: the search's when it was made for these axes' other variables, else the grid's best.
+    let opt = match (&s.optimum, xs.var, ys.var) {
+        (Some(o), Var::Angle, Var::Attack)
+            if map.pitch_rate_dps.is_none() && o.optimum.pitch_rate_dps == map.base.pitch_rate_dps =>
+        {
+            Some((o.optimum.angle_deg, o.optimum.attack_deg))
+        }
+        _ => map.best().map(|(i, j, _)| (xs.value(i), ys.value(j))),
+    };
+    if let Some((vx, vy)) = opt {
+        let p = to_px(vx, vy);
+        if inside(p) {
+            let (px, py) = (p.0 as i32, p.1 as i32);
+            f.thick_line(px - 6, py - 6, px + 6, py + 6, 2, c::BLACK);
+            f.thick_line(px - 6, py + 6, px + 6, py - 6, 2, c::BLACK);
+            f.line(px - 5, py - 5, px + 5, py + 5, c::WHITE);
+            f.line(px - 5, py + 5, px + 5, py - 5, c::WHITE);
+        }
+    }
+    let input = to_px(xs.var.get(&map.base), ys.var.get(&map.base));
+    if inside(input) {
+        f.circle(input.0 as i32, input.1 as i32, 6, c::BLACK);
+        f.circle(input.0 as i32, input.1 as i32, 5, c::FLASH);
+        f.circle(input.0 as i32, input.1 as i32, 4, c::BLACK);
+    }
+}
+
+fn isometric(f: &mut Frame, map: &RangeMap, band: &dyn Fn(f64) -> usize, base: f64, width: f64) {
+    let (nx, ny) = (map.x.n, map.y.n);
+    let valid = map.range_m.iter().flatten();
+    let lo = valid.clone().copied().fold(f64::INFINITY, f64::min);
+    let hi = valid.copied().fold(f64::NEG_INFINITY, f64::max);
+    let floor = lo - 0.05 * (hi - lo);
+    let height_px = 170.0 / (hi - floor).max(1e-9);
+    let (ox, oy) = (270.0, 215.0);
+    let (cx, cy) = (5.0, 2.6);
+    // Column i runs down-right, row j down-left; the surface rises with the range.
+    let proj = |i: f64, j: f64, r: f64| (ox + (i - j) * cx, oy + (i + j) * cy - (r - floor) * height_px);
+    let z = |i: usize, j: usize| map.at(i, j).unwrap_or(floor);
+    // The floor's axes first: the surface hides what is behind it.
+    let far = proj(0.0, 0.0, floor);
+    let xe = proj((nx - 1) as f64, 0.0, floor);
+    let ye = proj(0.0, (ny - 1) as f64, floor);
+    f.line(far.0 as i32, far.1 as i32, xe.0 as i32, xe.1 as i32, c::GREY);
+    f.line(far.0 as i32, far.1 as i32, ye.0 as i32, ye.1 as i32, c::GREY);
+    let (sx, sy) = (map.x.var.spec(), map.y.var.spec());
+    f.text(
+        xe.0 as i32 - 20,
+        xe.1 as i32 + 8,
+        &format!("{} {}..{} {}", sx.symbol, map.x.from, map.x.to, sx.unit),
+        c::WHITE,
+        1,
+    );
+    f.text(
+        ye.0 as i32 - 60,
+        ye.1 as i32 + 8,
+        &format!("{} {}..{} {}", sy.symbol, map.y.from, map.y.to, sy.unit),
+        c::WHITE,
+        1,
+    );
+    let top = proj(0.0, 0.0, hi);
+    f.line(far.0 as i32, far.1 as i32, top.0 as i32, top.1 as i32, c::GREY);
+    f.text(12, 440, &format!("height: range R, {} to {:.1} m", label(base, width), hi), c::WHITE, 1);
+    // Painter's algorithm: the far corner (high i + j is nearest the viewer) last.
+    let mut cells: Vec<(usize, usize)> = (0..ny - 1).flat_map(|j| (0..nx - 1).map(move |i| (i, j))).collect();
+    cells.sort_by_key(|&(i, j)| i + j);
+    for (i, j) in cells {
+        let corners = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)];
+        let pts: Vec<(f64, f64)> = corners.iter().map(|&(a, b)| proj(a as f64, b as f64, z(a, b))).collect();
+        let vals: Vec<Option<f64>> = corners.iter().map(|&(a, b)| map.at(a, b)).collect();
+        let col = if vals.iter().all(Option::is_some) {
+            let mean = vals.iter().flatten().sum::<f64>() / 4.0;
+            BANDS[band(mean)]
+        } else {
+            c::BLACK
+        };
+        f.fill_polygon(&pts, col);
+        for k in 0..4 {
+            let (a, b) = (pts[k], pts[(k + 1) % 4]);
+            f.line(a.0 as i32, a.1 as i32, b.0 as i32, b.1 as i32, c::BLACK);
+        }
+    }
+    // The best point on the grid.
+    if let Some((i, j, r)) = map.best() {
+        let (px, py) = proj(i as f64, j as f64, r);
+        let (px, py) = (px as i32, py as i32);
+        f.thick_line(px - 6, py - 6, px + 6, py + 6, 2, c::BLACK);
+        f.thick_line(px - 6, py + 6, px + 6, py - 6, 2, c::BLACK);
+        f.line(px - 5, py - 5, px + 5, py + 5, c::WHITE);
+        f.line(px - 5, py + 5, px + 5, py - 5, c::WHITE);
+    }
+}

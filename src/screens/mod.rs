@@ -1,0 +1,414 @@
+//! The program's screens as one state machine: key events and elapsed time in, a [`Frame`] out.
+//!
+//! Each screen holds only its view state and answers events with a [`Command`]; the [`App`] owns the stack
+//! of screens and the [`Session`] (the javelins, the release, the last flights and results). The window and
+//! the headless runner drive the same `App` with real or virtual time, so they draw the same pixels.
+//!
+//! *Architecture invariant*: screens never touch the window, the file system or a clock; dumps and quitting
+//! are [`Request`]s for whoever drives the app.
+
+mod compare;
+mod draw;
+mod flightview;
+mod graphs;
+mod help;
+mod input;
+mod map;
+mod optimiser;
+mod result;
+mod title;
+
+pub use compare::CompareScreen;
+pub use flightview::FlightScreen;
+pub use graphs::{GRAPHS, GraphScreen};
+pub use help::{HelpScreen, PresetScreen};
+pub use input::InputScreen;
+pub use map::{MapScreen, MapView};
+pub use optimiser::OptimiserScreen;
+pub use result::ResultScreen;
+pub use title::TitleScreen;
+
+use crate::catalog::{self, Model};
+use crate::fb::{Frame, colour};
+use crate::flight::{Environment, Flight, FlightError, Release, Settings, simulate};
+use crate::optimise::{Optimum, RangeMap};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::mpsc;
+
+/// Keys that are not characters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Key {
+    /// Return.
+    Enter,
+    /// Escape.
+    Escape,
+    /// Backspace.
+    Backspace,
+    /// Cursor up.
+    Up,
+    /// Cursor down.
+    Down,
+    /// Cursor left.
+    Left,
+    /// Cursor right.
+    Right,
+    /// Tab.
+    Tab,
+    /// Function key 1 to 12.
+    F(u8),
+}
+
+impl Key {
+    /// Parses a key name as used in keystroke scripts (`Enter`, `Esc`, `Up`, `F9`, ...).
+    pub fn parse(name: &str) -> Option<Key> {
+        Some(match name.to_ascii_lowercase().as_str() {
+            "enter" | "return" => Key::Enter,
+            "esc" | "escape" => Key::Escape,
+            "backspace" => Key::Backspace,
+            "up" => Key::Up,
+            "down" => Key::Down,
+            "left" => Key::Left,
+            "right" => Key::Right,
+            "tab" => Key::Tab,
+            f if f.starts_with('f') => {
+                let n: u8 = f[1..].parse().ok()?;
+                if (1..=12).contains(&n) {
+                    Key::F(n)
+                } else {
+                    return None;
+                }
+            }
+            _ => return None,
+        })
+    }
+}
+
+/// An input event.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Event {
+    /// A special key.
+    Key(Key),
+    /// A typed character (including space).
+    Char(char),
+}
+
+/// What a screen asks the app to do.
+pub enum Command {
+    /// Nothing.
+    None,
+    /// Put a screen on top.
+    Push(Box<dyn Screen>),
+    /// Replace this screen.
+    Replace(Box<dyn Screen>),
+    /// Back to the screen below.
+    Pop,
+    /// Fly the session's release: back to the input screen, then the flight on top.
+    Fly,
+    /// Ask the driver for a screen dump.
+    Dump {
+        /// Black and white (printer style) instead of colour.
+        bw: bool,
+    },
+    /// Ask the driver to quit.
+    Quit,
+}
+
+/// What the app asks of whoever drives it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Request {
+    /// Dump the current screen to PNG.
+    Dump {
+        /// Black and white instead of colour.
+        bw: bool,
+    },
+    /// The user asked to quit.
+    Quit,
+}
+
+/// A screen of the program.
+pub trait Screen {
+    /// A short name (`input`, `flight`, ...), for scripts and messages.
+    fn name(&self) -> &'static str;
+    /// Handles one event.
+    fn event(&mut self, s: &mut Session, ev: Event) -> Command;
+    /// Advances by `dt_s` seconds of the app's clock.
+    fn update(&mut self, _s: &mut Session, _dt_s: f64) -> Command {
+        Command::None
+    }
+    /// Draws the whole screen.
+    fn draw(&self, s: &Session, f: &mut Frame);
+}
+
+/// Everything the screens share: the javelins, the release and what was computed from it.
+pub struct Session {
+    /// The javelins to choose from.
+    pub models: Vec<Model>,
+    /// The chosen one.
+    pub model_index: usize,
+    /// The release being entered.
+    pub release: Release,
+    /// The air.
+    pub env: Environment,
+    /// The last flight.
+    pub flight: Option<Flight>,
+    /// The flight before it, for overlays.
+    pub previous: Option<Flight>,
+    /// The last optimisation.
+    pub optimum: Option<Optimum>,
+    /// The last range map, with the settings it was made for.
+    pub map: Option<(MapKey, Arc<RangeMap>)>,
+    /// A line for the user (a dump's file name, a model that failed to load), with seconds left to show.
+    pub message: Option<(String, f64)>,
+    /// Run long jobs (optimiser, maps) on worker threads instead of inline.
+    pub background: bool,
+    /// The app's clock, s (drives flashing).
+    pub clock_s: f64,
+}
+
+/// What a range map was computed for: model, release and axes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapKey {
+    /// Model index.
+    pub model: usize,
+    /// Release the other variables came from.
+    pub release: Release,
+    /// Axis pair index into [`map::AXIS_PAIRS`].
+    pub pair: usize,
+    /// q(0) optimised at each point.
+    pub optimise_q: bool,
+}
+
+impl Session {
+    /// A session with the bundled javelins only (deterministic: for tests and screenshots).
+    pub fn bundled() -> Session {
+        let models = catalog::BUNDLED.iter().filter_map(|(n, _)| catalog::bundled(n)).collect();
+        Session {
+            models,
+            model_index: 0,
+            release: Release::default(),
+            env: Environment::default(),
+            flight: None,
+            previous: None,
+            optimum: None,
+            map: None,
+            message: None,
+            background: false,
+            clock_s: 0.0,
+        }
+    }
+
+    /// The bundled javelins plus every model in the model directories that loads; those that do not are
+    /// reported in the message line.
+    pub fn with_user_models() -> Session {
+        let mut s = Session::bundled();
+        let mut failed = Vec::new();
+        for e in catalog::list().into_iter().filter(|e| e.origin != "bundled") {
+            match catalog::load_path(std::path::Path::new(&e.origin)) {
+                Ok(m) => s.models.push(m),
+                Err(err) => failed.push(format!("{}: {err}", e.key)),
+            }
+        }
+        if !failed.is_empty() {
+            s.say(format!("Some models did not load: {}", failed.join("; ")));
+        }
+        s
+    }
+
+    /// Selects a model by short name or path, adding it when it is not in the list yet.
+    pub fn select_model(&mut self, name: &str) -> Result<(), String> {
+        let m = catalog::find(name).map_err(|e| e.to_string())?;
+        let pos = self.models.iter().position(|x| x.origin() == m.origin());
+        self.model_index = match pos {
+            Some(i) => i,
+            None => {
+                self.models.push(m);
+                self.models.len() - 1
+            }
+        };
+        Ok(())
+    }
+
+    /// The chosen javelin.
+    pub fn model(&self) -> &Model {
+        &self.models[self.model_index.min(self.models.len() - 1)]
+    }
+
+    /// Shows a message for a few seconds.
+    pub fn say(&mut self, text: impl Into<String>) {
+        self.message = Some((text.into(), 6.0));
+    }
+
+    /// Flies the session's release; on success it becomes the last flight and the old one the previous.
+    pub fn fly(&mut self) -> Result<(), FlightError> {
+        let f = simulate(&**self.model(), &self.release, &self.env, &Settings::default())?;
+        self.previous = self.flight.replace(f);
+        Ok(())
+    }
+
+    /// The flash phase now.
+    pub fn phase(&self) -> usize {
+        crate::fb::flash_phase(self.clock_s)
+    }
+}
+
+/// A computation that runs inline (headless: deterministic) or on a worker thread (the window: the loop
+/// never stalls), with progress the screens can show.
+pub struct Job<T> {
+    done: Arc<AtomicUsize>,
+    total: usize,
+    rx: Option<mpsc::Receiver<T>>,
+    value: Option<T>,
+}
+
+impl<T: Send + 'static> Job<T> {
+    /// Starts `work(progress)` where `progress` counts finished units out of `total`.
+    pub fn start(
+        background: bool,
+        total: usize,
+        work: impl FnOnce(&(dyn Fn(usize) + Sync)) -> T + Send + 'static,
+    ) -> Job<T> {
+        let done = Arc::new(AtomicUsize::new(0));
+        let d = done.clone();
+        if background {
+            let (tx, rx) = mpsc::channel();
+            std::thread::spawn(move || {
+                let v = work(&|n| {
+                    d.store(n, Ordering::Relaxed);
+                });
+                let _ = tx.send(v);
+            });
+            Job { done, total, rx: Some(rx), value: None }
+        } else {
+            let v = work(&|n| d.store(n, Ordering::Relaxed));
+            done.store(total, Ordering::Relaxed);
+            Job { done, total, rx: None, value: Some(v) }
+        }
+    }
+
+    /// The result once it is there.
+    pub fn poll(&mut self) -> Option<&T> {
+        if self.value.is_none() {
+            if let Some(rx) = &self.rx {
+                if let Ok(v) = rx.try_recv() {
+                    self.value = Some(v);
+                    self.done.store(self.total, Ordering::Relaxed);
+                }
+            }
+        }
+        self.value.as_ref()
+    }
+
+    /// Fraction done, 0 to 1.
+    pub fn progress(&self) -> f64 {
+        self.done.load(Ordering::Relaxed) as f64 / self.total.max(1) as f64
+    }
+}
+
+/// The program: a stack of screens over a session.
+pub struct App {
+    /// The shared state.
+    pub session: Session,
+    stack: Vec<Box<dyn Screen>>,
+    requests: Vec<Request>,
+}
+
+impl App {
+    /// Starts at the title screen.
+    pub fn new(session: Session) -> App {
+        App { session, stack: vec![Box::new(TitleScreen::new())], requests: Vec::new() }
+    }
+
+    /// Starts at a given screen (for `shot` and tests).
+    pub fn with_screen(session: Session, screen: Box<dyn Screen>) -> App {
+        App { session, stack: vec![screen], requests: Vec::new() }
+    }
+
+    /// The name of the screen on top.
+    pub fn screen_name(&self) -> &'static str {
+        self.stack.last().map_or("none", |s| s.name())
+    }
+
+    /// Handles one event. F9 and F10 dump the screen (colour, black and white) from anywhere.
+    pub fn event(&mut self, ev: Event) {
+        let cmd = match ev {
+            Event::Key(Key::F(9)) => Command::Dump { bw: false },
+            Event::Key(Key::F(10)) => Command::Dump { bw: true },
+            _ => match self.stack.last_mut() {
+                Some(top) => top.event(&mut self.session, ev),
+                None => Command::None,
+            },
+        };
+        self.apply(cmd);
+    }
+
+    /// Advances the clock by `dt_s`.
+    pub fn advance(&mut self, dt_s: f64) {
+        self.session.clock_s += dt_s;
+        if let Some((_, left)) = &mut self.session.message {
+            *left -= dt_s;
+            if *left <= 0.0 {
+                self.session.message = None;
+            }
+        }
+        let cmd = match self.stack.last_mut() {
+            Some(top) => top.update(&mut self.session, dt_s),
+            None => Command::None,
+        };
+        self.apply(cmd);
+    }
+
+    fn apply(&mut self, cmd: Command) {
+        match cmd {
+            Command::None => {}
+            Command::Push(s) => self.stack.push(s),
+            Command::Replace(s) => {
+                self.stack.pop();
+                self.stack.push(s);
+            }
+            Command::Pop => {
+                if self.stack.len() > 1 {
+                    self.stack.pop();
+                } else {
+                    self.stack = vec![Box::new(TitleScreen::new())];
+                }
+            }
+            Command::Fly => match self.session.fly() {
+                Ok(()) => {
+                    let keep = self.stack.iter().position(|s| s.name() == "input").map_or(0, |i| i + 1);
+                    self.stack.truncate(keep);
+                    if keep == 0 {
+                        self.stack.push(Box::new(InputScreen::new()));
+                    }
+                    self.stack.push(Box::new(FlightScreen::new()));
+                }
+                Err(e) => self.session.say(format!("Cannot fly: {e}")),
+            },
+            Command::Dump { bw } => self.requests.push(Request::Dump { bw }),
+            Command::Quit => self.requests.push(Request::Quit),
+        }
+    }
+
+    /// Takes the requests made since the last call.
+    pub fn take_requests(&mut self) -> Vec<Request> {
+        std::mem::take(&mut self.requests)
+    }
+
+    /// Draws the screen on top, and the message line over it.
+    pub fn draw(&self, f: &mut Frame) {
+        f.clear(colour::BLACK);
+        if let Some(top) = self.stack.last() {
+            top.draw(&self.session, f);
+        }
+        if let Some((m, _)) = &self.session.message {
+            draw::message_line(f, m);
+        }
+    }
+
+    /// Draws into a new frame.
+    pub fn render(&self) -> Frame {
+        let mut f = Frame::new();
+        self.draw(&mut f);
+        f
+    }
+}

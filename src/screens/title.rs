@@ -1,0 +1,84 @@
+//! The title and the choice of javelin.
+
+use super::draw::{footer, header, javelin};
+use super::{Command, Event, InputScreen, Key, Screen, Session};
+use crate::fb::{Frame, W, colour as c};
+
+/// Title screen: pick a javelin, then on to the release data.
+pub struct TitleScreen;
+
+impl TitleScreen {
+    /// A new title screen.
+    pub fn new() -> TitleScreen {
+        TitleScreen
+    }
+}
+
+impl Default for TitleScreen {
+    fn default() -> Self {
+        TitleScreen::new()
+    }
+}
+
+impl Screen for TitleScreen {
+    fn name(&self) -> &'static str {
+        "title"
+    }
+
+    fn event(&mut self, s: &mut Session, ev: Event) -> Command {
+        let n = s.models.len();
+        match ev {
+            Event::Key(Key::Up) => s.model_index = (s.model_index + n - 1) % n,
+            Event::Key(Key::Down) => s.model_index = (s.model_index + 1) % n,
+            Event::Key(Key::Enter) | Event::Char(' ') => return Command::Replace(Box::new(InputScreen::new())),
+            Event::Char(d) if d.is_ascii_digit() => {
+                let i = d.to_digit(10).unwrap_or(0) as usize;
+                if (1..=n).contains(&i) {
+                    s.model_index = i - 1;
+                }
+            }
+            Event::Char('q' | 'Q') | Event::Key(Key::Escape) => return Command::Quit,
+            _ => {}
+        }
+        Command::None
+    }
+
+    fn draw(&self, s: &Session, f: &mut Frame) {
+        header(f, "JAVELIN FLIGHT SIMULATION", "after Best, Bartlett and Sawyer (c. 1990)");
+        f.text_centred(W as i32 / 2, 40, "JAVELIN", c::YELLOW, 4);
+        f.text_centred(W as i32 / 2, 76, "FLIGHT  SIMULATION", c::CYAN, 2);
+        f.text_centred(W as i32 / 2, 100, "interactive software for research and coaches", c::WHITE, 1);
+        // A javelin in flight across the title.
+        javelin(f, 320.0, 150.0, 0.25, 1.0, 1.7, 110.0, c::WHITE);
+        f.arc(320, 150, 40.0, 0.25, 0.9, c::GREEN);
+        f.text(60, 205, "Choose a javelin:", c::WHITE, 1);
+        for (i, m) in s.models.iter().enumerate().take(18) {
+            let y = 222 + 14 * i as i32;
+            let j = m.javelin();
+            let sel = i == s.model_index;
+            if sel {
+                f.fill_rect(52, y - 3, W as i32 - 52, y + 9, c::BLUE);
+            }
+            let col = if sel { c::YELLOW } else { c::WHITE };
+            f.text(60, y, &format!("{}  {}", i + 1, j.name), col, 1);
+            let kind = format!("{} {:.0} g {:.2} m", m.kind(), j.mass_kg * 1000.0, j.length_m);
+            f.text_right(W as i32 - 60, y, &kind, if sel { c::YELLOW } else { c::GREY });
+        }
+        let m = s.model();
+        let y = 232 + 14 * s.models.len().min(18) as i32;
+        f.text(60, y, &format!("maker: {}", m.javelin().maker), c::GREY, 1);
+        if !m.javelin().rules.is_empty() {
+            f.text(60, y + 12, &format!("rules: {}", m.javelin().rules), c::GREY, 1);
+        }
+        f.text(60, y + 24, &format!("from:  {}", m.origin()), c::GREY, 1);
+        f.text_centred(
+            W as i32 / 2,
+            450,
+            "Reconstructed aerodynamic data: a parametric slender-body model,",
+            c::DARK_GREY,
+            1,
+        );
+        f.text_centred(W as i32 / 2, 460, "not the authors' wind-tunnel tables (see README).", c::DARK_GREY, 1);
+        footer(f, "Up/Down or 1-9 choose   Enter: release data   F9/F10 dump   Q quit");
+    }
+}

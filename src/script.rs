@@ -1,0 +1,241 @@
+//! Driving the program without a window: keystroke scripts on a virtual clock, screens set up directly
+//! for screenshots, and screen dumps to PNG with names that never overwrite an earlier one.
+//!
+//! A script is one step per line (`#` starts a comment):
+//!
+//! ```text
+//! key Enter          # a special key: Enter Esc Backspace Up Down Left Right Tab F1..F12
+//! type 31.5          # characters, as typed (the rest of the line, spaces included)
+//! wait 1.5           # let 1.5 s of the program's clock pass, in frames of 1/60 s
+//! dump input         # write the screen to NAME.png (add `bw` for black and white, `phase1` for the other flash phase)
+//! ```
+
+use crate::fb::{Frame, Ink};
+use crate::inputs::Var;
+use crate::screens::{
+    App, CompareScreen, FlightScreen, GraphScreen, HelpScreen, InputScreen, Key, MapScreen, MapView, OptimiserScreen,
+    PresetScreen, Request, ResultScreen, Screen, Session, TitleScreen,
+};
+use std::path::{Path, PathBuf};
+
+/// The frame period of the virtual clock, s (the window's 60 frames a second).
+pub const FRAME_S: f64 = 1.0 / 60.0;
+
+/// One step of a script.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Step {
+    /// A special key.
+    Key(Key),
+    /// Typed characters.
+    Type(String),
+    /// Time passing, s.
+    Wait(f64),
+    /// A screen dump.
+    Dump {
+        /// File stem.
+        name: String,
+        /// Black and white.
+        bw: bool,
+        /// Flash phase 1 instead of the phase of the clock.
+        phase1: bool,
+    },
+}
+
+/// Parses a script; errors name the line.
+pub fn parse(text: &str) -> Result<Vec<Step>, String> {
+    let mut steps = Vec::new();
+    for (i, raw) in text.lines().enumerate() {
+        let line = raw.split_once('#').map_or(raw, |(a, _)| a);
+        let line = line.trim_start();
+        if line.trim().is_empty() {
+            continue;
+        }
+        let (verb, rest) = line.split_once(' ').unwrap_or((line.trim(), ""));
+        let err = |m: String| format!("script line {}: {m}: {raw:?}", i + 1);
+        let step = match verb {
+            "key" => Step::Key(Key::parse(rest.trim()).ok_or_else(|| {
+                err("unknown key (expected Enter, Esc, Backspace, Up, Down, Left, Right, Tab or F1..F12)".into())
+            })?),
+            "type" => Step::Type(rest.to_string()),
+            "wait" => {
+                let s: f64 = rest.trim().parse().map_err(|_| err("wait needs seconds, e.g. `wait 1.5`".into()))?;
+                if !(s.is_finite() && (0.0..=600.0).contains(&s)) {
+                    return Err(err("wait must be 0 to 600 s".into()));
+                }
+                Step::Wait(s)
+            }
+            "dump" => {
+                let mut words = rest.split_whitespace();
+                let name = words.next().ok_or_else(|| err("dump needs a name".into()))?.to_string();
+                if !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_') {
+                    return Err(err("a dump name is letters, digits, - and _".into()));
+                }
+                let (mut bw, mut phase1) = (false, false);
+                for w in words {
+                    match w {
+                        "bw" => bw = true,
+                        "phase1" => phase1 = true,
+                        other => return Err(err(format!("unknown dump option '{other}' (bw, phase1)"))),
+                    }
+                }
+                Step::Dump { name, bw, phase1 }
+            }
+            other => return Err(err(format!("unknown step '{other}' (key, type, wait, dump)"))),
+        };
+        steps.push(step);
+    }
+    Ok(steps)
+}
+
+/// Writes a dump into `dir` as `javelin-NNNN.png` (or `-bw`), never overwriting: the first free number.
+pub fn dump_to_dir(frame: &Frame, dir: &Path, bw: bool, phase: usize) -> Result<PathBuf, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: cannot create the dump folder: {e}", dir.display()))?;
+    let bytes = frame.png(if bw { Ink::BlackAndWhite } else { Ink::Colour { phase } }, 1)?;
+    for n in 1..100_000 {
+        let path = dir.join(format!("javelin-{n:04}{}.png", if bw { "-bw" } else { "" }));
+        match std::fs::OpenOptions::new().write(true).create_new(true).open(&path) {
+            Ok(mut file) => {
+                use std::io::Write;
+                file.write_all(&bytes).map_err(|e| format!("{}: cannot write the screen dump: {e}", path.display()))?;
+                return Ok(path);
+            }
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+            Err(e) => return Err(format!("{}: cannot write the screen dump: {e}", path.display())),
+        }
+    }
+    Err(format!("{}: no free dump name left", dir.display()))
+}
+
+/// Handles the app's requests: dumps go to `dump_dir` and are announced on screen. Returns true on quit.
+pub fn serve_requests(app: &mut App, dump_dir: &Path) -> bool {
+    let mut quit = false;
+    for r in app.take_requests() {
+        match r {
+            Request::Dump { bw } => {
+                let frame = app.render();
+                let phase = app.session.phase();
+                match dump_to_dir(&frame, dump_dir, bw, phase) {
+                    Ok(p) => app.session.say(format!("Screen dumped to {}", p.display())),
+                    Err(e) => app.session.say(e),
+                }
+            }
+            Request::Quit => quit = true,
+        }
+    }
+    quit
+}
+
+/// Runs a script on `app`; its `dump NAME` steps write `out_dir/NAME.png`, and the program's own dumps
+/// (option 1 and 2, F9, F10) go to `out_dir/dumps`. Returns the files written.
+pub fn run(app: &mut App, steps: &[Step], out_dir: &Path) -> Result<Vec<PathBuf>, String> {
+    std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: cannot create: {e}", out_dir.display()))?;
+    let mut written = Vec::new();
+    for step in steps {
+        match step {
+            Step::Key(k) => app.event(crate::screens::Event::Key(*k)),
+            Step::Type(t) => {
+                for ch in t.chars() {
+                    app.event(crate::screens::Event::Char(ch));
+                }
+            }
+            Step::Wait(s) => {
+                let frames = (s / FRAME_S).round() as usize;
+                for _ in 0..frames {
+                    app.advance(FRAME_S);
+                    if serve_requests(app, &out_dir.join("dumps")) {
+                        return Ok(written);
+                    }
+                }
+            }
+            Step::Dump { name, bw, phase1 } => {
+                let frame = app.render();
+                let ink = if *bw {
+                    Ink::BlackAndWhite
+                } else {
+                    Ink::Colour { phase: if *phase1 { 1 } else { app.session.phase() } }
+                };
+                let path = out_dir.join(format!("{name}.png"));
+                frame.save_png(&path, ink, 1)?;
+                written.push(path);
+            }
+        }
+        // Requests made by a key (a dump option) are served at once, as the window does on its next frame.
+        if serve_requests(app, &out_dir.join("dumps")) {
+            break;
+        }
+    }
+    Ok(written)
+}
+
+/// The screens `shot` can render.
+pub const SHOT_SCREENS: [&str; 12] = [
+    "title",
+    "input",
+    "help",
+    "presets",
+    "flight",
+    "result",
+    "optimise",
+    "graph",
+    "map",
+    "isometric",
+    "compare",
+    "caution",
+];
+
+/// Options of a shot.
+#[derive(Debug, Clone, Default)]
+pub struct ShotOptions {
+    /// Flight time for the flight screen (None: at landing).
+    pub time_s: Option<f64>,
+    /// Graph key (see [`crate::screens::GRAPHS`], or `any:COLUMN[:x]`).
+    pub graph: Option<String>,
+    /// The variable flashing on the input screen or explained on the help screen.
+    pub var: Option<Var>,
+}
+
+/// Sets up the app at a screen, with the session's release flown where the screen needs a flight.
+pub fn shot(mut session: Session, screen: &str, opts: &ShotOptions) -> Result<App, String> {
+    let needs_flight = matches!(screen, "flight" | "result" | "graph" | "optimise");
+    if needs_flight {
+        session.fly().map_err(|e| e.to_string())?;
+    }
+    let var = opts.var.unwrap_or(Var::Angle);
+    let s: Box<dyn Screen> = match screen {
+        "title" => Box::new(TitleScreen::new()),
+        "input" => Box::new(InputScreen::at(var)),
+        "caution" => Box::new(InputScreen::at(var)),
+        "help" => Box::new(HelpScreen::new(var)),
+        "presets" => Box::new(PresetScreen::new()),
+        "flight" => {
+            let end = session.flight.as_ref().map_or(0.0, |f| f.summary.flight_time_s);
+            Box::new(FlightScreen::at(opts.time_s.unwrap_or(end).clamp(0.0, end)))
+        }
+        "result" => Box::new(ResultScreen::new()),
+        "optimise" => Box::new(OptimiserScreen::finished()),
+        "graph" => {
+            let key = opts.graph.as_deref().unwrap_or("forces");
+            Box::new(GraphScreen::by_key(key).ok_or_else(|| {
+                let names: Vec<&str> = crate::screens::GRAPHS.iter().map(|g| g.key).collect();
+                format!("unknown graph '{key}': expected one of {}, or any:COLUMN[:x]", names.join(", "))
+            })?)
+        }
+        "map" => Box::new(MapScreen::with_view(MapView::Contour)),
+        "isometric" => Box::new(MapScreen::with_view(MapView::Isometric)),
+        "compare" => Box::new(CompareScreen::new()),
+        other => return Err(format!("unknown screen '{other}': expected one of {}", SHOT_SCREENS.join(", "))),
+    };
+    let mut app = App::with_screen(session, s);
+    if screen == "caution" {
+        // A value outside the usual range, typed and entered: the caution box.
+        let spec = var.spec();
+        let unusual = spec.usual[1] + (spec.limits[1] - spec.usual[1]) / 2.0;
+        for ch in format!("{unusual}").chars() {
+            app.event(crate::screens::Event::Char(ch));
+        }
+        app.event(crate::screens::Event::Key(Key::Enter));
+    }
+    // One update with no time passing, so that screens that compute (optimiser, maps) do so.
+    app.advance(0.0);
+    Ok(app)
+}

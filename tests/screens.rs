@@ -1,0 +1,177 @@
+//! Golden images of every screen, compared exactly (the framebuffer is deterministic), and a keystroke
+//! script that walks the whole program as a person would. `UPDATE_SNAPSHOTS=1 cargo test --test screens`
+//! regenerates the goldens; on a mismatch the test writes NAME.actual.png and NAME.diff.png beside them.
+use javelin::fb::{Frame, H, Ink, W};
+use javelin::flight::Release;
+use javelin::inputs::Var;
+use javelin::screens::{App, Session};
+use javelin::script::{self, ShotOptions};
+use std::path::{Path, PathBuf};
+
+fn golden_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("screenshots")
+}
+
+/// Compares a frame with `screenshots/NAME.png`, pixel for pixel.
+fn check_golden(name: &str, frame: &Frame, ink: Ink) {
+    let path = golden_dir().join(format!("{name}.png"));
+    let actual = frame.to_rgb(ink, 1);
+    if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
+        frame.save_png(&path, ink, 1).unwrap();
+        return;
+    }
+    let golden = image::open(&path).unwrap_or_else(|e| panic!("{}: {e} (UPDATE_SNAPSHOTS=1 makes it)", path.display()));
+    let golden = golden.to_rgb8();
+    assert_eq!((golden.width() as usize, golden.height() as usize), (W, H), "{name}");
+    let want = golden.as_raw();
+    let differ = actual.chunks(3).zip(want.chunks(3)).filter(|(a, b)| a != b).count();
+    if differ > 0 {
+        let actual_path = golden_dir().join(format!("{name}.actual.png"));
+        let diff_path = golden_dir().join(format!("{name}.diff.png"));
+        frame.save_png(&actual_path, ink, 1).unwrap();
+        let diff: Vec<u8> = actual
+            .chunks(3)
+            .zip(want.chunks(3))
+            .flat_map(|(a, b)| if a == b { [a[0] / 4, a[1] / 4, a[2] / 4] } else { [255, 0, 255] })
+            .collect();
+        image::RgbImage::from_raw(W as u32, H as u32, diff).unwrap().save(&diff_path).unwrap();
+        panic!("{name}: {differ} pixels differ from {}; see {} and {}", path.display(), actual_path.display(), diff_path.display());
+    }
+}
+
+fn shot(screen: &str, release: Release, opts: ShotOptions) -> App {
+    let mut s = Session::bundled();
+    s.release = release;
+    script::shot(s, screen, &opts).unwrap()
+}
+
+fn colour() -> Ink {
+    Ink::Colour { phase: 0 }
+}
+
+#[test]
+fn golden_every_screen() {
+    let r = Release::default();
+    let none = ShotOptions::default;
+    let cases: Vec<(&str, &str, ShotOptions, Ink)> = vec![
+        ("title", "title", none(), colour()),
+        ("input", "input", ShotOptions { var: Some(Var::Angle), ..none() }, colour()),
+        ("input-phase1", "input", ShotOptions { var: Some(Var::Angle), ..none() }, Ink::Colour { phase: 1 }),
+        ("input-pitch-rate", "input", ShotOptions { var: Some(Var::PitchRate), ..none() }, colour()),
+        ("caution", "caution", ShotOptions { var: Some(Var::Wind), ..none() }, colour()),
+        ("help", "help", ShotOptions { var: Some(Var::Attack), ..none() }, colour()),
+        ("presets", "presets", none(), colour()),
+        ("flight-mid", "flight", ShotOptions { time_s: Some(1.6), ..none() }, colour()),
+        ("flight-landed", "flight", none(), colour()),
+        ("result", "result", none(), colour()),
+        ("result-bw", "result", none(), Ink::BlackAndWhite),
+        ("optimise", "optimise", none(), colour()),
+        ("map", "map", none(), colour()),
+        ("isometric", "isometric", none(), colour()),
+        ("compare", "compare", none(), colour()),
+    ];
+    for (name, screen, opts, ink) in cases {
+        let app = shot(screen, r, opts);
+        assert_eq!(app.screen_name(), if screen == "caution" { "input" } else { screen });
+        check_golden(name, &app.render(), ink);
+    }
+    for g in javelin::screens::GRAPHS.iter().map(|g| g.key).chain(["any:alpha_K:x"]) {
+        let app = shot("graph", r, ShotOptions { graph: Some(g.into()), ..none() });
+        check_golden(&format!("graph-{}", g.replace(':', "-")), &app.render(), colour());
+    }
+}
+
+#[test]
+fn the_flashing_variable_differs_between_phases() {
+    let app = shot("input", Release::default(), ShotOptions { var: Some(Var::Height), ..ShotOptions::default() });
+    let f = app.render();
+    let (a, b) = (f.to_rgb(Ink::Colour { phase: 0 }, 1), f.to_rgb(Ink::Colour { phase: 1 }, 1));
+    let differ = a.chunks(3).zip(b.chunks(3)).filter(|(x, y)| x != y).count();
+    assert!(differ > 200, "only {differ} pixels flash");
+}
+
+fn step_file(text: &str) -> Vec<script::Step> {
+    script::parse(text).unwrap()
+}
+
+#[test]
+fn a_script_walks_the_whole_program_and_its_dumps_equal_the_goldens() {
+    let out = std::env::temp_dir().join(format!("javelin-walk-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let mut app = App::new(Session::bundled());
+    let run = |app: &mut App, text: &str| script::run(app, &step_file(text), &out).unwrap();
+    run(&mut app, "dump walk-title\nkey Enter");
+    assert_eq!(app.screen_name(), "input");
+    // Each value in turn; a non-number is refused and the variable stays.
+    run(&mut app, "type 29.5\nkey Enter\ntype 36\nkey Enter\ntype 4\nkey Enter");
+    let r = app.session.release;
+    assert_eq!((r.speed_mps, r.angle_deg, r.attack_deg), (29.5, 36.0, 4.0));
+    run(&mut app, "type fast\nkey Enter\ndump walk-refused");
+    assert_eq!(app.session.release.pitch_rate_dps, 0.0, "a non-number changes nothing");
+    run(&mut app, "type -10\nkey Enter\nkey Enter");
+    assert_eq!(app.session.release.pitch_rate_dps, -10.0);
+    assert_eq!(app.session.release.height_m, 1.8, "Enter alone keeps the value");
+    // An unusual wind: the caution, kept.
+    run(&mut app, "type 9\nkey Enter\ndump walk-caution\ntype K");
+    assert_eq!(app.session.release.wind_mps, 9.0);
+    run(&mut app, "dump walk-input-ready\nkey Enter\nwait 1.0\ndump walk-flight");
+    assert_eq!(app.screen_name(), "flight");
+    run(&mut app, "wait 5");
+    assert_eq!(app.screen_name(), "result", "the summary follows the landing");
+    run(&mut app, "dump walk-result\ntype 6\ndump walk-graph\nkey Right\nkey Right\nkey Right\nkey Right\ndump walk-graph-height\nkey Esc");
+    run(&mut app, "type 5\nwait 3\ndump walk-optimise\nkey Esc\ntype 7\nwait 0.1\ndump walk-map\ntype i\ndump walk-isometric\nkey Esc");
+    // The program's own dumps: option 1 and 2 on the summary, never overwriting.
+    run(&mut app, "type 1\ntype 2\ntype 1");
+    let mut dumps: Vec<String> = std::fs::read_dir(out.join("dumps")).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+    dumps.sort();
+    assert_eq!(dumps, ["javelin-0001-bw.png", "javelin-0001.png", "javelin-0002.png"]);
+    assert!(app.session.message.as_ref().unwrap().0.contains("javelin-0002.png"), "the screen says where it went");
+    // The optimum flies from the optimiser.
+    run(&mut app, "type 5\nwait 3\ntype F\nwait 0.5");
+    assert_eq!(app.screen_name(), "flight");
+    let o = app.session.optimum.clone().unwrap();
+    assert_eq!(app.session.release.angle_deg, o.optimum.angle_deg);
+    run(&mut app, "wait 6\ntype Q");
+    for name in [
+        "walk-title", "walk-refused", "walk-caution", "walk-input-ready", "walk-flight", "walk-result", "walk-graph",
+        "walk-graph-height", "walk-optimise", "walk-map", "walk-isometric",
+    ] {
+        let img = image::open(out.join(format!("{name}.png"))).unwrap().to_rgb8();
+        let frame = frame_from_rgb(img.as_raw());
+        check_golden(name, &frame, colour());
+    }
+    std::fs::remove_dir_all(&out).ok();
+}
+
+/// Back from RGB to logical colours (phase 0 colours are all distinct, so this is exact).
+fn frame_from_rgb(rgb: &[u8]) -> Frame {
+    let mut f = Frame::new();
+    for (i, p) in rgb.chunks(3).enumerate() {
+        let c = javelin::fb::PALETTE.iter().position(|pal| pal[0] == [p[0], p[1], p[2]]).unwrap_or(0);
+        f.plot((i % W) as i32, (i / W) as i32, c as u8);
+    }
+    f
+}
+
+#[test]
+fn scripts_with_mistakes_are_refused_with_the_line() {
+    for (text, says) in [
+        ("key Hyper", "line 1: unknown key"),
+        ("type 1\nwait soon", "line 2: wait needs seconds"),
+        ("dump ../etc", "letters, digits"),
+        ("jump", "unknown step 'jump'"),
+    ] {
+        let e = script::parse(text).unwrap_err();
+        assert!(e.contains(says), "{text:?}: {e}");
+    }
+}
+
+#[test]
+fn a_dump_to_an_unwritable_folder_is_a_message_not_a_crash() {
+    let mut app = App::new(Session::bundled());
+    app.event(javelin::screens::Event::Key(javelin::screens::Key::F(9)));
+    let quit = script::serve_requests(&mut app, Path::new("/proc/javelin-cannot-write-here"));
+    assert!(!quit);
+    let m = app.session.message.clone().unwrap().0;
+    assert!(m.contains("cannot create the dump folder") || m.contains("cannot write"), "{m}");
+}
