@@ -345,11 +345,18 @@ impl Frame {
                 let rgb = match ink {
                     Ink::Colour { phase } => PALETTE[c][phase & 1],
                     Ink::BlackAndWhite => {
-                        // Ink density from the colour's brightness; anything lit is at least a light grey,
-                        // so that thin blue lines still print.
+                        // Ink density is the colour's brightness: black screen is white paper, white is solid
+                        // ink; the square root darkens the middle so that grey and coloured text stays legible, and blue
+                        // (the bars behind text) stays a light tint.
                         let [r, g, b] = PALETTE[c][0];
                         let lum = (0.30 * r as f64 + 0.59 * g as f64 + 0.11 * b as f64) / 255.0;
-                        let density = if c == 0 { 0.0 } else { 0.35 + 0.65 * lum };
+                        let density = if c == 0 {
+                            0.0
+                        } else if lum < 0.15 {
+                            lum
+                        } else {
+                            lum.sqrt()
+                        };
                         let threshold = (BAYER4[y % 4][x % 4] as f64 + 0.5) / 16.0;
                         if density > threshold { BLACK } else { WHITE }
                     }

@@ -13,6 +13,7 @@ pub mod flight;
 pub mod inputs;
 pub mod optimise;
 pub mod plugin;
+pub mod prefs;
 pub mod screens;
 pub mod script;
 pub mod table;

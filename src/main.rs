@@ -2,6 +2,8 @@
 use clap::Parser;
 
 mod cli;
+#[cfg(feature = "gui")]
+mod window;
 
 fn main() -> std::process::ExitCode {
     let args = cli::Cli::parse();
@@ -24,6 +26,10 @@ fn open_window(_args: &cli::Cli) -> Result<(), String> {
 }
 
 #[cfg(feature = "gui")]
-fn open_window(_args: &cli::Cli) -> Result<(), String> {
-    Err("the window is not built yet; see `javelin --help` for the commands".into())
+fn open_window(args: &cli::Cli) -> Result<(), String> {
+    window::run(window::Options {
+        frame_log: args.frame_log.clone(),
+        replay: args.replay.clone(),
+        replay_out: args.replay_out.clone(),
+    })
 }

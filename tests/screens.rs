@@ -35,7 +35,12 @@ fn check_golden(name: &str, frame: &Frame, ink: Ink) {
             .flat_map(|(a, b)| if a == b { [a[0] / 4, a[1] / 4, a[2] / 4] } else { [255, 0, 255] })
             .collect();
         image::RgbImage::from_raw(W as u32, H as u32, diff).unwrap().save(&diff_path).unwrap();
-        panic!("{name}: {differ} pixels differ from {}; see {} and {}", path.display(), actual_path.display(), diff_path.display());
+        panic!(
+            "{name}: {differ} pixels differ from {}; see {} and {}",
+            path.display(),
+            actual_path.display(),
+            diff_path.display()
+        );
     }
 }
 
@@ -118,11 +123,18 @@ fn a_script_walks_the_whole_program_and_its_dumps_equal_the_goldens() {
     assert_eq!(app.screen_name(), "flight");
     run(&mut app, "wait 5");
     assert_eq!(app.screen_name(), "result", "the summary follows the landing");
-    run(&mut app, "dump walk-result\ntype 6\ndump walk-graph\nkey Right\nkey Right\nkey Right\nkey Right\ndump walk-graph-height\nkey Esc");
-    run(&mut app, "type 5\nwait 3\ndump walk-optimise\nkey Esc\ntype 7\nwait 0.1\ndump walk-map\ntype i\ndump walk-isometric\nkey Esc");
+    run(
+        &mut app,
+        "dump walk-result\ntype 6\ndump walk-graph\nkey Right\nkey Right\nkey Right\nkey Right\ndump walk-graph-height\nkey Esc",
+    );
+    run(
+        &mut app,
+        "type 5\nwait 3\ndump walk-optimise\nkey Esc\ntype 7\nwait 0.1\ndump walk-map\ntype i\ndump walk-isometric\nkey Esc",
+    );
     // The program's own dumps: option 1 and 2 on the summary, never overwriting.
     run(&mut app, "type 1\ntype 2\ntype 1");
-    let mut dumps: Vec<String> = std::fs::read_dir(out.join("dumps")).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+    let mut dumps: Vec<String> =
+        std::fs::read_dir(out.join("dumps")).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
     dumps.sort();
     assert_eq!(dumps, ["javelin-0001-bw.png", "javelin-0001.png", "javelin-0002.png"]);
     assert!(app.session.message.as_ref().unwrap().0.contains("javelin-0002.png"), "the screen says where it went");
@@ -133,8 +145,17 @@ fn a_script_walks_the_whole_program_and_its_dumps_equal_the_goldens() {
     assert_eq!(app.session.release.angle_deg, o.optimum.angle_deg);
     run(&mut app, "wait 6\ntype Q");
     for name in [
-        "walk-title", "walk-refused", "walk-caution", "walk-input-ready", "walk-flight", "walk-result", "walk-graph",
-        "walk-graph-height", "walk-optimise", "walk-map", "walk-isometric",
+        "walk-title",
+        "walk-refused",
+        "walk-caution",
+        "walk-input-ready",
+        "walk-flight",
+        "walk-result",
+        "walk-graph",
+        "walk-graph-height",
+        "walk-optimise",
+        "walk-map",
+        "walk-isometric",
     ] {
         let img = image::open(out.join(format!("{name}.png"))).unwrap().to_rgb8();
         let frame = frame_from_rgb(img.as_raw());

@@ -113,17 +113,18 @@ impl Screen for PresetScreen {
         f.text(12, 28, "name                    VN    psi(0) alpha_K(0) q(0)   z(0)  Vw", c::YELLOW, 1);
         f.text(12, 38, "                        m/s   deg    deg        deg/s  m     m/s", c::GREY, 1);
         for (i, p) in inputs::presets().iter().enumerate() {
-            let y = 58 + 40 * i as i32;
+            let y = 58 + 46 * i as i32;
             let sel = i == self.index;
             if sel {
-                f.fill_rect(6, y - 4, W as i32 - 6, y + 28, c::BLUE);
+                f.fill_rect(6, y - 4, W as i32 - 6, y + 34, c::BLUE);
             }
             let row = format!(
                 "{:<22} {:>5.1} {:>6.1} {:>7.1} {:>9.1} {:>6.2} {:>5.1}",
                 p.name, p.speed_mps, p.angle_deg, p.attack_deg, p.pitch_rate_dps, p.height_m, p.wind_mps
             );
             f.text(12, y, &row, if sel { c::YELLOW } else { c::WHITE }, 1);
-            f.text(20, y + 12, &format!("{}  ({})", p.note, p.model), c::GREY, 1);
+            f.text(20, y + 11, &p.note, c::GREY, 1);
+            f.text(20, y + 22, &format!("javelin: {}", p.model), c::GREY, 1);
         }
         footer(f, "Up/Down choose   Enter use this set   Esc back");
     }

@@ -237,6 +237,6 @@ impl Screen for InputScreen {
         } else if let Some((m, col)) = &self.note {
             super::draw::paragraph(f, 12, 416, 76, m, *col);
         }
-        footer(f, "Up/Down choose  Enter accept  F1/? help  F2 input sets  F3 javelin  F5 fly  Esc");
+        footer(f, "Up/Down choose  Enter accept  F1 help  F2 sets  F3 javelin  F5 fly  Esc title");
     }
 }

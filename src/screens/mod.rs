@@ -389,6 +389,11 @@ impl App {
         }
     }
 
+    /// Flies the session's release on the retro screen, as the input screen's F key does (for the panel).
+    pub fn fly(&mut self) {
+        self.apply(Command::Fly);
+    }
+
     /// Takes the requests made since the last call.
     pub fn take_requests(&mut self) -> Vec<Request> {
         std::mem::take(&mut self.requests)

@@ -1,0 +1,33 @@
+//! Rendering each screen headless into the framebuffer (SPEC.md section 8: at most 5 ms), with the flight,
+//! optimisation and map computed beforehand. Run with `cargo bench --no-default-features --bench render`.
+use criterion::{Criterion, criterion_group, criterion_main};
+use javelin::fb::{Frame, Ink};
+use javelin::screens::Session;
+use javelin::script::{self, ShotOptions};
+use std::hint::black_box;
+
+fn screens(c: &mut Criterion) {
+    let mut g = c.benchmark_group("render");
+    for screen in script::SHOT_SCREENS {
+        let app = script::shot(Session::bundled(), screen, &ShotOptions::default()).expect("screen");
+        let mut frame = Frame::new();
+        g.bench_function(screen, |b| {
+            b.iter(|| {
+                app.draw(black_box(&mut frame));
+                frame.get(0, 0)
+            })
+        });
+    }
+    let app = script::shot(Session::bundled(), "graph", &ShotOptions::default()).expect("graph");
+    g.bench_function("graph + PNG encode", |b| {
+        b.iter(|| app.render().png(Ink::Colour { phase: 0 }, 1).expect("png").len())
+    });
+    g.bench_function("frame to RGBA (window texture)", |b| {
+        let f = app.render();
+        b.iter(|| f.to_rgba(0).len())
+    });
+    g.finish();
+}
+
+criterion_group!(benches, screens);
+criterion_main!(benches);

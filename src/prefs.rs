@@ -1,0 +1,80 @@
+//! Settings that last between sessions of the window: the last javelin, the release values and the window
+//! size, as a small TOML text. Parsing is pure; the window reads and writes the file in the user's config
+//! directory, and a corrupt file is reported and replaced, never fatal.
+
+use crate::flight::Release;
+use serde::{Deserialize, Serialize};
+
+/// The saved settings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Prefs {
+    /// The settings format.
+    pub format: i64,
+    /// The javelin: a bundled short name or a path.
+    pub model: String,
+    /// The release values.
+    pub release: Release,
+    /// Window width in pixels.
+    pub window_width: u32,
+    /// Window height in pixels.
+    pub window_height: u32,
+    /// Where screen dumps go.
+    pub dump_dir: String,
+}
+
+impl Default for Prefs {
+    fn default() -> Self {
+        Prefs {
+            format: 1,
+            model: crate::catalog::DEFAULT_MODEL.into(),
+            release: Release::default(),
+            window_width: 1280,
+            window_height: 1024,
+            dump_dir: "dumps".into(),
+        }
+    }
+}
+
+impl Prefs {
+    /// Parses saved settings; the message says what is wrong.
+    pub fn from_toml(text: &str) -> Result<Prefs, String> {
+        let p: Prefs = toml::from_str(text).map_err(|e| e.message().trim().to_string())?;
+        if p.format != 1 {
+            return Err(format!("settings format {} is not 1", p.format));
+        }
+        if !(320..=16384).contains(&p.window_width) || !(256..=16384).contains(&p.window_height) {
+            return Err(format!("window size {}x{} is not usable", p.window_width, p.window_height));
+        }
+        Ok(p)
+    }
+
+    /// The text to save.
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).unwrap_or_default()
+    }
+
+    /// The short name or path of a model's origin, as `Session::select_model` takes it.
+    pub fn model_key(origin: &str) -> String {
+        origin.strip_prefix("bundled:").unwrap_or(origin).to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn settings_round_trip_and_corrupt_files_are_errors() {
+        let p = Prefs { model: "aerodyne-ladies-600".into(), window_width: 900, ..Prefs::default() };
+        assert_eq!(Prefs::from_toml(&p.to_toml()), Ok(p));
+        for bad in ["", "format = 1", "not toml at all [", "format = 2\nmodel = 'x'"] {
+            assert!(Prefs::from_toml(bad).is_err(), "{bad:?}");
+        }
+        let mut p = Prefs::default();
+        p.window_width = 10;
+        assert!(Prefs::from_toml(&p.to_toml()).unwrap_err().contains("window size"));
+        assert_eq!(Prefs::model_key("bundled:apollo-men-800"), "apollo-men-800");
+        assert_eq!(Prefs::model_key("/x/libp.so"), "/x/libp.so");
+    }
+}
