@@ -25,6 +25,10 @@ pub struct Cli {
     /// Window only: where `dump NAME` of a replayed script writes the window's read-back PNGs.
     #[arg(long, hide = true)]
     pub replay_out: Option<PathBuf>,
+    /// Window only: run the optimiser and maps of a replay on worker threads, as interactive use does
+    /// (for frame-time logs; the screens then depend on thread timing).
+    #[arg(long, hide = true)]
+    pub replay_threads: bool,
 }
 
 /// The subcommands.

@@ -31,5 +31,6 @@ fn open_window(args: &cli::Cli) -> Result<(), String> {
         frame_log: args.frame_log.clone(),
         replay: args.replay.clone(),
         replay_out: args.replay_out.clone(),
+        replay_threads: args.replay_threads,
     })
 }

@@ -29,6 +29,8 @@ pub struct Options {
     pub replay: Option<PathBuf>,
     /// Where the replay's `dump NAME` writes the window's read-back.
     pub replay_out: Option<PathBuf>,
+    /// Long jobs of a replay on worker threads, as in interactive use.
+    pub replay_threads: bool,
 }
 
 fn prefs_path() -> Option<PathBuf> {
@@ -127,7 +129,7 @@ struct Replay {
 async fn main_loop(opts: Options, replay: Option<Vec<Step>>, prefs: Prefs, note: Option<String>) -> Result<(), String> {
     prevent_quit();
     let mut session = if replay.is_some() { Session::bundled() } else { Session::with_user_models() };
-    session.background = replay.is_none();
+    session.background = replay.is_none() || opts.replay_threads;
     if replay.is_none() {
         if session.select_model(&prefs.model).is_err() {
             session.say(format!("The last javelin '{}' is not to be found; using the first", prefs.model));
