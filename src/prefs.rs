@@ -71,8 +71,7 @@ mod tests {
         for bad in ["", "format = 1", "not toml at all [", "format = 2\nmodel = 'x'"] {
             assert!(Prefs::from_toml(bad).is_err(), "{bad:?}");
         }
-        let mut p = Prefs::default();
-        p.window_width = 10;
+        let p = Prefs { window_width: 10, ..Prefs::default() };
         assert!(Prefs::from_toml(&p.to_toml()).unwrap_err().contains("window size"));
         assert_eq!(Prefs::model_key("bundled:apollo-men-800"), "apollo-men-800");
         assert_eq!(Prefs::model_key("/x/libp.so"), "/x/libp.so");

@@ -398,7 +398,8 @@ fn coefficient_plot(ui: &mut egui::Ui, model: &dyn AeroModel) {
     let (rect, _) = ui.allocate_exact_size(egui::vec2(PANEL_W - 24.0, 150.0), egui::Sense::hover());
     let painter = ui.painter_at(rect);
     painter.rect_stroke(rect, 0.0, egui::Stroke::new(1.0, egui::Color32::GRAY), egui::StrokeKind::Inside);
-    let curves: [(fn(&javelin::aero::Coefficients) -> f64, egui::Color32); 3] = [
+    type Pick = fn(&javelin::aero::Coefficients) -> f64;
+    let curves: [(Pick, egui::Color32); 3] = [
         (|c| c.cl, egui::Color32::RED),
         (|c| c.cd, egui::Color32::GREEN),
         (|c| 10.0 * c.cm, egui::Color32::LIGHT_BLUE),

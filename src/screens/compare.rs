@@ -8,18 +8,13 @@ use crate::flight::{Flight, Settings, simulate};
 const COLOURS: [u8; 5] = [c::YELLOW, c::CYAN, c::MAGENTA, c::GREEN, c::RED];
 
 /// The compare screen: every javelin of the session (up to five) with the session's release.
+#[derive(Default)]
 pub struct CompareScreen;
 
 impl CompareScreen {
     /// A new comparison.
     pub fn new() -> CompareScreen {
         CompareScreen
-    }
-}
-
-impl Default for CompareScreen {
-    fn default() -> Self {
-        CompareScreen::new()
     }
 }
 

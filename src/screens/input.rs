@@ -144,9 +144,9 @@ impl Screen for InputScreen {
             // While a value is being typed every printable character is part of it (so that a message can
             // say what was typed); the commands are on function keys and '?', and on letters once all is in.
             Event::Char(ch) if self.var().is_some() && ch != '?' && ch.is_ascii_graphic() => {
-                if self.typed.len() < 12 {
-                    self.typed.push(ch);
-                }
+                // At most 12 characters (ASCII, so the byte length is the character count).
+                self.typed.push(ch);
+                self.typed.truncate(12);
             }
             Event::Key(Key::F(1)) | Event::Char('?' | 'h' | 'H') => {
                 return Command::Push(Box::new(HelpScreen::new(self.var().unwrap_or(Var::Speed))));

@@ -53,14 +53,7 @@ impl Screen for OptimiserScreen {
     }
 
     fn event(&mut self, s: &mut Session, ev: Event) -> Command {
-        let toggle = |opts: &mut OptimiseOptions, v: Var| {
-            if let Some(i) = opts.hold.iter().position(|h| *h == v) {
-                opts.hold.remove(i);
-            } else {
-                opts.hold.push(v);
-            }
-        };
-        match ev {
+        let held = match ev {
             Event::Char('f' | 'F') | Event::Key(Key::Enter) => {
                 if let Some(Ok(o)) = self.result() {
                     s.release.angle_deg = o.optimum.angle_deg;
@@ -68,30 +61,27 @@ impl Screen for OptimiserScreen {
                     s.release.pitch_rate_dps = o.optimum.pitch_rate_dps;
                     return Command::Fly;
                 }
-            }
-            Event::Char('v' | 'V') => {
-                self.opts.valid_only = !self.opts.valid_only;
-                self.job = None;
-                self.shown_s = 0.0;
-            }
-            Event::Char('a' | 'A') => {
-                toggle(&mut self.opts, Var::Angle);
-                self.job = None;
-                self.shown_s = 0.0;
-            }
-            Event::Char('k' | 'K') => {
-                toggle(&mut self.opts, Var::Attack);
-                self.job = None;
-                self.shown_s = 0.0;
-            }
-            Event::Char('q' | 'Q') => {
-                toggle(&mut self.opts, Var::PitchRate);
-                self.job = None;
-                self.shown_s = 0.0;
+                return Command::None;
             }
             Event::Key(Key::Escape) => return Command::Pop,
-            _ => {}
+            Event::Char('v' | 'V') => None,
+            Event::Char('a' | 'A') => Some(Var::Angle),
+            Event::Char('k' | 'K') => Some(Var::Attack),
+            Event::Char('q' | 'Q') => Some(Var::PitchRate),
+            _ => return Command::None,
+        };
+        // A changed option: toggle it and search again from the start.
+        match held {
+            None => self.opts.valid_only = !self.opts.valid_only,
+            Some(v) => match self.opts.hold.iter().position(|h| *h == v) {
+                Some(i) => {
+                    self.opts.hold.remove(i);
+                }
+                None => self.opts.hold.push(v),
+            },
         }
+        self.job = None;
+        self.shown_s = 0.0;
         Command::None
     }
 

@@ -9,18 +9,13 @@ use crate::fb::{Frame, W, colour as c};
 use crate::flight::End;
 
 /// The summary of the last flight.
+#[derive(Default)]
 pub struct ResultScreen;
 
 impl ResultScreen {
     /// A new summary.
     pub fn new() -> ResultScreen {
         ResultScreen
-    }
-}
-
-impl Default for ResultScreen {
-    fn default() -> Self {
-        ResultScreen::new()
     }
 }
 

@@ -5,18 +5,13 @@ use super::{Command, Event, InputScreen, Key, Screen, Session};
 use crate::fb::{Frame, W, colour as c};
 
 /// Title screen: pick a javelin, then on to the release data.
+#[derive(Default)]
 pub struct TitleScreen;
 
 impl TitleScreen {
     /// A new title screen.
     pub fn new() -> TitleScreen {
         TitleScreen
-    }
-}
-
-impl Default for TitleScreen {
-    fn default() -> Self {
-        TitleScreen::new()
     }
 }
 
