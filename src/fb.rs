@@ -403,7 +403,7 @@ mod tests {
     #[test]
     fn primitives_are_clipped_and_exact() {
         let mut f = Frame::new();
-        f.line(-10, -10, 700, 600, colour::WHITE);
+        f.line(-10, -10, 600, 600, colour::WHITE);
         assert_eq!(f.get(0, 0), colour::WHITE);
         assert_eq!(f.get(100, 100), colour::WHITE);
         f.fill_rect(10, 10, 12, 11, colour::RED);

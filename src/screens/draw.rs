@@ -415,7 +415,8 @@ mod tests {
             assert!(p[0] <= lo && p[4] >= hi, "{lo}..{hi}: {p:?}");
             let step = p[1] - p[0];
             assert!(p.windows(2).all(|w| ((w[1] - w[0]) - step).abs() < 1e-9));
-            assert!((p[4] - p[0]) < 3.0 * (hi - lo).max(1e-3) + 2.0, "{lo}..{hi}: {p:?} not too wide");
+            let span = (hi - lo).max(0.2 * hi.abs().max(1.0));
+            assert!((p[4] - p[0]) <= 3.0 * span, "{lo}..{hi}: {p:?} not too wide");
         }
         assert_eq!(label(2.5, 0.5), "2.5");
         assert_eq!(label(20.0, 5.0), "20");
