@@ -286,7 +286,8 @@ impl Frame {
             xs.sort_by(f64::total_cmp);
             for pair in xs.chunks(2) {
                 if let [x0, x1] = pair {
-                    let (a, b) = ((x0 + 0.5).floor() as i32, (x1 - 0.5).ceil() as i32);
+                    // Pixels whose centres lie in [x0, x1).
+                    let (a, b) = ((x0 - 0.5).ceil() as i32, (x1 - 0.5).ceil() as i32 - 1);
                     if a <= b {
                         self.hline(a, b, y, c);
                     }
