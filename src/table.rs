@@ -169,13 +169,22 @@ fn line_of(text: &str, offset: usize) -> usize {
     text.as_bytes()[..offset.min(text.len())].iter().filter(|&&b| b == b'\n').count() + 1
 }
 
-/// The key on a line of TOML text, for messages from the TOML parser that have a place but no field name.
+/// The field a line of TOML text belongs to, for messages from the TOML parser that have a place but no field
+/// name: the key on that line, else the nearest key or table header above it (inside a multi-line array).
 fn key_on_line(text: &str, line: usize) -> String {
-    let l = text.lines().nth(line.saturating_sub(1)).unwrap_or("").trim();
-    match l.split_once('=') {
-        Some((k, _)) => k.trim().to_string(),
-        None => l.to_string(),
+    let lines: Vec<&str> = text.lines().take(line.max(1)).collect();
+    for (i, l) in lines.iter().enumerate().rev() {
+        let l = l.trim();
+        let key = match l.split_once('=') {
+            Some((k, _)) => k.trim(),
+            None if l.starts_with('[') => l,
+            None => "",
+        };
+        if !key.is_empty() && !key.starts_with('#') {
+            return if i + 1 == lines.len() { key.to_string() } else { format!("{key} (near)") };
+        }
     }
+    "(file)".to_string()
 }
 
 struct Checker<'a> {

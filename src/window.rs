@@ -84,11 +84,25 @@ pub fn run(opts: Options) -> Result<(), String> {
         window_resizable: replay.is_none(),
         ..Default::default()
     };
+    #[cfg(all(unix, not(target_os = "macos")))]
+    if std::env::var_os("DISPLAY").is_none() && std::env::var_os("WAYLAND_DISPLAY").is_none() {
+        return Err("no display to open the window on (DISPLAY is not set): run it on a desktop, or under \
+                    `xvfb-run -a -s \"-screen 0 1280x1024x24\" javelin`; the subcommands need no display"
+            .into());
+    }
     let result = std::rc::Rc::new(std::cell::RefCell::new(Ok(())));
     let out = result.clone();
-    macroquad::Window::from_config(conf, async move {
-        *out.borrow_mut() = main_loop(opts, replay, prefs, note).await;
-    });
+    // miniquad panics when it cannot open the display or load libGL; say what is missing instead.
+    let started = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        macroquad::Window::from_config(conf, async move {
+            *out.borrow_mut() = main_loop(opts, replay, prefs, note).await;
+        });
+    }));
+    if started.is_err() {
+        return Err("the window could not start: it needs OpenGL and X11 at run time \
+                    (Debian/Ubuntu: apt-get install libgl1 libgl1-mesa-dri libx11-6 libxi6 libxcursor1)"
+            .into());
+    }
     result.replace(Ok(()))
 }
 

@@ -133,3 +133,9 @@ fn unknown_models_and_unreadable_files_are_clear_errors() {
     let e = catalog::load_path(std::path::Path::new("/nonexistent/x.toml")).err().unwrap().to_string();
     assert!(e.contains("/nonexistent/x.toml") && e.contains("cannot read"), "{e}");
 }
+
+#[test]
+fn regression_a_syntax_error_inside_an_array_names_the_array() {
+    // Found by tests/robustness.rs: a line of "= 3" inside `points` gave an empty field name.
+    check("[10.0, 0.03, 0.025, -0.002],", "= 3,", 21, "points (near)", "in array");
+}
