@@ -177,7 +177,13 @@ fn key_on_line(text: &str, line: usize) -> String {
         let l = l.trim();
         let key = match l.split_once('=') {
             Some((k, _)) => k.trim(),
-            None if l.starts_with('[') => l,
+            // A table header ([aero], [[aero.table]]), not a row of numbers.
+            None if l.starts_with('[')
+                && l.ends_with(']')
+                && l[1..].starts_with(|c: char| c == '[' || c.is_ascii_alphabetic()) =>
+            {
+                l
+            }
             None => "",
         };
         if !key.is_empty() && !key.starts_with('#') {
