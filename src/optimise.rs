@@ -87,14 +87,9 @@ impl std::fmt::Display for OptimiseError {
 
 impl std::error::Error for OptimiseError {}
 
-/// The unit of a release variable.
+/// The unit of a release variable (from `help/inputs.toml`).
 pub fn unit_of(v: Var) -> &'static str {
-    match v {
-        Var::Speed | Var::Wind => "m/s",
-        Var::Angle | Var::Attack => "deg",
-        Var::PitchRate => "deg/s",
-        Var::Height => "m",
-    }
+    v.spec().unit.as_str()
 }
 
 /// The scale of each free variable: one unit of the search's coordinates.
@@ -150,8 +145,9 @@ fn point(model: &dyn AeroModel, r: &Release, env: &Environment, range: (f64, End
     }
 }
 
-/// The DSC search on the free variables of `release`; returns the best release, its range, flights used and
-/// the path. Used by [`optimise`] and by maps that optimise q(0) at every point.
+/// The DSC search on the free variables of `release`; returns the best release, the flights used and the
+/// path (the best angle, attack, pitch rate and range after each stage). Used by [`optimise`] and by maps
+/// that optimise q(0) at every point.
 pub fn search(
     model: &dyn AeroModel,
     release: &Release,
@@ -159,7 +155,7 @@ pub fn search(
     free: &[Var],
     valid_only: bool,
     max_flights: usize,
-) -> (Release, usize, Vec<(Vec<f64>, f64)>) {
+) -> (Release, usize, Vec<[f64; 4]>) {
     let to_release = |y: &[f64]| {
         let mut r = *release;
         for (v, yi) in free.iter().zip(y) {
@@ -174,7 +170,15 @@ pub fn search(
     let y0: Vec<f64> = free.iter().map(|v| v.get(release) / scale_of(*v)).collect();
     let opts = DscOptions { initial_step: 1.0, step_tolerance: 0.02, max_evaluations: max_flights, shrink: 0.1 };
     let res = dsc::minimise(objective, &y0, &opts);
-    (to_release(&res.x), res.evaluations, res.path)
+    let path = res
+        .path
+        .iter()
+        .map(|(y, f)| {
+            let r = to_release(y);
+            [r.angle_deg, r.attack_deg, r.pitch_rate_dps, -f]
+        })
+        .collect();
+    (to_release(&res.x), res.evaluations, path)
 }
 
 /// Finds the release that throws furthest for this thrower, starting from `release`.
@@ -200,16 +204,6 @@ pub fn optimise(
         search(model, release, env, &free, opts.valid_only, opts.max_flights)
     };
     let best_range = range_of(model, &best, env).unwrap_or(input_range);
-    let path = path
-        .iter()
-        .map(|(y, f)| {
-            let mut r = *release;
-            for (v, yi) in free.iter().zip(y) {
-                v.set(&mut r, yi * scale_of(*v));
-            }
-            [r.angle_deg, r.attack_deg, r.pitch_rate_dps, -f]
-        })
-        .collect();
     Ok(Optimum {
         input: point(model, release, env, input_range),
         optimum: point(model, &best, env, best_range),
