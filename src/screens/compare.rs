@@ -3,18 +3,24 @@
 use super::draw::{Field, footer, header};
 use super::{Command, Event, Key, Screen, Session};
 use crate::fb::{Frame, colour as c};
-use crate::flight::{Flight, Settings, simulate};
+use crate::flight::{Flight, Release, Settings, simulate};
 
 const COLOURS: [u8; 5] = [c::YELLOW, c::CYAN, c::MAGENTA, c::GREEN, c::RED];
 
+/// One javelin's name and its flight (or why it could not fly).
+type Entry = (String, Result<Flight, String>);
+
 /// The compare screen: every javelin of the session (up to five) with the session's release.
 #[derive(Default)]
-pub struct CompareScreen;
+pub struct CompareScreen {
+    /// The flights, and the release and number of javelins they were flown for.
+    flights: Option<((Release, usize), Vec<Entry>)>,
+}
 
 impl CompareScreen {
     /// A new comparison.
     pub fn new() -> CompareScreen {
-        CompareScreen
+        CompareScreen::default()
     }
 }
 
@@ -30,17 +36,27 @@ impl Screen for CompareScreen {
         }
     }
 
+    fn update(&mut self, s: &mut Session, _dt_s: f64) -> Command {
+        // Flown once for the release shown, not on every frame.
+        let key = (s.release, s.models.len());
+        if self.flights.as_ref().is_none_or(|(k, _)| *k != key) {
+            let flights = s
+                .models
+                .iter()
+                .take(5)
+                .map(|m| {
+                    let r = simulate(&**m, &s.release, &s.env, &Settings::default()).map_err(|e| e.to_string());
+                    (m.javelin().name.clone(), r)
+                })
+                .collect();
+            self.flights = Some((key, flights));
+        }
+        Command::None
+    }
+
     fn draw(&self, s: &Session, f: &mut Frame) {
         header(f, "COMPARE JAVELINS", "the same release for each");
-        let flights: Vec<(String, Result<Flight, String>)> = s
-            .models
-            .iter()
-            .take(5)
-            .map(|m| {
-                let r = simulate(&**m, &s.release, &s.env, &Settings::default()).map_err(|e| e.to_string());
-                (m.javelin().name.clone(), r)
-            })
-            .collect();
+        let Some((_, flights)) = &self.flights else { return };
         let ok = flights.iter().filter_map(|(_, r)| r.as_ref().ok());
         let x_max = ok.clone().map(|f| f.summary.range_m).fold(20.0, f64::max);
         let z_max = ok.map(|f| f.summary.apex_m).fold(5.0, f64::max);
