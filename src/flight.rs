@@ -325,9 +325,19 @@ struct Aux {
 }
 
 /// Wraps an angle to (-pi, pi].
+#[inline]
 pub fn wrap_angle(a: f64) -> f64 {
-    let r = a.rem_euclid(2.0 * PI);
-    if r > PI { r - 2.0 * PI } else { r }
+    // theta - psi_a is within a turn of the range almost always: one add instead of a remainder.
+    if a > -PI && a <= PI {
+        a
+    } else if a > PI && a <= 3.0 * PI {
+        a - 2.0 * PI
+    } else if a <= -PI && a > -3.0 * PI {
+        a + 2.0 * PI
+    } else {
+        let r = a.rem_euclid(2.0 * PI);
+        if r > PI { r - 2.0 * PI } else { r }
+    }
 }
 
 /// The right-hand side xi' = f(xi) for one model, release wind and environment.
@@ -380,14 +390,14 @@ impl<'a> Dynamics<'a> {
         let (mut du, mut dw, mut dq) = (0.0, -self.g, 0.0);
         let mut aux = Aux { v, ua, ..Aux::default() };
         if v > 1e-9 {
-            // Directions as cosines and sines: psi_a from the air-relative velocity, alpha = theta - psi_a by
-            // the difference formulas, so one atan2 gives alpha already wrapped to (-pi, pi].
+            // The critical path is atan2 -> table -> forces: alpha comes from psi_a directly, and the sines
+            // and cosines (of psi_a from the velocity, of alpha beside the table lookup) stay off it.
+            let psi_a = w.atan2(ua);
+            let alpha = wrap_angle(theta - psi_a);
+            let look = self.model.coefficients(alpha, v)?;
+            let (sa, ca) = alpha.sin_cos();
             let inv_v = 1.0 / v;
             let (cp, sp) = (ua * inv_v, w * inv_v);
-            let (st, ct) = theta.sin_cos();
-            let (ca, sa) = (ct * cp + st * sp, st * cp - ct * sp);
-            let alpha = sa.atan2(ca);
-            let look = self.model.coefficients(alpha, v)?;
             let c = look.coefficients;
             let qs = 0.5 * self.rho * v2 * self.area;
             let lift = qs * c.cl;

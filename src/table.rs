@@ -107,7 +107,7 @@ pub struct SpeedTable {
     pub alpha_rad: Vec<f64>,
     /// Coefficients at each alpha.
     pub coefficients: Vec<Coefficients>,
-    /// 1 / the spacing of alpha when it is uniform (to 1e-9 relative): a direct index instead of a search.
+    /// 1 / the spacing of alpha when it is uniform (to 1e-12 relative): a direct index instead of a search.
     pub inv_uniform_step: Option<f64>,
 }
 
@@ -116,12 +116,13 @@ impl SpeedTable {
     pub fn new(airspeed_mps: f64, alpha_rad: Vec<f64>, coefficients: Vec<Coefficients>) -> SpeedTable {
         let n = alpha_rad.len();
         let step = if n >= 2 { (alpha_rad[n - 1] - alpha_rad[0]) / (n - 1) as f64 } else { 0.0 };
-        let uniform = n >= 2 && alpha_rad.windows(2).all(|w| ((w[1] - w[0]) - step).abs() <= 1e-9 * step.abs());
+        let uniform = n >= 2 && alpha_rad.windows(2).all(|w| ((w[1] - w[0]) - step).abs() <= 1e-12 * step.abs());
         SpeedTable { airspeed_mps, alpha_rad, coefficients, inv_uniform_step: uniform.then_some(1.0 / step) }
     }
 }
 
 impl SpeedTable {
+    #[inline]
     fn at(&self, alpha_rad: f64) -> (Coefficients, bool) {
         let a = &self.alpha_rad;
         let c = &self.coefficients;
@@ -132,13 +133,20 @@ impl SpeedTable {
         if alpha_rad >= a[last] {
             return (c[last], alpha_rad > a[last]);
         }
-        // a[0] < alpha < a[last], so 1 <= i <= last.
-        let i = match self.inv_uniform_step {
-            Some(inv_step) => (((alpha_rad - a[0]) * inv_step) as usize + 1).clamp(1, last),
-            None => a.partition_point(|&x| x <= alpha_rad),
+        // a[0] < alpha < a[last]: the segment k from a[k] to a[k + 1], and the fraction t along it. A uniform
+        // grid gives both from one multiplication (no search, no division).
+        let (k, t) = match self.inv_uniform_step {
+            Some(inv_step) => {
+                let pos = (alpha_rad - a[0]) * inv_step;
+                let k = (pos as usize).min(last - 1);
+                (k, pos - k as f64)
+            }
+            None => {
+                let k = a.partition_point(|&x| x <= alpha_rad) - 1;
+                (k, (alpha_rad - a[k]) / (a[k + 1] - a[k]))
+            }
         };
-        let t = (alpha_rad - a[i - 1]) / (a[i] - a[i - 1]);
-        let (lo, hi) = (c[i - 1], c[i]);
+        let (lo, hi) = (c[k], c[k + 1]);
         (
             Coefficients {
                 cl: lo.cl + t * (hi.cl - lo.cl),
