@@ -33,35 +33,18 @@ pub struct Options {
     pub replay_threads: bool,
 }
 
-fn prefs_path() -> Option<PathBuf> {
-    dirs::config_dir().map(|d| d.join("javelin").join("settings.toml"))
-}
-
-/// Loads the settings; a missing file gives the defaults, a corrupt one a message and the defaults.
+/// Loads the settings from the user's config directory (see `Prefs::load`).
 fn load_prefs() -> (Prefs, Option<String>) {
-    let Some(path) = prefs_path() else { return (Prefs::default(), None) };
-    match std::fs::read_to_string(&path) {
-        Err(_) => (Prefs::default(), None),
-        Ok(text) => match Prefs::from_toml(&text) {
-            Ok(p) => (p, None),
-            Err(e) => {
-                let _ = std::fs::write(&path, Prefs::default().to_toml());
-                (
-                    Prefs::default(),
-                    Some(format!("Settings {} were corrupt ({e}); replaced by the defaults", path.display())),
-                )
-            }
-        },
+    match Prefs::default_path() {
+        Some(path) => Prefs::load(&path),
+        None => (Prefs::default(), None),
     }
 }
 
 fn save_prefs(p: &Prefs) {
-    if let Some(path) = prefs_path() {
-        if let Some(dir) = path.parent() {
-            let _ = std::fs::create_dir_all(dir);
-        }
-        if let Err(e) = std::fs::write(&path, p.to_toml()) {
-            eprintln!("javelin: cannot save settings to {}: {e}", path.display());
+    if let Some(path) = Prefs::default_path() {
+        if let Err(e) = p.save(&path) {
+            eprintln!("javelin: {e}");
         }
     }
 }
