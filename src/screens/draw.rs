@@ -222,8 +222,8 @@ impl Field {
     pub fn heights(&self, f: &mut Frame, z_max_m: f64) {
         let mut z = 5.0;
         while z <= z_max_m {
+            // Labels only: a tick before the number would read as a minus sign.
             let (x, y) = self.at(0.0, z);
-            f.line(x as i32 - 6, y as i32, x as i32 - 2, y as i32, c::GREY);
             f.text(x as i32, y as i32 - 3, &format!("{z:.0} m"), c::DARK_GREY, 1);
             z += 5.0;
         }

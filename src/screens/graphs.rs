@@ -33,7 +33,7 @@ pub const GRAPHS: [GraphDef; 6] = [
     GraphDef { key: "speed", title: "AIR SPEED AND EARTH SPEED", y_label: "m/s", x: "t", ys: &["V", "VK"] },
     GraphDef {
         key: "angles",
-        title: "INCLINATION, PATH ANGLE, ANGLE OF ATTACK",
+        title: "ANGLES THETA, GAMMA, ALPHA",
         y_label: "deg",
         x: "t",
         ys: &["theta", "gamma", "alpha"],
