@@ -244,14 +244,6 @@ impl Frame {
         }
     }
 
-    /// A filled disc.
-    pub fn disc(&mut self, cx: i32, cy: i32, r: i32, c: u8) {
-        for dy in -r..=r {
-            let dx = (((r * r - dy * dy) as f64).sqrt()) as i32;
-            self.hline(cx - dx, cx + dx, cy + dy, c);
-        }
-    }
-
     /// An arc of radius `r` from angle `a0` to `a1` (radians, counter-clockwise on screen, 0 along +x).
     pub fn arc(&mut self, cx: i32, cy: i32, r: f64, a0: f64, a1: f64, c: u8) {
         let steps = ((a1 - a0).abs() * r).ceil().max(2.0) as usize;

@@ -27,11 +27,6 @@ impl FlightScreen {
     pub fn at(t_s: f64) -> FlightScreen {
         FlightScreen { t_s, paused: true, ..FlightScreen::new() }
     }
-
-    /// Flight time shown.
-    pub fn time_s(&self) -> f64 {
-        self.t_s
-    }
 }
 
 impl Default for FlightScreen {
