@@ -110,6 +110,9 @@ pub fn range_of(model: &dyn AeroModel, release: &Release, env: &Environment) -> 
 
 /// dR/dv for every input, by central differences (falls back to one side at a limit).
 pub fn sensitivities(model: &dyn AeroModel, release: &Release, env: &Environment) -> Vec<Sensitivity> {
+    // The release's own range is needed only for a one-sided difference, and then once for all variables.
+    let centre = std::cell::OnceCell::new();
+    let centre = || *centre.get_or_init(|| range_of(model, release, env).map(|x| x.0));
     Var::ALL
         .iter()
         .map(|&var| {
@@ -123,11 +126,11 @@ pub fn sensitivities(model: &dyn AeroModel, release: &Release, env: &Environment
                 var.set(&mut r, var.get(release) + dv);
                 range_of(model, &r, env).map(|x| x.0)
             };
-            let m_per_unit = match (at(h), at(-h), at(0.0)) {
-                (Some(p), Some(m), _) => (p - m) / (2.0 * h),
-                (Some(p), None, Some(c)) => (p - c) / h,
-                (None, Some(m), Some(c)) => (c - m) / h,
-                _ => f64::NAN,
+            let m_per_unit = match (at(h), at(-h)) {
+                (Some(p), Some(m)) => (p - m) / (2.0 * h),
+                (Some(p), None) => centre().map_or(f64::NAN, |c| (p - c) / h),
+                (None, Some(m)) => centre().map_or(f64::NAN, |c| (c - m) / h),
+                (None, None) => f64::NAN,
             };
             Sensitivity { var, m_per_unit, unit: unit_of(var) }
         })
