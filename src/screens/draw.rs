@@ -134,8 +134,8 @@ pub fn release_diagram(f: &mut Frame, r: &Release, to_tip_m: f64, to_tail_m: f64
     arrow(f, cx, cy, vx, vy, vcol);
     let vn = format!("VN {:.1} m/s", r.speed_mps);
     let lx = (vx as i32 + 8).min(x1 - 4 - 8 * vn.len() as i32);
-    f.text(lx, vy as i32 + 6, "VK(0)", vcol, 1);
-    f.text(lx, vy as i32 + 16, &vn, vcol, 1);
+    f.text(lx, vy as i32 + 10, "VK(0)", vcol, 1);
+    f.text(lx, vy as i32 + 20, &vn, vcol, 1);
     // psi(0): arc from the horizontal to the velocity.
     let pc = el(Var::Angle, current, c::CYAN);
     let rp = 1.1 * scale;
@@ -371,7 +371,10 @@ pub fn plot(f: &mut Frame, bx: [i32; 4], x_label: &str, y_label: &str, curves: &
     f.line(x0, y1, x1, y1, c::WHITE);
     f.text_centred((x0 + x1) / 2, y1 + 20, x_label, c::WHITE, 1);
     f.text(x0 - 40, y0 - 14, y_label, c::WHITE, 1);
-    for cv in curves {
+    // Solid curves get thinner in key order (3, 2, 1 px), so a curve lying exactly on an earlier one (V and VK
+    // in still air) still shows that one as a rim.
+    for (k, cv) in curves.iter().enumerate() {
+        let width = 3 - (k as i32).min(2);
         let mut last: Option<(i32, i32)> = None;
         for &(x, y) in cv.points {
             if !(x.is_finite() && y.is_finite()) {
@@ -383,7 +386,7 @@ pub fn plot(f: &mut Frame, bx: [i32; 4], x_label: &str, y_label: &str, curves: &
                 if cv.dashed {
                     f.dashed(l.0, l.1, p.0, p.1, cv.colour, 3, 3);
                 } else {
-                    f.thick_line(l.0, l.1, p.0, p.1, 2, cv.colour);
+                    f.thick_line(l.0, l.1, p.0, p.1, width, cv.colour);
                 }
             }
             last = Some(p);

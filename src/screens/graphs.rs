@@ -158,7 +158,7 @@ impl Screen for GraphScreen {
             12,
             452,
             &format!(
-                "VN {:.1}  psi(0) {:.1}  alpha_K(0) {:.1}  q(0) {:.1}  z(0) {:.2}  Vw {:+.1}   R = {:.2} m",
+                "VN {:.1} psi(0) {:.1} alpha_K(0) {:.1} q(0) {:.1} z(0) {:.2} Vw {:+.1}  R {:.2} m",
                 r.speed_mps,
                 r.angle_deg,
                 r.attack_deg,
