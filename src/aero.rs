@@ -117,35 +117,113 @@ pub struct FieldProblem {
     pub message: String,
 }
 
+/// Formats a number for a message: short and exact enough, never 300 digits (1e300 prints as `1e300`).
+pub fn num(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e9).contains(&v.abs()) {
+        let s = format!("{v:.6}");
+        let s = if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
+        if s == "-0" { "0".into() } else { s }
+    } else {
+        format!("{v:e}")
+    }
+}
+
+/// The plausible range of each physical number of a javelin and its reference values (SPEC.md section 13):
+/// numbers of a javelin's size, so that a typo (a diameter of 100 m, a moment point 1e300 m away) is an error
+/// at load time and not a flight that never ends.
+pub const PLAUSIBLE: [(&str, f64, f64, &str); 8] = [
+    ("javelin.mass_kg", 0.1, 5.0, "kg"),
+    ("javelin.length_m", 0.5, 4.0, "m"),
+    ("javelin.diameter_m", 0.005, 0.1, "m"),
+    ("javelin.pitch_inertia_kgm2", 1e-4, 10.0, "kg m^2"),
+    ("aero.reference_area_m2", 1e-5, 1.0, "m^2"),
+    ("aero.reference_length_m", 0.01, 5.0, "m"),
+    ("aero.pitch_damping_cmq", -100.0, 100.0, ""),
+    // The moment reference is checked against the javelin's length (within one length of the javelin).
+    ("aero.moment_reference_from_tip_m", f64::NEG_INFINITY, f64::INFINITY, "m"),
+];
+
+/// How large a coefficient may be: |CL| and CD times the reference area, and |CM| times area and length,
+/// at most this many times the javelin's planform (length x diameter, and times length for CM). A body in air
+/// has force coefficients of a few units on its planform; the bundled javelins stay below 1.5.
+pub const MAX_PLANFORM_COEFFICIENT: f64 = 5.0;
+
+fn range_problem(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Option<FieldProblem> {
+    if v.is_finite() && v >= lo && v <= hi {
+        return None;
+    }
+    let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+    if !v.is_finite() {
+        return Some(FieldProblem {
+            field: field.into(),
+            message: format!("must be a finite number, found {v}; expected {} to {}{unit}", num(lo), num(hi)),
+        });
+    }
+    Some(FieldProblem {
+        field: field.into(),
+        message: format!("{}{unit} is not plausible for a javelin: expected {} to {}{unit}", num(v), num(lo), num(hi)),
+    })
+}
+
+fn plausible(field: &str, v: f64) -> Option<FieldProblem> {
+    let (_, lo, hi, unit) = PLAUSIBLE.iter().find(|p| p.0 == field)?;
+    range_problem(field, v, *lo, *hi, unit)
+}
+
 impl Javelin {
-    /// Checks the physical numbers: finite, positive, the CG inside the javelin.
+    /// Checks the physical numbers: finite, of a javelin's size, the CG inside the javelin, an inertia that a
+    /// body of this mass and length can have.
     pub fn problems(&self) -> Vec<FieldProblem> {
         let mut out = Vec::new();
-        let positive = [
+        for (field, v) in [
             ("javelin.mass_kg", self.mass_kg),
             ("javelin.length_m", self.length_m),
             ("javelin.diameter_m", self.diameter_m),
             ("javelin.pitch_inertia_kgm2", self.pitch_inertia_kgm2),
-        ];
-        for (field, v) in positive {
-            if !(v.is_finite() && v > 0.0) {
-                out.push(FieldProblem {
-                    field: field.into(),
-                    message: format!("must be a finite number above 0, found {v}"),
-                });
-            }
+        ] {
+            out.extend(plausible(field, v));
         }
         let cg = self.cg_from_tip_m;
         if !cg.is_finite() || cg <= 0.0 || (self.length_m.is_finite() && cg >= self.length_m) {
             out.push(FieldProblem {
                 field: "javelin.cg_from_tip_m".into(),
                 message: format!(
-                    "the CG must lie inside the javelin (above 0 and below length_m = {}), found {cg}",
-                    self.length_m
+                    "the CG must lie inside the javelin (above 0 and below length_m = {} m), found {} m",
+                    num(self.length_m),
+                    num(cg)
                 ),
             });
+        } else if out.is_empty() {
+            // No mass distribution along the javelin has more inertia than all of it at the farther end.
+            let far = cg.max(self.length_m - cg);
+            let most = self.mass_kg * far * far;
+            if self.pitch_inertia_kgm2 > most {
+                out.push(FieldProblem {
+                    field: "javelin.pitch_inertia_kgm2".into(),
+                    message: format!(
+                        "{} kg m^2 is more than a javelin of {} kg can have about its CG (at most mass x (distance to the farther end)^2 = {} kg m^2)",
+                        num(self.pitch_inertia_kgm2),
+                        num(self.mass_kg),
+                        num(most)
+                    ),
+                });
+            }
+        }
+        for (field, text) in
+            [("javelin.name", &self.name), ("javelin.maker", &self.maker), ("javelin.rules", &self.rules)]
+        {
+            if let Some(p) = text_problem(text) {
+                out.push(FieldProblem { field: field.into(), message: p });
+            }
         }
         out
+    }
+
+    /// The largest |CL|, CD and |CM| this javelin's reference values allow (see [`MAX_PLANFORM_COEFFICIENT`]).
+    pub fn coefficient_bounds(&self, r: &AeroReference) -> Coefficients {
+        let planform = self.length_m * self.diameter_m;
+        let force = MAX_PLANFORM_COEFFICIENT * planform / r.reference_area_m2;
+        Coefficients { cl: force, cd: force, cm: force * self.length_m / r.reference_length_m }
     }
 
     /// Distance from the CG forward to the tip, in m (the spec's d_f).
@@ -160,27 +238,59 @@ impl Javelin {
 }
 
 impl AeroReference {
-    /// Checks the reference numbers: positive area and length, a finite moment point and damping.
-    pub fn problems(&self) -> Vec<FieldProblem> {
+    /// Checks the reference numbers: of a javelin's size, a moment point within one length of the javelin
+    /// of `length_m`.
+    pub fn problems(&self, length_m: f64) -> Vec<FieldProblem> {
         let mut out = Vec::new();
-        for (field, v) in
-            [("aero.reference_area_m2", self.reference_area_m2), ("aero.reference_length_m", self.reference_length_m)]
-        {
-            if !(v.is_finite() && v > 0.0) {
-                out.push(FieldProblem {
-                    field: field.into(),
-                    message: format!("must be a finite number above 0, found {v}"),
-                });
-            }
-        }
         for (field, v) in [
-            ("aero.moment_reference_from_tip_m", self.moment_reference_from_tip_m),
+            ("aero.reference_area_m2", self.reference_area_m2),
+            ("aero.reference_length_m", self.reference_length_m),
             ("aero.pitch_damping_cmq", self.pitch_damping_cmq),
         ] {
+            out.extend(plausible(field, v));
+        }
+        let len = if length_m.is_finite() && length_m > 0.0 { length_m } else { 4.0 };
+        out.extend(range_problem(
+            "aero.moment_reference_from_tip_m",
+            self.moment_reference_from_tip_m,
+            -len,
+            2.0 * len,
+            "m",
+        ));
+        out
+    }
+}
+
+/// What is wrong with a text from a file or a plugin (a name, a maker): control characters, which would be
+/// printed raw to a terminal, or a length no screen can show.
+pub fn text_problem(s: &str) -> Option<String> {
+    if let Some(c) = s.chars().find(|c| c.is_control()) {
+        return Some(format!("contains the control character U+{:04X}; names are printable text", c as u32));
+    }
+    if s.chars().count() > 200 {
+        return Some(format!("is {} characters long; at most 200", s.chars().count()));
+    }
+    None
+}
+
+impl Coefficients {
+    /// Checks one answer of a model: finite, CD not negative, and every coefficient within `bounds`.
+    pub fn problem(&self, bounds: &Coefficients) -> Option<String> {
+        for (what, v, lim) in [("cl", self.cl, bounds.cl), ("cd", self.cd, bounds.cd), ("cm", self.cm, bounds.cm)] {
             if !v.is_finite() {
-                out.push(FieldProblem { field: field.into(), message: format!("must be a finite number, found {v}") });
+                return Some(format!("{what} is not a finite number ({v})"));
+            }
+            if v.abs() > lim {
+                return Some(format!(
+                    "{what} {} is larger than a body in air can have: |{what}| at most {} for this javelin's reference values",
+                    num(v),
+                    num(lim)
+                ));
             }
         }
-        out
+        if self.cd < 0.0 {
+            return Some(format!("cd must not be negative, found {}", num(self.cd)));
+        }
+        None
     }
 }

@@ -33,13 +33,8 @@ pub enum ModelError {
         /// Where it was looked for.
         searched: Vec<String>,
     },
-    /// The file could not be read.
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// The OS's message.
-        message: String,
-    },
+    /// The file could not be read (not a regular file, too large, not UTF-8, ...).
+    File(crate::files::FileError),
     /// A TOML file with bad data.
     Data(DataErrors),
     /// A plugin library that could not be used.
@@ -56,7 +51,7 @@ impl fmt::Display for ModelError {
                     searched.join(", ")
                 )
             }
-            ModelError::Io { path, message } => write!(f, "{}: cannot read: {message}", path.display()),
+            ModelError::File(e) => write!(f, "{e}"),
             ModelError::Data(e) => write!(f, "{e}"),
             ModelError::Plugin(e) => write!(f, "{e}"),
         }
@@ -91,11 +86,14 @@ pub fn is_library(path: &Path) -> bool {
 
 /// Loads a model from a file: TOML by default, a plugin for `.so`, `.dylib` and `.dll`.
 pub fn load_path(path: &Path) -> Result<Model, ModelError> {
+    if let Some(why) = crate::files::not_a_regular_file(path) {
+        let e = crate::files::FileError { path: path.to_path_buf(), line: None, message: why };
+        return Err(ModelError::File(e));
+    }
     if is_library(path) {
         return plugin::load(path).map(|m| Arc::new(m) as Model).map_err(ModelError::Plugin);
     }
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| ModelError::Io { path: path.to_path_buf(), message: e.to_string() })?;
+    let text = crate::files::read_text(path).map_err(ModelError::File)?;
     TableModel::from_toml(&text, &path.display().to_string()).map(|m| Arc::new(m) as Model).map_err(ModelError::Data)
 }
 
@@ -105,7 +103,9 @@ pub fn find(name: &str) -> Result<Model, ModelError> {
         return Ok(m);
     }
     let path = Path::new(name);
-    if path.is_file() {
+    // Anything at that path (a file, a directory, a dangling link) is what the user meant: load it or say
+    // what it is, rather than "no model named".
+    if std::fs::symlink_metadata(path).is_ok() {
         return load_path(path);
     }
     let mut searched = vec!["bundled".to_string()];

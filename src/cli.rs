@@ -3,6 +3,7 @@
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use javelin::catalog::{self, Model};
+use javelin::files::printable;
 use javelin::flight::{self, Environment, Flight, Release, SAMPLE_COLUMNS, Settings, WindProfile};
 use javelin::inputs::{self, Var};
 use javelin::optimise::{self, Axis, OptimiseOptions};
@@ -53,12 +54,13 @@ pub enum Command {
         /// Accept only tip-first (valid) landings.
         #[arg(long)]
         valid_only: bool,
-        /// Flight budget of the search.
-        #[arg(long, default_value_t = 300)]
-        max_flights: usize,
-        /// Output format (text or json).
-        #[arg(long, value_enum, default_value_t = Format::Text)]
-        format: Format,
+        /// Flight budget of the search (10 to 100000).
+        #[arg(long, default_value_t = 300, allow_negative_numbers = true,
+              value_parser = clap::value_parser!(u32).range(10..=100_000))]
+        max_flights: u32,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
+        format: ReportFormat,
     },
     /// Range over a grid of two release variables, e.g. `--x angle:20:50:31 --y attack:-10:20:31`.
     Map {
@@ -73,7 +75,7 @@ pub enum Command {
         /// Optimise q(0) at every grid point.
         #[arg(long)]
         optimise_pitch_rate: bool,
-        /// Write the map to FILE.csv or FILE.json (default: CSV on stdout).
+        /// Write the map to FILE.csv or FILE.json (default: CSV on stdout); other extensions are refused.
         #[arg(long)]
         out: Option<PathBuf>,
     },
@@ -92,8 +94,8 @@ pub enum Command {
         screen: String,
         #[command(flatten)]
         release: ReleaseArgs,
-        /// Flight screen: the time of the flight to show, s (default: at landing).
-        #[arg(long)]
+        /// Flight screen: the time of the flight to show, 0 to the flight time, s (default: at landing).
+        #[arg(long, allow_negative_numbers = true)]
         time: Option<f64>,
         /// Graph screen: which graph.
         #[arg(long)]
@@ -107,7 +109,7 @@ pub enum Command {
         /// Which phase of the flashing colours (0 or 1).
         #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u8).range(0..=1))]
         flash_phase: u8,
-        /// Pixels per screen pixel (1 or 2).
+        /// Pixels per screen pixel (1 to 4).
         #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u8).range(1..=4))]
         scale: u8,
         /// The PNG to write.
@@ -159,6 +161,15 @@ pub enum Format {
     Json,
     /// The samples, one row per step.
     Csv,
+}
+
+/// Output formats of a report (no per-sample CSV).
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ReportFormat {
+    /// A readable report.
+    Text,
+    /// One JSON object.
+    Json,
 }
 
 /// Variables the optimiser can hold.
@@ -214,9 +225,18 @@ pub struct ReleaseArgs {
     /// Take --speed as the release speed VK(0): the speed/angle relation off.
     #[arg(long)]
     pub fixed_speed: bool,
-    /// RK4 step in s.
-    #[arg(long, default_value_t = flight::DT_DEFAULT_S)]
-    pub dt: f64,
+    /// RK4 step in s, 0.0001 to 0.2 (default 0.05); `fly` only.
+    #[arg(long, allow_negative_numbers = true)]
+    pub dt: Option<f64>,
+}
+
+/// Checks one weather flag against its plausible range.
+fn weather_flag(flag: &str, v: Option<f64>, default: f64, lo: f64, hi: f64, unit: &str) -> Result<f64, String> {
+    match v {
+        None => Ok(default),
+        Some(x) if x.is_finite() && (lo..=hi).contains(&x) => Ok(x),
+        Some(x) => Err(format!("--{flag} {} {unit} is outside {lo} to {hi} {unit}", javelin::aero::num(x))),
+    }
 }
 
 impl ReleaseArgs {
@@ -233,27 +253,34 @@ impl ReleaseArgs {
         }
     }
 
-    /// The air, checked.
+    /// The air, checked: each weather flag against its own range, then the density they give against
+    /// [`RHO_LIMITS`] (SPEC.md section 13).
     pub fn environment(&self) -> Result<Environment, String> {
+        let [lo, hi] = RHO_LIMITS;
         let rho = match self.rho {
-            Some(r) => r,
+            Some(r) => {
+                if !(r.is_finite() && (lo..=hi).contains(&r)) {
+                    return Err(format!(
+                        "--rho {} kg/m^3 is outside {lo} to {hi} kg/m^3 (sea level is about 1.2)",
+                        javelin::aero::num(r)
+                    ));
+                }
+                r
+            }
             None if self.temperature.is_some() || self.pressure.is_some() || self.altitude.is_some() => {
-                flight::air_density(
-                    self.temperature.unwrap_or(20.0),
-                    self.pressure.unwrap_or(1013.25),
-                    self.altitude.unwrap_or(0.0),
-                )
+                let t = weather_flag("temperature", self.temperature, 20.0, -50.0, 60.0, "deg C")?;
+                let p = weather_flag("pressure", self.pressure, 1013.25, 850.0, 1100.0, "hPa")?;
+                let a = weather_flag("altitude", self.altitude, 0.0, -500.0, 5000.0, "m")?;
+                let rho = flight::air_density(t, p, a);
+                if !(rho.is_finite() && (lo..=hi).contains(&rho)) {
+                    return Err(format!(
+                        "--temperature {t}, --pressure {p} and --altitude {a} give an air density of {rho:.3} kg/m^3, outside {lo} to {hi}"
+                    ));
+                }
+                rho
             }
             None => flight::RHO_DEFAULT,
         };
-        if !(rho.is_finite() && rho > 0.0 && rho < 5.0) {
-            return Err(format!(
-                "air density {rho:.4} kg/m^3 is not usable: expected above 0 and below 5 (sea level is about 1.2)"
-            ));
-        }
-        if !(self.dt.is_finite() && self.dt > 0.0 && self.dt <= 0.5) {
-            return Err(format!("--dt {} is not usable: expected above 0 and at most 0.5 s", self.dt));
-        }
         let wind_profile = match self.wind_exponent {
             None => WindProfile::Uniform,
             Some(a) if a.is_finite() && (0.0..=1.0).contains(&a) => WindProfile::PowerLaw { exponent: a },
@@ -279,22 +306,62 @@ impl ReleaseArgs {
         Ok((model, release, self.environment()?))
     }
 
-    fn settings(&self) -> Settings {
-        Settings { dt_s: self.dt, ..Settings::default() }
+    /// The integration settings: `--dt` checked against [`flight::DT_LIMITS_S`].
+    fn settings(&self) -> Result<Settings, String> {
+        let s = Settings { dt_s: self.dt.unwrap_or(flight::DT_DEFAULT_S), ..Settings::default() };
+        s.check().map_err(|_| {
+            let [lo, hi] = flight::DT_LIMITS_S;
+            format!("--dt {} s is outside {lo} to {hi} s", javelin::aero::num(s.dt_s))
+        })?;
+        Ok(s)
+    }
+
+    /// Refuses `--dt` where it does not apply (SPEC.md section 13: refused, not ignored).
+    fn no_dt(&self, command: &str) -> Result<(), String> {
+        match self.dt {
+            Some(_) => Err(format!(
+                "--dt applies to `fly` only; `{command}` flies with the default step of {} s",
+                flight::DT_DEFAULT_S
+            )),
+            None => Ok(()),
+        }
     }
 }
+
+/// The air densities accepted, kg/m^3 (SPEC.md section 13).
+pub const RHO_LIMITS: [f64; 2] = [0.5, 1.6];
 
 /// Runs a subcommand; `Err` is the message for stderr.
 pub fn run(command: Command) -> Result<(), String> {
     match command {
         Command::Fly { release, format } => fly(&release, format),
         Command::Optimise { release, hold, valid_only, max_flights, format } => {
-            optimise_cmd(&release, &hold, valid_only, max_flights, format)
+            release.no_dt("optimise")?;
+            optimise_cmd(&release, &hold, valid_only, max_flights as usize, format)
         }
-        Command::Map { x, y, release, optimise_pitch_rate, out } => map_cmd(&x, &y, &release, optimise_pitch_rate, out),
+        Command::Map { x, y, release, optimise_pitch_rate, out } => {
+            release.no_dt("map")?;
+            map_cmd(&x, &y, &release, optimise_pitch_rate, out)
+        }
         Command::Models { action } => models(action),
         Command::Help { var } => help(var.as_deref()),
         Command::Shot { screen, release, time, graph, var, bw, flash_phase, scale, out } => {
+            release.no_dt("shot")?;
+            let uses = |flag: &str, given: bool, screens: &[&str]| {
+                if given && !screens.contains(&screen.as_str()) {
+                    Err(format!("--{flag} applies to the {} screen(s), not to '{screen}'", screens.join(", ")))
+                } else {
+                    Ok(())
+                }
+            };
+            uses("time", time.is_some(), &["flight"])?;
+            uses("graph", graph.is_some(), &["graph"])?;
+            uses("var", var.is_some(), &["input", "help", "caution"])?;
+            if let Some(t) = time {
+                if !(t.is_finite() && t >= 0.0) {
+                    return Err(format!("--time {t}: expected a time of 0 s or more, up to the flight time"));
+                }
+            }
             let var = var.map(|v| v.parse::<Var>()).transpose()?;
             let (_, r, env) = release.resolve()?;
             let mut session = javelin::screens::Session::bundled();
@@ -312,7 +379,7 @@ pub fn run(command: Command) -> Result<(), String> {
             Ok(())
         }
         Command::Script { file, out_dir, model } => {
-            let text = std::fs::read_to_string(&file).map_err(|e| format!("{}: cannot read: {e}", file.display()))?;
+            let text = javelin::files::read_text(&file).map_err(|e| e.to_string())?;
             let steps = javelin::script::parse(&text).map_err(|e| format!("{}: {e}", file.display()))?;
             let mut session = javelin::screens::Session::bundled();
             if let Some(m) = model {
@@ -369,7 +436,8 @@ pub fn summary_text(model: &Model, f: &Flight) -> String {
 
 fn fly(args: &ReleaseArgs, format: Format) -> Result<(), String> {
     let (model, release, env) = args.resolve()?;
-    let f = flight::simulate(&*model, &release, &env, &args.settings()).map_err(|e| e.to_string())?;
+    let settings = args.settings()?;
+    let f = flight::simulate(&*model, &release, &env, &settings).map_err(|e| e.to_string())?;
     let mut o = out();
     match format {
         Format::Text => write_or_fail(write!(o, "{}", summary_text(&model, &f))),
@@ -391,7 +459,7 @@ fn fly(args: &ReleaseArgs, format: Format) -> Result<(), String> {
                 "steps": s.steps,
                 "clamped_steps": s.clamped_steps,
                 "rho_kgm3": env.rho_kgm3,
-                "dt_s": args.dt,
+                "dt_s": settings.dt_s,
             });
             write_or_fail(writeln!(o, "{}", serde_json::to_string_pretty(&v).unwrap_or_default()))
         }
@@ -434,14 +502,14 @@ fn optimise_cmd(
     hold: &[Held],
     valid_only: bool,
     max_flights: usize,
-    format: Format,
+    format: ReportFormat,
 ) -> Result<(), String> {
     let (model, release, env) = args.resolve()?;
     let opts = OptimiseOptions { hold: hold.iter().map(|h| held_var(*h)).collect(), valid_only, max_flights };
     let o = optimise::optimise(&*model, &release, &env, &opts).map_err(|e| e.to_string())?;
     let mut w = out();
     match format {
-        Format::Json => {
+        ReportFormat::Json => {
             let v = serde_json::json!({
                 "model": model.javelin().name,
                 "speed_mps": release.speed_mps,
@@ -457,7 +525,7 @@ fn optimise_cmd(
             });
             write_or_fail(writeln!(w, "{}", serde_json::to_string_pretty(&v).unwrap_or_default()))
         }
-        Format::Text | Format::Csv => {
+        ReportFormat::Text => {
             let mut t = format!(
                 "javelin {}: VN {:.2} m/s, z(0) {:.2} m, wind {:.1} m/s\n\n",
                 model.javelin().name,
@@ -488,8 +556,18 @@ fn optimise_cmd(
 }
 
 fn map_cmd(x: &str, y: &str, args: &ReleaseArgs, opt_q: bool, out_path: Option<PathBuf>) -> Result<(), String> {
-    let x = Axis::parse(x)?;
-    let y = Axis::parse(y)?;
+    let x = Axis::parse(x).map_err(|e| format!("--x {e}"))?;
+    let y = Axis::parse(y).map_err(|e| format!("--y {e}"))?;
+    let json = match out_path.as_ref().map(|p| p.extension().and_then(|e| e.to_str())) {
+        None | Some(Some("csv")) => false,
+        Some(Some("json")) => true,
+        Some(_) => {
+            return Err(format!(
+                "--out {}: the map is written as FILE.csv or FILE.json (pictures: `javelin shot --screen map`)",
+                out_path.as_ref().map_or_else(String::new, |p| p.display().to_string())
+            ));
+        }
+    };
     let (model, release, env) = args.resolve()?;
     let show = std::io::IsTerminal::is_terminal(&std::io::stderr());
     let progress = |done: usize, total: usize| {
@@ -502,7 +580,6 @@ fn map_cmd(x: &str, y: &str, args: &ReleaseArgs, opt_q: bool, out_path: Option<P
     if show {
         eprintln!();
     }
-    let json = out_path.as_ref().is_some_and(|p| p.extension().and_then(|e| e.to_str()) == Some("json"));
     let text = if json {
         serde_json::to_string_pretty(&map).unwrap_or_default()
     } else {
@@ -522,7 +599,7 @@ fn map_cmd(x: &str, y: &str, args: &ReleaseArgs, opt_q: bool, out_path: Option<P
                 let k = j * x.n + i;
                 let r = map.range_m[k].map_or(String::new(), |v| format!("{v:.4}"));
                 let e = map.first_contact[k].map_or("", |e| e.as_str());
-                t += &format!("{},{},{r},{e}", x.value(i), y.value(j));
+                t += &format!("{},{},{r},{e}", num_plain(x.value(i)), num_plain(y.value(j)));
                 if let Some(q) = &map.pitch_rate_dps {
                     t += &format!(",{:.3}", q[k]);
                 }
@@ -539,13 +616,21 @@ fn map_cmd(x: &str, y: &str, args: &ReleaseArgs, opt_q: bool, out_path: Option<P
         eprintln!(
             "best on the grid: {} = {}, {} = {} -> {r:.2} m ({} flights)",
             x.var,
-            x.value(i),
+            num_plain(x.value(i)),
             y.var,
-            y.value(j),
+            num_plain(y.value(j)),
             map.flights
         );
     }
     Ok(())
+}
+
+/// A grid value as a person would write it: -3.4, not -3.4000000000000004 (10 significant digits).
+fn num_plain(v: f64) -> String {
+    let s = format!("{v:.10e}");
+    let back: f64 = s.parse().unwrap_or(v);
+    let t = format!("{back}");
+    if t.len() > 20 { s } else { t }
 }
 
 fn models(action: ModelsAction) -> Result<(), String> {
@@ -559,22 +644,36 @@ fn models(action: ModelsAction) -> Result<(), String> {
                     Err(err) => t += &format!("{:<24} {:<36} {} (broken: {})\n", e.key, "?", e.origin, err),
                 }
             }
-            write_or_fail(o.write_all(t.as_bytes()))
+            write_or_fail(o.write_all(printable(&t).as_bytes()))
         }
         ModelsAction::Show { name } => {
             let m = catalog::find(&name).map_err(|e| e.to_string())?;
-            write_or_fail(o.write_all(describe(&m).as_bytes()))
+            write_or_fail(o.write_all(printable(&describe(&m)).as_bytes()))
         }
         ModelsAction::Check { files } => {
             let mut failed = 0;
             for f in &files {
+                let started = std::time::Instant::now();
                 match catalog::load_path(f) {
                     Ok(m) => {
-                        let _ = writeln!(o, "{}: ok: {}", f.display(), describe_short(&m));
+                        let _ = writeln!(o, "{}", printable(&format!("{}: ok: {}", f.display(), describe_short(&m))));
+                        if m.kind() == "plugin" {
+                            // The probe is 365 calls; a flight makes about 350. Timed here, in the binary: the
+                            // library reads no clock.
+                            let per_call_us = started.elapsed().as_secs_f64() * 1e6 / 365.0;
+                            let _ = writeln!(o, "{}: probe: {per_call_us:.2} us a call", f.display());
+                            if per_call_us > SLOW_PLUGIN_US {
+                                eprintln!(
+                                    "warning: {}: the plugin takes {per_call_us:.1} us a call: a flight would take about {:.1} ms and a map minutes (a table lookup takes under 0.1 us)",
+                                    f.display(),
+                                    per_call_us * 350.0 / 1000.0
+                                );
+                            }
+                        }
                     }
                     Err(e) => {
                         failed += 1;
-                        eprintln!("{e}");
+                        eprintln!("{}", printable(&e.to_string()));
                     }
                 }
             }
@@ -582,6 +681,9 @@ fn models(action: ModelsAction) -> Result<(), String> {
         }
     }
 }
+
+/// A plugin slower than this a call (us) gets a warning from `models check`.
+pub const SLOW_PLUGIN_US: f64 = 20.0;
 
 fn describe_short(m: &Model) -> String {
     let j = m.javelin();

@@ -246,7 +246,18 @@ impl Frame {
 
     /// An arc of radius `r` from angle `a0` to `a1` (radians, counter-clockwise on screen, 0 along +x).
     pub fn arc(&mut self, cx: i32, cy: i32, r: f64, a0: f64, a1: f64, c: u8) {
-        let steps = ((a1 - a0).abs() * r).ceil().max(2.0) as usize;
+        if !(r.is_finite() && a0.is_finite() && a1.is_finite()) {
+            return;
+        }
+        // Bounded work whatever the numbers: more than a turn is a full circle, and no arc needs more than
+        // one segment per pixel of the screen's diagonal.
+        let (a0, a1) = if (a1 - a0).abs() > 2.0 * std::f64::consts::PI {
+            (a0, a0 + 2.0 * std::f64::consts::PI * (a1 - a0).signum())
+        } else {
+            (a0, a1)
+        };
+        let r = r.clamp(-4096.0, 4096.0);
+        let steps = ((a1 - a0).abs() * r.abs()).ceil().clamp(2.0, 4096.0) as usize;
         let mut last = None;
         for i in 0..=steps {
             let a = a0 + (a1 - a0) * i as f64 / steps as f64;
@@ -289,12 +300,18 @@ impl Frame {
     }
 
     /// Text in the 8x8 system font with its top-left corner at pixel (x, y) (VDU 5 style), transparent
-    /// background; `scale` 1 or more. Characters outside ASCII print as '?'.
+    /// background; `scale` 1 or more. Characters the font lacks (beyond ASCII, and control characters) are
+    /// drawn as a box, so any Unicode text from a file is drawn safely and visibly.
     pub fn text(&mut self, x: i32, y: i32, s: &str, c: u8, scale: i32) {
+        /// An open box, 6 x 7 pixels, for characters the 8x8 font does not have.
+        const BOX: [u8; 8] = [0x00, 0x3f, 0x21, 0x21, 0x21, 0x21, 0x3f, 0x00];
         let mut cx = x;
         for ch in s.chars() {
-            let code = if ch.is_ascii() { ch as usize } else { '?' as usize };
-            let glyph = font8x8::legacy::BASIC_LEGACY[code];
+            if cx >= W as i32 {
+                break; // Off the right edge: bounded work for a long text.
+            }
+            let glyph =
+                if ch.is_ascii() && !ch.is_ascii_control() { font8x8::legacy::BASIC_LEGACY[ch as usize] } else { BOX };
             for (row, bits) in glyph.iter().enumerate() {
                 for col in 0..8 {
                     if bits >> col & 1 == 1 {

@@ -21,6 +21,13 @@ pub const RHO_DEFAULT: f64 = 1.20;
 pub const DT_DEFAULT_S: f64 = 0.05;
 /// A flight that has not landed after this long ends with an error.
 pub const MAX_TIME_S: f64 = 60.0;
+/// The smallest and largest RK4 step accepted, s (SPEC.md section 13): below 0.1 ms a flight is millions of
+/// steps for nothing; above 0.2 s RK4 no longer follows the pitching of a javelin.
+pub const DT_LIMITS_S: [f64; 2] = [1e-4, 0.2];
+/// A flight whose CG speed passes this is unphysical (a javelin is thrown at about 30 m/s), m/s.
+pub const MAX_SPEED_MPS: f64 = 200.0;
+/// A flight whose pitch rate passes this is unphysical, deg/s.
+pub const MAX_PITCH_RATE_DPS: f64 = 10_000.0;
 
 /// The thrower's release speed at angle `psi_deg` given the nominal speed `vn_mps` at 35 deg
 /// (Viitasalo and Korjus 1988, as refitted in the paper).
@@ -125,6 +132,24 @@ impl Settings {
     /// The default settings without samples: what the optimiser and the maps use.
     pub fn summary_only() -> Self {
         Settings { record_samples: false, ..Settings::default() }
+    }
+
+    /// Checks the step and the time limit: a step of 0.1 ms to 0.2 s, a limit above 0 and at most 600 s.
+    pub fn check(&self) -> Result<(), FlightError> {
+        let [lo, hi] = DT_LIMITS_S;
+        if !(self.dt_s.is_finite() && (lo..=hi).contains(&self.dt_s)) {
+            return Err(FlightError::BadSettings(format!(
+                "the step {} s is outside {lo} to {hi} s",
+                crate::aero::num(self.dt_s)
+            )));
+        }
+        if !(self.max_time_s.is_finite() && self.max_time_s > 0.0 && self.max_time_s <= 600.0) {
+            return Err(FlightError::BadSettings(format!(
+                "the time limit {} s is outside 0 to 600 s",
+                crate::aero::num(self.max_time_s)
+            )));
+        }
+        Ok(())
     }
 }
 
@@ -267,10 +292,19 @@ pub enum FlightError {
         /// Its height, m.
         height_m: f64,
     },
+    /// The integration settings are not usable (a step of 0, say).
+    BadSettings(String),
     /// The state stopped being finite.
     NotFinite {
+        /// When, s (the flight's time, at the start of the step where it happened).
+        t_s: f64,
+    },
+    /// The state became unphysical: a speed or pitch rate no javelin reaches (a model's numbers are off).
+    Unphysical {
         /// When, s.
         t_s: f64,
+        /// What passed its limit, with the value.
+        what: String,
     },
     /// No landing within the time limit.
     NoLanding {
@@ -285,6 +319,11 @@ impl fmt::Display for FlightError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             FlightError::BadRelease(m) => write!(f, "cannot be thrown: {m}"),
+            FlightError::BadSettings(m) => write!(f, "cannot be flown: {m}"),
+            FlightError::Unphysical { t_s, what } => write!(
+                f,
+                "the flight became unphysical at t = {t_s:.3} s: {what} (the model's numbers are probably wrong)"
+            ),
             FlightError::BelowGround { end, height_m } => write!(
                 f,
                 "cannot be thrown: the {} is at {height_m:.3} m, at or below the ground at release (raise z(0) or reduce the inclination)",
@@ -382,11 +421,15 @@ impl<'a> Dynamics<'a> {
     }
 
     #[inline]
-    fn eval(&self, y: &State) -> Result<(State, Aux), AeroError> {
+    fn eval(&self, y: &State) -> Result<(State, Aux), StepError> {
         let [_, z, theta, u, w, q] = *y;
         let ua = u - self.wind_at(z);
         let v2 = ua * ua + w * w;
         let v = v2.sqrt();
+        if !(v.is_finite() && theta.is_finite()) {
+            // Checked here so that the model is never asked about a non-finite state (and not blamed for it).
+            return Err(StepError::NotFinite);
+        }
         let (mut du, mut dw, mut dq) = (0.0, -self.g, 0.0);
         let mut aux = Aux { v, ua, ..Aux::default() };
         if v > 1e-9 {
@@ -418,7 +461,7 @@ impl<'a> Dynamics<'a> {
 
     /// One classic RK4 step of size `h`; also returns what the first stage saw at `y` and whether any
     /// stage clamped alpha.
-    fn rk4(&self, y: &State, h: f64) -> Result<(State, Aux, bool), AeroError> {
+    fn rk4(&self, y: &State, h: f64) -> Result<(State, Aux, bool), StepError> {
         let (k1, aux) = self.eval(y)?;
         let (k2, a2) = self.eval(&axpy(y, 0.5 * h, &k1))?;
         let (k3, a3) = self.eval(&axpy(y, 0.5 * h, &k2))?;
@@ -429,6 +472,46 @@ impl<'a> Dynamics<'a> {
         }
         Ok((out, aux, aux.clamped || a2.clamped || a3.clamped || a4.clamped))
     }
+}
+
+/// Why one step could not be taken; the caller knows the time and makes a [`FlightError`] of it.
+#[derive(Debug)]
+enum StepError {
+    Aero(AeroError),
+    NotFinite,
+}
+
+impl From<AeroError> for StepError {
+    fn from(e: AeroError) -> Self {
+        StepError::Aero(e)
+    }
+}
+
+impl StepError {
+    fn at(self, t_s: f64) -> FlightError {
+        match self {
+            StepError::Aero(e) => FlightError::Aero(e),
+            StepError::NotFinite => FlightError::NotFinite { t_s },
+        }
+    }
+}
+
+/// The state's speed and pitch rate checked against [`MAX_SPEED_MPS`] and [`MAX_PITCH_RATE_DPS`].
+fn check_physical(y: &State, t_s: f64) -> Result<(), FlightError> {
+    if !y.iter().all(|v| v.is_finite()) {
+        return Err(FlightError::NotFinite { t_s });
+    }
+    let speed = (y[3] * y[3] + y[4] * y[4]).sqrt();
+    if speed > MAX_SPEED_MPS {
+        let what = format!("the speed reached {} m/s (at most {MAX_SPEED_MPS})", crate::aero::num(speed));
+        return Err(FlightError::Unphysical { t_s, what });
+    }
+    let q = y[5].to_degrees().abs();
+    if q > MAX_PITCH_RATE_DPS {
+        let what = format!("the pitch rate reached {} deg/s (at most {MAX_PITCH_RATE_DPS})", crate::aero::num(q));
+        return Err(FlightError::Unphysical { t_s, what });
+    }
+    Ok(())
 }
 
 #[inline]
@@ -524,18 +607,37 @@ fn apex_in_step(y0: &State, y1: &State, h: f64) -> Option<(f64, f64)> {
     Some((z, x))
 }
 
+/// The highest CG point so far, m: (height, x).
+#[derive(Debug, Clone, Copy)]
+struct Apex {
+    z_m: f64,
+    x_m: f64,
+}
+
+impl Apex {
+    /// Takes in the top of the step from `y0` to `y1` of size `h`, if the CG passed one there.
+    fn update(&mut self, y0: &State, y1: &State, h: f64) {
+        if let Some((z, x)) = apex_in_step(y0, y1, h) {
+            if z > self.z_m {
+                (self.z_m, self.x_m) = (z, x);
+            }
+        }
+    }
+}
+
 /// Flies one release. The flight ends at the first contact of tip or tail with the ground, located inside
 /// the last step to better than a micrometre.
+///
+/// The loop below only steps: the state before the step, the step, the checks, the bookkeeping. The landing
+/// is found once, after the loop, inside the step where the lower end went below the ground.
 pub fn simulate(
     model: &dyn AeroModel,
     release: &Release,
     env: &Environment,
     settings: &Settings,
 ) -> Result<Flight, FlightError> {
+    settings.check()?;
     let dt = settings.dt_s;
-    if !(dt.is_finite() && dt > 0.0) {
-        return Err(FlightError::BadRelease(format!("the step must be above 0, found {dt}")));
-    }
     let j = model.javelin();
     let (to_tip, to_tail) = (j.cg_to_tip_m(), j.cg_to_tail_m());
     let mut y = initial_state(release)?;
@@ -547,77 +649,63 @@ pub fn simulate(
     let dynamics = Dynamics::new(model, release.wind_mps, env);
     let mut samples = Vec::new();
     if settings.record_samples {
-        samples.reserve((8.0 / dt) as usize + 2);
+        samples.reserve(((8.0 / dt) as usize).min(1 << 16) + 2);
     }
-    let (mut apex_m, mut apex_x_m) = (y[1], 0.0);
-    let mut t = 0.0;
+    let mut apex = Apex { z_m: y[1], x_m: 0.0 };
     let mut steps = 0usize;
     let mut clamped_steps = 0usize;
     let max_steps = (settings.max_time_s / dt).ceil() as usize;
-    loop {
+    // Step until the lower end is at or below the ground after a step; `y1` is the state after that step.
+    let y1 = loop {
         if steps >= max_steps {
             return Err(FlightError::NoLanding { max_time_s: settings.max_time_s });
         }
-        let (y1, aux, clamped) = dynamics.rk4(&y, dt)?;
+        let t = steps as f64 * dt;
+        let (y1, aux, clamped) = dynamics.rk4(&y, dt).map_err(|e| e.at(t))?;
         if settings.record_samples {
             samples.push(sample(t, &y, &aux));
         }
-        if !y1.iter().all(|v| v.is_finite()) {
-            return Err(FlightError::NotFinite { t_s: t + dt });
-        }
+        check_physical(&y1, t + dt)?;
+        clamped_steps += usize::from(clamped);
         let (tip, tail) = end_heights(&y1, to_tip, to_tail);
         if tip.min(tail) <= 0.0 {
-            let (h, yc) = locate_contact(&dynamics, &y, &y1, dt, to_tip, to_tail)?;
-            if let Some((z, x)) = apex_in_step(&y, &yc, h) {
-                if z > apex_m {
-                    (apex_m, apex_x_m) = (z, x);
-                }
-            }
-            let (tip, tail) = end_heights(&yc, to_tip, to_tail);
-            let end = if tip <= tail { End::Tip } else { End::Tail };
-            let (_, aux_c) = dynamics.eval(&yc)?;
-            let t_c = t + h;
-            let contact_x = match end {
-                End::Tip => yc[0] + to_tip * yc[2].cos(),
-                End::Tail => yc[0] - to_tail * yc[2].cos(),
-            };
-            if clamped {
-                clamped_steps += 1;
-            }
-            let last = sample(t_c, &yc, &aux_c);
-            if settings.record_samples {
-                samples.push(last);
-            }
-            return Ok(Flight {
-                release: *release,
-                summary: Summary {
-                    release_speed_mps: release.release_speed_mps(),
-                    range_m: contact_x,
-                    first_contact: end,
-                    flight_time_s: t_c,
-                    landing_theta_deg: last.theta_deg,
-                    landing_gamma_deg: last.gamma_deg,
-                    landing_alpha_deg: last.alpha_deg,
-                    apex_m,
-                    apex_x_m,
-                    steps: steps + 1,
-                    clamped_steps,
-                },
-                samples,
-            });
+            break y1;
         }
-        if let Some((z, x)) = apex_in_step(&y, &y1, dt) {
-            if z > apex_m {
-                (apex_m, apex_x_m) = (z, x);
-            }
-        }
-        if clamped {
-            clamped_steps += 1;
-        }
+        apex.update(&y, &y1, dt);
         y = y1;
         steps += 1;
-        t = steps as f64 * dt;
+    };
+    let t = steps as f64 * dt;
+    let (h, yc) = locate_contact(&dynamics, &y, &y1, dt, to_tip, to_tail).map_err(|e| e.at(t))?;
+    apex.update(&y, &yc, h);
+    let (tip, tail) = end_heights(&yc, to_tip, to_tail);
+    let end = if tip <= tail { End::Tip } else { End::Tail };
+    let (_, aux_c) = dynamics.eval(&yc).map_err(|e| e.at(t + h))?;
+    let last = sample(t + h, &yc, &aux_c);
+    let range_m = match end {
+        End::Tip => yc[0] + to_tip * yc[2].cos(),
+        End::Tail => yc[0] - to_tail * yc[2].cos(),
+    };
+    if settings.record_samples {
+        samples.push(last);
     }
+    Ok(Flight {
+        release: *release,
+        summary: Summary {
+            release_speed_mps: release.release_speed_mps(),
+            range_m,
+            first_contact: end,
+            flight_time_s: t + h,
+            landing_theta_deg: last.theta_deg,
+            landing_gamma_deg: last.gamma_deg,
+            landing_alpha_deg: last.alpha_deg,
+            apex_m: apex.z_m,
+            apex_x_m: apex.x_m,
+            steps: steps + 1,
+            clamped_steps,
+        },
+        samples,
+    })
 }
 
 /// Finds h in (0, dt] where the lower end reaches the ground, by the Illinois variant of regula falsi on
@@ -629,7 +717,7 @@ fn locate_contact(
     dt: f64,
     to_tip: f64,
     to_tail: f64,
-) -> Result<(f64, State), FlightError> {
+) -> Result<(f64, State), StepError> {
     let height = |s: &State| {
         let (a, b) = end_heights(s, to_tip, to_tail);
         a.min(b)
@@ -647,7 +735,7 @@ fn locate_contact(
         let sc = d.rk4(y, c)?.0;
         let fc = height(&sc);
         if !fc.is_finite() {
-            return Err(FlightError::NotFinite { t_s: c });
+            return Err(StepError::NotFinite);
         }
         if fc > 0.0 {
             (a, fa) = (c, fc);
@@ -667,7 +755,8 @@ fn locate_contact(
 }
 
 /// Integrates with fixed steps to `t_end` (a whole number of steps) without looking for the ground: for
-/// convergence checks and for screens that show the state at a given time.
+/// convergence checks and for screens that show the state at a given time. The step is checked as
+/// [`Settings::check`] does, and `t_end_s` must be 0 to [`MAX_TIME_S`].
 pub fn propagate(
     model: &dyn AeroModel,
     release: &Release,
@@ -675,11 +764,18 @@ pub fn propagate(
     t_end_s: f64,
     dt_s: f64,
 ) -> Result<State, FlightError> {
+    Settings { dt_s, ..Settings::default() }.check()?;
+    if !(t_end_s.is_finite() && (0.0..=MAX_TIME_S).contains(&t_end_s)) {
+        return Err(FlightError::BadSettings(format!(
+            "the end time {} s is outside 0 to {MAX_TIME_S} s",
+            crate::aero::num(t_end_s)
+        )));
+    }
     let d = Dynamics::new(model, release.wind_mps, env);
     let mut y = initial_state(release)?;
     let n = (t_end_s / dt_s).round() as usize;
-    for _ in 0..n {
-        y = d.rk4(&y, dt_s)?.0;
+    for i in 0..n {
+        y = d.rk4(&y, dt_s).map_err(|e| e.at(i as f64 * dt_s))?.0;
     }
     Ok(y)
 }

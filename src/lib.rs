@@ -9,6 +9,7 @@ pub mod aero;
 pub mod catalog;
 pub mod dsc;
 pub mod fb;
+pub mod files;
 pub mod flight;
 pub mod inputs;
 pub mod optimise;

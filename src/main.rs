@@ -14,7 +14,8 @@ fn main() -> std::process::ExitCode {
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(message) => {
-            eprintln!("javelin: {message}");
+            // Messages quote names and paths from files: control characters are escaped, never printed raw.
+            eprintln!("javelin: {}", javelin::files::printable(&message));
             std::process::ExitCode::FAILURE
         }
     }

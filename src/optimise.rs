@@ -201,12 +201,30 @@ pub fn optimise(
         OptimiseError(format!("the starting release cannot be flown: {why}"))
     })?;
     let free: Vec<Var> = FREE.into_iter().filter(|v| !opts.hold.contains(v)).collect();
-    let (best, evaluations, path) = if free.is_empty() {
-        (*release, 0, Vec::new())
+    if free.is_empty() {
+        return Err(OptimiseError(
+            "nothing to optimise: psi(0), alpha_K(0) and q(0) are all held (hold at most two)".into(),
+        ));
+    }
+    if !(1..=1_000_000).contains(&opts.max_flights) {
+        return Err(OptimiseError(format!("a flight budget of {} is not usable (1 to 1000000)", opts.max_flights)));
+    }
+    // A tail-first input gives the valid-only search nowhere to start: take the best tip-first release of a
+    // coarse grid over the free angles instead (at most 45 flights, counted).
+    let (start, scanned) = if opts.valid_only && input_range.1 != End::Tip {
+        valid_start(model, release, env, &free)
     } else {
-        search(model, release, env, &free, opts.valid_only, opts.max_flights)
+        (*release, 0)
     };
+    let budget = opts.max_flights.saturating_sub(scanned).max(1);
+    let (best, used, path) = search(model, &start, env, &free, opts.valid_only, budget);
+    let evaluations = used + scanned;
     let best_range = range_of(model, &best, env).unwrap_or(input_range);
+    if opts.valid_only && best_range.1 != End::Tip {
+        return Err(OptimiseError(format!(
+            "no tip-first (valid) landing was found for this thrower in {evaluations} flights: every release tried lands tail first (try a lower attack angle or without --valid-only)"
+        )));
+    }
     Ok(Optimum {
         input: point(model, release, env, input_range),
         optimum: point(model, &best, env, best_range),
@@ -215,6 +233,31 @@ pub fn optimise(
         path,
         held: opts.hold.clone(),
     })
+}
+
+/// The best tip-first release on a coarse grid of the free angles around `release` (psi(0) 25 to 45 deg,
+/// alpha_K(0) -10 to 10 deg; q(0) kept), and the flights used; `release` itself when none lands tip first.
+fn valid_start(model: &dyn AeroModel, release: &Release, env: &Environment, free: &[Var]) -> (Release, usize) {
+    let angles: Vec<f64> =
+        if free.contains(&Var::Angle) { vec![25.0, 30.0, 35.0, 40.0, 45.0] } else { vec![release.angle_deg] };
+    let attacks: Vec<f64> = if free.contains(&Var::Attack) {
+        (0..9).map(|i| -10.0 + 2.5 * f64::from(i)).collect()
+    } else {
+        vec![release.attack_deg]
+    };
+    let (mut best, mut best_range, mut flights) = (*release, f64::NEG_INFINITY, 0);
+    for &a in &angles {
+        for &k in &attacks {
+            let r = Release { angle_deg: a, attack_deg: k, ..*release };
+            flights += 1;
+            if let Some((range, End::Tip)) = range_of(model, &r, env) {
+                if range > best_range {
+                    (best, best_range) = (r, range);
+                }
+            }
+        }
+    }
+    (best, flights)
 }
 
 /// One axis of a range map.
@@ -243,14 +286,31 @@ impl Axis {
             return Err(format!("'{s}': expected VAR:FROM:TO:N, e.g. angle:20:50:31"));
         };
         let var: Var = var.parse()?;
-        let num = |t: &str, what: &str| t.parse::<f64>().map_err(|_| format!("'{s}': {what} '{t}' is not a number"));
+        let num = |t: &str, what: &str| match t.parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(v),
+            _ => Err(format!("'{s}': {what} '{t}' is not a finite number")),
+        };
         let (from, to) = (num(from, "FROM")?, num(to, "TO")?);
         let n: usize = n.parse().map_err(|_| format!("'{s}': N '{n}' is not a whole number"))?;
         if !(2..=1001).contains(&n) {
             return Err(format!("'{s}': N must be 2 to 1001, found {n}"));
         }
-        if !(from.is_finite() && to.is_finite()) || from == to {
+        if from == to {
             return Err(format!("'{s}': FROM and TO must be different numbers"));
+        }
+        // Every grid value must be one that could be typed: inside the hard limits of the variable.
+        let spec = var.spec();
+        let [lo, hi] = spec.limits;
+        for v in [from, to] {
+            if let inputs::Verdict::Refused(_) = inputs::check(var, v) {
+                let low = if spec.lower_exclusive { format!("above {lo}") } else { format!("{lo}") };
+                return Err(format!(
+                    "'{s}': {} is outside the limits of {} ({low} to {hi} {})",
+                    crate::aero::num(v),
+                    spec.name.to_lowercase(),
+                    spec.unit
+                ));
+            }
         }
         Ok(Axis { var, from, to, n })
     }

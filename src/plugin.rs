@@ -122,6 +122,8 @@ pub struct PluginModel {
     javelin: Javelin,
     reference: AeroReference,
     func: CoefficientsFn,
+    /// The largest coefficients accepted from the plugin (see [`Javelin::coefficient_bounds`]).
+    bounds: Coefficients,
     origin: String,
     /// The ABI version the plugin declared.
     pub abi_version: u32,
@@ -141,11 +143,113 @@ fn library(path: &Path) -> Result<&'static libloading::Library, PluginError> {
     }
     // SAFETY: loading a library runs its initialisers; plugins are trusted code that the user chose to load
     // (the guide says so), and this is the documented contract of libloading.
+    check_library_file(&key).map_err(|message| PluginError::Open { path: path.to_path_buf(), message })?;
+    // SAFETY: as above; the file was checked to be a complete shared library of this platform, so the loader
+    // does not map past its end (a truncated library kills the process with SIGBUS inside the loader).
     let lib = unsafe { libloading::Library::new(&key) }
-        .map_err(|e| PluginError::Open { path: path.to_path_buf(), message: e.to_string() })?;
+        .map_err(|e| PluginError::Open { path: path.to_path_buf(), message: error_chain(&e) })?;
     let lib: &'static libloading::Library = Box::leak(Box::new(lib));
     map.insert(key, lib);
     Ok(lib)
+}
+
+/// An error with its sources: libloading says "dlopen failed" and keeps the loader's reason as the source.
+fn error_chain(e: &dyn std::error::Error) -> String {
+    let mut out = e.to_string();
+    let mut cur = e.source();
+    while let Some(s) = cur {
+        let m = s.to_string();
+        if !out.contains(&m) {
+            out += &format!(": {m}");
+        }
+        cur = s.source();
+    }
+    out
+}
+
+/// The largest plugin library the host opens, bytes.
+pub const MAX_LIBRARY_BYTES: u64 = 1 << 30;
+
+/// Checks that `path` is a regular file holding a complete shared library for this platform before the
+/// dynamic loader sees it: on ELF systems the header (class, byte order, machine, a shared object) and that
+/// every segment and the section table lie inside the file. Elsewhere only that it is a regular file.
+pub fn check_library_file(path: &Path) -> Result<(), String> {
+    let meta = std::fs::metadata(path).map_err(|e| format!("cannot read: {e}"))?;
+    if !meta.is_file() {
+        return Err("not a regular file".into());
+    }
+    if meta.len() > MAX_LIBRARY_BYTES {
+        return Err(format!("{} bytes is larger than a plugin can be (at most {MAX_LIBRARY_BYTES})", meta.len()));
+    }
+    #[cfg(all(unix, not(target_vendor = "apple"), target_pointer_width = "64"))]
+    {
+        use std::io::Read;
+        let mut head = Vec::new();
+        std::fs::File::open(path)
+            .and_then(|f| f.take(64 * 1024).read_to_end(&mut head))
+            .map_err(|e| format!("cannot read: {e}"))?;
+        check_elf(&head, meta.len())?;
+    }
+    Ok(())
+}
+
+/// The ELF checks of [`check_library_file`] on the first bytes of a file of `len` bytes.
+#[cfg(all(unix, not(target_vendor = "apple"), target_pointer_width = "64"))]
+fn check_elf(b: &[u8], len: u64) -> Result<(), String> {
+    let not = "not a shared library of this platform";
+    if b.len() < 64 || b[..4] != [0x7f, b'E', b'L', b'F'] {
+        return Err(format!("{not}: no ELF header"));
+    }
+    let little = cfg!(target_endian = "little");
+    if b[4] != 2 || b[5] != if little { 1 } else { 2 } {
+        return Err(format!("{not}: a 32-bit or other-endian ELF file"));
+    }
+    let u16_at =
+        |o: usize| if little { u16::from_le_bytes([b[o], b[o + 1]]) } else { u16::from_be_bytes([b[o], b[o + 1]]) };
+    let u64_at = |o: usize| {
+        let a: [u8; 8] = b[o..o + 8].try_into().unwrap_or([0; 8]);
+        if little { u64::from_le_bytes(a) } else { u64::from_be_bytes(a) }
+    };
+    if u16_at(16) != 3 {
+        return Err(format!("{not}: an ELF file of type {} (a shared object is type 3)", u16_at(16)));
+    }
+    let machine = match std::env::consts::ARCH {
+        "x86_64" => Some(62),
+        "aarch64" => Some(183),
+        "riscv64" => Some(243),
+        "powerpc64" => Some(21),
+        _ => None,
+    };
+    if let Some(m) = machine {
+        if u16_at(18) != m {
+            return Err(format!(
+                "{not}: built for ELF machine {} (this is {}, machine {m})",
+                u16_at(18),
+                std::env::consts::ARCH
+            ));
+        }
+    }
+    let truncated =
+        |what: &str| format!("truncated or damaged: its {what} lies past the end of the file ({len} bytes)");
+    let (phoff, phentsize, phnum) = (u64_at(32), u64::from(u16_at(54)), u64::from(u16_at(56)));
+    let (shoff, shentsize, shnum) = (u64_at(40), u64::from(u16_at(58)), u64::from(u16_at(60)));
+    if phoff.saturating_add(phentsize.saturating_mul(phnum)) > len {
+        return Err(truncated("program header table"));
+    }
+    if shnum > 0 && shoff.saturating_add(shentsize.saturating_mul(shnum)) > len {
+        return Err(truncated("section header table"));
+    }
+    for i in 0..phnum {
+        let o = (phoff + i * phentsize) as usize;
+        if o + 40 > b.len() {
+            break; // Headers beyond the first 64 KiB: the section table check above still holds.
+        }
+        let (offset, filesz) = (u64_at(o + 8), u64_at(o + 32));
+        if offset.saturating_add(filesz) > len {
+            return Err(truncated(&format!("segment {i}")));
+        }
+    }
+    Ok(())
 }
 
 /// Reads a NUL-terminated UTF-8 string field.
@@ -212,7 +316,8 @@ pub fn load(path: &Path) -> Result<PluginModel, PluginError> {
         moment_reference_from_tip_m: d.moment_reference_from_tip_m,
         pitch_damping_cmq: d.pitch_damping_cmq,
     };
-    let problems: Vec<FieldProblem> = javelin.problems().into_iter().chain(reference.problems()).collect();
+    let problems: Vec<FieldProblem> =
+        javelin.problems().into_iter().chain(reference.problems(javelin.length_m)).collect();
     if !problems.is_empty() {
         let list: Vec<String> = problems
             .iter()
@@ -220,7 +325,9 @@ pub fn load(path: &Path) -> Result<PluginModel, PluginError> {
             .collect();
         return Err(bad(format!("bad descriptor: {}", list.join("; "))));
     }
+    let bounds = javelin.coefficient_bounds(&reference);
     let mut model = PluginModel {
+        bounds,
         javelin,
         reference,
         func,
@@ -245,6 +352,16 @@ impl AeroModel for PluginModel {
     }
 
     fn coefficients(&self, alpha_rad: f64, airspeed_mps: f64) -> Result<Lookup, AeroError> {
+        if !(alpha_rad.is_finite() && airspeed_mps.is_finite()) {
+            // The host's own defect, not the plugin's: say so rather than blame the plugin.
+            return Err(AeroError {
+                model: self.javelin.name.clone(),
+                alpha_deg: alpha_rad.to_degrees(),
+                airspeed_mps,
+                message: "the flight asked for coefficients at a non-finite alpha or speed (not the plugin's fault)"
+                    .into(),
+            });
+        }
         let mut out = JavelinCoefficients { cl: f64::NAN, cd: f64::NAN, cm: f64::NAN };
         // SAFETY: `func` came from a version-1 descriptor of a library that is never unloaded; the ABI
         // requires it to be thread-safe and to write only `*out`, which is a valid, exclusive pointer.
@@ -258,12 +375,11 @@ impl AeroModel for PluginModel {
         if rc != 0 {
             return Err(fail(format!("the plugin {} returned error code {rc}", self.origin)));
         }
-        for (what, v) in [("cl", out.cl), ("cd", out.cd), ("cm", out.cm)] {
-            if !v.is_finite() {
-                return Err(fail(format!("the plugin {} returned a non-finite {what} ({v})", self.origin)));
-            }
+        let c = Coefficients { cl: out.cl, cd: out.cd, cm: out.cm };
+        if let Some(p) = c.problem(&self.bounds) {
+            return Err(fail(format!("the plugin {} returned a bad answer: {p}", self.origin)));
         }
-        Ok(Lookup { coefficients: Coefficients { cl: out.cl, cd: out.cd, cm: out.cm }, clamped_alpha: false })
+        Ok(Lookup { coefficients: c, clamped_alpha: false })
     }
 
     fn origin(&self) -> &str {

@@ -5,9 +5,65 @@
 use crate::flight::Release;
 use serde::{Deserialize, Serialize};
 
+/// Checks one `[release]` value of a settings file as the input screen checks a typed value (hard limits
+/// of `help/inputs.toml`); a bad one is reported through `say` and the default kept.
+fn check_release_value(r: &mut Release, key: &str, v: &toml::Value, say: &mut dyn FnMut(String)) {
+    use crate::inputs::{Var, Verdict, check};
+    if key == "speed_is_nominal" {
+        match v.as_bool() {
+            Some(b) => r.speed_is_nominal = b,
+            None => say(format!("release.{key} must be true or false; the default is used")),
+        }
+        return;
+    }
+    let var = match key {
+        "speed_mps" => Var::Speed,
+        "angle_deg" => Var::Angle,
+        "attack_deg" => Var::Attack,
+        "pitch_rate_dps" => Var::PitchRate,
+        "height_m" => Var::Height,
+        "wind_mps" => Var::Wind,
+        _ => return say(format!("unknown setting 'release.{key}' (ignored)")),
+    };
+    let value = match v {
+        toml::Value::Float(f) => *f,
+        toml::Value::Integer(i) => *i as f64,
+        other => {
+            return say(format!("release.{key} must be a number, found {}; the default is used", other.type_str()));
+        }
+    };
+    match check(var, value) {
+        Verdict::Refused(why) => {
+            say(format!("release.{key}: {why}; the default {} is used", crate::aero::num(var.get(r))))
+        }
+        Verdict::Fine | Verdict::Caution(_) => var.set(r, value),
+    }
+}
+
+/// Copies a bad settings file to the first free `NAME.bad`, `NAME.bad.2`, ... beside it (never overwriting).
+fn keep_bad_copy(path: &std::path::Path) -> Result<std::path::PathBuf, String> {
+    let bytes = std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let name = path.file_name().map_or_else(|| "settings.toml".into(), |n| n.to_string_lossy().into_owned());
+    for n in 1..1000 {
+        let suffix = if n == 1 { ".bad".to_string() } else { format!(".bad.{n}") };
+        let bad = path.with_file_name(format!("{name}{suffix}"));
+        match std::fs::OpenOptions::new().write(true).create_new(true).open(&bad) {
+            Ok(mut f) => {
+                use std::io::Write;
+                return f
+                    .write_all(&bytes)
+                    .map(|()| bad.clone())
+                    .map_err(|e| format!("cannot write {}: {e}", bad.display()));
+            }
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+            Err(e) => return Err(format!("cannot write {}: {e}", bad.display())),
+        }
+    }
+    Err("no free name for the copy of the bad file".into())
+}
+
 /// The saved settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
 pub struct Prefs {
     /// The settings format.
     pub format: i64,
@@ -36,17 +92,113 @@ impl Default for Prefs {
     }
 }
 
+/// One problem found in a settings file, with its line when it has one.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PrefsProblem {
+    /// 1-based line in the file.
+    pub line: Option<usize>,
+    /// What was wrong and what was used instead.
+    pub message: String,
+}
+
+/// The line of `key` in the TOML text, inside `[section]` when given: a scan, good enough for the flat
+/// settings file this program writes.
+fn line_of_key(text: &str, section: Option<&str>, key: &str) -> Option<usize> {
+    let mut current: Option<String> = None;
+    for (i, l) in text.lines().enumerate() {
+        let t = l.trim();
+        if t.starts_with('[') {
+            current = Some(t.trim_matches(|c| c == '[' || c == ']').trim().to_string());
+            continue;
+        }
+        if let Some((k, _)) = t.split_once('=') {
+            if k.trim().trim_matches('"') == key && current.as_deref() == section {
+                return Some(i + 1);
+            }
+        }
+    }
+    None
+}
+
 impl Prefs {
-    /// Parses saved settings; the message says what is wrong.
+    /// Parses saved settings, checking every value as if it had been typed: a bad value is reported with its
+    /// line and replaced by the default, the rest is kept. An unreadable file (a TOML syntax error, another
+    /// format) gives the defaults and one problem.
+    pub fn from_toml_checked(text: &str) -> (Prefs, Vec<PrefsProblem>) {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let mut problems = Vec::new();
+        let table: toml::Table = match toml::from_str(text) {
+            Ok(t) => t,
+            Err(e) => {
+                let line = e.span().map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
+                problems.push(PrefsProblem { line, message: format!("{}; the defaults are used", e.message().trim()) });
+                return (Prefs::default(), problems);
+            }
+        };
+        let mut p = Prefs::default();
+        let mut say = |section: Option<&str>, key: &str, message: String| {
+            problems.push(PrefsProblem { line: line_of_key(text, section, key), message });
+        };
+        match table.get("format").and_then(toml::Value::as_integer) {
+            Some(1) => {}
+            other => {
+                let found = other.map_or_else(|| "none".to_string(), |f| f.to_string());
+                say(
+                    None,
+                    "format",
+                    format!("settings format {found}, this program reads format 1; the defaults are used"),
+                );
+                return (Prefs::default(), problems);
+            }
+        }
+        for (key, value) in &table {
+            let full = key.as_str();
+            match (full, value) {
+                ("format", _) => {}
+                ("model" | "dump_dir", toml::Value::String(v)) => match crate::aero::text_problem(v) {
+                    Some(why) => say(None, full, format!("{full} {why}; the default is used")),
+                    None if full == "model" => p.model = v.clone(),
+                    None => p.dump_dir = v.clone(),
+                },
+                ("window_width" | "window_height", toml::Value::Integer(v)) => {
+                    let (lo, hi) = if full == "window_width" { (320, 16384) } else { (256, 16384) };
+                    match u32::try_from(*v) {
+                        Ok(n) if (lo..=hi).contains(&n) => {
+                            if full == "window_width" {
+                                p.window_width = n
+                            } else {
+                                p.window_height = n
+                            }
+                        }
+                        _ => {
+                            say(None, full, format!("{full} = {v} is outside {lo} to {hi} pixels; the default is used"))
+                        }
+                    }
+                }
+                ("release", toml::Value::Table(r)) => {
+                    for (k, v) in r {
+                        check_release_value(&mut p.release, k, v, &mut |m| say(Some("release"), k, m));
+                    }
+                }
+                (_, v) if ["model", "dump_dir", "window_width", "window_height", "release"].contains(&full) => {
+                    say(None, full, format!("{full} has the wrong type ({}); the default is used", v.type_str()))
+                }
+                _ => say(None, full, format!("unknown setting '{full}' (ignored)")),
+            }
+        }
+        (p, problems)
+    }
+
+    /// Parses saved settings strictly: the first problem is an error (for tests and tools).
     pub fn from_toml(text: &str) -> Result<Prefs, String> {
-        let p: Prefs = toml::from_str(text).map_err(|e| e.message().trim().to_string())?;
-        if p.format != 1 {
-            return Err(format!("settings format {} is not 1", p.format));
+        let (p, problems) = Prefs::from_toml_checked(text);
+        match problems.first() {
+            None => Ok(p),
+            Some(pr) => Err(match pr.line {
+                Some(l) => format!("line {l}: {}", pr.message),
+                None => pr.message.clone(),
+            }),
         }
-        if !(320..=16384).contains(&p.window_width) || !(256..=16384).contains(&p.window_height) {
-            return Err(format!("window size {}x{} is not usable", p.window_width, p.window_height));
-        }
-        Ok(p)
     }
 
     /// The text to save.
@@ -59,22 +211,37 @@ impl Prefs {
         dirs::config_dir().map(|d| d.join("javelin").join("settings.toml"))
     }
 
-    /// Loads the settings: a missing file gives the defaults; a corrupt one gives the defaults, is replaced by
-    /// them, and the message says so.
+    /// Loads the settings: a missing file gives the defaults quietly. A file with problems gives the good
+    /// values and the defaults for the bad ones; it is kept beside as `settings.toml.bad` (the first free of
+    /// `.bad`, `.bad.2`, ...), replaced by the corrected settings, and the message says all of it.
     pub fn load(path: &std::path::Path) -> (Prefs, Option<String>) {
-        match std::fs::read_to_string(path) {
-            Err(_) => (Prefs::default(), None),
-            Ok(text) => match Prefs::from_toml(&text) {
-                Ok(p) => (p, None),
-                Err(e) => {
-                    let replaced = match Prefs::default().save(path) {
-                        Ok(()) => "replaced by the defaults".to_string(),
-                        Err(w) => format!("the defaults are used ({w})"),
-                    };
-                    (Prefs::default(), Some(format!("Settings {} were corrupt ({e}); {replaced}", path.display())))
-                }
-            },
+        if std::fs::symlink_metadata(path).is_err() {
+            return (Prefs::default(), None);
         }
+        let (prefs, problems) = match crate::files::read_text(path) {
+            Ok(text) => Prefs::from_toml_checked(&text),
+            Err(e) => (
+                Prefs::default(),
+                vec![PrefsProblem { line: e.line, message: format!("{}; the defaults are used", e.message) }],
+            ),
+        };
+        if problems.is_empty() {
+            return (prefs, None);
+        }
+        let list: Vec<String> = problems
+            .iter()
+            .map(|p| match p.line {
+                Some(l) => format!("{}:{l}: {}", path.display(), p.message),
+                None => format!("{}: {}", path.display(), p.message),
+            })
+            .collect();
+        let kept = keep_bad_copy(path);
+        let saved = match (&kept, prefs.save(path)) {
+            (Ok(bad), Ok(())) => format!("the file was kept as {} and corrected", bad.display()),
+            (Ok(bad), Err(w)) => format!("the file was kept as {} ({w})", bad.display()),
+            (Err(w), _) => format!("the file was left as it is ({w})"),
+        };
+        (prefs, Some(format!("Settings: {}; {saved}", list.join("; "))))
     }
 
     /// Saves the settings, creating the folder.
@@ -99,18 +266,41 @@ mod tests {
     fn settings_round_trip_and_corrupt_files_are_errors() {
         let p = Prefs { model: "aerodyne-ladies-600".into(), window_width: 900, ..Prefs::default() };
         assert_eq!(Prefs::from_toml(&p.to_toml()), Ok(p));
-        for bad in ["", "format = 1", "not toml at all [", "format = 2\nmodel = 'x'"] {
+        for bad in ["", "format = 1\nmodel = [", "not toml at all [", "format = 2\nmodel = 'x'"] {
             assert!(Prefs::from_toml(bad).is_err(), "{bad:?}");
         }
         let p = Prefs { window_width: 10, ..Prefs::default() };
-        assert!(Prefs::from_toml(&p.to_toml()).unwrap_err().contains("window size"));
+        let e = Prefs::from_toml(&p.to_toml()).unwrap_err();
+        assert!(e.contains("window_width = 10 is outside 320 to 16384"), "{e}");
         assert_eq!(Prefs::model_key("bundled:apollo-men-800"), "apollo-men-800");
         assert_eq!(Prefs::model_key("/x/libp.so"), "/x/libp.so");
     }
 
     #[test]
-    fn a_corrupt_settings_file_is_reported_and_replaced() {
+    fn bad_release_values_are_named_by_line_and_replaced_by_the_defaults() {
+        let mine = Prefs { model: "old-rules-men-800".into(), ..Prefs::default() };
+        let text = mine
+            .to_toml()
+            .replace("attack_deg = 0.0", "attack_deg = 1e300")
+            .replace("speed_mps = 30.0", "speed_mps = nan")
+            .replace("height_m = 1.8", "height_m = -5")
+            .replace("angle_deg = 35.0", "angle_deg = 1000");
+        let (p, problems) = Prefs::from_toml_checked(&text);
+        assert_eq!(p.model, "old-rules-men-800", "the good values are kept");
+        assert_eq!(p.release, Release::default(), "each bad value is the default");
+        assert_eq!(problems.len(), 4, "{problems:?}");
+        for key in ["speed_mps", "angle_deg", "attack_deg", "height_m"] {
+            let p = problems.iter().find(|p| p.message.starts_with(&format!("release.{key}"))).unwrap();
+            let want = text.lines().position(|l| l.starts_with(key)).unwrap() + 1;
+            assert_eq!(p.line, Some(want), "{p:?}");
+            assert!(p.message.contains(&format!("release.{key}")) && p.message.contains("outside the limits"), "{p:?}");
+        }
+    }
+
+    #[test]
+    fn a_corrupt_settings_file_is_reported_kept_and_replaced() {
         let dir = std::env::temp_dir().join(format!("javelin-prefs-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
         let path = dir.join("settings.toml");
         assert_eq!(Prefs::load(&path), (Prefs::default(), None), "missing: the defaults, quietly");
         let mine = Prefs { model: "old-rules-men-800".into(), ..Prefs::default() };
@@ -120,8 +310,12 @@ mod tests {
         let (p, message) = Prefs::load(&path);
         assert_eq!(p, Prefs::default());
         let m = message.unwrap();
-        assert!(m.contains("were corrupt") && m.contains("replaced by the defaults"), "{m}");
+        assert!(m.contains("settings.toml:2:") && m.contains("kept as") && m.contains("settings.toml.bad"), "{m}");
+        assert_eq!(std::fs::read_to_string(dir.join("settings.toml.bad")).unwrap(), "format = 1\nmodel = [");
         assert_eq!(Prefs::load(&path), (Prefs::default(), None), "the file was replaced");
+        std::fs::write(&path, "format = 1\nmodel = [").unwrap();
+        let (_, m) = Prefs::load(&path);
+        assert!(m.unwrap().contains("settings.toml.bad.2"), "a second bad file does not overwrite the first");
         std::fs::remove_dir_all(&dir).ok();
     }
 }

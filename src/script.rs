@@ -41,9 +41,19 @@ pub enum Step {
     },
 }
 
+/// A parsed script: its steps and the line each came from.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Script {
+    /// The steps, in order.
+    pub steps: Vec<Step>,
+    /// The 1-based line of each step.
+    pub lines: Vec<usize>,
+}
+
 /// Parses a script; errors name the line.
-pub fn parse(text: &str) -> Result<Vec<Step>, String> {
+pub fn parse(text: &str) -> Result<Script, String> {
     let mut steps = Vec::new();
+    let mut lines = Vec::new();
     for (i, raw) in text.lines().enumerate() {
         let line = raw.split_once('#').map_or(raw, |(a, _)| a);
         let line = line.trim_start();
@@ -83,13 +93,47 @@ pub fn parse(text: &str) -> Result<Vec<Step>, String> {
             other => return Err(err(format!("unknown step '{other}' (key, type, wait, dump)"))),
         };
         steps.push(step);
+        lines.push(i + 1);
     }
-    Ok(steps)
+    Ok(Script { steps, lines })
+}
+
+/// Writes `bytes` to a new file at `path`: never over an existing file, and never through a symbolic link
+/// (the exclusive create refuses any existing name, a link included).
+pub fn write_new_file(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    use std::io::Write;
+    let mut file = match std::fs::OpenOptions::new().write(true).create_new(true).open(path) {
+        Ok(f) => f,
+        Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+            return Err(format!(
+                "{}: exists already; a dump never overwrites a file (use an empty folder)",
+                path.display()
+            ));
+        }
+        Err(e) => return Err(format!("{}: cannot write: {e}", path.display())),
+    };
+    file.write_all(bytes).map_err(|e| format!("{}: cannot write: {e}", path.display()))
+}
+
+/// Creates the dump folder `dir` when missing; refuses one that is a symbolic link (it would send the dumps
+/// out of their folder) or not a folder.
+pub fn dump_folder(dir: &Path) -> Result<(), String> {
+    match std::fs::symlink_metadata(dir) {
+        Ok(m) if m.file_type().is_symlink() => Err(format!(
+            "{}: the dump folder is a symbolic link; dumps are written only into a real folder",
+            dir.display()
+        )),
+        Ok(m) if !m.is_dir() => Err(format!("{}: the dump folder is not a folder", dir.display())),
+        Ok(_) => Ok(()),
+        Err(_) => {
+            std::fs::create_dir_all(dir).map_err(|e| format!("{}: cannot create the dump folder: {e}", dir.display()))
+        }
+    }
 }
 
 /// Writes a dump into `dir` as `javelin-NNNN.png` (or `-bw`), never overwriting: the first free number.
 pub fn dump_to_dir(frame: &Frame, dir: &Path, bw: bool, phase: usize) -> Result<PathBuf, String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: cannot create the dump folder: {e}", dir.display()))?;
+    dump_folder(dir)?;
     let bytes = frame.png(if bw { Ink::BlackAndWhite } else { Ink::Colour { phase } }, 1)?;
     for n in 1..100_000 {
         let path = dir.join(format!("javelin-{n:04}{}.png", if bw { "-bw" } else { "" }));
@@ -125,12 +169,25 @@ pub fn serve_requests(app: &mut App, dump_dir: &Path) -> bool {
     quit
 }
 
-/// Runs a script on `app`; its `dump NAME` steps write `out_dir/NAME.png`, and the program's own dumps
-/// (option 1 and 2, F9, F10) go to `out_dir/dumps`. Returns the files written.
-pub fn run(app: &mut App, steps: &[Step], out_dir: &Path) -> Result<Vec<PathBuf>, String> {
+/// Runs a script on `app`; its `dump NAME` steps write `out_dir/NAME.png` (never over an existing file), and
+/// the program's own dumps (option 1 and 2, F9, F10) go to `out_dir/dumps`. Returns the files written. A
+/// program that quits before the script's last step is an error naming the line: the steps after it would
+/// silently not run.
+pub fn run(app: &mut App, script: &Script, out_dir: &Path) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: cannot create: {e}", out_dir.display()))?;
     let mut written = Vec::new();
-    for step in steps {
+    let steps = &script.steps;
+    let quit_early = |k: usize| -> Result<Vec<PathBuf>, String> {
+        if k + 1 >= steps.len() {
+            return Ok(Vec::new());
+        }
+        let line = script.lines.get(k).copied().unwrap_or(0);
+        Err(format!(
+            "script line {line}: the program quit here; the {} steps after it were not run",
+            steps.len() - k - 1
+        ))
+    };
+    for (k, step) in steps.iter().enumerate() {
         match step {
             Step::Key(k) => app.event(crate::screens::Event::Key(*k)),
             Step::Type(t) => {
@@ -143,6 +200,7 @@ pub fn run(app: &mut App, steps: &[Step], out_dir: &Path) -> Result<Vec<PathBuf>
                 for _ in 0..frames {
                     app.advance(FRAME_S);
                     if serve_requests(app, &out_dir.join("dumps")) {
+                        quit_early(k)?;
                         return Ok(written);
                     }
                 }
@@ -155,12 +213,13 @@ pub fn run(app: &mut App, steps: &[Step], out_dir: &Path) -> Result<Vec<PathBuf>
                     Ink::Colour { phase: if *phase1 { 1 } else { app.session.phase() } }
                 };
                 let path = out_dir.join(format!("{name}.png"));
-                frame.save_png(&path, ink, 1)?;
+                write_new_file(&path, &frame.png(ink, 1)?)?;
                 written.push(path);
             }
         }
         // Requests made by a key (a dump option) are served at once, as the window does on its next frame.
         if serve_requests(app, &out_dir.join("dumps")) {
+            quit_early(k)?;
             break;
         }
     }

@@ -65,11 +65,9 @@ struct RawFile {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawJavelin {
-    name: String,
-    #[serde(default)]
-    maker: String,
-    #[serde(default)]
-    rules: String,
+    name: Spanned<String>,
+    maker: Option<Spanned<String>>,
+    rules: Option<Spanned<String>>,
     mass_kg: Spanned<f64>,
     length_m: Spanned<f64>,
     diameter_m: Spanned<f64>,
@@ -86,8 +84,7 @@ struct RawAero {
     pitch_damping_cmq: Option<Spanned<f64>>,
     #[serde(default)]
     symmetric: bool,
-    #[serde(default)]
-    source: String,
+    source: Option<Spanned<String>>,
     table: Spanned<Vec<RawTable>>,
 }
 
@@ -177,28 +174,78 @@ fn line_of(text: &str, offset: usize) -> usize {
     text.as_bytes()[..offset.min(text.len())].iter().filter(|&&b| b == b'\n').count() + 1
 }
 
-/// The field a line of TOML text belongs to, for messages from the TOML parser that have a place but no field
-/// name: the key on that line, else the nearest key or table header above it (inside a multi-line array).
-fn key_on_line(text: &str, line: usize) -> String {
-    let lines: Vec<&str> = text.lines().take(line.max(1)).collect();
-    for (i, l) in lines.iter().enumerate().rev() {
-        let l = l.trim();
-        let key = match l.split_once('=') {
-            Some((k, _)) => k.trim(),
-            // A table header ([aero], [[aero.table]]), not a row of numbers.
-            None if l.starts_with('[')
-                && l.ends_with(']')
-                && l[1..].starts_with(|c: char| c == '[' || c.is_ascii_alphabetic()) =>
-            {
-                l
+/// The dotted field a line of TOML text belongs to, for messages of the TOML parser that have a place but
+/// no field name: `aero.table[1].points[2]` for the third row of the second table's points, `javelin.mass_kg`
+/// for a key. A small scan of the lines up to the error, not a parser: it follows table headers, keys and
+/// the rows of a multi-line array.
+fn field_at_line(text: &str, line: usize) -> String {
+    let mut section = String::new();
+    let mut counts: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
+    let mut key: Option<String> = None;
+    let mut row: Option<usize> = None;
+    let mut depth = 0i32;
+    for l in text.lines().take(line.max(1)) {
+        let code = l.split('#').next().unwrap_or("").trim();
+        if code.is_empty() {
+            continue;
+        }
+        if depth == 0 && code.starts_with("[[") && code.ends_with("]]") {
+            let name = code[2..code.len() - 2].trim().to_string();
+            let n = counts.entry(name.clone()).and_modify(|n| *n += 1).or_insert(0);
+            section = format!("{name}[{n}]");
+            (key, row) = (None, None);
+            continue;
+        }
+        if depth == 0
+            && code.starts_with('[')
+            && code.ends_with(']')
+            && code[1..].starts_with(|c: char| c.is_ascii_alphabetic())
+        {
+            section = code[1..code.len() - 1].trim().to_string();
+            (key, row) = (None, None);
+            continue;
+        }
+        let value = if depth == 0 {
+            match code.split_once('=') {
+                Some((k, v)) => {
+                    key = Some(k.trim().to_string());
+                    row = None;
+                    v.trim()
+                }
+                None => code,
             }
-            None => "",
+        } else {
+            // Inside an array, a line that does not open a row is an element of its own (a stray value).
+            if depth == 1 && !code.starts_with('[') && !code.starts_with(']') {
+                row = Some(row.map_or(0, |r| r + 1));
+            }
+            code
         };
-        if !key.is_empty() && !key.starts_with('#') {
-            return if i + 1 == lines.len() { key.to_string() } else { format!("{key} (near)") };
+        // Rows of a multi-line array: each `[` opened at depth 1 starts a new row.
+        for c in value.chars() {
+            match c {
+                '[' => {
+                    depth += 1;
+                    if depth == 2 {
+                        row = Some(row.map_or(0, |r| r + 1));
+                    }
+                }
+                ']' => depth = (depth - 1).max(0),
+                _ => {}
+            }
         }
     }
-    "(file)".to_string()
+    let mut field = section;
+    if let Some(k) = key {
+        if !field.is_empty() {
+            field.push('.');
+        }
+        field.push_str(&k);
+        if let Some(r) = row {
+            field.push_str(&format!("[{r}]"));
+        }
+    }
+    if field.is_empty() { "(file)".into() } else { field }
 }
 
 struct Checker<'a> {
@@ -208,10 +255,11 @@ struct Checker<'a> {
 }
 
 impl Checker<'_> {
-    fn at(&mut self, span: std::ops::Range<usize>, field: impl Into<String>, message: impl Into<String>) {
+    /// Records a problem; `span` is where it is in the text, when it has a place (a missing field has none).
+    fn at(&mut self, span: Option<std::ops::Range<usize>>, field: impl Into<String>, message: impl Into<String>) {
         self.errors.push(DataError {
             file: self.file.to_string(),
-            line: Some(line_of(self.text, span.start)),
+            line: span.map(|s| line_of(self.text, s.start)),
             field: field.into(),
             message: message.into(),
         });
@@ -225,7 +273,7 @@ impl TableModel {
             Ok(raw) => raw,
             Err(e) => {
                 let line = e.span().map(|s| line_of(text, s.start));
-                let field = line.map(|l| key_on_line(text, l)).unwrap_or_else(|| "(file)".into());
+                let field = line.map(|l| field_at_line(text, l)).unwrap_or_else(|| "(file)".into());
                 return Err(DataErrors(vec![DataError {
                     file: file.into(),
                     line,
@@ -237,7 +285,7 @@ impl TableModel {
         let mut ck = Checker { file, text, errors: Vec::new() };
         if *raw.format.get_ref() != FORMAT {
             ck.at(
-                raw.format.span(),
+                Some(raw.format.span()),
                 "format",
                 format!("this program reads format {FORMAT}, the file says {}", raw.format.get_ref()),
             );
@@ -245,9 +293,9 @@ impl TableModel {
         }
         let j = &raw.javelin;
         let javelin = Javelin {
-            name: j.name.clone(),
-            maker: j.maker.clone(),
-            rules: j.rules.clone(),
+            name: j.name.get_ref().clone(),
+            maker: j.maker.as_ref().map_or_else(String::new, |m| m.get_ref().clone()),
+            rules: j.rules.as_ref().map_or_else(String::new, |m| m.get_ref().clone()),
             mass_kg: *j.mass_kg.get_ref(),
             length_m: *j.length_m.get_ref(),
             diameter_m: *j.diameter_m.get_ref(),
@@ -261,25 +309,40 @@ impl TableModel {
             moment_reference_from_tip_m: *a.moment_reference_from_tip_m.get_ref(),
             pitch_damping_cmq: a.pitch_damping_cmq.as_ref().map_or(0.0, |s| *s.get_ref()),
         };
-        let span_of = |field: &str| -> std::ops::Range<usize> {
+        let span_of = |field: &str| -> Option<std::ops::Range<usize>> {
             match field {
-                "javelin.mass_kg" => j.mass_kg.span(),
-                "javelin.length_m" => j.length_m.span(),
-                "javelin.diameter_m" => j.diameter_m.span(),
-                "javelin.cg_from_tip_m" => j.cg_from_tip_m.span(),
-                "javelin.pitch_inertia_kgm2" => j.pitch_inertia_kgm2.span(),
-                "aero.reference_area_m2" => a.reference_area_m2.span(),
-                "aero.reference_length_m" => a.reference_length_m.span(),
-                "aero.moment_reference_from_tip_m" => a.moment_reference_from_tip_m.span(),
-                "aero.pitch_damping_cmq" => a.pitch_damping_cmq.as_ref().map_or(0..0, |s| s.span()),
-                _ => 0..0,
+                "javelin.name" => Some(j.name.span()),
+                "javelin.maker" => j.maker.as_ref().map(|s| s.span()),
+                "javelin.rules" => j.rules.as_ref().map(|s| s.span()),
+                "javelin.mass_kg" => Some(j.mass_kg.span()),
+                "javelin.length_m" => Some(j.length_m.span()),
+                "javelin.diameter_m" => Some(j.diameter_m.span()),
+                "javelin.cg_from_tip_m" => Some(j.cg_from_tip_m.span()),
+                "javelin.pitch_inertia_kgm2" => Some(j.pitch_inertia_kgm2.span()),
+                "aero.reference_area_m2" => Some(a.reference_area_m2.span()),
+                "aero.reference_length_m" => Some(a.reference_length_m.span()),
+                "aero.moment_reference_from_tip_m" => Some(a.moment_reference_from_tip_m.span()),
+                "aero.pitch_damping_cmq" => a.pitch_damping_cmq.as_ref().map(|s| s.span()),
+                _ => None,
             }
         };
-        let problems: Vec<FieldProblem> = javelin.problems().into_iter().chain(reference.problems()).collect();
+        let problems: Vec<FieldProblem> =
+            javelin.problems().into_iter().chain(reference.problems(javelin.length_m)).collect();
+        // Coefficient bounds need sane reference values; with bad ones only finiteness and signs are checked.
+        let bounds = if problems.is_empty() {
+            javelin.coefficient_bounds(&reference)
+        } else {
+            Coefficients { cl: f64::MAX, cd: f64::MAX, cm: f64::MAX }
+        };
         for p in problems {
             ck.at(span_of(&p.field), p.field, p.message);
         }
-        let tables = check_tables(&mut ck, a);
+        if let Some(s) = &a.source {
+            if let Some(p) = crate::aero::text_problem(s.get_ref()) {
+                ck.at(Some(s.span()), "aero.source", p);
+            }
+        }
+        let tables = check_tables(&mut ck, a, &bounds);
         if !ck.errors.is_empty() {
             return Err(DataErrors(ck.errors));
         }
@@ -287,7 +350,7 @@ impl TableModel {
             javelin,
             reference,
             symmetric: a.symmetric,
-            source: a.source.clone(),
+            source: a.source.as_ref().map_or_else(String::new, |s| s.get_ref().clone()),
             tables,
             origin: file.to_string(),
         })
@@ -301,24 +364,83 @@ impl TableModel {
     }
 }
 
-fn check_tables(ck: &mut Checker<'_>, a: &RawAero) -> Vec<SpeedTable> {
+/// Checks one row `[alpha_deg, cl, cd, cm]` of a table, given the alpha of the row before it (None for the
+/// first row). A pure check: the row's alpha in radians and its coefficients, or what is wrong.
+fn check_row(
+    r: &[f64],
+    prev_deg: Option<f64>,
+    symmetric: bool,
+    bounds: &Coefficients,
+) -> Result<(f64, Coefficients), String> {
+    if r.len() != 4 {
+        return Err(format!("expected 4 numbers [alpha_deg, cl, cd, cm], found {}", r.len()));
+    }
+    if let Some(bad) = r.iter().position(|v| !v.is_finite()) {
+        return Err(format!("{} is not a finite number ({})", ["alpha_deg", "cl", "cd", "cm"][bad], r[bad]));
+    }
+    let (alpha, c) = (r[0], Coefficients { cl: r[1], cd: r[2], cm: r[3] });
+    if !(-180.0..=180.0).contains(&alpha) {
+        return Err(format!("alpha_deg must be within -180 to 180, found {}", crate::aero::num(alpha)));
+    }
+    if symmetric && alpha < 0.0 {
+        return Err(format!("symmetric tables give alpha >= 0 only, found {}", crate::aero::num(alpha)));
+    }
+    match prev_deg {
+        Some(p) if alpha == p => {
+            return Err(format!(
+                "alpha {} deg appears twice: alpha must be strictly increasing",
+                crate::aero::num(alpha)
+            ));
+        }
+        Some(p) if alpha < p => {
+            return Err(format!(
+                "alpha {} deg comes after {} deg: alpha must be strictly increasing",
+                crate::aero::num(alpha),
+                crate::aero::num(p)
+            ));
+        }
+        _ => {}
+    }
+    if symmetric {
+        if prev_deg.is_none() && alpha != 0.0 {
+            return Err(format!(
+                "a symmetric table starts at alpha 0 (it is mirrored there), found {}",
+                crate::aero::num(alpha)
+            ));
+        }
+        if alpha == 0.0 && (c.cl != 0.0 || c.cm != 0.0) {
+            return Err(format!(
+                "a symmetric table has cl = cm = 0 at alpha 0 (they are odd in alpha), found cl {} and cm {}",
+                crate::aero::num(c.cl),
+                crate::aero::num(c.cm)
+            ));
+        }
+    }
+    match c.problem(bounds) {
+        Some(p) => Err(p),
+        None => Ok((alpha.to_radians(), c)),
+    }
+}
+
+fn check_tables(ck: &mut Checker<'_>, a: &RawAero, bounds: &Coefficients) -> Vec<SpeedTable> {
     let raw_tables = a.table.get_ref();
     if raw_tables.is_empty() {
-        ck.at(a.table.span(), "aero.table", "at least one [[aero.table]] is needed");
+        ck.at(Some(a.table.span()), "aero.table", "at least one [[aero.table]] is needed");
         return Vec::new();
     }
     let several = raw_tables.len() > 1;
-    let mut tables = Vec::with_capacity(raw_tables.len());
+    // Each good table with the index it has in the file, so that later messages name the right one.
+    let mut tables: Vec<(usize, SpeedTable)> = Vec::with_capacity(raw_tables.len());
     for (ti, t) in raw_tables.iter().enumerate() {
         let tname = format!("aero.table[{ti}]");
         let speed = match &t.airspeed_mps {
             Some(s) => {
                 let v = *s.get_ref();
-                if !(v.is_finite() && v >= 0.0) {
+                if !(v.is_finite() && (0.0..=200.0).contains(&v)) {
                     ck.at(
-                        s.span(),
+                        Some(s.span()),
                         format!("{tname}.airspeed_mps"),
-                        format!("must be a finite number >= 0, found {v}"),
+                        format!("must be 0 to 200 m/s, found {}", crate::aero::num(v)),
                     );
                 }
                 v
@@ -326,7 +448,7 @@ fn check_tables(ck: &mut Checker<'_>, a: &RawAero) -> Vec<SpeedTable> {
             None => {
                 if several {
                     ck.at(
-                        t.points.span(),
+                        Some(t.points.span()),
                         format!("{tname}.airspeed_mps"),
                         "missing: every table needs airspeed_mps when there are several tables",
                     );
@@ -337,7 +459,7 @@ fn check_tables(ck: &mut Checker<'_>, a: &RawAero) -> Vec<SpeedTable> {
         let rows = t.points.get_ref();
         if rows.len() < 2 {
             ck.at(
-                t.points.span(),
+                Some(t.points.span()),
                 format!("{tname}.points"),
                 format!("needs at least two points, found {}", rows.len()),
             );
@@ -347,66 +469,31 @@ fn check_tables(ck: &mut Checker<'_>, a: &RawAero) -> Vec<SpeedTable> {
         let mut coefficients = Vec::with_capacity(rows.len());
         let mut prev: Option<f64> = None;
         for (ri, row) in rows.iter().enumerate() {
-            let field = format!("{tname}.points[{ri}]");
-            let r = row.get_ref();
-            if r.len() != 4 {
-                ck.at(row.span(), field, format!("expected 4 numbers [alpha_deg, cl, cd, cm], found {}", r.len()));
-                continue;
-            }
-            if let Some(bad) = r.iter().position(|v| !v.is_finite()) {
-                let col = ["alpha_deg", "cl", "cd", "cm"][bad];
-                ck.at(row.span(), field, format!("{col} is not a finite number ({})", r[bad]));
-                continue;
-            }
-            let (alpha, cl, cd, cm) = (r[0], r[1], r[2], r[3]);
-            if !(-180.0..=180.0).contains(&alpha) {
-                ck.at(row.span(), field, format!("alpha_deg must be within -180 to 180, found {alpha}"));
-                continue;
-            }
-            if a.symmetric && alpha < 0.0 {
-                ck.at(row.span(), field, format!("symmetric tables give alpha >= 0 only, found {alpha}"));
-                continue;
-            }
-            if cd < 0.0 {
-                ck.at(row.span(), field, format!("cd must not be negative, found {cd}"));
-                continue;
-            }
-            if let Some(p) = prev {
-                if alpha == p {
-                    ck.at(
-                        row.span(),
-                        field,
-                        format!("alpha {alpha} deg appears twice: alpha must be strictly increasing"),
-                    );
-                    continue;
-                } else if alpha < p {
-                    ck.at(
-                        row.span(),
-                        field,
-                        format!("alpha {alpha} deg comes after {p} deg: alpha must be strictly increasing"),
-                    );
-                    continue;
+            match check_row(row.get_ref(), prev, a.symmetric, bounds) {
+                Ok((alpha, c)) => {
+                    prev = Some(row.get_ref()[0]);
+                    alpha_rad.push(alpha);
+                    coefficients.push(c);
                 }
+                Err(m) => ck.at(Some(row.span()), format!("{tname}.points[{ri}]"), m),
             }
-            prev = Some(alpha);
-            alpha_rad.push(alpha.to_radians());
-            coefficients.push(Coefficients { cl, cd, cm });
         }
-        tables.push(SpeedTable::new(speed, alpha_rad, coefficients));
+        tables.push((ti, SpeedTable::new(speed, alpha_rad, coefficients)));
     }
     if several {
-        for w in 1..tables.len() {
-            if tables[w].airspeed_mps <= tables[w - 1].airspeed_mps {
-                let span = raw_tables[w].airspeed_mps.as_ref().map_or(0..0, |s| s.span());
+        for w in tables.windows(2) {
+            let ((_, lo), (ti, hi)) = (&w[0], &w[1]);
+            if hi.airspeed_mps <= lo.airspeed_mps {
+                let span = raw_tables[*ti].airspeed_mps.as_ref().map(|s| s.span());
                 ck.at(
                     span,
-                    format!("aero.table[{w}].airspeed_mps"),
+                    format!("aero.table[{ti}].airspeed_mps"),
                     "tables must be given in strictly increasing airspeed_mps",
                 );
             }
         }
     }
-    tables
+    tables.into_iter().map(|(_, t)| t).collect()
 }
 
 impl AeroModel for TableModel {

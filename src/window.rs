@@ -11,7 +11,7 @@ use javelin::flight::{Settings, simulate};
 use javelin::inputs::{self, Var};
 use javelin::prefs::Prefs;
 use javelin::screens::{App, Event, Key, Request, Session};
-use javelin::script::{self, FRAME_S, Step};
+use javelin::script::{self, FRAME_S, Script, Step};
 use macroquad::prelude::*;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -53,7 +53,7 @@ fn save_prefs(p: &Prefs) {
 pub fn run(opts: Options) -> Result<(), String> {
     let replay = match &opts.replay {
         Some(p) => {
-            let text = std::fs::read_to_string(p).map_err(|e| format!("{}: cannot read: {e}", p.display()))?;
+            let text = javelin::files::read_text(p).map_err(|e| e.to_string())?;
             Some(script::parse(&text).map_err(|e| format!("{}: {e}", p.display()))?)
         }
         None => None,
@@ -123,7 +123,7 @@ struct Replay {
     toggle_panel: bool,
 }
 
-async fn main_loop(opts: Options, replay: Option<Vec<Step>>, prefs: Prefs, note: Option<String>) -> Result<(), String> {
+async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Option<String>) -> Result<(), String> {
     prevent_quit();
     let mut session = if replay.is_some() { Session::bundled() } else { Session::with_user_models() };
     session.background = replay.is_none() || opts.replay_threads;
@@ -137,8 +137,8 @@ async fn main_loop(opts: Options, replay: Option<Vec<Step>>, prefs: Prefs, note:
         session.say(n);
     }
     let mut app = App::new(session);
-    let mut replay = replay.map(|steps| Replay {
-        steps,
+    let mut replay = replay.map(|script| Replay {
+        steps: script.steps,
         next: 0,
         frames_left: 0,
         out: opts.replay_out.clone().unwrap_or_else(|| PathBuf::from("replay")),

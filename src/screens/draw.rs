@@ -32,15 +32,22 @@ pub fn message_line(f: &mut Frame, m: &str) {
 pub fn wrap(text: &str, width: usize) -> Vec<String> {
     let mut lines = Vec::new();
     let mut line = String::new();
+    // Widths count characters, not bytes: a name with non-ASCII letters (`prototype-légère.toml`) wraps
+    // like any other, and a cut never lands inside a character.
+    let mut count = 0usize;
     for word in text.split_whitespace() {
-        if !line.is_empty() && line.len() + 1 + word.len() > width {
+        let n = word.chars().count();
+        if !line.is_empty() && count + 1 + n > width {
             lines.push(std::mem::take(&mut line));
+            count = 0;
         }
         if !line.is_empty() {
             line.push(' ');
+            count += 1;
         }
         // A word longer than the line is cut.
-        line.push_str(&word[..word.len().min(width)]);
+        line.extend(word.chars().take(width));
+        count += n.min(width);
     }
     if !line.is_empty() {
         lines.push(line);
@@ -426,6 +433,20 @@ mod tests {
         assert_eq!(label(12.5, 7.5), "12.5");
         assert_eq!(label(-2.5, 7.5), "-2.5");
         assert_eq!(label(0.0, 0.25), "0.00");
+    }
+
+    #[test]
+    fn wrap_counts_characters_not_bytes() {
+        // Issue 10, item 4: slicing by bytes panicked inside the 'é' of a European file name.
+        let m =
+            "models/prototype-légère-à-grande-portée-expérimentale.toml:3: javelin.mass_kg: must be a finite number";
+        for width in [10, 20, 30, 76] {
+            let l = wrap(m, width);
+            assert!(l.iter().all(|x| x.chars().count() <= width), "{width}: {l:?}");
+        }
+        let mut f = Frame::new();
+        message_line(&mut f, m);
+        assert_eq!(wrap("légère", 3), vec!["lég"]);
     }
 
     #[test]

@@ -1,7 +1,6 @@
 //! The flight model against known answers (SPEC.md section 1 and 7).
-mod common;
 
-use common::{analytic, smooth};
+use crate::common::{analytic, smooth};
 use javelin::aero::Coefficients;
 use javelin::catalog;
 use javelin::flight::{

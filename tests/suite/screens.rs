@@ -1,5 +1,5 @@
 //! Golden images of every screen, compared exactly (the framebuffer is deterministic), and a keystroke
-//! script that walks the whole program as a person would. `UPDATE_SNAPSHOTS=1 cargo test --test screens`
+//! script that walks the whole program as a person would. `UPDATE_SNAPSHOTS=1 cargo test --test suite screens::`
 //! regenerates the goldens; on a mismatch the test writes NAME.actual.png and NAME.diff.png beside them.
 use javelin::fb::{Frame, H, Ink, W};
 use javelin::flight::Release;
@@ -95,7 +95,7 @@ fn the_flashing_variable_differs_between_phases() {
     assert!(differ > 200, "only {differ} pixels flash");
 }
 
-fn step_file(text: &str) -> Vec<script::Step> {
+fn step_file(text: &str) -> script::Script {
     script::parse(text).unwrap()
 }
 

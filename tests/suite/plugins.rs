@@ -91,7 +91,7 @@ fn each_broken_plugin_gets_its_own_clear_error() {
         ("WRONG_VERSION", "plugin ABI version 2, but this program speaks version 1"),
         ("NO_SYMBOL", "does not export the symbol `javelin_model_v1`"),
         ("ERROR_RETURN", "returned error code 7"),
-        ("NAN_ALPHA", "non-finite cd"),
+        ("NAN_ALPHA", "cd is not a finite number"),
         ("NULL_NAME", "`name` is a null pointer"),
         ("NULL_FN", "`coefficients` is a null function pointer"),
         ("BAD_CG", "cg_from_tip_m: the CG must lie inside the javelin"),
@@ -106,7 +106,7 @@ fn each_broken_plugin_gets_its_own_clear_error() {
     let e = broken("ERROR_RETURN").err().unwrap();
     assert!(e.contains("alpha") && e.contains("air speed"), "{e}");
     let e = catalog::load_path(Path::new("/nonexistent/libnothing.so")).err().unwrap().to_string();
-    assert!(e.contains("cannot load the library"), "{e}");
+    assert!(e.contains("libnothing.so: no such file"), "{e}");
 }
 
 #[test]

@@ -53,11 +53,11 @@ fn the_good_file_loads() {
 fn bad_files_name_line_and_field() {
     check("maker = \"tests\"", "maker = \"tests\"\ncolour = \"red\"", 6, "colour", "unknown field");
     check("mass_kg = 0.8", "mass_kg = \"heavy\"", 6, "mass_kg", "invalid type");
-    check("mass_kg = 0.8", "mass_kg = -0.8", 6, "javelin.mass_kg", "above 0");
+    check("mass_kg = 0.8", "mass_kg = -0.8", 6, "javelin.mass_kg", "expected 0.1 to 5 kg");
     check("length_m = 2.7", "length_m = nan", 7, "javelin.length_m", "finite");
     check("cg_from_tip_m = 0.99", "cg_from_tip_m = 2.9", 9, "javelin.cg_from_tip_m", "inside the javelin");
     check("pitch_inertia_kgm2 = 0.42", "pitch_inertia_kgm2 = inf", 10, "pitch_inertia_kgm2", "finite");
-    check("reference_area_m2 = 0.0783", "reference_area_m2 = 0", 13, "aero.reference_area_m2", "above 0");
+    check("reference_area_m2 = 0.0783", "reference_area_m2 = 0", 13, "aero.reference_area_m2", "not plausible");
     check("format = 1", "format = 2", 1, "format", "reads format 1");
     check("[10.0, 0.03, 0.025, -0.002]", "[0.0, 0.03, 0.025, -0.002]", 21, "points[1]", "appears twice");
     check("[20.0, 0.09, 0.05, -0.007]", "[5.0, 0.09, 0.05, -0.007]", 22, "points[2]", "strictly increasing");
@@ -131,11 +131,11 @@ fn unknown_models_and_unreadable_files_are_clear_errors() {
     let e = catalog::find("no-such-javelin").err().unwrap().to_string();
     assert!(e.contains("no-such-javelin") && e.contains("models list"), "{e}");
     let e = catalog::load_path(std::path::Path::new("/nonexistent/x.toml")).err().unwrap().to_string();
-    assert!(e.contains("/nonexistent/x.toml") && e.contains("cannot read"), "{e}");
+    assert!(e.contains("/nonexistent/x.toml") && e.contains("no such file"), "{e}");
 }
 
 #[test]
 fn regression_a_syntax_error_inside_an_array_names_the_array() {
     // Found by tests/robustness.rs: a line of "= 3" inside `points` gave an empty field name.
-    check("[10.0, 0.03, 0.025, -0.002],", "= 3,", 21, "points (near)", "in array");
+    check("[10.0, 0.03, 0.025, -0.002],", "= 3,", 21, "aero.table[0].points[1]", "in array");
 }

@@ -2,7 +2,6 @@
 //! read back from the window (`get_screen_data`) equals the headless render of the same state, scaled 2x.
 //! Needs a display (`.ci/run` runs the tests under `xvfb-run`); without one it says so and passes, unless
 //! `JAVELIN_REQUIRE_WINDOW_TEST` is set.
-#![cfg(feature = "gui")]
 
 use std::path::Path;
 use std::process::Command;

@@ -116,7 +116,7 @@ fn bad_input_is_a_message_not_a_panic() {
     fails(&["fly", "--speed", "fast"], "invalid value 'fast'");
     fails(&["fly", "--height", "0.3", "--angle", "60"], "at or below the ground");
     fails(&["fly", "--model", "nope"], "no javelin model named 'nope'");
-    fails(&["fly", "--rho", "-1"], "air density");
+    fails(&["fly", "--rho", "-1"], "--rho -1 kg/m^3 is outside 0.5 to 1.6");
     fails(&["map", "--x", "angle:20:50", "--y", "attack:0:10:3"], "expected VAR:FROM:TO:N");
     fails(&["help", "colour"], "unknown variable 'colour'");
 }
@@ -149,7 +149,10 @@ fn models_list_show_and_check() {
     let o = javelin(&["models", "check", "models/apollo-men-800.toml", bad.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(1));
     let e = stderr(&o);
-    assert!(e.contains("bad.toml:12: javelin.mass_kg: must be a finite number above 0"), "{e}");
+    assert!(
+        e.contains("bad.toml:12: javelin.mass_kg: -1 kg is not plausible for a javelin: expected 0.1 to 5 kg"),
+        "{e}"
+    );
     assert!(e.contains("1 of 2 model files are invalid"));
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -1,0 +1,15 @@
+//! The integration tests, as modules of one test crate: one binary to link instead of eight, which is most
+//! of what a fresh `cargo test` costs on a small machine (SPEC.md section 8). Run one part with a filter,
+//! e.g. `cargo test --test suite screens::`.
+
+mod cli;
+mod common;
+mod flight_physics;
+mod hardening;
+mod optimiser;
+mod plugins;
+mod robustness;
+mod screens;
+mod toml_models;
+#[cfg(feature = "gui")]
+mod window;
