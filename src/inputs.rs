@@ -210,15 +210,23 @@ pub fn check(var: Var, value: f64) -> Verdict {
     if !value.is_finite() || below || value > hi {
         let low = if s.lower_exclusive { format!("above {lo}") } else { format!("at least {lo}") };
         return Verdict::Refused(format!(
-            "{} {} = {value} {} is outside the limits: it must be {low} and at most {hi} {}",
-            s.name, s.symbol, s.unit, s.unit
+            "{} {} = {} {} is outside the limits: it must be {low} and at most {hi} {}",
+            s.name,
+            s.symbol,
+            crate::aero::num(value),
+            s.unit,
+            s.unit
         ));
     }
     let [ulo, uhi] = s.usual;
     if value < ulo || value > uhi {
         return Verdict::Caution(format!(
-            "{} {} = {value} {} is unusual (usually {ulo} to {uhi} {})",
-            s.name, s.symbol, s.unit, s.unit
+            "{} {} = {} {} is unusual (usually {ulo} to {uhi} {})",
+            s.name,
+            s.symbol,
+            crate::aero::num(value),
+            s.unit,
+            s.unit
         ));
     }
     Verdict::Fine

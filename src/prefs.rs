@@ -33,8 +33,16 @@ fn check_release_value(r: &mut Release, key: &str, v: &toml::Value, say: &mut dy
         }
     };
     match check(var, value) {
-        Verdict::Refused(why) => {
-            say(format!("release.{key}: {why}; the default {} is used", crate::aero::num(var.get(r))))
+        Verdict::Refused(_) => {
+            let spec = var.spec();
+            let [lo, hi] = spec.limits;
+            say(format!(
+                "release.{key} = {} is outside the limits ({} to {hi} {}); the default {} is used",
+                crate::aero::num(value),
+                if spec.lower_exclusive { format!("above {lo}") } else { lo.to_string() },
+                spec.unit,
+                crate::aero::num(var.get(r))
+            ))
         }
         Verdict::Fine | Verdict::Caution(_) => var.set(r, value),
     }
@@ -231,17 +239,17 @@ impl Prefs {
         let list: Vec<String> = problems
             .iter()
             .map(|p| match p.line {
-                Some(l) => format!("{}:{l}: {}", path.display(), p.message),
-                None => format!("{}: {}", path.display(), p.message),
+                Some(l) => format!("line {l}: {}", p.message),
+                None => p.message.clone(),
             })
             .collect();
         let kept = keep_bad_copy(path);
         let saved = match (&kept, prefs.save(path)) {
-            (Ok(bad), Ok(())) => format!("the file was kept as {} and corrected", bad.display()),
-            (Ok(bad), Err(w)) => format!("the file was kept as {} ({w})", bad.display()),
-            (Err(w), _) => format!("the file was left as it is ({w})"),
+            (Ok(bad), Ok(())) => format!("kept as {} and corrected", bad.display()),
+            (Ok(bad), Err(w)) => format!("kept as {} ({w})", bad.display()),
+            (Err(w), _) => format!("left as it is ({w})"),
         };
-        (prefs, Some(format!("Settings: {}; {saved}", list.join("; "))))
+        (prefs, Some(format!("Settings {} ({saved}): {}", path.display(), list.join("; "))))
     }
 
     /// Saves the settings, creating the folder.
@@ -293,7 +301,10 @@ mod tests {
             let p = problems.iter().find(|p| p.message.starts_with(&format!("release.{key}"))).unwrap();
             let want = text.lines().position(|l| l.starts_with(key)).unwrap() + 1;
             assert_eq!(p.line, Some(want), "{p:?}");
-            assert!(p.message.contains(&format!("release.{key}")) && p.message.contains("outside the limits"), "{p:?}");
+            assert!(
+                p.message.contains(&format!("release.{key} = ")) && p.message.contains("outside the limits ("),
+                "{p:?}"
+            );
         }
     }
 
@@ -310,7 +321,7 @@ mod tests {
         let (p, message) = Prefs::load(&path);
         assert_eq!(p, Prefs::default());
         let m = message.unwrap();
-        assert!(m.contains("settings.toml:2:") && m.contains("kept as") && m.contains("settings.toml.bad"), "{m}");
+        assert!(m.contains("line 2: ") && m.contains("kept as") && m.contains("settings.toml.bad"), "{m}");
         assert_eq!(std::fs::read_to_string(dir.join("settings.toml.bad")).unwrap(), "format = 1\nmodel = [");
         assert_eq!(Prefs::load(&path), (Prefs::default(), None), "the file was replaced");
         std::fs::write(&path, "format = 1\nmodel = [").unwrap();

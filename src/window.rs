@@ -129,12 +129,13 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
     session.background = replay.is_none() || opts.replay_threads;
     if replay.is_none() {
         if session.select_model(&prefs.model).is_err() {
-            session.say(format!("The last javelin '{}' is not to be found; using the first", prefs.model));
+            session.say_also(format!("The last javelin '{}' is not to be found; using the first", prefs.model));
         }
         session.release = prefs.release;
     }
     if let Some(n) = note {
-        session.say(n);
+        eprintln!("javelin: {}", javelin::files::printable(&n));
+        session.say_also(n);
     }
     let mut app = App::new(session);
     let mut replay = replay.map(|script| Replay {

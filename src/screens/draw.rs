@@ -20,7 +20,13 @@ pub fn footer(f: &mut Frame, keys: &str) {
 
 /// A message over everything, just above the footer.
 pub fn message_line(f: &mut Frame, m: &str) {
-    let lines = wrap(m, 76);
+    // At most 12 lines over the screen; the rest is cut with a mark (the window prints start-up notes
+    // whole on stderr too).
+    let mut lines = wrap(m, 76);
+    if lines.len() > 12 {
+        lines.truncate(12);
+        lines[11] = format!("{} ...", lines[11].chars().take(72).collect::<String>());
+    }
     let top = H as i32 - 16 - 10 * lines.len() as i32 - 4;
     f.fill_rect(0, top, W as i32 - 1, H as i32 - 15, c::RED);
     for (i, l) in lines.iter().enumerate() {

@@ -210,7 +210,10 @@ impl Session {
             }
         }
         if !failed.is_empty() {
-            s.say(format!("Some models did not load: {}", failed.join("; ")));
+            let m = format!("Some models did not load: {}", failed.join("; "));
+            // Also on stderr, whole: the message line shows at most 12 lines.
+            eprintln!("javelin: {}", crate::files::printable(&m));
+            s.say(m);
         }
         s
     }
@@ -236,7 +239,19 @@ impl Session {
 
     /// Shows a message for a few seconds.
     pub fn say(&mut self, text: impl Into<String>) {
-        self.message = Some((text.into(), 6.0));
+        let text = text.into();
+        // Long messages (a settings file with several bad values) stay long enough to be read: 2 s a line.
+        let secs = (2.0 * draw::wrap(&text, 76).len() as f64).max(6.0);
+        self.message = Some((text, secs));
+    }
+
+    /// Adds to the message showing (if any) instead of replacing it: for the notes at start-up.
+    pub fn say_also(&mut self, text: impl Into<String>) {
+        let text = text.into();
+        match self.message.take() {
+            Some((old, _)) => self.say(format!("{old} / {text}")),
+            None => self.say(text),
+        }
     }
 
     /// Flies the session's release; on success it becomes the last flight and the old one the previous.

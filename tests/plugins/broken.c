@@ -9,6 +9,10 @@
  *   -DBAD_CG         cg_from_tip_m outside the javelin
  *   -DLATE_ERROR     fine when probed at 5..45 m/s, but returns 3 at air speeds between 28 and 29 m/s
  *   -DNULL_DESC      javelin_model_v1() returns NULL
+ *   -DHUGE_CM        coefficients() gives cm = 1e300 above 20 deg (a flight would never end)
+ *   -DNEG_CD         coefficients() gives cd = -0.5
+ *   -DESC_NAME       the name holds an ANSI escape sequence and a newline
+ *   -DHUGE_DIAMETER  diameter_m = 100
  */
 #include <math.h>
 #include "javelin_model.h"
@@ -23,6 +27,12 @@ static int32_t coefficients(double alpha, double v, JavelinCoefficients *out) {
     out->cm = -0.01 * sin(alpha);
 #ifdef NAN_ALPHA
     if (a > 59.5 * M_PI / 180.0 && a < 60.5 * M_PI / 180.0) out->cd = NAN;
+#endif
+#ifdef HUGE_CM
+    if (a > 20.0 * M_PI / 180.0) out->cm = 1e300;
+#endif
+#ifdef NEG_CD
+    out->cd = -0.5;
 #endif
 #ifdef LATE_ERROR
     if (v > 28.0 && v < 29.0) return 3;
@@ -39,11 +49,17 @@ static const JavelinModelV1 MODEL = {
 #endif
 #ifdef NULL_NAME
     0,
+#elif defined(ESC_NAME)
+    "Broken\033[31m red\nsecond line",
 #else
     "Broken",
 #endif
     "tests",
+#ifdef HUGE_DIAMETER
+    0.8, 2.7, 100.0,
+#else
     0.8, 2.7, 0.029,
+#endif
 #ifdef BAD_CG
     3.5,
 #else

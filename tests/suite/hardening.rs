@@ -1,1 +1,373 @@
-//! Bad input from every source (SPEC.md section 13, issue 10): each case names its source and the allowed range.
+//! Bad input from every source (SPEC.md section 13, issue 10): each case is one of the inputs an outside test
+//! found mishandled, and each names its source and the allowed range. The binary runs under a deadline, so a
+//! hang is a failure with a message rather than a stuck test run (a guard, not a timing assertion).
+use crate::common::analytic;
+use javelin::aero::{AeroError, AeroModel, AeroReference, Coefficients, Javelin, Lookup};
+use javelin::flight::{Environment, FlightError, Release, Settings, propagate, simulate};
+use javelin::table::TableModel;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+/// Runs the binary in `cwd` (None: the package root) and gives up after `secs`.
+fn run_in(cwd: Option<&Path>, args: &[&str], secs: u64) -> Output {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_javelin"));
+    cmd.args(args).stdin(Stdio::null()).stdout(Stdio::piped()).stderr(Stdio::piped());
+    if let Some(d) = cwd {
+        cmd.current_dir(d);
+    }
+    let mut child = cmd.spawn().expect("runs");
+    let until = Instant::now() + Duration::from_secs(secs);
+    loop {
+        if child.try_wait().unwrap().is_some() {
+            return child.wait_with_output().unwrap();
+        }
+        if Instant::now() > until {
+            let _ = child.kill();
+            panic!("{args:?} did not finish within {secs} s");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+/// The binary must fail, within the deadline, with `says` on stderr and no panic.
+fn fails(args: &[&str], says: &str) {
+    fails_in(None, args, says)
+}
+
+fn fails_in(cwd: Option<&Path>, args: &[&str], says: &str) {
+    let o = run_in(cwd, args, 30);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "{args:?} should fail; stdout {}", String::from_utf8_lossy(&o.stdout));
+    assert!(e.contains(says), "{args:?}: stderr {e:?} should contain {says:?}");
+    assert!(!e.contains("panicked"), "{args:?} panicked: {e}");
+}
+
+fn succeeds(args: &[&str]) -> String {
+    let o = run_in(None, args, 60);
+    assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// A fresh folder for one test.
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("javelin-hard-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn men_toml() -> String {
+    std::fs::read_to_string("models/apollo-men-800.toml").unwrap()
+}
+
+/// Writes the men's model with one replacement into `dir/name` and returns the path as a string.
+fn model_with(dir: &Path, name: &str, from: &str, to: &str) -> String {
+    let text = men_toml();
+    assert!(text.contains(from), "{from:?}");
+    let p = dir.join(name);
+    std::fs::write(&p, text.replacen(from, to, 1)).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+#[test]
+fn item_1_the_step_is_bounded_and_refused_where_it_does_not_apply() {
+    fails(&["fly", "--dt", "1e-9"], "--dt 1e-9 s is outside 0.0001 to 0.2 s");
+    fails(&["fly", "--dt", "0"], "--dt 0 s is outside");
+    fails(&["fly", "--dt", "-0.05"], "--dt -0.05 s is outside");
+    fails(&["fly", "--dt", "nan"], "--dt NaN s is outside");
+    succeeds(&["fly", "--dt", "0.0001"]);
+    for cmd in [
+        &["optimise"][..],
+        &["map", "--x", "angle:30:40:3", "--y", "attack:-2:2:3"],
+        &["shot", "--screen", "title", "--out", "/tmp/x.png"],
+    ] {
+        let mut args = cmd.to_vec();
+        args.extend(["--dt", "0.01"]);
+        fails(&args, "--dt applies to `fly` only");
+    }
+    // The core says so too, with its own variant (it was BadRelease), and propagate no longer loops on 0.
+    let m = javelin::catalog::bundled("apollo-men-800").unwrap();
+    let e = simulate(&*m, &Release::default(), &Environment::default(), &Settings { dt_s: 0.0, ..Settings::default() });
+    assert!(matches!(e, Err(FlightError::BadSettings(_))), "{e:?}");
+    let e = propagate(&*m, &Release::default(), &Environment::default(), 1.0, 0.0);
+    assert!(matches!(e, Err(FlightError::BadSettings(_))), "{e:?}");
+}
+
+#[test]
+fn item_2_models_that_would_hang_a_flight_are_refused_and_flights_end() {
+    let d = scratch("item2");
+    let far = model_with(&d, "far.toml", "moment_reference_from_tip_m = 0.99", "moment_reference_from_tip_m = 1e300");
+    fails(
+        &["models", "check", &far],
+        "far.toml:21: aero.moment_reference_from_tip_m: 1e300 m is not plausible for a javelin: expected -2.7 to 5.4 m",
+    );
+    let big = model_with(&d, "big.toml", "[  2.0,  0.00295,  0.01809, -0.00018]", "[  2.0,  0.00295,  0.01809, 1e300]");
+    fails(&["models", "check", &big], "aero.table[0].points[1]: cm 1e300 is larger than a body in air can have");
+    // A model in code (no load-time checks) with a moment no javelin has: the flight ends with a reason.
+    let wild = analytic(|a, _| Coefficients { cl: 0.0, cd: 0.02, cm: 1e6 * a.sin() });
+    let started = Instant::now();
+    let e = simulate(
+        &wild,
+        &Release { attack_deg: 5.0, ..Release::default() },
+        &Environment::default(),
+        &Settings::default(),
+    );
+    assert!(matches!(e, Err(FlightError::Unphysical { .. })), "{e:?}");
+    assert!(e.unwrap_err().to_string().contains("pitch rate reached"));
+    assert!(started.elapsed() < Duration::from_secs(5));
+    // Drawing costs bounded work whatever the numbers.
+    let mut f = javelin::fb::Frame::new();
+    f.arc(320, 256, 1e300, 0.0, 1e300, 7);
+    f.arc(320, 256, 50.0, -1e300, 1e300, 7);
+    f.arc(320, 256, f64::NAN, 0.0, 1.0, 7);
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[test]
+fn item_4_a_message_with_non_ascii_letters_is_drawn_not_a_panic() {
+    let mut s = javelin::screens::Session::bundled();
+    s.say("Some models did not load: prototype-légère: models/prototype-légère.toml:12: javelin.mass_kg: -8 kg is not plausible for a javelin: expected 0.1 to 5 kg ✓ 日本");
+    let app = javelin::screens::App::new(s);
+    let f = app.render();
+    // The characters the font lacks are boxes (drawn, so the row has ink), not a panic or nothing.
+    assert!(f.pixels().iter().any(|&c| c != 0));
+}
+
+#[test]
+fn item_5_script_dumps_never_overwrite_and_never_follow_a_link() {
+    let d = scratch("item5");
+    let script = d.join("s.txt");
+    std::fs::write(&script, "dump first\n").unwrap();
+    let out = d.join("out");
+    let (s, o) = (script.to_str().unwrap(), out.to_str().unwrap());
+    succeeds(&["script", s, "--out-dir", o]);
+    fails(&["script", s, "--out-dir", o], "first.png: exists already; a dump never overwrites a file");
+    #[cfg(unix)]
+    {
+        let victim = d.join("victim.txt");
+        std::fs::write(&victim, "keep me").unwrap();
+        std::fs::write(&script, "dump linked\n").unwrap();
+        std::os::unix::fs::symlink(&victim, out.join("linked.png")).unwrap();
+        fails(&["script", s, "--out-dir", o], "linked.png: exists already");
+        assert_eq!(std::fs::read_to_string(&victim).unwrap(), "keep me", "nothing written through the link");
+        // The program's own dumps (F9) refuse a `dumps` folder that is a link, and say so on screen.
+        let elsewhere = d.join("elsewhere");
+        std::fs::create_dir_all(&elsewhere).unwrap();
+        std::os::unix::fs::symlink(&elsewhere, out.join("dumps")).unwrap();
+        let shot = javelin::fb::Frame::new();
+        let e = javelin::script::dump_to_dir(&shot, &out.join("dumps"), false, 0).unwrap_err();
+        assert!(e.contains("the dump folder is a symbolic link"), "{e}");
+        assert_eq!(std::fs::read_dir(&elsewhere).unwrap().count(), 0);
+    }
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[test]
+fn item_6_a_truncated_or_foreign_library_is_refused_before_the_loader() {
+    let d = scratch("item6");
+    let exe = std::fs::read(env!("CARGO_BIN_EXE_javelin")).unwrap();
+    let trunc = d.join("libtrunc.so");
+    std::fs::write(&trunc, &exe[..3000]).unwrap();
+    fails(&["models", "check", trunc.to_str().unwrap()], "truncated or damaged");
+    let text = d.join("libtext.so");
+    std::fs::write(&text, "not a library at all").unwrap();
+    fails(&["models", "check", text.to_str().unwrap()], "not a shared library of this platform: no ELF header");
+    // A whole ELF file the loader itself refuses: the loader's own reason is kept.
+    let e = javelin::plugin::load(&d.join("libmissing.so")).unwrap_err().to_string();
+    assert!(e.contains("libmissing.so"), "{e}");
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[test]
+fn item_7_the_order_error_names_the_right_table() {
+    let text = men_toml().replace(
+        "[[aero.table]]\n",
+        "[[aero.table]]\nairspeed_mps = 10.0\npoints = [[0.0, 0.0, 0.02, 0.0]]\n\n[[aero.table]]\nairspeed_mps = 30.0\npoints = [[0.0, 0.0, 0.02, 0.0], [10.0, 0.03, 0.03, -0.002]]\n\n[[aero.table]]\nairspeed_mps = 20.0\n",
+    );
+    let errs = TableModel::from_toml(&text, "t.toml").unwrap_err().0;
+    let fields: Vec<&str> = errs.iter().map(|e| e.field.as_str()).collect();
+    assert!(fields.contains(&"aero.table[0].points"), "{fields:?}");
+    assert!(
+        fields.contains(&"aero.table[2].airspeed_mps"),
+        "the third table is out of order, not the second: {fields:?}"
+    );
+}
+
+#[test]
+fn item_8_optimise_refuses_what_it_cannot_do() {
+    fails(&["optimise", "--hold", "angle", "--hold", "attack", "--hold", "pitch-rate"], "nothing to optimise");
+    fails(&["optimise", "--format", "csv"], "invalid value 'csv'");
+    fails(&["optimise", "--max-flights", "0"], "0 is not in 10..=100000");
+    // No tip-first landing for this thrower anywhere: a clear refusal, not a tail-first "optimum".
+    fails(&["optimise", "--valid-only", "--speed", "5"], "no tip-first (valid) landing was found");
+    // A tail-first input still finds a valid optimum when one exists.
+    let out = succeeds(&["optimise", "--valid-only", "--attack", "25", "--pitch-rate", "60", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["optimum"]["first_contact"], "tip", "{out}");
+}
+
+#[test]
+fn item_9_map_axes_are_checked_and_printed_as_typed() {
+    fails(
+        &["map", "--x", "speed:1e308:-1e308:3", "--y", "angle:30:40:2"],
+        "--x 'speed:1e308:-1e308:3': 1e308 is outside the limits",
+    );
+    fails(
+        &["map", "--x", "angle:-20:50:3", "--y", "attack:0:5:2"],
+        "-20 is outside the limits of release angle (-10 to 80 deg)",
+    );
+    fails(
+        &["map", "--x", "angle:30:40:3", "--y", "attack:0:5:2", "--out", "m.png"],
+        "--out m.png: the map is written as FILE.csv or FILE.json",
+    );
+    let csv = succeeds(&["map", "--x", "attack:-3.4:0:3", "--y", "angle:30:40:2"]);
+    let first: Vec<&str> = csv.lines().skip(1).map(|l| l.split(',').next().unwrap()).collect();
+    assert_eq!(&first[..3], &["-3.4", "-1.7", "0"], "{csv}");
+}
+
+#[test]
+fn item_10_weather_flags_are_checked_alone() {
+    fails(&["fly", "--temperature", "1e6"], "--temperature 1000000 deg C is outside -50 to 60 deg C");
+    fails(&["fly", "--pressure", "1e-300"], "--pressure 1e-300 hPa is outside 850 to 1100 hPa");
+    fails(&["fly", "--temperature", "-274"], "--temperature -274 deg C is outside");
+    fails(&["fly", "--altitude", "20000"], "--altitude 20000 m is outside -500 to 5000 m");
+    fails(&["fly", "--rho", "3"], "--rho 3 kg/m^3 is outside 0.5 to 1.6");
+    succeeds(&["fly", "--temperature", "30", "--altitude", "1500"]);
+}
+
+#[test]
+fn item_11_negative_values_paths_and_messages() {
+    fails(
+        &["shot", "--screen", "flight", "--time", "-5", "--out", "/tmp/x.png"],
+        "--time -5: expected a time of 0 s or more",
+    );
+    fails(&["optimise", "--max-flights", "-1"], "-1 is not in 10..=100000");
+    let d = scratch("item11");
+    fails(&["fly", "--model", d.to_str().unwrap()], "a directory, not a file");
+    #[cfg(unix)]
+    {
+        let link = d.join("gone.toml");
+        std::os::unix::fs::symlink(d.join("nothing.toml"), &link).unwrap();
+        fails(&["fly", "--model", link.to_str().unwrap()], "a symbolic link to");
+    }
+    let latin = d.join("latin1.toml");
+    std::fs::write(
+        &latin,
+        men_toml()
+            .replace("maker = \"Apollo (reconstructed)\"", "maker = \"L\u{e9}g\u{e8}re\"")
+            .replace('\u{e9}', "\u{1}"),
+    )
+    .unwrap();
+    let mut bytes = std::fs::read(&latin).unwrap();
+    let at = bytes.iter().position(|&b| b == 1).unwrap();
+    bytes[at] = 0xe9; // Latin-1 e-acute: not UTF-8.
+    std::fs::write(&latin, bytes).unwrap();
+    fails(&["models", "check", latin.to_str().unwrap()], "latin1.toml:10: byte 0xe9 is not UTF-8");
+    let huge = model_with(&d, "huge.toml", "mass_kg = 0.8", "mass_kg = 1e300");
+    let o = run_in(None, &["models", "check", &huge], 30);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("javelin.mass_kg: 1e300 kg is not plausible") && e.len() < 300, "{e}");
+    std::fs::remove_dir_all(&d).ok();
+}
+
+/// A model that records whether it was ever asked about a non-finite alpha or speed.
+struct Blowing {
+    javelin: Javelin,
+    reference: AeroReference,
+    asked_nan: std::sync::atomic::AtomicBool,
+}
+
+impl AeroModel for Blowing {
+    fn javelin(&self) -> &Javelin {
+        &self.javelin
+    }
+    fn reference(&self) -> &AeroReference {
+        &self.reference
+    }
+    fn coefficients(&self, alpha_rad: f64, v: f64) -> Result<Lookup, AeroError> {
+        if !(alpha_rad.is_finite() && v.is_finite()) {
+            self.asked_nan.store(true, std::sync::atomic::Ordering::Relaxed);
+        }
+        // Finite, but so large that the next stage's state is not.
+        Ok(Lookup { coefficients: Coefficients { cl: 1e300, cd: 1e300, cm: 0.0 }, clamped_alpha: false })
+    }
+    fn origin(&self) -> &str {
+        "tests"
+    }
+    fn kind(&self) -> &'static str {
+        "test"
+    }
+}
+
+#[test]
+fn item_11_a_host_side_nan_is_not_blamed_on_the_model() {
+    let (javelin, reference) = crate::common::men_body();
+    let m = Blowing { javelin, reference, asked_nan: false.into() };
+    let e = simulate(&m, &Release::default(), &Environment::default(), &Settings::default()).unwrap_err();
+    assert!(matches!(e, FlightError::NotFinite { .. }), "{e:?}");
+    assert!(!m.asked_nan.load(std::sync::atomic::Ordering::Relaxed), "the model was asked about a NaN state");
+}
+
+#[test]
+fn item_12_what_was_accepted_silently() {
+    let d = scratch("item12");
+    let wide = model_with(&d, "wide.toml", "diameter_m = 0.029", "diameter_m = 100");
+    fails(
+        &["models", "check", &wide],
+        "javelin.diameter_m: 100 m is not plausible for a javelin: expected 0.005 to 0.1 m",
+    );
+    let lift =
+        model_with(&d, "lift.toml", "[  0.0,  0.00000,  0.01800,  0.00000]", "[  0.0,  0.5,  0.01800,  0.00000]");
+    fails(&["models", "check", &lift], "a symmetric table has cl = cm = 0 at alpha 0");
+    let esc = model_with(&d, "esc.toml", "name = \"Apollo 800 g new rules (men)\"", "name = \"Apollo\\u001b[31m red\"");
+    let o = run_in(None, &["models", "check", &esc], 30);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && e.contains("javelin.name: contains the control character U+001B"), "{e}");
+    assert!(!e.contains('\u{1b}'), "no raw escape on the terminal");
+    fails(&["shot", "--screen", "flight", "--time", "nan", "--out", "/tmp/x.png"], "--time NaN");
+    fails(
+        &["shot", "--screen", "input", "--graph", "forces", "--out", "/tmp/x.png"],
+        "--graph applies to the graph screen(s), not to 'input'",
+    );
+    fails(
+        &["shot", "--screen", "result", "--time", "1", "--out", "/tmp/x.png"],
+        "--time applies to the flight screen(s)",
+    );
+    fails(&["shot", "--screen", "map", "--var", "angle", "--out", "/tmp/x.png"], "--var applies to");
+    fails(&["shot", "--screen", "title", "--scale", "5", "--out", "/tmp/x.png"], "5 is not in 1..=4");
+    let script = d.join("quit.txt");
+    std::fs::write(&script, "key Enter\nkey F5\nwait 6\nkey Enter\n# comment\ntype q\nwait 0.1\ndump never\n").unwrap();
+    let out = d.join("out");
+    fails(
+        &["script", script.to_str().unwrap(), "--out-dir", out.to_str().unwrap()],
+        "script line 6: the program quit here; the 2 steps after it were not run",
+    );
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[test]
+fn item_13_devices_and_fifos_are_not_read() {
+    #[cfg(unix)]
+    {
+        fails(&["models", "check", "/dev/zero"], "/dev/zero: a device, not a regular file");
+        let d = scratch("item13");
+        let fifo = d.join("pipe.toml");
+        let st = Command::new("mkfifo").arg(&fifo).status().unwrap();
+        assert!(st.success());
+        fails(&["models", "check", fifo.to_str().unwrap()], "a named pipe (FIFO), not a regular file");
+        fails(&["script", fifo.to_str().unwrap(), "--out-dir", d.to_str().unwrap()], "a named pipe");
+        let big = d.join("big.toml");
+        let f = std::fs::File::create(&big).unwrap();
+        f.set_len(javelin::files::MAX_TEXT_BYTES + 1).unwrap();
+        fails(&["models", "check", big.to_str().unwrap()], "larger than 16 MB");
+        std::fs::remove_dir_all(&d).ok();
+    }
+}
+
+#[test]
+fn models_check_times_a_plugin_probe() {
+    let lib = crate::plugins::rust_plugin("rust_plugin");
+    let out = succeeds(&["models", "check", lib.to_str().unwrap()]);
+    assert!(out.contains("probe: ") && out.contains(" us a call"), "{out}");
+}

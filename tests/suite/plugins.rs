@@ -14,7 +14,7 @@ fn target_dir() -> PathBuf {
 }
 
 /// A Rust example plugin. `cargo test` builds the cdylib examples; when only this test was built, build it.
-fn rust_plugin(name: &str) -> PathBuf {
+pub fn rust_plugin(name: &str) -> PathBuf {
     let path = target_dir().join("examples").join(format!("lib{name}.{}", std::env::consts::DLL_EXTENSION));
     if !path.exists() {
         let profile = target_dir().file_name().unwrap().to_str().unwrap().to_string();
@@ -96,6 +96,11 @@ fn each_broken_plugin_gets_its_own_clear_error() {
         ("NULL_FN", "`coefficients` is a null function pointer"),
         ("BAD_CG", "cg_from_tip_m: the CG must lie inside the javelin"),
         ("NULL_DESC", "returned a null pointer"),
+        // Issue 10: answers and numbers no body in air has, and a name that would be printed raw.
+        ("HUGE_CM", "cm 1e300 is larger than a body in air can have"),
+        ("NEG_CD", "cd must not be negative, found -0.5"),
+        ("ESC_NAME", "name: contains the control character U+001B"),
+        ("HUGE_DIAMETER", "diameter_m: 100 m is not plausible for a javelin: expected 0.005 to 0.1 m"),
     ];
     for (flag, says) in cases {
         let e = broken(flag).err().unwrap_or_else(|| panic!("{flag} should be refused"));

@@ -6,6 +6,10 @@
 use std::path::Path;
 use std::process::Command;
 
+/// The window tests share one display: xdotool types into whichever window has the focus, so they take
+/// turns.
+static DISPLAY_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 fn display_or_skip() -> bool {
     if std::env::var_os("DISPLAY").is_some() {
         return true;
@@ -20,6 +24,7 @@ fn display_or_skip() -> bool {
 
 #[test]
 fn the_window_shows_exactly_the_headless_screens() {
+    let _turn = DISPLAY_LOCK.lock().unwrap_or_else(|p| p.into_inner());
     if !display_or_skip() {
         return;
     }
@@ -59,5 +64,92 @@ fn the_window_shows_exactly_the_headless_screens() {
     let log = std::fs::read_to_string(&frames).unwrap();
     let work: Vec<f64> = log.lines().skip(1).map(|l| l.split(',').nth(2).unwrap().parse().unwrap()).collect();
     assert!(work.len() > 300, "{} frames", work.len());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Issue 10: the window as a person meets it on a bad day. A settings file with values no release can have
+/// and a broken model whose file name has non-ASCII letters in `./models`; keys sent by xdotool. The window
+/// must start, say what was wrong, keep the bad settings file, fly after Enter and F5, and still answer F9
+/// with a dump.
+#[test]
+fn the_window_survives_bad_settings_and_a_broken_non_ascii_model() {
+    let _turn = DISPLAY_LOCK.lock().unwrap_or_else(|p| p.into_inner());
+    if !display_or_skip() {
+        return;
+    }
+    if Command::new("xdotool").arg("version").output().is_err() {
+        assert!(
+            std::env::var_os("JAVELIN_REQUIRE_WINDOW_TEST").is_none(),
+            "JAVELIN_REQUIRE_WINDOW_TEST is set but xdotool is missing (apt-get install xdotool)"
+        );
+        eprintln!("xdotool test skipped: no xdotool");
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("javelin-xdotool-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let config = dir.join("config");
+    std::fs::create_dir_all(config.join("javelin")).unwrap();
+    std::fs::create_dir_all(dir.join("models")).unwrap();
+    let settings = config.join("javelin").join("settings.toml");
+    let bad_settings = "format = 1\nmodel = \"apollo-men-800\"\nwindow_width = 1280\nwindow_height = 1024\n\
+        dump_dir = \"dumps\"\n\n[release]\nspeed_mps = nan\nspeed_is_nominal = true\nangle_deg = 1000.0\n\
+        attack_deg = 1e300\npitch_rate_dps = 0.0\nheight_m = -5.0\nwind_mps = 0.0\n";
+    std::fs::write(&settings, bad_settings).unwrap();
+    let broken =
+        std::fs::read_to_string("models/apollo-men-800.toml").unwrap().replace("mass_kg = 0.8", "mass_kg = -8");
+    std::fs::write(dir.join("models").join("prototype-légère.toml"), broken).unwrap();
+
+    let mut child = Command::new(env!("CARGO_BIN_EXE_javelin"))
+        .current_dir(&dir)
+        .env("XDG_CONFIG_HOME", &config)
+        .env("XDG_DATA_HOME", dir.join("data"))
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let key = |k: &str| {
+        let st = Command::new("xdotool").args(["key", k]).status().unwrap();
+        assert!(st.success(), "xdotool key {k}");
+        std::thread::sleep(std::time::Duration::from_millis(400));
+    };
+    let dump = dir.join("dumps").join("javelin-0001.png");
+    let wait_for = |p: &Path, secs: u64| {
+        let until = std::time::Instant::now() + std::time::Duration::from_secs(secs);
+        while !p.exists() && std::time::Instant::now() < until {
+            std::thread::sleep(std::time::Duration::from_millis(100));
+        }
+        p.exists()
+    };
+    // The window is up when it answers: F9 on the title screen dumps it.
+    std::thread::sleep(std::time::Duration::from_secs(4));
+    key("F9");
+    let up = wait_for(&dump, 20);
+    if !up {
+        let _ = child.kill();
+        let out = child.wait_with_output().unwrap();
+        panic!("the window never answered F9: {}", String::from_utf8_lossy(&out.stderr));
+    }
+    key("Return");
+    key("F5");
+    std::thread::sleep(std::time::Duration::from_secs(1));
+    key("F9");
+    let second = dir.join("dumps").join("javelin-0002.png");
+    let answered = wait_for(&second, 10);
+    let _ = child.kill();
+    let out = child.wait_with_output().unwrap();
+    assert!(answered, "no dump after Enter, F5 and F9: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(!String::from_utf8_lossy(&out.stderr).contains("panicked"), "{}", String::from_utf8_lossy(&out.stderr));
+    // The bad settings were kept beside, byte for byte, and replaced by checked ones.
+    assert_eq!(std::fs::read_to_string(config.join("javelin").join("settings.toml.bad")).unwrap(), bad_settings);
+    let (now, problems) = javelin::prefs::Prefs::from_toml_checked(&std::fs::read_to_string(&settings).unwrap());
+    assert!(problems.is_empty(), "{problems:?}");
+    assert_eq!(now.release, javelin::flight::Release::default());
+    // The first dump is the title screen with the message about both the settings and the broken model.
+    let title = image::open(&dump).unwrap().to_rgb8();
+    assert_eq!((title.width(), title.height()), (640, 512));
+    let red = title.pixels().filter(|p| p.0 == [255, 0, 0]).count();
+    assert!(red > 5_000, "the message line (red) is on the title screen: {red} red pixels");
+    let _ = std::fs::copy(&dump, std::env::temp_dir().join("javelin-xdotool-title.png"));
+    let _ = std::fs::copy(&second, std::env::temp_dir().join("javelin-xdotool-flight.png"));
     std::fs::remove_dir_all(&dir).ok();
 }
