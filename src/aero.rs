@@ -106,6 +106,38 @@ pub trait AeroModel: Send + Sync {
     fn notes(&self) -> Vec<String> {
         Vec::new()
     }
+
+    /// The coefficients for a group of lanes of the batch path (one flight a lane): `out` gets CL, CD and
+    /// CM lane by lane and `clamped` whether each lane's alpha was outside the data. On an error, the lane
+    /// that failed and why. The default asks [`AeroModel::coefficients`] lane by lane, so plugins (C ABI v1,
+    /// unchanged) and test models work as they are; a table model answers the whole group at once.
+    fn coefficients_lanes(
+        &self,
+        alpha_rad: &crate::lanes::L,
+        airspeed_mps: &crate::lanes::L,
+        out: &mut LaneCoefficients,
+        clamped: &mut [bool; crate::lanes::LANES],
+    ) -> Result<(), (usize, AeroError)> {
+        for i in 0..crate::lanes::LANES {
+            let l = self.coefficients(alpha_rad[i], airspeed_mps[i]).map_err(|e| (i, e))?;
+            out.cl[i] = l.coefficients.cl;
+            out.cd[i] = l.coefficients.cd;
+            out.cm[i] = l.coefficients.cm;
+            clamped[i] = l.clamped_alpha;
+        }
+        Ok(())
+    }
+}
+
+/// Coefficients for a group of lanes, as structure of arrays.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct LaneCoefficients {
+    /// CL lane by lane.
+    pub cl: crate::lanes::L,
+    /// CD lane by lane.
+    pub cd: crate::lanes::L,
+    /// CM lane by lane.
+    pub cm: crate::lanes::L,
 }
 
 /// A problem with one field of a model's data, found while checking it.

@@ -380,22 +380,22 @@ pub fn wrap_angle(a: f64) -> f64 {
 }
 
 /// The right-hand side xi' = f(xi) for one model, release wind and environment.
-struct Dynamics<'a> {
-    model: &'a dyn AeroModel,
-    inv_mass: f64,
-    inv_inertia: f64,
-    area: f64,
-    ref_len: f64,
-    cg_minus_ref: f64,
-    cmq: f64,
-    rho: f64,
-    g: f64,
-    wind_1m: f64,
-    profile: WindProfile,
+pub(crate) struct Dynamics<'a> {
+    pub(crate) model: &'a dyn AeroModel,
+    pub(crate) inv_mass: f64,
+    pub(crate) inv_inertia: f64,
+    pub(crate) area: f64,
+    pub(crate) ref_len: f64,
+    pub(crate) cg_minus_ref: f64,
+    pub(crate) cmq: f64,
+    pub(crate) rho: f64,
+    pub(crate) g: f64,
+    pub(crate) wind_1m: f64,
+    pub(crate) profile: WindProfile,
 }
 
 impl<'a> Dynamics<'a> {
-    fn new(model: &'a dyn AeroModel, wind_1m: f64, env: &Environment) -> Self {
+    pub(crate) fn new(model: &'a dyn AeroModel, wind_1m: f64, env: &Environment) -> Self {
         let j = model.javelin();
         let r = model.reference();
         Dynamics {
@@ -413,7 +413,7 @@ impl<'a> Dynamics<'a> {
         }
     }
 
-    fn wind_at(&self, z: f64) -> f64 {
+    pub(crate) fn wind_at(&self, z: f64) -> f64 {
         match self.profile {
             WindProfile::Uniform => self.wind_1m,
             WindProfile::PowerLaw { exponent } => self.wind_1m * z.max(0.1).powf(exponent),
@@ -476,7 +476,7 @@ impl<'a> Dynamics<'a> {
 
 /// Why one step could not be taken; the caller knows the time and makes a [`FlightError`] of it.
 #[derive(Debug)]
-enum StepError {
+pub(crate) enum StepError {
     Aero(AeroError),
     NotFinite,
 }
@@ -488,7 +488,7 @@ impl From<AeroError> for StepError {
 }
 
 impl StepError {
-    fn at(self, t_s: f64) -> FlightError {
+    pub(crate) fn at(self, t_s: f64) -> FlightError {
         match self {
             StepError::Aero(e) => FlightError::Aero(e),
             StepError::NotFinite => FlightError::NotFinite { t_s },
@@ -497,7 +497,7 @@ impl StepError {
 }
 
 /// The state's speed and pitch rate checked against [`MAX_SPEED_MPS`] and [`MAX_PITCH_RATE_DPS`].
-fn check_physical(y: &State, t_s: f64) -> Result<(), FlightError> {
+pub(crate) fn check_physical(y: &State, t_s: f64) -> Result<(), FlightError> {
     if !y.iter().all(|v| v.is_finite()) {
         return Err(FlightError::NotFinite { t_s });
     }
@@ -524,7 +524,7 @@ fn axpy(y: &State, h: f64, k: &State) -> State {
 }
 
 /// Heights of the tip and tail for a state.
-fn end_heights(y: &State, to_tip: f64, to_tail: f64) -> (f64, f64) {
+pub(crate) fn end_heights(y: &State, to_tip: f64, to_tail: f64) -> (f64, f64) {
     let s = y[2].sin();
     (y[1] + to_tip * s, y[1] - to_tail * s)
 }
@@ -640,12 +640,7 @@ pub fn simulate(
     let dt = settings.dt_s;
     let j = model.javelin();
     let (to_tip, to_tail) = (j.cg_to_tip_m(), j.cg_to_tail_m());
-    let mut y = initial_state(release)?;
-    let (tip0, tail0) = end_heights(&y, to_tip, to_tail);
-    if tip0 <= 0.0 || tail0 <= 0.0 {
-        let (end, height_m) = if tip0 <= tail0 { (End::Tip, tip0) } else { (End::Tail, tail0) };
-        return Err(FlightError::BelowGround { end, height_m });
-    }
+    let mut y = start(model, release)?;
     let dynamics = Dynamics::new(model, release.wind_mps, env);
     let mut samples = Vec::new();
     if settings.record_samples {
@@ -676,16 +671,10 @@ pub fn simulate(
         steps += 1;
     };
     let t = steps as f64 * dt;
-    let (h, yc) = locate_contact(&dynamics, &y, &y1, dt, to_tip, to_tail).map_err(|e| e.at(t))?;
+    let Contact { h, state: yc, end, range_m } = contact(&dynamics, &y, &y1, t, dt, to_tip, to_tail)?;
     apex.update(&y, &yc, h);
-    let (tip, tail) = end_heights(&yc, to_tip, to_tail);
-    let end = if tip <= tail { End::Tip } else { End::Tail };
     let (_, aux_c) = dynamics.eval(&yc).map_err(|e| e.at(t + h))?;
     let last = sample(t + h, &yc, &aux_c);
-    let range_m = match end {
-        End::Tip => yc[0] + to_tip * yc[2].cos(),
-        End::Tail => yc[0] - to_tail * yc[2].cos(),
-    };
     if settings.record_samples {
         samples.push(last);
     }
@@ -706,6 +695,51 @@ pub fn simulate(
         },
         samples,
     })
+}
+
+/// The release state, refused when part of the javelin is at or below the ground.
+pub(crate) fn start(model: &dyn AeroModel, release: &Release) -> Result<State, FlightError> {
+    let j = model.javelin();
+    let y = initial_state(release)?;
+    let (tip0, tail0) = end_heights(&y, j.cg_to_tip_m(), j.cg_to_tail_m());
+    if tip0 <= 0.0 || tail0 <= 0.0 {
+        let (end, height_m) = if tip0 <= tail0 { (End::Tip, tip0) } else { (End::Tail, tail0) };
+        return Err(FlightError::BelowGround { end, height_m });
+    }
+    Ok(y)
+}
+
+/// The first contact inside the step from `y` (at flight time `t`) to `y1`.
+pub(crate) struct Contact {
+    /// The sub-step to contact, s.
+    pub(crate) h: f64,
+    /// The state at contact.
+    pub(crate) state: State,
+    /// The end that touched.
+    pub(crate) end: End,
+    /// x of the contact point, m.
+    pub(crate) range_m: f64,
+}
+
+/// Locates the contact inside the last step (shared by the single flight and the batch path, so both land
+/// the same way).
+pub(crate) fn contact(
+    d: &Dynamics<'_>,
+    y: &State,
+    y1: &State,
+    t: f64,
+    dt: f64,
+    to_tip: f64,
+    to_tail: f64,
+) -> Result<Contact, FlightError> {
+    let (h, yc) = locate_contact(d, y, y1, dt, to_tip, to_tail).map_err(|e| e.at(t))?;
+    let (tip, tail) = end_heights(&yc, to_tip, to_tail);
+    let end = if tip <= tail { End::Tip } else { End::Tail };
+    let range_m = match end {
+        End::Tip => yc[0] + to_tip * yc[2].cos(),
+        End::Tail => yc[0] - to_tail * yc[2].cos(),
+    };
+    Ok(Contact { h, state: yc, end, range_m })
 }
 
 /// Finds h in (0, dt] where the lower end reaches the ground, by the Illinois variant of regula falsi on

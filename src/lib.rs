@@ -6,12 +6,14 @@
 #![warn(missing_docs)]
 
 pub mod aero;
+pub mod batch;
 pub mod catalog;
 pub mod dsc;
 pub mod fb;
 pub mod files;
 pub mod flight;
 pub mod inputs;
+pub mod lanes;
 pub mod optimise;
 pub mod plugin;
 pub mod prefs;

@@ -496,16 +496,10 @@ fn check_tables(ck: &mut Checker<'_>, a: &RawAero, bounds: &Coefficients) -> Vec
     tables.into_iter().map(|(_, t)| t).collect()
 }
 
-impl AeroModel for TableModel {
-    fn javelin(&self) -> &Javelin {
-        &self.javelin
-    }
-
-    fn reference(&self) -> &AeroReference {
-        &self.reference
-    }
-
-    fn coefficients(&self, alpha_rad: f64, airspeed_mps: f64) -> Result<Lookup, AeroError> {
+impl TableModel {
+    /// The coefficients and whether alpha was clamped: linear in alpha, linear in speed between tables.
+    #[inline]
+    fn lookup(&self, alpha_rad: f64, airspeed_mps: f64) -> (Coefficients, bool) {
         let (a, sign) = if self.symmetric && alpha_rad < 0.0 { (-alpha_rad, -1.0) } else { (alpha_rad, 1.0) };
         let tables = &self.tables;
         let (mut c, clamped) = if tables.len() == 1 || airspeed_mps <= tables[0].airspeed_mps {
@@ -529,7 +523,69 @@ impl AeroModel for TableModel {
         };
         c.cl *= sign;
         c.cm *= sign;
-        Ok(Lookup { coefficients: c, clamped_alpha: clamped })
+        (c, clamped)
+    }
+}
+
+impl AeroModel for TableModel {
+    fn javelin(&self) -> &Javelin {
+        &self.javelin
+    }
+
+    fn reference(&self) -> &AeroReference {
+        &self.reference
+    }
+
+    fn coefficients(&self, alpha_rad: f64, airspeed_mps: f64) -> Result<Lookup, AeroError> {
+        let (coefficients, clamped_alpha) = self.lookup(alpha_rad, airspeed_mps);
+        Ok(Lookup { coefficients, clamped_alpha })
+    }
+
+    fn coefficients_lanes(
+        &self,
+        alpha_rad: &crate::lanes::L,
+        airspeed_mps: &crate::lanes::L,
+        out: &mut crate::aero::LaneCoefficients,
+        clamped: &mut [bool; crate::lanes::LANES],
+    ) -> Result<(), (usize, AeroError)> {
+        let t = &self.tables[0];
+        if let (1, Some(inv_step)) = (self.tables.len(), t.inv_uniform_step) {
+            // One uniform table (both bundled men's javelins): the index and fraction from one multiply and
+            // the two rows gathered, lane by lane with no search and no call.
+            let (a, c) = (&t.alpha_rad, &t.coefficients);
+            let last = a.len() - 1;
+            let (lo_a, hi_a) = (a[0], a[last]);
+            for i in 0..crate::lanes::LANES {
+                let (x, sign) =
+                    if self.symmetric && alpha_rad[i] < 0.0 { (-alpha_rad[i], -1.0) } else { (alpha_rad[i], 1.0) };
+                clamped[i] = x < lo_a || x > hi_a;
+                let xc = x.clamp(lo_a, hi_a);
+                let pos = (xc - lo_a) * inv_step;
+                let k = (pos as usize).min(last - 1);
+                let f = pos - k as f64;
+                let (p, q) = (c[k], c[k + 1]);
+                let mut v = Coefficients {
+                    cl: p.cl + f * (q.cl - p.cl),
+                    cd: p.cd + f * (q.cd - p.cd),
+                    cm: p.cm + f * (q.cm - p.cm),
+                };
+                // At and beyond the ends, the end row itself, as the scalar lookup gives it.
+                if x <= lo_a {
+                    v = c[0];
+                } else if x >= hi_a {
+                    v = c[last];
+                }
+                out.cl[i] = sign * v.cl;
+                out.cd[i] = v.cd;
+                out.cm[i] = sign * v.cm;
+            }
+        } else {
+            for i in 0..crate::lanes::LANES {
+                let (c, k) = self.lookup(alpha_rad[i], airspeed_mps[i]);
+                (out.cl[i], out.cd[i], out.cm[i], clamped[i]) = (c.cl, c.cd, c.cm, k);
+            }
+        }
+        Ok(())
     }
 
     fn origin(&self) -> &str {

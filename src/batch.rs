@@ -1,0 +1,335 @@
+//! The batch path (SPEC.md section 8): many independent releases flown together, [`LANES`] at a time in
+//! structure-of-arrays lanes, for maps, sensitivities and everything else that flies many flights.
+//!
+//! The right-hand side of one flight is a chain of dependent operations (air velocity, `atan2`, table,
+//! forces, next stage): one flight cannot keep the machine busy. Eight flights side by side can: every
+//! line of the right-hand side below is a loop over eight lanes that the compiler turns into vector
+//! instructions, `atan2` and `sin_cos` are the branch-free polynomials of [`crate::lanes`], and a table model
+//! answers all eight lanes in one call ([`crate::aero::AeroModel::coefficients_lanes`]). A lane whose flight
+//! has landed (or failed) is refilled with the next release at once, so the lanes stay full.
+//!
+//! The landing is found exactly as the single flight finds it ([`flight::contact`], scalar, inside the last
+//! step), so the batch gives the single flight's range to far below a micrometre and the same first contact
+//! (tests: 10 000 random releases on every bundled model and a plugin). What differs is only rounding: the
+//! polynomials are within a few ulp of libm.
+//!
+//! *Architecture invariant*: same physics, same checks. Every rule of [`flight::simulate`] holds here too
+//! (settings checked, unphysical and non-finite states end a flight, the time limit), with the same errors.
+
+// Loops over lane indices are the form the compiler vectorises (several arrays indexed alike).
+#![allow(clippy::needless_range_loop)]
+
+use crate::aero::{AeroModel, LaneCoefficients};
+use crate::flight::{self, Dynamics, End, Environment, FlightError, Release, Settings, State, StepError, WindProfile};
+use crate::lanes::{self, L, LANES};
+use rayon::prelude::*;
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// What a batch flight gives: the summary numbers that maps, searches and spreads need.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Landing {
+    /// Range R: x of the first contact point, m.
+    pub range_m: f64,
+    /// Which end touched first.
+    pub first_contact: End,
+    /// Time of first contact, s.
+    pub flight_time_s: f64,
+    /// theta at contact, deg.
+    pub landing_theta_deg: f64,
+    /// Integration steps taken (not counting the landing search).
+    pub steps: usize,
+    /// Steps in which alpha was outside the model's table and clamped.
+    pub clamped_steps: usize,
+}
+
+/// The six states of every lane, structure of arrays.
+type Soa = [L; 6];
+
+/// The constant part of the right-hand side, and the wind of each lane.
+struct Rhs<'a> {
+    d: Dynamics<'a>,
+    /// Wind at 1 m, lane by lane.
+    wind: L,
+    exponent: Option<f64>,
+}
+
+impl Rhs<'_> {
+    /// The derivatives of every lane, into `k`; `clamped` gets whether each lane's alpha was clamped.
+    #[inline(always)]
+    fn eval(&self, y: &Soa, k: &mut Soa, clamped: &mut [bool; LANES]) -> Result<(), (usize, StepError)> {
+        let d = &self.d;
+        let [_, z, theta, u, w, q] = y;
+        let mut ua = [0.0; LANES];
+        match self.exponent {
+            None => (0..LANES).for_each(|i| ua[i] = u[i] - self.wind[i]),
+            Some(a) => (0..LANES).for_each(|i| ua[i] = u[i] - self.wind[i] * z[i].max(0.1).powf(a)),
+        }
+        let mut v2 = [0.0; LANES];
+        let mut v = [0.0; LANES];
+        let mut bad = false;
+        for i in 0..LANES {
+            v2[i] = ua[i] * ua[i] + w[i] * w[i];
+            v[i] = v2[i].sqrt();
+            bad |= !(v[i].is_finite() && theta[i].is_finite());
+        }
+        if bad {
+            let i = (0..LANES).find(|&i| !(v[i].is_finite() && theta[i].is_finite())).unwrap_or(0);
+            return Err((i, StepError::NotFinite));
+        }
+        let psi = lanes::atan2(w, &ua);
+        let mut alpha = [0.0; LANES];
+        let mut far = false;
+        for i in 0..LANES {
+            // The single flight's wrap to (-pi, pi], by one add within a turn (almost always).
+            let a = theta[i] - psi[i];
+            alpha[i] = if a > PI {
+                a - 2.0 * PI
+            } else if a <= -PI {
+                a + 2.0 * PI
+            } else {
+                a
+            };
+            far |= a.abs() > 3.0 * PI;
+        }
+        if far {
+            for i in 0..LANES {
+                alpha[i] = flight::wrap_angle(theta[i] - psi[i]);
+            }
+        }
+        let mut c = LaneCoefficients::default();
+        d.model.coefficients_lanes(&alpha, &v, &mut c, clamped).map_err(|(i, e)| (i, StepError::Aero(e)))?;
+        let (sa, ca) = lanes::sin_cos(&alpha);
+        for i in 0..LANES {
+            let slow = v[i] <= 1e-9;
+            let inv_v = if slow { 0.0 } else { 1.0 / v[i] };
+            let (cp, sp) = (ua[i] * inv_v, w[i] * inv_v);
+            let qs = 0.5 * d.rho * v2[i] * d.area;
+            let lift = qs * c.cl[i];
+            let drag = qs * c.cd[i];
+            let normal = lift * ca[i] + drag * sa[i];
+            let moment = qs * d.ref_len * c.cm[i]
+                + normal * d.cg_minus_ref
+                + qs * d.ref_len * d.cmq * (0.5 * q[i] * d.ref_len * inv_v);
+            let du = (-drag * cp - lift * sp) * d.inv_mass;
+            let dw = (lift * cp - drag * sp) * d.inv_mass - d.g;
+            let dq = moment * d.inv_inertia;
+            k[0][i] = u[i];
+            k[1][i] = w[i];
+            k[2][i] = q[i];
+            k[3][i] = if slow { 0.0 } else { du };
+            k[4][i] = if slow { -d.g } else { dw };
+            k[5][i] = if slow { 0.0 } else { dq };
+            clamped[i] &= !slow;
+        }
+        Ok(())
+    }
+
+    /// One RK4 step of size `h` for every lane, as [`flight`] takes it; and whether any stage clamped alpha.
+    #[inline(always)]
+    fn rk4(&self, y: &Soa, h: f64) -> Result<(Soa, [bool; LANES]), (usize, StepError)> {
+        let mut k1 = [[0.0; LANES]; 6];
+        let mut k2 = k1;
+        let mut k3 = k1;
+        let mut k4 = k1;
+        let (mut c1, mut c2, mut c3, mut c4) = ([false; LANES], [false; LANES], [false; LANES], [false; LANES]);
+        self.eval(y, &mut k1, &mut c1)?;
+        self.eval(&axpy(y, 0.5 * h, &k1), &mut k2, &mut c2)?;
+        self.eval(&axpy(y, 0.5 * h, &k2), &mut k3, &mut c3)?;
+        self.eval(&axpy(y, h, &k3), &mut k4, &mut c4)?;
+        let mut out = *y;
+        for s in 0..6 {
+            for i in 0..LANES {
+                out[s][i] += h / 6.0 * (k1[s][i] + 2.0 * k2[s][i] + 2.0 * k3[s][i] + k4[s][i]);
+            }
+        }
+        let mut clamped = [false; LANES];
+        for i in 0..LANES {
+            clamped[i] = c1[i] || c2[i] || c3[i] || c4[i];
+        }
+        Ok((out, clamped))
+    }
+}
+
+#[inline(always)]
+fn axpy(y: &Soa, h: f64, k: &Soa) -> Soa {
+    let mut o = *y;
+    for s in 0..6 {
+        for i in 0..LANES {
+            o[s][i] += h * k[s][i];
+        }
+    }
+    o
+}
+
+fn lane(y: &Soa, i: usize) -> State {
+    [y[0][i], y[1][i], y[2][i], y[3][i], y[4][i], y[5][i]]
+}
+
+fn set_lane(y: &mut Soa, i: usize, s: &State) {
+    for (k, v) in s.iter().enumerate() {
+        y[k][i] = *v;
+    }
+}
+
+/// The flight a lane is flying.
+#[derive(Debug, Clone, Copy)]
+struct Slot {
+    index: usize,
+    steps: usize,
+    clamped_steps: usize,
+}
+
+/// Flies every release on this thread, [`LANES`] at a time; one result per release, in order, each the
+/// single flight's range and first contact or its error.
+pub fn fly_many(
+    model: &dyn AeroModel,
+    releases: &[Release],
+    env: &Environment,
+    settings: &Settings,
+) -> Vec<Result<Landing, FlightError>> {
+    if let Err(e) = settings.check() {
+        return vec![Err(e); releases.len()];
+    }
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU has AVX2 and FMA (checked just above), all the function needs.
+            return unsafe { fly_many_avx2(model, releases, env, settings) };
+        }
+    }
+    fly_many_generic(model, releases, env, settings)
+}
+
+/// [`fly_many`] compiled for AVX2 and FMA.
+///
+/// # Safety
+/// The CPU must support AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn fly_many_avx2(
+    model: &dyn AeroModel,
+    releases: &[Release],
+    env: &Environment,
+    settings: &Settings,
+) -> Vec<Result<Landing, FlightError>> {
+    fly_many_generic(model, releases, env, settings)
+}
+
+#[inline(always)]
+fn fly_many_generic(
+    model: &dyn AeroModel,
+    releases: &[Release],
+    env: &Environment,
+    settings: &Settings,
+) -> Vec<Result<Landing, FlightError>> {
+    let n = releases.len();
+    let mut results: Vec<Option<Result<Landing, FlightError>>> = vec![None; n];
+    let dt = settings.dt_s;
+    let max_steps = (settings.max_time_s / dt).ceil() as usize;
+    let j = model.javelin();
+    let (to_tip, to_tail) = (j.cg_to_tip_m(), j.cg_to_tail_m());
+    let exponent = match env.wind_profile {
+        WindProfile::Uniform => None,
+        WindProfile::PowerLaw { exponent } => Some(exponent),
+    };
+    let mut rhs = Rhs { d: Dynamics::new(model, 0.0, env), wind: [0.0; LANES], exponent };
+    let mut y: Soa = [[0.0; LANES]; 6];
+    let mut slots: [Option<Slot>; LANES] = [None; LANES];
+    let mut next = 0usize;
+    // Puts the next flyable release into lane i (releases that cannot be thrown get their error at once).
+    let mut fill = |i: usize,
+                    y: &mut Soa,
+                    rhs: &mut Rhs<'_>,
+                    slots: &mut [Option<Slot>; LANES],
+                    results: &mut Vec<Option<Result<Landing, FlightError>>>| {
+        slots[i] = None;
+        while next < n {
+            let index = next;
+            next += 1;
+            match flight::start(model, &releases[index]) {
+                Ok(s) => {
+                    set_lane(y, i, &s);
+                    rhs.wind[i] = releases[index].wind_mps;
+                    slots[i] = Some(Slot { index, steps: 0, clamped_steps: 0 });
+                    return;
+                }
+                Err(e) => results[index] = Some(Err(e)),
+            }
+        }
+    };
+    for i in 0..LANES {
+        fill(i, &mut y, &mut rhs, &mut slots, &mut results);
+    }
+    // Idle lanes fly a copy of the first busy lane (harmless, ignored), so they never fail on their own.
+    while let Some(src) = (0..LANES).find(|&i| slots[i].is_some()) {
+        for i in 0..LANES {
+            if slots[i].is_none() {
+                let s = lane(&y, src);
+                set_lane(&mut y, i, &s);
+                rhs.wind[i] = rhs.wind[src];
+            }
+        }
+        let (y1, clamped) = match rhs.rk4(&y, dt) {
+            Ok(r) => r,
+            Err((i, e)) => {
+                let i = if slots[i].is_some() { i } else { src };
+                if let Some(s) = slots[i] {
+                    results[s.index] = Some(Err(e.at(s.steps as f64 * dt)));
+                }
+                fill(i, &mut y, &mut rhs, &mut slots, &mut results);
+                continue;
+            }
+        };
+        for i in 0..LANES {
+            let Some(mut s) = slots[i] else { continue };
+            let t = s.steps as f64 * dt;
+            let (y0i, y1i) = (lane(&y, i), lane(&y1, i));
+            if let Err(e) = flight::check_physical(&y1i, t + dt) {
+                results[s.index] = Some(Err(e));
+                fill(i, &mut y, &mut rhs, &mut slots, &mut results);
+                continue;
+            }
+            s.clamped_steps += usize::from(clamped[i]);
+            let (tip, tail) = flight::end_heights(&y1i, to_tip, to_tail);
+            if tip.min(tail) <= 0.0 {
+                let d = Dynamics::new(model, releases[s.index].wind_mps, env);
+                let r = flight::contact(&d, &y0i, &y1i, t, dt, to_tip, to_tail).map(|c| Landing {
+                    range_m: c.range_m,
+                    first_contact: c.end,
+                    flight_time_s: t + c.h,
+                    landing_theta_deg: c.state[2].to_degrees(),
+                    steps: s.steps + 1,
+                    clamped_steps: s.clamped_steps,
+                });
+                results[s.index] = Some(r);
+                fill(i, &mut y, &mut rhs, &mut slots, &mut results);
+                continue;
+            }
+            set_lane(&mut y, i, &y1i);
+            s.steps += 1;
+            if s.steps >= max_steps {
+                results[s.index] = Some(Err(FlightError::NoLanding { max_time_s: settings.max_time_s }));
+                fill(i, &mut y, &mut rhs, &mut slots, &mut results);
+                continue;
+            }
+            slots[i] = Some(s);
+        }
+    }
+    results.into_iter().map(|r| r.unwrap_or(Err(FlightError::BadRelease("not flown".into())))).collect()
+}
+
+/// [`fly_many`] on all cores: the releases in chunks, each chunk a batch on one thread. The results are
+/// the same as on one thread, in the same order.
+pub fn fly_many_par(
+    model: &dyn AeroModel,
+    releases: &[Release],
+    env: &Environment,
+    settings: &Settings,
+) -> Vec<Result<Landing, FlightError>> {
+    const CHUNK: usize = 16 * LANES;
+    if releases.len() <= CHUNK {
+        return fly_many(model, releases, env, settings);
+    }
+    releases.par_chunks(CHUNK).flat_map_iter(|c| fly_many(model, c, env, settings)).collect()
+}
