@@ -1,10 +1,10 @@
 //! Benchmarks for SPEC.md section 8: one flight, one optimisation, range maps.
 //! Run with `cargo bench --no-default-features --bench flight`; figures go in the README.
 use criterion::{Criterion, criterion_group, criterion_main};
-use javelin::catalog;
 use javelin::flight::{Environment, Release, Settings, simulate};
 use javelin::inputs::Var;
 use javelin::optimise::{self, Axis, OptimiseOptions};
+use javelin::{batch, catalog};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -31,6 +31,48 @@ fn one_flight(c: &mut Criterion) {
     c.bench_function("flight/apollo-men-800 with samples", |b| {
         b.iter(|| simulate(&*model, black_box(&release), &env, &full).expect("flies").samples.len())
     });
+}
+
+/// 1024 releases around a typical throw (psi 25-45 deg, alpha_K -5-15 deg, q -20-20 deg/s).
+fn typical_releases() -> Vec<Release> {
+    let mut out = Vec::with_capacity(1024);
+    for a in 0..16 {
+        for k in 0..16 {
+            for q in 0..4 {
+                out.push(Release {
+                    angle_deg: 25.0 + 20.0 * f64::from(a) / 15.0,
+                    attack_deg: -5.0 + 20.0 * f64::from(k) / 15.0,
+                    pitch_rate_dps: -20.0 + 40.0 * f64::from(q) / 3.0,
+                    ..Release::default()
+                });
+            }
+        }
+    }
+    out
+}
+
+/// The batch path against the scalar yardstick (the single flight in a loop), one thread, per flight.
+fn batch(c: &mut Criterion) {
+    let env = Environment::default();
+    let releases = typical_releases();
+    let summary = Settings::summary_only();
+    let mut g = c.benchmark_group("batch");
+    g.throughput(criterion::Throughput::Elements(releases.len() as u64));
+    for name in ["apollo-men-800", "aerodyne-ladies-600"] {
+        let model = catalog::bundled(name).expect("bundled");
+        g.bench_function(format!("{name} 1024 flights, batch, one thread"), |b| {
+            b.iter(|| batch::fly_many(&*model, black_box(&releases), &env, &summary).len())
+        });
+        g.bench_function(format!("{name} 1024 flights, scalar yardstick, one thread"), |b| {
+            b.iter(|| {
+                black_box(&releases)
+                    .iter()
+                    .map(|r| simulate(&*model, r, &env, &summary).map_or(0.0, |f| f.summary.range_m))
+                    .sum::<f64>()
+            })
+        });
+    }
+    g.finish();
 }
 
 fn optimisation(c: &mut Criterion) {
@@ -66,5 +108,5 @@ fn maps(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, one_flight, optimisation, maps);
+criterion_group!(benches, one_flight, batch, optimisation, maps);
 criterion_main!(benches);

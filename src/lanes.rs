@@ -83,7 +83,7 @@ const COS_C: [f64; 6] = [
 pub fn sin_cos(x: &L) -> (L, L) {
     let (mut s, mut c) = ([0.0; LANES], [0.0; LANES]);
     for i in 0..LANES {
-        let j = (x[i] * (2.0 / PI)).round();
+        let j = (x[i] * (2.0 / PI)).round_ties_even();
         let r = ((x[i] - j * PIO2_1) - j * PIO2_2) - j * PIO2_3;
         let z = r * r;
         let sp = ((((SIN_C[0] * z + SIN_C[1]) * z + SIN_C[2]) * z + SIN_C[3]) * z + SIN_C[4]) * z + SIN_C[5];
@@ -91,15 +91,12 @@ pub fn sin_cos(x: &L) -> (L, L) {
         let sr = r + r * z * sp;
         let cr = 1.0 - 0.5 * z + z * z * cp;
         // The quadrant, from j mod 4 (j is a whole number in f64; as i64 it is exact for |x| < 2^52).
+        // Selects, not a branch: odd quadrants swap sine and cosine, quadrants 2 and 3 negate the sine,
+        // 1 and 2 the cosine.
         let q = (j as i64) & 3;
-        let (si, co) = match q {
-            0 => (sr, cr),
-            1 => (cr, -sr),
-            2 => (-sr, -cr),
-            _ => (-cr, sr),
-        };
-        s[i] = si;
-        c[i] = co;
+        let (a, b) = if q & 1 == 1 { (cr, sr) } else { (sr, cr) };
+        s[i] = if q & 2 != 0 { -a } else { a };
+        c[i] = if (q + 1) & 2 != 0 { -b } else { b };
     }
     (s, c)
 }

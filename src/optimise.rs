@@ -108,32 +108,55 @@ pub fn range_of(model: &dyn AeroModel, release: &Release, env: &Environment) -> 
     simulate(model, release, env, &Settings::summary_only()).ok().map(|f| (f.summary.range_m, f.summary.first_contact))
 }
 
-/// dR/dv for every input, by central differences (falls back to one side at a limit).
+/// dR/dv for every input, by central differences (falls back to one side at a limit). The twelve
+/// neighbours (and the release itself, when a one-sided difference needs it) fly as one batch.
 pub fn sensitivities(model: &dyn AeroModel, release: &Release, env: &Environment) -> Vec<Sensitivity> {
-    // The release's own range is needed only for a one-sided difference, and then once for all variables.
-    let centre = std::cell::OnceCell::new();
-    let centre = || *centre.get_or_init(|| range_of(model, release, env).map(|x| x.0));
+    let step = |var: Var| match var {
+        Var::PitchRate => 1.0,
+        Var::Height => 0.01,
+        _ => 0.1,
+    };
+    // [v1+, v1-, v2+, v2-, ..., centre]
+    let mut releases = Vec::with_capacity(13);
+    for var in Var::ALL {
+        for sign in [1.0, -1.0] {
+            let mut r = *release;
+            var.set(&mut r, var.get(release) + sign * step(var));
+            releases.push(r);
+        }
+    }
+    releases.push(*release);
+    let ranges = ranges_of(model, &releases, env);
+    let centre = ranges[12];
     Var::ALL
         .iter()
-        .map(|&var| {
-            let h = match var {
-                Var::PitchRate => 1.0,
-                Var::Height => 0.01,
-                _ => 0.1,
-            };
-            let at = |dv: f64| {
-                let mut r = *release;
-                var.set(&mut r, var.get(release) + dv);
-                range_of(model, &r, env).map(|x| x.0)
-            };
-            let m_per_unit = match (at(h), at(-h)) {
+        .enumerate()
+        .map(|(k, &var)| {
+            let h = step(var);
+            let m_per_unit = match (ranges[2 * k], ranges[2 * k + 1]) {
                 (Some(p), Some(m)) => (p - m) / (2.0 * h),
-                (Some(p), None) => centre().map_or(f64::NAN, |c| (p - c) / h),
-                (None, Some(m)) => centre().map_or(f64::NAN, |c| (c - m) / h),
+                (Some(p), None) => centre.map_or(f64::NAN, |c| (p - c) / h),
+                (None, Some(m)) => centre.map_or(f64::NAN, |c| (c - m) / h),
                 (None, None) => f64::NAN,
             };
             Sensitivity { var, m_per_unit, unit: unit_of(var) }
         })
+        .collect()
+}
+
+/// The ranges of many releases through the batch path (`None` where one cannot be flown or breaks a hard
+/// limit), in order.
+pub fn ranges_of(model: &dyn AeroModel, releases: &[Release], env: &Environment) -> Vec<Option<f64>> {
+    landings_of(model, releases, env).into_iter().map(|l| l.map(|l| l.0)).collect()
+}
+
+/// The range and first contact of many releases through the batch path, on this thread.
+fn landings_of(model: &dyn AeroModel, releases: &[Release], env: &Environment) -> Vec<Option<(f64, End)>> {
+    let ok: Vec<bool> = releases.iter().map(|r| inputs::check_release(r).is_ok()).collect();
+    let flyable: Vec<Release> = releases.iter().zip(&ok).filter(|(_, ok)| **ok).map(|(r, _)| *r).collect();
+    let mut flown = crate::batch::fly_many(model, &flyable, env, &Settings::summary_only()).into_iter();
+    ok.iter()
+        .map(|ok| if *ok { flown.next().and_then(|l| l.ok()).map(|l| (l.range_m, l.first_contact)) } else { None })
         .collect()
 }
 
@@ -382,21 +405,32 @@ pub fn range_map(
     let rows: Vec<Vec<Cell>> = (0..y.n)
         .into_par_iter()
         .map(|j| {
-            let row = (0..x.n)
+            let releases: Vec<Release> = (0..x.n)
                 .map(|i| {
                     let mut r = *base;
                     x.var.set(&mut r, x.value(i));
                     y.var.set(&mut r, y.value(j));
-                    if optimise_pitch_rate {
-                        let (best, used, _) = search(model, &r, env, &[Var::PitchRate], false, 60);
-                        flights.fetch_add(used + 1, Ordering::Relaxed);
-                        (range_of(model, &best, env), best.pitch_rate_dps)
-                    } else {
-                        flights.fetch_add(1, Ordering::Relaxed);
-                        (range_of(model, &r, env), r.pitch_rate_dps)
-                    }
+                    r
                 })
                 .collect();
+            let row: Vec<Cell> = if optimise_pitch_rate {
+                releases
+                    .iter()
+                    .map(|r| {
+                        let (best, used, _) = search(model, r, env, &[Var::PitchRate], false, 60);
+                        flights.fetch_add(used + 1, Ordering::Relaxed);
+                        (range_of(model, &best, env), best.pitch_rate_dps)
+                    })
+                    .collect()
+            } else {
+                // A row is one batch: the lanes stay full across the row.
+                flights.fetch_add(releases.len(), Ordering::Relaxed);
+                landings_of(model, &releases, env)
+                    .into_iter()
+                    .zip(&releases)
+                    .map(|(l, r)| (l, r.pitch_rate_dps))
+                    .collect()
+            };
             let d = done.fetch_add(1, Ordering::Relaxed) + 1;
             progress(d, y.n);
             row

@@ -561,7 +561,8 @@ impl AeroModel for TableModel {
                 clamped[i] = x < lo_a || x > hi_a;
                 let xc = x.clamp(lo_a, hi_a);
                 let pos = (xc - lo_a) * inv_step;
-                let k = (pos as usize).min(last - 1);
+                // Through i32 (tables have far fewer rows): a conversion the vector units have.
+                let k = ((pos as i32) as usize).min(last - 1);
                 let f = pos - k as f64;
                 let (p, q) = (c[k], c[k + 1]);
                 let mut v = Coefficients {

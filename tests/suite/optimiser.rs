@@ -226,7 +226,11 @@ fn range_maps_cover_the_grid_in_parallel_and_report_progress() {
         for i in 0..x.n {
             let r = Release { angle_deg: x.value(i), attack_deg: y.value(j), ..Release::default() };
             let want = range_of(&*m, &r, &Environment::default()).map(|v| v.0);
-            assert_eq!(map.at(i, j), want, "cell ({i}, {j}) equals a single flight");
+            // The map flies in batches: the single flight's range to a micrometre.
+            match (map.at(i, j), want) {
+                (Some(a), Some(b)) => assert!((a - b).abs() < 1e-6, "cell ({i}, {j}): {a} vs {b}"),
+                (a, b) => assert_eq!(a, b, "cell ({i}, {j})"),
+            }
         }
     }
     let (i, j, best) = map.best().unwrap();
@@ -235,7 +239,7 @@ fn range_maps_cover_the_grid_in_parallel_and_report_progress() {
     // With q optimised at each point every cell is at least as far as with q fixed.
     let q = optimise::range_map(&*m, &Release::default(), &Environment::default(), x, y, true, &|_, _| {}).unwrap();
     for k in 0..99 {
-        assert!(q.range_m[k].unwrap() >= map.range_m[k].unwrap() - 1e-9);
+        assert!(q.range_m[k].unwrap() >= map.range_m[k].unwrap() - 1e-6);
     }
     assert!(q.pitch_rate_dps.is_some());
 }

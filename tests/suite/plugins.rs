@@ -151,7 +151,14 @@ fn plugin_flights_from_many_threads_match_one_thread() {
             optimise::range_of(&*m, &r, &Environment::default()).map(|v| v.0)
         })
         .collect();
-    assert_eq!(parallel.range_m, serial);
+    // The map flies in batches on every core: the single flights' ranges to a micrometre, in the same cells.
+    assert_eq!(parallel.range_m.len(), serial.len());
+    for (a, b) in parallel.range_m.iter().zip(&serial) {
+        match (a, b) {
+            (Some(a), Some(b)) => assert!((a - b).abs() < 1e-6, "{a} vs {b}"),
+            (a, b) => assert_eq!(a, b),
+        }
+    }
     let handles: Vec<_> = (0..4)
         .map(|k| {
             let m = m.clone();
