@@ -414,12 +414,20 @@ pub fn range_map(
                 })
                 .collect();
             let row: Vec<Cell> = if optimise_pitch_rate {
+                // Each cell's search starts from its left neighbour's optimum q(0): the optimum moves little
+                // from cell to cell, so the search has less to bracket.
+                let mut prev_q: Option<f64> = None;
                 releases
                     .iter()
                     .map(|r| {
-                        let (best, used, _) = search(model, r, env, &[Var::PitchRate], false, 60);
+                        let start = Release { pitch_rate_dps: prev_q.unwrap_or(r.pitch_rate_dps), ..*r };
+                        let (best, used, _) = search(model, &start, env, &[Var::PitchRate], false, 60);
                         flights.fetch_add(used + 1, Ordering::Relaxed);
-                        (range_of(model, &best, env), best.pitch_rate_dps)
+                        let got = range_of(model, &best, env);
+                        if got.is_some() {
+                            prev_q = Some(best.pitch_rate_dps);
+                        }
+                        (got, best.pitch_rate_dps)
                     })
                     .collect()
             } else {
