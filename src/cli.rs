@@ -739,14 +739,16 @@ fn help(var: Option<&str>) -> Result<(), String> {
     let mut t = String::new();
     for v in &vars {
         let s = v.spec();
-        let lo = if s.lower_exclusive { format!("above {}", s.limits[0]) } else { format!("{}", s.limits[0]) };
         t += &format!("{} {} ({}), --{}\n", s.name, s.symbol, s.unit, s.key);
         t += &format!("  {}\n", s.plain);
         t += &format!("  Science: {}\n", s.science);
         t += &format!("  Typical: {}\n", s.typical);
         t += &format!(
-            "  Usual range {} to {} {} (a caution outside); limits {lo} to {} {}\n\n",
-            s.usual[0], s.usual[1], s.unit, s.limits[1], s.unit
+            "  Usual range {} to {} {} (a caution outside); limits {}\n\n",
+            s.usual[0],
+            s.usual[1],
+            s.unit,
+            s.limits_text()
         );
     }
     if var.is_none() {

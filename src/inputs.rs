@@ -116,6 +116,16 @@ pub struct InputSpec {
     pub typical: String,
 }
 
+impl InputSpec {
+    /// The hard limits in words, as every message and screen gives them: `-10 to 80 deg`,
+    /// `above 0 to 50 m/s`.
+    pub fn limits_text(&self) -> String {
+        let [lo, hi] = self.limits;
+        let low = if self.lower_exclusive { format!("above {lo}") } else { format!("{lo}") };
+        format!("{low} to {hi} {}", self.unit)
+    }
+}
+
 /// A set of realistic inputs.
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]

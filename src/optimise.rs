@@ -323,15 +323,13 @@ impl Axis {
         }
         // Every grid value must be one that could be typed: inside the hard limits of the variable.
         let spec = var.spec();
-        let [lo, hi] = spec.limits;
         for v in [from, to] {
             if let inputs::Verdict::Refused(_) = inputs::check(var, v) {
-                let low = if spec.lower_exclusive { format!("above {lo}") } else { format!("{lo}") };
                 return Err(format!(
-                    "'{s}': {} is outside the limits of {} ({low} to {hi} {})",
+                    "'{s}': {} is outside the limits of {} ({})",
                     crate::aero::num(v),
                     spec.name.to_lowercase(),
-                    spec.unit
+                    spec.limits_text()
                 ));
             }
         }

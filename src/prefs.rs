@@ -33,17 +33,12 @@ fn check_release_value(r: &mut Release, key: &str, v: &toml::Value, say: &mut dy
         }
     };
     match check(var, value) {
-        Verdict::Refused(_) => {
-            let spec = var.spec();
-            let [lo, hi] = spec.limits;
-            say(format!(
-                "release.{key} = {} is outside the limits ({} to {hi} {}); the default {} is used",
-                crate::aero::num(value),
-                if spec.lower_exclusive { format!("above {lo}") } else { lo.to_string() },
-                spec.unit,
-                crate::aero::num(var.get(r))
-            ))
-        }
+        Verdict::Refused(_) => say(format!(
+            "release.{key} = {} is outside the limits ({}); the default {} is used",
+            crate::aero::num(value),
+            var.spec().limits_text(),
+            crate::aero::num(var.get(r))
+        )),
         Verdict::Fine | Verdict::Caution(_) => var.set(r, value),
     }
 }

@@ -44,11 +44,10 @@ impl Screen for HelpScreen {
         let y = paragraph(f, 12, y + 22, 48, &sp.science, c::CYAN);
         f.text(12, y + 8, "Typical values", c::YELLOW, 1);
         let y = paragraph(f, 12, y + 22, 48, &sp.typical, c::WHITE);
-        let lo = if sp.lower_exclusive { format!("above {}", sp.limits[0]) } else { format!("{}", sp.limits[0]) };
         f.text(12, y + 8, "Ranges", c::YELLOW, 1);
         f.text(12, y + 22, &format!("usual {} to {} {}", sp.usual[0], sp.usual[1], sp.unit), c::WHITE, 1);
         f.text(12, y + 32, "(a caution outside)", c::GREY, 1);
-        f.text(12, y + 44, &format!("limits {lo} to {} {}", sp.limits[1], sp.unit), c::WHITE, 1);
+        f.text(12, y + 44, &format!("limits {}", sp.limits_text()), c::WHITE, 1);
         f.text(12, y + 54, "(refused outside)", c::GREY, 1);
         let j = s.model().javelin();
         release_diagram(f, &s.release, j.cg_to_tip_m(), j.cg_to_tail_m(), Some(self.var), [404, 24, W as i32 - 6, 250]);
