@@ -89,6 +89,24 @@ pub fn read_text(path: &Path) -> Result<String, FileError> {
     })
 }
 
+/// Writes `bytes` to the first of `names` that does not exist yet, with an exclusive create: never over an
+/// existing file and never through a symbolic link (a link is an existing name). `Ok(None)` when every name
+/// is taken; on a failure, the file it was writing and why. Dumps and the copy of a bad settings file use it.
+pub fn write_first_free(
+    names: impl IntoIterator<Item = PathBuf>,
+    bytes: &[u8],
+) -> Result<Option<PathBuf>, (PathBuf, std::io::Error)> {
+    use std::io::Write;
+    for path in names {
+        match std::fs::OpenOptions::new().write(true).create_new(true).open(&path) {
+            Ok(mut file) => return file.write_all(bytes).map(|()| Some(path.clone())).map_err(|e| (path, e)),
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+            Err(e) => return Err((path, e)),
+        }
+    }
+    Ok(None)
+}
+
 /// Text made safe to print on a terminal or draw: control characters (ESC, newlines inside a name, ...)
 /// become `\u{1b}`-style escapes; everything else is kept.
 pub fn printable(s: &str) -> std::borrow::Cow<'_, str> {

@@ -47,22 +47,15 @@ fn check_release_value(r: &mut Release, key: &str, v: &toml::Value, say: &mut dy
 fn keep_bad_copy(path: &std::path::Path) -> Result<std::path::PathBuf, String> {
     let bytes = std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let name = path.file_name().map_or_else(|| "settings.toml".into(), |n| n.to_string_lossy().into_owned());
-    for n in 1..1000 {
+    let names = (1..1000).map(|n| {
         let suffix = if n == 1 { ".bad".to_string() } else { format!(".bad.{n}") };
-        let bad = path.with_file_name(format!("{name}{suffix}"));
-        match std::fs::OpenOptions::new().write(true).create_new(true).open(&bad) {
-            Ok(mut f) => {
-                use std::io::Write;
-                return f
-                    .write_all(&bytes)
-                    .map(|()| bad.clone())
-                    .map_err(|e| format!("cannot write {}: {e}", bad.display()));
-            }
-            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
-            Err(e) => return Err(format!("cannot write {}: {e}", bad.display())),
-        }
+        path.with_file_name(format!("{name}{suffix}"))
+    });
+    match crate::files::write_first_free(names, &bytes) {
+        Ok(Some(bad)) => Ok(bad),
+        Ok(None) => Err("no free name for the copy of the bad file".into()),
+        Err((p, e)) => Err(format!("cannot write {}: {e}", p.display())),
     }
-    Err("no free name for the copy of the bad file".into())
 }
 
 /// The saved settings.

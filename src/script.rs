@@ -101,18 +101,13 @@ pub fn parse(text: &str) -> Result<Script, String> {
 /// Writes `bytes` to a new file at `path`: never over an existing file, and never through a symbolic link
 /// (the exclusive create refuses any existing name, a link included).
 pub fn write_new_file(path: &Path, bytes: &[u8]) -> Result<(), String> {
-    use std::io::Write;
-    let mut file = match std::fs::OpenOptions::new().write(true).create_new(true).open(path) {
-        Ok(f) => f,
-        Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
-            return Err(format!(
-                "{}: exists already; a dump never overwrites a file (use an empty folder)",
-                path.display()
-            ));
+    match crate::files::write_first_free([path.to_path_buf()], bytes) {
+        Ok(Some(_)) => Ok(()),
+        Ok(None) => {
+            Err(format!("{}: exists already; a dump never overwrites a file (use an empty folder)", path.display()))
         }
-        Err(e) => return Err(format!("{}: cannot write: {e}", path.display())),
-    };
-    file.write_all(bytes).map_err(|e| format!("{}: cannot write: {e}", path.display()))
+        Err((p, e)) => Err(format!("{}: cannot write: {e}", p.display())),
+    }
 }
 
 /// Creates the dump folder `dir` when missing; refuses one that is a symbolic link (it would send the dumps
@@ -135,19 +130,12 @@ pub fn dump_folder(dir: &Path) -> Result<(), String> {
 pub fn dump_to_dir(frame: &Frame, dir: &Path, bw: bool, phase: usize) -> Result<PathBuf, String> {
     dump_folder(dir)?;
     let bytes = frame.png(if bw { Ink::BlackAndWhite } else { Ink::Colour { phase } }, 1)?;
-    for n in 1..100_000 {
-        let path = dir.join(format!("javelin-{n:04}{}.png", if bw { "-bw" } else { "" }));
-        match std::fs::OpenOptions::new().write(true).create_new(true).open(&path) {
-            Ok(mut file) => {
-                use std::io::Write;
-                file.write_all(&bytes).map_err(|e| format!("{}: cannot write the screen dump: {e}", path.display()))?;
-                return Ok(path);
-            }
-            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
-            Err(e) => return Err(format!("{}: cannot write the screen dump: {e}", path.display())),
-        }
+    let names = (1..100_000).map(|n| dir.join(format!("javelin-{n:04}{}.png", if bw { "-bw" } else { "" })));
+    match crate::files::write_first_free(names, &bytes) {
+        Ok(Some(path)) => Ok(path),
+        Ok(None) => Err(format!("{}: no free dump name left", dir.display())),
+        Err((p, e)) => Err(format!("{}: cannot write the screen dump: {e}", p.display())),
     }
-    Err(format!("{}: no free dump name left", dir.display()))
 }
 
 /// Handles the app's requests: dumps go to `dump_dir` and are announced on screen. Returns true on quit.
