@@ -162,8 +162,9 @@ pub fn num(v: f64) -> String {
 
 /// The plausible range of each physical number of a javelin and its reference values (SPEC.md section 13):
 /// numbers of a javelin's size, so that a typo (a diameter of 100 m, a moment point 1e300 m away) is an error
-/// at load time and not a flight that never ends.
-pub const PLAUSIBLE: [(&str, f64, f64, &str); 8] = [
+/// at load time and not a flight that never ends. The moment reference is checked against the javelin's own
+/// length instead (within one length of the javelin: [`AeroReference::problems`]).
+pub const PLAUSIBLE: [(&str, f64, f64, &str); 7] = [
     ("javelin.mass_kg", 0.1, 5.0, "kg"),
     ("javelin.length_m", 0.5, 4.0, "m"),
     ("javelin.diameter_m", 0.005, 0.1, "m"),
@@ -171,8 +172,6 @@ pub const PLAUSIBLE: [(&str, f64, f64, &str); 8] = [
     ("aero.reference_area_m2", 1e-5, 1.0, "m^2"),
     ("aero.reference_length_m", 0.01, 5.0, "m"),
     ("aero.pitch_damping_cmq", -100.0, 100.0, ""),
-    // The moment reference is checked against the javelin's length (within one length of the javelin).
-    ("aero.moment_reference_from_tip_m", f64::NEG_INFINITY, f64::INFINITY, "m"),
 ];
 
 /// How large a coefficient may be: |CL| and CD times the reference area, and |CM| times area and length,

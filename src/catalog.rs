@@ -86,11 +86,12 @@ pub fn is_library(path: &Path) -> bool {
 
 /// Loads a model from a file: TOML by default, a plugin for `.so`, `.dylib` and `.dll`.
 pub fn load_path(path: &Path) -> Result<Model, ModelError> {
-    if let Some(why) = crate::files::not_a_regular_file(path) {
-        let e = crate::files::FileError { path: path.to_path_buf(), line: None, message: why };
-        return Err(ModelError::File(e));
-    }
     if is_library(path) {
+        // Said as a file problem (`lib.so: no such file`), before the plugin loader would say it as its own.
+        if let Some(why) = crate::files::not_a_regular_file(path) {
+            let e = crate::files::FileError { path: path.to_path_buf(), line: None, message: why };
+            return Err(ModelError::File(e));
+        }
         return plugin::load(path).map(|m| Arc::new(m) as Model).map_err(ModelError::Plugin);
     }
     let text = crate::files::read_text(path).map_err(ModelError::File)?;

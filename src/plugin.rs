@@ -174,10 +174,10 @@ pub const MAX_LIBRARY_BYTES: u64 = 1 << 30;
 /// dynamic loader sees it: on ELF systems the header (class, byte order, machine, a shared object) and that
 /// every segment and the section table lie inside the file. Elsewhere only that it is a regular file.
 pub fn check_library_file(path: &Path) -> Result<(), String> {
-    let meta = std::fs::metadata(path).map_err(|e| format!("cannot read: {e}"))?;
-    if !meta.is_file() {
-        return Err("not a regular file".into());
+    if let Some(why) = crate::files::not_a_regular_file(path) {
+        return Err(why);
     }
+    let meta = std::fs::metadata(path).map_err(|e| format!("cannot read: {e}"))?;
     if meta.len() > MAX_LIBRARY_BYTES {
         return Err(format!("{} bytes is larger than a plugin can be (at most {MAX_LIBRARY_BYTES})", meta.len()));
     }
@@ -352,16 +352,6 @@ impl AeroModel for PluginModel {
     }
 
     fn coefficients(&self, alpha_rad: f64, airspeed_mps: f64) -> Result<Lookup, AeroError> {
-        if !(alpha_rad.is_finite() && airspeed_mps.is_finite()) {
-            // The host's own defect, not the plugin's: say so rather than blame the plugin.
-            return Err(AeroError {
-                model: self.javelin.name.clone(),
-                alpha_deg: alpha_rad.to_degrees(),
-                airspeed_mps,
-                message: "the flight asked for coefficients at a non-finite alpha or speed (not the plugin's fault)"
-                    .into(),
-            });
-        }
         let mut out = JavelinCoefficients { cl: f64::NAN, cd: f64::NAN, cm: f64::NAN };
         // SAFETY: `func` came from a version-1 descriptor of a library that is never unloaded; the ABI
         // requires it to be thread-safe and to write only `*out`, which is a valid, exclusive pointer.
