@@ -548,43 +548,9 @@ impl AeroModel for TableModel {
         out: &mut crate::aero::LaneCoefficients,
         clamped: &mut [bool; crate::lanes::LANES],
     ) -> Result<(), (usize, AeroError)> {
-        let t = &self.tables[0];
-        if let (1, Some(inv_step)) = (self.tables.len(), t.inv_uniform_step) {
-            // One uniform table (both bundled men's javelins): the index and fraction from one multiply and
-            // the two rows gathered, lane by lane with no search and no call.
-            let (a, c) = (&t.alpha_rad, &t.coefficients);
-            let last = a.len() - 1;
-            let (lo_a, hi_a) = (a[0], a[last]);
-            for i in 0..crate::lanes::LANES {
-                let (x, sign) =
-                    if self.symmetric && alpha_rad[i] < 0.0 { (-alpha_rad[i], -1.0) } else { (alpha_rad[i], 1.0) };
-                clamped[i] = x < lo_a || x > hi_a;
-                let xc = x.clamp(lo_a, hi_a);
-                let pos = (xc - lo_a) * inv_step;
-                // Through i32 (tables have far fewer rows): a conversion the vector units have.
-                let k = ((pos as i32) as usize).min(last - 1);
-                let f = pos - k as f64;
-                let (p, q) = (c[k], c[k + 1]);
-                let mut v = Coefficients {
-                    cl: p.cl + f * (q.cl - p.cl),
-                    cd: p.cd + f * (q.cd - p.cd),
-                    cm: p.cm + f * (q.cm - p.cm),
-                };
-                // At and beyond the ends, the end row itself, as the scalar lookup gives it.
-                if x <= lo_a {
-                    v = c[0];
-                } else if x >= hi_a {
-                    v = c[last];
-                }
-                out.cl[i] = sign * v.cl;
-                out.cd[i] = v.cd;
-                out.cm[i] = sign * v.cm;
-            }
-        } else {
-            for i in 0..crate::lanes::LANES {
-                let (c, k) = self.lookup(alpha_rad[i], airspeed_mps[i]);
-                (out.cl[i], out.cd[i], out.cm[i], clamped[i]) = (c.cl, c.cd, c.cm, k);
-            }
+        for i in 0..crate::lanes::LANES {
+            let (c, k) = self.lookup(alpha_rad[i], airspeed_mps[i]);
+            (out.cl[i], out.cd[i], out.cm[i], clamped[i]) = (c.cl, c.cd, c.cm, k);
         }
         Ok(())
     }
