@@ -94,7 +94,7 @@ pub enum Command {
         screen: String,
         #[command(flatten)]
         release: ReleaseArgs,
-        /// Flight screen: the time of the flight to show, 0 to the flight time, s (default: at landing).
+        /// Flight screen: the time of the flight to show, 0 s or more (default, and past it: the landing).
         #[arg(long, allow_negative_numbers = true)]
         time: Option<f64>,
         /// Graph screen: which graph.
@@ -359,7 +359,7 @@ pub fn run(command: Command) -> Result<(), String> {
             uses("var", var.is_some(), &["input", "help", "caution"])?;
             if let Some(t) = time {
                 if !(t.is_finite() && t >= 0.0) {
-                    return Err(format!("--time {t}: expected a time of 0 s or more, up to the flight time"));
+                    return Err(format!("--time {t}: expected a time of 0 s or more (a time past the landing shows the landing)"));
                 }
             }
             let var = var.map(|v| v.parse::<Var>()).transpose()?;

@@ -1,4 +1,5 @@
 //! The `javelin` command line as a script would use it.
+use crate::common::fails;
 use std::process::{Command, Output};
 
 fn javelin(args: &[&str]) -> Output {
@@ -11,15 +12,6 @@ fn stdout(o: &Output) -> String {
 
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-/// A failure: non-zero exit, a message on stderr that contains `says`, and no panic.
-fn fails(args: &[&str], says: &str) {
-    let o = javelin(args);
-    assert!(!o.status.success(), "{args:?} should fail");
-    let e = stderr(&o);
-    assert!(e.contains(says), "{args:?}: stderr {e:?} should contain {says:?}");
-    assert!(!e.contains("panicked"), "{args:?} panicked: {e}");
 }
 
 #[test]

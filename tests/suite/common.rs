@@ -58,3 +58,37 @@ impl<F: Fn(f64, f64) -> Coefficients + Send + Sync> AeroModel for Analytic<F> {
 pub fn smooth(alpha: f64, _v: f64) -> Coefficients {
     Coefficients { cl: 0.5 * alpha.sin() * alpha.cos(), cd: 0.02 + 0.6 * alpha.sin().powi(2), cm: -0.04 * alpha.sin() }
 }
+
+/// Runs the `javelin` binary and gives up after `secs`: a hang fails with a message instead of a stuck run
+/// (a guard, not a timing assertion).
+pub fn run_javelin(args: &[&str], secs: u64) -> std::process::Output {
+    use std::process::{Command, Stdio};
+    use std::time::{Duration, Instant};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_javelin"))
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("runs");
+    let until = Instant::now() + Duration::from_secs(secs);
+    loop {
+        if child.try_wait().unwrap().is_some() {
+            return child.wait_with_output().unwrap();
+        }
+        if Instant::now() > until {
+            let _ = child.kill();
+            panic!("{args:?} did not finish within {secs} s");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+/// The binary must fail, within 30 s, with `says` on stderr and no panic.
+pub fn fails(args: &[&str], says: &str) {
+    let o = run_javelin(args, 30);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "{args:?} should fail; stdout {}", String::from_utf8_lossy(&o.stdout));
+    assert!(e.contains(says), "{args:?}: stderr {e:?} should contain {says:?}");
+    assert!(!e.contains("panicked"), "{args:?} panicked: {e}");
+}

@@ -1,50 +1,16 @@
 //! Bad input from every source (SPEC.md section 13, issue 10): each case is one of the inputs an outside test
 //! found mishandled, and each names its source and the allowed range. The binary runs under a deadline, so a
 //! hang is a failure with a message rather than a stuck test run (a guard, not a timing assertion).
-use crate::common::analytic;
+use crate::common::{analytic, fails, run_javelin};
 use javelin::aero::{AeroError, AeroModel, AeroReference, Coefficients, Javelin, Lookup};
 use javelin::flight::{Environment, FlightError, Release, Settings, propagate, simulate};
 use javelin::table::TableModel;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::Command;
 use std::time::{Duration, Instant};
 
-/// Runs the binary in `cwd` (None: the package root) and gives up after `secs`.
-fn run_in(cwd: Option<&Path>, args: &[&str], secs: u64) -> Output {
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_javelin"));
-    cmd.args(args).stdin(Stdio::null()).stdout(Stdio::piped()).stderr(Stdio::piped());
-    if let Some(d) = cwd {
-        cmd.current_dir(d);
-    }
-    let mut child = cmd.spawn().expect("runs");
-    let until = Instant::now() + Duration::from_secs(secs);
-    loop {
-        if child.try_wait().unwrap().is_some() {
-            return child.wait_with_output().unwrap();
-        }
-        if Instant::now() > until {
-            let _ = child.kill();
-            panic!("{args:?} did not finish within {secs} s");
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    }
-}
-
-/// The binary must fail, within the deadline, with `says` on stderr and no panic.
-fn fails(args: &[&str], says: &str) {
-    fails_in(None, args, says)
-}
-
-fn fails_in(cwd: Option<&Path>, args: &[&str], says: &str) {
-    let o = run_in(cwd, args, 30);
-    let e = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success(), "{args:?} should fail; stdout {}", String::from_utf8_lossy(&o.stdout));
-    assert!(e.contains(says), "{args:?}: stderr {e:?} should contain {says:?}");
-    assert!(!e.contains("panicked"), "{args:?} panicked: {e}");
-}
-
 fn succeeds(args: &[&str]) -> String {
-    let o = run_in(None, args, 60);
+    let o = run_javelin(args, 60);
     assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
@@ -265,7 +231,7 @@ fn item_11_negative_values_paths_and_messages() {
     std::fs::write(&latin, bytes).unwrap();
     fails(&["models", "check", latin.to_str().unwrap()], "latin1.toml:10: byte 0xe9 is not UTF-8");
     let huge = model_with(&d, "huge.toml", "mass_kg = 0.8", "mass_kg = 1e300");
-    let o = run_in(None, &["models", "check", &huge], 30);
+    let o = run_javelin(&["models", "check", &huge], 30);
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(e.contains("javelin.mass_kg: 1e300 kg is not plausible") && e.len() < 300, "{e}");
     std::fs::remove_dir_all(&d).ok();
@@ -321,7 +287,7 @@ fn item_12_what_was_accepted_silently() {
         model_with(&d, "lift.toml", "[  0.0,  0.00000,  0.01800,  0.00000]", "[  0.0,  0.5,  0.01800,  0.00000]");
     fails(&["models", "check", &lift], "a symmetric table has cl = cm = 0 at alpha 0");
     let esc = model_with(&d, "esc.toml", "name = \"Apollo 800 g new rules (men)\"", "name = \"Apollo\\u001b[31m red\"");
-    let o = run_in(None, &["models", "check", &esc], 30);
+    let o = run_javelin(&["models", "check", &esc], 30);
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success() && e.contains("javelin.name: contains the control character U+001B"), "{e}");
     assert!(!e.contains('\u{1b}'), "no raw escape on the terminal");
