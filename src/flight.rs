@@ -8,7 +8,7 @@
 //! does IO or panics on a model's answers.
 
 use crate::aero::{AeroError, AeroModel, Coefficients};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use std::f64::consts::PI;
 use std::fmt;
 
@@ -36,7 +36,7 @@ pub fn speed_angle_relation(vn_mps: f64, psi_deg: f64) -> f64 {
 }
 
 /// The release: the paper's R = R(VN, psi(0), alpha_K(0), q(0), z(0), Vw).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Release {
     /// The nominal speed VN (when `speed_is_nominal`) or the release speed VK(0) itself, m/s.
     pub speed_mps: f64,

@@ -3,7 +3,7 @@
 //! fatal. Besides `catalog`, this is the one module of the library that touches files.
 
 use crate::flight::Release;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 /// Checks one `[release]` value of a settings file as the input screen checks a typed value (hard limits
 /// of `help/inputs.toml`); a bad one is reported through `say` and the default kept.
@@ -59,7 +59,7 @@ fn keep_bad_copy(path: &std::path::Path) -> Result<std::path::PathBuf, String> {
 }
 
 /// The saved settings.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Prefs {
     /// The settings format.
     pub format: i64,
