@@ -359,7 +359,9 @@ pub fn run(command: Command) -> Result<(), String> {
             uses("var", var.is_some(), &["input", "help", "caution"])?;
             if let Some(t) = time {
                 if !(t.is_finite() && t >= 0.0) {
-                    return Err(format!("--time {t}: expected a time of 0 s or more (a time past the landing shows the landing)"));
+                    return Err(format!(
+                        "--time {t}: expected a time of 0 s or more (a time past the landing shows the landing)"
+                    ));
                 }
             }
             let var = var.map(|v| v.parse::<Var>()).transpose()?;
