@@ -3,7 +3,8 @@ use javelin::flight::{Environment, Release, Settings};
 use javelin::{batch, catalog};
 
 fn main() {
-    let model = catalog::bundled("apollo-men-800").expect("bundled");
+    let name = std::env::args().nth(1).unwrap_or_else(|| "apollo-men-800".into());
+    let model = catalog::bundled(&name).expect("bundled");
     let mut releases = Vec::new();
     for a in 0..16 {
         for k in 0..16 {
@@ -17,16 +18,21 @@ fn main() {
             }
         }
     }
-    let t = std::time::Instant::now();
-    let mut sum = 0.0;
-    for _ in 0..200 {
-        for l in batch::fly_many(&*model, &releases, &Environment::default(), &Settings::summary_only())
-            .into_iter()
-            .flatten()
-        {
-            sum += l.range_m;
+    let (mut best, mut sum) = (f64::INFINITY, 0.0);
+    // The best of ten rounds: the machine is shared, and the fastest round is the code's own speed. Under
+    // `valgrind --tool=callgrind` (instructions, repeatable), ROUNDS=1 is enough.
+    let rounds: usize = std::env::var("ROUNDS").ok().and_then(|r| r.parse().ok()).unwrap_or(10);
+    for _ in 0..rounds {
+        let t = std::time::Instant::now();
+        for _ in 0..20 {
+            for l in batch::fly_many(&*model, &releases, &Environment::default(), &Settings::summary_only())
+                .into_iter()
+                .flatten()
+            {
+                sum += l.range_m;
+            }
         }
+        best = best.min(t.elapsed().as_secs_f64() * 1e6 / (20.0 * releases.len() as f64));
     }
-    let us = t.elapsed().as_secs_f64() * 1e6 / (200.0 * releases.len() as f64);
-    println!("{us:.2} us a flight (checksum {sum:.3})");
+    println!("{name}: {best:.2} us a flight (best of 10 rounds; checksum {sum:.3})");
 }

@@ -19,10 +19,11 @@
 // Loops over lane indices are the form the compiler vectorises (several arrays indexed alike).
 #![allow(clippy::needless_range_loop)]
 
-use crate::aero::{AeroModel, LaneCoefficients};
-use crate::flight::{self, Dynamics, End, Environment, FlightError, Release, Settings, State, StepError, WindProfile};
+use crate::aero::{AeroModel, Coefficients, LaneCoefficients, Lookup};
+use crate::flight::{
+    self, Air, Dynamics, End, Environment, FlightError, Release, Settings, State, StepError, WindProfile,
+};
 use crate::lanes::{self, L, LANES};
-use crate::table::SpeedTable;
 use rayon::prelude::*;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -53,98 +54,15 @@ struct Rhs<'a> {
     /// Wind at 1 m, lane by lane.
     wind: L,
     exponent: Option<f64>,
-    /// A table model's tables, looked up here (inlined, branch-free) instead of through the trait.
-    table: Option<LaneTable<'a>>,
-}
-
-/// The tables of a table model whose speed tables share one uniform alpha grid (the bundled ones do), with
-/// the factors on CL and CD: looked up for all lanes without a branch. Other tables go through
-/// [`AeroModel::coefficients_lanes`].
-struct LaneTable<'a> {
-    tables: &'a [SpeedTable],
-    symmetric: bool,
-    a0: f64,
-    inv_step: f64,
-    a_last: f64,
-    last: usize,
-    lift: f64,
-    drag: f64,
-}
-
-impl<'a> LaneTable<'a> {
-    fn new(model: &'a dyn AeroModel) -> Option<LaneTable<'a>> {
-        let (t, lift, drag) = model.scaled_table()?;
-        let first = t.tables.first()?;
-        let inv_step = first.inv_uniform_step?;
-        let same_grid = t.tables.iter().all(|s| s.alpha_rad == first.alpha_rad);
-        // One table, or two (linear in speed between them, clamped outside): what the batch path inlines.
-        if !same_grid || t.tables.len() > 2 || first.alpha_rad.len() < 2 {
-            return None;
-        }
-        let last = first.alpha_rad.len() - 1;
-        Some(LaneTable {
-            tables: &t.tables,
-            symmetric: t.symmetric,
-            a0: first.alpha_rad[0],
-            inv_step,
-            a_last: first.alpha_rad[last],
-            last,
-            lift,
-            drag,
-        })
-    }
-
-    /// CL, CD, CM of every lane: as [`TableModel`]'s own lookup, to rounding.
-    #[inline(always)]
-    fn eval(&self, alpha: &L, v: &L, out: &mut LaneCoefficients, clamped: &mut [bool; LANES]) {
-        let mut k = [0usize; LANES];
-        let mut t = [0.0; LANES];
-        let mut sign = [1.0; LANES];
-        for i in 0..LANES {
-            let a = if self.symmetric { alpha[i].abs() } else { alpha[i] };
-            sign[i] = if self.symmetric && alpha[i] < 0.0 { -1.0 } else { 1.0 };
-            clamped[i] = a < self.a0 || a > self.a_last;
-            // The segment in floating point (vector floor), then the index: a double to integer conversion
-            // lane by lane is what AVX2 cannot do in a vector.
-            let pos = ((a - self.a0) * self.inv_step).clamp(0.0, self.last as f64);
-            let kf = pos.floor().min((self.last - 1) as f64);
-            t[i] = pos - kf;
-            k[i] = kf as usize;
-        }
-        let at = |table: &SpeedTable, i: usize| {
-            let (lo, hi) = (table.coefficients[k[i]], table.coefficients[k[i] + 1]);
-            let ti = t[i];
-            [lo.cl + ti * (hi.cl - lo.cl), lo.cd + ti * (hi.cd - lo.cd), lo.cm + ti * (hi.cm - lo.cm)]
-        };
-        let t0 = &self.tables[0];
-        match self.tables.get(1) {
-            None => {
-                for i in 0..LANES {
-                    let [cl, cd, cm] = at(t0, i);
-                    (out.cl[i], out.cd[i], out.cm[i]) = (cl, cd, cm);
-                }
-            }
-            Some(t1) => {
-                let inv = 1.0 / (t1.airspeed_mps - t0.airspeed_mps);
-                for i in 0..LANES {
-                    let s = ((v[i] - t0.airspeed_mps) * inv).clamp(0.0, 1.0);
-                    let (c0, c1) = (at(t0, i), at(t1, i));
-                    out.cl[i] = c0[0] + s * (c1[0] - c0[0]);
-                    out.cd[i] = c0[1] + s * (c1[1] - c0[1]);
-                    out.cm[i] = c0[2] + s * (c1[2] - c0[2]);
-                }
-            }
-        }
-        for i in 0..LANES {
-            out.cl[i] *= sign[i] * self.lift;
-            out.cd[i] *= self.drag;
-            out.cm[i] *= sign[i];
-        }
-    }
 }
 
 impl Rhs<'_> {
     /// The derivatives of every lane, into `k`; `clamped` gets whether each lane's alpha was clamped.
+    ///
+    /// Each lane is the single flight's own right-hand side ([`Air::new`], the model, [`Dynamics::rates`]), so
+    /// both paths compute the same numbers by construction. Three loops over the lanes: the air-relative
+    /// velocity and alpha, the model, the rates. The first and the last become vector instructions (measured:
+    /// one loop for all three does not, because of the table's gathers, and is 2.5 times slower).
     #[inline(always)]
     fn eval(&self, y: &Soa, k: &mut Soa, clamped: &mut [bool; LANES]) -> Result<(), (usize, StepError)> {
         let d = &self.d;
@@ -154,67 +72,51 @@ impl Rhs<'_> {
             None => (0..LANES).for_each(|i| ua[i] = u[i] - self.wind[i]),
             Some(a) => (0..LANES).for_each(|i| ua[i] = u[i] - self.wind[i] * z[i].max(0.1).powf(a)),
         }
-        let mut v2 = [0.0; LANES];
-        let mut v = [0.0; LANES];
+        // |theta| <= 2 pi and psi_a in (-pi, pi]: theta - psi_a is within a turn of the range, one add wraps it.
+        let near = theta.iter().fold(true, |all, t| all & (t.abs() <= 2.0 * PI));
+        let (mut v2, mut v, mut alpha) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
         let mut bad = false;
-        for i in 0..LANES {
-            v2[i] = ua[i] * ua[i] + w[i] * w[i];
-            v[i] = v2[i].sqrt();
-            bad |= !(v[i].is_finite() && theta[i].is_finite());
+        let mut airs = |wrap: fn(f64) -> f64| {
+            for i in 0..LANES {
+                let air = Air::new(ua[i], w[i], theta[i], wrap);
+                (v2[i], v[i], alpha[i]) = (air.v2, air.v, air.alpha);
+                bad |= !(air.v.is_finite() & theta[i].is_finite());
+            }
+        };
+        // Two copies of the loop, so that the usual one has no call in it.
+        if near {
+            airs(wrap_near)
+        } else {
+            airs(flight::wrap_angle)
         }
         if bad {
+            // The model is never asked about a non-finite state.
             let i = (0..LANES).find(|&i| !(v[i].is_finite() && theta[i].is_finite())).unwrap_or(0);
             return Err((i, StepError::NotFinite));
         }
-        let psi = lanes::atan2(w, &ua);
-        let mut alpha = [0.0; LANES];
-        let mut far = false;
-        for i in 0..LANES {
-            // The single flight's wrap to (-pi, pi], by one add within a turn (almost always).
-            let a = theta[i] - psi[i];
-            alpha[i] = if a > PI {
-                a - 2.0 * PI
-            } else if a <= -PI {
-                a + 2.0 * PI
-            } else {
-                a
-            };
-            far |= a.abs() > 3.0 * PI;
-        }
-        if far {
-            for i in 0..LANES {
-                alpha[i] = flight::wrap_angle(theta[i] - psi[i]);
-            }
-        }
         let mut c = LaneCoefficients::default();
-        match &self.table {
-            Some(t) => t.eval(&alpha, &v, &mut c, clamped),
-            None => {
-                d.model.coefficients_lanes(&alpha, &v, &mut c, clamped).map_err(|(i, e)| (i, StepError::Aero(e)))?
-            }
+        let mut look_clamped = [false; LANES];
+        match &d.table {
+            Some(t) => t.eval(&alpha, &v, &mut c, &mut look_clamped),
+            None => d
+                .model
+                .coefficients_lanes(&alpha, &v, &mut c, &mut look_clamped)
+                .map_err(|(i, e)| (i, StepError::Aero(e)))?,
         }
-        let (sa, ca) = lanes::sin_cos(&alpha);
         for i in 0..LANES {
-            let slow = v[i] <= 1e-9;
-            let inv_v = if slow { 0.0 } else { 1.0 / v[i] };
-            let (cp, sp) = (ua[i] * inv_v, w[i] * inv_v);
-            let qs = 0.5 * d.rho * v2[i] * d.area;
-            let lift = qs * c.cl[i];
-            let drag = qs * c.cd[i];
-            let normal = lift * ca[i] + drag * sa[i];
-            let moment = qs * d.ref_len * c.cm[i]
-                + normal * d.cg_minus_ref
-                + qs * d.ref_len * d.cmq * (0.5 * q[i] * d.ref_len * inv_v);
-            let du = (-drag * cp - lift * sp) * d.inv_mass;
-            let dw = (lift * cp - drag * sp) * d.inv_mass - d.g;
-            let dq = moment * d.inv_inertia;
+            let air = Air { ua: ua[i], v2: v2[i], v: v[i], alpha: alpha[i] };
+            let look = Lookup {
+                coefficients: Coefficients { cl: c.cl[i], cd: c.cd[i], cm: c.cm[i] },
+                clamped_alpha: look_clamped[i],
+            };
+            let r = d.rates(&air, w[i], q[i], look);
             k[0][i] = u[i];
             k[1][i] = w[i];
             k[2][i] = q[i];
-            k[3][i] = if slow { 0.0 } else { du };
-            k[4][i] = if slow { -d.g } else { dw };
-            k[5][i] = if slow { 0.0 } else { dq };
-            clamped[i] &= !slow;
+            k[3][i] = r.du;
+            k[4][i] = r.dw;
+            k[5][i] = r.dq;
+            clamped[i] = look_clamped[i] & !air.slow();
         }
         Ok(())
     }
@@ -242,6 +144,18 @@ impl Rhs<'_> {
             clamped[i] = c1[i] || c2[i] || c3[i] || c4[i];
         }
         Ok((out, clamped))
+    }
+}
+
+/// theta - psi_a wrapped to (-pi, pi] when it is known to be within a turn of that range.
+#[inline(always)]
+fn wrap_near(a: f64) -> f64 {
+    if a > PI {
+        a - 2.0 * PI
+    } else if a <= -PI {
+        a + 2.0 * PI
+    } else {
+        a
     }
 }
 
@@ -274,9 +188,19 @@ struct Slot {
     clamped_steps: usize,
 }
 
-/// Flies every release on this thread, [`LANES`] at a time; one result per release, in order, each the
-/// single flight's range and first contact or its error.
-pub fn fly_many(
+fma_dispatch! {
+    /// Flies every release on this thread, [`LANES`] at a time; one result per release, in order, each the
+    /// single flight's range and first contact or its error.
+    pub fn fly_many(
+        model: &dyn AeroModel,
+        releases: &[Release],
+        env: &Environment,
+        settings: &Settings,
+    ) -> Vec<Result<Landing, FlightError>> => fly_many_checked
+}
+
+#[inline(always)]
+fn fly_many_checked(
     model: &dyn AeroModel,
     releases: &[Release],
     env: &Environment,
@@ -285,28 +209,6 @@ pub fn fly_many(
     if let Err(e) = settings.check() {
         return vec![Err(e); releases.len()];
     }
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-            // SAFETY: the CPU has AVX2 and FMA (checked just above), all the function needs.
-            return unsafe { fly_many_avx2(model, releases, env, settings) };
-        }
-    }
-    fly_many_generic(model, releases, env, settings)
-}
-
-/// [`fly_many`] compiled for AVX2 and FMA.
-///
-/// # Safety
-/// The CPU must support AVX2 and FMA.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn fly_many_avx2(
-    model: &dyn AeroModel,
-    releases: &[Release],
-    env: &Environment,
-    settings: &Settings,
-) -> Vec<Result<Landing, FlightError>> {
     fly_many_generic(model, releases, env, settings)
 }
 
@@ -327,7 +229,7 @@ fn fly_many_generic(
         WindProfile::Uniform => None,
         WindProfile::PowerLaw { exponent } => Some(exponent),
     };
-    let mut rhs = Rhs { d: Dynamics::new(model, 0.0, env), wind: [0.0; LANES], exponent, table: LaneTable::new(model) };
+    let mut rhs = Rhs { d: Dynamics::new(model, 0.0, env), wind: [0.0; LANES], exponent };
     let mut y: Soa = [[0.0; LANES]; 6];
     let mut slots: [Option<Slot>; LANES] = [None; LANES];
     let mut next = 0usize;
@@ -418,7 +320,7 @@ fn fly_many_generic(
             }
             s.clamped_steps += usize::from(clamped[i]);
             if lowest[i] <= 0.0 {
-                let d = Dynamics::new(model, releases[s.index].wind_mps, env);
+                let d = Dynamics { wind_1m: releases[s.index].wind_mps, ..rhs.d.clone() };
                 let r = flight::contact(&d, &y0i, &y1i, t, dt, to_tip, to_tail).map(|c| Landing {
                     range_m: c.range_m,
                     first_contact: c.end,

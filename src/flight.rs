@@ -7,7 +7,7 @@
 //! *Architecture invariant*: time is data. The step is a field of [`Settings`]; nothing here reads a clock,
 //! does IO or panics on a model's answers.
 
-use crate::aero::{AeroError, AeroModel, Coefficients};
+use crate::aero::{AeroError, AeroModel, Coefficients, Lookup};
 use serde::Serialize;
 use std::f64::consts::PI;
 use std::fmt;
@@ -481,6 +481,47 @@ struct Aux {
     clamped: bool,
 }
 
+/// The air-relative velocity of one flight and the angle of attack: what the model is asked at.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Air {
+    /// Air-relative horizontal velocity, m/s; psi_a = atan2(w, ua).
+    pub(crate) ua: f64,
+    /// V^2.
+    pub(crate) v2: f64,
+    /// Air speed V, m/s.
+    pub(crate) v: f64,
+    /// alpha = theta - psi_a in (-pi, pi], rad.
+    pub(crate) alpha: f64,
+}
+
+impl Air {
+    /// From the air-relative velocity and the attitude; `wrap` brings theta - psi_a to (-pi, pi] (the batch
+    /// path passes a branch-free wrap where it knows theta is near the range).
+    #[inline(always)]
+    pub(crate) fn new(ua: f64, w: f64, theta: f64, wrap: impl Fn(f64) -> f64) -> Air {
+        let v2 = ua * ua + w * w;
+        // atan2 is the batch path's polynomial (crate::lanes) at one lane: within a few ulp of libm, without
+        // its branches. atan2(0, 0) = 0, so a javelin at rest in the air has alpha = theta.
+        let [psi_a] = crate::lanes::atan2(&[w], &[ua]);
+        Air { ua, v2, v: v2.sqrt(), alpha: wrap(theta - psi_a) }
+    }
+
+    /// Too slow for air forces (and for the direction of the air velocity to mean anything).
+    #[inline(always)]
+    pub(crate) fn slow(&self) -> bool {
+        self.v <= 1e-9
+    }
+}
+
+/// The rates of u, w and q of one flight, and what was computed on the way.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Rates {
+    pub(crate) du: f64,
+    pub(crate) dw: f64,
+    pub(crate) dq: f64,
+    aux: Aux,
+}
+
 /// Wraps an angle to (-pi, pi].
 #[inline]
 pub fn wrap_angle(a: f64) -> f64 {
@@ -498,8 +539,11 @@ pub fn wrap_angle(a: f64) -> f64 {
 }
 
 /// The right-hand side xi' = f(xi) for one model, release wind and environment.
+#[derive(Clone)]
 pub(crate) struct Dynamics<'a> {
     pub(crate) model: &'a dyn AeroModel,
+    /// A table model's tables, looked up inline instead of through the trait (same answers, to rounding).
+    pub(crate) table: Option<crate::table::UniformTables<'a>>,
     pub(crate) inv_mass: f64,
     pub(crate) inv_inertia: f64,
     pub(crate) area: f64,
@@ -518,6 +562,7 @@ impl<'a> Dynamics<'a> {
         let r = model.reference();
         Dynamics {
             model,
+            table: crate::table::UniformTables::new(model),
             inv_mass: 1.0 / j.mass_kg,
             inv_inertia: 1.0 / j.pitch_inertia_kgm2,
             area: r.reference_area_m2,
@@ -538,47 +583,60 @@ impl<'a> Dynamics<'a> {
         }
     }
 
-    #[inline]
+    /// The right-hand side at one state: the derivatives and what was computed on the way.
+    #[inline(always)]
     fn eval(&self, y: &State) -> Result<(State, Aux), StepError> {
         let [_, z, theta, u, w, q] = *y;
-        let ua = u - self.wind_at(z);
-        let v2 = ua * ua + w * w;
-        let v = v2.sqrt();
-        if !(v.is_finite() && theta.is_finite()) {
+        let air = Air::new(u - self.wind_at(z), w, theta, wrap_angle);
+        if !(air.v.is_finite() && theta.is_finite()) {
             // Checked here so that the model is never asked about a non-finite state (and not blamed for it).
             return Err(StepError::NotFinite);
         }
-        let (mut du, mut dw, mut dq) = (0.0, -self.g, 0.0);
-        let mut aux = Aux { v, ua, ..Aux::default() };
-        if v > 1e-9 {
-            // The critical path is atan2 -> table -> forces: alpha comes from psi_a directly, and the sines
-            // and cosines (of psi_a from the velocity, of alpha beside the table lookup) stay off it.
-            let psi_a = w.atan2(ua);
-            let alpha = wrap_angle(theta - psi_a);
-            let look = self.model.coefficients(alpha, v)?;
-            let (sa, ca) = alpha.sin_cos();
-            let inv_v = 1.0 / v;
-            let (cp, sp) = (ua * inv_v, w * inv_v);
-            let c = look.coefficients;
-            let qs = 0.5 * self.rho * v2 * self.area;
-            let lift = qs * c.cl;
-            let drag = qs * c.cd;
-            let normal = lift * ca + drag * sa;
-            let moment = qs * self.ref_len * c.cm
-                + normal * self.cg_minus_ref
-                + qs * self.ref_len * self.cmq * (0.5 * q * self.ref_len * inv_v);
-            du = (-drag * cp - lift * sp) * self.inv_mass;
-            dw = (lift * cp - drag * sp) * self.inv_mass - self.g;
-            dq = moment * self.inv_inertia;
-            aux = Aux { v, ua, alpha, lift, drag, moment, c, clamped: look.clamped_alpha };
+        let look = if air.slow() {
+            Lookup::default()
         } else {
-            aux.alpha = wrap_angle(theta);
+            match &self.table {
+                Some(t) => t.lookup(air.alpha, air.v),
+                None => self.model.coefficients(air.alpha, air.v)?,
+            }
+        };
+        let r = self.rates(&air, w, q, look);
+        Ok(([u, w, q, r.du, r.dw, r.dq], r.aux))
+    }
+
+    /// The rates of u, w and q of one flight (one lane of the batch path: the same code) from its air-relative
+    /// velocity and the model's answer there. Branch-free, so that the batch path's loop over lanes becomes
+    /// vector instructions.
+    #[inline(always)]
+    pub(crate) fn rates(&self, air: &Air, w: f64, q: f64, look: Lookup) -> Rates {
+        let Air { ua, v2, v, alpha } = *air;
+        let slow = air.slow();
+        let ([sa], [ca]) = crate::lanes::sin_cos(&[alpha]);
+        let inv_v = if slow { 0.0 } else { 1.0 / v };
+        let (cp, sp) = (ua * inv_v, w * inv_v);
+        let c = if slow { Coefficients::default() } else { look.coefficients };
+        let qs = 0.5 * self.rho * v2 * self.area;
+        let lift = qs * c.cl;
+        let drag = qs * c.cd;
+        let normal = lift * ca + drag * sa;
+        let moment = qs * self.ref_len * c.cm
+            + normal * self.cg_minus_ref
+            + qs * self.ref_len * self.cmq * (0.5 * q * self.ref_len * inv_v);
+        // du = (-D cos psi_a - L sin psi_a) / m and dw = (L cos psi_a - D sin psi_a) / m - g with the factors
+        // that do not wait for the model (q S / m times the direction) formed beside it: the rates are then
+        // two fused multiply-adds from the coefficients, on the step's chain of dependent operations.
+        let (fc, fs) = (qs * self.inv_mass * cp, qs * self.inv_mass * sp);
+        Rates {
+            du: (-c.cd).mul_add(fc, -(c.cl * fs)),
+            dw: c.cl.mul_add(fc, (-c.cd).mul_add(fs, -self.g)),
+            dq: moment * self.inv_inertia,
+            aux: Aux { v, ua, alpha, lift, drag, moment, c, clamped: look.clamped_alpha && !slow },
         }
-        Ok(([u, w, q, du, dw, dq], aux))
     }
 
     /// One classic RK4 step of size `h`; also returns what the first stage saw at `y` and whether any
     /// stage clamped alpha.
+    #[inline(always)]
     fn rk4(&self, y: &State, h: f64) -> Result<(State, Aux, bool), StepError> {
         let (k1, aux) = self.eval(y)?;
         let (k2, a2) = self.eval(&axpy(y, 0.5 * h, &k1))?;
@@ -743,12 +801,22 @@ impl Apex {
     }
 }
 
-/// Flies one release. The flight ends at the first contact of tip or tail with the ground, located inside
-/// the last step to better than a micrometre.
-///
-/// The loop below only steps: the state before the step, the step, the checks, the bookkeeping. The landing
-/// is found once, after the loop, inside the step where the lower end went below the ground.
-pub fn simulate(
+fma_dispatch! {
+    /// Flies one release. The flight ends at the first contact of tip or tail with the ground, located
+    /// inside the last step to better than a micrometre.
+    pub fn simulate(
+        model: &dyn AeroModel,
+        release: &Release,
+        env: &Environment,
+        settings: &Settings,
+    ) -> Result<Flight, FlightError> => simulate_generic
+}
+
+/// [`simulate`]: the loop below only steps (the state before the step, the step, the checks, the
+/// bookkeeping). The landing is found once, after the loop, inside the step where the lower end went below
+/// the ground.
+#[inline(always)]
+fn simulate_generic(
     model: &dyn AeroModel,
     release: &Release,
     env: &Environment,
@@ -841,6 +909,7 @@ pub(crate) struct Contact {
 
 /// Locates the contact inside the last step (shared by the single flight and the batch path, so both land
 /// the same way).
+#[inline(always)]
 pub(crate) fn contact(
     d: &Dynamics<'_>,
     y: &State,
@@ -862,6 +931,7 @@ pub(crate) fn contact(
 
 /// Finds h in (0, dt] where the lower end reaches the ground, by the Illinois variant of regula falsi on
 /// h -> min(tip z, tail z) after an RK4 step of size h from `y`. Returns h and the state there.
+#[inline(always)]
 fn locate_contact(
     d: &Dynamics<'_>,
     y: &State,
@@ -946,10 +1016,21 @@ fn hermite_root(y0: &State, y1: &State, dt: f64, to_tip: f64, to_tail: f64) -> O
     (s > 0.0 && s < 1.0 && p(s).abs() < 1e-6).then_some(s * dt)
 }
 
-/// Integrates with fixed steps to `t_end` (a whole number of steps) without looking for the ground: for
-/// convergence checks and for screens that show the state at a given time. The step is checked as
-/// [`Settings::check`] does, and `t_end_s` must be 0 to [`MAX_TIME_S`].
-pub fn propagate(
+fma_dispatch! {
+    /// Integrates with fixed steps to `t_end` (a whole number of steps) without looking for the ground: for
+    /// convergence checks and for screens that show the state at a given time. The step is checked as
+    /// [`Settings::check`] does, and `t_end_s` must be 0 to [`MAX_TIME_S`].
+    pub fn propagate(
+        model: &dyn AeroModel,
+        release: &Release,
+        env: &Environment,
+        t_end_s: f64,
+        dt_s: f64,
+    ) -> Result<State, FlightError> => propagate_generic
+}
+
+#[inline(always)]
+fn propagate_generic(
     model: &dyn AeroModel,
     release: &Release,
     env: &Environment,

@@ -3,7 +3,10 @@
 //! `sin_cos`, branch-free, to a few ulp of libm over the whole range (tests below).
 //!
 //! The polynomials are Cephes' (Moshier): `atan` with the reduction at tan(pi/8)-like 0.66 and a rational
-//! approximation, `sin` and `cos` on [-pi/4, pi/4] after a three-part Cody-Waite reduction by pi/2.
+//! approximation, `sin` and `cos` on [-pi/4, pi/4] after a three-part Cody-Waite reduction by pi/2. They are
+//! evaluated by Estrin's scheme on fused multiply-adds (`mul_add`), which keeps the chain of dependent
+//! operations short: every caller is compiled with FMA where the CPU has it (the single flight and the
+//! batch path check at run time); without FMA, `mul_add` is a correct but slow call into libm.
 
 // Loops over lane indices are the form the compiler vectorises (several arrays indexed alike).
 #![allow(clippy::needless_range_loop)]
@@ -35,11 +38,11 @@ const AT_Q: [f64; 5] = [
     1.945_506_571_482_614e2,
 ];
 
-/// atan2(y, x) lane by lane, in (-pi, pi]; atan2(0, 0) = 0 (the batch never asks: it checks the speed first).
+/// atan2(y, x) lane by lane (any number of lanes: one is the single flight's), in (-pi, pi]; atan2(0, 0) = 0 (the batch never asks: it checks the speed first).
 #[inline(always)]
-pub fn atan2(y: &L, x: &L) -> L {
-    let mut out = [0.0; LANES];
-    for i in 0..LANES {
+pub fn atan2<const N: usize>(y: &[f64; N], x: &[f64; N]) -> [f64; N] {
+    let mut out = [0.0; N];
+    for i in 0..N {
         let (ax, ay) = (x[i].abs(), y[i].abs());
         let (mx, mn) = (ax.max(ay), ax.min(ay));
         // atan(t) for t = mn / mx in [0, 1]: above 0.66, atan(t) = pi/4 + atan((t - 1) / (t + 1)), and
@@ -51,9 +54,12 @@ pub fn atan2(y: &L, x: &L) -> L {
         let base = if big { FRAC_PI_4 } else { 0.0 };
         let more = if big { 0.5 * MOREBITS } else { 0.0 };
         let z = u * u;
-        let p = (((AT_P[0] * z + AT_P[1]) * z + AT_P[2]) * z + AT_P[3]) * z + AT_P[4];
-        let q = ((((z + AT_Q[0]) * z + AT_Q[1]) * z + AT_Q[2]) * z + AT_Q[3]) * z + AT_Q[4];
-        let r = base + (u * (z * p / q) + u + more);
+        // P and Q by Estrin's scheme on fused multiply-adds: three levels deep instead of five (the step is
+        // a chain of dependent operations, and atan2 is on it).
+        let (z2, z4) = (z * z, z * z * z * z);
+        let p = AT_P[0].mul_add(z4, AT_P[1].mul_add(z, AT_P[2]).mul_add(z2, AT_P[3].mul_add(z, AT_P[4])));
+        let q = (z + AT_Q[0]).mul_add(z4, AT_Q[1].mul_add(z, AT_Q[2]).mul_add(z2, AT_Q[3].mul_add(z, AT_Q[4])));
+        let r = base + (z * p / q).mul_add(u, u + more);
         // Back to the octant and quadrant of (x, y).
         let r = if ay > ax { FRAC_PI_2 - r + MOREBITS } else { r };
         let r = if x[i] < 0.0 { PI - r } else { r };
@@ -84,16 +90,22 @@ const COS_C: [f64; 6] = [
 
 /// (sin x, cos x) lane by lane, for |x| up to about 1e9 (the flight keeps angles far below that).
 #[inline(always)]
-pub fn sin_cos(x: &L) -> (L, L) {
-    let (mut s, mut c) = ([0.0; LANES], [0.0; LANES]);
-    for i in 0..LANES {
+pub fn sin_cos<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
+    let (mut s, mut c) = ([0.0; N], [0.0; N]);
+    for i in 0..N {
         let j = (x[i] * (2.0 / PI)).round_ties_even();
-        let r = ((x[i] - j * PIO2_1) - j * PIO2_2) - j * PIO2_3;
+        let r = (-j).mul_add(PIO2_3, (-j).mul_add(PIO2_2, (-j).mul_add(PIO2_1, x[i])));
         let z = r * r;
-        let sp = ((((SIN_C[0] * z + SIN_C[1]) * z + SIN_C[2]) * z + SIN_C[3]) * z + SIN_C[4]) * z + SIN_C[5];
-        let cp = ((((COS_C[0] * z + COS_C[1]) * z + COS_C[2]) * z + COS_C[3]) * z + COS_C[4]) * z + COS_C[5];
-        let sr = r + r * z * sp;
-        let cr = 1.0 - 0.5 * z + z * z * cp;
+        let (z2, z4) = (z * z, z * z * z * z);
+        let estrin = |c: &[f64; 6]| {
+            let hi = c[0].mul_add(z, c[1]);
+            let mid = c[2].mul_add(z, c[3]);
+            let lo = c[4].mul_add(z, c[5]);
+            hi.mul_add(z4, mid.mul_add(z2, lo))
+        };
+        let (sp, cp) = (estrin(&SIN_C), estrin(&COS_C));
+        let sr = (r * z).mul_add(sp, r);
+        let cr = z2.mul_add(cp, (-0.5f64).mul_add(z, 1.0));
         // The quadrant, j mod 4, kept in floating point (j is a whole number; j / 4, its floor and the
         // difference are exact), so that the lanes stay in vector registers: there is no vector conversion of
         // doubles to 64-bit integers before AVX-512. Selects, not a branch: odd quadrants swap sine and cosine,

@@ -5,6 +5,30 @@
 //! binary behind the `gui` feature, so `cargo test --no-default-features` proves the core stands alone.
 #![warn(missing_docs)]
 
+/// Defines `fn $name(args) -> R` that runs `$generic(args)` compiled for AVX2 and FMA when the CPU has them
+/// (checked at run time, once per call: an atomic load), and as built otherwise. The flight's arithmetic is a
+/// chain of dependent operations: fused multiply-adds and a rounding instruction instead of a call to libm's
+/// `floor` shorten it. `$generic` should be `#[inline(always)]`, so that all of it is compiled for the CPU.
+macro_rules! fma_dispatch {
+    ($(#[$m:meta])* $vis:vis fn $name:ident($($arg:ident: $ty:ty),* $(,)?) -> $ret:ty => $generic:ident) => {
+        $(#[$m])*
+        $vis fn $name($($arg: $ty),*) -> $ret {
+            #[cfg(target_arch = "x86_64")]
+            {
+                #[target_feature(enable = "avx2,fma")]
+                fn fast($($arg: $ty),*) -> $ret {
+                    $generic($($arg),*)
+                }
+                if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+                    // SAFETY: the CPU has AVX2 and FMA (checked just above), all that `fast` needs.
+                    return unsafe { fast($($arg),*) };
+                }
+            }
+            $generic($($arg),*)
+        }
+    };
+}
+
 pub mod aero;
 pub mod batch;
 pub mod catalog;

@@ -650,3 +650,176 @@ impl AeroModel for TableModel {
         ]
     }
 }
+
+/// The tables of a table model whose speed tables share one uniform alpha grid (the bundled ones do), with
+/// the factors on CL and CD of a scaled model: looked up inline and without a branch, for one flight
+/// (`N` = 1, the single flight) or a lane group (the batch path). Other tables go through
+/// [`AeroModel::coefficients`] and [`AeroModel::coefficients_lanes`].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct UniformTables<'a> {
+    /// The slowest table, and the fastest (the same one when there is one).
+    t0: &'a SpeedTable,
+    t1: &'a SpeedTable,
+    symmetric: bool,
+    a0: f64,
+    inv_step: f64,
+    a_last: f64,
+    last: usize,
+    /// The slowest table's speed, and 1 / the difference of the two speeds (0 with one table).
+    v0: f64,
+    inv_dv: f64,
+    lift: f64,
+    drag: f64,
+}
+
+impl<'a> UniformTables<'a> {
+    /// The model's tables when they can be looked up this way: one table, or two on one uniform grid
+    /// (linear in speed between them, clamped outside).
+    pub(crate) fn new(model: &'a dyn AeroModel) -> Option<UniformTables<'a>> {
+        let (t, lift, drag) = model.scaled_table()?;
+        let first = t.tables.first()?;
+        let inv_step = first.inv_uniform_step?;
+        let n = first.alpha_rad.len();
+        // The same grid, and a row for every angle: `lookup` relies on it.
+        let same_grid = t.tables.iter().all(|s| s.alpha_rad == first.alpha_rad && s.coefficients.len() == n);
+        if !same_grid || t.tables.len() > 2 || n < 2 {
+            return None;
+        }
+        let last = n - 1;
+        let t1 = t.tables.last()?;
+        let inv_dv = if t.tables.len() == 2 { 1.0 / (t1.airspeed_mps - first.airspeed_mps) } else { 0.0 };
+        Some(UniformTables {
+            t0: first,
+            t1,
+            v0: first.airspeed_mps,
+            inv_dv,
+            symmetric: t.symmetric,
+            a0: first.alpha_rad[0],
+            inv_step,
+            a_last: first.alpha_rad[last],
+            last,
+            lift,
+            drag,
+        })
+    }
+
+    /// CL, CD, CM and whether alpha was clamped: as [`TableModel`]'s own lookup, to rounding.
+    #[inline(always)]
+    pub(crate) fn lookup(&self, alpha_rad: f64, airspeed_mps: f64) -> Lookup {
+        let at = self.locate(alpha_rad, airspeed_mps);
+        self.blend(&at, &self.rows(at.k))
+    }
+
+    /// [`UniformTables::lookup`] for a group of lanes, one step at a time over all lanes (each step a loop the
+    /// compiler turns into vector instructions, the rows loaded lane by lane between them).
+    #[inline(always)]
+    #[allow(clippy::needless_range_loop)]
+    pub(crate) fn eval(
+        &self,
+        alpha: &crate::lanes::L,
+        v: &crate::lanes::L,
+        out: &mut crate::aero::LaneCoefficients,
+        clamped: &mut [bool; crate::lanes::LANES],
+    ) {
+        const N: usize = crate::lanes::LANES;
+        let mut k = [0usize; N];
+        let mut t = [0.0; N];
+        let mut sign = [1.0; N];
+        for i in 0..N {
+            let a = if self.symmetric { alpha[i].abs() } else { alpha[i] };
+            sign[i] = if self.symmetric && alpha[i] < 0.0 { -1.0 } else { 1.0 };
+            clamped[i] = a < self.a0 || a > self.a_last;
+            let pos = ((a - self.a0) * self.inv_step).max(0.0).min(self.last as f64);
+            let kf = pos.floor().min((self.last - 1) as f64);
+            t[i] = pos - kf;
+            k[i] = whole_to_index(kf);
+        }
+        let at = |table: &SpeedTable, i: usize| {
+            let (lo, hi) = (table.coefficients[k[i]], table.coefficients[k[i] + 1]);
+            let ti = t[i];
+            [ti.mul_add(hi.cl - lo.cl, lo.cl), ti.mul_add(hi.cd - lo.cd, lo.cd), ti.mul_add(hi.cm - lo.cm, lo.cm)]
+        };
+        for i in 0..N {
+            let s = ((v[i] - self.v0) * self.inv_dv).max(0.0).min(1.0);
+            let (c0, c1) = (at(self.t0, i), at(self.t1, i));
+            out.cl[i] = s.mul_add(c1[0] - c0[0], c0[0]);
+            out.cd[i] = s.mul_add(c1[1] - c0[1], c0[1]);
+            out.cm[i] = s.mul_add(c1[2] - c0[2], c0[2]);
+        }
+        for i in 0..N {
+            out.cl[i] *= sign[i] * self.lift;
+            out.cd[i] *= self.drag;
+            out.cm[i] *= sign[i];
+        }
+    }
+
+    /// Where alpha and the speed fall in the tables. Branch-free, like [`UniformTables::blend`], so that the
+    /// batch path's loops over lanes around them become vector instructions; the rows between them are
+    /// loaded lane by lane ([`UniformTables::rows`]).
+    #[inline(always)]
+    pub(crate) fn locate(&self, alpha_rad: f64, airspeed_mps: f64) -> TablePoint {
+        let a = if self.symmetric { alpha_rad.abs() } else { alpha_rad };
+        // The segment in floating point (a vector floor in the batch), then the index: k <= last - 1 whatever
+        // alpha is (NaN included: it converts to 0).
+        let pos = ((a - self.a0) * self.inv_step).max(0.0).min(self.last as f64);
+        let kf = pos.floor().min((self.last - 1) as f64);
+        TablePoint {
+            k: whole_to_index(kf),
+            t: pos - kf,
+            // Linear in speed between the two tables, clamped outside; 0 with one table.
+            s: ((airspeed_mps - self.v0) * self.inv_dv).max(0.0).min(1.0),
+            sign: if self.symmetric && alpha_rad < 0.0 { -1.0 } else { 1.0 },
+            clamped: a < self.a0 || a > self.a_last,
+        }
+    }
+
+    /// Rows k and k + 1 of the slowest table and of the fastest.
+    #[inline(always)]
+    pub(crate) fn rows(&self, k: usize) -> [Coefficients; 4] {
+        let k = k.min(self.last - 1);
+        // SAFETY: k + 1 <= last, and every table has last + 1 rows (checked in `new`).
+        unsafe {
+            let (r0, r1) = (&self.t0.coefficients, &self.t1.coefficients);
+            [*r0.get_unchecked(k), *r0.get_unchecked(k + 1), *r1.get_unchecked(k), *r1.get_unchecked(k + 1)]
+        }
+    }
+
+    /// The coefficients at a point from its rows.
+    #[inline(always)]
+    pub(crate) fn blend(&self, at: &TablePoint, rows: &[Coefficients; 4]) -> Lookup {
+        let (t, s) = (at.t, at.s);
+        let lerp = |lo: f64, hi: f64| t.mul_add(hi - lo, lo);
+        let [l0, h0, l1, h1] = rows;
+        let c0 = [lerp(l0.cl, h0.cl), lerp(l0.cd, h0.cd), lerp(l0.cm, h0.cm)];
+        let c1 = [lerp(l1.cl, h1.cl), lerp(l1.cd, h1.cd), lerp(l1.cm, h1.cm)];
+        let c = [s.mul_add(c1[0] - c0[0], c0[0]), s.mul_add(c1[1] - c0[1], c0[1]), s.mul_add(c1[2] - c0[2], c0[2])];
+        Lookup {
+            coefficients: Coefficients { cl: c[0] * (at.sign * self.lift), cd: c[1] * self.drag, cm: c[2] * at.sign },
+            clamped_alpha: at.clamped,
+        }
+    }
+}
+
+/// Where one lookup falls in [`UniformTables`].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct TablePoint {
+    /// The segment: rows k and k + 1.
+    pub(crate) k: usize,
+    /// The fraction along it.
+    t: f64,
+    /// The fraction from the slowest table to the fastest.
+    s: f64,
+    /// -1 for a negative alpha in a symmetric table.
+    sign: f64,
+    clamped: bool,
+}
+
+/// A whole number from 0 to 2^52 as an index, exactly: its bits after adding 2^52 (the magic-number
+/// conversion). The same as `as usize` for these numbers, without the saturating checks of `as`, and a
+/// vector integer subtraction in the batch path's loops, where AVX2 has no conversion of doubles to 64-bit
+/// integers (measured: `as usize` there was 7% of a batch).
+#[inline(always)]
+fn whole_to_index(k: f64) -> usize {
+    const TWO_52: f64 = 4_503_599_627_370_496.0;
+    (k + TWO_52).to_bits().wrapping_sub(TWO_52.to_bits()) as usize
+}
