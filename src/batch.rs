@@ -19,11 +19,11 @@
 // Loops over lane indices are the form the compiler vectorises (several arrays indexed alike).
 #![allow(clippy::needless_range_loop)]
 
-use crate::aero::{AeroModel, Coefficients, LaneCoefficients, Lookup};
+use crate::aero::{AeroModel, LaneCoefficients};
 use crate::flight::{
-    self, Air, Dynamics, End, Environment, FlightError, Release, Settings, State, StepError, WindProfile,
+    self, Air, Coef, Dynamics, End, Environment, FlightError, Release, Settings, State, StepError, WindProfile,
 };
-use crate::lanes::{self, L, LANES};
+use crate::lanes::{self, L, LANES, Lanes, Mask, Real};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -59,64 +59,49 @@ struct Rhs<'a> {
 impl Rhs<'_> {
     /// The derivatives of every lane, into `k`; `clamped` gets whether each lane's alpha was clamped.
     ///
-    /// Each lane is the single flight's own right-hand side ([`Air::new`], the model, [`Dynamics::rates`]), so
-    /// both paths compute the same numbers by construction. Three loops over the lanes: the air-relative
-    /// velocity and alpha, the model, the rates. The first and the last become vector instructions (measured:
-    /// one loop for all three does not, because of the table's gathers, and is 2.5 times slower).
+    /// This is the single flight's right-hand side ([`Air::new`], the model, [`Dynamics::rates`]) on
+    /// [`Lanes`] instead of `f64`: the same code, each operation vector instructions over all the lanes.
+    /// (Measured, a flight of the men's javelin: groups of 4 lanes one after the other 7.9 us, of 8 6.2 us,
+    /// all 16 at once 5.5 us: the more independent work each operation has, the less the chains wait.)
     #[inline(always)]
     fn eval(&self, y: &Soa, k: &mut Soa, clamped: &mut [bool; LANES]) -> Result<(), (usize, StepError)> {
         let d = &self.d;
-        let [_, z, theta, u, w, q] = y;
-        let mut ua = [0.0; LANES];
-        match self.exponent {
-            None => (0..LANES).for_each(|i| ua[i] = u[i] - self.wind[i]),
-            Some(a) => (0..LANES).for_each(|i| ua[i] = u[i] - self.wind[i] * z[i].max(0.1).powf(a)),
-        }
-        // |theta| <= 2 pi and psi_a in (-pi, pi]: theta - psi_a is within a turn of the range, one add wraps it.
-        let near = theta.iter().fold(true, |all, t| all & (t.abs() <= 2.0 * PI));
-        let (mut v2, mut v, mut alpha) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
-        let mut bad = false;
-        let mut airs = |wrap: fn(f64) -> f64| {
-            for i in 0..LANES {
-                let air = Air::new(ua[i], w[i], theta[i], wrap);
-                (v2[i], v[i], alpha[i]) = (air.v2, air.v, air.alpha);
-                bad |= !(air.v.is_finite() & theta[i].is_finite());
-            }
+        let [_, z, theta, u, w, q] = [Lanes(y[0]), Lanes(y[1]), Lanes(y[2]), Lanes(y[3]), Lanes(y[4]), Lanes(y[5])];
+        let wind = Lanes(self.wind);
+        let ua = match self.exponent {
+            None => u - wind,
+            Some(a) => u - wind * Lanes(z.0.map(|z| z.max(0.1).powf(a))),
         };
-        // Two copies of the loop, so that the usual one has no call in it.
-        if near {
-            airs(wrap_near)
+        // |theta| <= 2 pi and psi_a in (-pi, pi]: theta - psi_a is within a turn of the range, one add wraps it.
+        let air = if theta.abs().le(Lanes::splat(2.0 * PI)).all() {
+            Air::new(ua, w, theta, wrap_near)
         } else {
-            airs(flight::wrap_angle)
-        }
-        if bad {
+            Air::new(ua, w, theta, |a: Lanes| Lanes(a.0.map(flight::wrap_angle)))
+        };
+        let bad = !(air.v.is_finite() & theta.is_finite());
+        if bad.any() {
             // The model is never asked about a non-finite state.
-            let i = (0..LANES).find(|&i| !(v[i].is_finite() && theta[i].is_finite())).unwrap_or(0);
+            let i = (0..LANES).find(|&i| bad.lane(i)).unwrap_or(0);
             return Err((i, StepError::NotFinite));
         }
-        let mut c = LaneCoefficients::default();
-        let mut look_clamped = [false; LANES];
-        match &d.table {
-            Some(t) => t.eval(&alpha, &v, &mut c, &mut look_clamped),
-            None => d
-                .model
-                .coefficients_lanes(&alpha, &v, &mut c, &mut look_clamped)
-                .map_err(|(i, e)| (i, StepError::Aero(e)))?,
-        }
+        let (c, look_clamped) = match &d.table {
+            Some(t) => t.lookup(air.alpha, air.v),
+            None => {
+                // Any other model answers all lanes at once.
+                let mut c = LaneCoefficients::default();
+                let mut look_clamped = [false; LANES];
+                d.model
+                    .coefficients_lanes(&air.alpha.0, &air.v.0, &mut c, &mut look_clamped)
+                    .map_err(|(i, e)| (i, StepError::Aero(e)))?;
+                let mask = Mask(look_clamped.map(|b| if b { !0 } else { 0 }));
+                (Coef { cl: Lanes(c.cl), cd: Lanes(c.cd), cm: Lanes(c.cm) }, mask)
+            }
+        };
+        let r = d.rates(&air, w, q, c);
+        *k = [u.0, w.0, q.0, r.du.0, r.dw.0, r.dq.0];
+        let m = look_clamped & !air.slow();
         for i in 0..LANES {
-            let air = Air { ua: ua[i], v2: v2[i], v: v[i], alpha: alpha[i] };
-            let look = Lookup {
-                coefficients: Coefficients { cl: c.cl[i], cd: c.cd[i], cm: c.cm[i] },
-                clamped_alpha: look_clamped[i],
-            };
-            let r = d.rates(&air, w[i], q[i], look);
-            k[0][i] = u[i];
-            k[1][i] = w[i];
-            k[2][i] = q[i];
-            k[3][i] = r.du;
-            k[4][i] = r.dw;
-            k[5][i] = r.dq;
-            clamped[i] = look_clamped[i] & !air.slow();
+            clamped[i] = m.lane(i);
         }
         Ok(())
     }
@@ -149,14 +134,9 @@ impl Rhs<'_> {
 
 /// theta - psi_a wrapped to (-pi, pi] when it is known to be within a turn of that range.
 #[inline(always)]
-fn wrap_near(a: f64) -> f64 {
-    if a > PI {
-        a - 2.0 * PI
-    } else if a <= -PI {
-        a + 2.0 * PI
-    } else {
-        a
-    }
+fn wrap_near(a: Lanes) -> Lanes {
+    let c = Lanes::splat;
+    Lanes::select(c(PI).lt(a), a - c(2.0 * PI), Lanes::select(a.le(c(-PI)), a + c(2.0 * PI), a))
 }
 
 #[inline(always)]
@@ -279,7 +259,7 @@ fn fly_many_generic(
         };
         // The checks of every lane at once: the state finite and physical (as flight::check_physical, which
         // gives the error), and the heights of both ends (as flight::end_heights, with the lanes' sine).
-        let (sin_theta, _) = lanes::sin_cos(&y1[2]);
+        let (sin_theta, _) = lanes::sin_cos(Lanes::<LANES>(y1[2]));
         let mut lowest = [0.0; LANES];
         let mut suspect = [false; LANES];
         let (max_v2, max_q) = (flight::MAX_SPEED_MPS * flight::MAX_SPEED_MPS, flight::MAX_PITCH_RATE_DPS.to_radians());

@@ -7,7 +7,8 @@
 //! *Architecture invariant*: time is data. The step is a field of [`Settings`]; nothing here reads a clock,
 //! does IO or panics on a model's answers.
 
-use crate::aero::{AeroError, AeroModel, Coefficients, Lookup};
+use crate::aero::{AeroError, AeroModel, Coefficients};
+use crate::lanes::{self, Real};
 use serde::Serialize;
 use std::f64::consts::PI;
 use std::fmt;
@@ -481,45 +482,56 @@ struct Aux {
     clamped: bool,
 }
 
-/// The air-relative velocity of one flight and the angle of attack: what the model is asked at.
+/// The air-relative velocity of one flight (or of each lane of a batch) and the angle of attack: what the
+/// model is asked at.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Air {
+pub(crate) struct Air<T> {
     /// Air-relative horizontal velocity, m/s; psi_a = atan2(w, ua).
-    pub(crate) ua: f64,
+    pub(crate) ua: T,
     /// V^2.
-    pub(crate) v2: f64,
+    pub(crate) v2: T,
     /// Air speed V, m/s.
-    pub(crate) v: f64,
+    pub(crate) v: T,
     /// alpha = theta - psi_a in (-pi, pi], rad.
-    pub(crate) alpha: f64,
+    pub(crate) alpha: T,
 }
 
-impl Air {
+impl<T: Real> Air<T> {
     /// From the air-relative velocity and the attitude; `wrap` brings theta - psi_a to (-pi, pi] (the batch
     /// path passes a branch-free wrap where it knows theta is near the range).
     #[inline(always)]
-    pub(crate) fn new(ua: f64, w: f64, theta: f64, wrap: impl Fn(f64) -> f64) -> Air {
+    pub(crate) fn new(ua: T, w: T, theta: T, wrap: impl Fn(T) -> T) -> Air<T> {
         let v2 = ua * ua + w * w;
-        // atan2 is the batch path's polynomial (crate::lanes) at one lane: within a few ulp of libm, without
-        // its branches. atan2(0, 0) = 0, so a javelin at rest in the air has alpha = theta.
-        let [psi_a] = crate::lanes::atan2(&[w], &[ua]);
+        // atan2 is the polynomial of crate::lanes: within a few ulp of libm, without its branches.
+        // atan2(0, 0) = 0, so a javelin at rest in the air has alpha = theta.
+        let psi_a = lanes::atan2(w, ua);
         Air { ua, v2, v: v2.sqrt(), alpha: wrap(theta - psi_a) }
     }
 
     /// Too slow for air forces (and for the direction of the air velocity to mean anything).
     #[inline(always)]
-    pub(crate) fn slow(&self) -> bool {
-        self.v <= 1e-9
+    pub(crate) fn slow(&self) -> T::Mask {
+        self.v.le(T::splat(1e-9))
     }
 }
 
-/// The rates of u, w and q of one flight, and what was computed on the way.
+/// CL, CD and CM of one flight or of each lane.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Rates {
-    pub(crate) du: f64,
-    pub(crate) dw: f64,
-    pub(crate) dq: f64,
-    aux: Aux,
+pub(crate) struct Coef<T> {
+    pub(crate) cl: T,
+    pub(crate) cd: T,
+    pub(crate) cm: T,
+}
+
+/// The rates of u, w and q of one flight (or of each lane), and what was computed on the way.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Rates<T> {
+    pub(crate) du: T,
+    pub(crate) dw: T,
+    pub(crate) dq: T,
+    lift: T,
+    drag: T,
+    moment: T,
 }
 
 /// Wraps an angle to (-pi, pi].
@@ -592,45 +604,56 @@ impl<'a> Dynamics<'a> {
             // Checked here so that the model is never asked about a non-finite state (and not blamed for it).
             return Err(StepError::NotFinite);
         }
-        let look = if air.slow() {
-            Lookup::default()
-        } else {
-            match &self.table {
-                Some(t) => t.lookup(air.alpha, air.v),
-                None => self.model.coefficients(air.alpha, air.v)?,
+        let slow = air.slow();
+        let (c, clamped) = match (&self.table, slow) {
+            (_, true) => (Coefficients::default(), false),
+            (Some(t), false) => {
+                let (c, clamped) = t.lookup(air.alpha, air.v);
+                (Coefficients { cl: c.cl, cd: c.cd, cm: c.cm }, clamped)
+            }
+            (None, false) => {
+                let l = self.model.coefficients(air.alpha, air.v)?;
+                (l.coefficients, l.clamped_alpha)
             }
         };
-        let r = self.rates(&air, w, q, look);
-        Ok(([u, w, q, r.du, r.dw, r.dq], r.aux))
+        let r = self.rates(&air, w, q, Coef { cl: c.cl, cd: c.cd, cm: c.cm });
+        let aux =
+            Aux { v: air.v, ua: air.ua, alpha: air.alpha, lift: r.lift, drag: r.drag, moment: r.moment, c, clamped };
+        Ok(([u, w, q, r.du, r.dw, r.dq], aux))
     }
 
-    /// The rates of u, w and q of one flight (one lane of the batch path: the same code) from its air-relative
-    /// velocity and the model's answer there. Branch-free, so that the batch path's loop over lanes becomes
-    /// vector instructions.
+    /// The rates of u, w and q of one flight, or of every lane of a batch (the same code), from the air-relative
+    /// velocity and the model's coefficients there; no air forces below 1e-9 m/s.
     #[inline(always)]
-    pub(crate) fn rates(&self, air: &Air, w: f64, q: f64, look: Lookup) -> Rates {
+    pub(crate) fn rates<T: Real>(&self, air: &Air<T>, w: T, q: T, c: Coef<T>) -> Rates<T> {
+        let k = T::splat;
         let Air { ua, v2, v, alpha } = *air;
         let slow = air.slow();
-        let ([sa], [ca]) = crate::lanes::sin_cos(&[alpha]);
-        let inv_v = if slow { 0.0 } else { 1.0 / v };
+        let zero = k(0.0);
+        let (sa, ca) = lanes::sin_cos(alpha);
+        let inv_v = T::select(slow, zero, k(1.0) / v);
         let (cp, sp) = (ua * inv_v, w * inv_v);
-        let c = if slow { Coefficients::default() } else { look.coefficients };
-        let qs = 0.5 * self.rho * v2 * self.area;
+        let c =
+            Coef { cl: T::select(slow, zero, c.cl), cd: T::select(slow, zero, c.cd), cm: T::select(slow, zero, c.cm) };
+        let qs = k(0.5 * self.rho * self.area) * v2;
         let lift = qs * c.cl;
         let drag = qs * c.cd;
         let normal = lift * ca + drag * sa;
-        let moment = qs * self.ref_len * c.cm
-            + normal * self.cg_minus_ref
-            + qs * self.ref_len * self.cmq * (0.5 * q * self.ref_len * inv_v);
+        let moment = qs * k(self.ref_len) * c.cm
+            + normal * k(self.cg_minus_ref)
+            + qs * k(self.ref_len * self.cmq) * (k(0.5 * self.ref_len) * q * inv_v);
         // du = (-D cos psi_a - L sin psi_a) / m and dw = (L cos psi_a - D sin psi_a) / m - g with the factors
         // that do not wait for the model (q S / m times the direction) formed beside it: the rates are then
         // two fused multiply-adds from the coefficients, on the step's chain of dependent operations.
-        let (fc, fs) = (qs * self.inv_mass * cp, qs * self.inv_mass * sp);
+        let qm = qs * k(self.inv_mass);
+        let (fc, fs) = (qm * cp, qm * sp);
         Rates {
             du: (-c.cd).mul_add(fc, -(c.cl * fs)),
-            dw: c.cl.mul_add(fc, (-c.cd).mul_add(fs, -self.g)),
-            dq: moment * self.inv_inertia,
-            aux: Aux { v, ua, alpha, lift, drag, moment, c, clamped: look.clamped_alpha && !slow },
+            dw: c.cl.mul_add(fc, (-c.cd).mul_add(fs, k(-self.g))),
+            dq: moment * k(self.inv_inertia),
+            lift,
+            drag,
+            moment,
         }
     }
 

@@ -1,23 +1,334 @@
-//! Arithmetic on groups of [`LANES`] independent values (one per flight of a batch), written as plain loops
-//! over fixed-size arrays that the compiler turns into vector instructions: the batch path's `atan2` and
-//! `sin_cos`, branch-free, to a few ulp of libm over the whole range (tests below).
+//! The numbers the flight's arithmetic is written in ([`Real`]): one `f64` for the single flight, or a group
+//! of [`LANES`] independent values ([`Lanes`], one per flight of a batch). The right-hand side, the table
+//! lookup, `atan2` and `sin_cos` are written once, generically, so the batch path computes what the single
+//! flight computes by construction.
+//!
+//! A [`Lanes`] operation is a loop over a fixed-size array that the compiler turns into vector instructions
+//! (every operation alone, so none is left scalar by a neighbour that does not vectorise); comparisons give
+//! all-ones masks and `select` is a blend, so there is no branch per lane.
 //!
 //! The polynomials are Cephes' (Moshier): `atan` with the reduction at tan(pi/8)-like 0.66 and a rational
-//! approximation, `sin` and `cos` on [-pi/4, pi/4] after a three-part Cody-Waite reduction by pi/2. They are
-//! evaluated by Estrin's scheme on fused multiply-adds (`mul_add`), which keeps the chain of dependent
-//! operations short: every caller is compiled with FMA where the CPU has it (the single flight and the
-//! batch path check at run time); without FMA, `mul_add` is a correct but slow call into libm.
+//! approximation, `sin` and `cos` on [-pi/4, pi/4] after a three-part Cody-Waite reduction by pi/2; within
+//! a few ulp of libm over the whole range (tests below). They are evaluated by Estrin's scheme on fused
+//! multiply-adds, which keeps the chain of dependent operations short: every caller is compiled with FMA
+//! where the CPU has it (the single flight and the batch path check at run time); without FMA, `mul_add` is
+//! a correct but slow call into libm.
 
 // Loops over lane indices are the form the compiler vectorises (several arrays indexed alike).
 #![allow(clippy::needless_range_loop)]
+
+use std::ops::{Add, BitAnd, BitOr, Div, Index, IndexMut, Mul, Neg, Not, Sub};
 
 /// Flights flown side by side in one lane group: four AVX2 registers of doubles. A step is a chain of
 /// dependent operations (square root, division, atan2, sine): four independent registers in flight hide its
 /// latency where two could not (measured: 7.6 us a flight with 8 lanes, 6.4 with 16, no better with 32).
 pub const LANES: usize = 16;
 
-/// One value per lane.
+/// One value per lane, as plain arrays (the batch path's state, the models' lane interface).
 pub type L = [f64; LANES];
+
+/// A real number type: `f64`, or [`Lanes`] of them. `min` and `max` give the other operand when `self` is
+/// NaN (so a NaN clamps to the bound, as x86's `minpd`/`maxpd` do); everything else is IEEE as `f64`.
+pub trait Real:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
+{
+    /// The result of a comparison.
+    type Mask: Copy + BitAnd<Output = Self::Mask> + BitOr<Output = Self::Mask> + Not<Output = Self::Mask>;
+    /// `x` in every lane.
+    fn splat(x: f64) -> Self;
+    /// self * a + b with one rounding.
+    fn mul_add(self, a: Self, b: Self) -> Self;
+    /// The square root.
+    fn sqrt(self) -> Self;
+    /// The absolute value.
+    fn abs(self) -> Self;
+    /// The largest whole number not above.
+    fn floor(self) -> Self;
+    /// The nearest whole number, ties to even.
+    fn round_ties_even(self) -> Self;
+    /// self < o.
+    fn lt(self, o: Self) -> Self::Mask;
+    /// self <= o.
+    fn le(self, o: Self) -> Self::Mask;
+    /// self == o.
+    fn eq(self, o: Self) -> Self::Mask;
+    /// Neither infinite nor NaN.
+    fn is_finite(self) -> Self::Mask;
+    /// The sign bit is set (-0.0 included).
+    fn is_sign_negative(self) -> Self::Mask;
+    /// `a` where `m` holds, `b` elsewhere.
+    fn select(m: Self::Mask, a: Self, b: Self) -> Self;
+    /// Rows looked up by index: `f(k)` for each lane's whole number `k` in 0 to 2^52, as `M` values.
+    fn gather<const M: usize>(k: Self, f: impl Fn(usize) -> [f64; M]) -> [Self; M];
+    /// self > o.
+    #[inline(always)]
+    fn gt(self, o: Self) -> Self::Mask {
+        o.lt(self)
+    }
+    /// The smaller; `o` when `self` is NaN.
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        Self::select(self.lt(o), self, o)
+    }
+    /// The larger; `o` when `self` is NaN.
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        Self::select(o.lt(self), self, o)
+    }
+}
+
+/// A whole number from 0 to 2^52 as an index, exactly: its bits after adding 2^52 (the magic-number
+/// conversion). The same as `as usize` for these numbers, without the saturating checks of `as`, and a
+/// vector integer subtraction in the batch path, where AVX2 has no conversion of doubles to 64-bit integers
+/// (measured: `as usize` there was 7% of a batch).
+#[inline(always)]
+pub fn whole_to_index(k: f64) -> usize {
+    const TWO_52: f64 = 4_503_599_627_370_496.0;
+    (k + TWO_52).to_bits().wrapping_sub(TWO_52.to_bits()) as usize
+}
+
+impl Real for f64 {
+    type Mask = bool;
+    #[inline(always)]
+    fn splat(x: f64) -> f64 {
+        x
+    }
+    #[inline(always)]
+    fn mul_add(self, a: f64, b: f64) -> f64 {
+        f64::mul_add(self, a, b)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> f64 {
+        f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn abs(self) -> f64 {
+        f64::abs(self)
+    }
+    #[inline(always)]
+    fn floor(self) -> f64 {
+        f64::floor(self)
+    }
+    #[inline(always)]
+    fn round_ties_even(self) -> f64 {
+        f64::round_ties_even(self)
+    }
+    #[inline(always)]
+    fn lt(self, o: f64) -> bool {
+        self < o
+    }
+    #[inline(always)]
+    fn le(self, o: f64) -> bool {
+        self <= o
+    }
+    #[inline(always)]
+    fn eq(self, o: f64) -> bool {
+        self == o
+    }
+    #[inline(always)]
+    fn is_finite(self) -> bool {
+        f64::is_finite(self)
+    }
+    #[inline(always)]
+    fn is_sign_negative(self) -> bool {
+        f64::is_sign_negative(self)
+    }
+    #[inline(always)]
+    fn select(m: bool, a: f64, b: f64) -> f64 {
+        if m { a } else { b }
+    }
+    #[inline(always)]
+    fn gather<const M: usize>(k: f64, f: impl Fn(usize) -> [f64; M]) -> [f64; M] {
+        f(whole_to_index(k))
+    }
+}
+
+/// [`LANES`] values, one per flight of a batch.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Lanes<const N: usize = LANES>(pub [f64; N]);
+
+/// A comparison of [`Lanes`]: all ones where it holds, lane by lane.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mask<const N: usize = LANES>(pub [u64; N]);
+
+impl<const N: usize> Mask<N> {
+    /// Whether it holds in lane `i`.
+    #[inline(always)]
+    pub fn lane(&self, i: usize) -> bool {
+        self.0[i] != 0
+    }
+    /// Whether it holds in any lane.
+    #[inline(always)]
+    pub fn any(&self) -> bool {
+        self.0.iter().fold(0, |a, m| a | m) != 0
+    }
+    /// Whether it holds in every lane.
+    #[inline(always)]
+    pub fn all(&self) -> bool {
+        self.0.iter().fold(!0, |a, m| a & m) != 0
+    }
+}
+
+/// `Lanes` of `$e` for each lane `$i`: a plain loop (not `array::from_fn`, which is not always inlined, and
+/// a call per operation is what keeps a loop from becoming vector instructions).
+macro_rules! each {
+    ($i:ident => $e:expr) => {{
+        let mut o = [0.0; N];
+        for $i in 0..N {
+            o[$i] = $e;
+        }
+        Lanes(o)
+    }};
+}
+
+/// The `Mask` that holds where `$e` does.
+macro_rules! each_mask {
+    ($i:ident => $e:expr) => {{
+        let mut o = [0u64; N];
+        for $i in 0..N {
+            o[$i] = if $e { !0 } else { 0 };
+        }
+        Mask(o)
+    }};
+}
+
+/// The `Mask` of `$e` (bits) for each lane.
+macro_rules! each_bits {
+    ($i:ident => $e:expr) => {{
+        let mut o = [0u64; N];
+        for $i in 0..N {
+            o[$i] = $e;
+        }
+        Mask(o)
+    }};
+}
+
+macro_rules! lane_op {
+    ($trait:ident, $method:ident, $op:tt) => {
+        impl<const N: usize> $trait for Lanes<N> {
+            type Output = Lanes<N>;
+            #[inline(always)]
+            fn $method(self, o: Lanes<N>) -> Lanes<N> {
+                each!(i => self.0[i] $op o.0[i])
+            }
+        }
+    };
+}
+lane_op!(Add, add, +);
+lane_op!(Sub, sub, -);
+lane_op!(Mul, mul, *);
+lane_op!(Div, div, /);
+
+impl<const N: usize> Neg for Lanes<N> {
+    type Output = Lanes<N>;
+    #[inline(always)]
+    fn neg(self) -> Lanes<N> {
+        each!(i => -self.0[i])
+    }
+}
+
+impl<const N: usize> BitAnd for Mask<N> {
+    type Output = Mask<N>;
+    #[inline(always)]
+    fn bitand(self, o: Mask<N>) -> Mask<N> {
+        each_bits!(i => self.0[i] & o.0[i])
+    }
+}
+
+impl<const N: usize> BitOr for Mask<N> {
+    type Output = Mask<N>;
+    #[inline(always)]
+    fn bitor(self, o: Mask<N>) -> Mask<N> {
+        each_bits!(i => self.0[i] | o.0[i])
+    }
+}
+
+impl<const N: usize> Not for Mask<N> {
+    type Output = Mask<N>;
+    #[inline(always)]
+    fn not(self) -> Mask<N> {
+        each_bits!(i => !self.0[i])
+    }
+}
+
+impl<const N: usize> Index<usize> for Lanes<N> {
+    type Output = f64;
+    #[inline(always)]
+    fn index(&self, i: usize) -> &f64 {
+        &self.0[i]
+    }
+}
+
+impl<const N: usize> IndexMut<usize> for Lanes<N> {
+    #[inline(always)]
+    fn index_mut(&mut self, i: usize) -> &mut f64 {
+        &mut self.0[i]
+    }
+}
+
+impl<const N: usize> Real for Lanes<N> {
+    type Mask = Mask<N>;
+    #[inline(always)]
+    fn splat(x: f64) -> Lanes<N> {
+        Lanes([x; N])
+    }
+    #[inline(always)]
+    fn mul_add(self, a: Lanes<N>, b: Lanes<N>) -> Lanes<N> {
+        each!(i => self.0[i].mul_add(a.0[i], b.0[i]))
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Lanes<N> {
+        each!(i => self.0[i].sqrt())
+    }
+    #[inline(always)]
+    fn abs(self) -> Lanes<N> {
+        each!(i => self.0[i].abs())
+    }
+    #[inline(always)]
+    fn floor(self) -> Lanes<N> {
+        each!(i => self.0[i].floor())
+    }
+    #[inline(always)]
+    fn round_ties_even(self) -> Lanes<N> {
+        each!(i => self.0[i].round_ties_even())
+    }
+    #[inline(always)]
+    fn lt(self, o: Lanes<N>) -> Mask<N> {
+        each_mask!(i => self.0[i] < o.0[i])
+    }
+    #[inline(always)]
+    fn le(self, o: Lanes<N>) -> Mask<N> {
+        each_mask!(i => self.0[i] <= o.0[i])
+    }
+    #[inline(always)]
+    fn eq(self, o: Lanes<N>) -> Mask<N> {
+        each_mask!(i => self.0[i] == o.0[i])
+    }
+    #[inline(always)]
+    fn is_finite(self) -> Mask<N> {
+        // |x| < inf on the bits: a vector integer compare.
+        each_mask!(i => self.0[i].to_bits() & !(1 << 63) < f64::INFINITY.to_bits())
+    }
+    #[inline(always)]
+    fn is_sign_negative(self) -> Mask<N> {
+        each_bits!(i => ((self.0[i].to_bits() as i64) >> 63) as u64)
+    }
+    #[inline(always)]
+    fn select(m: Mask<N>, a: Lanes<N>, b: Lanes<N>) -> Lanes<N> {
+        each!(i => f64::from_bits((a.0[i].to_bits() & m.0[i]) | (b.0[i].to_bits() & !m.0[i])))
+    }
+    #[inline(always)]
+    fn gather<const M: usize>(k: Lanes<N>, f: impl Fn(usize) -> [f64; M]) -> [Lanes<N>; M] {
+        let mut out = [Lanes([0.0; N]); M];
+        for i in 0..N {
+            let row = f(whole_to_index(k.0[i]));
+            for j in 0..M {
+                out[j].0[i] = row[j];
+            }
+        }
+        out
+    }
+}
 
 const PI: f64 = std::f64::consts::PI;
 const FRAC_PI_2: f64 = std::f64::consts::FRAC_PI_2;
@@ -38,34 +349,34 @@ const AT_Q: [f64; 5] = [
     1.945_506_571_482_614e2,
 ];
 
-/// atan2(y, x) lane by lane (any number of lanes: one is the single flight's), in (-pi, pi]; atan2(0, 0) = 0 (the batch never asks: it checks the speed first).
+/// atan2(y, x) in (-pi, pi], lane by lane; atan2(0, 0) = 0 (the flight never asks: it checks the speed).
 #[inline(always)]
-pub fn atan2<const N: usize>(y: &[f64; N], x: &[f64; N]) -> [f64; N] {
-    let mut out = [0.0; N];
-    for i in 0..N {
-        let (ax, ay) = (x[i].abs(), y[i].abs());
-        let (mx, mn) = (ax.max(ay), ax.min(ay));
-        // atan(t) for t = mn / mx in [0, 1]: above 0.66, atan(t) = pi/4 + atan((t - 1) / (t + 1)), and
-        // (t - 1) / (t + 1) = (mn - mx) / (mn + mx): one division either way (the divider is the step's
-        // bottleneck in the batch path).
-        let big = mn > 0.66 * mx;
-        let (num, den) = if big { (mn - mx, mn + mx) } else { (mn, mx) };
-        let u = if mx > 0.0 { num / den } else { 0.0 };
-        let base = if big { FRAC_PI_4 } else { 0.0 };
-        let more = if big { 0.5 * MOREBITS } else { 0.0 };
-        let z = u * u;
-        // P and Q by Estrin's scheme on fused multiply-adds: three levels deep instead of five (the step is
-        // a chain of dependent operations, and atan2 is on it).
-        let (z2, z4) = (z * z, z * z * z * z);
-        let p = AT_P[0].mul_add(z4, AT_P[1].mul_add(z, AT_P[2]).mul_add(z2, AT_P[3].mul_add(z, AT_P[4])));
-        let q = (z + AT_Q[0]).mul_add(z4, AT_Q[1].mul_add(z, AT_Q[2]).mul_add(z2, AT_Q[3].mul_add(z, AT_Q[4])));
-        let r = base + (z * p / q).mul_add(u, u + more);
-        // Back to the octant and quadrant of (x, y).
-        let r = if ay > ax { FRAC_PI_2 - r + MOREBITS } else { r };
-        let r = if x[i] < 0.0 { PI - r } else { r };
-        out[i] = if y[i] < 0.0 || (y[i] == 0.0 && y[i].is_sign_negative() && x[i] < 0.0) { -r } else { r };
-    }
-    out
+pub fn atan2<T: Real>(y: T, x: T) -> T {
+    let c = T::splat;
+    let (ax, ay) = (x.abs(), y.abs());
+    let (mx, mn) = (ax.max(ay), ax.min(ay));
+    // atan(t) for t = mn / mx in [0, 1]: above 0.66, atan(t) = pi/4 + atan((t - 1) / (t + 1)), and
+    // (t - 1) / (t + 1) = (mn - mx) / (mn + mx): one division either way (the divider is the step's
+    // bottleneck in the batch path).
+    let big = mn.gt(c(0.66) * mx);
+    let num = T::select(big, mn - mx, mn);
+    let den = T::select(big, mn + mx, mx);
+    let u = T::select(c(0.0).lt(mx), num / den, c(0.0));
+    let base = T::select(big, c(FRAC_PI_4), c(0.0));
+    let more = T::select(big, c(0.5 * MOREBITS), c(0.0));
+    let z = u * u;
+    // P and Q by Estrin's scheme on fused multiply-adds: three levels deep instead of five (the step is a
+    // chain of dependent operations, and atan2 is on it).
+    let (z2, z4) = (z * z, z * z * (z * z));
+    let p = c(AT_P[0]).mul_add(z4, c(AT_P[1]).mul_add(z, c(AT_P[2])).mul_add(z2, c(AT_P[3]).mul_add(z, c(AT_P[4]))));
+    let q =
+        (z + c(AT_Q[0])).mul_add(z4, c(AT_Q[1]).mul_add(z, c(AT_Q[2])).mul_add(z2, c(AT_Q[3]).mul_add(z, c(AT_Q[4]))));
+    let r = base + (z * p / q).mul_add(u, u + more);
+    // Back to the octant and quadrant of (x, y).
+    let r = T::select(ay.gt(ax), c(FRAC_PI_2) - r + c(MOREBITS), r);
+    let r = T::select(x.lt(c(0.0)), c(PI) - r, r);
+    let negative = y.lt(c(0.0)) | (y.eq(c(0.0)) & y.is_sign_negative() & x.lt(c(0.0)));
+    T::select(negative, -r, r)
 }
 
 const PIO2_1: f64 = 1.570_796_326_734_125_6e0;
@@ -88,35 +399,38 @@ const COS_C: [f64; 6] = [
     4.166_666_666_666_659e-2,
 ];
 
+/// The polynomial k0 z^5 + ... + k5 by Estrin's scheme, from z, z^2 and z^4 (a function, not a closure, so
+/// that it is always inlined into its caller and compiled with its caller's FMA).
+#[inline(always)]
+fn estrin<T: Real>(k: &[f64; 6], z: T, z2: T, z4: T) -> T {
+    let c = T::splat;
+    let hi = c(k[0]).mul_add(z, c(k[1]));
+    let mid = c(k[2]).mul_add(z, c(k[3]));
+    let lo = c(k[4]).mul_add(z, c(k[5]));
+    hi.mul_add(z4, mid.mul_add(z2, lo))
+}
+
 /// (sin x, cos x) lane by lane, for |x| up to about 1e9 (the flight keeps angles far below that).
 #[inline(always)]
-pub fn sin_cos<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
-    let (mut s, mut c) = ([0.0; N], [0.0; N]);
-    for i in 0..N {
-        let j = (x[i] * (2.0 / PI)).round_ties_even();
-        let r = (-j).mul_add(PIO2_3, (-j).mul_add(PIO2_2, (-j).mul_add(PIO2_1, x[i])));
-        let z = r * r;
-        let (z2, z4) = (z * z, z * z * z * z);
-        let estrin = |c: &[f64; 6]| {
-            let hi = c[0].mul_add(z, c[1]);
-            let mid = c[2].mul_add(z, c[3]);
-            let lo = c[4].mul_add(z, c[5]);
-            hi.mul_add(z4, mid.mul_add(z2, lo))
-        };
-        let (sp, cp) = (estrin(&SIN_C), estrin(&COS_C));
-        let sr = (r * z).mul_add(sp, r);
-        let cr = z2.mul_add(cp, (-0.5f64).mul_add(z, 1.0));
-        // The quadrant, j mod 4, kept in floating point (j is a whole number; j / 4, its floor and the
-        // difference are exact), so that the lanes stay in vector registers: there is no vector conversion of
-        // doubles to 64-bit integers before AVX-512. Selects, not a branch: odd quadrants swap sine and cosine,
-        // quadrants 2 and 3 negate the sine, 1 and 2 the cosine.
-        let q = j - 4.0 * (j * 0.25).floor();
-        let odd = q == 1.0 || q == 3.0;
-        let (a, b) = if odd { (cr, sr) } else { (sr, cr) };
-        s[i] = if q >= 2.0 { -a } else { a };
-        c[i] = if q == 1.0 || q == 2.0 { -b } else { b };
-    }
-    (s, c)
+pub fn sin_cos<T: Real>(x: T) -> (T, T) {
+    let c = T::splat;
+    let j = (x * c(2.0 / PI)).round_ties_even();
+    let r = (-j).mul_add(c(PIO2_3), (-j).mul_add(c(PIO2_2), (-j).mul_add(c(PIO2_1), x)));
+    let z = r * r;
+    let (z2, z4) = (z * z, z * z * (z * z));
+    let (sp, cp) = (estrin(&SIN_C, z, z2, z4), estrin(&COS_C, z, z2, z4));
+    let sr = (r * z).mul_add(sp, r);
+    let cr = z2.mul_add(cp, c(-0.5).mul_add(z, c(1.0)));
+    // The quadrant, j mod 4, kept in floating point (j is a whole number; j / 4, its floor and the difference
+    // are exact), so that the lanes stay in vector registers: there is no vector conversion of doubles to
+    // 64-bit integers before AVX-512. Selects, not a branch: odd quadrants swap sine and cosine, quadrants 2
+    // and 3 negate the sine, 1 and 2 the cosine.
+    let q = j - c(4.0) * (j * c(0.25)).floor();
+    let odd = q.eq(c(1.0)) | q.eq(c(3.0));
+    let (a, b) = (T::select(odd, cr, sr), T::select(odd, sr, cr));
+    let s = T::select(c(2.0).le(q), -a, a);
+    let co = T::select(q.eq(c(1.0)) | q.eq(c(2.0)), -b, b);
+    (s, co)
 }
 
 #[cfg(test)]
@@ -161,8 +475,10 @@ mod tests {
             for (i, v) in x.iter_mut().enumerate() {
                 *v *= [1.0, 1e-3, 1e3, 1e-8, 1e8, 1.0, 3.0, 0.5][i % 8];
             }
-            let got = atan2(&y, &x);
+            let got = atan2(Lanes::<LANES>(y), Lanes(x));
             for i in 0..LANES {
+                // One lane of a group and one f64 are the same code: the same bits.
+                assert_eq!(got[i].to_bits(), atan2(y[i], x[i]).to_bits(), "atan2({}, {})", y[i], x[i]);
                 let want = y[i].atan2(x[i]);
                 if y[i] == 0.0 && x[i] == 0.0 {
                     continue;
@@ -182,13 +498,60 @@ mod tests {
     }
 
     #[test]
+    fn lane_operations_agree_with_f64() {
+        let xs = values(LANES, 10.0);
+        let ys = values(2 * LANES, 3.0);
+        let x: Lanes = Lanes(xs.clone().try_into().unwrap());
+        let y: Lanes = Lanes(ys[LANES..].try_into().unwrap());
+        let nan: Lanes = Lanes([f64::NAN; LANES]);
+        for i in 0..LANES {
+            let (a, b) = (x[i], y[i]);
+            assert_eq!(x.min(y)[i], a.min(b));
+            assert_eq!(x.max(y)[i], a.max(b));
+            assert_eq!(x.floor()[i], a.floor());
+            assert_eq!((x * y + x / y - x.mul_add(y, y))[i], a * b + a / b - a.mul_add(b, b));
+            assert_eq!(Real::select(x.lt(y), x, y)[i], if a < b { a } else { b });
+            assert_eq!(x.is_sign_negative().lane(i), a.is_sign_negative());
+            // A NaN clamps to the bound (the tables' index relies on it).
+            assert_eq!(nan.max(Lanes::splat(0.0))[i], 0.0);
+            assert_eq!(nan.min(Lanes::splat(5.0))[i], 5.0);
+        }
+        let odd = Lanes([
+            1.0,
+            f64::INFINITY,
+            -f64::INFINITY,
+            f64::NAN,
+            0.0,
+            -0.0,
+            1e308,
+            -5.0,
+            1.0,
+            1.0,
+            1.0,
+            1.0,
+            1.0,
+            1.0,
+            1.0,
+            1.0,
+        ]);
+        for i in 0..LANES {
+            assert_eq!(odd.is_finite().lane(i), odd[i].is_finite(), "{}", odd[i]);
+        }
+        for k in [0.0, 1.0, 17.0, 4095.0, 4_503_599_627_370_495.0] {
+            assert_eq!(whole_to_index(k), k as usize);
+        }
+    }
+
+    #[test]
     fn sin_cos_are_within_a_few_ulp_of_libm_over_the_flights_range() {
         for scale in [1.0, PI, 100.0, 1e4] {
             let xs = values(40_000, scale);
             for chunk in xs.chunks_exact(LANES) {
                 let x: L = chunk.try_into().unwrap();
-                let (s, c) = sin_cos(&x);
+                let (s, c) = sin_cos(Lanes::<LANES>(x));
                 for i in 0..LANES {
+                    let (s1, c1) = sin_cos(x[i]);
+                    assert_eq!((s[i].to_bits(), c[i].to_bits()), (s1.to_bits(), c1.to_bits()), "sin_cos({})", x[i]);
                     // Relative to 1 near the zeros of sin and cos: an absolute error of a few ulp of 1.
                     let (es, ec) = ((s[i] - x[i].sin()).abs(), (c[i] - x[i].cos()).abs());
                     assert!(es <= 4.0 * f64::EPSILON && ec <= 4.0 * f64::EPSILON, "x {}: {es:e} {ec:e}", x[i]);

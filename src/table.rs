@@ -7,6 +7,8 @@
 //! *Architecture invariant*: this module reads no files itself; callers hand it the text and a name for it.
 
 use crate::aero::{AeroError, AeroModel, AeroReference, Coefficients, FieldProblem, Javelin, Lookup};
+use crate::flight::Coef;
+use crate::lanes::Real;
 use serde::Deserialize;
 use std::fmt;
 use toml::Spanned;
@@ -703,123 +705,49 @@ impl<'a> UniformTables<'a> {
         })
     }
 
-    /// CL, CD, CM and whether alpha was clamped: as [`TableModel`]'s own lookup, to rounding.
+    /// CL, CD, CM and whether alpha was clamped, for one flight or every lane of a batch (the same code): as
+    /// [`TableModel`]'s own lookup, to rounding. Branch-free; the rows are loaded lane by lane.
     #[inline(always)]
-    pub(crate) fn lookup(&self, alpha_rad: f64, airspeed_mps: f64) -> Lookup {
-        let at = self.locate(alpha_rad, airspeed_mps);
-        self.blend(&at, &self.rows(at.k))
-    }
-
-    /// [`UniformTables::lookup`] for a group of lanes, one step at a time over all lanes (each step a loop the
-    /// compiler turns into vector instructions, the rows loaded lane by lane between them).
-    #[inline(always)]
-    #[allow(clippy::needless_range_loop)]
-    pub(crate) fn eval(
-        &self,
-        alpha: &crate::lanes::L,
-        v: &crate::lanes::L,
-        out: &mut crate::aero::LaneCoefficients,
-        clamped: &mut [bool; crate::lanes::LANES],
-    ) {
-        const N: usize = crate::lanes::LANES;
-        let mut k = [0usize; N];
-        let mut t = [0.0; N];
-        let mut sign = [1.0; N];
-        for i in 0..N {
-            let a = if self.symmetric { alpha[i].abs() } else { alpha[i] };
-            sign[i] = if self.symmetric && alpha[i] < 0.0 { -1.0 } else { 1.0 };
-            clamped[i] = a < self.a0 || a > self.a_last;
-            let pos = ((a - self.a0) * self.inv_step).max(0.0).min(self.last as f64);
-            let kf = pos.floor().min((self.last - 1) as f64);
-            t[i] = pos - kf;
-            k[i] = whole_to_index(kf);
-        }
-        let at = |table: &SpeedTable, i: usize| {
-            let (lo, hi) = (table.coefficients[k[i]], table.coefficients[k[i] + 1]);
-            let ti = t[i];
-            [ti.mul_add(hi.cl - lo.cl, lo.cl), ti.mul_add(hi.cd - lo.cd, lo.cd), ti.mul_add(hi.cm - lo.cm, lo.cm)]
+    pub(crate) fn lookup<T: Real>(&self, alpha_rad: T, airspeed_mps: T) -> (Coef<T>, T::Mask) {
+        let c = T::splat;
+        let (a, sign) = if self.symmetric {
+            (alpha_rad.abs(), T::select(alpha_rad.lt(c(0.0)), c(-1.0), c(1.0)))
+        } else {
+            (alpha_rad, c(1.0))
         };
-        for i in 0..N {
-            let s = ((v[i] - self.v0) * self.inv_dv).max(0.0).min(1.0);
-            let (c0, c1) = (at(self.t0, i), at(self.t1, i));
-            out.cl[i] = s.mul_add(c1[0] - c0[0], c0[0]);
-            out.cd[i] = s.mul_add(c1[1] - c0[1], c0[1]);
-            out.cm[i] = s.mul_add(c1[2] - c0[2], c0[2]);
-        }
-        for i in 0..N {
-            out.cl[i] *= sign[i] * self.lift;
-            out.cd[i] *= self.drag;
-            out.cm[i] *= sign[i];
-        }
+        let clamped = a.lt(c(self.a0)) | a.gt(c(self.a_last));
+        // The segment in floating point, then its rows: k <= last - 1 whatever alpha is (a NaN clamps to 0).
+        let pos = ((a - c(self.a0)) * c(self.inv_step)).max(c(0.0)).min(c(self.last as f64));
+        let kf = pos.floor().min(c((self.last - 1) as f64));
+        let t = pos - kf;
+        let r = T::gather(kf, |k| self.rows(k));
+        let (cl0, cd0, cm0) = (lerp(t, r[0], r[3]), lerp(t, r[1], r[4]), lerp(t, r[2], r[5]));
+        let (cl1, cd1, cm1) = (lerp(t, r[6], r[9]), lerp(t, r[7], r[10]), lerp(t, r[8], r[11]));
+        // Linear in speed between the two tables, clamped outside; s = 0 with one table.
+        let s = ((airspeed_mps - c(self.v0)) * c(self.inv_dv)).max(c(0.0)).min(c(1.0));
+        let coef = Coef {
+            cl: lerp(s, cl0, cl1) * (sign * c(self.lift)),
+            cd: lerp(s, cd0, cd1) * c(self.drag),
+            cm: lerp(s, cm0, cm1) * sign,
+        };
+        (coef, clamped)
     }
 
-    /// Where alpha and the speed fall in the tables. Branch-free, like [`UniformTables::blend`], so that the
-    /// batch path's loops over lanes around them become vector instructions; the rows between them are
-    /// loaded lane by lane ([`UniformTables::rows`]).
+    /// Rows k and k + 1 of the slowest table and of the fastest: CL, CD, CM of each.
     #[inline(always)]
-    pub(crate) fn locate(&self, alpha_rad: f64, airspeed_mps: f64) -> TablePoint {
-        let a = if self.symmetric { alpha_rad.abs() } else { alpha_rad };
-        // The segment in floating point (a vector floor in the batch), then the index: k <= last - 1 whatever
-        // alpha is (NaN included: it converts to 0).
-        let pos = ((a - self.a0) * self.inv_step).max(0.0).min(self.last as f64);
-        let kf = pos.floor().min((self.last - 1) as f64);
-        TablePoint {
-            k: whole_to_index(kf),
-            t: pos - kf,
-            // Linear in speed between the two tables, clamped outside; 0 with one table.
-            s: ((airspeed_mps - self.v0) * self.inv_dv).max(0.0).min(1.0),
-            sign: if self.symmetric && alpha_rad < 0.0 { -1.0 } else { 1.0 },
-            clamped: a < self.a0 || a > self.a_last,
-        }
-    }
-
-    /// Rows k and k + 1 of the slowest table and of the fastest.
-    #[inline(always)]
-    pub(crate) fn rows(&self, k: usize) -> [Coefficients; 4] {
+    fn rows(&self, k: usize) -> [f64; 12] {
         let k = k.min(self.last - 1);
         // SAFETY: k + 1 <= last, and every table has last + 1 rows (checked in `new`).
-        unsafe {
+        let [l0, h0, l1, h1] = unsafe {
             let (r0, r1) = (&self.t0.coefficients, &self.t1.coefficients);
             [*r0.get_unchecked(k), *r0.get_unchecked(k + 1), *r1.get_unchecked(k), *r1.get_unchecked(k + 1)]
-        }
-    }
-
-    /// The coefficients at a point from its rows.
-    #[inline(always)]
-    pub(crate) fn blend(&self, at: &TablePoint, rows: &[Coefficients; 4]) -> Lookup {
-        let (t, s) = (at.t, at.s);
-        let lerp = |lo: f64, hi: f64| t.mul_add(hi - lo, lo);
-        let [l0, h0, l1, h1] = rows;
-        let c0 = [lerp(l0.cl, h0.cl), lerp(l0.cd, h0.cd), lerp(l0.cm, h0.cm)];
-        let c1 = [lerp(l1.cl, h1.cl), lerp(l1.cd, h1.cd), lerp(l1.cm, h1.cm)];
-        let c = [s.mul_add(c1[0] - c0[0], c0[0]), s.mul_add(c1[1] - c0[1], c0[1]), s.mul_add(c1[2] - c0[2], c0[2])];
-        Lookup {
-            coefficients: Coefficients { cl: c[0] * (at.sign * self.lift), cd: c[1] * self.drag, cm: c[2] * at.sign },
-            clamped_alpha: at.clamped,
-        }
+        };
+        [l0.cl, l0.cd, l0.cm, h0.cl, h0.cd, h0.cm, l1.cl, l1.cd, l1.cm, h1.cl, h1.cd, h1.cm]
     }
 }
 
-/// Where one lookup falls in [`UniformTables`].
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct TablePoint {
-    /// The segment: rows k and k + 1.
-    pub(crate) k: usize,
-    /// The fraction along it.
-    t: f64,
-    /// The fraction from the slowest table to the fastest.
-    s: f64,
-    /// -1 for a negative alpha in a symmetric table.
-    sign: f64,
-    clamped: bool,
-}
-
-/// A whole number from 0 to 2^52 as an index, exactly: its bits after adding 2^52 (the magic-number
-/// conversion). The same as `as usize` for these numbers, without the saturating checks of `as`, and a
-/// vector integer subtraction in the batch path's loops, where AVX2 has no conversion of doubles to 64-bit
-/// integers (measured: `as usize` there was 7% of a batch).
+/// lo + t (hi - lo).
 #[inline(always)]
-fn whole_to_index(k: f64) -> usize {
-    const TWO_52: f64 = 4_503_599_627_370_496.0;
-    (k + TWO_52).to_bits().wrapping_sub(TWO_52.to_bits()) as usize
+fn lerp<T: Real>(t: T, lo: T, hi: T) -> T {
+    t.mul_add(hi - lo, lo)
 }

@@ -1,3 +1,6 @@
+//! The step's error: for each bundled javelin and step, the worst range error over 729 typical releases
+//! (VN 20-33 m/s, psi 20-44 deg, alpha_K -6-14 deg, q -20-20 deg/s) against RK4 at 0.5 ms. The tables are
+//! linear in alpha, so the error falls more slowly than h^4: this is what fixes the default step (0.05 s).
 use javelin::catalog;
 use javelin::flight::{Environment, Release, Settings, simulate};
 fn main() {
