@@ -11,41 +11,64 @@ pub const W: usize = 640;
 /// Height in pixels.
 pub const H: usize = 512;
 
-/// Logical colours. 0-7 steady, 8-15 flashing pairs, as the Acorn default palette; like a BASIC program's
-/// VDU 19, this program gives colour 8 a steady dark grey and 15 a steady mid grey (used for grids).
+/// A logical colour: 0 to 15, as VDU 18 takes it. A number is taken modulo 16 ([`Colour::new`]), so every
+/// colour has a palette entry and none can make [`PALETTE`] panic; the named ones are in [`colour`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct Colour(u8);
+
+impl Colour {
+    /// Logical colour `n` modulo 16.
+    pub const fn new(n: u8) -> Colour {
+        Colour(n & 15)
+    }
+
+    /// Its number, 0 to 15.
+    pub const fn number(self) -> u8 {
+        self.0
+    }
+
+    /// Its physical colour in flash phase 0 or 1.
+    pub const fn rgb(self, phase: usize) -> [u8; 3] {
+        PALETTE[self.0 as usize][phase & 1]
+    }
+}
+
+/// The logical colours by name. 0-7 steady, 8-15 flashing pairs, as the Acorn default palette; like a BASIC
+/// program's VDU 19, this program gives colour 8 a steady dark grey and 15 a steady mid grey (used for grids).
 pub mod colour {
+    use super::Colour;
     /// Black.
-    pub const BLACK: u8 = 0;
+    pub const BLACK: Colour = Colour::new(0);
     /// Red.
-    pub const RED: u8 = 1;
+    pub const RED: Colour = Colour::new(1);
     /// Green.
-    pub const GREEN: u8 = 2;
+    pub const GREEN: Colour = Colour::new(2);
     /// Yellow.
-    pub const YELLOW: u8 = 3;
+    pub const YELLOW: Colour = Colour::new(3);
     /// Blue.
-    pub const BLUE: u8 = 4;
+    pub const BLUE: Colour = Colour::new(4);
     /// Magenta.
-    pub const MAGENTA: u8 = 5;
+    pub const MAGENTA: Colour = Colour::new(5);
     /// Cyan.
-    pub const CYAN: u8 = 6;
+    pub const CYAN: Colour = Colour::new(6);
     /// White.
-    pub const WHITE: u8 = 7;
+    pub const WHITE: Colour = Colour::new(7);
     /// Steady dark grey (VDU 19 on logical 8).
-    pub const DARK_GREY: u8 = 8;
+    pub const DARK_GREY: Colour = Colour::new(8);
     /// Flashing red / cyan.
-    pub const FLASH_RED_CYAN: u8 = 9;
+    pub const FLASH_RED_CYAN: Colour = Colour::new(9);
     /// Flashing green / magenta.
-    pub const FLASH_GREEN_MAGENTA: u8 = 10;
+    pub const FLASH_GREEN_MAGENTA: Colour = Colour::new(10);
     /// Flashing yellow / blue: the variable being entered.
-    pub const FLASH: u8 = 11;
+    pub const FLASH: Colour = Colour::new(11);
     /// Flashing blue / yellow.
-    pub const FLASH_BLUE_YELLOW: u8 = 12;
+    pub const FLASH_BLUE_YELLOW: Colour = Colour::new(12);
     /// Flashing magenta / green.
-    pub const FLASH_MAGENTA_GREEN: u8 = 13;
+    pub const FLASH_MAGENTA_GREEN: Colour = Colour::new(13);
     /// Flashing cyan / red.
-    pub const FLASH_CYAN_RED: u8 = 14;
+    pub const FLASH_CYAN_RED: Colour = Colour::new(14);
     /// Steady mid grey (VDU 19 on logical 15).
-    pub const GREY: u8 = 15;
+    pub const GREY: Colour = Colour::new(15);
 }
 
 const BLACK: [u8; 3] = [0, 0, 0];
@@ -117,13 +140,6 @@ pub enum Ink {
 
 const BAYER4: [[u8; 4]; 4] = [[0, 8, 2, 10], [12, 4, 14, 6], [3, 11, 1, 9], [15, 7, 13, 5]];
 
-/// A logical colour as the frame stores it: 0 to 15, as VDU 18 takes it (the colour number modulo 16), so
-/// that every stored pixel has a palette entry and no colour number can make [`PALETTE`] panic.
-#[inline]
-fn logical(c: u8) -> u8 {
-    c & 15
-}
-
 impl Frame {
     /// A black frame.
     pub fn new() -> Frame {
@@ -131,30 +147,30 @@ impl Frame {
     }
 
     /// Fills the frame with one colour (VDU 16, CLG).
-    pub fn clear(&mut self, c: u8) {
-        self.px.fill(logical(c));
+    pub fn clear(&mut self, c: Colour) {
+        self.px.fill(c.number());
     }
 
     /// The logical colour at (x, y).
-    pub fn get(&self, x: usize, y: usize) -> u8 {
-        self.px[y * W + x]
+    pub fn get(&self, x: usize, y: usize) -> Colour {
+        Colour(self.px[y * W + x])
     }
 
-    /// The logical colours, row by row from the top.
+    /// The logical colours' numbers ([`Colour::number`]), row by row from the top.
     pub fn pixels(&self) -> &[u8] {
         &self.px
     }
 
     /// Sets one pixel; off-screen points are ignored (hard clipping).
     #[inline]
-    pub fn plot(&mut self, x: i32, y: i32, c: u8) {
+    pub fn plot(&mut self, x: i32, y: i32, c: Colour) {
         if x >= 0 && y >= 0 && (x as usize) < W && (y as usize) < H {
-            self.px[y as usize * W + x as usize] = logical(c);
+            self.px[y as usize * W + x as usize] = c.number();
         }
     }
 
     /// A horizontal run from x0 to x1 inclusive.
-    pub fn hline(&mut self, x0: i32, x1: i32, y: i32, c: u8) {
+    pub fn hline(&mut self, x0: i32, x1: i32, y: i32, c: Colour) {
         if y < 0 || y >= H as i32 {
             return;
         }
@@ -163,22 +179,22 @@ impl Frame {
             return;
         }
         let row = y as usize * W;
-        self.px[row + a as usize..=row + b as usize].fill(logical(c));
+        self.px[row + a as usize..=row + b as usize].fill(c.number());
     }
 
     /// A one-pixel line (Bresenham).
-    pub fn line(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: u8) {
+    pub fn line(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: Colour) {
         self.pattern_line(x0, y0, x1, y1, c, u32::MAX, 32);
     }
 
     /// A dashed line: `on` pixels drawn, `off` skipped.
-    pub fn dashed(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: u8, on: u32, off: u32) {
+    pub fn dashed(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: Colour, on: u32, off: u32) {
         let len = (on + off).clamp(1, 32);
         let mask = if on >= 32 { u32::MAX } else { (1u32 << on) - 1 };
         self.pattern_line(x0, y0, x1, y1, c, mask, len);
     }
 
-    fn pattern_line(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: u8, mask: u32, len: u32) {
+    fn pattern_line(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: Colour, mask: u32, len: u32) {
         // Far-off coordinates (a zoomed plot) are clamped so the loop stays bounded.
         let lim = 4 * W as i32;
         let (mut x0, mut y0) = (x0.clamp(-lim, lim), y0.clamp(-lim, lim));
@@ -208,7 +224,7 @@ impl Frame {
     }
 
     /// A line `w` pixels thick (a square brush).
-    pub fn thick_line(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, w: i32, c: u8) {
+    pub fn thick_line(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, w: i32, c: Colour) {
         let r = w / 2;
         for oy in -r..=(w - 1 - r) {
             for ox in -r..=(w - 1 - r) {
@@ -218,7 +234,7 @@ impl Frame {
     }
 
     /// A rectangle outline with corners (x0, y0) and (x1, y1) inclusive.
-    pub fn rect(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: u8) {
+    pub fn rect(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: Colour) {
         self.hline(x0, x1, y0, c);
         self.hline(x0, x1, y1, c);
         self.line(x0, y0, x0, y1, c);
@@ -226,14 +242,14 @@ impl Frame {
     }
 
     /// A filled rectangle with corners (x0, y0) and (x1, y1) inclusive.
-    pub fn fill_rect(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: u8) {
+    pub fn fill_rect(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: Colour) {
         for y in y0.min(y1)..=y0.max(y1) {
             self.hline(x0, x1, y, c);
         }
     }
 
     /// A circle outline (midpoint algorithm).
-    pub fn circle(&mut self, cx: i32, cy: i32, r: i32, c: u8) {
+    pub fn circle(&mut self, cx: i32, cy: i32, r: i32, c: Colour) {
         let (mut x, mut y, mut d) = (r, 0, 1 - r);
         while x >= y {
             for (px, py) in [(x, y), (y, x), (-y, x), (-x, y), (-x, -y), (-y, -x), (y, -x), (x, -y)] {
@@ -250,7 +266,7 @@ impl Frame {
     }
 
     /// An arc of radius `r` from angle `a0` to `a1` (radians, counter-clockwise on screen, 0 along +x).
-    pub fn arc(&mut self, cx: i32, cy: i32, r: f64, a0: f64, a1: f64, c: u8) {
+    pub fn arc(&mut self, cx: i32, cy: i32, r: f64, a0: f64, a1: f64, c: Colour) {
         if !(r.is_finite() && a0.is_finite() && a1.is_finite()) {
             return;
         }
@@ -275,7 +291,7 @@ impl Frame {
     }
 
     /// A filled polygon (even-odd scanline fill).
-    pub fn fill_polygon(&mut self, pts: &[(f64, f64)], c: u8) {
+    pub fn fill_polygon(&mut self, pts: &[(f64, f64)], c: Colour) {
         if pts.len() < 3 {
             return;
         }
@@ -313,7 +329,7 @@ impl Frame {
     /// Text in the 8x8 system font with its top-left corner at pixel (x, y) (VDU 5 style), transparent
     /// background; `scale` 1 or more. Characters the font lacks (beyond ASCII, and control characters) are
     /// drawn as a box, so any Unicode text from a file is drawn safely and visibly.
-    pub fn text(&mut self, x: i32, y: i32, s: &str, c: u8, scale: i32) {
+    pub fn text(&mut self, x: i32, y: i32, s: &str, c: Colour, scale: i32) {
         /// An open box, 6 x 7 pixels, for characters the 8x8 font does not have.
         const BOX: [u8; 8] = [0x00, 0x3f, 0x21, 0x21, 0x21, 0x21, 0x3f, 0x00];
         let mut cx = x;
@@ -339,18 +355,18 @@ impl Frame {
     }
 
     /// Text at character cell (col, row) of the 80 x 64 text grid (VDU 4 style).
-    pub fn print(&mut self, col: i32, row: i32, s: &str, c: u8) {
+    pub fn print(&mut self, col: i32, row: i32, s: &str, c: Colour) {
         self.text(col * 8, row * 8, s, c, 1);
     }
 
     /// Text centred on x.
-    pub fn text_centred(&mut self, x: i32, y: i32, s: &str, c: u8, scale: i32) {
+    pub fn text_centred(&mut self, x: i32, y: i32, s: &str, c: Colour, scale: i32) {
         let w = s.chars().count() as i32 * 8 * scale;
         self.text(x - w / 2, y, s, c, scale);
     }
 
     /// Text whose right edge is at x.
-    pub fn text_right(&mut self, x: i32, y: i32, s: &str, c: u8) {
+    pub fn text_right(&mut self, x: i32, y: i32, s: &str, c: Colour) {
         let w = s.chars().count() as i32 * 8;
         self.text(x - w, y, s, c, 1);
     }
@@ -362,16 +378,16 @@ impl Frame {
         let mut out = vec![0u8; w * h * 3];
         for y in 0..h {
             for x in 0..w {
-                let c = self.px[(y / scale) * W + x / scale] as usize;
+                let c = Colour(self.px[(y / scale) * W + x / scale]);
                 let rgb = match ink {
-                    Ink::Colour { phase } => PALETTE[c][phase & 1],
+                    Ink::Colour { phase } => c.rgb(phase),
                     Ink::BlackAndWhite => {
                         // Ink density is the colour's brightness: black screen is white paper, white is solid
                         // ink; the square root darkens the middle so that grey and coloured text stays legible, and blue
                         // (the bars behind text) stays a light tint.
-                        let [r, g, b] = PALETTE[c][0];
+                        let [r, g, b] = c.rgb(0);
                         let lum = (0.30 * r as f64 + 0.59 * g as f64 + 0.11 * b as f64) / 255.0;
-                        let density = if c == 0 {
+                        let density = if c == colour::BLACK {
                             0.0
                         } else if lum < 0.15 {
                             lum
@@ -400,7 +416,7 @@ impl Frame {
     pub fn to_rgba_into(&self, phase: usize, out: &mut Vec<u8>) {
         out.clear();
         for &c in &self.px {
-            let [r, g, b] = PALETTE[c as usize][phase & 1];
+            let [r, g, b] = Colour(c).rgb(phase);
             out.extend_from_slice(&[r, g, b, 255]);
         }
     }
@@ -425,10 +441,11 @@ mod tests {
     #[test]
     fn a_colour_number_past_15_is_taken_modulo_16_and_never_panics() {
         let mut f = Frame::new();
-        f.plot(1, 1, 17);
-        f.hline(0, 5, 2, 255);
-        f.text(10, 10, "x", 200, 1);
-        assert_eq!((f.get(1, 1), f.get(3, 2)), (1, 15));
+        f.plot(1, 1, Colour::new(17));
+        f.hline(0, 5, 2, Colour::new(255));
+        f.text(10, 10, "x", Colour::new(200), 1);
+        assert_eq!((f.get(1, 1), f.get(3, 2)), (colour::RED, colour::GREY));
+        assert_eq!(Colour::new(255).number(), 15);
         assert!(f.pixels().iter().all(|&c| c < 16));
         let _ = f.to_rgb(Ink::BlackAndWhite, 1);
         let _ = f.to_rgba(1);
@@ -441,11 +458,11 @@ mod tests {
         assert_eq!(f.get(0, 0), colour::WHITE);
         assert_eq!(f.get(100, 100), colour::WHITE);
         f.fill_rect(10, 10, 12, 11, colour::RED);
-        let reds = f.pixels().iter().filter(|&&c| c == colour::RED).count();
+        let reds = f.pixels().iter().filter(|&&c| c == colour::RED.number()).count();
         assert_eq!(reds, 6);
-        f.clear(0);
+        f.clear(colour::BLACK);
         f.fill_polygon(&[(10.0, 10.0), (20.0, 10.0), (20.0, 20.0), (10.0, 20.0)], colour::GREEN);
-        assert_eq!(f.pixels().iter().filter(|&&c| c == colour::GREEN).count(), 100);
+        assert_eq!(f.pixels().iter().filter(|&&c| c == colour::GREEN.number()).count(), 100);
     }
 
     #[test]
@@ -477,7 +494,8 @@ mod tests {
     fn text_uses_the_8x8_font() {
         let mut f = Frame::new();
         f.print(0, 0, "I", colour::WHITE);
-        let lit = (0..8).flat_map(|y| (0..8).map(move |x| (x, y))).filter(|&(x, y)| f.get(x, y) != 0).count();
+        let lit =
+            (0..8).flat_map(|y| (0..8).map(move |x| (x, y))).filter(|&(x, y)| f.get(x, y) != colour::BLACK).count();
         assert!(lit > 6 && lit < 30, "{lit}");
     }
 }

@@ -2,10 +2,10 @@
 
 use super::draw::{Field, footer, header};
 use super::{Command, Event, Key, Screen, Session};
-use crate::fb::{Frame, colour as c};
+use crate::fb::{Colour, Frame, colour as c};
 use crate::flight::{Flight, Release, Settings, simulate};
 
-const COLOURS: [u8; 5] = [c::YELLOW, c::CYAN, c::MAGENTA, c::GREEN, c::RED];
+const COLOURS: [Colour; 5] = [c::YELLOW, c::CYAN, c::MAGENTA, c::GREEN, c::RED];
 
 /// One javelin's name and its flight (or why it could not fly).
 type Entry = (String, Result<Flight, String>);

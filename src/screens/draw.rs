@@ -1,7 +1,7 @@
 //! Drawing shared by the screens: title bars, key lines, wrapped text, the release diagram, the field and
 //! the 5-point plots.
 
-use crate::fb::{Frame, H, W, colour as c};
+use crate::fb::{Colour, Frame, H, W, colour as c};
 use crate::flight::{Flight, Release, Sample};
 use crate::inputs::Var;
 
@@ -62,7 +62,7 @@ pub fn wrap(text: &str, width: usize) -> Vec<String> {
 }
 
 /// Writes wrapped text from (x, y), 10 px a line; returns the y below it.
-pub fn paragraph(f: &mut Frame, x: i32, y: i32, width_chars: usize, text: &str, col: u8) -> i32 {
+pub fn paragraph(f: &mut Frame, x: i32, y: i32, width_chars: usize, text: &str, col: Colour) -> i32 {
     let mut y = y;
     for l in wrap(text, width_chars) {
         f.text(x, y, &l, col, 1);
@@ -72,7 +72,7 @@ pub fn paragraph(f: &mut Frame, x: i32, y: i32, width_chars: usize, text: &str, 
 }
 
 /// An arrow from (x0, y0) to (x1, y1) with a head at the end.
-pub fn arrow(f: &mut Frame, x0: f64, y0: f64, x1: f64, y1: f64, col: u8) {
+pub fn arrow(f: &mut Frame, x0: f64, y0: f64, x1: f64, y1: f64, col: Colour) {
     f.thick_line(x0 as i32, y0 as i32, x1 as i32, y1 as i32, 2, col);
     let a = (y1 - y0).atan2(x1 - x0);
     let head = 9.0;
@@ -86,7 +86,7 @@ pub fn arrow(f: &mut Frame, x0: f64, y0: f64, x1: f64, y1: f64, col: u8) {
 
 /// The javelin as a spindle from tail to tip, centred on the CG at (cx, cy) in screen pixels, inclined
 /// `theta` (rad, nose-up positive), `scale` px per m, with a grip cord at the CG.
-pub fn javelin(f: &mut Frame, cx: f64, cy: f64, theta: f64, to_tip_m: f64, to_tail_m: f64, scale: f64, col: u8) {
+pub fn javelin(f: &mut Frame, cx: f64, cy: f64, theta: f64, to_tip_m: f64, to_tail_m: f64, scale: f64, col: Colour) {
     let (ct, st) = (theta.cos(), -theta.sin());
     let tip = (cx + to_tip_m * scale * ct, cy + to_tip_m * scale * st);
     let tail = (cx - to_tail_m * scale * ct, cy - to_tail_m * scale * st);
@@ -112,7 +112,7 @@ pub fn javelin(f: &mut Frame, cx: f64, cy: f64, theta: f64, to_tip_m: f64, to_ta
 }
 
 /// Colour of an element of the release diagram: flashing when its variable is being entered.
-fn el(var: Var, current: Option<Var>, steady: u8) -> u8 {
+fn el(var: Var, current: Option<Var>, steady: Colour) -> Colour {
     if current == Some(var) { c::FLASH } else { steady }
 }
 
@@ -243,7 +243,7 @@ impl Field {
     }
 
     /// The CG trace of a flight up to time `t_s`, in `col`.
-    pub fn trace(&self, f: &mut Frame, flight: &Flight, t_s: f64, col: u8, dashed: bool) {
+    pub fn trace(&self, f: &mut Frame, flight: &Flight, t_s: f64, col: Colour, dashed: bool) {
         let mut last: Option<(f64, f64)> = None;
         for s in flight.samples.iter().take_while(|s| s.t_s <= t_s) {
             let p = self.at(s.x_m, s.z_m);
@@ -335,7 +335,7 @@ pub struct Curve<'a> {
     /// Name in the key.
     pub name: String,
     /// Colour.
-    pub colour: u8,
+    pub colour: Colour,
     /// Points.
     pub points: &'a [(f64, f64)],
     /// Dashed (the previous flight).

@@ -7,15 +7,15 @@ use super::draw::{Curve, footer, header, plot};
 use super::{Command, Event, Job, Key, Screen, Session};
 use crate::catalog::Model;
 use crate::evaluate::{self, Evaluation, Speeds};
-use crate::fb::{Frame, W, colour as c};
+use crate::fb::{Colour, Frame, W, colour as c};
 use crate::flight::End;
 use crate::inputs::Var;
 use crate::optimise::Axis;
 
 /// The prototype's colour and the reference's.
-pub const MODEL_COLOUR: u8 = c::YELLOW;
+pub const MODEL_COLOUR: Colour = c::YELLOW;
 /// The reference's colour.
-pub const AGAINST_COLOUR: u8 = c::CYAN;
+pub const AGAINST_COLOUR: Colour = c::CYAN;
 
 /// The tip-first regions of two javelins at one VN, for drawing.
 pub struct Regions {

@@ -3,7 +3,7 @@
 
 use super::draw::{Curve, footer, header, plot};
 use super::{Command, Event, Key, Screen, Session};
-use crate::fb::{Frame, colour as c};
+use crate::fb::{Colour, Frame, colour as c};
 use crate::flight::{Col, Flight, SAMPLE_COLUMNS};
 
 /// A named graph: its title, x column and the y columns with their colours.
@@ -48,7 +48,7 @@ pub const GRAPHS: [GraphDef; 6] = [
     },
 ];
 
-const COLOURS: [u8; 5] = [c::RED, c::GREEN, c::YELLOW, c::CYAN, c::MAGENTA];
+const COLOURS: [Colour; 5] = [c::RED, c::GREEN, c::YELLOW, c::CYAN, c::MAGENTA];
 
 fn points(f: &Flight, x: Col, y: Col) -> Vec<(f64, f64)> {
     f.samples.iter().map(|s| (x.of(s), y.of(s))).collect()
@@ -103,7 +103,7 @@ impl GraphScreen {
 }
 
 /// Colours of overlaid flights, in order.
-const OVERLAY_COLOURS: [u8; MAX_OVERLAID] =
+const OVERLAY_COLOURS: [Colour; MAX_OVERLAID] =
     [c::YELLOW, c::CYAN, c::MAGENTA, c::GREEN, c::RED, c::WHITE, c::BLUE, c::GREY, c::FLASH_RED_CYAN, c::DARK_GREY];
 
 impl GraphScreen {

@@ -3,7 +3,7 @@
 
 use super::draw::{footer, header, release_diagram};
 use super::{Command, Event, HelpScreen, Key, PresetScreen, Screen, Session, TitleScreen};
-use crate::fb::{Frame, W, colour as c};
+use crate::fb::{Colour, Frame, W, colour as c};
 use crate::flight::{End, FlightError, initial_state};
 use crate::inputs::{self, Var, Verdict};
 
@@ -13,7 +13,7 @@ pub struct InputScreen {
     current: usize,
     typed: String,
     caution: Option<(f64, String)>,
-    note: Option<(String, u8)>,
+    note: Option<(String, Colour)>,
 }
 
 impl InputScreen {

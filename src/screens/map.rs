@@ -3,7 +3,7 @@
 
 use super::draw::{footer, header, label};
 use super::{Command, Event, Job, Key, MapKey, Screen, Session};
-use crate::fb::{Frame, colour as c};
+use crate::fb::{Colour, Frame, colour as c};
 use crate::flight::End;
 use crate::inputs::Var;
 use crate::optimise::{Axis, RangeMap, range_map};
@@ -34,7 +34,7 @@ pub fn span(v: Var) -> (f64, f64) {
 }
 
 /// Band colours, low to high.
-const BANDS: [u8; 8] = [c::BLUE, c::MAGENTA, c::RED, c::DARK_GREY, c::CYAN, c::GREEN, c::YELLOW, c::WHITE];
+const BANDS: [Colour; 8] = [c::BLUE, c::MAGENTA, c::RED, c::DARK_GREY, c::CYAN, c::GREEN, c::YELLOW, c::WHITE];
 
 /// Contour map or isometric surface.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

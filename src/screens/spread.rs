@@ -4,7 +4,7 @@
 
 use super::draw::{footer, header};
 use super::{Command, Event, Job, Key, Screen, Session};
-use crate::fb::{Frame, W, colour as c};
+use crate::fb::{Colour, Frame, W, colour as c};
 use crate::flight::End;
 use crate::spread::{self, Spread};
 use std::sync::Arc;
@@ -36,7 +36,7 @@ impl Default for SpreadScreen {
 }
 
 /// The colour of a tip-first draw by where its range lies among the tip-first draws (quintiles, low to high).
-const BANDS: [u8; 5] = [c::BLUE, c::CYAN, c::GREEN, c::YELLOW, c::WHITE];
+const BANDS: [Colour; 5] = [c::BLUE, c::CYAN, c::GREEN, c::YELLOW, c::WHITE];
 
 impl Screen for SpreadScreen {
     fn id(&self) -> super::ScreenId {

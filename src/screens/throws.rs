@@ -4,7 +4,7 @@
 
 use super::draw::{footer, header};
 use super::{Command, Event, GraphScreen, Key, Measured, Screen, Session};
-use crate::fb::{Frame, W, colour as c};
+use crate::fb::{Colour, Frame, W, colour as c};
 use crate::flight::{Release, Settings, simulate};
 use crate::throws::Loaded;
 use std::sync::Arc;
@@ -32,7 +32,7 @@ impl ThrowsScreen {
 }
 
 /// The colour of a residual: within 1 m green, within 3 m yellow, else red.
-pub fn residual_colour(r: f64) -> u8 {
+pub fn residual_colour(r: f64) -> Colour {
     match r.abs() {
         a if a <= 1.0 => c::GREEN,
         a if a <= 3.0 => c::YELLOW,
@@ -241,7 +241,7 @@ fn short(s: &str, n: usize) -> String {
 }
 
 /// The summary under the table: VN, the mean release and its spread, the optimum, the best change, the fit.
-fn summary_lines(l: &Loaded, a: &crate::throws::AthleteReport) -> Vec<(String, u8)> {
+fn summary_lines(l: &Loaded, a: &crate::throws::AthleteReport) -> Vec<(String, Colour)> {
     let mut out = vec![
         (
             format!(

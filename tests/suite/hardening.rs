@@ -84,9 +84,9 @@ fn item_2_models_that_would_hang_a_flight_are_refused_and_flights_end() {
     assert!(started.elapsed() < Duration::from_secs(5));
     // Drawing costs bounded work whatever the numbers.
     let mut f = javelin::fb::Frame::new();
-    f.arc(320, 256, 1e300, 0.0, 1e300, 7);
-    f.arc(320, 256, 50.0, -1e300, 1e300, 7);
-    f.arc(320, 256, f64::NAN, 0.0, 1.0, 7);
+    f.arc(320, 256, 1e300, 0.0, 1e300, javelin::fb::colour::WHITE);
+    f.arc(320, 256, 50.0, -1e300, 1e300, javelin::fb::colour::WHITE);
+    f.arc(320, 256, f64::NAN, 0.0, 1.0, javelin::fb::colour::WHITE);
     std::fs::remove_dir_all(&d).ok();
 }
 

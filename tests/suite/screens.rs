@@ -260,7 +260,7 @@ fn frame_from_rgb(rgb: &[u8]) -> Frame {
     let mut f = Frame::new();
     for (i, p) in rgb.chunks(3).enumerate() {
         let c = javelin::fb::PALETTE.iter().position(|pal| pal[0] == [p[0], p[1], p[2]]).unwrap_or(0);
-        f.plot((i % W) as i32, (i / W) as i32, c as u8);
+        f.plot((i % W) as i32, (i / W) as i32, javelin::fb::Colour::new(c as u8));
     }
     f
 }
