@@ -153,6 +153,10 @@ pub struct Spread {
     /// Every draw, for screens and plots.
     #[serde(skip)]
     pub draws: Vec<Draw>,
+    /// The 20, 40, 60 and 80% points of the tip-first ranges (NaN when there are none), m: the SPREAD
+    /// screen's colour bands, found once here instead of by a sort on every frame.
+    #[serde(skip)]
+    pub valid_quintiles_m: [f64; 4],
 }
 
 impl Spread {
@@ -244,6 +248,9 @@ pub fn summarise(draws: Vec<Draw>, sd: &[(Var, f64)], seed: u64) -> Spread {
     let n = draws.len();
     let all: Vec<f64> = draws.iter().filter_map(|d| d.landing.map(|l| l.0)).collect();
     let valid: Vec<f64> = draws.iter().filter_map(|d| d.landing.filter(|l| l.1 == End::Tip).map(|l| l.0)).collect();
+    let mut sorted = valid.clone();
+    sorted.sort_by(f64::total_cmp);
+    let valid_quintiles_m = [1, 2, 3, 4].map(|q| quantile(&sorted, f64::from(q) / 5.0));
     let refused = draws.iter().filter(|d| d.landing.is_none()).count();
     let score = scores(&draws).iter().sum::<f64>() / n.max(1) as f64;
     Spread {
@@ -256,6 +263,7 @@ pub fn summarise(draws: Vec<Draw>, sd: &[(Var, f64)], seed: u64) -> Spread {
         p_refused: refused as f64 / n.max(1) as f64,
         score_m: score,
         draws,
+        valid_quintiles_m,
     }
 }
 

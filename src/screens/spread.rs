@@ -168,19 +168,19 @@ impl SpreadScreen {
 fn histogram(f: &mut Frame, sp: &Spread, bx: [i32; 4]) {
     let [x0, y0, x1, y1] = bx;
     const BINS: usize = 40;
-    let ranges: Vec<(f64, End)> = sp.draws.iter().filter_map(|d| d.landing).collect();
-    if ranges.is_empty() {
+    // Two passes over the draws, nothing collected: the screen draws a frame without allocating.
+    let ranges = || sp.draws.iter().filter_map(|d| d.landing);
+    let (lo, hi) = ranges().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), r| (l.min(r.0), h.max(r.0)));
+    if lo > hi {
         return;
     }
-    let lo = ranges.iter().map(|r| r.0).fold(f64::INFINITY, f64::min);
-    let hi = ranges.iter().map(|r| r.0).fold(f64::NEG_INFINITY, f64::max);
     let ticks = super::draw::five_points(lo, hi.max(lo + 0.5));
     let (a, b) = (ticks[0], ticks[4]);
     let mut tip = [0usize; BINS];
     let mut tail = [0usize; BINS];
-    for (r, e) in &ranges {
+    for (r, e) in ranges() {
         let k = (((r - a) / (b - a)) * BINS as f64).floor().clamp(0.0, (BINS - 1) as f64) as usize;
-        if *e == End::Tip { tip[k] += 1 } else { tail[k] += 1 }
+        if e == End::Tip { tip[k] += 1 } else { tail[k] += 1 }
     }
     let most = (0..BINS).map(|k| tip[k] + tail[k]).max().unwrap_or(1).max(1) as f64;
     let bw = f64::from(x1 - x0) / BINS as f64;
@@ -208,31 +208,25 @@ fn histogram(f: &mut Frame, sp: &Spread, bx: [i32; 4]) {
     f.text(x0 - 28, y1 - 8, "0", c::GREY, 1);
 }
 
-/// psi(0), alpha_K(0) and the landing of one draw.
-type ScatterPoint = (f64, f64, Option<(f64, End)>);
-
 /// The draws on the psi(0)/alpha_K(0) plane: tip first coloured by range quintile, tail first red.
 fn scatter(f: &mut Frame, sp: &Spread, bx: [i32; 4]) {
     let [x0, y0, x1, y1] = bx;
-    let pts: Vec<ScatterPoint> =
-        sp.draws.iter().map(|d| (d.release.angle_deg, d.release.attack_deg, d.landing)).collect();
-    let (alo, ahi) = pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| (l.min(p.0), h.max(p.0)));
-    let (klo, khi) = pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| (l.min(p.1), h.max(p.1)));
+    let pts = || sp.draws.iter().map(|d| (d.release.angle_deg, d.release.attack_deg, d.landing));
+    let (alo, ahi) = pts().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| (l.min(p.0), h.max(p.0)));
+    let (klo, khi) = pts().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| (l.min(p.1), h.max(p.1)));
     let xs = super::draw::five_points(alo, ahi.max(alo + 0.5));
     let ys = super::draw::five_points(klo, khi.max(klo + 0.5));
-    let mut tips: Vec<f64> = pts.iter().filter_map(|p| p.2.filter(|l| l.1 == End::Tip).map(|l| l.0)).collect();
-    tips.sort_by(f64::total_cmp);
-    let cuts: Vec<f64> = (1..5).map(|q| spread::quantile(&tips, f64::from(q) / 5.0)).collect();
+    let cuts = sp.valid_quintiles_m;
     let px = |v: f64| x0 + ((v - xs[0]) / (xs[4] - xs[0]) * f64::from(x1 - x0)) as i32;
     let py = |v: f64| y1 - ((v - ys[0]) / (ys[4] - ys[0]) * f64::from(y1 - y0)) as i32;
     f.rect(x0, y0, x1, y1, c::DARK_GREY);
-    for (a, k, l) in &pts {
+    for (a, k, l) in pts() {
         let colour = match l {
-            Some((r, End::Tip)) => BANDS[cuts.iter().filter(|c| r > c).count()],
+            Some((r, End::Tip)) => BANDS[cuts.iter().filter(|&&c| r > c).count()],
             Some((_, End::Tail)) => c::RED,
             None => c::MAGENTA,
         };
-        f.plot(px(*a), py(*k), colour);
+        f.plot(px(a), py(k), colour);
     }
     for (i, t) in xs.iter().enumerate().step_by(2) {
         let _ = i;

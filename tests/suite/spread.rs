@@ -193,6 +193,24 @@ fn the_same_seed_gives_the_same_numbers_on_one_and_two_threads() {
 }
 
 #[test]
+fn the_quintiles_of_the_tip_first_ranges_split_them_in_fifths() {
+    let model = catalog::find("apollo-men-800").unwrap();
+    let sd = &spread::DEFAULT_SD;
+    let sp = spread::spread(&*model, &Release::default(), &Environment::default(), sd, 2000, 7, &|_, _| {}).unwrap();
+    let tips: Vec<f64> = sp.draws.iter().filter_map(|d| d.landing.filter(|l| l.1 == End::Tip).map(|l| l.0)).collect();
+    assert!(tips.len() > 1000, "{}", tips.len());
+    for (k, cut) in sp.valid_quintiles_m.iter().enumerate() {
+        // The share of tip-first ranges below the cut is k + 1 fifths, to one draw.
+        let below = tips.iter().filter(|&&r| r < *cut).count() as f64 / tips.len() as f64;
+        let want = (k + 1) as f64 / 5.0;
+        assert!(
+            (below - want).abs() <= 1.0 / tips.len() as f64 + 1e-12,
+            "cut {k}: {below} of the draws below {cut}, not {want}"
+        );
+    }
+}
+
+#[test]
 fn refused_draws_are_counted_not_flown() {
     // From 0.35 m with a wide scatter of attack, the draws inclined more than about 12 deg put the tail in
     // the ground at release (and below about -21 deg the tip): exactly those are refused.
