@@ -64,7 +64,7 @@ impl Rhs<'_> {
     /// (Measured, a flight of the men's javelin: groups of 4 lanes one after the other 7.9 us, of 8 6.2 us,
     /// all 16 at once 5.5 us: the more independent work each operation has, the less the chains wait.)
     #[inline(always)]
-    fn eval(&self, y: &Soa, k: &mut Soa, clamped: &mut [bool; LANES]) -> Result<(), (usize, StepError)> {
+    fn eval(&self, y: &Soa, clamped: &mut [bool; LANES]) -> Result<Soa, (usize, StepError)> {
         let d = &self.d;
         let [_, z, theta, u, w, q] = [Lanes(y[0]), Lanes(y[1]), Lanes(y[2]), Lanes(y[3]), Lanes(y[4]), Lanes(y[5])];
         let wind = Lanes(self.wind);
@@ -98,26 +98,21 @@ impl Rhs<'_> {
             }
         };
         let r = d.rates(&air, w, q, c);
-        *k = [u.0, w.0, q.0, r.du.0, r.dw.0, r.dq.0];
         let m = look_clamped & !air.slow();
         for i in 0..LANES {
             clamped[i] = m.lane(i);
         }
-        Ok(())
+        Ok([u.0, w.0, q.0, r.du.0, r.dw.0, r.dq.0])
     }
 
     /// One RK4 step of size `h` for every lane, as [`flight`] takes it; and whether any stage clamped alpha.
     #[inline(always)]
     fn rk4(&self, y: &Soa, h: f64) -> Result<(Soa, [bool; LANES]), (usize, StepError)> {
-        let mut k1 = [[0.0; LANES]; 6];
-        let mut k2 = k1;
-        let mut k3 = k1;
-        let mut k4 = k1;
         let (mut c1, mut c2, mut c3, mut c4) = ([false; LANES], [false; LANES], [false; LANES], [false; LANES]);
-        self.eval(y, &mut k1, &mut c1)?;
-        self.eval(&axpy(y, 0.5 * h, &k1), &mut k2, &mut c2)?;
-        self.eval(&axpy(y, 0.5 * h, &k2), &mut k3, &mut c3)?;
-        self.eval(&axpy(y, h, &k3), &mut k4, &mut c4)?;
+        let k1 = self.eval(y, &mut c1)?;
+        let k2 = self.eval(&axpy(y, 0.5 * h, &k1), &mut c2)?;
+        let k3 = self.eval(&axpy(y, 0.5 * h, &k2), &mut c3)?;
+        let k4 = self.eval(&axpy(y, h, &k3), &mut c4)?;
         let mut out = *y;
         for s in 0..6 {
             for i in 0..LANES {
