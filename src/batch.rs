@@ -254,7 +254,7 @@ fn fly_many_generic(
         };
         // The checks of every lane at once: the state finite and physical (as flight::check_physical, which
         // gives the error), and the heights of both ends (as flight::end_heights, with the lanes' sine).
-        let (sin_theta, _) = lanes::sin_cos(Lanes::<LANES>(y1[2]));
+        let (sin_theta, _) = lanes::sin_cos(Lanes(y1[2]));
         let mut lowest = [0.0; LANES];
         let mut suspect = [false; LANES];
         let (max_v2, max_q) = (flight::MAX_SPEED_MPS * flight::MAX_SPEED_MPS, flight::MAX_PITCH_RATE_DPS.to_radians());

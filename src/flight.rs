@@ -7,7 +7,7 @@
 //! *Architecture invariant*: time is data. The step is a field of [`Settings`]; nothing here reads a clock,
 //! does IO or panics on a model's answers.
 
-use crate::aero::{AeroError, AeroModel, Coefficients};
+use crate::aero::{AeroError, AeroModel, Coefficients, Lookup};
 use crate::lanes::{self, Real};
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -604,19 +604,16 @@ impl<'a> Dynamics<'a> {
             // Checked here so that the model is never asked about a non-finite state (and not blamed for it).
             return Err(StepError::NotFinite);
         }
-        let slow = air.slow();
-        let (c, clamped) = match (&self.table, slow) {
-            (_, true) => (Coefficients::default(), false),
-            (Some(t), false) => {
-                let (c, clamped) = t.lookup(air.alpha, air.v);
-                (Coefficients { cl: c.cl, cd: c.cd, cm: c.cm }, clamped)
-            }
+        let (c, clamped) = match (&self.table, air.slow()) {
+            (_, true) => (Coef { cl: 0.0, cd: 0.0, cm: 0.0 }, false),
+            (Some(t), false) => t.lookup(air.alpha, air.v),
             (None, false) => {
-                let l = self.model.coefficients(air.alpha, air.v)?;
-                (l.coefficients, l.clamped_alpha)
+                let Lookup { coefficients: c, clamped_alpha } = self.model.coefficients(air.alpha, air.v)?;
+                (Coef { cl: c.cl, cd: c.cd, cm: c.cm }, clamped_alpha)
             }
         };
-        let r = self.rates(&air, w, q, Coef { cl: c.cl, cd: c.cd, cm: c.cm });
+        let r = self.rates(&air, w, q, c);
+        let c = Coefficients { cl: c.cl, cd: c.cd, cm: c.cm };
         let aux =
             Aux { v: air.v, ua: air.ua, alpha: air.alpha, lift: r.lift, drag: r.drag, moment: r.moment, c, clamped };
         Ok(([u, w, q, r.du, r.dw, r.dq], aux))

@@ -145,13 +145,13 @@ impl Real for f64 {
 
 /// [`LANES`] values, one per flight of a batch.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Lanes<const N: usize = LANES>(pub [f64; N]);
+pub struct Lanes(pub L);
 
 /// A comparison of [`Lanes`]: all ones where it holds, lane by lane.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Mask<const N: usize = LANES>(pub [u64; N]);
+pub struct Mask(pub [u64; LANES]);
 
-impl<const N: usize> Mask<N> {
+impl Mask {
     /// Whether it holds in lane `i`.
     #[inline(always)]
     pub fn lane(&self, i: usize) -> bool {
@@ -173,8 +173,8 @@ impl<const N: usize> Mask<N> {
 /// a call per operation is what keeps a loop from becoming vector instructions).
 macro_rules! each {
     ($i:ident => $e:expr) => {{
-        let mut o = [0.0; N];
-        for $i in 0..N {
+        let mut o = [0.0; LANES];
+        for $i in 0..LANES {
             o[$i] = $e;
         }
         Lanes(o)
@@ -184,8 +184,8 @@ macro_rules! each {
 /// The `Mask` that holds where `$e` does.
 macro_rules! each_mask {
     ($i:ident => $e:expr) => {{
-        let mut o = [0u64; N];
-        for $i in 0..N {
+        let mut o = [0u64; LANES];
+        for $i in 0..LANES {
             o[$i] = if $e { !0 } else { 0 };
         }
         Mask(o)
@@ -195,8 +195,8 @@ macro_rules! each_mask {
 /// The `Mask` of `$e` (bits) for each lane.
 macro_rules! each_bits {
     ($i:ident => $e:expr) => {{
-        let mut o = [0u64; N];
-        for $i in 0..N {
+        let mut o = [0u64; LANES];
+        for $i in 0..LANES {
             o[$i] = $e;
         }
         Mask(o)
@@ -205,10 +205,10 @@ macro_rules! each_bits {
 
 macro_rules! lane_op {
     ($trait:ident, $method:ident, $op:tt) => {
-        impl<const N: usize> $trait for Lanes<N> {
-            type Output = Lanes<N>;
+        impl $trait for Lanes {
+            type Output = Lanes;
             #[inline(always)]
-            fn $method(self, o: Lanes<N>) -> Lanes<N> {
+            fn $method(self, o: Lanes) -> Lanes {
                 each!(i => self.0[i] $op o.0[i])
             }
         }
@@ -219,39 +219,39 @@ lane_op!(Sub, sub, -);
 lane_op!(Mul, mul, *);
 lane_op!(Div, div, /);
 
-impl<const N: usize> Neg for Lanes<N> {
-    type Output = Lanes<N>;
+impl Neg for Lanes {
+    type Output = Lanes;
     #[inline(always)]
-    fn neg(self) -> Lanes<N> {
+    fn neg(self) -> Lanes {
         each!(i => -self.0[i])
     }
 }
 
-impl<const N: usize> BitAnd for Mask<N> {
-    type Output = Mask<N>;
+impl BitAnd for Mask {
+    type Output = Mask;
     #[inline(always)]
-    fn bitand(self, o: Mask<N>) -> Mask<N> {
+    fn bitand(self, o: Mask) -> Mask {
         each_bits!(i => self.0[i] & o.0[i])
     }
 }
 
-impl<const N: usize> BitOr for Mask<N> {
-    type Output = Mask<N>;
+impl BitOr for Mask {
+    type Output = Mask;
     #[inline(always)]
-    fn bitor(self, o: Mask<N>) -> Mask<N> {
+    fn bitor(self, o: Mask) -> Mask {
         each_bits!(i => self.0[i] | o.0[i])
     }
 }
 
-impl<const N: usize> Not for Mask<N> {
-    type Output = Mask<N>;
+impl Not for Mask {
+    type Output = Mask;
     #[inline(always)]
-    fn not(self) -> Mask<N> {
+    fn not(self) -> Mask {
         each_bits!(i => !self.0[i])
     }
 }
 
-impl<const N: usize> Index<usize> for Lanes<N> {
+impl Index<usize> for Lanes {
     type Output = f64;
     #[inline(always)]
     fn index(&self, i: usize) -> &f64 {
@@ -259,68 +259,68 @@ impl<const N: usize> Index<usize> for Lanes<N> {
     }
 }
 
-impl<const N: usize> IndexMut<usize> for Lanes<N> {
+impl IndexMut<usize> for Lanes {
     #[inline(always)]
     fn index_mut(&mut self, i: usize) -> &mut f64 {
         &mut self.0[i]
     }
 }
 
-impl<const N: usize> Real for Lanes<N> {
-    type Mask = Mask<N>;
+impl Real for Lanes {
+    type Mask = Mask;
     #[inline(always)]
-    fn splat(x: f64) -> Lanes<N> {
-        Lanes([x; N])
+    fn splat(x: f64) -> Lanes {
+        Lanes([x; LANES])
     }
     #[inline(always)]
-    fn mul_add(self, a: Lanes<N>, b: Lanes<N>) -> Lanes<N> {
+    fn mul_add(self, a: Lanes, b: Lanes) -> Lanes {
         each!(i => self.0[i].mul_add(a.0[i], b.0[i]))
     }
     #[inline(always)]
-    fn sqrt(self) -> Lanes<N> {
+    fn sqrt(self) -> Lanes {
         each!(i => self.0[i].sqrt())
     }
     #[inline(always)]
-    fn abs(self) -> Lanes<N> {
+    fn abs(self) -> Lanes {
         each!(i => self.0[i].abs())
     }
     #[inline(always)]
-    fn floor(self) -> Lanes<N> {
+    fn floor(self) -> Lanes {
         each!(i => self.0[i].floor())
     }
     #[inline(always)]
-    fn round_ties_even(self) -> Lanes<N> {
+    fn round_ties_even(self) -> Lanes {
         each!(i => self.0[i].round_ties_even())
     }
     #[inline(always)]
-    fn lt(self, o: Lanes<N>) -> Mask<N> {
+    fn lt(self, o: Lanes) -> Mask {
         each_mask!(i => self.0[i] < o.0[i])
     }
     #[inline(always)]
-    fn le(self, o: Lanes<N>) -> Mask<N> {
+    fn le(self, o: Lanes) -> Mask {
         each_mask!(i => self.0[i] <= o.0[i])
     }
     #[inline(always)]
-    fn eq(self, o: Lanes<N>) -> Mask<N> {
+    fn eq(self, o: Lanes) -> Mask {
         each_mask!(i => self.0[i] == o.0[i])
     }
     #[inline(always)]
-    fn is_finite(self) -> Mask<N> {
+    fn is_finite(self) -> Mask {
         // |x| < inf on the bits: a vector integer compare.
         each_mask!(i => self.0[i].to_bits() & !(1 << 63) < f64::INFINITY.to_bits())
     }
     #[inline(always)]
-    fn is_sign_negative(self) -> Mask<N> {
+    fn is_sign_negative(self) -> Mask {
         each_bits!(i => ((self.0[i].to_bits() as i64) >> 63) as u64)
     }
     #[inline(always)]
-    fn select(m: Mask<N>, a: Lanes<N>, b: Lanes<N>) -> Lanes<N> {
+    fn select(m: Mask, a: Lanes, b: Lanes) -> Lanes {
         each!(i => f64::from_bits((a.0[i].to_bits() & m.0[i]) | (b.0[i].to_bits() & !m.0[i])))
     }
     #[inline(always)]
-    fn gather<const M: usize>(k: Lanes<N>, f: impl Fn(usize) -> [f64; M]) -> [Lanes<N>; M] {
-        let mut out = [Lanes([0.0; N]); M];
-        for i in 0..N {
+    fn gather<const M: usize>(k: Lanes, f: impl Fn(usize) -> [f64; M]) -> [Lanes; M] {
+        let mut out = [Lanes([0.0; LANES]); M];
+        for i in 0..LANES {
             let row = f(whole_to_index(k.0[i]));
             for j in 0..M {
                 out[j].0[i] = row[j];
@@ -475,7 +475,7 @@ mod tests {
             for (i, v) in x.iter_mut().enumerate() {
                 *v *= [1.0, 1e-3, 1e3, 1e-8, 1e8, 1.0, 3.0, 0.5][i % 8];
             }
-            let got = atan2(Lanes::<LANES>(y), Lanes(x));
+            let got = atan2(Lanes(y), Lanes(x));
             for i in 0..LANES {
                 // One lane of a group and one f64 are the same code: the same bits.
                 assert_eq!(got[i].to_bits(), atan2(y[i], x[i]).to_bits(), "atan2({}, {})", y[i], x[i]);
@@ -548,7 +548,7 @@ mod tests {
             let xs = values(40_000, scale);
             for chunk in xs.chunks_exact(LANES) {
                 let x: L = chunk.try_into().unwrap();
-                let (s, c) = sin_cos(Lanes::<LANES>(x));
+                let (s, c) = sin_cos(Lanes(x));
                 for i in 0..LANES {
                     let (s1, c1) = sin_cos(x[i]);
                     assert_eq!((s[i].to_bits(), c[i].to_bits()), (s1.to_bits(), c1.to_bits()), "sin_cos({})", x[i]);

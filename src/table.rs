@@ -654,9 +654,9 @@ impl AeroModel for TableModel {
 }
 
 /// The tables of a table model whose speed tables share one uniform alpha grid (the bundled ones do), with
-/// the factors on CL and CD of a scaled model: looked up inline and without a branch, for one flight
-/// (`N` = 1, the single flight) or a lane group (the batch path). Other tables go through
-/// [`AeroModel::coefficients`] and [`AeroModel::coefficients_lanes`].
+/// the factors on CL and CD of a scaled model: looked up inline and without a branch, for one flight (`f64`)
+/// or every lane of a batch (`Lanes`), by the same code. Other tables go through [`AeroModel::coefficients`]
+/// and [`AeroModel::coefficients_lanes`].
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct UniformTables<'a> {
     /// The slowest table, and the fastest (the same one when there is one).
