@@ -105,25 +105,25 @@ impl Rhs<'_> {
         Ok([u.0, w.0, q.0, r.du.0, r.dw.0, r.dq.0])
     }
 
-    /// One RK4 step of size `h` for every lane, as [`flight`] takes it; and whether any stage clamped alpha.
+    /// One RK4 step of size `h` for every lane, as [`flight`] takes it, into `out`; and whether any stage
+    /// clamped alpha. (`out` is written in place: a step returned by value was two copies of the state.)
     #[inline(always)]
-    fn rk4(&self, y: &Soa, h: f64) -> Result<(Soa, [bool; LANES]), (usize, StepError)> {
+    fn rk4(&self, y: &Soa, h: f64, out: &mut Soa) -> Result<[bool; LANES], (usize, StepError)> {
         let (mut c1, mut c2, mut c3, mut c4) = ([false; LANES], [false; LANES], [false; LANES], [false; LANES]);
         let k1 = self.eval(y, &mut c1)?;
         let k2 = self.eval(&axpy(y, 0.5 * h, &k1), &mut c2)?;
         let k3 = self.eval(&axpy(y, 0.5 * h, &k2), &mut c3)?;
         let k4 = self.eval(&axpy(y, h, &k3), &mut c4)?;
-        let mut out = *y;
         for s in 0..6 {
             for i in 0..LANES {
-                out[s][i] += h / 6.0 * (k1[s][i] + 2.0 * k2[s][i] + 2.0 * k3[s][i] + k4[s][i]);
+                out[s][i] = y[s][i] + h / 6.0 * (k1[s][i] + 2.0 * k2[s][i] + 2.0 * k3[s][i] + k4[s][i]);
             }
         }
         let mut clamped = [false; LANES];
         for i in 0..LANES {
             clamped[i] = c1[i] || c2[i] || c3[i] || c4[i];
         }
-        Ok((out, clamped))
+        Ok(clamped)
     }
 }
 
@@ -205,7 +205,10 @@ fn fly_many_generic(
         WindProfile::PowerLaw { exponent } => Some(exponent),
     };
     let mut rhs = Rhs { d: Dynamics::new(model, 0.0, env), wind: [0.0; LANES], exponent };
-    let mut y: Soa = [[0.0; LANES]; 6];
+    // The state before a step (`y`) and after it (`y1`): two buffers whose roles swap after each step, so
+    // the state is never copied.
+    let (mut y_a, mut y_b): (Soa, Soa) = ([[0.0; LANES]; 6], [[0.0; LANES]; 6]);
+    let (mut y, mut y1) = (&mut y_a, &mut y_b);
     let mut slots: [Option<Slot>; LANES] = [None; LANES];
     let mut next = 0usize;
     // Puts the next flyable release into lane i (releases that cannot be thrown get their error at once).
@@ -230,25 +233,25 @@ fn fly_many_generic(
         }
     };
     for i in 0..LANES {
-        fill(i, &mut y, &mut rhs, &mut slots, &mut results);
+        fill(i, y, &mut rhs, &mut slots, &mut results);
     }
     // Idle lanes fly a copy of the first busy lane (harmless, ignored), so they never fail on their own.
     while let Some(src) = (0..LANES).find(|&i| slots[i].is_some()) {
         for i in 0..LANES {
             if slots[i].is_none() {
-                let s = lane(&y, src);
-                set_lane(&mut y, i, &s);
+                let s = lane(y, src);
+                set_lane(y, i, &s);
                 rhs.wind[i] = rhs.wind[src];
             }
         }
-        let (y1, clamped) = match rhs.rk4(&y, dt) {
-            Ok(r) => r,
+        let clamped = match rhs.rk4(y, dt, y1) {
+            Ok(c) => c,
             Err((i, e)) => {
                 let i = if slots[i].is_some() { i } else { src };
                 if let Some(s) = slots[i] {
                     results[s.index] = Some(Err(e.at(s.steps as f64 * dt)));
                 }
-                fill(i, &mut y, &mut rhs, &mut slots, &mut results);
+                fill(i, y, &mut rhs, &mut slots, &mut results);
                 continue;
             }
         };
@@ -273,9 +276,7 @@ fn fly_many_generic(
             lowest[i] = tip.min(tail);
         }
         // Every lane steps on; the few that landed, failed or ran out of time are handled one by one (and
-        // refilled), the rest only count the step.
-        let y0 = y;
-        y = y1;
+        // refilled into y1, the next step's state), the rest only count the step.
         for i in 0..LANES {
             let Some(mut s) = slots[i] else { continue };
             if !(suspect[i] | (lowest[i] <= 0.0) | (s.steps + 1 >= max_steps)) {
@@ -285,11 +286,11 @@ fn fly_many_generic(
                 continue;
             }
             let t = s.steps as f64 * dt;
-            let (y0i, y1i) = (lane(&y0, i), lane(&y1, i));
+            let (y0i, y1i) = (lane(y, i), lane(y1, i));
             if suspect[i] {
                 if let Err(e) = flight::check_physical(&y1i, t + dt) {
                     results[s.index] = Some(Err(e));
-                    fill(i, &mut y, &mut rhs, &mut slots, &mut results);
+                    fill(i, y1, &mut rhs, &mut slots, &mut results);
                     continue;
                 }
             }
@@ -305,17 +306,18 @@ fn fly_many_generic(
                     clamped_steps: s.clamped_steps,
                 });
                 results[s.index] = Some(r);
-                fill(i, &mut y, &mut rhs, &mut slots, &mut results);
+                fill(i, y1, &mut rhs, &mut slots, &mut results);
                 continue;
             }
             s.steps += 1;
             if s.steps >= max_steps {
                 results[s.index] = Some(Err(FlightError::NoLanding { max_time_s: settings.max_time_s }));
-                fill(i, &mut y, &mut rhs, &mut slots, &mut results);
+                fill(i, y1, &mut rhs, &mut slots, &mut results);
                 continue;
             }
             slots[i] = Some(s);
         }
+        std::mem::swap(&mut y, &mut y1);
     }
     results.into_iter().map(|r| r.unwrap_or(Err(FlightError::BadRelease("not flown".into())))).collect()
 }

@@ -319,14 +319,10 @@ impl Real for Lanes {
     }
     #[inline(always)]
     fn gather<const M: usize>(k: Lanes, f: impl Fn(usize) -> [f64; M]) -> [Lanes; M] {
-        let mut out = [Lanes([0.0; LANES]); M];
-        for i in 0..LANES {
-            let row = f(whole_to_index(k.0[i]));
-            for j in 0..M {
-                out[j].0[i] = row[j];
-            }
-        }
-        out
+        // Written in place (`from_fn`), not into zeroed arrays: a loop this long is not unrolled, and the
+        // zeroing stayed (measured: a memset of M lanes a call).
+        let rows: [[f64; M]; LANES] = std::array::from_fn(|i| f(whole_to_index(k.0[i])));
+        std::array::from_fn(|j| Lanes(std::array::from_fn(|i| rows[i][j])))
     }
 }
 

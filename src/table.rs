@@ -109,6 +109,10 @@ pub struct SpeedTable {
     pub coefficients: Vec<Coefficients>,
     /// 1 / the spacing of alpha when it is uniform (to 1e-12 relative): a direct index instead of a search.
     pub inv_uniform_step: Option<f64>,
+    /// Segment k (alpha k to k + 1) as CL, its rise, CD, its rise, CM, its rise: the inline lookup's one
+    /// contiguous row a segment (the rises are the differences the interpolation takes, so it gives the
+    /// same bits).
+    segments: Vec<[f64; 6]>,
 }
 
 impl SpeedTable {
@@ -117,7 +121,14 @@ impl SpeedTable {
         let n = alpha_rad.len();
         let step = if n >= 2 { (alpha_rad[n - 1] - alpha_rad[0]) / (n - 1) as f64 } else { 0.0 };
         let uniform = n >= 2 && alpha_rad.windows(2).all(|w| ((w[1] - w[0]) - step).abs() <= 1e-12 * step.abs());
-        SpeedTable { airspeed_mps, alpha_rad, coefficients, inv_uniform_step: uniform.then_some(1.0 / step) }
+        let segments = coefficients
+            .windows(2)
+            .map(|w| {
+                let (lo, hi) = (w[0], w[1]);
+                [lo.cl, hi.cl - lo.cl, lo.cd, hi.cd - lo.cd, lo.cm, hi.cm - lo.cm]
+            })
+            .collect();
+        SpeedTable { airspeed_mps, alpha_rad, coefficients, inv_uniform_step: uniform.then_some(1.0 / step), segments }
     }
 }
 
@@ -168,9 +179,25 @@ pub struct TableModel {
     pub symmetric: bool,
     /// The file's `source` note.
     pub source: String,
-    /// The tables, in increasing air speed.
-    pub tables: Vec<SpeedTable>,
+    /// The tables, in increasing air speed ([`TableModel::tables`]).
+    tables: Vec<SpeedTable>,
+    /// With exactly two tables of one length, each segment of both side by side (the slower first): the
+    /// inline lookup's one contiguous row a lane. Empty otherwise.
+    pairs: Vec<[f64; 12]>,
     origin: String,
+}
+
+/// [`TableModel::pairs`] of these tables.
+fn pairs_of(tables: &[SpeedTable]) -> Vec<[f64; 12]> {
+    match tables {
+        [lo, hi] if lo.segments.len() == hi.segments.len() => lo
+            .segments
+            .iter()
+            .zip(&hi.segments)
+            .map(|(a, b)| [a[0], a[1], a[2], a[3], a[4], a[5], b[0], b[1], b[2], b[3], b[4], b[5]])
+            .collect(),
+        _ => Vec::new(),
+    }
 }
 
 fn line_of(text: &str, offset: usize) -> usize {
@@ -369,6 +396,7 @@ impl TableModel {
             reference,
             symmetric: a.symmetric,
             source: a.source.as_ref().map_or_else(String::new, |s| s.get_ref().clone()),
+            pairs: pairs_of(&tables),
             tables,
             origin: file.to_string(),
         })
@@ -417,12 +445,17 @@ impl TableModel {
         m.javelin.name = name.to_string();
         m.source = source.to_string();
         for t in &mut m.tables {
-            for c in &mut t.coefficients {
-                c.cl *= lift;
-                c.cd *= drag;
-            }
+            let c =
+                t.coefficients.iter().map(|c| Coefficients { cl: c.cl * lift, cd: c.cd * drag, cm: c.cm }).collect();
+            *t = SpeedTable::new(t.airspeed_mps, std::mem::take(&mut t.alpha_rad), c);
         }
+        m.pairs = pairs_of(&m.tables);
         m
+    }
+
+    /// The tables, in increasing air speed.
+    pub fn tables(&self) -> &[SpeedTable] {
+        &self.tables
     }
 
     /// The smallest and largest alpha the data cover, in radians (mirrored for a symmetric model).
@@ -659,9 +692,9 @@ impl AeroModel for TableModel {
 /// and [`AeroModel::coefficients_lanes`].
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct UniformTables<'a> {
-    /// The slowest table, and the fastest (the same one when there is one).
-    t0: &'a SpeedTable,
-    t1: &'a SpeedTable,
+    /// The segments of the only table, or of both tables side by side (`TableModel::pairs`).
+    t0: &'a [[f64; 6]],
+    pairs: Option<&'a [[f64; 12]]>,
     symmetric: bool,
     a0: f64,
     inv_step: f64,
@@ -683,16 +716,17 @@ impl<'a> UniformTables<'a> {
         let inv_step = first.inv_uniform_step?;
         let n = first.alpha_rad.len();
         // The same grid, and a row for every angle: `lookup` relies on it.
-        let same_grid = t.tables.iter().all(|s| s.alpha_rad == first.alpha_rad && s.coefficients.len() == n);
+        let same_grid = t.tables.iter().all(|s| s.alpha_rad == first.alpha_rad && s.coefficients.len() == n)
+            && (t.tables.len() == 1 || t.pairs.len() == n - 1);
         if !same_grid || t.tables.len() > 2 || n < 2 {
             return None;
         }
         let last = n - 1;
-        let t1 = t.tables.last()?;
-        let inv_dv = if t.tables.len() == 2 { 1.0 / (t1.airspeed_mps - first.airspeed_mps) } else { 0.0 };
+        let t1 = t.tables.get(1);
+        let inv_dv = t1.map_or(0.0, |t1| 1.0 / (t1.airspeed_mps - first.airspeed_mps));
         Some(UniformTables {
-            t0: first,
-            t1,
+            t0: &first.segments,
+            pairs: t1.map(|_| &t.pairs[..]),
             v0: first.airspeed_mps,
             inv_dv,
             symmetric: t.symmetric,
@@ -706,7 +740,8 @@ impl<'a> UniformTables<'a> {
     }
 
     /// CL, CD, CM and whether alpha was clamped, for one flight or every lane of a batch (the same code): as
-    /// [`TableModel`]'s own lookup, to rounding. Branch-free; the rows are loaded lane by lane.
+    /// [`TableModel`]'s own lookup, to rounding. No branch per lane (one on the number of tables); each lane
+    /// loads one contiguous row a table.
     #[inline(always)]
     pub(crate) fn lookup<T: Real>(&self, alpha_rad: T, airspeed_mps: T) -> (Coef<T>, T::Mask) {
         let c = T::splat;
@@ -720,30 +755,47 @@ impl<'a> UniformTables<'a> {
         let pos = ((a - c(self.a0)) * c(self.inv_step)).max(c(0.0)).min(c(self.last as f64));
         let kf = pos.floor().min(c((self.last - 1) as f64));
         let t = pos - kf;
-        let r = T::gather(kf, |k| self.rows(k));
-        let (cl0, cd0, cm0) = (lerp(t, r[0], r[3]), lerp(t, r[1], r[4]), lerp(t, r[2], r[5]));
-        let (cl1, cd1, cm1) = (lerp(t, r[6], r[9]), lerp(t, r[7], r[10]), lerp(t, r[8], r[11]));
-        // Linear in speed between the two tables, clamped outside; s = 0 with one table.
-        let s = ((airspeed_mps - c(self.v0)) * c(self.inv_dv)).max(c(0.0)).min(c(1.0));
-        let coef = Coef {
-            cl: lerp(s, cl0, cl1) * (sign * c(self.lift)),
-            cd: lerp(s, cd0, cd1) * c(self.drag),
-            cm: lerp(s, cm0, cm1) * sign,
+        let (cl, cd, cm) = match self.pairs {
+            // One table: a row of six a lane.
+            None => {
+                let r = T::gather(kf, |k| self.row(self.t0, k));
+                (rise(t, r[0], r[1]), rise(t, r[2], r[3]), rise(t, r[4], r[5]))
+            }
+            // Two: linear in speed between them, clamped outside.
+            Some(pairs) => {
+                // Each half of the row on its own: a gather of twelve was not unrolled (measured: a copy
+                // through memory of every lane's row, 8% slower).
+                let r = T::gather(kf, |k| half(self.row(pairs, k), 0));
+                let (cl0, cd0, cm0) = (rise(t, r[0], r[1]), rise(t, r[2], r[3]), rise(t, r[4], r[5]));
+                let r = T::gather(kf, |k| half(self.row(pairs, k), 6));
+                let (cl1, cd1, cm1) = (rise(t, r[0], r[1]), rise(t, r[2], r[3]), rise(t, r[4], r[5]));
+                let s = ((airspeed_mps - c(self.v0)) * c(self.inv_dv)).max(c(0.0)).min(c(1.0));
+                (lerp(s, cl0, cl1), lerp(s, cd0, cd1), lerp(s, cm0, cm1))
+            }
         };
+        let coef = Coef { cl: cl * (sign * c(self.lift)), cd: cd * c(self.drag), cm: cm * sign };
         (coef, clamped)
     }
 
-    /// Rows k and k + 1 of the slowest table and of the fastest: CL, CD, CM of each.
+    /// Segment k of the table or tables (k at most last - 1 whatever is asked).
     #[inline(always)]
-    fn rows(&self, k: usize) -> [f64; 12] {
+    fn row<const M: usize>(&self, segments: &[[f64; M]], k: usize) -> [f64; M] {
         let k = k.min(self.last - 1);
-        // SAFETY: k + 1 <= last, and every table has last + 1 rows (checked in `new`).
-        let [l0, h0, l1, h1] = unsafe {
-            let (r0, r1) = (&self.t0.coefficients, &self.t1.coefficients);
-            [*r0.get_unchecked(k), *r0.get_unchecked(k + 1), *r1.get_unchecked(k), *r1.get_unchecked(k + 1)]
-        };
-        [l0.cl, l0.cd, l0.cm, h0.cl, h0.cd, h0.cm, l1.cl, l1.cd, l1.cm, h1.cl, h1.cd, h1.cm]
+        // SAFETY: k <= last - 1, and the rows have last segments (checked in `new`).
+        unsafe { *segments.get_unchecked(k) }
     }
+}
+
+/// The six numbers of one table in a row of two, from `o` (0 or 6).
+#[inline(always)]
+fn half(r: [f64; 12], o: usize) -> [f64; 6] {
+    [r[o], r[o + 1], r[o + 2], r[o + 3], r[o + 4], r[o + 5]]
+}
+
+/// lo + t rise: a point of a segment.
+#[inline(always)]
+fn rise<T: Real>(t: T, lo: T, rise: T) -> T {
+    t.mul_add(rise, lo)
 }
 
 /// lo + t (hi - lo).
