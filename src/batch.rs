@@ -155,12 +155,12 @@ fn set_lane(y: &mut Soa, i: usize, s: &State) {
     }
 }
 
-/// The flight a lane is flying.
-#[derive(Debug, Clone, Copy)]
-struct Slot {
-    index: usize,
-    steps: usize,
-    clamped_steps: usize,
+/// What each lane is flying: the release's index (`None` when idle), and its steps and clamped steps so
+/// far, as arrays so that a step counts them for every lane at once.
+struct Slots {
+    index: [Option<usize>; LANES],
+    steps: [usize; LANES],
+    clamped_steps: [usize; LANES],
 }
 
 fma_dispatch! {
@@ -209,15 +209,15 @@ fn fly_many_generic(
     // the state is never copied.
     let (mut y_a, mut y_b): (Soa, Soa) = ([[0.0; LANES]; 6], [[0.0; LANES]; 6]);
     let (mut y, mut y1) = (&mut y_a, &mut y_b);
-    let mut slots: [Option<Slot>; LANES] = [None; LANES];
+    let mut slots = Slots { index: [None; LANES], steps: [0; LANES], clamped_steps: [0; LANES] };
     let mut next = 0usize;
     // Puts the next flyable release into lane i (releases that cannot be thrown get their error at once).
     let mut fill = |i: usize,
                     y: &mut Soa,
                     rhs: &mut Rhs<'_>,
-                    slots: &mut [Option<Slot>; LANES],
+                    slots: &mut Slots,
                     results: &mut Vec<Option<Result<Landing, FlightError>>>| {
-        slots[i] = None;
+        (slots.index[i], slots.steps[i], slots.clamped_steps[i]) = (None, 0, 0);
         while next < n {
             let index = next;
             next += 1;
@@ -225,7 +225,7 @@ fn fly_many_generic(
                 Ok(s) => {
                     set_lane(y, i, &s);
                     rhs.wind[i] = releases[index].wind_mps;
-                    slots[i] = Some(Slot { index, steps: 0, clamped_steps: 0 });
+                    slots.index[i] = Some(index);
                     return;
                 }
                 Err(e) => results[index] = Some(Err(e)),
@@ -236,30 +236,33 @@ fn fly_many_generic(
         fill(i, y, &mut rhs, &mut slots, &mut results);
     }
     // Idle lanes fly a copy of the first busy lane (harmless, ignored), so they never fail on their own.
-    while let Some(src) = (0..LANES).find(|&i| slots[i].is_some()) {
+    while let Some(src) = (0..LANES).find(|&i| slots.index[i].is_some()) {
         for i in 0..LANES {
-            if slots[i].is_none() {
+            if slots.index[i].is_none() {
                 let s = lane(y, src);
                 set_lane(y, i, &s);
                 rhs.wind[i] = rhs.wind[src];
+                slots.steps[i] = 0;
             }
         }
         let clamped = match rhs.rk4(y, dt, y1) {
             Ok(c) => c,
             Err((i, e)) => {
-                let i = if slots[i].is_some() { i } else { src };
-                if let Some(s) = slots[i] {
-                    results[s.index] = Some(Err(e.at(s.steps as f64 * dt)));
+                let i = if slots.index[i].is_some() { i } else { src };
+                if let Some(index) = slots.index[i] {
+                    results[index] = Some(Err(e.at(slots.steps[i] as f64 * dt)));
                 }
                 fill(i, y, &mut rhs, &mut slots, &mut results);
                 continue;
             }
         };
         // The checks of every lane at once: the state finite and physical (as flight::check_physical, which
-        // gives the error), and the heights of both ends (as flight::end_heights, with the lanes' sine).
+        // gives the error), and the heights of both ends (as flight::end_heights, with the lanes' sine). Every
+        // lane counts the step; whether any needs a closer look is one flag.
         let (sin_theta, _) = lanes::sin_cos(Lanes(y1[2]));
         let mut lowest = [0.0; LANES];
         let mut suspect = [false; LANES];
+        let mut look = false;
         let (max_v2, max_q) = (flight::MAX_SPEED_MPS * flight::MAX_SPEED_MPS, flight::MAX_PITCH_RATE_DPS.to_radians());
         for i in 0..LANES {
             let finite = y1[0][i].is_finite()
@@ -274,48 +277,49 @@ fn fly_many_generic(
             let tip = y1[1][i] + to_tip * sin_theta[i];
             let tail = y1[1][i] - to_tail * sin_theta[i];
             lowest[i] = tip.min(tail);
+            slots.steps[i] += 1;
+            slots.clamped_steps[i] += usize::from(clamped[i]);
+            look |= suspect[i] | (lowest[i] <= 0.0) | (slots.steps[i] >= max_steps);
         }
         // Every lane steps on; the few that landed, failed or ran out of time are handled one by one (and
-        // refilled into y1, the next step's state), the rest only count the step.
+        // refilled into y1, the next step's state).
         for i in 0..LANES {
-            let Some(mut s) = slots[i] else { continue };
-            if !(suspect[i] | (lowest[i] <= 0.0) | (s.steps + 1 >= max_steps)) {
-                s.clamped_steps += usize::from(clamped[i]);
-                s.steps += 1;
-                slots[i] = Some(s);
+            if !look {
+                break;
+            }
+            let Some(index) = slots.index[i] else { continue };
+            let steps = slots.steps[i];
+            if !(suspect[i] | (lowest[i] <= 0.0) | (steps >= max_steps)) {
                 continue;
             }
-            let t = s.steps as f64 * dt;
+            // The step just taken started at t.
+            let t = (steps - 1) as f64 * dt;
             let (y0i, y1i) = (lane(y, i), lane(y1, i));
             if suspect[i] {
                 if let Err(e) = flight::check_physical(&y1i, t + dt) {
-                    results[s.index] = Some(Err(e));
+                    results[index] = Some(Err(e));
                     fill(i, y1, &mut rhs, &mut slots, &mut results);
                     continue;
                 }
             }
-            s.clamped_steps += usize::from(clamped[i]);
             if lowest[i] <= 0.0 {
-                let d = Dynamics { wind_1m: releases[s.index].wind_mps, ..rhs.d.clone() };
+                let d = Dynamics { wind_1m: releases[index].wind_mps, ..rhs.d.clone() };
                 let r = flight::contact(&d, &y0i, &y1i, t, dt, to_tip, to_tail).map(|c| Landing {
                     range_m: c.range_m,
                     first_contact: c.end,
                     flight_time_s: t + c.h,
                     landing_theta_deg: c.state[2].to_degrees(),
-                    steps: s.steps + 1,
-                    clamped_steps: s.clamped_steps,
+                    steps,
+                    clamped_steps: slots.clamped_steps[i],
                 });
-                results[s.index] = Some(r);
+                results[index] = Some(r);
                 fill(i, y1, &mut rhs, &mut slots, &mut results);
                 continue;
             }
-            s.steps += 1;
-            if s.steps >= max_steps {
-                results[s.index] = Some(Err(FlightError::NoLanding { max_time_s: settings.max_time_s }));
+            if steps >= max_steps {
+                results[index] = Some(Err(FlightError::NoLanding { max_time_s: settings.max_time_s }));
                 fill(i, y1, &mut rhs, &mut slots, &mut results);
-                continue;
             }
-            slots[i] = Some(s);
         }
         std::mem::swap(&mut y, &mut y1);
     }
