@@ -21,9 +21,9 @@
 
 use crate::aero::{AeroModel, LaneCoefficients};
 use crate::flight::{
-    self, Air, Coef, Dynamics, End, Environment, FlightError, Release, Settings, State, StepError, WindProfile,
+    self, Air, Coef, Dynamics, End, Environment, FlightError, Release, Settings, State, StepError, WindProfile, Wrap,
 };
-use crate::lanes::{self, L, LANES, Lanes, Mask, Real};
+use crate::lanes::{self, L, LANES, Lanes, Wide, WideMask};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -64,24 +64,21 @@ impl Rhs<'_> {
     /// (Measured, a flight of the men's javelin: groups of 4 lanes one after the other 7.9 us, of 8 6.2 us,
     /// all 16 at once 5.5 us: the more independent work each operation has, the less the chains wait.)
     #[inline(always)]
-    fn eval(&self, y: &Soa, clamped: &mut [bool; LANES]) -> Result<Soa, (usize, StepError)> {
+    fn eval<V: Wide>(&self, y: &Soa, clamped: &mut [bool; LANES]) -> Result<Soa, (usize, StepError)> {
         let d = &self.d;
-        let [_, z, theta, u, w, q] = [Lanes(y[0]), Lanes(y[1]), Lanes(y[2]), Lanes(y[3]), Lanes(y[4]), Lanes(y[5])];
-        let wind = Lanes(self.wind);
+        let [z, theta, u, w, q] = [V::load(&y[1]), V::load(&y[2]), V::load(&y[3]), V::load(&y[4]), V::load(&y[5])];
+        let wind = V::load(&self.wind);
         let ua = match self.exponent {
             None => u - wind,
-            Some(a) => u - wind * Lanes(z.0.map(|z| z.max(0.1).powf(a))),
+            Some(a) => u - wind * z.map_each(|z| z.max(0.1).powf(a)),
         };
         // |theta| <= 2 pi and psi_a in (-pi, pi]: theta - psi_a is within a turn of the range, one add wraps it.
-        let air = if theta.abs().le(Lanes::splat(2.0 * PI)).all() {
-            Air::new(ua, w, theta, wrap_near)
-        } else {
-            Air::new(ua, w, theta, |a: Lanes| Lanes(a.0.map(flight::wrap_angle)))
-        };
+        let near = theta.abs().le(V::splat(2.0 * PI)).all();
+        let air = Air::new(ua, w, theta, if near { Wrap::Near } else { Wrap::Any });
         let bad = !(air.v.is_finite() & theta.is_finite());
         if bad.any() {
             // The model is never asked about a non-finite state.
-            let i = (0..LANES).find(|&i| bad.lane(i)).unwrap_or(0);
+            let i = bad.bools().iter().position(|&b| b).unwrap_or(0);
             return Err((i, StepError::NotFinite));
         }
         let (c, look_clamped) = match &d.table {
@@ -91,29 +88,28 @@ impl Rhs<'_> {
                 let mut c = LaneCoefficients::default();
                 let mut look_clamped = [false; LANES];
                 d.model
-                    .coefficients_lanes(&air.alpha.0, &air.v.0, &mut c, &mut look_clamped)
+                    .coefficients_lanes(&air.alpha.store(), &air.v.store(), &mut c, &mut look_clamped)
                     .map_err(|(i, e)| (i, StepError::Aero(e)))?;
-                let mask = Mask(look_clamped.map(|b| if b { !0 } else { 0 }));
-                (Coef { cl: Lanes(c.cl), cd: Lanes(c.cd), cm: Lanes(c.cm) }, mask)
+                (
+                    Coef { cl: V::load(&c.cl), cd: V::load(&c.cd), cm: V::load(&c.cm) },
+                    V::Mask::from_bools(&look_clamped),
+                )
             }
         };
         let r = d.rates(&air, w, q, c);
-        let m = look_clamped & !air.slow();
-        for i in 0..LANES {
-            clamped[i] = m.lane(i);
-        }
-        Ok([u.0, w.0, q.0, r.du.0, r.dw.0, r.dq.0])
+        *clamped = (look_clamped & !air.slow()).bools();
+        Ok([y[3], y[4], y[5], r.du.store(), r.dw.store(), r.dq.store()])
     }
 
     /// One RK4 step of size `h` for every lane, as [`flight`] takes it, into `out`; and whether any stage
     /// clamped alpha. (`out` is written in place: a step returned by value was two copies of the state.)
     #[inline(always)]
-    fn rk4(&self, y: &Soa, h: f64, out: &mut Soa) -> Result<[bool; LANES], (usize, StepError)> {
+    fn rk4<V: Wide>(&self, y: &Soa, h: f64, out: &mut Soa) -> Result<[bool; LANES], (usize, StepError)> {
         let (mut c1, mut c2, mut c3, mut c4) = ([false; LANES], [false; LANES], [false; LANES], [false; LANES]);
-        let k1 = self.eval(y, &mut c1)?;
-        let k2 = self.eval(&axpy(y, 0.5 * h, &k1), &mut c2)?;
-        let k3 = self.eval(&axpy(y, 0.5 * h, &k2), &mut c3)?;
-        let k4 = self.eval(&axpy(y, h, &k3), &mut c4)?;
+        let k1 = self.eval::<V>(y, &mut c1)?;
+        let k2 = self.eval::<V>(&axpy(y, 0.5 * h, &k1), &mut c2)?;
+        let k3 = self.eval::<V>(&axpy(y, 0.5 * h, &k2), &mut c3)?;
+        let k4 = self.eval::<V>(&axpy(y, h, &k3), &mut c4)?;
         for s in 0..6 {
             for i in 0..LANES {
                 out[s][i] = y[s][i] + h / 6.0 * (k1[s][i] + 2.0 * k2[s][i] + 2.0 * k3[s][i] + k4[s][i]);
@@ -125,13 +121,6 @@ impl Rhs<'_> {
         }
         Ok(clamped)
     }
-}
-
-/// theta - psi_a wrapped to (-pi, pi] when it is known to be within a turn of that range.
-#[inline(always)]
-fn wrap_near(a: Lanes) -> Lanes {
-    let c = Lanes::splat;
-    Lanes::select(c(PI).lt(a), a - c(2.0 * PI), Lanes::select(a.le(c(-PI)), a + c(2.0 * PI), a))
 }
 
 #[inline(always)]
@@ -163,19 +152,36 @@ struct Slots {
     clamped_steps: [usize; LANES],
 }
 
-fma_dispatch! {
-    /// Flies every release on this thread, [`LANES`] at a time; one result per release, in order, each the
-    /// single flight's range and first contact or its error.
-    pub fn fly_many(
-        model: &dyn AeroModel,
-        releases: &[Release],
-        env: &Environment,
-        settings: &Settings,
-    ) -> Vec<Result<Landing, FlightError>> => fly_many_checked
+/// Flies every release on this thread, [`LANES`] at a time; one result per release, in order, each the
+/// single flight's range and first contact or its error.
+pub fn fly_many(
+    model: &dyn AeroModel,
+    releases: &[Release],
+    env: &Environment,
+    settings: &Settings,
+) -> Vec<Result<Landing, FlightError>> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        /// The lanes in AVX2 registers, compiled with FMA.
+        #[target_feature(enable = "avx2,fma")]
+        fn fast(
+            model: &dyn AeroModel,
+            releases: &[Release],
+            env: &Environment,
+            settings: &Settings,
+        ) -> Vec<Result<Landing, FlightError>> {
+            fly_many_checked::<lanes::avx::Avx>(model, releases, env, settings)
+        }
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU has AVX2 and FMA (checked just above), all that `fast` and `Avx` need.
+            return unsafe { fast(model, releases, env, settings) };
+        }
+    }
+    fly_many_checked::<Lanes>(model, releases, env, settings)
 }
 
 #[inline(always)]
-fn fly_many_checked(
+fn fly_many_checked<V: Wide>(
     model: &dyn AeroModel,
     releases: &[Release],
     env: &Environment,
@@ -184,11 +190,11 @@ fn fly_many_checked(
     if let Err(e) = settings.check() {
         return vec![Err(e); releases.len()];
     }
-    fly_many_generic(model, releases, env, settings)
+    fly_many_generic::<V>(model, releases, env, settings)
 }
 
 #[inline(always)]
-fn fly_many_generic(
+fn fly_many_generic<V: Wide>(
     model: &dyn AeroModel,
     releases: &[Release],
     env: &Environment,
@@ -245,7 +251,7 @@ fn fly_many_generic(
                 slots.steps[i] = 0;
             }
         }
-        let clamped = match rhs.rk4(y, dt, y1) {
+        let clamped = match rhs.rk4::<V>(y, dt, y1) {
             Ok(c) => c,
             Err((i, e)) => {
                 let i = if slots.index[i].is_some() { i } else { src };
@@ -259,7 +265,7 @@ fn fly_many_generic(
         // The checks of every lane at once: the state finite and physical (as flight::check_physical, which
         // gives the error), and the heights of both ends (as flight::end_heights, with the lanes' sine). Every
         // lane counts the step; whether any needs a closer look is one flag.
-        let (sin_theta, _) = lanes::sin_cos(Lanes(y1[2]));
+        let sin_theta = lanes::sin_cos(V::load(&y1[2])).0.store();
         let mut lowest = [0.0; LANES];
         let mut suspect = [false; LANES];
         let mut look = false;

@@ -497,15 +497,22 @@ pub(crate) struct Air<T> {
 }
 
 impl<T: Real> Air<T> {
-    /// From the air-relative velocity and the attitude; `wrap` brings theta - psi_a to (-pi, pi] (the batch
-    /// path passes a branch-free wrap where it knows theta is near the range).
+    /// From the air-relative velocity and the attitude; theta - psi_a is brought to (-pi, pi] as `wrap` says.
     #[inline(always)]
-    pub(crate) fn new(ua: T, w: T, theta: T, wrap: impl Fn(T) -> T) -> Air<T> {
+    pub(crate) fn new(ua: T, w: T, theta: T, wrap: Wrap) -> Air<T> {
         let v2 = ua * ua + w * w;
         // atan2 is the polynomial of crate::lanes: within a few ulp of libm, without its branches.
         // atan2(0, 0) = 0, so a javelin at rest in the air has alpha = theta.
         let psi_a = lanes::atan2(w, ua);
-        Air { ua, v2, v: v2.sqrt(), alpha: wrap(theta - psi_a) }
+        let a = theta - psi_a;
+        let alpha = match wrap {
+            Wrap::Near => {
+                let c = T::splat;
+                T::select(c(PI).lt(a), a - c(2.0 * PI), T::select(a.le(c(-PI)), a + c(2.0 * PI), a))
+            }
+            Wrap::Any => a.map_each(wrap_angle),
+        };
+        Air { ua, v2, v: v2.sqrt(), alpha }
     }
 
     /// Too slow for air forces (and for the direction of the air velocity to mean anything).
@@ -532,6 +539,16 @@ pub(crate) struct Rates<T> {
     lift: T,
     drag: T,
     moment: T,
+}
+
+/// How [`Air::new`] wraps theta - psi_a to (-pi, pi].
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Wrap {
+    /// One add or subtract of a turn, without a branch: right when |theta| <= 2 pi (psi_a is in (-pi, pi],
+    /// so theta - psi_a is within a turn of the range). The batch path's usual case.
+    Near,
+    /// [`wrap_angle`], any angle.
+    Any,
 }
 
 /// Wraps an angle to (-pi, pi].
@@ -599,7 +616,7 @@ impl<'a> Dynamics<'a> {
     #[inline(always)]
     fn eval(&self, y: &State) -> Result<(State, Aux), StepError> {
         let [_, z, theta, u, w, q] = *y;
-        let air = Air::new(u - self.wind_at(z), w, theta, wrap_angle);
+        let air = Air::new(u - self.wind_at(z), w, theta, Wrap::Any);
         if !(air.v.is_finite() && theta.is_finite()) {
             // Checked here so that the model is never asked about a non-finite state (and not blamed for it).
             return Err(StepError::NotFinite);

@@ -19,6 +19,9 @@
 
 use std::ops::{Add, BitAnd, BitOr, Div, Index, IndexMut, Mul, Neg, Not, Sub};
 
+#[cfg(target_arch = "x86_64")]
+pub(crate) mod avx;
+
 /// Flights flown side by side in one lane group: four AVX2 registers of doubles. A step is a chain of
 /// dependent operations (square root, division, atan2, sine): four independent registers in flight hide its
 /// latency where two could not (measured: 7.6 us a flight with 8 lanes, 6.4 with 16, no better with 32).
@@ -58,8 +61,11 @@ pub trait Real:
     fn is_sign_negative(self) -> Self::Mask;
     /// `a` where `m` holds, `b` elsewhere.
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
-    /// Rows looked up by index: `f(k)` for each lane's whole number `k` in 0 to 2^52, as `M` values.
-    fn gather<const M: usize>(k: Self, f: impl Fn(usize) -> [f64; M]) -> [Self; M];
+    /// `f` of each lane (for what has no lane form: the rare cases).
+    fn map_each(self, f: impl Fn(f64) -> f64) -> Self;
+    /// Columns `from` to `from + 5` of `rows[k]` for each lane's whole number `k` (clamped to the rows, a
+    /// NaN to the first; zeros when there are none). Panics unless `from + 6 <= N`.
+    fn gather6<const N: usize>(k: Self, rows: &[[f64; N]], from: usize) -> [Self; 6];
     /// self > o.
     #[inline(always)]
     fn gt(self, o: Self) -> Self::Mask {
@@ -75,6 +81,47 @@ pub trait Real:
     fn max(self, o: Self) -> Self {
         Self::select(o.lt(self), self, o)
     }
+}
+
+/// Six numbers of a row from column `from`, unchecked (a bounds check in the gather's inner loop kept it
+/// from being inlined: measured 1.6 times slower).
+///
+/// # Safety
+/// `from + 6 <= N`.
+#[inline(always)]
+unsafe fn six_of<const N: usize>(r: &[f64; N], from: usize) -> [f64; 6] {
+    // SAFETY: from + 6 <= N (the caller's promise).
+    unsafe {
+        [
+            *r.get_unchecked(from),
+            *r.get_unchecked(from + 1),
+            *r.get_unchecked(from + 2),
+            *r.get_unchecked(from + 3),
+            *r.get_unchecked(from + 4),
+            *r.get_unchecked(from + 5),
+        ]
+    }
+}
+
+/// The batch path's number type: [`LANES`] flights as one [`Real`], loaded from and stored to plain arrays
+/// (the state and the models' lane interface). [`Lanes`] everywhere; `avx::Avx` on CPUs with AVX2 and FMA.
+pub trait Wide: Real<Mask: WideMask> {
+    /// The lanes of `a`.
+    fn load(a: &L) -> Self;
+    /// The lanes as an array.
+    fn store(self) -> L;
+}
+
+/// The comparisons of a [`Wide`] type, lane by lane.
+pub trait WideMask: Copy + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Output = Self> {
+    /// Holds where `b` is true.
+    fn from_bools(b: &[bool; LANES]) -> Self;
+    /// Whether it holds, lane by lane.
+    fn bools(self) -> [bool; LANES];
+    /// Whether it holds in any lane.
+    fn any(self) -> bool;
+    /// Whether it holds in every lane.
+    fn all(self) -> bool;
 }
 
 /// A whole number from 0 to 2^52 as an index, exactly: its bits after adding 2^52 (the magic-number
@@ -138,8 +185,15 @@ impl Real for f64 {
         if m { a } else { b }
     }
     #[inline(always)]
-    fn gather<const M: usize>(k: f64, f: impl Fn(usize) -> [f64; M]) -> [f64; M] {
-        f(whole_to_index(k))
+    fn map_each(self, f: impl Fn(f64) -> f64) -> f64 {
+        f(self)
+    }
+    #[inline(always)]
+    fn gather6<const N: usize>(k: f64, rows: &[[f64; N]], from: usize) -> [f64; 6] {
+        assert!(from + 6 <= N, "columns {from} to {} of rows of {N}", from + 6);
+        let Some(last) = rows.len().checked_sub(1) else { return [0.0; 6] };
+        // SAFETY: the index is at most `last` (`min`), and from + 6 <= N (asserted above).
+        unsafe { six_of(rows.get_unchecked(whole_to_index(k.max(0.0).min(last as f64)).min(last)), from) }
     }
 }
 
@@ -314,15 +368,55 @@ impl Real for Lanes {
         each_bits!(i => ((self.0[i].to_bits() as i64) >> 63) as u64)
     }
     #[inline(always)]
+    fn map_each(self, f: impl Fn(f64) -> f64) -> Lanes {
+        Lanes(self.0.map(f))
+    }
+    #[inline(always)]
     fn select(m: Mask, a: Lanes, b: Lanes) -> Lanes {
         each!(i => f64::from_bits((a.0[i].to_bits() & m.0[i]) | (b.0[i].to_bits() & !m.0[i])))
     }
     #[inline(always)]
-    fn gather<const M: usize>(k: Lanes, f: impl Fn(usize) -> [f64; M]) -> [Lanes; M] {
+    fn gather6<const N: usize>(k: Lanes, rows: &[[f64; N]], from: usize) -> [Lanes; 6] {
+        assert!(from + 6 <= N, "columns {from} to {} of rows of {N}", from + 6);
+        let Some(last) = rows.len().checked_sub(1) else { return [Lanes([0.0; LANES]); 6] };
+        let k = k.max(Lanes::splat(0.0)).min(Lanes::splat(last as f64));
         // Written in place (`from_fn`), not into zeroed arrays: a loop this long is not unrolled, and the
-        // zeroing stayed (measured: a memset of M lanes a call).
-        let rows: [[f64; M]; LANES] = std::array::from_fn(|i| f(whole_to_index(k.0[i])));
-        std::array::from_fn(|j| Lanes(std::array::from_fn(|i| rows[i][j])))
+        // zeroing stayed (measured: a memset of the six a call).
+        let six: [[f64; 6]; LANES] = std::array::from_fn(|i| {
+            // SAFETY: the index is at most `last` (`min`), and from + 6 <= N (asserted above).
+            unsafe { six_of(rows.get_unchecked(whole_to_index(k.0[i]).min(last)), from) }
+        });
+        std::array::from_fn(|j| Lanes(std::array::from_fn(|i| six[i][j])))
+    }
+}
+
+impl Wide for Lanes {
+    #[inline(always)]
+    fn load(a: &L) -> Lanes {
+        Lanes(*a)
+    }
+    #[inline(always)]
+    fn store(self) -> L {
+        self.0
+    }
+}
+
+impl WideMask for Mask {
+    #[inline(always)]
+    fn from_bools(b: &[bool; LANES]) -> Mask {
+        Mask(b.map(|b| if b { !0 } else { 0 }))
+    }
+    #[inline(always)]
+    fn bools(self) -> [bool; LANES] {
+        self.0.map(|m| m != 0)
+    }
+    #[inline(always)]
+    fn any(self) -> bool {
+        Mask::any(&self)
+    }
+    #[inline(always)]
+    fn all(self) -> bool {
+        Mask::all(&self)
     }
 }
 

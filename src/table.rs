@@ -758,16 +758,14 @@ impl<'a> UniformTables<'a> {
         let (cl, cd, cm) = match self.pairs {
             // One table: a row of six a lane.
             None => {
-                let r = T::gather(kf, |k| self.row(self.t0, k));
+                let r = T::gather6(kf, self.t0, 0);
                 (rise(t, r[0], r[1]), rise(t, r[2], r[3]), rise(t, r[4], r[5]))
             }
             // Two: linear in speed between them, clamped outside.
             Some(pairs) => {
-                // Each half of the row on its own: a gather of twelve was not unrolled (measured: a copy
-                // through memory of every lane's row, 8% slower).
-                let r = T::gather(kf, |k| half(self.row(pairs, k), 0));
+                let r = T::gather6(kf, pairs, 0);
                 let (cl0, cd0, cm0) = (rise(t, r[0], r[1]), rise(t, r[2], r[3]), rise(t, r[4], r[5]));
-                let r = T::gather(kf, |k| half(self.row(pairs, k), 6));
+                let r = T::gather6(kf, pairs, 6);
                 let (cl1, cd1, cm1) = (rise(t, r[0], r[1]), rise(t, r[2], r[3]), rise(t, r[4], r[5]));
                 let s = ((airspeed_mps - c(self.v0)) * c(self.inv_dv)).max(c(0.0)).min(c(1.0));
                 (lerp(s, cl0, cl1), lerp(s, cd0, cd1), lerp(s, cm0, cm1))
@@ -776,20 +774,6 @@ impl<'a> UniformTables<'a> {
         let coef = Coef { cl: cl * (sign * c(self.lift)), cd: cd * c(self.drag), cm: cm * sign };
         (coef, clamped)
     }
-
-    /// Segment k of the table or tables (k at most last - 1 whatever is asked).
-    #[inline(always)]
-    fn row<const M: usize>(&self, segments: &[[f64; M]], k: usize) -> [f64; M] {
-        let k = k.min(self.last - 1);
-        // SAFETY: k <= last - 1, and the rows have last segments (checked in `new`).
-        unsafe { *segments.get_unchecked(k) }
-    }
-}
-
-/// The six numbers of one table in a row of two, from `o` (0 or 6).
-#[inline(always)]
-fn half(r: [f64; 12], o: usize) -> [f64; 6] {
-    [r[o], r[o + 1], r[o + 2], r[o + 3], r[o + 4], r[o + 5]]
 }
 
 /// lo + t rise: a point of a segment.

@@ -1,0 +1,274 @@
+//! [`Lanes`](super::Lanes) in AVX2 registers: the batch path's number type on CPUs with AVX2 and FMA.
+//!
+//! The portable [`Lanes`](super::Lanes) is an array that every operation reads and writes through memory
+//! (the compiler turns each loop into vector instructions, but keeps the arrays on the stack: measured, a
+//! quarter of a batch's instructions were those loads and stores, and zeroing of arrays it did not see were
+//! overwritten). [`Avx`] holds the same sixteen values as four `__m256d` values the compiler keeps in
+//! registers, and each operation is the one instruction per register it names. The results are the same
+//! bits as the portable lanes and as `f64` (tests below): the same IEEE operations, the same fused
+//! multiply-add, min and max as `minpd`/`maxpd` (the other operand when one is NaN, as [`Real::min`] says).
+//!
+//! *Safety invariant*: an [`Avx`] value is only made inside code compiled for AVX2 and FMA and called after
+//! the run-time check that the CPU has them ([`crate::batch::fly_many`]); the type is private to the crate,
+//! and its operations are `#[inline(always)]`, so that they become those instructions in their caller.
+
+// Each operation is four intrinsic calls, one per register; the loops over the four are written out.
+#![allow(clippy::needless_range_loop)]
+
+use super::{L, LANES, Real, Wide, WideMask};
+use std::arch::x86_64::*;
+use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
+
+/// Sixteen doubles in four AVX registers.
+#[derive(Clone, Copy)]
+pub(crate) struct Avx([__m256d; 4]);
+
+/// A comparison of [`Avx`] values: all ones where it holds, as doubles' bits (what `blendvpd` reads).
+#[derive(Clone, Copy)]
+pub(crate) struct AvxMask([__m256d; 4]);
+
+/// The four registers of `f(register index)`.
+macro_rules! four {
+    ($k:ident => $e:expr) => {{
+        // SAFETY: the type's invariant (module docs): this code runs only where AVX2 and FMA are.
+        unsafe {
+            [
+                {
+                    let $k = 0;
+                    $e
+                },
+                {
+                    let $k = 1;
+                    $e
+                },
+                {
+                    let $k = 2;
+                    $e
+                },
+                {
+                    let $k = 3;
+                    $e
+                },
+            ]
+        }
+    }};
+}
+
+macro_rules! avx_op {
+    ($trait:ident, $method:ident, $intrinsic:ident) => {
+        impl $trait for Avx {
+            type Output = Avx;
+            #[inline(always)]
+            fn $method(self, o: Avx) -> Avx {
+                Avx(four!(k => $intrinsic(self.0[k], o.0[k])))
+            }
+        }
+    };
+}
+avx_op!(Add, add, _mm256_add_pd);
+avx_op!(Sub, sub, _mm256_sub_pd);
+avx_op!(Mul, mul, _mm256_mul_pd);
+avx_op!(Div, div, _mm256_div_pd);
+
+impl Neg for Avx {
+    type Output = Avx;
+    #[inline(always)]
+    fn neg(self) -> Avx {
+        Avx(four!(k => _mm256_xor_pd(self.0[k], _mm256_set1_pd(-0.0))))
+    }
+}
+
+macro_rules! mask_op {
+    ($trait:ident, $method:ident, $intrinsic:ident) => {
+        impl $trait for AvxMask {
+            type Output = AvxMask;
+            #[inline(always)]
+            fn $method(self, o: AvxMask) -> AvxMask {
+                AvxMask(four!(k => $intrinsic(self.0[k], o.0[k])))
+            }
+        }
+    };
+}
+mask_op!(BitAnd, bitand, _mm256_and_pd);
+mask_op!(BitOr, bitor, _mm256_or_pd);
+
+impl Not for AvxMask {
+    type Output = AvxMask;
+    #[inline(always)]
+    fn not(self) -> AvxMask {
+        AvxMask(four!(k => _mm256_xor_pd(self.0[k], _mm256_castsi256_pd(_mm256_set1_epi64x(-1)))))
+    }
+}
+
+impl Real for Avx {
+    type Mask = AvxMask;
+    #[inline(always)]
+    fn splat(x: f64) -> Avx {
+        Avx(four!(_k => _mm256_set1_pd(x)))
+    }
+    #[inline(always)]
+    fn mul_add(self, a: Avx, b: Avx) -> Avx {
+        Avx(four!(k => _mm256_fmadd_pd(self.0[k], a.0[k], b.0[k])))
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Avx {
+        Avx(four!(k => _mm256_sqrt_pd(self.0[k])))
+    }
+    #[inline(always)]
+    fn abs(self) -> Avx {
+        Avx(four!(k => _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0[k])))
+    }
+    #[inline(always)]
+    fn floor(self) -> Avx {
+        Avx(four!(k => _mm256_floor_pd(self.0[k])))
+    }
+    #[inline(always)]
+    fn round_ties_even(self) -> Avx {
+        Avx(four!(k => _mm256_round_pd::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(self.0[k])))
+    }
+    #[inline(always)]
+    fn lt(self, o: Avx) -> AvxMask {
+        AvxMask(four!(k => _mm256_cmp_pd::<_CMP_LT_OQ>(self.0[k], o.0[k])))
+    }
+    #[inline(always)]
+    fn le(self, o: Avx) -> AvxMask {
+        AvxMask(four!(k => _mm256_cmp_pd::<_CMP_LE_OQ>(self.0[k], o.0[k])))
+    }
+    #[inline(always)]
+    fn eq(self, o: Avx) -> AvxMask {
+        AvxMask(four!(k => _mm256_cmp_pd::<_CMP_EQ_OQ>(self.0[k], o.0[k])))
+    }
+    #[inline(always)]
+    fn is_finite(self) -> AvxMask {
+        // |x| < inf on the bits, as a signed 64-bit compare (|x|'s bits are not negative).
+        AvxMask(four!(k => _mm256_castsi256_pd(_mm256_cmpgt_epi64(
+            _mm256_set1_epi64x(f64::INFINITY.to_bits() as i64),
+            _mm256_castpd_si256(_mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0[k])),
+        ))))
+    }
+    #[inline(always)]
+    fn is_sign_negative(self) -> AvxMask {
+        AvxMask(four!(k => _mm256_castsi256_pd(_mm256_cmpgt_epi64(
+            _mm256_setzero_si256(),
+            _mm256_castpd_si256(self.0[k]),
+        ))))
+    }
+    #[inline(always)]
+    fn map_each(self, f: impl Fn(f64) -> f64) -> Avx {
+        Avx::load(&self.store().map(f))
+    }
+    #[inline(always)]
+    fn select(m: AvxMask, a: Avx, b: Avx) -> Avx {
+        Avx(four!(k => _mm256_blendv_pd(b.0[k], a.0[k], m.0[k])))
+    }
+    #[inline(always)]
+    fn min(self, o: Avx) -> Avx {
+        // minpd gives its second operand when either is NaN: `o` when self is NaN, as the trait says.
+        Avx(four!(k => _mm256_min_pd(self.0[k], o.0[k])))
+    }
+    #[inline(always)]
+    fn max(self, o: Avx) -> Avx {
+        Avx(four!(k => _mm256_max_pd(self.0[k], o.0[k])))
+    }
+    #[inline(always)]
+    fn gather6<const N: usize>(k: Avx, rows: &[[f64; N]], from: usize) -> [Avx; 6] {
+        assert!(from + 6 <= N, "columns {from} to {} of rows of {N}", from + 6);
+        let Some(last) = rows.len().checked_sub(1) else { return [Avx::splat(0.0); 6] };
+        // The row of each lane, clamped in floating point (a NaN to 0) and made an index by the
+        // magic-number conversion (super::whole_to_index), in vector registers.
+        let k = k.max(Avx::splat(0.0)).min(Avx::splat(last as f64));
+        let two_52 = Avx::splat(4_503_599_627_370_496.0);
+        let mut index = [0u64; LANES];
+        for r in 0..4 {
+            // SAFETY: the type's invariant; `index` has room for the four lanes at 4 r.
+            unsafe {
+                let bits = _mm256_sub_epi64(
+                    _mm256_castpd_si256(_mm256_add_pd(k.0[r], two_52.0[r])),
+                    _mm256_castpd_si256(two_52.0[r]),
+                );
+                _mm256_storeu_si256(index.as_mut_ptr().add(4 * r).cast(), bits);
+            }
+        }
+        let base = rows.as_ptr().cast::<f64>();
+        let mut out = [Avx::splat(0.0).0; 6];
+        for r in 0..4 {
+            // Four lanes' rows, six columns each, transposed to six registers of four lanes: columns 0 to 3 as a
+            // 4 x 4 transpose of whole-register loads, 4 and 5 from pairs. (No closure here: a closure is
+            // compiled without AVX, and its intrinsics would be calls.)
+            // SAFETY: the type's invariant; every index is at most `last` and from + 6 <= N, so each row's
+            // six numbers lie inside `rows`.
+            unsafe {
+                let p0 = base.add(index[4 * r] as usize * N + from);
+                let p1 = base.add(index[4 * r + 1] as usize * N + from);
+                let p2 = base.add(index[4 * r + 2] as usize * N + from);
+                let p3 = base.add(index[4 * r + 3] as usize * N + from);
+                let (r0, r1, r2, r3) =
+                    (_mm256_loadu_pd(p0), _mm256_loadu_pd(p1), _mm256_loadu_pd(p2), _mm256_loadu_pd(p3));
+                let (t0, t1) = (_mm256_unpacklo_pd(r0, r1), _mm256_unpackhi_pd(r0, r1));
+                let (t2, t3) = (_mm256_unpacklo_pd(r2, r3), _mm256_unpackhi_pd(r2, r3));
+                out[0][r] = _mm256_permute2f128_pd::<0x20>(t0, t2);
+                out[1][r] = _mm256_permute2f128_pd::<0x20>(t1, t3);
+                out[2][r] = _mm256_permute2f128_pd::<0x31>(t0, t2);
+                out[3][r] = _mm256_permute2f128_pd::<0x31>(t1, t3);
+                let q02 = _mm256_set_m128d(_mm_loadu_pd(p2.add(4)), _mm_loadu_pd(p0.add(4)));
+                let q13 = _mm256_set_m128d(_mm_loadu_pd(p3.add(4)), _mm_loadu_pd(p1.add(4)));
+                out[4][r] = _mm256_unpacklo_pd(q02, q13);
+                out[5][r] = _mm256_unpackhi_pd(q02, q13);
+            }
+        }
+        [Avx(out[0]), Avx(out[1]), Avx(out[2]), Avx(out[3]), Avx(out[4]), Avx(out[5])]
+    }
+}
+
+impl Wide for Avx {
+    #[inline(always)]
+    fn load(a: &L) -> Avx {
+        Avx(four!(k => _mm256_loadu_pd(a.as_ptr().add(4 * k))))
+    }
+    #[inline(always)]
+    fn store(self) -> L {
+        let mut a = [0.0; LANES];
+        for k in 0..4 {
+            // SAFETY: the type's invariant; `a` has room for the four lanes at 4 k.
+            unsafe { _mm256_storeu_pd(a.as_mut_ptr().add(4 * k), self.0[k]) };
+        }
+        a
+    }
+}
+
+impl WideMask for AvxMask {
+    #[inline(always)]
+    fn from_bools(b: &[bool; LANES]) -> AvxMask {
+        let mut m = [0i64; LANES];
+        for i in 0..LANES {
+            m[i] = -i64::from(b[i]);
+        }
+        AvxMask(four!(k => _mm256_loadu_pd(m.as_ptr().add(4 * k).cast())))
+    }
+    #[inline(always)]
+    fn bools(self) -> [bool; LANES] {
+        let bits = self.bits();
+        let mut b = [false; LANES];
+        for i in 0..LANES {
+            b[i] = bits & (1 << i) != 0;
+        }
+        b
+    }
+    #[inline(always)]
+    fn any(self) -> bool {
+        self.bits() != 0
+    }
+    #[inline(always)]
+    fn all(self) -> bool {
+        self.bits() == 0xffff
+    }
+}
+
+impl AvxMask {
+    /// One bit a lane (lane i is bit i).
+    #[inline(always)]
+    fn bits(self) -> u32 {
+        let m = four!(k => _mm256_movemask_pd(self.0[k]) as u32);
+        m[0] | m[1] << 4 | m[2] << 8 | m[3] << 12
+    }
+}
