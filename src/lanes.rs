@@ -57,8 +57,8 @@ pub trait Real:
     fn eq(self, o: Self) -> Self::Mask;
     /// Neither infinite nor NaN.
     fn is_finite(self) -> Self::Mask;
-    /// The sign bit is set (-0.0 included).
-    fn is_sign_negative(self) -> Self::Mask;
+    /// The magnitude of `self` with the sign of `sign`.
+    fn copysign(self, sign: Self) -> Self;
     /// `a` where `m` holds, `b` elsewhere.
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
     /// `f` of each lane (for what has no lane form: the rare cases).
@@ -177,8 +177,8 @@ impl Real for f64 {
         f64::is_finite(self)
     }
     #[inline(always)]
-    fn is_sign_negative(self) -> bool {
-        f64::is_sign_negative(self)
+    fn copysign(self, sign: f64) -> f64 {
+        f64::copysign(self, sign)
     }
     #[inline(always)]
     fn select(m: bool, a: f64, b: f64) -> f64 {
@@ -364,8 +364,8 @@ impl Real for Lanes {
         each_mask!(i => self.0[i].to_bits() & !(1 << 63) < f64::INFINITY.to_bits())
     }
     #[inline(always)]
-    fn is_sign_negative(self) -> Mask {
-        each_bits!(i => ((self.0[i].to_bits() as i64) >> 63) as u64)
+    fn copysign(self, sign: Lanes) -> Lanes {
+        each!(i => self.0[i].copysign(sign.0[i]))
     }
     #[inline(always)]
     fn map_each(self, f: impl Fn(f64) -> f64) -> Lanes {
@@ -465,8 +465,8 @@ pub fn atan2<T: Real>(y: T, x: T) -> T {
     // Back to the octant and quadrant of (x, y).
     let r = T::select(ay.gt(ax), c(FRAC_PI_2) - r + c(MOREBITS), r);
     let r = T::select(x.lt(c(0.0)), c(PI) - r, r);
-    let negative = y.lt(c(0.0)) | (y.eq(c(0.0)) & y.is_sign_negative() & x.lt(c(0.0)));
-    T::select(negative, -r, r)
+    // r is in [0, pi]; its sign is y's (-0 included, as libm: atan2(-0, x) is -0 for x > 0, -pi for x < 0).
+    r.copysign(y)
 }
 
 const PIO2_1: f64 = 1.570_796_326_734_125_6e0;
@@ -601,7 +601,7 @@ mod tests {
             assert_eq!(x.floor()[i], a.floor());
             assert_eq!((x * y + x / y - x.mul_add(y, y))[i], a * b + a / b - a.mul_add(b, b));
             assert_eq!(Real::select(x.lt(y), x, y)[i], if a < b { a } else { b });
-            assert_eq!(x.is_sign_negative().lane(i), a.is_sign_negative());
+            assert_eq!(x.copysign(y)[i].to_bits(), a.copysign(b).to_bits());
             // A NaN clamps to the bound (the tables' index relies on it).
             assert_eq!(nan.max(Lanes::splat(0.0))[i], 0.0);
             assert_eq!(nan.min(Lanes::splat(5.0))[i], 5.0);

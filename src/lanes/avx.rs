@@ -147,11 +147,11 @@ impl Real for Avx {
         ))))
     }
     #[inline(always)]
-    fn is_sign_negative(self) -> AvxMask {
-        AvxMask(four!(k => _mm256_castsi256_pd(_mm256_cmpgt_epi64(
-            _mm256_setzero_si256(),
-            _mm256_castpd_si256(self.0[k]),
-        ))))
+    fn copysign(self, sign: Avx) -> Avx {
+        Avx(four!(k => _mm256_or_pd(
+            _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0[k]),
+            _mm256_and_pd(_mm256_set1_pd(-0.0), sign.0[k])
+        )))
     }
     #[inline(always)]
     fn map_each(self, f: impl Fn(f64) -> f64) -> Avx {
