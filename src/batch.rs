@@ -349,3 +349,79 @@ pub fn fly_many_par(
     }
     releases.par_chunks(chunk).flat_map_iter(|c| fly_many(model, c, env, settings)).collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A model that hides its tables: the batch asks it through `coefficients_lanes`.
+    struct Opaque<'a>(&'a dyn AeroModel);
+
+    impl AeroModel for Opaque<'_> {
+        fn javelin(&self) -> &crate::aero::Javelin {
+            self.0.javelin()
+        }
+        fn reference(&self) -> &crate::aero::AeroReference {
+            self.0.reference()
+        }
+        fn coefficients(
+            &self,
+            alpha_rad: f64,
+            airspeed_mps: f64,
+        ) -> Result<crate::aero::Lookup, crate::aero::AeroError> {
+            self.0.coefficients(alpha_rad, airspeed_mps)
+        }
+        fn origin(&self) -> &str {
+            "test"
+        }
+        fn kind(&self) -> &'static str {
+            "opaque"
+        }
+    }
+
+    /// The portable lanes (CPUs without AVX2) and the AVX lanes fly the same flights to the same bits: the
+    /// suite tests the batch against the single flight on this machine's path, this the other path.
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn the_portable_and_the_avx_lanes_give_the_same_landings() {
+        if !(std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")) {
+            return;
+        }
+        let values = crate::lanes::tests::values(5 * 600, 1.0);
+        let releases: Vec<Release> = values
+            .chunks_exact(5)
+            .map(|v| Release {
+                speed_mps: 26.0 + 6.0 * v[0],
+                angle_deg: 35.0 + 25.0 * v[1],
+                attack_deg: 15.0 * v[2],
+                pitch_rate_dps: 40.0 * v[3],
+                wind_mps: 5.0 * v[4],
+                ..Release::default()
+            })
+            .collect();
+        let calm = Environment::default();
+        let gusty = Environment { wind_profile: WindProfile::PowerLaw { exponent: 0.15 }, ..calm };
+        let fine = Settings { dt_s: 0.01, ..Settings::summary_only() };
+        for (name, _) in crate::catalog::BUNDLED {
+            let model = crate::catalog::bundled(name).expect("bundled");
+            let scaled = crate::aero::Scaled { inner: &*model, lift: 0.8, drag: 1.3 };
+            let opaque = Opaque(&*model);
+            for (m, env, settings) in [
+                (&*model, &calm, &Settings::summary_only()),
+                (&scaled as &dyn AeroModel, &gusty, &fine),
+                (&opaque as &dyn AeroModel, &calm, &Settings::summary_only()),
+            ] {
+                let portable = fly_many_checked::<Lanes>(m, &releases, env, settings);
+                let avx = fly_many_checked::<lanes::avx::Avx>(m, &releases, env, settings);
+                assert_eq!(portable.len(), avx.len());
+                for (i, (p, a)) in portable.iter().zip(&avx).enumerate() {
+                    match (p, a) {
+                        (Ok(p), Ok(a)) => assert_eq!(p, a, "{name}, release {i}"),
+                        (Err(p), Err(a)) => assert_eq!(p.to_string(), a.to_string(), "{name}, release {i}"),
+                        _ => panic!("{name}, release {i}: {p:?} vs {a:?}"),
+                    }
+                }
+            }
+        }
+    }
+}

@@ -524,7 +524,7 @@ pub fn sin_cos<T: Real>(x: T) -> (T, T) {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     fn ulps(a: f64, b: f64) -> f64 {
@@ -535,7 +535,7 @@ mod tests {
     }
 
     /// A deterministic spread of values: a little linear congruential generator.
-    fn values(n: usize, scale: f64) -> Vec<f64> {
+    pub(crate) fn values(n: usize, scale: f64) -> Vec<f64> {
         let mut s = 0x2545_f491_4f6c_dd1du64;
         (0..n)
             .map(|_| {

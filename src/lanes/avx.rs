@@ -272,3 +272,109 @@ impl AvxMask {
         m[0] | m[1] << 4 | m[2] << 8 | m[3] << 12
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::tests::values;
+    use super::super::{Lanes, atan2, sin_cos};
+    use super::*;
+
+    fn avx() -> bool {
+        std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")
+    }
+
+    fn same(a: Avx, b: Lanes, what: &str) {
+        let a = a.store();
+        for i in 0..LANES {
+            assert_eq!(a[i].to_bits(), b.0[i].to_bits(), "{what}, lane {i}: {} vs {}", a[i], b.0[i]);
+        }
+    }
+
+    /// Sixteen lanes of awkward values: the signs, zeros, infinities, NaN, the extremes, then ordinary ones.
+    fn odd(k: usize) -> L {
+        let v = values(LANES * 3, 10.0);
+        let mut a: L = std::array::from_fn(|i| v[k * LANES + i]);
+        let specials = [0.0, -0.0, f64::INFINITY, -f64::INFINITY, f64::NAN, 1e308, -1e-310, 0.5, -2.5];
+        a[..specials.len()].copy_from_slice(&specials);
+        a.rotate_left(k * 3);
+        a
+    }
+
+    #[test]
+    fn avx_lanes_give_the_portable_lanes_bits_in_every_operation() {
+        if !avx() {
+            return;
+        }
+        for k in 0..3 {
+            let (x, y) = (odd(k), odd((k + 1) % 3));
+            let (ax, ay, px, py) = (Avx::load(&x), Avx::load(&y), Lanes(x), Lanes(y));
+            same(ax + ay, px + py, "add");
+            same(ax - ay, px - py, "sub");
+            same(ax * ay, px * py, "mul");
+            same(ax / ay, px / py, "div");
+            same(-ax, -px, "neg");
+            same(ax.mul_add(ay, ax), px.mul_add(py, px), "mul_add");
+            same(ax.sqrt(), px.sqrt(), "sqrt");
+            same(ax.abs(), px.abs(), "abs");
+            same(ax.floor(), px.floor(), "floor");
+            same(ax.round_ties_even(), px.round_ties_even(), "round_ties_even");
+            same(ax.min(ay), px.min(py), "min");
+            same(ax.max(ay), px.max(py), "max");
+            same(ax.copysign(ay), px.copysign(py), "copysign");
+            same(ax.map_each(|v| v * 3.0), px.map_each(|v| v * 3.0), "map_each");
+            same(Avx::splat(2.5), Lanes::splat(2.5), "splat");
+            for (m, n, what) in [
+                (ax.lt(ay), px.lt(py), "lt"),
+                (ax.le(ay), px.le(py), "le"),
+                (ax.eq(ay), px.eq(py), "eq"),
+                (ax.is_finite(), px.is_finite(), "is_finite"),
+                (!(ax.lt(ay) & ax.is_finite()) | ay.eq(ax), !(px.lt(py) & px.is_finite()) | py.eq(px), "mask ops"),
+            ] {
+                assert_eq!(m.bools(), n.bools(), "{what}");
+                assert_eq!((m.any(), m.all()), (WideMask::any(n), WideMask::all(n)), "{what}");
+                same(Avx::select(m, ax, ay), Lanes::select(n, px, py), what);
+            }
+            let b: [bool; LANES] = std::array::from_fn(|i| (i * 7 + k) % 3 == 0);
+            assert_eq!(AvxMask::from_bools(&b).bools(), b);
+            assert!(AvxMask::from_bools(&[true; LANES]).all() && !AvxMask::from_bools(&[false; LANES]).any());
+            same(atan2(ay, ax), atan2(py, px), "atan2");
+            let (sa, ca) = sin_cos(ax.min(Avx::splat(1e6)).max(Avx::splat(-1e6)));
+            let (sp, cp) = sin_cos(px.min(Lanes::splat(1e6)).max(Lanes::splat(-1e6)));
+            same(sa, sp, "sin");
+            same(ca, cp, "cos");
+        }
+    }
+
+    #[test]
+    fn the_avx_gather_takes_each_lanes_row_and_clamps_like_the_portable_one() {
+        if !avx() {
+            return;
+        }
+        let rows: Vec<[f64; 12]> = (0..9).map(|r| std::array::from_fn(|c| (r * 100 + c) as f64)).collect();
+        let mut k: L = std::array::from_fn(|i| (i % 9) as f64);
+        // Past either end, and NaN: clamped to the rows, NaN to the first.
+        k[3] = -4.0;
+        k[7] = 40.0;
+        k[11] = f64::NAN;
+        for from in [0, 3, 6] {
+            let a: [Avx; 6] = Avx::gather6(Avx::load(&k), &rows, from);
+            let p: [Lanes; 6] = Lanes::gather6(Lanes(k), &rows, from);
+            for j in 0..6 {
+                same(a[j], p[j], "gather6");
+                let row = |i: usize| {
+                    if i == 3 || i == 11 {
+                        0
+                    } else if i == 7 {
+                        8
+                    } else {
+                        i % 9
+                    }
+                };
+                for i in 0..LANES {
+                    assert_eq!(a[j].store()[i], (row(i) * 100 + from + j) as f64, "lane {i} column {}", from + j);
+                }
+            }
+        }
+        assert!(Avx::gather6::<6>(Avx::splat(1.0), &[], 0).iter().all(|c| c.store() == [0.0; LANES]));
+    }
+}
