@@ -265,7 +265,13 @@ fn fly_many_generic<V: Wide>(
         // The checks of every lane at once: the state finite and physical (as flight::check_physical, which
         // gives the error), and the heights of both ends (as flight::end_heights, with the lanes' sine). Every
         // lane counts the step; whether any needs a closer look is one flag.
-        let sin_theta = lanes::sin_cos(V::load(&y1[2])).0.store();
+        // Far enough up, neither end can touch whatever theta is: the sine only when some lane is within an
+        // arm's length of the ground (elsewhere 0, so that the "lowest end" is z, above an arm).
+        let sin_theta = if V::load(&y1[1]).le(V::splat(to_tip.max(to_tail))).any() {
+            lanes::sin_cos(V::load(&y1[2])).0.store()
+        } else {
+            [0.0; LANES]
+        };
         let mut lowest = [0.0; LANES];
         let mut suspect = [false; LANES];
         let mut look = false;

@@ -63,6 +63,12 @@ pub trait Real:
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
     /// `f` of each lane (for what has no lane form: the rare cases).
     fn map_each(self, f: impl Fn(f64) -> f64) -> Self;
+    /// (sin x, cos x) from x's quadrant `j` (a whole number, |j| < 2^51: x = j pi/2 + r) and sin r, cos r:
+    /// odd quadrants swap them, quadrants 2 and 3 (mod 4) negate the sine, 1 and 2 the cosine.
+    #[inline(always)]
+    fn to_quadrant(j: Self, sin_r: Self, cos_r: Self) -> (Self, Self) {
+        to_quadrant_by_selects(j, sin_r, cos_r)
+    }
     /// Columns `from` to `from + 5` of `rows[k]` for each lane's whole number `k` (clamped to the rows, a
     /// NaN to the first; zeros when there are none). Panics unless `from + 6 <= N`.
     fn gather6<const N: usize>(k: Self, rows: &[[f64; N]], from: usize) -> [Self; 6];
@@ -511,10 +517,16 @@ pub fn sin_cos<T: Real>(x: T) -> (T, T) {
     let (sp, cp) = (estrin(&SIN_C, z, z2, z4), estrin(&COS_C, z, z2, z4));
     let sr = (r * z).mul_add(sp, r);
     let cr = z2.mul_add(cp, c(-0.5).mul_add(z, c(1.0)));
+    T::to_quadrant(j, sr, cr)
+}
+
+/// [`Real::to_quadrant`] in floating point, for any [`Real`].
+#[inline(always)]
+fn to_quadrant_by_selects<T: Real>(j: T, sr: T, cr: T) -> (T, T) {
+    let c = T::splat;
     // The quadrant, j mod 4, kept in floating point (j is a whole number; j / 4, its floor and the difference
-    // are exact), so that the lanes stay in vector registers: there is no vector conversion of doubles to
-    // 64-bit integers before AVX-512. Selects, not a branch: odd quadrants swap sine and cosine, quadrants 2
-    // and 3 negate the sine, 1 and 2 the cosine.
+    // are exact), so that the lanes stay in vector registers. Selects, not a branch: odd quadrants swap sine
+    // and cosine, quadrants 2 and 3 negate the sine, 1 and 2 the cosine.
     let q = j - c(4.0) * (j * c(0.25)).floor();
     let odd = q.eq(c(1.0)) | q.eq(c(3.0));
     let (a, b) = (T::select(odd, cr, sr), T::select(odd, sr, cr));

@@ -19,6 +19,13 @@ use super::{L, LANES, Real, Wide, WideMask};
 use std::arch::x86_64::*;
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 
+/// The bits of a register as integers.
+#[inline(always)]
+fn bits_of(x: __m256d) -> __m256i {
+    // SAFETY: the type's invariant.
+    unsafe { _mm256_castpd_si256(x) }
+}
+
 /// Sixteen doubles in four AVX registers.
 #[derive(Clone, Copy)]
 pub(crate) struct Avx([__m256d; 4]);
@@ -152,6 +159,31 @@ impl Real for Avx {
             _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0[k]),
             _mm256_and_pd(_mm256_set1_pd(-0.0), sign.0[k])
         )))
+    }
+    #[inline(always)]
+    fn to_quadrant(j: Avx, sin_r: Avx, cos_r: Avx) -> (Avx, Avx) {
+        // j's low bits as an integer (the magic-number conversion: j + 1.5 2^52 lies in [2^52, 2^53) for
+        // |j| < 2^51, where the spacing is 1, so its low bits are those of j + 2^51, and 2^51 is 0 mod 4),
+        // and the quadrant's bits moved to the sign: bit 0 chooses (blendvpd reads the sign bit), bit 1
+        // negates the sine, bit 1 of j + 1 the cosine.
+        let magic = Avx::splat(6_755_399_441_055_744.0).0[0];
+        let sign = bits_of(Avx::splat(-0.0).0[0]);
+        let (mut s, mut c) = ([sin_r.0[0]; 4], [cos_r.0[0]; 4]);
+        for k in 0..4 {
+            // SAFETY: the type's invariant.
+            unsafe {
+                let q = _mm256_castpd_si256(_mm256_add_pd(j.0[k], magic));
+                let swap = _mm256_castsi256_pd(_mm256_slli_epi64::<63>(q));
+                let a = _mm256_blendv_pd(sin_r.0[k], cos_r.0[k], swap);
+                let b = _mm256_blendv_pd(cos_r.0[k], sin_r.0[k], swap);
+                let sin_neg = _mm256_and_si256(_mm256_slli_epi64::<62>(q), sign);
+                let cos_neg =
+                    _mm256_and_si256(_mm256_slli_epi64::<62>(_mm256_add_epi64(q, _mm256_set1_epi64x(1))), sign);
+                s[k] = _mm256_xor_pd(a, _mm256_castsi256_pd(sin_neg));
+                c[k] = _mm256_xor_pd(b, _mm256_castsi256_pd(cos_neg));
+            }
+        }
+        (Avx(s), Avx(c))
     }
     #[inline(always)]
     fn map_each(self, f: impl Fn(f64) -> f64) -> Avx {
