@@ -642,25 +642,24 @@ impl<'a> Dynamics<'a> {
     pub(crate) fn rates<T: Real>(&self, air: &Air<T>, w: T, q: T, c: Coef<T>) -> Rates<T> {
         let k = T::splat;
         let Air { ua, v2, v, alpha } = *air;
+        // Below 1e-9 m/s the air exerts nothing: the dynamic pressure and the speed the forces see are 0.
         let slow = air.slow();
         let zero = k(0.0);
         let (sa, ca) = lanes::sin_cos(alpha);
-        let inv_v = T::select(slow, zero, k(1.0) / v);
-        let (cp, sp) = (ua * inv_v, w * inv_v);
-        let c =
-            Coef { cl: T::select(slow, zero, c.cl), cd: T::select(slow, zero, c.cd), cm: T::select(slow, zero, c.cm) };
-        let qs = k(0.5 * self.rho * self.area) * v2;
+        let vf = T::select(slow, zero, v);
+        let qs = T::select(slow, zero, k(0.5 * self.rho * self.area) * v2);
         let lift = qs * c.cl;
         let drag = qs * c.cd;
         let normal = lift * ca + drag * sa;
-        let moment = qs * k(self.ref_len) * c.cm
-            + normal * k(self.cg_minus_ref)
-            + qs * k(self.ref_len * self.cmq) * (k(0.5 * self.ref_len) * q * inv_v);
-        // du = (-D cos psi_a - L sin psi_a) / m and dw = (L cos psi_a - D sin psi_a) / m - g with the factors
-        // that do not wait for the model (q S / m times the direction) formed beside it: the rates are then
-        // two fused multiply-adds from the coefficients, on the step's chain of dependent operations.
-        let qm = qs * k(self.inv_mass);
-        let (fc, fs) = (qm * cp, qm * sp);
+        // The damping q S l Cmq (q l / 2V) with q S / V = rho S V / 2: no division by V.
+        let damping = k(0.5 * self.rho * self.area * self.ref_len * self.cmq * 0.5 * self.ref_len) * vf;
+        let moment = qs * k(self.ref_len) * c.cm + normal * k(self.cg_minus_ref) + damping * q;
+        // du = (-D cos psi_a - L sin psi_a) / m and dw = (L cos psi_a - D sin psi_a) / m - g, with cos psi_a =
+        // ua / V and sin psi_a = w / V: q S / m times them is rho S V / 2m times ua and w, no division by V
+        // either. Those factors do not wait for the model: the rates are then two fused multiply-adds from
+        // the coefficients, on the step's chain of dependent operations.
+        let qm = k(0.5 * self.rho * self.area * self.inv_mass) * vf;
+        let (fc, fs) = (qm * ua, qm * w);
         Rates {
             du: (-c.cd).mul_add(fc, -(c.cl * fs)),
             dw: c.cl.mul_add(fc, (-c.cd).mul_add(fs, k(-self.g))),
