@@ -57,14 +57,14 @@ struct Rhs<'a> {
 }
 
 impl Rhs<'_> {
-    /// The derivatives of every lane, into `k`; `clamped` gets whether each lane's alpha was clamped.
+    /// The derivatives of every lane, and where alpha was clamped (lane i at bit i).
     ///
     /// This is the single flight's right-hand side ([`Air::new`], the model, [`Dynamics::rates`]) on
     /// [`Lanes`] instead of `f64`: the same code, each operation vector instructions over all the lanes.
     /// (Measured, a flight of the men's javelin: groups of 4 lanes one after the other 7.9 us, of 8 6.2 us,
     /// all 16 at once 5.5 us: the more independent work each operation has, the less the chains wait.)
     #[inline(always)]
-    fn eval<V: Wide>(&self, y: &Soa, clamped: &mut [bool; LANES]) -> Result<Soa, (usize, StepError)> {
+    fn eval<V: Wide>(&self, y: &Soa) -> Result<(Soa, u32), (usize, StepError)> {
         let d = &self.d;
         let [z, theta, u, w, q] = [V::load(&y[1]), V::load(&y[2]), V::load(&y[3]), V::load(&y[4]), V::load(&y[5])];
         let wind = V::load(&self.wind);
@@ -78,7 +78,7 @@ impl Rhs<'_> {
         let bad = !(air.v.is_finite() & theta.is_finite());
         if bad.any() {
             // The model is never asked about a non-finite state.
-            let i = bad.bools().iter().position(|&b| b).unwrap_or(0);
+            let i = bad.bits().trailing_zeros() as usize;
             return Err((i, StepError::NotFinite));
         }
         let (c, look_clamped) = match &d.table {
@@ -97,29 +97,24 @@ impl Rhs<'_> {
             }
         };
         let r = d.rates(&air, w, q, c);
-        *clamped = (look_clamped & !air.slow()).bools();
-        Ok([y[3], y[4], y[5], r.du.store(), r.dw.store(), r.dq.store()])
+        let clamped = (look_clamped & !air.slow()).bits();
+        Ok(([y[3], y[4], y[5], r.du.store(), r.dw.store(), r.dq.store()], clamped))
     }
 
-    /// One RK4 step of size `h` for every lane, as [`flight`] takes it, into `out`; and whether any stage
-    /// clamped alpha. (`out` is written in place: a step returned by value was two copies of the state.)
+    /// One RK4 step of size `h` for every lane, as [`flight`] takes it, into `out`; and where any stage
+    /// clamped alpha (lane i at bit i). (`out` is written in place: a step returned by value was two copies of the state.)
     #[inline(always)]
-    fn rk4<V: Wide>(&self, y: &Soa, h: f64, out: &mut Soa) -> Result<[bool; LANES], (usize, StepError)> {
-        let (mut c1, mut c2, mut c3, mut c4) = ([false; LANES], [false; LANES], [false; LANES], [false; LANES]);
-        let k1 = self.eval::<V>(y, &mut c1)?;
-        let k2 = self.eval::<V>(&axpy(y, 0.5 * h, &k1), &mut c2)?;
-        let k3 = self.eval::<V>(&axpy(y, 0.5 * h, &k2), &mut c3)?;
-        let k4 = self.eval::<V>(&axpy(y, h, &k3), &mut c4)?;
+    fn rk4<V: Wide>(&self, y: &Soa, h: f64, out: &mut Soa) -> Result<u32, (usize, StepError)> {
+        let (k1, c1) = self.eval::<V>(y)?;
+        let (k2, c2) = self.eval::<V>(&axpy(y, 0.5 * h, &k1))?;
+        let (k3, c3) = self.eval::<V>(&axpy(y, 0.5 * h, &k2))?;
+        let (k4, c4) = self.eval::<V>(&axpy(y, h, &k3))?;
         for s in 0..6 {
             for i in 0..LANES {
                 out[s][i] = y[s][i] + h / 6.0 * (k1[s][i] + 2.0 * k2[s][i] + 2.0 * k3[s][i] + k4[s][i]);
             }
         }
-        let mut clamped = [false; LANES];
-        for i in 0..LANES {
-            clamped[i] = c1[i] || c2[i] || c3[i] || c4[i];
-        }
-        Ok(clamped)
+        Ok(c1 | c2 | c3 | c4)
     }
 }
 
@@ -290,7 +285,7 @@ fn fly_many_generic<V: Wide>(
             let tail = y1[1][i] - to_tail * sin_theta[i];
             lowest[i] = tip.min(tail);
             slots.steps[i] += 1;
-            slots.clamped_steps[i] += usize::from(clamped[i]);
+            slots.clamped_steps[i] += ((clamped >> i) & 1) as usize;
             look |= suspect[i] | (lowest[i] <= 0.0) | (slots.steps[i] >= max_steps);
         }
         // Every lane steps on; the few that landed, failed or ran out of time are handled one by one (and

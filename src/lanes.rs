@@ -122,8 +122,8 @@ pub trait Wide: Real<Mask: WideMask> {
 pub trait WideMask: Copy + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Output = Self> {
     /// Holds where `b` is true.
     fn from_bools(b: &[bool; LANES]) -> Self;
-    /// Whether it holds, lane by lane.
-    fn bools(self) -> [bool; LANES];
+    /// Whether it holds, lane by lane: lane i is bit i.
+    fn bits(self) -> u32;
     /// Whether it holds in any lane.
     fn any(self) -> bool;
     /// Whether it holds in every lane.
@@ -413,8 +413,12 @@ impl WideMask for Mask {
         Mask(b.map(|b| if b { !0 } else { 0 }))
     }
     #[inline(always)]
-    fn bools(self) -> [bool; LANES] {
-        self.0.map(|m| m != 0)
+    fn bits(self) -> u32 {
+        let mut b = 0;
+        for i in 0..LANES {
+            b |= u32::from(self.0[i] != 0) << i;
+        }
+        b
     }
     #[inline(always)]
     fn any(self) -> bool {

@@ -278,13 +278,9 @@ impl WideMask for AvxMask {
         AvxMask(four!(k => _mm256_loadu_pd(m.as_ptr().add(4 * k).cast())))
     }
     #[inline(always)]
-    fn bools(self) -> [bool; LANES] {
-        let bits = self.bits();
-        let mut b = [false; LANES];
-        for i in 0..LANES {
-            b[i] = bits & (1 << i) != 0;
-        }
-        b
+    fn bits(self) -> u32 {
+        let m = four!(k => _mm256_movemask_pd(self.0[k]) as u32);
+        m[0] | m[1] << 4 | m[2] << 8 | m[3] << 12
     }
     #[inline(always)]
     fn any(self) -> bool {
@@ -293,15 +289,6 @@ impl WideMask for AvxMask {
     #[inline(always)]
     fn all(self) -> bool {
         self.bits() == 0xffff
-    }
-}
-
-impl AvxMask {
-    /// One bit a lane (lane i is bit i).
-    #[inline(always)]
-    fn bits(self) -> u32 {
-        let m = four!(k => _mm256_movemask_pd(self.0[k]) as u32);
-        m[0] | m[1] << 4 | m[2] << 8 | m[3] << 12
     }
 }
 
@@ -362,12 +349,13 @@ mod tests {
                 (ax.is_finite(), px.is_finite(), "is_finite"),
                 (!(ax.lt(ay) & ax.is_finite()) | ay.eq(ax), !(px.lt(py) & px.is_finite()) | py.eq(px), "mask ops"),
             ] {
-                assert_eq!(m.bools(), n.bools(), "{what}");
+                assert_eq!(m.bits(), n.bits(), "{what}");
                 assert_eq!((m.any(), m.all()), (WideMask::any(n), WideMask::all(n)), "{what}");
                 same(Avx::select(m, ax, ay), Lanes::select(n, px, py), what);
             }
             let b: [bool; LANES] = std::array::from_fn(|i| (i * 7 + k) % 3 == 0);
-            assert_eq!(AvxMask::from_bools(&b).bools(), b);
+            assert_eq!(AvxMask::from_bools(&b).bits(), Mask::from_bools(&b).bits());
+            assert_eq!(Mask::from_bools(&b).bits(), (0..LANES).map(|i| u32::from(b[i]) << i).sum::<u32>());
             assert!(AvxMask::from_bools(&[true; LANES]).all() && !AvxMask::from_bools(&[false; LANES]).any());
             same(atan2(ay, ax), atan2(py, px), "atan2");
             let (sa, ca) = sin_cos(ax.min(Avx::splat(1e6)).max(Avx::splat(-1e6)));
