@@ -295,7 +295,7 @@ impl WideMask for AvxMask {
 #[cfg(test)]
 mod tests {
     use super::super::tests::values;
-    use super::super::{Lanes, atan2, sin_cos};
+    use super::super::{Lanes, Mask, atan2, sin_cos};
     use super::*;
 
     fn avx() -> bool {
