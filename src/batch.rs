@@ -260,56 +260,52 @@ fn fly_many_generic<V: Wide>(
         // The checks of every lane at once: the state finite and physical (as flight::check_physical, which
         // gives the error), and the heights of both ends (as flight::end_heights, with the lanes' sine). Every
         // lane counts the step; whether any needs a closer look is one flag.
+        let (z1, u1, w1, q1) = (V::load(&y1[1]), V::load(&y1[3]), V::load(&y1[4]), V::load(&y1[5]));
+        // Every state finite: then each times 0 is a zero and so is their sum, which is NaN otherwise.
+        let zero = V::splat(0.0);
+        let probe =
+            [&y1[0], &y1[2]].iter().fold(z1 * zero + u1 * zero + w1 * zero + q1 * zero, |p, s| p + V::load(s) * zero);
+        // A hair inside the limits, so that the scalar check decides every case near them.
+        let (max_v2, max_q) = (flight::MAX_SPEED_MPS * flight::MAX_SPEED_MPS, flight::MAX_PITCH_RATE_DPS.to_radians());
+        let suspect = (!probe.eq(zero)
+            | u1.mul_add(u1, w1 * w1).gt(V::splat(max_v2 * (1.0 - 1e-9)))
+            | q1.abs().gt(V::splat(max_q * (1.0 - 1e-9))))
+        .bits();
         // Far enough up, neither end can touch whatever theta is: the sine only when some lane is within an
         // arm's length of the ground (elsewhere 0, so that the "lowest end" is z, above an arm).
-        let sin_theta = if V::load(&y1[1]).le(V::splat(to_tip.max(to_tail))).any() {
-            lanes::sin_cos(V::load(&y1[2])).0.store()
-        } else {
-            [0.0; LANES]
-        };
-        let mut lowest = [0.0; LANES];
-        let mut suspect = [false; LANES];
-        let mut look = false;
-        let (max_v2, max_q) = (flight::MAX_SPEED_MPS * flight::MAX_SPEED_MPS, flight::MAX_PITCH_RATE_DPS.to_radians());
+        let sin_theta =
+            if z1.le(V::splat(to_tip.max(to_tail))).any() { lanes::sin_cos(V::load(&y1[2])).0 } else { zero };
+        let lowest = (z1 + V::splat(to_tip) * sin_theta).min(z1 - V::splat(to_tail) * sin_theta);
+        let down = lowest.le(zero).bits();
+        let mut late = false;
         for i in 0..LANES {
-            let finite = y1[0][i].is_finite()
-                & y1[1][i].is_finite()
-                & y1[2][i].is_finite()
-                & y1[3][i].is_finite()
-                & y1[4][i].is_finite()
-                & y1[5][i].is_finite();
-            let v2 = y1[3][i] * y1[3][i] + y1[4][i] * y1[4][i];
-            // A hair inside the limits, so that the scalar check decides every case near them.
-            suspect[i] = !finite | (v2 > max_v2 * (1.0 - 1e-9)) | (y1[5][i].abs() > max_q * (1.0 - 1e-9));
-            let tip = y1[1][i] + to_tip * sin_theta[i];
-            let tail = y1[1][i] - to_tail * sin_theta[i];
-            lowest[i] = tip.min(tail);
             slots.steps[i] += 1;
             slots.clamped_steps[i] += ((clamped >> i) & 1) as usize;
-            look |= suspect[i] | (lowest[i] <= 0.0) | (slots.steps[i] >= max_steps);
+            late |= slots.steps[i] >= max_steps;
         }
         // Every lane steps on; the few that landed, failed or ran out of time are handled one by one (and
         // refilled into y1, the next step's state).
         for i in 0..LANES {
-            if !look {
+            if suspect | down == 0 && !late {
                 break;
             }
             let Some(index) = slots.index[i] else { continue };
             let steps = slots.steps[i];
-            if !(suspect[i] | (lowest[i] <= 0.0) | (steps >= max_steps)) {
+            let (suspect, down) = ((suspect >> i) & 1 != 0, (down >> i) & 1 != 0);
+            if !(suspect | down | (steps >= max_steps)) {
                 continue;
             }
             // The step just taken started at t.
             let t = (steps - 1) as f64 * dt;
             let (y0i, y1i) = (lane(y, i), lane(y1, i));
-            if suspect[i] {
+            if suspect {
                 if let Err(e) = flight::check_physical(&y1i, t + dt) {
                     results[index] = Some(Err(e));
                     fill(i, y1, &mut rhs, &mut slots, &mut results);
                     continue;
                 }
             }
-            if lowest[i] <= 0.0 {
+            if down {
                 let d = Dynamics { wind_1m: releases[index].wind_mps, ..rhs.d.clone() };
                 let r = flight::contact(&d, &y0i, &y1i, t, dt, to_tip, to_tail).map(|c| Landing {
                     range_m: c.range_m,
