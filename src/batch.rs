@@ -75,7 +75,8 @@ impl Rhs<'_> {
         // |theta| <= 2 pi and psi_a in (-pi, pi]: theta - psi_a is within a turn of the range, one add wraps it.
         let near = theta.abs().le(V::splat(2.0 * PI)).all();
         let air = Air::new(ua, w, theta, if near { Wrap::Near } else { Wrap::Any });
-        let bad = !(air.v.is_finite() & theta.is_finite());
+        // Both finite: then both times 0 are zeros and so is their sum (NaN otherwise).
+        let bad = !air.v.mul_add(V::splat(0.0), theta * V::splat(0.0)).eq(V::splat(0.0));
         if bad.any() {
             // The model is never asked about a non-finite state.
             let i = bad.bits().trailing_zeros() as usize;
