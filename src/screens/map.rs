@@ -163,18 +163,13 @@ impl Screen for MapScreen {
         }
         let band = |r: f64| (((r - base) / width).floor().max(0.0) as usize).min(BANDS.len() - 1);
         let sp = (xv.spec(), yv.spec());
-        f.text(
-            12,
-            22,
-            &format!(
-                "R over {} and {}; other inputs as entered{}",
-                sp.0.symbol,
-                sp.1.symbol,
-                if self.optimise_q { ", q(0) optimised at each point" } else { "" }
-            ),
-            c::WHITE,
-            1,
-        );
+        // At most 78 characters, to fit the 640-pixel screen from x = 12 with the longest symbols.
+        let rest = if self.optimise_q {
+            ", q(0) optimised at each point; rest as entered"
+        } else {
+            "; other inputs as entered"
+        };
+        f.text(12, 22, &format!("R over {} and {}{rest}", sp.0.symbol, sp.1.symbol), c::WHITE, 1);
         match self.view {
             MapView::Contour => contour(f, s, map, &band),
             MapView::Isometric => isometric(f, map, &band, base, width),

@@ -131,8 +131,17 @@ fn a_script_walks_the_whole_program_and_its_dumps_equal_the_goldens() {
     );
     run(
         &mut app,
-        "type 5\nwait 3\ndump walk-optimise\nkey Esc\ntype 7\nwait 0.1\ndump walk-map\ntype i\ndump walk-isometric\nkey Esc",
+        "type 5\nwait 3\ndump walk-optimise\nkey Esc\ntype 7\nwait 0.1\ndump walk-map\ntype i\ndump walk-isometric\ntype i\ntype q\nwait 3\ndump walk-map-q\nkey Esc",
     );
+    // With q(0) optimised the map's subtitle says so and still fits: nothing drawn in its row near the right edge.
+    let q = image::open(out.join("walk-map-q.png")).unwrap().to_rgb8();
+    assert_eq!(q.width(), 640);
+    for y in 22..30 {
+        for x in 624..640 {
+            assert_eq!(q.get_pixel(x, y).0, [0, 0, 0], "the subtitle runs past the screen at ({x}, {y})");
+        }
+    }
+    assert!((300..600).any(|x| q.get_pixel(x, 26).0 != [0, 0, 0]), "the subtitle is drawn");
     // The program's own dumps: option 1 and 2 on the summary, never overwriting.
     run(&mut app, "type 1\ntype 2\ntype 1");
     let mut dumps: Vec<String> =
