@@ -5,7 +5,9 @@
 //!
 //! A [`Lanes`] operation is a loop over a fixed-size array that the compiler turns into vector instructions
 //! (every operation alone, so none is left scalar by a neighbour that does not vectorise); comparisons give
-//! all-ones masks and `select` is a blend, so there is no branch per lane.
+//! all-ones masks and `select` is a blend, so there is no branch per lane. On CPUs with AVX2 and FMA the
+//! batch path uses `avx::Avx` instead: the same sixteen values in four registers, the same bits (tested),
+//! without the arrays' loads and stores. Both are [`Wide`], the batch path's number type.
 //!
 //! The polynomials are Cephes' (Moshier): `atan` with the reduction at tan(pi/8)-like 0.66 and a rational
 //! approximation, `sin` and `cos` on [-pi/4, pi/4] after a three-part Cody-Waite reduction by pi/2; within
