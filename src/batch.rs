@@ -8,7 +8,7 @@
 //! answers all eight lanes in one call ([`crate::aero::AeroModel::coefficients_lanes`]). A lane whose flight
 //! has landed (or failed) is refilled with the next release at once, so the lanes stay full.
 //!
-//! The landing is found exactly as the single flight finds it ([`flight::contact`], scalar, inside the last
+//! The landing is found exactly as the single flight finds it (`flight::contact`, scalar, inside the last
 //! step), so the batch gives the single flight's range to far below a micrometre and the same first contact
 //! (tests: 10 000 random releases on every bundled model and a plugin). What differs is only rounding: the
 //! polynomials are within a few ulp of libm.

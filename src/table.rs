@@ -1,7 +1,7 @@
 //! Javelin models from TOML tables, format 1 (SPEC.md section 2).
 //!
 //! Parsing has two stages, as ripgrep does with its raw and checked arguments: serde reads the text into
-//! [`RawFile`]-like structs that keep the byte span of every field, then [`TableModel::from_toml`] checks
+//! `RawFile`-like structs that keep the byte span of every field, then [`TableModel::from_toml`] checks
 //! every rule and builds the model. Every error names the file, the line and the field.
 //!
 //! *Architecture invariant*: this module reads no files itself; callers hand it the text and a name for it.

@@ -80,7 +80,7 @@ impl GraphScreen {
         }
     }
 
-    /// Height against distance with these flights overlaid (at most [`MAX_OVERLAID`]), each in its colour:
+    /// Height against distance with these flights overlaid (at most `MAX_OVERLAID`), each in its colour:
     /// an athlete's throws. The other graphs show the first variable of each.
     pub fn with_flights(mut flights: Vec<(String, Flight)>) -> GraphScreen {
         flights.truncate(MAX_OVERLAID);

@@ -282,7 +282,7 @@ pub struct MapKey {
     pub model: usize,
     /// Release the other variables came from.
     pub release: Release,
-    /// Axis pair index into [`map::AXIS_PAIRS`].
+    /// Axis pair index into `map::AXIS_PAIRS`.
     pub pair: usize,
     /// q(0) optimised at each point.
     pub optimise_q: bool,
