@@ -670,26 +670,20 @@ impl Javelins {
     }
 }
 
-/// Flies every throw and sums up. `default` is the javelin for rows without one. Throws whose flight
-/// fails are bad rows: refused, or left out with `skip_bad` (in `Report::skipped`).
-pub fn analyse(
+/// Flies every throw, each javelin's as one batch: each throw's landing, or a bad row for it.
+fn fly_throws(
     throws: &[Throw],
     javelins: &Javelins,
     default: &str,
     file: &str,
-    skip_bad: bool,
-    progress: &(dyn Fn(&str) + Sync),
-) -> Result<Report, ThrowsError> {
-    let env = Environment::default();
-    let mut flights = 0;
-    // Fly each javelin's throws as one batch.
+    env: &Environment,
+) -> (Vec<Option<(f64, End)>>, Vec<BadRow>) {
     let mut results: Vec<Option<(f64, End)>> = vec![None; throws.len()];
     let mut errors = Vec::new();
     for (j, (_, model)) in javelins.models.iter().enumerate() {
         let idx: Vec<usize> = (0..throws.len()).filter(|&i| javelins.of(&throws[i], default) == j).collect();
         let releases: Vec<Release> = idx.iter().map(|&i| throws[i].release).collect();
-        flights += releases.len();
-        for (&i, r) in idx.iter().zip(batch::fly_many_par(&**model, &releases, &env, &Settings::summary_only())) {
+        for (&i, r) in idx.iter().zip(batch::fly_many_par(&**model, &releases, env, &Settings::summary_only())) {
             match r {
                 Ok(l) => results[i] = Some((l.range_m, l.first_contact)),
                 Err(e) => errors.push(BadRow {
@@ -701,6 +695,20 @@ pub fn analyse(
             }
         }
     }
+    (results, errors)
+}
+
+/// The throws that fly, with their landings; the bad rows refused, or left out with `skip_bad`.
+#[allow(clippy::type_complexity)]
+fn flown_throws<'a>(
+    throws: &'a [Throw],
+    javelins: &Javelins,
+    default: &str,
+    file: &str,
+    skip_bad: bool,
+    env: &Environment,
+) -> Result<(Vec<(&'a Throw, (f64, End))>, Vec<BadRow>), ThrowsError> {
+    let (results, errors) = fly_throws(throws, javelins, default, file, env);
     if !errors.is_empty() && !skip_bad {
         return Err(ThrowsError(errors));
     }
@@ -708,6 +716,47 @@ pub fn analyse(
     if flown.is_empty() {
         return Err(ThrowsError(errors));
     }
+    Ok((flown, errors))
+}
+
+/// One athlete's release scatter, as [`analyse`] reports it (the standard deviations of the throws that
+/// fly), without the optimum and the fit: what `spread --from-throws` needs. The number of those throws, and
+/// their standard deviations; `None` when the athlete has no throw that flies.
+pub fn athlete_scatter(
+    throws: &[Throw],
+    javelins: &Javelins,
+    default: &str,
+    file: &str,
+    athlete: &str,
+    skip_bad: bool,
+) -> Result<Option<(usize, ReleaseStats)>, ThrowsError> {
+    let own: Vec<Throw> = throws.iter().filter(|t| t.athlete == athlete).cloned().collect();
+    if own.is_empty() {
+        return Ok(None);
+    }
+    let (flown, _) = match flown_throws(&own, javelins, default, file, skip_bad, &Environment::default()) {
+        Ok(f) => f,
+        Err(e) if !skip_bad => return Err(e),
+        // Skipping bad rows, an error means that none flew.
+        Err(_) => return Ok(None),
+    };
+    let flown: Vec<&Throw> = flown.iter().map(|(t, _)| *t).collect();
+    Ok(Some((flown.len(), release_stats(&flown).1)))
+}
+
+/// Flies every throw and sums up. `default` is the javelin for rows without one. Throws whose flight
+/// fails are bad rows: refused, or left out with `skip_bad` (in `Report::skipped`).
+pub fn analyse(
+    throws: &[Throw],
+    javelins: &Javelins,
+    default: &str,
+    file: &str,
+    skip_bad: bool,
+    progress: &(dyn Fn(&str) + Sync),
+) -> Result<Report, ThrowsError> {
+    let env = Environment::default();
+    let mut flights = throws.len();
+    let (flown, errors) = flown_throws(throws, javelins, default, file, skip_bad, &env)?;
     let name_of = |t: &Throw| javelins.models[javelins.of(t, default)].1.javelin().name.clone();
     let throw_results: Vec<ThrowResult> = flown
         .iter()
@@ -873,14 +922,8 @@ fn mean_sd(values: &[f64]) -> (f64, f64) {
 }
 
 /// The statistics of one athlete's throws, and the flights used for the optimum and the changes.
-fn athlete_report(
-    name: &str,
-    own: &[&Throw],
-    javelins: &Javelins,
-    default: &str,
-    env: &Environment,
-) -> (AthleteReport, usize) {
-    let vns: Vec<f64> = own.iter().map(|t| nominal_speed(t.release.speed_mps, t.release.angle_deg)).collect();
+/// The mean release of throws and the standard deviations.
+fn release_stats(own: &[&Throw]) -> (ReleaseStats, ReleaseStats) {
     let stat = |f: fn(&Release) -> f64| mean_sd(&own.iter().map(|t| f(&t.release)).collect::<Vec<_>>());
     let (speed, angle, attack, pitch, height) = (
         stat(|r| r.speed_mps),
@@ -903,6 +946,18 @@ fn athlete_report(
         pitch_rate_dps: pitch.1,
         height_m: height.1,
     };
+    (mean, sd)
+}
+
+fn athlete_report(
+    name: &str,
+    own: &[&Throw],
+    javelins: &Javelins,
+    default: &str,
+    env: &Environment,
+) -> (AthleteReport, usize) {
+    let vns: Vec<f64> = own.iter().map(|t| nominal_speed(t.release.speed_mps, t.release.angle_deg)).collect();
+    let (mean, sd) = release_stats(own);
     let vn_mean = mean_sd(&vns).0;
     // The athlete's javelin: the one used most (the first of equals).
     let mut counts = vec![0usize; javelins.models.len()];

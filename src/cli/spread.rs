@@ -32,14 +32,15 @@ pub fn sds(
                 eprintln!("{w}");
             }
             let name = file.display().to_string();
-            let report =
-                javelin::throws::analyse(&list, &javelins, model, &name, true, &|_| {}).map_err(|e| e.to_string())?;
-            let r = report.athletes.first().ok_or_else(|| format!("{name}: no throws by '{a}' could be flown"))?;
-            if r.throws < 2 {
-                return Err(format!("{name}: '{a}' has {} throw; a standard deviation needs 2 or more", r.throws));
+            // Only the scatter: the throws flown (to leave out those that cannot be), not optimised or fitted.
+            let (n, scatter) = javelin::throws::athlete_scatter(&list, &javelins, model, &name, a, true)
+                .map_err(|e| e.to_string())?
+                .ok_or_else(|| format!("{name}: no throws by '{a}' could be flown"))?;
+            if n < 2 {
+                return Err(format!("{name}: '{a}' has {n} throw; a standard deviation needs 2 or more"));
             }
             for v in [Var::Speed, Var::Angle, Var::Attack, Var::PitchRate, Var::Height] {
-                sd.push((v, r.sd.get(v)));
+                sd.push((v, scatter.get(v)));
             }
         }
         (Some(_), None) => return Err("--from-throws needs --athlete NAME (whose scatter to take)".into()),
