@@ -57,14 +57,15 @@ struct Rhs<'a> {
 }
 
 impl Rhs<'_> {
-    /// The derivatives of every lane, and where alpha was clamped (lane i at bit i).
+    /// The rates of u, w and q of every lane (the rates of x, z and theta are u, w and q themselves), and
+    /// where alpha was clamped (lane i at bit i).
     ///
-    /// This is the single flight's right-hand side ([`Air::new`], the model, [`Dynamics::rates`]) on
-    /// [`Lanes`] instead of `f64`: the same code, each operation vector instructions over all the lanes.
+    /// This is the single flight's right-hand side ([`Air::new`], the model, [`Dynamics::rates`]) on the
+    /// lane type `V` instead of `f64`: the same code, each operation vector instructions over all the lanes.
     /// (Measured, a flight of the men's javelin: groups of 4 lanes one after the other 7.9 us, of 8 6.2 us,
     /// all 16 at once 5.5 us: the more independent work each operation has, the less the chains wait.)
     #[inline(always)]
-    fn eval<V: Wide>(&self, y: &Soa) -> Result<(Soa, u32), (usize, StepError)> {
+    fn eval<V: Wide>(&self, y: &Soa) -> Result<([L; 3], u32), (usize, StepError)> {
         let d = &self.d;
         let [z, theta, u, w, q] = [V::load(&y[1]), V::load(&y[2]), V::load(&y[3]), V::load(&y[4]), V::load(&y[5])];
         let wind = V::load(&self.wind);
@@ -99,32 +100,39 @@ impl Rhs<'_> {
         };
         let r = d.rates(&air, w, q, c);
         let clamped = (look_clamped & !air.slow()).bits();
-        Ok(([y[3], y[4], y[5], r.du.store(), r.dw.store(), r.dq.store()], clamped))
+        Ok(([r.du.store(), r.dw.store(), r.dq.store()], clamped))
     }
 
     /// One RK4 step of size `h` for every lane, as [`flight`] takes it, into `out`; and where any stage
     /// clamped alpha (lane i at bit i). (`out` is written in place: a step returned by value was two copies of the state.)
     #[inline(always)]
     fn rk4<V: Wide>(&self, y: &Soa, h: f64, out: &mut Soa) -> Result<u32, (usize, StepError)> {
-        let (k1, c1) = self.eval::<V>(y)?;
-        let (k2, c2) = self.eval::<V>(&axpy(y, 0.5 * h, &k1))?;
-        let (k3, c3) = self.eval::<V>(&axpy(y, 0.5 * h, &k2))?;
-        let (k4, c4) = self.eval::<V>(&axpy(y, h, &k3))?;
-        for s in 0..6 {
+        // Stage i's derivative is (u, w, q of its state, a_i): the state's own velocities are not copied.
+        let (a1, c1) = self.eval::<V>(y)?;
+        let s2 = stage(y, 0.5 * h, y, &a1);
+        let (a2, c2) = self.eval::<V>(&s2)?;
+        let s3 = stage(y, 0.5 * h, &s2, &a2);
+        let (a3, c3) = self.eval::<V>(&s3)?;
+        let s4 = stage(y, h, &s3, &a3);
+        let (a4, c4) = self.eval::<V>(&s4)?;
+        for s in 0..3 {
             for i in 0..LANES {
-                out[s][i] = y[s][i] + h / 6.0 * (k1[s][i] + 2.0 * k2[s][i] + 2.0 * k3[s][i] + k4[s][i]);
+                out[s][i] = y[s][i] + h / 6.0 * (y[s + 3][i] + 2.0 * s2[s + 3][i] + 2.0 * s3[s + 3][i] + s4[s + 3][i]);
+                out[s + 3][i] = y[s + 3][i] + h / 6.0 * (a1[s][i] + 2.0 * a2[s][i] + 2.0 * a3[s][i] + a4[s][i]);
             }
         }
         Ok(c1 | c2 | c3 | c4)
     }
 }
 
+/// The state y + h k of a stage, where k is (u, w, q of `from`, the rates `a`).
 #[inline(always)]
-fn axpy(y: &Soa, h: f64, k: &Soa) -> Soa {
+fn stage(y: &Soa, h: f64, from: &Soa, a: &[L; 3]) -> Soa {
     let mut o = *y;
-    for s in 0..6 {
+    for s in 0..3 {
         for i in 0..LANES {
-            o[s][i] += h * k[s][i];
+            o[s][i] += h * from[s + 3][i];
+            o[s + 3][i] += h * a[s][i];
         }
     }
     o
