@@ -156,32 +156,20 @@ struct Slots {
     clamped_steps: [usize; LANES],
 }
 
-/// Flies every release on this thread, [`LANES`] at a time; one result per release, in order, each the
-/// single flight's range and first contact or its error.
-pub fn fly_many(
-    model: &dyn AeroModel,
-    releases: &[Release],
-    env: &Environment,
-    settings: &Settings,
-) -> Vec<Result<Landing, FlightError>> {
-    #[cfg(target_arch = "x86_64")]
-    {
-        /// The lanes in AVX2 registers, compiled with FMA.
-        #[target_feature(enable = "avx2,fma")]
-        fn fast(
-            model: &dyn AeroModel,
-            releases: &[Release],
-            env: &Environment,
-            settings: &Settings,
-        ) -> Vec<Result<Landing, FlightError>> {
-            fly_many_checked::<lanes::avx::Avx>(model, releases, env, settings)
-        }
-        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-            // SAFETY: the CPU has AVX2 and FMA (checked just above), all that `fast` and `Avx` need.
-            return unsafe { fast(model, releases, env, settings) };
-        }
-    }
-    fly_many_checked::<Lanes>(model, releases, env, settings)
+// The AVX2 build's lanes (only x86-64 has that build: elsewhere the name is never looked up).
+#[cfg(target_arch = "x86_64")]
+use lanes::avx::Avx as Fast;
+
+fma_dispatch! {
+    /// Flies every release on this thread, [`LANES`] at a time; one result per release, in order, each the
+    /// single flight's range and first contact or its error. The lanes are `lanes::avx::Avx` (AVX2
+    /// registers) where the CPU has AVX2 and FMA, the portable [`Lanes`] elsewhere.
+    pub fn fly_many(
+        model: &dyn AeroModel,
+        releases: &[Release],
+        env: &Environment,
+        settings: &Settings,
+    ) -> Vec<Result<Landing, FlightError>> => fly_many_checked::<Fast>, fly_many_checked::<Lanes>
 }
 
 #[inline(always)]

@@ -9,22 +9,28 @@
 /// (checked at run time, once per call: an atomic load), and as built otherwise. The flight's arithmetic is a
 /// chain of dependent operations: fused multiply-adds and a rounding instruction instead of a call to libm's
 /// `floor` shorten it. `$generic` should be `#[inline(always)]`, so that all of it is compiled for the CPU.
+///
+/// With `=> $fast, $base` the two builds call different functions: the batch path's AVX2 build uses the
+/// AVX lane type, which only code compiled for AVX2 may touch (`lanes::avx`).
 macro_rules! fma_dispatch {
     ($(#[$m:meta])* $vis:vis fn $name:ident($($arg:ident: $ty:ty),* $(,)?) -> $ret:ty => $generic:ident) => {
+        fma_dispatch! { $(#[$m])* $vis fn $name($($arg: $ty),*) -> $ret => $generic, $generic }
+    };
+    ($(#[$m:meta])* $vis:vis fn $name:ident($($arg:ident: $ty:ty),* $(,)?) -> $ret:ty => $fast:path, $base:path) => {
         $(#[$m])*
         $vis fn $name($($arg: $ty),*) -> $ret {
             #[cfg(target_arch = "x86_64")]
             {
                 #[target_feature(enable = "avx2,fma")]
                 fn fast($($arg: $ty),*) -> $ret {
-                    $generic($($arg),*)
+                    $fast($($arg),*)
                 }
                 if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
                     // SAFETY: the CPU has AVX2 and FMA (checked just above), all that `fast` needs.
                     return unsafe { fast($($arg),*) };
                 }
             }
-            $generic($($arg),*)
+            $base($($arg),*)
         }
     };
 }
