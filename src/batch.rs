@@ -2,11 +2,12 @@
 //! structure-of-arrays lanes, for maps, sensitivities and everything else that flies many flights.
 //!
 //! The right-hand side of one flight is a chain of dependent operations (air velocity, `atan2`, table,
-//! forces, next stage): one flight cannot keep the machine busy. Eight flights side by side can: every
-//! line of the right-hand side below is a loop over eight lanes that the compiler turns into vector
-//! instructions, `atan2` and `sin_cos` are the branch-free polynomials of [`crate::lanes`], and a table model
-//! answers all eight lanes in one call ([`crate::aero::AeroModel::coefficients_lanes`]). A lane whose flight
-//! has landed (or failed) is refilled with the next release at once, so the lanes stay full.
+//! forces, next stage): one flight cannot keep the machine busy. Sixteen flights side by side can: the
+//! right-hand side is the single flight's own code on a lane type ([`crate::lanes::Wide`]: AVX2 registers
+//! where the CPU has them), every operation vector instructions over all the lanes, `atan2` and `sin_cos` the
+//! branch-free polynomials of [`crate::lanes`], a uniform table looked up inline and any other model asked
+//! for all the lanes in one call ([`crate::aero::AeroModel::coefficients_lanes`]). A lane whose flight has
+//! landed (or failed) is refilled with the next release at once, so the lanes stay full.
 //!
 //! The landing is found exactly as the single flight finds it (`flight::contact`, scalar, inside the last
 //! step), so the batch gives the single flight's range to far below a micrometre and the same first contact
@@ -76,8 +77,7 @@ impl Rhs<'_> {
         // |theta| <= 2 pi and psi_a in (-pi, pi]: theta - psi_a is within a turn of the range, one add wraps it.
         let near = theta.abs().le(V::splat(2.0 * PI)).all();
         let air = Air::new(ua, w, theta, if near { Wrap::Near } else { Wrap::Any });
-        // Both finite: then both times 0 are zeros and so is their sum (NaN otherwise).
-        let bad = !air.v.mul_add(V::splat(0.0), theta * V::splat(0.0)).eq(V::splat(0.0));
+        let bad = !lanes::all_finite(&[air.v, theta]);
         if bad.any() {
             // The model is never asked about a non-finite state.
             let i = bad.bits().trailing_zeros() as usize;
@@ -257,21 +257,18 @@ fn fly_many_generic<V: Wide>(
         // The checks of every lane at once: the state finite and physical (as flight::check_physical, which
         // gives the error), and the heights of both ends (as flight::end_heights, with the lanes' sine). Every
         // lane counts the step; whether any needs a closer look is one flag.
-        let (z1, u1, w1, q1) = (V::load(&y1[1]), V::load(&y1[3]), V::load(&y1[4]), V::load(&y1[5]));
-        // Every state finite: then each times 0 is a zero and so is their sum, which is NaN otherwise.
-        let zero = V::splat(0.0);
-        let probe =
-            [&y1[0], &y1[2]].iter().fold(z1 * zero + u1 * zero + w1 * zero + q1 * zero, |p, s| p + V::load(s) * zero);
+        let [x1, z1, theta1, u1, w1, q1] =
+            [V::load(&y1[0]), V::load(&y1[1]), V::load(&y1[2]), V::load(&y1[3]), V::load(&y1[4]), V::load(&y1[5])];
         // A hair inside the limits, so that the scalar check decides every case near them.
         let (max_v2, max_q) = (flight::MAX_SPEED_MPS * flight::MAX_SPEED_MPS, flight::MAX_PITCH_RATE_DPS.to_radians());
-        let suspect = (!probe.eq(zero)
+        let suspect = (!lanes::all_finite(&[x1, z1, theta1, u1, w1, q1])
             | u1.mul_add(u1, w1 * w1).gt(V::splat(max_v2 * (1.0 - 1e-9)))
             | q1.abs().gt(V::splat(max_q * (1.0 - 1e-9))))
         .bits();
         // Far enough up, neither end can touch whatever theta is: the sine only when some lane is within an
         // arm's length of the ground (elsewhere 0, so that the "lowest end" is z, above an arm).
-        let sin_theta =
-            if z1.le(V::splat(to_tip.max(to_tail))).any() { lanes::sin_cos(V::load(&y1[2])).0 } else { zero };
+        let zero = V::splat(0.0);
+        let sin_theta = if z1.le(V::splat(to_tip.max(to_tail))).any() { lanes::sin_cos(theta1).0 } else { zero };
         let lowest = (z1 + V::splat(to_tip) * sin_theta).min(z1 - V::splat(to_tail) * sin_theta);
         let down = lowest.le(zero).bits();
         let mut late = false;
@@ -282,43 +279,42 @@ fn fly_many_generic<V: Wide>(
         }
         // Every lane steps on; the few that landed, failed or ran out of time are handled one by one (and
         // refilled into y1, the next step's state).
-        for i in 0..LANES {
-            if suspect | down == 0 && !late {
-                break;
-            }
-            let Some(index) = slots.index[i] else { continue };
-            let steps = slots.steps[i];
-            let (suspect, down) = ((suspect >> i) & 1 != 0, (down >> i) & 1 != 0);
-            if !(suspect | down | (steps >= max_steps)) {
-                continue;
-            }
-            // The step just taken started at t.
-            let t = (steps - 1) as f64 * dt;
-            let (y0i, y1i) = (lane(y, i), lane(y1, i));
-            if suspect {
-                if let Err(e) = flight::check_physical(&y1i, t + dt) {
-                    results[index] = Some(Err(e));
+        if suspect | down != 0 || late {
+            for i in 0..LANES {
+                let Some(index) = slots.index[i] else { continue };
+                let steps = slots.steps[i];
+                let (suspect, down) = ((suspect >> i) & 1 != 0, (down >> i) & 1 != 0);
+                if !(suspect | down | (steps >= max_steps)) {
+                    continue;
+                }
+                // The step just taken started at t.
+                let t = (steps - 1) as f64 * dt;
+                let (y0i, y1i) = (lane(y, i), lane(y1, i));
+                if suspect {
+                    if let Err(e) = flight::check_physical(&y1i, t + dt) {
+                        results[index] = Some(Err(e));
+                        fill(i, y1, &mut rhs, &mut slots, &mut results);
+                        continue;
+                    }
+                }
+                if down {
+                    let d = Dynamics { wind_1m: releases[index].wind_mps, ..rhs.d.clone() };
+                    let r = flight::contact(&d, &y0i, &y1i, t, dt, to_tip, to_tail).map(|c| Landing {
+                        range_m: c.range_m,
+                        first_contact: c.end,
+                        flight_time_s: t + c.h,
+                        landing_theta_deg: c.state[2].to_degrees(),
+                        steps,
+                        clamped_steps: slots.clamped_steps[i],
+                    });
+                    results[index] = Some(r);
                     fill(i, y1, &mut rhs, &mut slots, &mut results);
                     continue;
                 }
-            }
-            if down {
-                let d = Dynamics { wind_1m: releases[index].wind_mps, ..rhs.d.clone() };
-                let r = flight::contact(&d, &y0i, &y1i, t, dt, to_tip, to_tail).map(|c| Landing {
-                    range_m: c.range_m,
-                    first_contact: c.end,
-                    flight_time_s: t + c.h,
-                    landing_theta_deg: c.state[2].to_degrees(),
-                    steps,
-                    clamped_steps: slots.clamped_steps[i],
-                });
-                results[index] = Some(r);
-                fill(i, y1, &mut rhs, &mut slots, &mut results);
-                continue;
-            }
-            if steps >= max_steps {
-                results[index] = Some(Err(FlightError::NoLanding { max_time_s: settings.max_time_s }));
-                fill(i, y1, &mut rhs, &mut slots, &mut results);
+                if steps >= max_steps {
+                    results[index] = Some(Err(FlightError::NoLanding { max_time_s: settings.max_time_s }));
+                    fill(i, y1, &mut rhs, &mut slots, &mut results);
+                }
             }
         }
         std::mem::swap(&mut y, &mut y1);

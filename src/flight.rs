@@ -617,7 +617,7 @@ impl<'a> Dynamics<'a> {
     fn eval(&self, y: &State) -> Result<(State, Aux), StepError> {
         let [_, z, theta, u, w, q] = *y;
         let air = Air::new(u - self.wind_at(z), w, theta, Wrap::Any);
-        if !(air.v.is_finite() && theta.is_finite()) {
+        if !lanes::all_finite(&[air.v, theta]) {
             // Checked here so that the model is never asked about a non-finite state (and not blamed for it).
             return Err(StepError::NotFinite);
         }

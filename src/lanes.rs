@@ -57,8 +57,6 @@ pub trait Real:
     fn le(self, o: Self) -> Self::Mask;
     /// self == o.
     fn eq(self, o: Self) -> Self::Mask;
-    /// Neither infinite nor NaN.
-    fn is_finite(self) -> Self::Mask;
     /// The magnitude of `self` with the sign of `sign`.
     fn copysign(self, sign: Self) -> Self;
     /// `a` where `m` holds, `b` elsewhere.
@@ -127,9 +125,28 @@ pub trait WideMask: Copy + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Ou
     /// Whether it holds, lane by lane: lane i is bit i.
     fn bits(self) -> u32;
     /// Whether it holds in any lane.
-    fn any(self) -> bool;
+    #[inline(always)]
+    fn any(self) -> bool {
+        self.bits() != 0
+    }
     /// Whether it holds in every lane.
-    fn all(self) -> bool;
+    #[inline(always)]
+    fn all(self) -> bool {
+        self.bits() == u32::MAX >> (32 - LANES)
+    }
+}
+
+/// Where every one of `xs` is finite (neither infinite nor NaN), for one flight or lane by lane: each
+/// times 0 is then a zero and so is their sum, which is NaN otherwise (two operations a value, and one
+/// comparison for them all).
+#[inline(always)]
+pub fn all_finite<T: Real>(xs: &[T]) -> T::Mask {
+    let zero = T::splat(0.0);
+    let mut probe = zero;
+    for &x in xs {
+        probe = probe + x * zero;
+    }
+    probe.eq(zero)
 }
 
 /// A whole number from 0 to 2^52 as an index, exactly: its bits after adding 2^52 (the magic-number
@@ -181,10 +198,6 @@ impl Real for f64 {
         self == o
     }
     #[inline(always)]
-    fn is_finite(self) -> bool {
-        f64::is_finite(self)
-    }
-    #[inline(always)]
     fn copysign(self, sign: f64) -> f64 {
         f64::copysign(self, sign)
     }
@@ -212,24 +225,6 @@ pub struct Lanes(pub L);
 /// A comparison of [`Lanes`]: all ones where it holds, lane by lane.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Mask(pub [u64; LANES]);
-
-impl Mask {
-    /// Whether it holds in lane `i`.
-    #[inline(always)]
-    pub fn lane(&self, i: usize) -> bool {
-        self.0[i] != 0
-    }
-    /// Whether it holds in any lane.
-    #[inline(always)]
-    pub fn any(&self) -> bool {
-        self.0.iter().fold(0, |a, m| a | m) != 0
-    }
-    /// Whether it holds in every lane.
-    #[inline(always)]
-    pub fn all(&self) -> bool {
-        self.0.iter().fold(!0, |a, m| a & m) != 0
-    }
-}
 
 /// `Lanes` of `$e` for each lane `$i`: a plain loop (not `array::from_fn`, which is not always inlined, and
 /// a call per operation is what keeps a loop from becoming vector instructions).
@@ -367,11 +362,6 @@ impl Real for Lanes {
         each_mask!(i => self.0[i] == o.0[i])
     }
     #[inline(always)]
-    fn is_finite(self) -> Mask {
-        // |x| < inf on the bits: a vector integer compare.
-        each_mask!(i => self.0[i].to_bits() & !(1 << 63) < f64::INFINITY.to_bits())
-    }
-    #[inline(always)]
     fn copysign(self, sign: Lanes) -> Lanes {
         each!(i => self.0[i].copysign(sign.0[i]))
     }
@@ -421,14 +411,6 @@ impl WideMask for Mask {
             b |= u32::from(self.0[i] != 0) << i;
         }
         b
-    }
-    #[inline(always)]
-    fn any(self) -> bool {
-        Mask::any(&self)
-    }
-    #[inline(always)]
-    fn all(self) -> bool {
-        Mask::all(&self)
     }
 }
 
@@ -643,7 +625,9 @@ pub(crate) mod tests {
             1.0,
         ]);
         for i in 0..LANES {
-            assert_eq!(odd.is_finite().lane(i), odd[i].is_finite(), "{}", odd[i]);
+            assert_eq!(all_finite(&[odd]).bits() >> i & 1 == 1, odd[i].is_finite(), "{}", odd[i]);
+            assert_eq!(all_finite(&[odd, x]).bits() >> i & 1 == 1, odd[i].is_finite() && x[i].is_finite());
+            assert_eq!(all_finite(&[odd[i], x[i]]), odd[i].is_finite() && x[i].is_finite(), "{}", odd[i]);
         }
         for k in [0.0, 1.0, 17.0, 4095.0, 4_503_599_627_370_495.0] {
             assert_eq!(whole_to_index(k), k as usize);

@@ -2,7 +2,7 @@
 //!
 //! The portable [`Lanes`](super::Lanes) is an array that every operation reads and writes through memory
 //! (the compiler turns each loop into vector instructions, but keeps the arrays on the stack: measured, a
-//! quarter of a batch's instructions were those loads and stores, and zeroing of arrays it did not see were
+//! third of a batch's instructions were those loads and stores, and zeroing of arrays it did not see were
 //! overwritten). [`Avx`] holds the same sixteen values as four `__m256d` values the compiler keeps in
 //! registers, and each operation is the one instruction per register it names. The results are the same
 //! bits as the portable lanes and as `f64` (tests below): the same IEEE operations, the same fused
@@ -146,14 +146,6 @@ impl Real for Avx {
         AvxMask(four!(k => _mm256_cmp_pd::<_CMP_EQ_OQ>(self.0[k], o.0[k])))
     }
     #[inline(always)]
-    fn is_finite(self) -> AvxMask {
-        // |x| < inf on the bits, as a signed 64-bit compare (|x|'s bits are not negative).
-        AvxMask(four!(k => _mm256_castsi256_pd(_mm256_cmpgt_epi64(
-            _mm256_set1_epi64x(f64::INFINITY.to_bits() as i64),
-            _mm256_castpd_si256(_mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0[k])),
-        ))))
-    }
-    #[inline(always)]
     fn copysign(self, sign: Avx) -> Avx {
         Avx(four!(k => _mm256_or_pd(
             _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0[k]),
@@ -172,7 +164,7 @@ impl Real for Avx {
         for k in 0..4 {
             // SAFETY: the type's invariant.
             unsafe {
-                let q = _mm256_castpd_si256(_mm256_add_pd(j.0[k], magic));
+                let q = bits_of(_mm256_add_pd(j.0[k], magic));
                 let swap = _mm256_castsi256_pd(_mm256_slli_epi64::<63>(q));
                 let a = _mm256_blendv_pd(sin_r.0[k], cos_r.0[k], swap);
                 let b = _mm256_blendv_pd(cos_r.0[k], sin_r.0[k], swap);
@@ -214,10 +206,7 @@ impl Real for Avx {
         for r in 0..4 {
             // SAFETY: the type's invariant; `index` has room for the four lanes at 4 r.
             unsafe {
-                let bits = _mm256_sub_epi64(
-                    _mm256_castpd_si256(_mm256_add_pd(k.0[r], two_52.0[r])),
-                    _mm256_castpd_si256(two_52.0[r]),
-                );
+                let bits = _mm256_sub_epi64(bits_of(_mm256_add_pd(k.0[r], two_52.0[r])), bits_of(two_52.0[r]));
                 _mm256_storeu_si256(index.as_mut_ptr().add(4 * r).cast(), bits);
             }
         }
@@ -282,20 +271,12 @@ impl WideMask for AvxMask {
         let m = four!(k => _mm256_movemask_pd(self.0[k]) as u32);
         m[0] | m[1] << 4 | m[2] << 8 | m[3] << 12
     }
-    #[inline(always)]
-    fn any(self) -> bool {
-        self.bits() != 0
-    }
-    #[inline(always)]
-    fn all(self) -> bool {
-        self.bits() == 0xffff
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::super::tests::values;
-    use super::super::{Lanes, Mask, atan2, sin_cos};
+    use super::super::{Lanes, Mask, all_finite, atan2, sin_cos};
     use super::*;
 
     fn avx() -> bool {
@@ -346,8 +327,13 @@ mod tests {
                 (ax.lt(ay), px.lt(py), "lt"),
                 (ax.le(ay), px.le(py), "le"),
                 (ax.eq(ay), px.eq(py), "eq"),
-                (ax.is_finite(), px.is_finite(), "is_finite"),
-                (!(ax.lt(ay) & ax.is_finite()) | ay.eq(ax), !(px.lt(py) & px.is_finite()) | py.eq(px), "mask ops"),
+                (all_finite(&[ax]), all_finite(&[px]), "all_finite"),
+                (all_finite(&[ax, ay]), all_finite(&[px, py]), "all_finite of two"),
+                (
+                    !(ax.lt(ay) & all_finite(&[ax])) | ay.eq(ax),
+                    !(px.lt(py) & all_finite(&[px])) | py.eq(px),
+                    "mask ops",
+                ),
             ] {
                 assert_eq!(m.bits(), n.bits(), "{what}");
                 assert_eq!((m.any(), m.all()), (WideMask::any(n), WideMask::all(n)), "{what}");
