@@ -670,14 +670,19 @@ impl Javelins {
     }
 }
 
-/// Flies every throw, each javelin's as one batch: each throw's landing, or a bad row for it.
-fn fly_throws(
-    throws: &[Throw],
+/// The throws that fly, with their landings (first contact and range).
+type Flown<'a> = Vec<(&'a Throw, (f64, End))>;
+
+/// Flies every throw, each javelin's as one batch: the throws that fly, and a bad row for each that does not
+/// (refused, unless `skip_bad`, and an error when none flies).
+fn flown_throws<'a>(
+    throws: &'a [Throw],
     javelins: &Javelins,
     default: &str,
     file: &str,
+    skip_bad: bool,
     env: &Environment,
-) -> (Vec<Option<(f64, End)>>, Vec<BadRow>) {
+) -> Result<(Flown<'a>, Vec<BadRow>), ThrowsError> {
     let mut results: Vec<Option<(f64, End)>> = vec![None; throws.len()];
     let mut errors = Vec::new();
     for (j, (_, model)) in javelins.models.iter().enumerate() {
@@ -695,24 +700,10 @@ fn fly_throws(
             }
         }
     }
-    (results, errors)
-}
-
-/// The throws that fly, with their landings; the bad rows refused, or left out with `skip_bad`.
-#[allow(clippy::type_complexity)]
-fn flown_throws<'a>(
-    throws: &'a [Throw],
-    javelins: &Javelins,
-    default: &str,
-    file: &str,
-    skip_bad: bool,
-    env: &Environment,
-) -> Result<(Vec<(&'a Throw, (f64, End))>, Vec<BadRow>), ThrowsError> {
-    let (results, errors) = fly_throws(throws, javelins, default, file, env);
     if !errors.is_empty() && !skip_bad {
         return Err(ThrowsError(errors));
     }
-    let flown: Vec<(&Throw, (f64, End))> = throws.iter().zip(&results).filter_map(|(t, r)| r.map(|r| (t, r))).collect();
+    let flown: Flown<'a> = throws.iter().zip(&results).filter_map(|(t, r)| r.map(|r| (t, r))).collect();
     if flown.is_empty() {
         return Err(ThrowsError(errors));
     }
@@ -921,7 +912,6 @@ fn mean_sd(values: &[f64]) -> (f64, f64) {
     (mean, sd)
 }
 
-/// The statistics of one athlete's throws, and the flights used for the optimum and the changes.
 /// The mean release of throws and the standard deviations.
 fn release_stats(own: &[&Throw]) -> (ReleaseStats, ReleaseStats) {
     let stat = |f: fn(&Release) -> f64| mean_sd(&own.iter().map(|t| f(&t.release)).collect::<Vec<_>>());
@@ -949,6 +939,7 @@ fn release_stats(own: &[&Throw]) -> (ReleaseStats, ReleaseStats) {
     (mean, sd)
 }
 
+/// The statistics of one athlete's throws, and the flights used for the optimum and the changes.
 fn athlete_report(
     name: &str,
     own: &[&Throw],
