@@ -22,7 +22,8 @@
 
 use crate::aero::{AeroModel, LaneCoefficients};
 use crate::flight::{
-    self, Air, Coef, Dynamics, End, Environment, FlightError, Release, Settings, State, StepError, WindProfile, Wrap,
+    self, Air, Coef, ContactSearch, Dynamics, End, Environment, FlightError, Release, Settings, State, StepError,
+    WindProfile, Wrap,
 };
 use crate::lanes::{self, L, LANES, Lanes, Wide, WideMask};
 use rayon::prelude::*;
@@ -103,39 +104,72 @@ impl Rhs<'_> {
         Ok(([r.du.store(), r.dw.store(), r.dq.store()], clamped))
     }
 
-    /// One RK4 step of size `h` for every lane, as [`flight`] takes it, into `out`; and where any stage
-    /// clamped alpha (lane i at bit i). (`out` is written in place: a step returned by value was two copies of the state.)
+    /// One RK4 step for every lane, of size `h[i]` in lane i, as [`flight`] takes it, into `out`; and where
+    /// any stage clamped alpha (lane i at bit i). (`out` is written in place: a step returned by value was two
+    /// copies of the state.)
     #[inline(always)]
-    fn rk4<V: Wide>(&self, y: &Soa, h: f64, out: &mut Soa) -> Result<u32, (usize, StepError)> {
+    fn rk4<V: Wide, H: Steps>(&self, y: &Soa, h: H, out: &mut Soa) -> Result<u32, (usize, StepError)> {
+        let half = h.half();
         // Stage i's derivative is (u, w, q of its state, a_i): the state's own velocities are not copied.
         let (a1, c1) = self.eval::<V>(y)?;
-        let s2 = stage(y, 0.5 * h, y, &a1);
+        let s2 = stage(y, half, y, &a1);
         let (a2, c2) = self.eval::<V>(&s2)?;
-        let s3 = stage(y, 0.5 * h, &s2, &a2);
+        let s3 = stage(y, half, &s2, &a2);
         let (a3, c3) = self.eval::<V>(&s3)?;
         let s4 = stage(y, h, &s3, &a3);
         let (a4, c4) = self.eval::<V>(&s4)?;
         for s in 0..3 {
             for i in 0..LANES {
-                out[s][i] = y[s][i] + h / 6.0 * (y[s + 3][i] + 2.0 * s2[s + 3][i] + 2.0 * s3[s + 3][i] + s4[s + 3][i]);
-                out[s + 3][i] = y[s + 3][i] + h / 6.0 * (a1[s][i] + 2.0 * a2[s][i] + 2.0 * a3[s][i] + a4[s][i]);
+                let h6 = h.at(i) / 6.0;
+                out[s][i] = y[s][i] + h6 * (y[s + 3][i] + 2.0 * s2[s + 3][i] + 2.0 * s3[s + 3][i] + s4[s + 3][i]);
+                out[s + 3][i] = y[s + 3][i] + h6 * (a1[s][i] + 2.0 * a2[s][i] + 2.0 * a3[s][i] + a4[s][i]);
             }
         }
         Ok(c1 | c2 | c3 | c4)
     }
 }
 
-/// The state y + h k of a stage, where k is (u, w, q of `from`, the rates `a`).
+/// The state y + h k of a stage (h[i] in lane i), where k is (u, w, q of `from`, the rates `a`).
 #[inline(always)]
-fn stage(y: &Soa, h: f64, from: &Soa, a: &[L; 3]) -> Soa {
+fn stage<H: Steps>(y: &Soa, h: H, from: &Soa, a: &[L; 3]) -> Soa {
     let mut o = *y;
     for s in 0..3 {
         for i in 0..LANES {
-            o[s][i] += h * from[s + 3][i];
-            o[s + 3][i] += h * a[s][i];
+            o[s][i] += h.at(i) * from[s + 3][i];
+            o[s + 3][i] += h.at(i) * a[s][i];
         }
     }
     o
+}
+
+/// The step sizes of an RK4 step of all the lanes: one for all (`f64`, the flights' steps) or one a lane
+/// (`L`, the contact searches' trial steps). Two types, not always an array, so that the flights' steps
+/// compile as they did with one number.
+trait Steps: Copy {
+    fn half(self) -> Self;
+    fn at(&self, i: usize) -> f64;
+}
+
+impl Steps for f64 {
+    #[inline(always)]
+    fn half(self) -> f64 {
+        0.5 * self
+    }
+    #[inline(always)]
+    fn at(&self, _: usize) -> f64 {
+        *self
+    }
+}
+
+impl Steps for L {
+    #[inline(always)]
+    fn half(self) -> L {
+        self.map(|h| 0.5 * h)
+    }
+    #[inline(always)]
+    fn at(&self, i: usize) -> f64 {
+        self[i]
+    }
 }
 
 fn lane(y: &Soa, i: usize) -> State {
@@ -209,6 +243,8 @@ fn fly_many_generic<V: Wide>(
     let (mut y, mut y1) = (&mut y_a, &mut y_b);
     let mut slots = Slots { index: [None; LANES], steps: [0; LANES], clamped_steps: [0; LANES] };
     let mut next = 0usize;
+    // Flights that have come down in their last step, waiting for their contact search.
+    let mut coming_down: Vec<Down> = Vec::with_capacity(LANES);
     // Puts the next flyable release into lane i (releases that cannot be thrown get their error at once).
     let mut fill = |i: usize,
                     y: &mut Soa,
@@ -243,7 +279,7 @@ fn fly_many_generic<V: Wide>(
                 slots.steps[i] = 0;
             }
         }
-        let clamped = match rhs.rk4::<V>(y, dt, y1) {
+        let clamped = match rhs.rk4::<V, f64>(y, dt, y1) {
             Ok(c) => c,
             Err((i, e)) => {
                 let i = if slots.index[i].is_some() { i } else { src };
@@ -298,17 +334,15 @@ fn fly_many_generic<V: Wide>(
                     }
                 }
                 if down {
-                    let d = Dynamics { wind_1m: releases[index].wind_mps, ..rhs.d.clone() };
-                    let r = flight::contact(&d, &y0i, &y1i, t, dt, to_tip, to_tail).map(|c| Landing {
-                        range_m: c.range_m,
-                        first_contact: c.end,
-                        flight_time_s: t + c.h,
-                        landing_theta_deg: c.state[2].to_degrees(),
-                        steps,
-                        clamped_steps: slots.clamped_steps[i],
-                    });
-                    results[index] = Some(r);
+                    // The contact is searched for later, with fifteen other flights' (`land`).
+                    let search = ContactSearch::new(&y0i, &y1i, dt, to_tip, to_tail);
+                    let wind = rhs.wind[i];
+                    let clamped_steps = slots.clamped_steps[i];
+                    coming_down.push(Down { index, start: y0i, t, wind, search, steps, clamped_steps });
                     fill(i, y1, &mut rhs, &mut slots, &mut results);
+                    if coming_down.len() == LANES {
+                        land::<V>(&rhs.d, exponent, &mut coming_down, to_tip, to_tail, &mut results);
+                    }
                     continue;
                 }
                 if steps >= max_steps {
@@ -319,7 +353,114 @@ fn fly_many_generic<V: Wide>(
         }
         std::mem::swap(&mut y, &mut y1);
     }
+    if !coming_down.is_empty() {
+        land::<V>(&rhs.d, exponent, &mut coming_down, to_tip, to_tail, &mut results);
+    }
     results.into_iter().map(|r| r.unwrap_or(Err(FlightError::BadRelease("not flown".into())))).collect()
+}
+
+/// A flight that has come down in its last step, waiting for its contact search: the searches are done
+/// [`LANES`] flights at a time.
+struct Down {
+    index: usize,
+    /// The state at the start of the last step, and the time then.
+    start: State,
+    t: f64,
+    wind: f64,
+    search: ContactSearch,
+    steps: usize,
+    clamped_steps: usize,
+}
+
+/// Finds the contacts of up to [`LANES`] flights that have come down and writes their landings (or their
+/// errors) to `results`; empties `down`. A search a lane, as the single flight searches ([`ContactSearch`]),
+/// and every round's trial steps one RK4 step of the lane type for all the lanes at once. (Measured, the
+/// men's javelin: one flight's search took 2.8 scalar RK4 steps, 0.45 us of a batch flight's 3.2 us.)
+#[inline(always)]
+fn land<V: Wide>(
+    d: &Dynamics<'_>,
+    exponent: Option<f64>,
+    down: &mut Vec<Down>,
+    to_tip: f64,
+    to_tail: f64,
+    results: &mut [Option<Result<Landing, FlightError>>],
+) {
+    let n = down.len();
+    if n == 0 {
+        return;
+    }
+    let mut rhs = Rhs { d: d.clone(), wind: [0.0; LANES], exponent };
+    let mut open = [false; LANES];
+    open[..n].fill(true);
+    let mut failed: [Option<StepError>; LANES] = std::array::from_fn(|_| None);
+    let (mut start, mut end): (Soa, Soa) = ([[0.0; LANES]; 6], [[0.0; LANES]; 6]);
+    let mut trial = [0.0; LANES];
+    'rounds: loop {
+        // Each open search's next trial step.
+        for i in 0..n {
+            if open[i] {
+                match down[i].search.trial() {
+                    Some(c) => trial[i] = c,
+                    None => open[i] = false,
+                }
+            }
+        }
+        // Lane i takes search i's trial when that search is open, and a copy of the first open search's
+        // otherwise (ignored): every lane's step is a step some search needs.
+        let mut source = [0usize; LANES];
+        let point = |source: &mut [usize; LANES], open: &[bool; LANES]| {
+            let Some(first) = open.iter().position(|&o| o) else { return false };
+            for i in 0..LANES {
+                source[i] = if open[i] { i } else { first };
+            }
+            true
+        };
+        if !point(&mut source, &open) {
+            break;
+        }
+        // A search whose trial step fails has that error; the round is taken again without it.
+        let mut h = [0.0; LANES];
+        loop {
+            for i in 0..LANES {
+                set_lane(&mut start, i, &down[source[i]].start);
+                (rhs.wind[i], h[i]) = (down[source[i]].wind, trial[source[i]]);
+            }
+            match rhs.rk4::<V, L>(&start, h, &mut end) {
+                Ok(_) => break,
+                Err((i, e)) => {
+                    (open[source[i]], failed[source[i]]) = (false, Some(e));
+                    if !point(&mut source, &open) {
+                        break 'rounds;
+                    }
+                }
+            }
+        }
+        let sin = lanes::sin_cos(V::load(&end[2])).0.store();
+        for i in 0..n {
+            if open[i] {
+                let (tip, tail) = flight::end_heights_at(end[1][i], sin[i], to_tip, to_tail);
+                if let Err(e) = down[i].search.told(h[i], &lane(&end, i), tip.min(tail)) {
+                    (open[i], failed[i]) = (false, Some(e));
+                }
+            }
+        }
+    }
+    for (f, failed) in down.drain(..).zip(failed) {
+        results[f.index] = Some(match failed {
+            Some(e) => Err(e.at(f.t)),
+            None => {
+                let c = f.search.contact(to_tip, to_tail);
+                Ok(Landing {
+                    range_m: c.range_m,
+                    first_contact: c.end,
+                    flight_time_s: f.t + c.h,
+                    landing_theta_deg: c.state[2].to_degrees(),
+                    steps: f.steps,
+                    clamped_steps: f.clamped_steps,
+                })
+            }
+        });
+    }
 }
 
 /// [`fly_many`] on all cores: the releases in chunks, each chunk a batch on one thread. The results are
@@ -413,5 +554,93 @@ mod tests {
                 }
             }
         }
+    }
+    /// A model that refuses air speeds above 25 m/s.
+    struct Fussy<'a>(&'a dyn AeroModel);
+
+    impl AeroModel for Fussy<'_> {
+        fn javelin(&self) -> &crate::aero::Javelin {
+            self.0.javelin()
+        }
+        fn reference(&self) -> &crate::aero::AeroReference {
+            self.0.reference()
+        }
+        fn coefficients(
+            &self,
+            alpha_rad: f64,
+            airspeed_mps: f64,
+        ) -> Result<crate::aero::Lookup, crate::aero::AeroError> {
+            if airspeed_mps > 25.0 {
+                return Err(crate::aero::AeroError {
+                    model: "fussy".into(),
+                    alpha_deg: alpha_rad.to_degrees(),
+                    airspeed_mps,
+                    message: "too fast".into(),
+                });
+            }
+            self.0.coefficients(alpha_rad, airspeed_mps)
+        }
+        fn origin(&self) -> &str {
+            "test"
+        }
+        fn kind(&self) -> &'static str {
+            "fussy"
+        }
+    }
+
+    /// Sixteen flights 0.2 m up and falling, lane i at 5 + i m/s (above 15 m/s the fussy model refuses
+    /// them), each with its step of 0.05 s to below the ground.
+    fn coming_down(model: &dyn AeroModel, lanes: std::ops::Range<usize>) -> Vec<Down> {
+        let j = model.javelin();
+        let rhs = Rhs { d: Dynamics::new(model, 0.0, &Environment::default()), wind: [0.0; LANES], exponent: None };
+        let mut start: Soa = [[0.0; LANES]; 6];
+        for i in 0..LANES {
+            set_lane(&mut start, i, &[0.0, 0.2, 0.0, 20.0, -5.0 - i as f64, 0.0]);
+        }
+        let mut end = start;
+        rhs.rk4::<Lanes, f64>(&start, 0.05, &mut end).expect("the plain model flies them");
+        lanes
+            .map(|i| {
+                let (y0, y1) = (lane(&start, i), lane(&end, i));
+                let search = ContactSearch::new(&y0, &y1, 0.05, j.cg_to_tip_m(), j.cg_to_tail_m());
+                Down { index: i, start: y0, t: 1.0, wind: 0.0, search, steps: 20, clamped_steps: 0 }
+            })
+            .collect()
+    }
+
+    /// Lanes whose contact search fails get their own error; the others land as they would alone.
+    #[test]
+    fn a_failing_contact_search_fails_only_its_own_flight() {
+        let model = crate::catalog::bundled("apollo-men-800").expect("bundled");
+        let fussy = Fussy(&*model);
+        let j = model.javelin();
+        let (to_tip, to_tail) = (j.cg_to_tip_m(), j.cg_to_tail_m());
+        let d = Dynamics::new(&fussy, 0.0, &Environment::default());
+        let land_lanes = |lanes: std::ops::Range<usize>| {
+            let mut results = vec![None; LANES];
+            let mut down = coming_down(&*model, lanes);
+            land::<Lanes>(&d, None, &mut down, to_tip, to_tail, &mut results);
+            assert!(down.is_empty());
+            results
+        };
+        let all = land_lanes(0..LANES);
+        let (mut landed, mut refused) = (0, 0);
+        for i in 0..LANES {
+            let alone = land_lanes(i..i + 1).swap_remove(i);
+            assert_eq!(all[i], alone, "lane {i}");
+            match &all[i] {
+                Some(Ok(l)) => {
+                    assert!(l.flight_time_s > 1.0 && l.flight_time_s < 1.05 && l.range_m > 0.0, "{l:?}");
+                    landed += 1;
+                }
+                Some(Err(FlightError::Aero(e))) => {
+                    assert!(e.airspeed_mps > 25.0, "lane {i}: {e:?}");
+                    refused += 1;
+                }
+                other => panic!("lane {i}: {other:?}"),
+            }
+        }
+        // The slowest ten land, the fastest five are refused from their first stage.
+        assert!(landed >= 10 && refused >= 5, "{landed} landed, {refused} refused");
     }
 }

@@ -736,9 +736,16 @@ fn axpy(y: &State, h: f64, k: &State) -> State {
 }
 
 /// Heights of the tip and tail for a state.
+#[inline(always)]
 pub(crate) fn end_heights(y: &State, to_tip: f64, to_tail: f64) -> (f64, f64) {
-    let s = y[2].sin();
-    (y[1] + to_tip * s, y[1] - to_tail * s)
+    // The lanes' sine, not libm's: the batch path takes it on all its lanes at once, and finds the same heights.
+    end_heights_at(y[1], lanes::sin_cos(y[2]).0, to_tip, to_tail)
+}
+
+/// Heights of the tip and tail from the CG height and sin(theta).
+#[inline(always)]
+pub(crate) fn end_heights_at(z: f64, sin_theta: f64, to_tip: f64, to_tail: f64) -> (f64, f64) {
+    (z + to_tip * sin_theta, z - to_tail * sin_theta)
 }
 
 /// The release state xi(0).
@@ -943,10 +950,10 @@ pub(crate) struct Contact {
     pub(crate) range_m: f64,
 }
 
-/// Locates the contact inside the last step (shared by the single flight and the batch path, so both land
-/// the same way).
+/// Locates the contact inside the last step, from `y` (at flight time `t`) to `y1`: one search, each trial
+/// step taken here.
 #[inline(always)]
-pub(crate) fn contact(
+fn contact(
     d: &Dynamics<'_>,
     y: &State,
     y1: &State,
@@ -955,69 +962,113 @@ pub(crate) fn contact(
     to_tip: f64,
     to_tail: f64,
 ) -> Result<Contact, FlightError> {
-    let (h, yc) = locate_contact(d, y, y1, dt, to_tip, to_tail).map_err(|e| e.at(t))?;
-    let (tip, tail) = end_heights(&yc, to_tip, to_tail);
-    let end = if tip <= tail { End::Tip } else { End::Tail };
-    let range_m = match end {
-        End::Tip => yc[0] + to_tip * yc[2].cos(),
-        End::Tail => yc[0] - to_tail * yc[2].cos(),
-    };
-    Ok(Contact { h, state: yc, end, range_m })
+    let mut search = ContactSearch::new(y, y1, dt, to_tip, to_tail);
+    while let Some(c) = search.trial() {
+        let sc = d.rk4(y, c).map_err(|e| e.at(t))?.0;
+        let (tip, tail) = end_heights(&sc, to_tip, to_tail);
+        search.told(c, &sc, tip.min(tail)).map_err(|e| e.at(t))?;
+    }
+    Ok(search.contact(to_tip, to_tail))
 }
 
-/// Finds h in (0, dt] where the lower end reaches the ground, by the Illinois variant of regula falsi on
-/// h -> min(tip z, tail z) after an RK4 step of size h from `y`. Returns h and the state there.
-#[inline(always)]
-fn locate_contact(
-    d: &Dynamics<'_>,
-    y: &State,
-    y_end: &State,
-    dt: f64,
-    to_tip: f64,
-    to_tail: f64,
-) -> Result<(f64, State), StepError> {
-    let height = |s: &State| {
-        let (a, b) = end_heights(s, to_tip, to_tail);
-        a.min(b)
-    };
-    let (mut a, mut fa) = (0.0, height(y));
-    let mut sb = *y_end;
-    let (mut b, mut fb) = (dt, height(&sb));
-    let mut side = 0i8;
-    // The first trial: the root of the cubic Hermite through the lower end's height and its rate at both ends
-    // of the step (rate = w + d cos(theta) q for the tip, w - d cos(theta) q for the tail): within the step's
-    // own error of the contact, so regula falsi starts close.
-    let mut first = hermite_root(y, y_end, dt, to_tip, to_tail);
-    for _ in 0..100 {
-        if fb.abs() < 1e-9 || (b - a) < 1e-13 {
-            break;
+/// One flight's search for h in (0, dt] where the lower end reaches the ground: the Illinois variant of
+/// regula falsi on h -> min(tip z, tail z) after an RK4 step of size h from the last step's start, the first
+/// trial at the root of a cubic Hermite.
+///
+/// The search asks for trial steps ([`ContactSearch::trial`]) and is told where each one ends
+/// ([`ContactSearch::told`]); it takes none itself. The single flight takes them one by one ([`contact`]);
+/// the batch path runs a search a lane and takes all the lanes' trial steps at once, on its lane type. Both
+/// ask the same questions and do the same arithmetic on the answers, so both find the same contact.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct ContactSearch {
+    /// The bracket: below `a` the lower end is above the ground (height `fa`), at `b` at or below it (`fb`).
+    a: f64,
+    fa: f64,
+    b: f64,
+    fb: f64,
+    /// The state after a step of `b`: the contact state once the search is done.
+    sb: State,
+    /// Which end of the bracket moved last (Illinois halves the other end's height when one end sticks).
+    side: i8,
+    /// The Hermite root, the first trial.
+    first: Option<f64>,
+    trials_left: u32,
+}
+
+impl ContactSearch {
+    /// The search inside the step of size `dt` from `y` to `y_end`, whose lower end is at or below the ground.
+    #[inline(always)]
+    pub(crate) fn new(y: &State, y_end: &State, dt: f64, to_tip: f64, to_tail: f64) -> ContactSearch {
+        let lowest = |s: &State| {
+            let (a, b) = end_heights(s, to_tip, to_tail);
+            a.min(b)
+        };
+        ContactSearch {
+            a: 0.0,
+            fa: lowest(y),
+            b: dt,
+            fb: lowest(y_end),
+            sb: *y_end,
+            side: 0,
+            // The root of the cubic Hermite through the lower end's height and its rate at both ends of the
+            // step: within the step's own error of the contact, so regula falsi starts close.
+            first: hermite_root(y, y_end, dt, to_tip, to_tail),
+            trials_left: 100,
         }
-        let c = first.take().unwrap_or((a * fb - b * fa) / (fb - fa));
-        let c = if c > a && c < b { c } else { 0.5 * (a + b) };
-        let sc = d.rk4(y, c)?.0;
-        let fc = height(&sc);
+    }
+
+    /// The next step size to try, or `None` when the contact is found (the lower end within a nanometre of
+    /// the ground, or the bracket closed to 1e-13 s). Once `None`, always `None`.
+    #[inline(always)]
+    pub(crate) fn trial(&mut self) -> Option<f64> {
+        if self.trials_left == 0 || self.fb.abs() < 1e-9 || (self.b - self.a) < 1e-13 {
+            return None;
+        }
+        self.trials_left -= 1;
+        let (a, b) = (self.a, self.b);
+        let c = self.first.take().unwrap_or((a * self.fb - b * self.fa) / (self.fb - self.fa));
+        Some(if c > a && c < b { c } else { 0.5 * (a + b) })
+    }
+
+    /// The state `sc` after the trial step `c` and its lower end's height `fc`.
+    #[inline(always)]
+    pub(crate) fn told(&mut self, c: f64, sc: &State, fc: f64) -> Result<(), StepError> {
         if !fc.is_finite() {
             return Err(StepError::NotFinite);
         }
         if fc > 0.0 {
-            (a, fa) = (c, fc);
-            if side == -1 {
-                fb *= 0.5;
+            (self.a, self.fa) = (c, fc);
+            if self.side == -1 {
+                self.fb *= 0.5;
             }
-            side = -1;
+            self.side = -1;
         } else {
-            (b, fb, sb) = (c, fc, sc);
-            if side == 1 {
-                fa *= 0.5;
+            (self.b, self.fb, self.sb) = (c, fc, *sc);
+            if self.side == 1 {
+                self.fa *= 0.5;
             }
-            side = 1;
+            self.side = 1;
         }
+        Ok(())
     }
-    Ok((b, sb))
+
+    /// The contact found: which end touched, and where.
+    #[inline(always)]
+    pub(crate) fn contact(&self, to_tip: f64, to_tail: f64) -> Contact {
+        let yc = self.sb;
+        let (tip, tail) = end_heights(&yc, to_tip, to_tail);
+        let end = if tip <= tail { End::Tip } else { End::Tail };
+        let range_m = match end {
+            End::Tip => yc[0] + to_tip * yc[2].cos(),
+            End::Tail => yc[0] - to_tail * yc[2].cos(),
+        };
+        Contact { h: self.b, state: yc, end, range_m }
+    }
 }
 
 /// The root in (0, dt) of the cubic Hermite interpolant of the height of the end that is lower at the end
 /// of the step, from the heights and their rates at both ends; `None` when Newton's method does not settle.
+#[inline(always)]
 fn hermite_root(y0: &State, y1: &State, dt: f64, to_tip: f64, to_tail: f64) -> Option<f64> {
     let (tip1, tail1) = end_heights(y1, to_tip, to_tail);
     let d = if tip1 <= tail1 { to_tip } else { -to_tail };
