@@ -44,24 +44,32 @@ pub fn normal(seed: u64, index: u64, k: u64) -> f64 {
 }
 
 /// The `n` releases of a spread around `base`: each named variable drawn from a normal distribution with its
-/// standard deviation, independently.
+/// standard deviation, independently. Drawn on all cores (each draw's numbers depend only on the seed, its
+/// index and the variable, so the draws are the same on any number of threads).
 pub fn draws(base: &Release, sd: &[(Var, f64)], n: usize, seed: u64) -> Vec<Release> {
-    shifts(sd, n, seed).iter().map(|d| shifted(base, sd, d)).collect()
+    use rayon::prelude::*;
+    (0..n as u64)
+        .into_par_iter()
+        .map(|i| {
+            let mut r = *base;
+            for (var, s) in sd {
+                var.set(&mut r, var.get(base) + shift(*var, *s, seed, i));
+            }
+            r
+        })
+        .collect()
 }
 
 /// The shift of each variable of `sd` in each of the `n` draws: standard deviation x deviate. A variable's
 /// deviates depend on the variable itself, not on its place in `sd`.
 pub fn shifts(sd: &[(Var, f64)], n: usize, seed: u64) -> Vec<Vec<f64>> {
-    (0..n as u64)
-        .map(|i| {
-            sd.iter()
-                .map(|(var, s)| {
-                    let k = Var::ALL.iter().position(|v| v == var).unwrap_or(0) as u64;
-                    s * normal(seed, i, k)
-                })
-                .collect()
-        })
-        .collect()
+    (0..n as u64).map(|i| sd.iter().map(|(var, s)| shift(*var, *s, seed, i)).collect()).collect()
+}
+
+/// Draw `index`'s shift of `var`, whose standard deviation is `sd`.
+fn shift(var: Var, sd: f64, seed: u64, index: u64) -> f64 {
+    let k = Var::ALL.iter().position(|v| *v == var).unwrap_or(0) as u64;
+    sd * normal(seed, index, k)
 }
 
 /// `base` with each variable of `sd` moved by its shift.
@@ -400,6 +408,22 @@ pub fn robust_optimum(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The spread's draws (made on all cores) are the robust search's shifts applied to the release, in order,
+    /// whatever the order of the variables.
+    #[test]
+    fn the_draws_are_the_shifts_applied() {
+        let base = Release::default();
+        let sd = [(Var::Attack, 3.0), (Var::Speed, 0.3), (Var::PitchRate, 5.0)];
+        let (draws, shifts) = (draws(&base, &sd, 5000, 11), shifts(&sd, 5000, 11));
+        assert_eq!(draws.len(), 5000);
+        for (d, s) in draws.iter().zip(&shifts) {
+            assert_eq!(*d, shifted(&base, &sd, s));
+        }
+        let swapped = [sd[1], sd[0], sd[2]];
+        assert_eq!(draws, super::draws(&base, &swapped, 5000, 11));
+        assert_ne!(draws, super::draws(&base, &sd, 5000, 12));
+    }
 
     #[test]
     fn the_deviates_are_standard_normal_and_depend_on_index_alone() {
