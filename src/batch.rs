@@ -471,12 +471,11 @@ pub fn fly_many_par(
     env: &Environment,
     settings: &Settings,
 ) -> Vec<Result<Landing, FlightError>> {
-    // At least two chunks a thread when there are enough flights, so that a few hundred flights (a grid
-    // row, a round of a search) still keep every core busy; at most 64 lane groups a chunk, so that a big
-    // batch balances across the cores. (A chunk ends with lanes idle as its last flights finish: with 16
-    // groups a chunk that was measured 6% of a 10 000-draw spread.)
+    // At most 16 lane groups a chunk, and at least two chunks a thread when there are enough flights, so
+    // that a few hundred flights (a grid row, a round of a search) still keep every core busy. (64 groups a
+    // chunk, for fewer chunk ends with idle lanes, measured no different on a 10 000-draw spread.)
     let threads = rayon::current_num_threads().max(1);
-    let chunk = releases.len().div_ceil(2 * threads).next_multiple_of(LANES).clamp(4 * LANES, 64 * LANES);
+    let chunk = releases.len().div_ceil(2 * threads).next_multiple_of(LANES).clamp(4 * LANES, 16 * LANES);
     if releases.len() <= chunk {
         return fly_many(model, releases, env, settings);
     }
