@@ -72,6 +72,13 @@ pub trait Real:
     /// Columns `from` to `from + 5` of `rows[k]` for each lane's whole number `k` (clamped to the rows, a
     /// NaN to the first; zeros when there are none). Panics unless `from + 6 <= N`.
     fn gather6<const N: usize>(k: Self, rows: &[[f64; N]], from: usize) -> [Self; 6];
+    /// All twelve columns of `rows[k]` for each lane's whole number `k`, clamped as [`Real::gather6`] (the
+    /// two speed tables' segments side by side).
+    #[inline(always)]
+    fn gather12(k: Self, rows: &[[f64; 12]]) -> [Self; 12] {
+        let (a, b) = (Self::gather6(k, rows, 0), Self::gather6(k, rows, 6));
+        std::array::from_fn(|j| if j < 6 { a[j] } else { b[j - 6] })
+    }
     /// self > o.
     #[inline(always)]
     fn gt(self, o: Self) -> Self::Mask {

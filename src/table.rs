@@ -763,10 +763,9 @@ impl<'a> UniformTables<'a> {
             }
             // Two: linear in speed between them, clamped outside.
             Some(pairs) => {
-                let r = T::gather6(kf, pairs, 0);
+                let r = T::gather12(kf, pairs);
                 let (cl0, cd0, cm0) = (rise(t, r[0], r[1]), rise(t, r[2], r[3]), rise(t, r[4], r[5]));
-                let r = T::gather6(kf, pairs, 6);
-                let (cl1, cd1, cm1) = (rise(t, r[0], r[1]), rise(t, r[2], r[3]), rise(t, r[4], r[5]));
+                let (cl1, cd1, cm1) = (rise(t, r[6], r[7]), rise(t, r[8], r[9]), rise(t, r[10], r[11]));
                 let s = ((airspeed_mps - c(self.v0)) * c(self.inv_dv)).max(c(0.0)).min(c(1.0));
                 (lerp(s, cl0, cl1), lerp(s, cd0, cd1), lerp(s, cm0, cm1))
             }

@@ -18,6 +18,72 @@
 use super::{L, LANES, Real, Wide, WideMask};
 use std::arch::x86_64::*;
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
+/// Each lane's row for a gather from `len` rows: `k` clamped in floating point to the rows (a NaN to 0) and
+/// made an index by the magic-number conversion (super::whole_to_index), in vector registers; `None` when
+/// there are no rows.
+#[inline(always)]
+fn row_indices(k: Avx, len: usize) -> Option<[u64; LANES]> {
+    let last = len.checked_sub(1)?;
+    let k = k.max(Avx::splat(0.0)).min(Avx::splat(last as f64));
+    let two_52 = Avx::splat(4_503_599_627_370_496.0);
+    let mut index = [0u64; LANES];
+    for r in 0..4 {
+        // SAFETY: the type's invariant; `index` has room for the four lanes at 4 r.
+        unsafe {
+            let bits = _mm256_sub_epi64(bits_of(_mm256_add_pd(k.0[r], two_52.0[r])), bits_of(two_52.0[r]));
+            _mm256_storeu_si256(index.as_mut_ptr().add(4 * r).cast(), bits);
+        }
+    }
+    Some(index)
+}
+
+/// Columns `from` to `from + 3` of the rows of twelve at `base`, row `index[i]` for lane i: a 4 x 4 transpose
+/// of whole-register loads for each four lanes.
+///
+/// # Safety
+/// The type's invariant (AVX2 present), and every row `index[i]` lies inside the rows at `base`.
+#[inline(always)]
+unsafe fn four_columns(base: *const f64, index: &[u64; LANES], from: usize) -> [Avx; 4] {
+    // SAFETY: the caller's promises. (No closures: a closure is compiled without AVX, and its intrinsics
+    // would be calls.)
+    unsafe {
+        let mut t = [[_mm256_setzero_pd(); 4]; 4];
+        for r in 0..4 {
+            let p = base.add(from);
+            t[r] = transpose(
+                _mm256_loadu_pd(p.add(index[4 * r] as usize * 12)),
+                _mm256_loadu_pd(p.add(index[4 * r + 1] as usize * 12)),
+                _mm256_loadu_pd(p.add(index[4 * r + 2] as usize * 12)),
+                _mm256_loadu_pd(p.add(index[4 * r + 3] as usize * 12)),
+            );
+        }
+        [
+            Avx([t[0][0], t[1][0], t[2][0], t[3][0]]),
+            Avx([t[0][1], t[1][1], t[2][1], t[3][1]]),
+            Avx([t[0][2], t[1][2], t[2][2], t[3][2]]),
+            Avx([t[0][3], t[1][3], t[2][3], t[3][3]]),
+        ]
+    }
+}
+
+/// The 4 x 4 transpose: four rows of four in, four columns out.
+///
+/// # Safety
+/// The type's invariant (AVX2 present).
+#[inline(always)]
+unsafe fn transpose(r0: __m256d, r1: __m256d, r2: __m256d, r3: __m256d) -> [__m256d; 4] {
+    // SAFETY: the caller's promise.
+    unsafe {
+        let (t0, t1) = (_mm256_unpacklo_pd(r0, r1), _mm256_unpackhi_pd(r0, r1));
+        let (t2, t3) = (_mm256_unpacklo_pd(r2, r3), _mm256_unpackhi_pd(r2, r3));
+        [
+            _mm256_permute2f128_pd::<0x20>(t0, t2),
+            _mm256_permute2f128_pd::<0x20>(t1, t3),
+            _mm256_permute2f128_pd::<0x31>(t0, t2),
+            _mm256_permute2f128_pd::<0x31>(t1, t3),
+        ]
+    }
+}
 
 /// The bits of a register as integers.
 #[inline(always)]
@@ -197,27 +263,15 @@ impl Real for Avx {
     #[inline(always)]
     fn gather6<const N: usize>(k: Avx, rows: &[[f64; N]], from: usize) -> [Avx; 6] {
         assert!(from + 6 <= N, "columns {from} to {} of rows of {N}", from + 6);
-        let Some(last) = rows.len().checked_sub(1) else { return [Avx::splat(0.0); 6] };
-        // The row of each lane, clamped in floating point (a NaN to 0) and made an index by the
-        // magic-number conversion (super::whole_to_index), in vector registers.
-        let k = k.max(Avx::splat(0.0)).min(Avx::splat(last as f64));
-        let two_52 = Avx::splat(4_503_599_627_370_496.0);
-        let mut index = [0u64; LANES];
-        for r in 0..4 {
-            // SAFETY: the type's invariant; `index` has room for the four lanes at 4 r.
-            unsafe {
-                let bits = _mm256_sub_epi64(bits_of(_mm256_add_pd(k.0[r], two_52.0[r])), bits_of(two_52.0[r]));
-                _mm256_storeu_si256(index.as_mut_ptr().add(4 * r).cast(), bits);
-            }
-        }
+        let Some(index) = row_indices(k, rows.len()) else { return [Avx::splat(0.0); 6] };
         let base = rows.as_ptr().cast::<f64>();
         let mut out = [Avx::splat(0.0).0; 6];
         for r in 0..4 {
             // Four lanes' rows, six columns each, transposed to six registers of four lanes: columns 0 to 3 as a
             // 4 x 4 transpose of whole-register loads, 4 and 5 from pairs. (No closure here: a closure is
             // compiled without AVX, and its intrinsics would be calls.)
-            // SAFETY: the type's invariant; every index is at most `last` and from + 6 <= N, so each row's
-            // six numbers lie inside `rows`.
+            // SAFETY: the type's invariant; every index is at most the last row and from + 6 <= N, so each
+            // row's six numbers lie inside `rows`.
             unsafe {
                 let p0 = base.add(index[4 * r] as usize * N + from);
                 let p1 = base.add(index[4 * r + 1] as usize * N + from);
@@ -225,12 +279,8 @@ impl Real for Avx {
                 let p3 = base.add(index[4 * r + 3] as usize * N + from);
                 let (r0, r1, r2, r3) =
                     (_mm256_loadu_pd(p0), _mm256_loadu_pd(p1), _mm256_loadu_pd(p2), _mm256_loadu_pd(p3));
-                let (t0, t1) = (_mm256_unpacklo_pd(r0, r1), _mm256_unpackhi_pd(r0, r1));
-                let (t2, t3) = (_mm256_unpacklo_pd(r2, r3), _mm256_unpackhi_pd(r2, r3));
-                out[0][r] = _mm256_permute2f128_pd::<0x20>(t0, t2);
-                out[1][r] = _mm256_permute2f128_pd::<0x20>(t1, t3);
-                out[2][r] = _mm256_permute2f128_pd::<0x31>(t0, t2);
-                out[3][r] = _mm256_permute2f128_pd::<0x31>(t1, t3);
+                let t = transpose(r0, r1, r2, r3);
+                (out[0][r], out[1][r], out[2][r], out[3][r]) = (t[0], t[1], t[2], t[3]);
                 let q02 = _mm256_set_m128d(_mm_loadu_pd(p2.add(4)), _mm_loadu_pd(p0.add(4)));
                 let q13 = _mm256_set_m128d(_mm_loadu_pd(p3.add(4)), _mm_loadu_pd(p1.add(4)));
                 out[4][r] = _mm256_unpacklo_pd(q02, q13);
@@ -238,6 +288,17 @@ impl Real for Avx {
             }
         }
         [Avx(out[0]), Avx(out[1]), Avx(out[2]), Avx(out[3]), Avx(out[4]), Avx(out[5])]
+    }
+    #[inline(always)]
+    fn gather12(k: Avx, rows: &[[f64; 12]]) -> [Avx; 12] {
+        let Some(index) = row_indices(k, rows.len()) else { return [Avx::splat(0.0); 12] };
+        // SAFETY: the type's invariant; every index is at most the last row, so each row's twelve numbers
+        // lie inside `rows`. (Built as values, not into a zeroed array: the zeroing was a call to memset.)
+        let (a, b, c) = unsafe {
+            let base = rows.as_ptr().cast();
+            (four_columns(base, &index, 0), four_columns(base, &index, 4), four_columns(base, &index, 8))
+        };
+        [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c[0], c[1], c[2], c[3]]
     }
 }
 
@@ -381,6 +442,13 @@ mod tests {
                 }
             }
         }
+        let (a, p): ([Avx; 12], [Lanes; 12]) = (Avx::gather12(Avx::load(&k), &rows), Lanes::gather12(Lanes(k), &rows));
+        for j in 0..12 {
+            same(a[j], p[j], "gather12");
+            let six = Lanes::gather6(Lanes(k), &rows, 6 * (j / 6));
+            same(a[j], six[j % 6], "gather12 against gather6");
+        }
         assert!(Avx::gather6::<6>(Avx::splat(1.0), &[], 0).iter().all(|c| c.store() == [0.0; LANES]));
+        assert!(Avx::gather12(Avx::splat(1.0), &[]).iter().all(|c| c.store() == [0.0; LANES]));
     }
 }
