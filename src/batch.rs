@@ -9,10 +9,11 @@
 //! for all the lanes in one call ([`crate::aero::AeroModel::coefficients_lanes`]). A lane whose flight has
 //! landed (or failed) is refilled with the next release at once, so the lanes stay full.
 //!
-//! The landing is found exactly as the single flight finds it (`flight::contact`, scalar, inside the last
-//! step), so the batch gives the single flight's range to far below a micrometre and the same first contact
-//! (tests: 10 000 random releases on every bundled model and a plugin). What differs is only rounding: the
-//! polynomials are within a few ulp of libm.
+//! The landing is found as the single flight finds it (`flight::ContactSearch` inside the last step), a
+//! search a flight; the flights that come down wait until sixteen have, and each round of their searches'
+//! trial steps is one RK4 step of the lane type. The same arithmetic on the same numbers: the batch gives
+//! the single flight's range and first contact (tests: 10 000 random releases on every bundled model and a
+//! plugin, where they agree to the bit).
 //!
 //! *Architecture invariant*: same physics, same checks. Every rule of [`flight::simulate`] holds here too
 //! (settings checked, unphysical and non-finite states end a flight, the time limit), with the same errors.
