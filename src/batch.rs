@@ -487,22 +487,34 @@ pub fn fly_many_par(
 mod tests {
     use super::*;
 
-    /// A model that hides its tables: the batch asks it through `coefficients_lanes`.
-    struct Opaque<'a>(&'a dyn AeroModel);
+    /// A model that hides its tables (the batch asks it through `coefficients_lanes`) and refuses air speeds
+    /// above `refuse_above_mps`.
+    struct Opaque<'a> {
+        inner: &'a dyn AeroModel,
+        refuse_above_mps: f64,
+    }
 
     impl AeroModel for Opaque<'_> {
         fn javelin(&self) -> &crate::aero::Javelin {
-            self.0.javelin()
+            self.inner.javelin()
         }
         fn reference(&self) -> &crate::aero::AeroReference {
-            self.0.reference()
+            self.inner.reference()
         }
         fn coefficients(
             &self,
             alpha_rad: f64,
             airspeed_mps: f64,
         ) -> Result<crate::aero::Lookup, crate::aero::AeroError> {
-            self.0.coefficients(alpha_rad, airspeed_mps)
+            if airspeed_mps > self.refuse_above_mps {
+                return Err(crate::aero::AeroError {
+                    model: "opaque".into(),
+                    alpha_deg: alpha_rad.to_degrees(),
+                    airspeed_mps,
+                    message: "too fast".into(),
+                });
+            }
+            self.inner.coefficients(alpha_rad, airspeed_mps)
         }
         fn origin(&self) -> &str {
             "test"
@@ -538,7 +550,7 @@ mod tests {
         for (name, _) in crate::catalog::BUNDLED {
             let model = crate::catalog::bundled(name).expect("bundled");
             let scaled = crate::aero::Scaled { inner: &*model, lift: 0.8, drag: 1.3 };
-            let opaque = Opaque(&*model);
+            let opaque = Opaque { inner: &*model, refuse_above_mps: f64::INFINITY };
             for (m, env, settings) in [
                 (&*model, &calm, &Settings::summary_only()),
                 (&scaled as &dyn AeroModel, &gusty, &fine),
@@ -557,41 +569,9 @@ mod tests {
             }
         }
     }
-    /// A model that refuses air speeds above 25 m/s.
-    struct Fussy<'a>(&'a dyn AeroModel);
 
-    impl AeroModel for Fussy<'_> {
-        fn javelin(&self) -> &crate::aero::Javelin {
-            self.0.javelin()
-        }
-        fn reference(&self) -> &crate::aero::AeroReference {
-            self.0.reference()
-        }
-        fn coefficients(
-            &self,
-            alpha_rad: f64,
-            airspeed_mps: f64,
-        ) -> Result<crate::aero::Lookup, crate::aero::AeroError> {
-            if airspeed_mps > 25.0 {
-                return Err(crate::aero::AeroError {
-                    model: "fussy".into(),
-                    alpha_deg: alpha_rad.to_degrees(),
-                    airspeed_mps,
-                    message: "too fast".into(),
-                });
-            }
-            self.0.coefficients(alpha_rad, airspeed_mps)
-        }
-        fn origin(&self) -> &str {
-            "test"
-        }
-        fn kind(&self) -> &'static str {
-            "fussy"
-        }
-    }
-
-    /// Sixteen flights 0.2 m up and falling, lane i at 5 + i m/s (above 15 m/s the fussy model refuses
-    /// them), each with its step of 0.05 s to below the ground.
+    /// Sixteen flights 0.2 m up and falling, lane i at 5 + i m/s (above about 15 m/s, a model that refuses
+    /// 25 m/s refuses them), each with its step of 0.05 s to below the ground.
     fn coming_down(model: &dyn AeroModel, lanes: std::ops::Range<usize>) -> Vec<Down> {
         let j = model.javelin();
         let rhs = Rhs { d: Dynamics::new(model, 0.0, &Environment::default()), wind: [0.0; LANES], exponent: None };
@@ -614,7 +594,7 @@ mod tests {
     #[test]
     fn a_failing_contact_search_fails_only_its_own_flight() {
         let model = crate::catalog::bundled("apollo-men-800").expect("bundled");
-        let fussy = Fussy(&*model);
+        let fussy = Opaque { inner: &*model, refuse_above_mps: 25.0 };
         let j = model.javelin();
         let (to_tip, to_tail) = (j.cg_to_tip_m(), j.cg_to_tail_m());
         let d = Dynamics::new(&fussy, 0.0, &Environment::default());
