@@ -24,7 +24,7 @@
 use crate::aero::{AeroModel, LaneCoefficients};
 use crate::flight::{
     self, Air, Coef, ContactSearch, Dynamics, End, Environment, FlightError, Release, Settings, State, StepError,
-    WindProfile, Wrap,
+    WindProfile, Wrap, rk4_update,
 };
 use crate::lanes::{self, L, LANES, Lanes, Wide, WideMask};
 use rayon::prelude::*;
@@ -61,14 +61,15 @@ struct Rhs<'a> {
 
 impl Rhs<'_> {
     /// The rates of u, w and q of every lane (the rates of x, z and theta are u, w and q themselves), and
-    /// where alpha was clamped (lane i at bit i).
+    /// where alpha was clamped (a mask: the step makes bits of the four stages' masks once, 0.85% of a
+    /// flight's instructions against bits a stage).
     ///
     /// This is the single flight's right-hand side ([`Air::new`], the model, [`Dynamics::rates`]) on the
     /// lane type `V` instead of `f64`: the same code, each operation vector instructions over all the lanes.
     /// (Measured, a flight of the men's javelin: groups of 4 lanes one after the other 7.9 us, of 8 6.2 us,
     /// all 16 at once 5.5 us: the more independent work each operation has, the less the chains wait.)
     #[inline(always)]
-    fn eval<V: Wide>(&self, y: &Soa) -> Result<([L; 3], u32), (usize, StepError)> {
+    fn eval<V: Wide>(&self, y: &Soa) -> Result<([L; 3], V::Mask), (usize, StepError)> {
         let d = &self.d;
         let [z, theta, u, w, q] = [V::load(&y[1]), V::load(&y[2]), V::load(&y[3]), V::load(&y[4]), V::load(&y[5])];
         let wind = V::load(&self.wind);
@@ -101,7 +102,7 @@ impl Rhs<'_> {
             }
         };
         let r = d.rates(&air, w, q, c);
-        let clamped = (look_clamped & !air.slow()).bits();
+        let clamped = look_clamped & !air.slow();
         Ok(([r.du.store(), r.dw.store(), r.dq.store()], clamped))
     }
 
@@ -122,22 +123,24 @@ impl Rhs<'_> {
         for s in 0..3 {
             for i in 0..LANES {
                 let h6 = h.at(i) / 6.0;
-                out[s][i] = y[s][i] + h6 * (y[s + 3][i] + 2.0 * s2[s + 3][i] + 2.0 * s3[s + 3][i] + s4[s + 3][i]);
-                out[s + 3][i] = y[s + 3][i] + h6 * (a1[s][i] + 2.0 * a2[s][i] + 2.0 * a3[s][i] + a4[s][i]);
+                out[s][i] = rk4_update(y[s][i], h6, y[s + 3][i], s2[s + 3][i], s3[s + 3][i], s4[s + 3][i]);
+                out[s + 3][i] = rk4_update(y[s + 3][i], h6, a1[s][i], a2[s][i], a3[s][i], a4[s][i]);
             }
         }
-        Ok(c1 | c2 | c3 | c4)
+        // The masks are or-ed as registers and made bits once a step.
+        Ok((c1 | c2 | c3 | c4).bits())
     }
 }
 
-/// The state y + h k of a stage (h[i] in lane i), where k is (u, w, q of `from`, the rates `a`).
+/// The state y + h k of a stage (h[i] in lane i), where k is (u, w, q of `from`, the rates `a`); one
+/// rounding a component, as the single flight's stages.
 #[inline(always)]
 fn stage<H: Steps>(y: &Soa, h: H, from: &Soa, a: &[L; 3]) -> Soa {
     let mut o = *y;
     for s in 0..3 {
         for i in 0..LANES {
-            o[s][i] += h.at(i) * from[s + 3][i];
-            o[s + 3][i] += h.at(i) * a[s][i];
+            o[s][i] = h.at(i).mul_add(from[s + 3][i], y[s][i]);
+            o[s + 3][i] = h.at(i).mul_add(a[s][i], y[s + 3][i]);
         }
     }
     o

@@ -680,7 +680,7 @@ impl<'a> Dynamics<'a> {
         let (k4, a4) = self.eval(&axpy(y, h, &k3))?;
         let mut out = *y;
         for i in 0..6 {
-            out[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            out[i] = rk4_update(y[i], h / 6.0, k1[i], k2[i], k3[i], k4[i]);
         }
         Ok((out, aux, aux.clamped || a2.clamped || a3.clamped || a4.clamped))
     }
@@ -726,13 +726,21 @@ pub(crate) fn check_physical(y: &State, t_s: f64) -> Result<(), FlightError> {
     Ok(())
 }
 
+/// A stage's state y + h k, each component with one rounding (as the batch path's stages).
 #[inline]
 fn axpy(y: &State, h: f64, k: &State) -> State {
     let mut o = *y;
     for i in 0..6 {
-        o[i] += h * k[i];
+        o[i] = h.mul_add(k[i], y[i]);
     }
     o
+}
+
+/// One component of an RK4 step, y + h/6 (k1 + 2 k2 + 2 k3 + k4), as both paths compute it (the same
+/// bits): two fused multiply-adds and two adds.
+#[inline(always)]
+pub(crate) fn rk4_update(y: f64, h6: f64, k1: f64, k2: f64, k3: f64, k4: f64) -> f64 {
+    h6.mul_add((k2 + k3).mul_add(2.0, k1 + k4), y)
 }
 
 /// Heights of the tip and tail for a state.
@@ -749,6 +757,7 @@ pub(crate) fn end_heights_at(z: f64, sin_theta: f64, to_tip: f64, to_tail: f64) 
 }
 
 /// The release state xi(0).
+#[inline]
 pub fn initial_state(release: &Release) -> Result<State, FlightError> {
     let fields = [
         ("speed", release.speed_mps),
@@ -927,6 +936,7 @@ fn simulate_generic(
 }
 
 /// The release state, refused when part of the javelin is at or below the ground.
+#[inline(always)]
 pub(crate) fn start(model: &dyn AeroModel, release: &Release) -> Result<State, FlightError> {
     let j = model.javelin();
     let y = initial_state(release)?;
@@ -1056,11 +1066,12 @@ impl ContactSearch {
     #[inline(always)]
     pub(crate) fn contact(&self, to_tip: f64, to_tail: f64) -> Contact {
         let yc = self.sb;
-        let (tip, tail) = end_heights(&yc, to_tip, to_tail);
+        let (sin, cos) = lanes::sin_cos(yc[2]);
+        let (tip, tail) = end_heights_at(yc[1], sin, to_tip, to_tail);
         let end = if tip <= tail { End::Tip } else { End::Tail };
         let range_m = match end {
-            End::Tip => yc[0] + to_tip * yc[2].cos(),
-            End::Tail => yc[0] - to_tail * yc[2].cos(),
+            End::Tip => yc[0] + to_tip * cos,
+            End::Tail => yc[0] - to_tail * cos,
         };
         Contact { h: self.b, state: yc, end, range_m }
     }
@@ -1072,7 +1083,10 @@ impl ContactSearch {
 fn hermite_root(y0: &State, y1: &State, dt: f64, to_tip: f64, to_tail: f64) -> Option<f64> {
     let (tip1, tail1) = end_heights(y1, to_tip, to_tail);
     let d = if tip1 <= tail1 { to_tip } else { -to_tail };
-    let end = |s: &State| (s[1] + d * s[2].sin(), s[4] + d * s[2].cos() * s[5]);
+    let end = |s: &State| {
+        let (sin, cos) = lanes::sin_cos(s[2]);
+        (s[1] + d * sin, s[4] + d * cos * s[5])
+    };
     let ((p0, m0), (p1, m1)) = (end(y0), end(y1));
     let (m0, m1) = (m0 * dt, m1 * dt);
     // p(s) = h00 p0 + h10 m0 + h01 p1 + h11 m1 on s in [0, 1].

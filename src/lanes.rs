@@ -63,6 +63,8 @@ pub trait Real:
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
     /// `f` of each lane (for what has no lane form: the rare cases).
     fn map_each(self, f: impl Fn(f64) -> f64) -> Self;
+    /// Whether `m` holds in every lane (a branch for all the lanes at once).
+    fn all(m: Self::Mask) -> bool;
     /// (sin x, cos x) from x's quadrant `j` (a whole number, |j| < 2^51: x = j pi/2 + r) and sin r, cos r:
     /// odd quadrants swap them, quadrants 2 and 3 (mod 4) negate the sine, 1 and 2 the cosine.
     #[inline(always)]
@@ -168,6 +170,10 @@ pub fn whole_to_index(k: f64) -> usize {
 
 impl Real for f64 {
     type Mask = bool;
+    #[inline(always)]
+    fn all(m: bool) -> bool {
+        m
+    }
     #[inline(always)]
     fn splat(x: f64) -> f64 {
         x
@@ -332,6 +338,10 @@ impl IndexMut<usize> for Lanes {
 
 impl Real for Lanes {
     type Mask = Mask;
+    #[inline(always)]
+    fn all(m: Mask) -> bool {
+        m.all()
+    }
     #[inline(always)]
     fn splat(x: f64) -> Lanes {
         Lanes([x; LANES])
@@ -505,14 +515,29 @@ fn estrin<T: Real>(k: &[f64; 6], z: T, z2: T, z4: T) -> T {
 #[inline(always)]
 pub fn sin_cos<T: Real>(x: T) -> (T, T) {
     let c = T::splat;
-    let j = (x * c(2.0 / PI)).round_ties_even();
+    let quarters = x * c(2.0 / PI);
+    // Where every lane's quadrant is 0 (|x| within about pi/4: a flight's angle of attack, mostly), the
+    // reduction and the quadrant's selects change nothing and are skipped; x + 0 is what the reduction gives
+    // there (-0 becomes +0), so both ways give the same bits.
+    if T::all(quarters.abs().le(c(0.5))) {
+        return sin_cos_kernel(x + c(0.0));
+    }
+    let j = quarters.round_ties_even();
     let r = (-j).mul_add(c(PIO2_3), (-j).mul_add(c(PIO2_2), (-j).mul_add(c(PIO2_1), x)));
+    let (sr, cr) = sin_cos_kernel(r);
+    T::to_quadrant(j, sr, cr)
+}
+
+/// sin r and cos r for |r| <= pi/4.
+#[inline(always)]
+fn sin_cos_kernel<T: Real>(r: T) -> (T, T) {
+    let c = T::splat;
     let z = r * r;
     let (z2, z4) = (z * z, z * z * (z * z));
     let (sp, cp) = (estrin(&SIN_C, z, z2, z4), estrin(&COS_C, z, z2, z4));
     let sr = (r * z).mul_add(sp, r);
     let cr = z2.mul_add(cp, c(-0.5).mul_add(z, c(1.0)));
-    T::to_quadrant(j, sr, cr)
+    (sr, cr)
 }
 
 /// [`Real::to_quadrant`] in floating point, for any [`Real`].
@@ -658,6 +683,36 @@ pub(crate) mod tests {
                         assert!(ulps(s[i], x[i].sin()) <= 4.0, "sin {}", x[i]);
                     }
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn the_shortcut_for_quadrant_zero_gives_the_reductions_bits() {
+        // Sixteen lanes all within quadrant 0 take the shortcut; the same values beside one lane far out
+        // (3 rad) take the reduction. Both must give the same bits, signed zeros and the edges included.
+        let q = FRAC_PI_4;
+        let mut xs = vec![0.0, -0.0, 1e-300, -1e-300, 1e-9, -1e-9, q, -q, q * (1.0 + 1e-15), -q * (1.0 + 1e-15)];
+        xs.extend([q.next_up(), q.next_down(), (-q).next_up(), (-q).next_down()]);
+        xs.extend(values(4_000, 0.8));
+        for chunk in xs.chunks(LANES - 1) {
+            let mut fast = [0.0; LANES];
+            fast[..chunk.len()].copy_from_slice(chunk);
+            let mut slow = fast;
+            slow[LANES - 1] = 3.0;
+            let small = fast.iter().all(|x| (x * (2.0 / PI)).abs() <= 0.5);
+            let (sf, cf) = sin_cos(Lanes(fast));
+            let (ss, cs) = sin_cos(Lanes(slow));
+            for i in 0..chunk.len() {
+                assert_eq!((sf[i].to_bits(), cf[i].to_bits()), (ss[i].to_bits(), cs[i].to_bits()), "x {}", fast[i]);
+            }
+            if !small {
+                continue;
+            }
+            // And the scalar shortcut is the same again.
+            for i in 0..chunk.len() {
+                let (s1, c1) = sin_cos(fast[i]);
+                assert_eq!((s1.to_bits(), c1.to_bits()), (sf[i].to_bits(), cf[i].to_bits()), "x {}", fast[i]);
             }
         }
     }

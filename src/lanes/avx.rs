@@ -176,6 +176,10 @@ impl Not for AvxMask {
 impl Real for Avx {
     type Mask = AvxMask;
     #[inline(always)]
+    fn all(m: AvxMask) -> bool {
+        m.all()
+    }
+    #[inline(always)]
     fn splat(x: f64) -> Avx {
         Avx(four!(_k => _mm256_set1_pd(x)))
     }
