@@ -226,8 +226,12 @@ impl Real for f64 {
     fn gather6<const N: usize>(k: f64, rows: &[[f64; N]], from: usize) -> [f64; 6] {
         assert!(from + 6 <= N, "columns {from} to {} of rows of {N}", from + 6);
         let Some(last) = rows.len().checked_sub(1) else { return [0.0; 6] };
-        // SAFETY: the index is at most `last` (`min`), and from + 6 <= N (asserted above).
-        unsafe { six_of(rows.get_unchecked(whole_to_index(k.max(0.0).min(last as f64)).min(last)), from) }
+        // One saturating conversion and an integer clamp (a NaN gives 0): fewer operations between the
+        // segment and its loads than a clamp in floating point and the magic-number conversion (the single
+        // flight's chain).
+        let i = (k as i64).clamp(0, last as i64) as usize;
+        // SAFETY: the index is at most `last` (the clamp), and from + 6 <= N (asserted above).
+        unsafe { six_of(rows.get_unchecked(i), from) }
     }
 }
 

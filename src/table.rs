@@ -751,10 +751,13 @@ impl<'a> UniformTables<'a> {
             (alpha_rad, c(1.0))
         };
         let clamped = a.lt(c(self.a0)) | a.gt(c(self.a_last));
-        // The segment in floating point, then its rows: k <= last - 1 whatever alpha is (a NaN clamps to 0).
-        let pos = ((a - c(self.a0)) * c(self.inv_step)).max(c(0.0)).min(c(self.last as f64));
-        let kf = pos.floor().min(c((self.last - 1) as f64));
-        let t = pos - kf;
+        // The segment in floating point, then its rows: 0 <= k <= last - 1 and 0 <= t <= 1 whatever alpha is (a
+        // NaN clamps to 0). The floor comes before the clamps, so that the rows' loads wait for two fewer
+        // operations (the single flight's chain); t is clamped beside the loads. (The same k and t as
+        // clamping the position first.)
+        let pos = (a - c(self.a0)) * c(self.inv_step);
+        let kf = pos.floor().max(c(0.0)).min(c((self.last - 1) as f64));
+        let t = (pos - kf).max(c(0.0)).min(c(1.0));
         let (cl, cd, cm) = match self.pairs {
             // One table: a row of six a lane.
             None => {
