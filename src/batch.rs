@@ -309,6 +309,7 @@ fn fly_many_generic<V: Wide>(
         // arm's length of the ground (elsewhere 0, so that the "lowest end" is z, above an arm).
         let zero = V::splat(0.0);
         let sin_theta = if z1.le(V::splat(to_tip.max(to_tail))).any() { lanes::sin_cos(theta1).0 } else { zero };
+        // (flight::end_heights_at and flight::lowest_end on the lanes.)
         let lowest = (z1 + V::splat(to_tip) * sin_theta).min(z1 - V::splat(to_tail) * sin_theta);
         let down = lowest.le(zero).bits();
         let mut late = false;
@@ -442,8 +443,8 @@ fn land<V: Wide>(
         let sin = lanes::sin_cos(V::load(&end[2])).0.store();
         for i in 0..n {
             if open[i] {
-                let (tip, tail) = flight::end_heights_at(end[1][i], sin[i], to_tip, to_tail);
-                if let Err(e) = down[i].search.told(h[i], &lane(&end, i), tip.min(tail)) {
+                let lowest = flight::lowest_end(flight::end_heights_at(end[1][i], sin[i], to_tip, to_tail));
+                if let Err(e) = down[i].search.told(h[i], &lane(&end, i), lowest) {
                     (open[i], failed[i]) = (false, Some(e));
                 }
             }

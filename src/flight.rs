@@ -756,6 +756,13 @@ pub(crate) fn end_heights_at(z: f64, sin_theta: f64, to_tip: f64, to_tail: f64) 
     (z + to_tip * sin_theta, z - to_tail * sin_theta)
 }
 
+/// The height of the lower end, from the heights of the tip and tail: what the landing search drives to 0
+/// (every path takes it here; the batch's check after a step is its lane-type twin).
+#[inline(always)]
+pub(crate) fn lowest_end((tip, tail): (f64, f64)) -> f64 {
+    tip.min(tail)
+}
+
 /// The release state xi(0).
 #[inline]
 pub fn initial_state(release: &Release) -> Result<State, FlightError> {
@@ -900,8 +907,7 @@ fn simulate_generic(
         }
         check_physical(&y1, t + dt)?;
         clamped_steps += usize::from(clamped);
-        let (tip, tail) = end_heights(&y1, to_tip, to_tail);
-        if tip.min(tail) <= 0.0 {
+        if lowest_end(end_heights(&y1, to_tip, to_tail)) <= 0.0 {
             break y1;
         }
         apex.update(&y, &y1, dt);
@@ -975,8 +981,7 @@ fn contact(
     let mut search = ContactSearch::new(y, y1, dt, to_tip, to_tail);
     while let Some(c) = search.trial() {
         let sc = d.rk4(y, c).map_err(|e| e.at(t))?.0;
-        let (tip, tail) = end_heights(&sc, to_tip, to_tail);
-        search.told(c, &sc, tip.min(tail)).map_err(|e| e.at(t))?;
+        search.told(c, &sc, lowest_end(end_heights(&sc, to_tip, to_tail))).map_err(|e| e.at(t))?;
     }
     Ok(search.contact(to_tip, to_tail))
 }
@@ -1009,10 +1014,7 @@ impl ContactSearch {
     /// The search inside the step of size `dt` from `y` to `y_end`, whose lower end is at or below the ground.
     #[inline(always)]
     pub(crate) fn new(y: &State, y_end: &State, dt: f64, to_tip: f64, to_tail: f64) -> ContactSearch {
-        let lowest = |s: &State| {
-            let (a, b) = end_heights(s, to_tip, to_tail);
-            a.min(b)
-        };
+        let lowest = |s: &State| lowest_end(end_heights(s, to_tip, to_tail));
         ContactSearch {
             a: 0.0,
             fa: lowest(y),
