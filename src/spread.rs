@@ -114,6 +114,14 @@ impl Stats {
     /// The statistics of `values`; `None` when there are none. The mean is taken about the first value, so
     /// that equal values give exactly that value and a standard deviation of exactly 0.
     pub fn of(values: &[f64]) -> Option<Stats> {
+        let mut sorted = values.to_vec();
+        // Unstable is enough: values that total_cmp calls equal have the same bits.
+        sorted.sort_unstable_by(f64::total_cmp);
+        Stats::of_sorted(values, &sorted)
+    }
+
+    /// [`Stats::of`] with `values` already sorted into `sorted` (by `f64::total_cmp`).
+    fn of_sorted(values: &[f64], sorted: &[f64]) -> Option<Stats> {
         let first = *values.first()?;
         let n = values.len() as f64;
         let mean = first + values.iter().map(|v| v - first).sum::<f64>() / n;
@@ -122,9 +130,7 @@ impl Stats {
         } else {
             0.0
         };
-        let mut sorted = values.to_vec();
-        sorted.sort_by(f64::total_cmp);
-        let q = |p| quantile(&sorted, p);
+        let q = |p| quantile(sorted, p);
         Some(Stats { mean, sd, p05: q(0.05), p25: q(0.25), p50: q(0.5), p75: q(0.75), p95: q(0.95) })
     }
 }
@@ -171,7 +177,7 @@ impl Spread {
     /// The 10th percentile of the score (range when tip first, else 0) over all n draws, m.
     pub fn p10_m(&self) -> f64 {
         let mut s = scores(&self.draws);
-        s.sort_by(f64::total_cmp);
+        s.sort_unstable_by(f64::total_cmp);
         quantile(&s, 0.1)
     }
 }
@@ -257,7 +263,7 @@ pub fn summarise(draws: Vec<Draw>, sd: &[(Var, f64)], seed: u64) -> Spread {
     let all: Vec<f64> = draws.iter().filter_map(|d| d.landing.map(|l| l.0)).collect();
     let valid: Vec<f64> = draws.iter().filter_map(|d| d.landing.filter(|l| l.1 == End::Tip).map(|l| l.0)).collect();
     let mut sorted = valid.clone();
-    sorted.sort_by(f64::total_cmp);
+    sorted.sort_unstable_by(f64::total_cmp);
     let valid_quintiles_m = [1, 2, 3, 4].map(|q| quantile(&sorted, f64::from(q) / 5.0));
     let refused = draws.iter().filter(|d| d.landing.is_none()).count();
     let score = scores(&draws).iter().sum::<f64>() / n.max(1) as f64;
@@ -266,7 +272,7 @@ pub fn summarise(draws: Vec<Draw>, sd: &[(Var, f64)], seed: u64) -> Spread {
         seed,
         sd: sd.iter().map(|(v, s)| (v.key().to_string(), *s)).collect(),
         range_m: Stats::of(&all),
-        valid_range_m: Stats::of(&valid),
+        valid_range_m: Stats::of_sorted(&valid, &sorted),
         p_valid: valid.len() as f64 / n.max(1) as f64,
         p_refused: refused as f64 / n.max(1) as f64,
         score_m: score,
@@ -387,7 +393,7 @@ pub fn robust_optimum(
         match objective {
             Objective::Score => s.iter().sum::<f64>() / n as f64,
             Objective::P10 => {
-                s.sort_by(f64::total_cmp);
+                s.sort_unstable_by(f64::total_cmp);
                 quantile(&s, 0.1)
             }
         }
