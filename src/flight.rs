@@ -1014,17 +1014,22 @@ impl ContactSearch {
     /// The search inside the step of size `dt` from `y` to `y_end`, whose lower end is at or below the ground.
     #[inline(always)]
     pub(crate) fn new(y: &State, y_end: &State, dt: f64, to_tip: f64, to_tail: f64) -> ContactSearch {
-        let lowest = |s: &State| lowest_end(end_heights(s, to_tip, to_tail));
+        // Each end of the step's sine and cosine once, for the bracket and for the Hermite.
+        let ends = |s: &State| {
+            let (sin, cos) = lanes::sin_cos(s[2]);
+            (end_heights_at(s[1], sin, to_tip, to_tail), cos)
+        };
+        let (start, end) = (ends(y), ends(y_end));
         ContactSearch {
             a: 0.0,
-            fa: lowest(y),
+            fa: lowest_end(start.0),
             b: dt,
-            fb: lowest(y_end),
+            fb: lowest_end(end.0),
             sb: *y_end,
             side: 0,
             // The root of the cubic Hermite through the lower end's height and its rate at both ends of the
             // step: within the step's own error of the contact, so regula falsi starts close.
-            first: hermite_root(y, y_end, dt, to_tip, to_tail),
+            first: hermite_root(y, y_end, start, end, dt, to_tip, to_tail),
             trials_left: 100,
         }
     }
@@ -1081,16 +1086,21 @@ impl ContactSearch {
 
 /// The root in (0, dt) of the cubic Hermite interpolant of the height of the end that is lower at the end
 /// of the step, from the heights and their rates at both ends; `None` when Newton's method does not settle.
+/// `start` and `end` are the (tip, tail) heights and cos(theta) of `y0` and `y1`.
 #[inline(always)]
-fn hermite_root(y0: &State, y1: &State, dt: f64, to_tip: f64, to_tail: f64) -> Option<f64> {
-    let (tip1, tail1) = end_heights(y1, to_tip, to_tail);
-    let d = if tip1 <= tail1 { to_tip } else { -to_tail };
-    let end = |s: &State| {
-        let (sin, cos) = lanes::sin_cos(s[2]);
-        (s[1] + d * sin, s[4] + d * cos * s[5])
-    };
-    let ((p0, m0), (p1, m1)) = (end(y0), end(y1));
-    let (m0, m1) = (m0 * dt, m1 * dt);
+fn hermite_root(
+    y0: &State,
+    y1: &State,
+    start: ((f64, f64), f64),
+    end: ((f64, f64), f64),
+    dt: f64,
+    to_tip: f64,
+    to_tail: f64,
+) -> Option<f64> {
+    let (((tip0, tail0), cos0), ((tip1, tail1), cos1)) = (start, end);
+    // That end's height, and its rate w + d cos(theta) q (d = to_tip for the tip, -to_tail for the tail).
+    let (d, p0, p1) = if tip1 <= tail1 { (to_tip, tip0, tip1) } else { (-to_tail, tail0, tail1) };
+    let (m0, m1) = ((y0[4] + d * cos0 * y0[5]) * dt, (y1[4] + d * cos1 * y1[5]) * dt);
     // p(s) = h00 p0 + h10 m0 + h01 p1 + h11 m1 on s in [0, 1].
     let p = |s: f64| {
         let (s2, s3) = (s * s, s * s * s);
