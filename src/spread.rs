@@ -50,13 +50,7 @@ pub fn draws(base: &Release, sd: &[(Var, f64)], n: usize, seed: u64) -> Vec<Rele
     use rayon::prelude::*;
     (0..n as u64)
         .into_par_iter()
-        .map(|i| {
-            let mut r = *base;
-            for (var, s) in sd {
-                var.set(&mut r, var.get(base) + shift(*var, *s, seed, i));
-            }
-            r
-        })
+        .map(|i| shifted_by(base, sd, sd.iter().map(|(var, s)| shift(*var, *s, seed, i))))
         .collect()
 }
 
@@ -74,6 +68,11 @@ fn shift(var: Var, sd: f64, seed: u64, index: u64) -> f64 {
 
 /// `base` with each variable of `sd` moved by its shift.
 pub fn shifted(base: &Release, sd: &[(Var, f64)], shift: &[f64]) -> Release {
+    shifted_by(base, sd, shift.iter().copied())
+}
+
+/// [`shifted`] with the shifts from an iterator (the spread's draws make them as they go).
+fn shifted_by(base: &Release, sd: &[(Var, f64)], shift: impl IntoIterator<Item = f64>) -> Release {
     let mut r = *base;
     for ((var, _), d) in sd.iter().zip(shift) {
         var.set(&mut r, var.get(base) + d);
