@@ -81,6 +81,20 @@ pub trait Real:
         let (a, b) = (Self::gather6(k, rows, 0), Self::gather6(k, rows, 6));
         std::array::from_fn(|j| if j < 6 { a[j] } else { b[j - 6] })
     }
+    /// CL, CD and CM at `t` in the segments `rows[k]` of one table (each row: a value and its rise for each,
+    /// [`at_segment`]), `k` clamped as [`Real::gather6`]. A method so that a lane type can interpolate each
+    /// register's lanes as soon as they are loaded (`avx`: the sixteen lanes' eighteen numbers are not all
+    /// live at once); the same operations, so the same bits.
+    #[inline(always)]
+    fn interpolate6(k: Self, t: Self, rows: &[[f64; 6]]) -> [Self; 3] {
+        at_segment(t, Self::gather6(k, rows, 0))
+    }
+    /// CL, CD and CM at `t` in the segments `rows[k]` of two speed tables side by side, and at `s` between
+    /// the tables ([`at_segments`]); as [`Real::interpolate6`].
+    #[inline(always)]
+    fn interpolate12(k: Self, t: Self, s: Self, rows: &[[f64; 12]]) -> [Self; 3] {
+        at_segments(t, s, Self::gather12(k, rows))
+    }
     /// self > o.
     #[inline(always)]
     fn gt(self, o: Self) -> Self::Mask {
@@ -96,6 +110,35 @@ pub trait Real:
     fn max(self, o: Self) -> Self {
         Self::select(o.lt(self), self, o)
     }
+}
+
+/// What a table segment's arithmetic needs: a fused multiply-add and a difference. Every [`Real`], and
+/// `avx`'s single registers of four lanes, so that the interpolation is one piece of code for all of them.
+pub(crate) trait Fused: Copy + Sub<Output = Self> {
+    /// self * a + b with one rounding.
+    fn fma(self, a: Self, b: Self) -> Self;
+}
+
+impl<T: Real> Fused for T {
+    #[inline(always)]
+    fn fma(self, a: T, b: T) -> T {
+        self.mul_add(a, b)
+    }
+}
+
+/// CL, CD and CM at `t` (0 to 1) along a segment's row `[cl, cl rise, cd, cd rise, cm, cm rise]`.
+#[inline(always)]
+pub(crate) fn at_segment<T: Fused>(t: T, r: [T; 6]) -> [T; 3] {
+    [t.fma(r[1], r[0]), t.fma(r[3], r[2]), t.fma(r[5], r[4])]
+}
+
+/// CL, CD and CM at `t` along two speed tables' rows side by side (twelve numbers, [`at_segment`]'s six of
+/// each), and at `s` (0 to 1) from the first table's values to the second's: lo + s (hi - lo).
+#[inline(always)]
+pub(crate) fn at_segments<T: Fused>(t: T, s: T, r: [T; 12]) -> [T; 3] {
+    let lo = at_segment(t, [r[0], r[1], r[2], r[3], r[4], r[5]]);
+    let hi = at_segment(t, [r[6], r[7], r[8], r[9], r[10], r[11]]);
+    [s.fma(hi[0] - lo[0], lo[0]), s.fma(hi[1] - lo[1], lo[1]), s.fma(hi[2] - lo[2], lo[2])]
 }
 
 /// Six numbers of a row from column `from`, unchecked (a bounds check in the gather's inner loop kept it

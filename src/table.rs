@@ -758,34 +758,16 @@ impl<'a> UniformTables<'a> {
         let pos = (a - c(self.a0)) * c(self.inv_step);
         let kf = pos.floor().max(c(0.0)).min(c((self.last - 1) as f64));
         let t = (pos - kf).max(c(0.0)).min(c(1.0));
-        let (cl, cd, cm) = match self.pairs {
+        let [cl, cd, cm] = match self.pairs {
             // One table: a row of six a lane.
-            None => {
-                let r = T::gather6(kf, self.t0, 0);
-                (rise(t, r[0], r[1]), rise(t, r[2], r[3]), rise(t, r[4], r[5]))
-            }
+            None => T::interpolate6(kf, t, self.t0),
             // Two: linear in speed between them, clamped outside.
             Some(pairs) => {
-                let r = T::gather12(kf, pairs);
-                let (cl0, cd0, cm0) = (rise(t, r[0], r[1]), rise(t, r[2], r[3]), rise(t, r[4], r[5]));
-                let (cl1, cd1, cm1) = (rise(t, r[6], r[7]), rise(t, r[8], r[9]), rise(t, r[10], r[11]));
                 let s = ((airspeed_mps - c(self.v0)) * c(self.inv_dv)).max(c(0.0)).min(c(1.0));
-                (lerp(s, cl0, cl1), lerp(s, cd0, cd1), lerp(s, cm0, cm1))
+                T::interpolate12(kf, t, s, pairs)
             }
         };
         let coef = Coef { cl: cl * (sign * c(self.lift)), cd: cd * c(self.drag), cm: cm * sign };
         (coef, clamped)
     }
-}
-
-/// lo + t rise: a point of a segment.
-#[inline(always)]
-fn rise<T: Real>(t: T, lo: T, rise: T) -> T {
-    t.mul_add(rise, lo)
-}
-
-/// lo + t (hi - lo).
-#[inline(always)]
-fn lerp<T: Real>(t: T, lo: T, hi: T) -> T {
-    t.mul_add(hi - lo, lo)
 }

@@ -15,7 +15,7 @@
 // Each operation is four intrinsic calls, one per register; the loops over the four are written out.
 #![allow(clippy::needless_range_loop)]
 
-use super::{L, LANES, Real, Wide, WideMask};
+use super::{Fused, L, LANES, Real, Wide, WideMask, at_segment, at_segments};
 use std::arch::x86_64::*;
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 /// Each lane's row for a gather from `len` rows: `k` clamped in floating point to the rows (a NaN to 0) and
@@ -294,6 +294,63 @@ impl Real for Avx {
         [Avx(out[0]), Avx(out[1]), Avx(out[2]), Avx(out[3]), Avx(out[4]), Avx(out[5])]
     }
     #[inline(always)]
+    fn interpolate6(k: Avx, t: Avx, rows: &[[f64; 6]]) -> [Avx; 3] {
+        let Some(index) = row_indices(k, rows.len()) else { return at_segment(t, [Avx::splat(0.0); 6]) };
+        let base = rows.as_ptr().cast::<f64>();
+        let mut out = [Avx::splat(0.0).0; 3];
+        for r in 0..4 {
+            // Each four lanes' rows loaded, transposed and interpolated before the next four's (as `gather6`,
+            // columns 0 to 3 by a 4 x 4 transpose, 4 and 5 from pairs): eight registers live, not twenty-four.
+            // (Loops, no closures: a closure is compiled without AVX, and its intrinsics would be calls.)
+            // SAFETY: the type's invariant; every index is at most the last row, so each row's six numbers
+            // lie inside `rows`.
+            unsafe {
+                let p0 = base.add(index[4 * r] as usize * 6);
+                let p1 = base.add(index[4 * r + 1] as usize * 6);
+                let p2 = base.add(index[4 * r + 2] as usize * 6);
+                let p3 = base.add(index[4 * r + 3] as usize * 6);
+                let c = transpose(_mm256_loadu_pd(p0), _mm256_loadu_pd(p1), _mm256_loadu_pd(p2), _mm256_loadu_pd(p3));
+                let q02 = _mm256_set_m128d(_mm_loadu_pd(p2.add(4)), _mm_loadu_pd(p0.add(4)));
+                let q13 = _mm256_set_m128d(_mm_loadu_pd(p3.add(4)), _mm_loadu_pd(p1.add(4)));
+                let (c4, c5) = (_mm256_unpacklo_pd(q02, q13), _mm256_unpackhi_pd(q02, q13));
+                let [cl, cd, cm] =
+                    at_segment(Quad(t.0[r]), [Quad(c[0]), Quad(c[1]), Quad(c[2]), Quad(c[3]), Quad(c4), Quad(c5)]);
+                (out[0][r], out[1][r], out[2][r]) = (cl.0, cd.0, cm.0);
+            }
+        }
+        [Avx(out[0]), Avx(out[1]), Avx(out[2])]
+    }
+    #[inline(always)]
+    fn interpolate12(k: Avx, t: Avx, s: Avx, rows: &[[f64; 12]]) -> [Avx; 3] {
+        let Some(index) = row_indices(k, rows.len()) else { return at_segments(t, s, [Avx::splat(0.0); 12]) };
+        let base = rows.as_ptr().cast::<f64>();
+        let mut out = [Avx::splat(0.0).0; 3];
+        for r in 0..4 {
+            // As `interpolate6`: each four lanes' twelve columns (three 4 x 4 transposes) interpolated at once.
+            // SAFETY: the type's invariant; every index is at most the last row, so each row's twelve numbers
+            // lie inside `rows`.
+            unsafe {
+                let p0 = base.add(index[4 * r] as usize * 12);
+                let p1 = base.add(index[4 * r + 1] as usize * 12);
+                let p2 = base.add(index[4 * r + 2] as usize * 12);
+                let p3 = base.add(index[4 * r + 3] as usize * 12);
+                let mut q = [Quad(_mm256_setzero_pd()); 12];
+                for from in [0, 4, 8] {
+                    let c = transpose(
+                        _mm256_loadu_pd(p0.add(from)),
+                        _mm256_loadu_pd(p1.add(from)),
+                        _mm256_loadu_pd(p2.add(from)),
+                        _mm256_loadu_pd(p3.add(from)),
+                    );
+                    (q[from], q[from + 1], q[from + 2], q[from + 3]) = (Quad(c[0]), Quad(c[1]), Quad(c[2]), Quad(c[3]));
+                }
+                let [cl, cd, cm] = at_segments(Quad(t.0[r]), Quad(s.0[r]), q);
+                (out[0][r], out[1][r], out[2][r]) = (cl.0, cd.0, cm.0);
+            }
+        }
+        [Avx(out[0]), Avx(out[1]), Avx(out[2])]
+    }
+    #[inline(always)]
     fn gather12(k: Avx, rows: &[[f64; 12]]) -> [Avx; 12] {
         let Some(index) = row_indices(k, rows.len()) else { return [Avx::splat(0.0); 12] };
         // SAFETY: the type's invariant; every index is at most the last row, so each row's twelve numbers
@@ -303,6 +360,28 @@ impl Real for Avx {
             (four_columns(base, &index, 0), four_columns(base, &index, 4), four_columns(base, &index, 8))
         };
         [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c[0], c[1], c[2], c[3]]
+    }
+}
+
+/// One register of four lanes, for the table interpolation between a gather's loads
+/// ([`Real::interpolate6`], [`Real::interpolate12`]): the same fused multiply-add and subtraction as [`Avx`].
+#[derive(Clone, Copy)]
+struct Quad(__m256d);
+
+impl Sub for Quad {
+    type Output = Quad;
+    #[inline(always)]
+    fn sub(self, o: Quad) -> Quad {
+        // SAFETY: the type's invariant (a `Quad` is only made from an `Avx`'s register).
+        Quad(unsafe { _mm256_sub_pd(self.0, o.0) })
+    }
+}
+
+impl Fused for Quad {
+    #[inline(always)]
+    fn fma(self, a: Quad, b: Quad) -> Quad {
+        // SAFETY: as `sub`.
+        Quad(unsafe { _mm256_fmadd_pd(self.0, a.0, b.0) })
     }
 }
 
@@ -417,7 +496,7 @@ mod tests {
     }
 
     #[test]
-    fn the_avx_gather_takes_each_lanes_row_and_clamps_like_the_portable_one() {
+    fn the_avx_gather_and_interpolation_take_each_lanes_row_and_clamp_like_the_portable_ones() {
         if !avx() {
             return;
         }
@@ -452,6 +531,29 @@ mod tests {
             let six = Lanes::gather6(Lanes(k), &rows, 6 * (j / 6));
             same(a[j], six[j % 6], "gather12 against gather6");
         }
+        // The interpolation between the loads: the portable lanes' and each lane's f64 bits, rows of six and
+        // of twelve, t and s anywhere in [0, 1] (and a row with no rise).
+        let t: L = std::array::from_fn(|i| (i as f64 * 0.37).fract());
+        let s: L = std::array::from_fn(|i| (i as f64 * 0.61 + 0.1).fract());
+        let six: Vec<[f64; 6]> = rows.iter().map(|r| std::array::from_fn(|c| r[c] * 1e-3 - 0.2)).collect();
+        let twelve: Vec<[f64; 12]> = rows.iter().map(|r| r.map(|x| (x * 0.731).sin())).collect();
+        let (at, as_, ak) = (Avx::load(&t), Avx::load(&s), Avx::load(&k));
+        let a6 = Avx::interpolate6(ak, at, &six);
+        let p6 = Lanes::interpolate6(Lanes(k), Lanes(t), &six);
+        let a12 = Avx::interpolate12(ak, at, as_, &twelve);
+        let p12 = Lanes::interpolate12(Lanes(k), Lanes(t), Lanes(s), &twelve);
+        for j in 0..3 {
+            same(a6[j], p6[j], "interpolate6");
+            same(a12[j], p12[j], "interpolate12");
+            for i in 0..LANES {
+                let one = f64::interpolate6(k[i], t[i], &six)[j];
+                assert_eq!(a6[j].store()[i].to_bits(), one.to_bits(), "interpolate6 lane {i}");
+                let one = f64::interpolate12(k[i], t[i], s[i], &twelve)[j];
+                assert_eq!(a12[j].store()[i].to_bits(), one.to_bits(), "interpolate12 lane {i}");
+            }
+        }
+        assert!(Avx::interpolate6(ak, at, &[]).iter().all(|c| c.store() == [0.0; LANES]), "no rows: zeros");
+        assert!(Avx::interpolate12(ak, at, as_, &[]).iter().all(|c| c.store() == [0.0; LANES]), "no rows: zeros");
         assert!(Avx::gather6::<6>(Avx::splat(1.0), &[], 0).iter().all(|c| c.store() == [0.0; LANES]));
         assert!(Avx::gather12(Avx::splat(1.0), &[]).iter().all(|c| c.store() == [0.0; LANES]));
     }
