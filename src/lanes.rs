@@ -82,15 +82,15 @@ pub trait Real:
         std::array::from_fn(|j| if j < 6 { a[j] } else { b[j - 6] })
     }
     /// CL, CD and CM at `t` in the segments `rows[k]` of one table (each row: a value and its rise for each,
-    /// [`at_segment`]), `k` clamped as [`Real::gather6`]. A method so that a lane type can interpolate each
-    /// register's lanes as soon as they are loaded (`avx`: the sixteen lanes' eighteen numbers are not all
-    /// live at once); the same operations, so the same bits.
+    /// `at_segment`), `k` clamped as [`Real::gather6`]. A method so that a lane type can interpolate each
+    /// register's lanes as soon as they are loaded (`avx`: not all sixteen lanes' rows are live at once, which
+    /// spilled them); the same operations, so the same bits.
     #[inline(always)]
     fn interpolate6(k: Self, t: Self, rows: &[[f64; 6]]) -> [Self; 3] {
         at_segment(t, Self::gather6(k, rows, 0))
     }
     /// CL, CD and CM at `t` in the segments `rows[k]` of two speed tables side by side, and at `s` between
-    /// the tables ([`at_segments`]); as [`Real::interpolate6`].
+    /// the tables (`at_segments`); as [`Real::interpolate6`].
     #[inline(always)]
     fn interpolate12(k: Self, t: Self, s: Self, rows: &[[f64; 12]]) -> [Self; 3] {
         at_segments(t, s, Self::gather12(k, rows))
