@@ -503,7 +503,7 @@ impl<T: Real> Air<T> {
         let v2 = ua * ua + w * w;
         // atan2 is the polynomial of crate::lanes: within a few ulp of libm, without its branches.
         // atan2(0, 0) = 0, so a javelin at rest in the air has alpha = theta.
-        let psi_a = T::atan2_of(w, ua);
+        let psi_a = lanes::atan2(w, ua);
         let a = theta - psi_a;
         let alpha = match wrap {
             Wrap::Near => {

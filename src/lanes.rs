@@ -95,13 +95,6 @@ pub trait Real:
     fn interpolate12(k: Self, t: Self, s: Self, rows: &[[f64; 12]]) -> [Self; 3] {
         at_segments(t, s, Self::gather12(k, rows))
     }
-    /// [`atan2`]`(y, x)`; a method so that a lane type can evaluate it a register at a time (`avx`: the
-    /// polynomials' dozen intermediate values then stay in registers instead of being spilled four times
-    /// over). The same operations lane by lane, so the same bits.
-    #[inline(always)]
-    fn atan2_of(y: Self, x: Self) -> Self {
-        atan2(y, x)
-    }
     /// self > o.
     #[inline(always)]
     fn gt(self, o: Self) -> Self::Mask {

@@ -12,7 +12,7 @@
 //! the run-time check that the CPU has them ([`crate::batch::fly_many`]); the type is private to the crate,
 //! and its operations are `#[inline(always)]`, so that they become those instructions in their caller.
 
-// Each operation is an intrinsic call per register, in a loop over the registers.
+// Each operation is four intrinsic calls, one per register; the loops over the four are written out.
 #![allow(clippy::needless_range_loop)]
 
 use super::{Fused, L, LANES, Real, Wide, WideMask, at_segment, at_segments};
@@ -22,12 +22,12 @@ use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 /// made an index by the magic-number conversion (super::whole_to_index), in vector registers; `None` when
 /// there are no rows.
 #[inline(always)]
-fn row_indices<const R: usize>(k: Avx<R>, len: usize) -> Option<[u64; LANES]> {
+fn row_indices(k: Avx, len: usize) -> Option<[u64; LANES]> {
     let last = len.checked_sub(1)?;
     let k = k.max(Avx::splat(0.0)).min(Avx::splat(last as f64));
-    let two_52 = Avx::<R>::splat(4_503_599_627_370_496.0);
+    let two_52 = Avx::splat(4_503_599_627_370_496.0);
     let mut index = [0u64; LANES];
-    for r in 0..R {
+    for r in 0..4 {
         // SAFETY: the type's invariant; `index` has room for the four lanes at 4 r.
         unsafe {
             let bits = _mm256_sub_epi64(bits_of(_mm256_add_pd(k.0[r], two_52.0[r])), bits_of(two_52.0[r]));
@@ -43,12 +43,12 @@ fn row_indices<const R: usize>(k: Avx<R>, len: usize) -> Option<[u64; LANES]> {
 /// # Safety
 /// The type's invariant (AVX2 present), and every row `index[i]` lies inside the rows at `base`.
 #[inline(always)]
-unsafe fn four_columns<const R: usize>(base: *const f64, index: &[u64; LANES], from: usize) -> [Avx<R>; 4] {
+unsafe fn four_columns(base: *const f64, index: &[u64; LANES], from: usize) -> [Avx; 4] {
     // SAFETY: the caller's promises. (No closures: a closure is compiled without AVX, and its intrinsics
     // would be calls.)
     unsafe {
-        let mut t = [[_mm256_setzero_pd(); 4]; R];
-        for r in 0..R {
+        let mut t = [[_mm256_setzero_pd(); 4]; 4];
+        for r in 0..4 {
             let p = base.add(from);
             t[r] = transpose(
                 _mm256_loadu_pd(p.add(index[4 * r] as usize * 12)),
@@ -57,13 +57,12 @@ unsafe fn four_columns<const R: usize>(base: *const f64, index: &[u64; LANES], f
                 _mm256_loadu_pd(p.add(index[4 * r + 3] as usize * 12)),
             );
         }
-        let mut out = [Avx([_mm256_setzero_pd(); R]); 4];
-        for r in 0..R {
-            for c in 0..4 {
-                out[c].0[r] = t[r][c];
-            }
-        }
-        out
+        [
+            Avx([t[0][0], t[1][0], t[2][0], t[3][0]]),
+            Avx([t[0][1], t[1][1], t[2][1], t[3][1]]),
+            Avx([t[0][2], t[1][2], t[2][2], t[3][2]]),
+            Avx([t[0][3], t[1][3], t[2][3], t[3][3]]),
+        ]
     }
 }
 
@@ -93,36 +92,47 @@ fn bits_of(x: __m256d) -> __m256i {
     unsafe { _mm256_castpd_si256(x) }
 }
 
-/// Doubles in `R` AVX registers: sixteen in four (the batch path's lanes, [`Wide`]), or four in one (what
-/// [`Real::atan2_of`] evaluates a register at a time).
+/// Sixteen doubles in four AVX registers.
 #[derive(Clone, Copy)]
-pub(crate) struct Avx<const R: usize = 4>([__m256d; R]);
+pub(crate) struct Avx([__m256d; 4]);
 
 /// A comparison of [`Avx`] values: all ones where it holds, as doubles' bits (what `blendvpd` reads).
 #[derive(Clone, Copy)]
-pub(crate) struct AvxMask<const R: usize = 4>([__m256d; R]);
+pub(crate) struct AvxMask([__m256d; 4]);
 
-/// The `R` registers of `f(register index)` (a loop the compiler unrolls; the zeros it starts from are
-/// overwritten and go).
+/// The four registers of `f(register index)`.
 macro_rules! four {
     ($k:ident => $e:expr) => {{
         // SAFETY: the type's invariant (module docs): this code runs only where AVX2 and FMA are.
         unsafe {
-            let mut out = [_mm256_setzero_pd(); R];
-            for $k in 0..R {
-                out[$k] = $e;
-            }
-            out
+            [
+                {
+                    let $k = 0;
+                    $e
+                },
+                {
+                    let $k = 1;
+                    $e
+                },
+                {
+                    let $k = 2;
+                    $e
+                },
+                {
+                    let $k = 3;
+                    $e
+                },
+            ]
         }
     }};
 }
 
 macro_rules! avx_op {
     ($trait:ident, $method:ident, $intrinsic:ident) => {
-        impl<const R: usize> $trait for Avx<R> {
-            type Output = Avx<R>;
+        impl $trait for Avx {
+            type Output = Avx;
             #[inline(always)]
-            fn $method(self, o: Avx<R>) -> Avx<R> {
+            fn $method(self, o: Avx) -> Avx {
                 Avx(four!(k => $intrinsic(self.0[k], o.0[k])))
             }
         }
@@ -133,20 +143,20 @@ avx_op!(Sub, sub, _mm256_sub_pd);
 avx_op!(Mul, mul, _mm256_mul_pd);
 avx_op!(Div, div, _mm256_div_pd);
 
-impl<const R: usize> Neg for Avx<R> {
-    type Output = Avx<R>;
+impl Neg for Avx {
+    type Output = Avx;
     #[inline(always)]
-    fn neg(self) -> Avx<R> {
+    fn neg(self) -> Avx {
         Avx(four!(k => _mm256_xor_pd(self.0[k], _mm256_set1_pd(-0.0))))
     }
 }
 
 macro_rules! mask_op {
     ($trait:ident, $method:ident, $intrinsic:ident) => {
-        impl<const R: usize> $trait for AvxMask<R> {
-            type Output = AvxMask<R>;
+        impl $trait for AvxMask {
+            type Output = AvxMask;
             #[inline(always)]
-            fn $method(self, o: AvxMask<R>) -> AvxMask<R> {
+            fn $method(self, o: AvxMask) -> AvxMask {
                 AvxMask(four!(k => $intrinsic(self.0[k], o.0[k])))
             }
         }
@@ -155,78 +165,73 @@ macro_rules! mask_op {
 mask_op!(BitAnd, bitand, _mm256_and_pd);
 mask_op!(BitOr, bitor, _mm256_or_pd);
 
-impl<const R: usize> Not for AvxMask<R> {
-    type Output = AvxMask<R>;
+impl Not for AvxMask {
+    type Output = AvxMask;
     #[inline(always)]
-    fn not(self) -> AvxMask<R> {
+    fn not(self) -> AvxMask {
         AvxMask(four!(k => _mm256_xor_pd(self.0[k], _mm256_castsi256_pd(_mm256_set1_epi64x(-1)))))
     }
 }
 
-impl<const R: usize> Real for Avx<R> {
-    type Mask = AvxMask<R>;
+impl Real for Avx {
+    type Mask = AvxMask;
     #[inline(always)]
-    fn all(m: AvxMask<R>) -> bool {
-        let mut all = true;
-        for k in 0..R {
-            // SAFETY: the type's invariant.
-            all &= unsafe { _mm256_movemask_pd(m.0[k]) } == 0b1111;
-        }
-        all
+    fn all(m: AvxMask) -> bool {
+        m.all()
     }
     #[inline(always)]
-    fn splat(x: f64) -> Avx<R> {
+    fn splat(x: f64) -> Avx {
         Avx(four!(_k => _mm256_set1_pd(x)))
     }
     #[inline(always)]
-    fn mul_add(self, a: Avx<R>, b: Avx<R>) -> Avx<R> {
+    fn mul_add(self, a: Avx, b: Avx) -> Avx {
         Avx(four!(k => _mm256_fmadd_pd(self.0[k], a.0[k], b.0[k])))
     }
     #[inline(always)]
-    fn sqrt(self) -> Avx<R> {
+    fn sqrt(self) -> Avx {
         Avx(four!(k => _mm256_sqrt_pd(self.0[k])))
     }
     #[inline(always)]
-    fn abs(self) -> Avx<R> {
+    fn abs(self) -> Avx {
         Avx(four!(k => _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0[k])))
     }
     #[inline(always)]
-    fn floor(self) -> Avx<R> {
+    fn floor(self) -> Avx {
         Avx(four!(k => _mm256_floor_pd(self.0[k])))
     }
     #[inline(always)]
-    fn round_ties_even(self) -> Avx<R> {
+    fn round_ties_even(self) -> Avx {
         Avx(four!(k => _mm256_round_pd::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(self.0[k])))
     }
     #[inline(always)]
-    fn lt(self, o: Avx<R>) -> AvxMask<R> {
+    fn lt(self, o: Avx) -> AvxMask {
         AvxMask(four!(k => _mm256_cmp_pd::<_CMP_LT_OQ>(self.0[k], o.0[k])))
     }
     #[inline(always)]
-    fn le(self, o: Avx<R>) -> AvxMask<R> {
+    fn le(self, o: Avx) -> AvxMask {
         AvxMask(four!(k => _mm256_cmp_pd::<_CMP_LE_OQ>(self.0[k], o.0[k])))
     }
     #[inline(always)]
-    fn eq(self, o: Avx<R>) -> AvxMask<R> {
+    fn eq(self, o: Avx) -> AvxMask {
         AvxMask(four!(k => _mm256_cmp_pd::<_CMP_EQ_OQ>(self.0[k], o.0[k])))
     }
     #[inline(always)]
-    fn copysign(self, sign: Avx<R>) -> Avx<R> {
+    fn copysign(self, sign: Avx) -> Avx {
         Avx(four!(k => _mm256_or_pd(
             _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0[k]),
             _mm256_and_pd(_mm256_set1_pd(-0.0), sign.0[k])
         )))
     }
     #[inline(always)]
-    fn to_quadrant(j: Avx<R>, sin_r: Avx<R>, cos_r: Avx<R>) -> (Avx<R>, Avx<R>) {
+    fn to_quadrant(j: Avx, sin_r: Avx, cos_r: Avx) -> (Avx, Avx) {
         // j's low bits as an integer (the magic-number conversion: j + 1.5 2^52 lies in [2^52, 2^53) for
         // |j| < 2^51, where the spacing is 1, so its low bits are those of j + 2^51, and 2^51 is 0 mod 4),
         // and the quadrant's bits moved to the sign: bit 0 chooses (blendvpd reads the sign bit), bit 1
         // negates the sine, bit 1 of j + 1 the cosine.
-        let magic = Avx::<R>::splat(6_755_399_441_055_744.0).0[0];
-        let sign = bits_of(Avx::<R>::splat(-0.0).0[0]);
-        let (mut s, mut c) = ([sin_r.0[0]; R], [cos_r.0[0]; R]);
-        for k in 0..R {
+        let magic = Avx::splat(6_755_399_441_055_744.0).0[0];
+        let sign = bits_of(Avx::splat(-0.0).0[0]);
+        let (mut s, mut c) = ([sin_r.0[0]; 4], [cos_r.0[0]; 4]);
+        for k in 0..4 {
             // SAFETY: the type's invariant.
             unsafe {
                 let q = bits_of(_mm256_add_pd(j.0[k], magic));
@@ -243,37 +248,29 @@ impl<const R: usize> Real for Avx<R> {
         (Avx(s), Avx(c))
     }
     #[inline(always)]
-    fn map_each(self, f: impl Fn(f64) -> f64) -> Avx<R> {
-        let mut out = self;
-        for k in 0..R {
-            let mut a = [0.0; 4];
-            // SAFETY: the type's invariant; `a` holds one register's four lanes.
-            unsafe { _mm256_storeu_pd(a.as_mut_ptr(), self.0[k]) };
-            // SAFETY: as above.
-            out.0[k] = unsafe { _mm256_loadu_pd(a.map(&f).as_ptr()) };
-        }
-        out
+    fn map_each(self, f: impl Fn(f64) -> f64) -> Avx {
+        Avx::load(&self.store().map(f))
     }
     #[inline(always)]
-    fn select(m: AvxMask<R>, a: Avx<R>, b: Avx<R>) -> Avx<R> {
+    fn select(m: AvxMask, a: Avx, b: Avx) -> Avx {
         Avx(four!(k => _mm256_blendv_pd(b.0[k], a.0[k], m.0[k])))
     }
     #[inline(always)]
-    fn min(self, o: Avx<R>) -> Avx<R> {
+    fn min(self, o: Avx) -> Avx {
         // minpd gives its second operand when either is NaN: `o` when self is NaN, as the trait says.
         Avx(four!(k => _mm256_min_pd(self.0[k], o.0[k])))
     }
     #[inline(always)]
-    fn max(self, o: Avx<R>) -> Avx<R> {
+    fn max(self, o: Avx) -> Avx {
         Avx(four!(k => _mm256_max_pd(self.0[k], o.0[k])))
     }
     #[inline(always)]
-    fn gather6<const N: usize>(k: Avx<R>, rows: &[[f64; N]], from: usize) -> [Avx<R>; 6] {
+    fn gather6<const N: usize>(k: Avx, rows: &[[f64; N]], from: usize) -> [Avx; 6] {
         assert!(from + 6 <= N, "columns {from} to {} of rows of {N}", from + 6);
-        let Some(index) = row_indices(k, rows.len()) else { return [Avx::<R>::splat(0.0); 6] };
+        let Some(index) = row_indices(k, rows.len()) else { return [Avx::splat(0.0); 6] };
         let base = rows.as_ptr().cast::<f64>();
-        let mut out = [Avx::<R>::splat(0.0).0; 6];
-        for r in 0..R {
+        let mut out = [Avx::splat(0.0).0; 6];
+        for r in 0..4 {
             // Four lanes' rows, six columns each, transposed to six registers of four lanes: columns 0 to 3 as a
             // 4 x 4 transpose of whole-register loads, 4 and 5 from pairs. (No closure here: a closure is
             // compiled without AVX, and its intrinsics would be calls.)
@@ -297,26 +294,11 @@ impl<const R: usize> Real for Avx<R> {
         [Avx(out[0]), Avx(out[1]), Avx(out[2]), Avx(out[3]), Avx(out[4]), Avx(out[5])]
     }
     #[inline(always)]
-    fn atan2_of(y: Avx<R>, x: Avx<R>) -> Avx<R> {
-        if R == 1 {
-            return super::atan2(y, x);
-        }
-        // One register's four lanes at a time: the polynomials' dozen intermediate values fit in the
-        // registers, where sixteen lanes' were spilled to the stack (and the four chains still overlap in
-        // the out-of-order window). Measured, best of 30 rounds: 2.73 -> 2.71 us (men's), 3.49 -> 3.33 us
-        // (ladies'); `sin_cos` the same way was no faster (its quadrant-0 test then a branch a register).
-        let mut out = y;
-        for r in 0..R {
-            out.0[r] = super::atan2(Avx([y.0[r]]), Avx([x.0[r]])).0[0];
-        }
-        out
-    }
-    #[inline(always)]
-    fn interpolate6(k: Avx<R>, t: Avx<R>, rows: &[[f64; 6]]) -> [Avx<R>; 3] {
-        let Some(index) = row_indices(k, rows.len()) else { return at_segment(t, [Avx::<R>::splat(0.0); 6]) };
+    fn interpolate6(k: Avx, t: Avx, rows: &[[f64; 6]]) -> [Avx; 3] {
+        let Some(index) = row_indices(k, rows.len()) else { return at_segment(t, [Avx::splat(0.0); 6]) };
         let base = rows.as_ptr().cast::<f64>();
-        let mut out = [Avx::<R>::splat(0.0).0; 3];
-        for r in 0..R {
+        let mut out = [Avx::splat(0.0).0; 3];
+        for r in 0..4 {
             // Each four lanes' rows loaded, transposed and interpolated before the next four's (as `gather6`,
             // columns 0 to 3 by a 4 x 4 transpose, 4 and 5 from pairs): eight registers live, not twenty-four.
             // (Loops, no closures: a closure is compiled without AVX, and its intrinsics would be calls.)
@@ -339,11 +321,11 @@ impl<const R: usize> Real for Avx<R> {
         [Avx(out[0]), Avx(out[1]), Avx(out[2])]
     }
     #[inline(always)]
-    fn interpolate12(k: Avx<R>, t: Avx<R>, s: Avx<R>, rows: &[[f64; 12]]) -> [Avx<R>; 3] {
-        let Some(index) = row_indices(k, rows.len()) else { return at_segments(t, s, [Avx::<R>::splat(0.0); 12]) };
+    fn interpolate12(k: Avx, t: Avx, s: Avx, rows: &[[f64; 12]]) -> [Avx; 3] {
+        let Some(index) = row_indices(k, rows.len()) else { return at_segments(t, s, [Avx::splat(0.0); 12]) };
         let base = rows.as_ptr().cast::<f64>();
-        let mut out = [Avx::<R>::splat(0.0).0; 3];
-        for r in 0..R {
+        let mut out = [Avx::splat(0.0).0; 3];
+        for r in 0..4 {
             // As `interpolate6`: each four lanes' twelve columns (three 4 x 4 transposes) interpolated at once.
             // SAFETY: the type's invariant; every index is at most the last row, so each row's twelve numbers
             // lie inside `rows`.
@@ -369,8 +351,8 @@ impl<const R: usize> Real for Avx<R> {
         [Avx(out[0]), Avx(out[1]), Avx(out[2])]
     }
     #[inline(always)]
-    fn gather12(k: Avx<R>, rows: &[[f64; 12]]) -> [Avx<R>; 12] {
-        let Some(index) = row_indices(k, rows.len()) else { return [Avx::<R>::splat(0.0); 12] };
+    fn gather12(k: Avx, rows: &[[f64; 12]]) -> [Avx; 12] {
+        let Some(index) = row_indices(k, rows.len()) else { return [Avx::splat(0.0); 12] };
         // SAFETY: the type's invariant; every index is at most the last row, so each row's twelve numbers
         // lie inside `rows`. (Built as values, not into a zeroed array: the zeroing was a call to memset.)
         let (a, b, c) = unsafe {
@@ -382,7 +364,7 @@ impl<const R: usize> Real for Avx<R> {
 }
 
 /// One register of four lanes, for the table interpolation between a gather's loads
-/// ([`Real::interpolate6`], [`Real::interpolate12`]): the same fused multiply-add and subtraction as [`Avx<R>`].
+/// ([`Real::interpolate6`], [`Real::interpolate12`]): the same fused multiply-add and subtraction as [`Avx`].
 #[derive(Clone, Copy)]
 struct Quad(__m256d);
 
@@ -390,7 +372,7 @@ impl Sub for Quad {
     type Output = Quad;
     #[inline(always)]
     fn sub(self, o: Quad) -> Quad {
-        // SAFETY: the type's invariant (a `Quad` is only made from an `Avx<R>`'s register).
+        // SAFETY: the type's invariant (a `Quad` is only made from an `Avx`'s register).
         Quad(unsafe { _mm256_sub_pd(self.0, o.0) })
     }
 }
@@ -406,7 +388,6 @@ impl Fused for Quad {
 impl Wide for Avx {
     #[inline(always)]
     fn load(a: &L) -> Avx {
-        const R: usize = 4;
         Avx(four!(k => _mm256_loadu_pd(a.as_ptr().add(4 * k))))
     }
     #[inline(always)]
@@ -427,17 +408,12 @@ impl WideMask for AvxMask {
         for i in 0..LANES {
             m[i] = -i64::from(b[i]);
         }
-        const R: usize = 4;
         AvxMask(four!(k => _mm256_loadu_pd(m.as_ptr().add(4 * k).cast())))
     }
     #[inline(always)]
     fn bits(self) -> u32 {
-        let mut bits = 0;
-        for k in 0..4 {
-            // SAFETY: the type's invariant.
-            bits |= (unsafe { _mm256_movemask_pd(self.0[k]) } as u32) << (4 * k);
-        }
-        bits
+        let m = four!(k => _mm256_movemask_pd(self.0[k]) as u32);
+        m[0] | m[1] << 4 | m[2] << 8 | m[3] << 12
     }
 }
 
@@ -512,7 +488,6 @@ mod tests {
             assert_eq!(Mask::from_bools(&b).bits(), (0..LANES).map(|i| u32::from(b[i]) << i).sum::<u32>());
             assert!(AvxMask::from_bools(&[true; LANES]).all() && !AvxMask::from_bools(&[false; LANES]).any());
             same(atan2(ay, ax), atan2(py, px), "atan2");
-            same(Avx::atan2_of(ay, ax), atan2(py, px), "atan2 a register at a time");
             let (sa, ca) = sin_cos(ax.min(Avx::splat(1e6)).max(Avx::splat(-1e6)));
             let (sp, cp) = sin_cos(px.min(Lanes::splat(1e6)).max(Lanes::splat(-1e6)));
             same(sa, sp, "sin");
