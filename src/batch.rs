@@ -207,7 +207,19 @@ fma_dispatch! {
         releases: &[Release],
         env: &Environment,
         settings: &Settings,
-    ) -> Vec<Result<Landing, FlightError>> => fly_many_checked::<Fast>, fly_many_checked::<Lanes>
+    ) -> Vec<Result<Landing, FlightError>> => fly_many_checked::<Fast>, fly_many_portable
+}
+
+/// `fly_many` on the portable [`Lanes`], whatever the CPU: its build for CPUs without AVX2, and what the
+/// unit tests compare the AVX lanes with. One function, so that the crate compiles the flight's few
+/// thousand inlined lane operations once for these lanes.
+fn fly_many_portable(
+    model: &dyn AeroModel,
+    releases: &[Release],
+    env: &Environment,
+    settings: &Settings,
+) -> Vec<Result<Landing, FlightError>> {
+    fly_many_checked::<Lanes>(model, releases, env, settings)
 }
 
 #[inline(always)]
@@ -560,8 +572,9 @@ mod tests {
                 (&scaled as &dyn AeroModel, &gusty, &fine),
                 (&opaque as &dyn AeroModel, &calm, &Settings::summary_only()),
             ] {
-                let portable = fly_many_checked::<Lanes>(m, &releases, env, settings);
-                let avx = fly_many_checked::<lanes::avx::Avx>(m, &releases, env, settings);
+                // `fly_many` flies the AVX lanes on this CPU (checked above).
+                let portable = fly_many_portable(m, &releases, env, settings);
+                let avx = fly_many(m, &releases, env, settings);
                 assert_eq!(portable.len(), avx.len());
                 for (i, (p, a)) in portable.iter().zip(&avx).enumerate() {
                     match (p, a) {

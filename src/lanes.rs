@@ -286,38 +286,41 @@ pub struct Lanes(pub L);
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Mask(pub [u64; LANES]);
 
-/// `Lanes` of `$e` for each lane `$i`: a plain loop (not `array::from_fn`, which is not always inlined, and
-/// a call per operation is what keeps a loop from becoming vector instructions).
+/// `[$e; LANES]` with `$i` bound to each lane's index, written out lane by lane. Not a loop: the batch
+/// flight inlines a few thousand of these operations into one function, and LLVM's loop passes (rotation,
+/// full unrolling) over that many small loops took minutes of each test build (the portable build of
+/// `batch::fly_many` alone took 147 s at opt-level 2; straight-line code is what they became anyway).
+macro_rules! unrolled {
+    ($i:ident => $e:expr) => {
+        [
+            { let $i = 0usize; $e }, { let $i = 1usize; $e }, { let $i = 2usize; $e }, { let $i = 3usize; $e },
+            { let $i = 4usize; $e }, { let $i = 5usize; $e }, { let $i = 6usize; $e }, { let $i = 7usize; $e },
+            { let $i = 8usize; $e }, { let $i = 9usize; $e }, { let $i = 10usize; $e }, { let $i = 11usize; $e },
+            { let $i = 12usize; $e }, { let $i = 13usize; $e }, { let $i = 14usize; $e }, { let $i = 15usize; $e },
+        ]
+    };
+}
+const _: () = assert!(LANES == 16, "unrolled! writes out sixteen lanes");
+
+/// `Lanes` of `$e` for each lane `$i`.
 macro_rules! each {
-    ($i:ident => $e:expr) => {{
-        let mut o = [0.0; LANES];
-        for $i in 0..LANES {
-            o[$i] = $e;
-        }
-        Lanes(o)
-    }};
+    ($i:ident => $e:expr) => {
+        Lanes(unrolled!($i => $e))
+    };
 }
 
 /// The `Mask` that holds where `$e` does.
 macro_rules! each_mask {
-    ($i:ident => $e:expr) => {{
-        let mut o = [0u64; LANES];
-        for $i in 0..LANES {
-            o[$i] = if $e { !0 } else { 0 };
-        }
-        Mask(o)
-    }};
+    ($i:ident => $e:expr) => {
+        Mask(unrolled!($i => if $e { !0u64 } else { 0 }))
+    };
 }
 
 /// The `Mask` of `$e` (bits) for each lane.
 macro_rules! each_bits {
-    ($i:ident => $e:expr) => {{
-        let mut o = [0u64; LANES];
-        for $i in 0..LANES {
-            o[$i] = $e;
-        }
-        Mask(o)
-    }};
+    ($i:ident => $e:expr) => {
+        Mask(unrolled!($i => $e))
+    };
 }
 
 macro_rules! lane_op {
@@ -431,7 +434,7 @@ impl Real for Lanes {
     }
     #[inline(always)]
     fn map_each(self, f: impl Fn(f64) -> f64) -> Lanes {
-        Lanes(self.0.map(f))
+        each!(i => f(self.0[i]))
     }
     #[inline(always)]
     fn select(m: Mask, a: Lanes, b: Lanes) -> Lanes {
@@ -466,15 +469,11 @@ impl Wide for Lanes {
 impl WideMask for Mask {
     #[inline(always)]
     fn from_bools(b: &[bool; LANES]) -> Mask {
-        Mask(b.map(|b| if b { !0 } else { 0 }))
+        each_bits!(i => if b[i] { !0 } else { 0 })
     }
     #[inline(always)]
     fn bits(self) -> u32 {
-        let mut b = 0;
-        for i in 0..LANES {
-            b |= u32::from(self.0[i] != 0) << i;
-        }
-        b
+        unrolled!(i => u32::from(self.0[i] != 0) << i).into_iter().fold(0, |b, x| b | x)
     }
 }
 
