@@ -37,32 +37,57 @@ fn row_indices(k: Avx, len: usize) -> Option<[u64; LANES]> {
     Some(index)
 }
 
-/// Columns `from` to `from + 3` of the rows of twelve at `base`, row `index[i]` for lane i: a 4 x 4 transpose
-/// of whole-register loads for each four lanes.
+/// Where the rows of register `r`'s four lanes start: row `index[4 r + i]` of the rows of `n` at `base` for
+/// lane `4 r + i`. (Plain pointer arithmetic, no closure: a closure is compiled without AVX, and its
+/// intrinsics would be calls; this is written out for the same habit.)
 ///
 /// # Safety
-/// The type's invariant (AVX2 present), and every row `index[i]` lies inside the rows at `base`.
+/// Every such row lies inside the rows at `base`.
 #[inline(always)]
-unsafe fn four_columns(base: *const f64, index: &[u64; LANES], from: usize) -> [Avx; 4] {
-    // SAFETY: the caller's promises. (No closures: a closure is compiled without AVX, and its intrinsics
-    // would be calls.)
+unsafe fn row_pointers(base: *const f64, index: &[u64; LANES], r: usize, n: usize) -> [*const f64; 4] {
+    // SAFETY: the caller's promise.
     unsafe {
-        let mut t = [[_mm256_setzero_pd(); 4]; 4];
-        for r in 0..4 {
-            let p = base.add(from);
-            t[r] = transpose(
-                _mm256_loadu_pd(p.add(index[4 * r] as usize * 12)),
-                _mm256_loadu_pd(p.add(index[4 * r + 1] as usize * 12)),
-                _mm256_loadu_pd(p.add(index[4 * r + 2] as usize * 12)),
-                _mm256_loadu_pd(p.add(index[4 * r + 3] as usize * 12)),
-            );
-        }
         [
-            Avx([t[0][0], t[1][0], t[2][0], t[3][0]]),
-            Avx([t[0][1], t[1][1], t[2][1], t[3][1]]),
-            Avx([t[0][2], t[1][2], t[2][2], t[3][2]]),
-            Avx([t[0][3], t[1][3], t[2][3], t[3][3]]),
+            base.add(index[4 * r] as usize * n),
+            base.add(index[4 * r + 1] as usize * n),
+            base.add(index[4 * r + 2] as usize * n),
+            base.add(index[4 * r + 3] as usize * n),
         ]
+    }
+}
+
+/// Columns `from` to `from + 3` of four lanes' rows, as four registers (register c: column `from + c` of
+/// the four lanes; a [`Quad`] each, ready for the interpolation): a 4 x 4 transpose of whole-register loads.
+///
+/// # Safety
+/// The type's invariant (AVX2 present), and each row has its columns `from` to `from + 3`.
+#[inline(always)]
+unsafe fn four_columns(p: &[*const f64; 4], from: usize) -> [Quad; 4] {
+    // SAFETY: the caller's promises.
+    let c = unsafe {
+        transpose(
+            _mm256_loadu_pd(p[0].add(from)),
+            _mm256_loadu_pd(p[1].add(from)),
+            _mm256_loadu_pd(p[2].add(from)),
+            _mm256_loadu_pd(p[3].add(from)),
+        )
+    };
+    [Quad(c[0]), Quad(c[1]), Quad(c[2]), Quad(c[3])]
+}
+
+/// Columns `from` to `from + 5` of four lanes' rows, as six registers: the first four by
+/// [`four_columns`], the last two from pairs.
+///
+/// # Safety
+/// The type's invariant (AVX2 present), and each row has its columns `from` to `from + 5`.
+#[inline(always)]
+unsafe fn six_columns(p: &[*const f64; 4], from: usize) -> [Quad; 6] {
+    // SAFETY: the caller's promises.
+    unsafe {
+        let c = four_columns(p, from);
+        let q02 = _mm256_set_m128d(_mm_loadu_pd(p[2].add(from + 4)), _mm_loadu_pd(p[0].add(from + 4)));
+        let q13 = _mm256_set_m128d(_mm_loadu_pd(p[3].add(from + 4)), _mm_loadu_pd(p[1].add(from + 4)));
+        [c[0], c[1], c[2], c[3], Quad(_mm256_unpacklo_pd(q02, q13)), Quad(_mm256_unpackhi_pd(q02, q13))]
     }
 }
 
@@ -271,24 +296,11 @@ impl Real for Avx {
         let base = rows.as_ptr().cast::<f64>();
         let mut out = [Avx::splat(0.0).0; 6];
         for r in 0..4 {
-            // Four lanes' rows, six columns each, transposed to six registers of four lanes: columns 0 to 3 as a
-            // 4 x 4 transpose of whole-register loads, 4 and 5 from pairs. (No closure here: a closure is
-            // compiled without AVX, and its intrinsics would be calls.)
             // SAFETY: the type's invariant; every index is at most the last row and from + 6 <= N, so each
             // row's six numbers lie inside `rows`.
-            unsafe {
-                let p0 = base.add(index[4 * r] as usize * N + from);
-                let p1 = base.add(index[4 * r + 1] as usize * N + from);
-                let p2 = base.add(index[4 * r + 2] as usize * N + from);
-                let p3 = base.add(index[4 * r + 3] as usize * N + from);
-                let (r0, r1, r2, r3) =
-                    (_mm256_loadu_pd(p0), _mm256_loadu_pd(p1), _mm256_loadu_pd(p2), _mm256_loadu_pd(p3));
-                let t = transpose(r0, r1, r2, r3);
-                (out[0][r], out[1][r], out[2][r], out[3][r]) = (t[0], t[1], t[2], t[3]);
-                let q02 = _mm256_set_m128d(_mm_loadu_pd(p2.add(4)), _mm_loadu_pd(p0.add(4)));
-                let q13 = _mm256_set_m128d(_mm_loadu_pd(p3.add(4)), _mm_loadu_pd(p1.add(4)));
-                out[4][r] = _mm256_unpacklo_pd(q02, q13);
-                out[5][r] = _mm256_unpackhi_pd(q02, q13);
+            let c = unsafe { six_columns(&row_pointers(base, &index, r, N), from) };
+            for j in 0..6 {
+                out[j][r] = c[j].0;
             }
         }
         [Avx(out[0]), Avx(out[1]), Avx(out[2]), Avx(out[3]), Avx(out[4]), Avx(out[5])]
@@ -299,24 +311,14 @@ impl Real for Avx {
         let base = rows.as_ptr().cast::<f64>();
         let mut out = [Avx::splat(0.0).0; 3];
         for r in 0..4 {
-            // Each four lanes' rows loaded, transposed and interpolated before the next four's (as `gather6`,
-            // columns 0 to 3 by a 4 x 4 transpose, 4 and 5 from pairs): eight registers live, not twenty-four.
-            // (Loops, no closures: a closure is compiled without AVX, and its intrinsics would be calls.)
+            // Each four lanes' rows loaded, transposed and interpolated before the next four's: eight
+            // registers live, not twenty-four. (Loops, no closures: a closure is compiled without AVX, and
+            // its intrinsics would be calls.)
             // SAFETY: the type's invariant; every index is at most the last row, so each row's six numbers
             // lie inside `rows`.
-            unsafe {
-                let p0 = base.add(index[4 * r] as usize * 6);
-                let p1 = base.add(index[4 * r + 1] as usize * 6);
-                let p2 = base.add(index[4 * r + 2] as usize * 6);
-                let p3 = base.add(index[4 * r + 3] as usize * 6);
-                let c = transpose(_mm256_loadu_pd(p0), _mm256_loadu_pd(p1), _mm256_loadu_pd(p2), _mm256_loadu_pd(p3));
-                let q02 = _mm256_set_m128d(_mm_loadu_pd(p2.add(4)), _mm_loadu_pd(p0.add(4)));
-                let q13 = _mm256_set_m128d(_mm_loadu_pd(p3.add(4)), _mm_loadu_pd(p1.add(4)));
-                let (c4, c5) = (_mm256_unpacklo_pd(q02, q13), _mm256_unpackhi_pd(q02, q13));
-                let [cl, cd, cm] =
-                    at_segment(Quad(t.0[r]), [Quad(c[0]), Quad(c[1]), Quad(c[2]), Quad(c[3]), Quad(c4), Quad(c5)]);
-                (out[0][r], out[1][r], out[2][r]) = (cl.0, cd.0, cm.0);
-            }
+            let c = unsafe { six_columns(&row_pointers(base, &index, r, 6), 0) };
+            let [cl, cd, cm] = at_segment(Quad(t.0[r]), c);
+            (out[0][r], out[1][r], out[2][r]) = (cl.0, cd.0, cm.0);
         }
         [Avx(out[0]), Avx(out[1]), Avx(out[2])]
     }
@@ -329,37 +331,15 @@ impl Real for Avx {
             // As `interpolate6`: each four lanes' twelve columns (three 4 x 4 transposes) interpolated at once.
             // SAFETY: the type's invariant; every index is at most the last row, so each row's twelve numbers
             // lie inside `rows`.
-            unsafe {
-                let p0 = base.add(index[4 * r] as usize * 12);
-                let p1 = base.add(index[4 * r + 1] as usize * 12);
-                let p2 = base.add(index[4 * r + 2] as usize * 12);
-                let p3 = base.add(index[4 * r + 3] as usize * 12);
-                let mut q = [Quad(_mm256_setzero_pd()); 12];
-                for from in [0, 4, 8] {
-                    let c = transpose(
-                        _mm256_loadu_pd(p0.add(from)),
-                        _mm256_loadu_pd(p1.add(from)),
-                        _mm256_loadu_pd(p2.add(from)),
-                        _mm256_loadu_pd(p3.add(from)),
-                    );
-                    (q[from], q[from + 1], q[from + 2], q[from + 3]) = (Quad(c[0]), Quad(c[1]), Quad(c[2]), Quad(c[3]));
-                }
-                let [cl, cd, cm] = at_segments(Quad(t.0[r]), Quad(s.0[r]), q);
-                (out[0][r], out[1][r], out[2][r]) = (cl.0, cd.0, cm.0);
-            }
+            let (a, b, c) = unsafe {
+                let p = row_pointers(base, &index, r, 12);
+                (four_columns(&p, 0), four_columns(&p, 4), four_columns(&p, 8))
+            };
+            let q = [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c[0], c[1], c[2], c[3]];
+            let [cl, cd, cm] = at_segments(Quad(t.0[r]), Quad(s.0[r]), q);
+            (out[0][r], out[1][r], out[2][r]) = (cl.0, cd.0, cm.0);
         }
         [Avx(out[0]), Avx(out[1]), Avx(out[2])]
-    }
-    #[inline(always)]
-    fn gather12(k: Avx, rows: &[[f64; 12]]) -> [Avx; 12] {
-        let Some(index) = row_indices(k, rows.len()) else { return [Avx::splat(0.0); 12] };
-        // SAFETY: the type's invariant; every index is at most the last row, so each row's twelve numbers
-        // lie inside `rows`. (Built as values, not into a zeroed array: the zeroing was a call to memset.)
-        let (a, b, c) = unsafe {
-            let base = rows.as_ptr().cast();
-            (four_columns(base, &index, 0), four_columns(base, &index, 4), four_columns(base, &index, 8))
-        };
-        [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c[0], c[1], c[2], c[3]]
     }
 }
 
