@@ -23,11 +23,11 @@ fn main() {
                             };
                             let s = Settings { dt_s: dt, ..Settings::summary_only() };
                             let c = Settings { dt_s: 0.0005, ..Settings::summary_only() };
-                            if let (Ok(f), Ok(g)) = (simulate(&*model, &r, &env, &s), simulate(&*model, &r, &env, &c)) {
-                                if f.summary.first_contact == g.summary.first_contact {
-                                    worst = worst.max((f.summary.range_m - g.summary.range_m).abs());
-                                    n += 1;
-                                }
+                            if let (Ok(f), Ok(g)) = (simulate(&*model, &r, &env, &s), simulate(&*model, &r, &env, &c))
+                                && f.summary.first_contact == g.summary.first_contact
+                            {
+                                worst = worst.max((f.summary.range_m - g.summary.range_m).abs());
+                                n += 1;
                             }
                         }
                     }

@@ -198,11 +198,43 @@ struct Slots {
 #[cfg(target_arch = "x86_64")]
 use lanes::avx::Avx as Fast;
 
+/// Flies every release on this thread, [`LANES`] at a time; one result per release, in order, each the
+/// single flight's range and first contact or its error. The lanes are `lanes::avx512::Avx512` (two
+/// AVX-512 registers) where the CPU has AVX-512 F and DQ, `lanes::avx::Avx` (four AVX2 registers) where it
+/// has AVX2 and FMA, the portable [`Lanes`] elsewhere: the same bits on each (unit tests).
+pub fn fly_many(
+    model: &dyn AeroModel,
+    releases: &[Release],
+    env: &Environment,
+    settings: &Settings,
+) -> Vec<Result<Landing, FlightError>> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        #[target_feature(enable = "avx512f,avx512dq,avx2,fma")]
+        fn wide(
+            model: &dyn AeroModel,
+            releases: &[Release],
+            env: &Environment,
+            settings: &Settings,
+        ) -> Vec<Result<Landing, FlightError>> {
+            fly_many_checked::<lanes::avx512::Avx512>(model, releases, env, settings)
+        }
+        if std::is_x86_feature_detected!("avx512f")
+            && std::is_x86_feature_detected!("avx512dq")
+            && std::is_x86_feature_detected!("avx2")
+            && std::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: the CPU has every feature `wide` is compiled for (checked just above).
+            return unsafe { wide(model, releases, env, settings) };
+        }
+    }
+    fly_many_avx2(model, releases, env, settings)
+}
+
 fma_dispatch! {
-    /// Flies every release on this thread, [`LANES`] at a time; one result per release, in order, each the
-    /// single flight's range and first contact or its error. The lanes are `lanes::avx::Avx` (AVX2
-    /// registers) where the CPU has AVX2 and FMA, the portable [`Lanes`] elsewhere.
-    pub fn fly_many(
+    /// [`fly_many`] without AVX-512: `lanes::avx::Avx` where the CPU has AVX2 and FMA, the portable
+    /// [`Lanes`] elsewhere (and what the unit tests compare the AVX-512 lanes with).
+    fn fly_many_avx2(
         model: &dyn AeroModel,
         releases: &[Release],
         env: &Environment,
@@ -343,12 +375,10 @@ fn fly_many_generic<V: Wide>(
                 // The step just taken started at t.
                 let t = (steps - 1) as f64 * dt;
                 let (y0i, y1i) = (lane(y, i), lane(y1, i));
-                if suspect {
-                    if let Err(e) = flight::check_physical(&y1i, t + dt) {
-                        results[index] = Some(Err(e));
-                        fill(i, y1, &mut rhs, &mut slots, &mut results);
-                        continue;
-                    }
+                if suspect && let Err(e) = flight::check_physical(&y1i, t + dt) {
+                    results[index] = Some(Err(e));
+                    fill(i, y1, &mut rhs, &mut slots, &mut results);
+                    continue;
                 }
                 if down {
                     // The contact is searched for later, with fifteen other flights' (`land`).
@@ -540,8 +570,18 @@ mod tests {
         }
     }
 
-    /// The portable lanes (CPUs without AVX2) and the AVX lanes fly the same flights to the same bits: the
-    /// suite tests the batch against the single flight on this machine's path, this the other path.
+    /// The same landing, or the same error.
+    fn same_landing(a: &Result<Landing, FlightError>, b: &Result<Landing, FlightError>, what: &str) {
+        match (a, b) {
+            (Ok(a), Ok(b)) => assert_eq!(a, b, "{what}"),
+            (Err(a), Err(b)) => assert_eq!(a.to_string(), b.to_string(), "{what}"),
+            _ => panic!("{what}: {a:?} vs {b:?}"),
+        }
+    }
+
+    /// The portable lanes (CPUs without AVX2), the AVX2 lanes and the AVX-512 ones fly the same flights to
+    /// the same bits: the suite tests the batch against the single flight on this machine's widest path,
+    /// this the others.
     #[test]
     #[cfg(target_arch = "x86_64")]
     fn the_portable_and_the_avx_lanes_give_the_same_landings() {
@@ -572,16 +612,16 @@ mod tests {
                 (&scaled as &dyn AeroModel, &gusty, &fine),
                 (&opaque as &dyn AeroModel, &calm, &Settings::summary_only()),
             ] {
-                // `fly_many` flies the AVX lanes on this CPU (checked above).
+                // `fly_many_avx2` flies the AVX2 lanes on this CPU (checked above), `fly_many` the
+                // AVX-512 ones where the CPU has them (else the AVX2 ones again).
                 let portable = fly_many_portable(m, &releases, env, settings);
-                let avx = fly_many(m, &releases, env, settings);
+                let avx = fly_many_avx2(m, &releases, env, settings);
+                let widest = fly_many(m, &releases, env, settings);
                 assert_eq!(portable.len(), avx.len());
-                for (i, (p, a)) in portable.iter().zip(&avx).enumerate() {
-                    match (p, a) {
-                        (Ok(p), Ok(a)) => assert_eq!(p, a, "{name}, release {i}"),
-                        (Err(p), Err(a)) => assert_eq!(p.to_string(), a.to_string(), "{name}, release {i}"),
-                        _ => panic!("{name}, release {i}: {p:?} vs {a:?}"),
-                    }
+                assert_eq!(portable.len(), widest.len());
+                for (i, ((p, a), w)) in portable.iter().zip(&avx).zip(&widest).enumerate() {
+                    same_landing(p, a, &format!("{name}, release {i}, AVX2"));
+                    same_landing(a, w, &format!("{name}, release {i}, AVX-512"));
                 }
             }
         }

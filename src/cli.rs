@@ -524,12 +524,12 @@ pub fn run(command: Command) -> Result<(), String> {
             uses("graph", graph.is_some(), &["graph"])?;
             uses("var", var.is_some(), &["input", "help", "caution"])?;
             uses("throws", throws.is_some(), &["throws"])?;
-            if let Some(t) = time {
-                if !(t.is_finite() && t >= 0.0) {
-                    return Err(format!(
-                        "--time {t}: expected a time of 0 s or more (a time past the landing shows the landing)"
-                    ));
-                }
+            if let Some(t) = time
+                && !(t.is_finite() && t >= 0.0)
+            {
+                return Err(format!(
+                    "--time {t}: expected a time of 0 s or more (a time past the landing shows the landing)"
+                ));
             }
             let var = var.map(|v| v.parse::<Var>()).transpose()?;
             let (_, r, env) = release.resolve()?;

@@ -852,10 +852,10 @@ struct Apex {
 impl Apex {
     /// Takes in the top of the step from `y0` to `y1` of size `h`, if the CG passed one there.
     fn update(&mut self, y0: &State, y1: &State, h: f64) {
-        if let Some((z, x)) = apex_in_step(y0, y1, h) {
-            if z > self.z_m {
-                (self.z_m, self.x_m) = (z, x);
-            }
+        if let Some((z, x)) = apex_in_step(y0, y1, h)
+            && z > self.z_m
+        {
+            (self.z_m, self.x_m) = (z, x);
         }
     }
 }

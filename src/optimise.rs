@@ -333,10 +333,10 @@ fn valid_start(model: &dyn AeroModel, release: &Release, env: &Environment, free
         for &k in &attacks {
             let r = Release { angle_deg: a, attack_deg: k, ..*release };
             flights += 1;
-            if let Some((range, End::Tip)) = range_of(model, &r, env) {
-                if range > best_range {
-                    (best, best_range) = (r, range);
-                }
+            if let Some((range, End::Tip)) = range_of(model, &r, env)
+                && range > best_range
+            {
+                (best, best_range) = (r, range);
             }
         }
     }
@@ -427,10 +427,10 @@ impl RangeMap {
         let mut best: Option<(usize, usize, f64)> = None;
         for j in 0..self.y.n {
             for i in 0..self.x.n {
-                if let Some(r) = self.at(i, j) {
-                    if best.is_none_or(|b| r > b.2) {
-                        best = Some((i, j, r));
-                    }
+                if let Some(r) = self.at(i, j)
+                    && best.is_none_or(|b| r > b.2)
+                {
+                    best = Some((i, j, r));
                 }
             }
         }

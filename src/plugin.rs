@@ -220,14 +220,14 @@ fn check_elf(b: &[u8], len: u64) -> Result<(), String> {
         "powerpc64" => Some(21),
         _ => None,
     };
-    if let Some(m) = machine {
-        if u16_at(18) != m {
-            return Err(format!(
-                "{not}: built for ELF machine {} (this is {}, machine {m})",
-                u16_at(18),
-                std::env::consts::ARCH
-            ));
-        }
+    if let Some(m) = machine
+        && u16_at(18) != m
+    {
+        return Err(format!(
+            "{not}: built for ELF machine {} (this is {}, machine {m})",
+            u16_at(18),
+            std::env::consts::ARCH
+        ));
     }
     let truncated =
         |what: &str| format!("truncated or damaged: its {what} lies past the end of the file ({len} bytes)");

@@ -117,10 +117,11 @@ fn line_of_key(text: &str, section: Option<&str>, key: &str) -> Option<usize> {
             current = Some(t.trim_matches(|c| c == '[' || c == ']').trim().to_string());
             continue;
         }
-        if let Some((k, _)) = t.split_once('=') {
-            if k.trim().trim_matches('"') == key && current.as_deref() == section {
-                return Some(i + 1);
-            }
+        if let Some((k, _)) = t.split_once('=')
+            && k.trim().trim_matches('"') == key
+            && current.as_deref() == section
+        {
+            return Some(i + 1);
         }
     }
     None

@@ -369,23 +369,23 @@ impl TableModel {
         for p in problems {
             ck.at(span_of(&p.field), p.field, p.message);
         }
-        if let Some(rs) = &j.rule_set {
-            if crate::rules::find(rs.get_ref()).is_none() {
-                ck.at(
-                    Some(rs.span()),
-                    "javelin.rule_set",
-                    format!(
-                        "'{}' is not a rule set of help/rules.toml; expected one of {}",
-                        crate::files::printable(rs.get_ref()),
-                        crate::rules::keys()
-                    ),
-                );
-            }
+        if let Some(rs) = &j.rule_set
+            && crate::rules::find(rs.get_ref()).is_none()
+        {
+            ck.at(
+                Some(rs.span()),
+                "javelin.rule_set",
+                format!(
+                    "'{}' is not a rule set of help/rules.toml; expected one of {}",
+                    crate::files::printable(rs.get_ref()),
+                    crate::rules::keys()
+                ),
+            );
         }
-        if let Some(s) = &a.source {
-            if let Some(p) = crate::aero::text_problem(s.get_ref()) {
-                ck.at(Some(s.span()), "aero.source", p);
-            }
+        if let Some(s) = &a.source
+            && let Some(p) = crate::aero::text_problem(s.get_ref())
+        {
+            ck.at(Some(s.span()), "aero.source", p);
         }
         let tables = check_tables(&mut ck, a, &bounds);
         if !ck.errors.is_empty() {

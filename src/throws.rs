@@ -376,10 +376,10 @@ fn check_row(raw: &RawRow, line: usize, opts: &ReadOptions) -> Result<Throw, Vec
         }
         (None, Some(_), None) => None,
     };
-    if let Some(d) = &raw.date {
-        if !is_date(d) {
-            checked(Err(("date", format!("'{}' is not a date written YYYY-MM-DD", crate::files::printable(d)))));
-        }
+    if let Some(d) = &raw.date
+        && !is_date(d)
+    {
+        checked(Err(("date", format!("'{}' is not a date written YYYY-MM-DD", crate::files::printable(d)))));
     }
     let landing = match raw.landing.as_deref().map(str::to_ascii_lowercase).as_deref() {
         None => None,

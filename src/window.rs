@@ -137,10 +137,10 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
                     }
                     KeyCode::F12 => panel.open = !panel.open,
                     other => {
-                        if let Some(key) = key_of(other) {
-                            if !panel.wants_keyboard() {
-                                events.push(Event::Key(key));
-                            }
+                        if let Some(key) = key_of(other)
+                            && !panel.wants_keyboard()
+                        {
+                            events.push(Event::Key(key));
                         }
                     }
                 }

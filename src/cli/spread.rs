@@ -82,10 +82,10 @@ pub struct SpreadArgs {
 
 pub fn run(a: SpreadArgs) -> Result<(), String> {
     a.release.no_dt("spread")?;
-    if let Some(h) = &a.hist {
-        if h.extension().and_then(|e| e.to_str()) != Some("png") {
-            return Err(format!("--hist {}: the histogram is written as FILE.png", h.display()));
-        }
+    if let Some(h) = &a.hist
+        && h.extension().and_then(|e| e.to_str()) != Some("png")
+    {
+        return Err(format!("--hist {}: the histogram is written as FILE.png", h.display()));
     }
     let sd = sds(&a.sd, a.from_throws.as_ref(), a.athlete.as_deref(), &a.release.model)?;
     let (model, release, env) = a.release.resolve()?;

@@ -398,7 +398,7 @@ impl WideMask for AvxMask {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::super::tests::values;
     use super::super::{Lanes, Mask, all_finite, atan2, sin_cos};
     use super::*;
@@ -407,7 +407,7 @@ mod tests {
         std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")
     }
 
-    fn same(a: Avx, b: Lanes, what: &str) {
+    fn same<V: Wide>(a: V, b: Lanes, what: &str) {
         let a = a.store();
         for i in 0..LANES {
             assert_eq!(a[i].to_bits(), b.0[i].to_bits(), "{what}, lane {i}: {} vs {}", a[i], b.0[i]);
@@ -426,12 +426,23 @@ mod tests {
 
     #[test]
     fn avx_lanes_give_the_portable_lanes_bits_in_every_operation() {
-        if !avx() {
-            return;
+        if avx() {
+            every_operation::<Avx>();
         }
+    }
+
+    #[test]
+    fn the_avx_gather_and_interpolation_take_each_lanes_row_and_clamp_like_the_portable_ones() {
+        if avx() {
+            gathers_and_interpolation::<Avx>();
+        }
+    }
+
+    /// Every operation of the lane type `V` gives the portable lanes' bits, on awkward values.
+    pub(crate) fn every_operation<V: Wide>() {
         for k in 0..3 {
             let (x, y) = (odd(k), odd((k + 1) % 3));
-            let (ax, ay, px, py) = (Avx::load(&x), Avx::load(&y), Lanes(x), Lanes(y));
+            let (ax, ay, px, py) = (V::load(&x), V::load(&y), Lanes(x), Lanes(y));
             same(ax + ay, px + py, "add");
             same(ax - ay, px - py, "sub");
             same(ax * ay, px * py, "mul");
@@ -446,7 +457,7 @@ mod tests {
             same(ax.max(ay), px.max(py), "max");
             same(ax.copysign(ay), px.copysign(py), "copysign");
             same(ax.map_each(|v| v * 3.0), px.map_each(|v| v * 3.0), "map_each");
-            same(Avx::splat(2.5), Lanes::splat(2.5), "splat");
+            same(V::splat(2.5), Lanes::splat(2.5), "splat");
             for (m, n, what) in [
                 (ax.lt(ay), px.lt(py), "lt"),
                 (ax.le(ay), px.le(py), "le"),
@@ -461,25 +472,25 @@ mod tests {
             ] {
                 assert_eq!(m.bits(), n.bits(), "{what}");
                 assert_eq!((m.any(), m.all()), (WideMask::any(n), WideMask::all(n)), "{what}");
-                same(Avx::select(m, ax, ay), Lanes::select(n, px, py), what);
+                same(V::select(m, ax, ay), Lanes::select(n, px, py), what);
             }
             let b: [bool; LANES] = std::array::from_fn(|i| (i * 7 + k) % 3 == 0);
-            assert_eq!(AvxMask::from_bools(&b).bits(), Mask::from_bools(&b).bits());
+            assert_eq!(<V::Mask as WideMask>::from_bools(&b).bits(), Mask::from_bools(&b).bits());
             assert_eq!(Mask::from_bools(&b).bits(), (0..LANES).map(|i| u32::from(b[i]) << i).sum::<u32>());
-            assert!(AvxMask::from_bools(&[true; LANES]).all() && !AvxMask::from_bools(&[false; LANES]).any());
+            assert!(
+                <V::Mask as WideMask>::from_bools(&[true; LANES]).all()
+                    && !<V::Mask as WideMask>::from_bools(&[false; LANES]).any()
+            );
             same(atan2(ay, ax), atan2(py, px), "atan2");
-            let (sa, ca) = sin_cos(ax.min(Avx::splat(1e6)).max(Avx::splat(-1e6)));
+            let (sa, ca) = sin_cos(ax.min(V::splat(1e6)).max(V::splat(-1e6)));
             let (sp, cp) = sin_cos(px.min(Lanes::splat(1e6)).max(Lanes::splat(-1e6)));
             same(sa, sp, "sin");
             same(ca, cp, "cos");
         }
     }
 
-    #[test]
-    fn the_avx_gather_and_interpolation_take_each_lanes_row_and_clamp_like_the_portable_ones() {
-        if !avx() {
-            return;
-        }
+    /// The lane type `V`'s gathers and interpolation take each lane's row, clamped, as the portable ones.
+    pub(crate) fn gathers_and_interpolation<V: Wide>() {
         let rows: Vec<[f64; 12]> = (0..9).map(|r| std::array::from_fn(|c| (r * 100 + c) as f64)).collect();
         let mut k: L = std::array::from_fn(|i| (i % 9) as f64);
         // Past either end, and NaN: clamped to the rows, NaN to the first.
@@ -487,7 +498,7 @@ mod tests {
         k[7] = 40.0;
         k[11] = f64::NAN;
         for from in [0, 3, 6] {
-            let a: [Avx; 6] = Avx::gather6(Avx::load(&k), &rows, from);
+            let a: [V; 6] = V::gather6(V::load(&k), &rows, from);
             let p: [Lanes; 6] = Lanes::gather6(Lanes(k), &rows, from);
             for j in 0..6 {
                 same(a[j], p[j], "gather6");
@@ -505,7 +516,7 @@ mod tests {
                 }
             }
         }
-        let (a, p): ([Avx; 12], [Lanes; 12]) = (Avx::gather12(Avx::load(&k), &rows), Lanes::gather12(Lanes(k), &rows));
+        let (a, p): ([V; 12], [Lanes; 12]) = (V::gather12(V::load(&k), &rows), Lanes::gather12(Lanes(k), &rows));
         for j in 0..12 {
             same(a[j], p[j], "gather12");
             let six = Lanes::gather6(Lanes(k), &rows, 6 * (j / 6));
@@ -517,10 +528,10 @@ mod tests {
         let s: L = std::array::from_fn(|i| (i as f64 * 0.61 + 0.1).fract());
         let six: Vec<[f64; 6]> = rows.iter().map(|r| std::array::from_fn(|c| r[c] * 1e-3 - 0.2)).collect();
         let twelve: Vec<[f64; 12]> = rows.iter().map(|r| r.map(|x| (x * 0.731).sin())).collect();
-        let (at, as_, ak) = (Avx::load(&t), Avx::load(&s), Avx::load(&k));
-        let a6 = Avx::interpolate6(ak, at, &six);
+        let (at, as_, ak) = (V::load(&t), V::load(&s), V::load(&k));
+        let a6 = V::interpolate6(ak, at, &six);
         let p6 = Lanes::interpolate6(Lanes(k), Lanes(t), &six);
-        let a12 = Avx::interpolate12(ak, at, as_, &twelve);
+        let a12 = V::interpolate12(ak, at, as_, &twelve);
         let p12 = Lanes::interpolate12(Lanes(k), Lanes(t), Lanes(s), &twelve);
         for j in 0..3 {
             same(a6[j], p6[j], "interpolate6");
@@ -532,9 +543,9 @@ mod tests {
                 assert_eq!(a12[j].store()[i].to_bits(), one.to_bits(), "interpolate12 lane {i}");
             }
         }
-        assert!(Avx::interpolate6(ak, at, &[]).iter().all(|c| c.store() == [0.0; LANES]), "no rows: zeros");
-        assert!(Avx::interpolate12(ak, at, as_, &[]).iter().all(|c| c.store() == [0.0; LANES]), "no rows: zeros");
-        assert!(Avx::gather6::<6>(Avx::splat(1.0), &[], 0).iter().all(|c| c.store() == [0.0; LANES]));
-        assert!(Avx::gather12(Avx::splat(1.0), &[]).iter().all(|c| c.store() == [0.0; LANES]));
+        assert!(V::interpolate6(ak, at, &[]).iter().all(|c| c.store() == [0.0; LANES]), "no rows: zeros");
+        assert!(V::interpolate12(ak, at, as_, &[]).iter().all(|c| c.store() == [0.0; LANES]), "no rows: zeros");
+        assert!(V::gather6::<6>(V::splat(1.0), &[], 0).iter().all(|c| c.store() == [0.0; LANES]));
+        assert!(V::gather12(V::splat(1.0), &[]).iter().all(|c| c.store() == [0.0; LANES]));
     }
 }

@@ -122,14 +122,14 @@ impl Screen for MapScreen {
             });
             self.job = Some((key.clone(), job));
         }
-        if let Some((k, job)) = &mut self.job {
-            if let Some(res) = job.poll() {
-                match res {
-                    Ok(m) => s.map = Some((k.clone(), Arc::new(m.clone()))),
-                    Err(e) => s.say(e.to_string()),
-                }
-                self.job = None;
+        if let Some((k, job)) = &mut self.job
+            && let Some(res) = job.poll()
+        {
+            match res {
+                Ok(m) => s.map = Some((k.clone(), Arc::new(m.clone()))),
+                Err(e) => s.say(e.to_string()),
             }
+            self.job = None;
         }
         Command::None
     }

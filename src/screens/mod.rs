@@ -467,13 +467,12 @@ impl<T: Send + 'static> Job<T> {
 
     /// The result once it is there.
     pub fn poll(&mut self) -> Option<&T> {
-        if self.value.is_none() {
-            if let Some(rx) = &self.rx {
-                if let Ok(v) = rx.try_recv() {
-                    self.value = Some(v);
-                    self.progress.done.store(self.total, Ordering::Relaxed);
-                }
-            }
+        if self.value.is_none()
+            && let Some(rx) = &self.rx
+            && let Ok(v) = rx.try_recv()
+        {
+            self.value = Some(v);
+            self.progress.done.store(self.total, Ordering::Relaxed);
         }
         self.value.as_ref()
     }

@@ -113,13 +113,13 @@ impl Screen for OptimiserScreen {
         if let Some(r) = &mut self.robust {
             r.poll();
         }
-        if let Some(job) = &mut self.job {
-            if let Some(Ok(o)) = job.poll() {
-                if s.optimum.as_ref() != Some(o) {
-                    s.optimum = Some(o.clone());
-                }
-                self.shown_s += dt_s;
+        if let Some(job) = &mut self.job
+            && let Some(Ok(o)) = job.poll()
+        {
+            if s.optimum.as_ref() != Some(o) {
+                s.optimum = Some(o.clone());
             }
+            self.shown_s += dt_s;
         }
         Command::None
     }

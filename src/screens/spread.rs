@@ -93,18 +93,18 @@ impl Screen for SpreadScreen {
                 spread::spread(&*model, &release, &env, &sd, SCREEN_DRAWS, SCREEN_SEED, p).map_err(|e| e.to_string())
             }));
         }
-        if let Some(job) = &mut self.job {
-            if let Some(r) = job.poll() {
-                match r {
-                    Ok(sp) => s.spread = Some((key, Arc::new(sp.clone()))),
-                    Err(e) => {
-                        let e = e.clone();
-                        s.say(format!("No spread: {e}"));
-                        s.spread = Some((key, Arc::new(spread::summarise(Vec::new(), &[], SCREEN_SEED))));
-                    }
+        if let Some(job) = &mut self.job
+            && let Some(r) = job.poll()
+        {
+            match r {
+                Ok(sp) => s.spread = Some((key, Arc::new(sp.clone()))),
+                Err(e) => {
+                    let e = e.clone();
+                    s.say(format!("No spread: {e}"));
+                    s.spread = Some((key, Arc::new(spread::summarise(Vec::new(), &[], SCREEN_SEED))));
                 }
-                self.job = None;
             }
+            self.job = None;
         }
         Command::None
     }

@@ -62,7 +62,7 @@ fn random_releases_fly_or_say_why() {
         for i in 0..400 {
             let mut r = Release {
                 speed_mps: rng.uniform(0.1, 50.0),
-                speed_kind: if rng.next() % 2 == 0 {
+                speed_kind: if rng.next().is_multiple_of(2) {
                     javelin::flight::SpeedKind::Nominal
                 } else {
                     javelin::flight::SpeedKind::AtRelease
@@ -175,7 +175,7 @@ fn a_monkey_on_the_keyboard_cannot_crash_the_program() {
                 app.event(Event::Char(c));
             }
         }
-        if rng.next() % 4 == 0 {
+        if rng.next().is_multiple_of(4) {
             app.advance(rng.uniform(0.0, 0.5));
         }
         // The requests are served as the window serves them (dumps into a scratch folder, throws files read).
