@@ -219,12 +219,8 @@ pub fn fly_many(
         ) -> Vec<Result<Landing, FlightError>> {
             fly_many_checked::<lanes::avx512::Avx512>(model, releases, env, settings)
         }
-        if std::is_x86_feature_detected!("avx512f")
-            && std::is_x86_feature_detected!("avx512dq")
-            && std::is_x86_feature_detected!("avx2")
-            && std::is_x86_feature_detected!("fma")
-        {
-            // SAFETY: the CPU has every feature `wide` is compiled for (checked just above).
+        if lanes::avx512::available() {
+            // SAFETY: the CPU has every feature `wide` is compiled for (`available` checks that list).
             return unsafe { wide(model, releases, env, settings) };
         }
     }

@@ -398,30 +398,12 @@ impl WideMask for AvxMask {
 }
 
 #[cfg(test)]
-pub(crate) mod tests {
-    use super::super::tests::values;
-    use super::super::{Lanes, Mask, all_finite, atan2, sin_cos};
+mod tests {
+    use super::super::tests::{every_operation, gathers_and_interpolation};
     use super::*;
 
     fn avx() -> bool {
         std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")
-    }
-
-    fn same<V: Wide>(a: V, b: Lanes, what: &str) {
-        let a = a.store();
-        for i in 0..LANES {
-            assert_eq!(a[i].to_bits(), b.0[i].to_bits(), "{what}, lane {i}: {} vs {}", a[i], b.0[i]);
-        }
-    }
-
-    /// Sixteen lanes of awkward values: the signs, zeros, infinities, NaN, the extremes, then ordinary ones.
-    fn odd(k: usize) -> L {
-        let v = values(LANES * 3, 10.0);
-        let mut a: L = std::array::from_fn(|i| v[k * LANES + i]);
-        let specials = [0.0, -0.0, f64::INFINITY, -f64::INFINITY, f64::NAN, 1e308, -1e-310, 0.5, -2.5];
-        a[..specials.len()].copy_from_slice(&specials);
-        a.rotate_left(k * 3);
-        a
     }
 
     #[test]
@@ -436,116 +418,5 @@ pub(crate) mod tests {
         if avx() {
             gathers_and_interpolation::<Avx>();
         }
-    }
-
-    /// Every operation of the lane type `V` gives the portable lanes' bits, on awkward values.
-    pub(crate) fn every_operation<V: Wide>() {
-        for k in 0..3 {
-            let (x, y) = (odd(k), odd((k + 1) % 3));
-            let (ax, ay, px, py) = (V::load(&x), V::load(&y), Lanes(x), Lanes(y));
-            same(ax + ay, px + py, "add");
-            same(ax - ay, px - py, "sub");
-            same(ax * ay, px * py, "mul");
-            same(ax / ay, px / py, "div");
-            same(-ax, -px, "neg");
-            same(ax.mul_add(ay, ax), px.mul_add(py, px), "mul_add");
-            same(ax.sqrt(), px.sqrt(), "sqrt");
-            same(ax.abs(), px.abs(), "abs");
-            same(ax.floor(), px.floor(), "floor");
-            same(ax.round_ties_even(), px.round_ties_even(), "round_ties_even");
-            same(ax.min(ay), px.min(py), "min");
-            same(ax.max(ay), px.max(py), "max");
-            same(ax.copysign(ay), px.copysign(py), "copysign");
-            same(ax.map_each(|v| v * 3.0), px.map_each(|v| v * 3.0), "map_each");
-            same(V::splat(2.5), Lanes::splat(2.5), "splat");
-            for (m, n, what) in [
-                (ax.lt(ay), px.lt(py), "lt"),
-                (ax.le(ay), px.le(py), "le"),
-                (ax.eq(ay), px.eq(py), "eq"),
-                (all_finite(&[ax]), all_finite(&[px]), "all_finite"),
-                (all_finite(&[ax, ay]), all_finite(&[px, py]), "all_finite of two"),
-                (
-                    !(ax.lt(ay) & all_finite(&[ax])) | ay.eq(ax),
-                    !(px.lt(py) & all_finite(&[px])) | py.eq(px),
-                    "mask ops",
-                ),
-            ] {
-                assert_eq!(m.bits(), n.bits(), "{what}");
-                assert_eq!((m.any(), m.all()), (WideMask::any(n), WideMask::all(n)), "{what}");
-                same(V::select(m, ax, ay), Lanes::select(n, px, py), what);
-            }
-            let b: [bool; LANES] = std::array::from_fn(|i| (i * 7 + k) % 3 == 0);
-            assert_eq!(<V::Mask as WideMask>::from_bools(&b).bits(), Mask::from_bools(&b).bits());
-            assert_eq!(Mask::from_bools(&b).bits(), (0..LANES).map(|i| u32::from(b[i]) << i).sum::<u32>());
-            assert!(
-                <V::Mask as WideMask>::from_bools(&[true; LANES]).all()
-                    && !<V::Mask as WideMask>::from_bools(&[false; LANES]).any()
-            );
-            same(atan2(ay, ax), atan2(py, px), "atan2");
-            let (sa, ca) = sin_cos(ax.min(V::splat(1e6)).max(V::splat(-1e6)));
-            let (sp, cp) = sin_cos(px.min(Lanes::splat(1e6)).max(Lanes::splat(-1e6)));
-            same(sa, sp, "sin");
-            same(ca, cp, "cos");
-        }
-    }
-
-    /// The lane type `V`'s gathers and interpolation take each lane's row, clamped, as the portable ones.
-    pub(crate) fn gathers_and_interpolation<V: Wide>() {
-        let rows: Vec<[f64; 12]> = (0..9).map(|r| std::array::from_fn(|c| (r * 100 + c) as f64)).collect();
-        let mut k: L = std::array::from_fn(|i| (i % 9) as f64);
-        // Past either end, and NaN: clamped to the rows, NaN to the first.
-        k[3] = -4.0;
-        k[7] = 40.0;
-        k[11] = f64::NAN;
-        for from in [0, 3, 6] {
-            let a: [V; 6] = V::gather6(V::load(&k), &rows, from);
-            let p: [Lanes; 6] = Lanes::gather6(Lanes(k), &rows, from);
-            for j in 0..6 {
-                same(a[j], p[j], "gather6");
-                let row = |i: usize| {
-                    if i == 3 || i == 11 {
-                        0
-                    } else if i == 7 {
-                        8
-                    } else {
-                        i % 9
-                    }
-                };
-                for i in 0..LANES {
-                    assert_eq!(a[j].store()[i], (row(i) * 100 + from + j) as f64, "lane {i} column {}", from + j);
-                }
-            }
-        }
-        let (a, p): ([V; 12], [Lanes; 12]) = (V::gather12(V::load(&k), &rows), Lanes::gather12(Lanes(k), &rows));
-        for j in 0..12 {
-            same(a[j], p[j], "gather12");
-            let six = Lanes::gather6(Lanes(k), &rows, 6 * (j / 6));
-            same(a[j], six[j % 6], "gather12 against gather6");
-        }
-        // The interpolation between the loads: the portable lanes' and each lane's f64 bits, rows of six and
-        // of twelve, t and s anywhere in [0, 1] (and a row with no rise).
-        let t: L = std::array::from_fn(|i| (i as f64 * 0.37).fract());
-        let s: L = std::array::from_fn(|i| (i as f64 * 0.61 + 0.1).fract());
-        let six: Vec<[f64; 6]> = rows.iter().map(|r| std::array::from_fn(|c| r[c] * 1e-3 - 0.2)).collect();
-        let twelve: Vec<[f64; 12]> = rows.iter().map(|r| r.map(|x| (x * 0.731).sin())).collect();
-        let (at, as_, ak) = (V::load(&t), V::load(&s), V::load(&k));
-        let a6 = V::interpolate6(ak, at, &six);
-        let p6 = Lanes::interpolate6(Lanes(k), Lanes(t), &six);
-        let a12 = V::interpolate12(ak, at, as_, &twelve);
-        let p12 = Lanes::interpolate12(Lanes(k), Lanes(t), Lanes(s), &twelve);
-        for j in 0..3 {
-            same(a6[j], p6[j], "interpolate6");
-            same(a12[j], p12[j], "interpolate12");
-            for i in 0..LANES {
-                let one = f64::interpolate6(k[i], t[i], &six)[j];
-                assert_eq!(a6[j].store()[i].to_bits(), one.to_bits(), "interpolate6 lane {i}");
-                let one = f64::interpolate12(k[i], t[i], s[i], &twelve)[j];
-                assert_eq!(a12[j].store()[i].to_bits(), one.to_bits(), "interpolate12 lane {i}");
-            }
-        }
-        assert!(V::interpolate6(ak, at, &[]).iter().all(|c| c.store() == [0.0; LANES]), "no rows: zeros");
-        assert!(V::interpolate12(ak, at, as_, &[]).iter().all(|c| c.store() == [0.0; LANES]), "no rows: zeros");
-        assert!(V::gather6::<6>(V::splat(1.0), &[], 0).iter().all(|c| c.store() == [0.0; LANES]));
-        assert!(V::gather12(V::splat(1.0), &[]).iter().all(|c| c.store() == [0.0; LANES]));
     }
 }

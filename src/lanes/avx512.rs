@@ -1,18 +1,27 @@
 //! [`Lanes`](super::Lanes) in two AVX-512 registers: the batch path's number type on CPUs with AVX-512 F
-//! and DQ (measured 10% faster than [`super::avx`]'s four AVX2 registers on this project's machine: the
-//! same instructions a register, half as many registers, comparisons into mask registers, and a gather
-//! instruction a table column instead of transposes). The results are the same bits as the portable lanes
+//! and DQ (measured 13% / 9% faster, men's / ladies' model, than [`super::avx`]'s four AVX2 registers on
+//! this project's machine: the same instructions a register, half as many registers, comparisons into
+//! mask registers, and a gather instruction a table column instead of transposes). The results are the same bits as the portable lanes
 //! and as `f64` (tests: the same IEEE operations, the same fused multiply-add, `vminpd`/`vmaxpd` giving the
 //! other operand when one is NaN, as [`Real::min`] says).
 //!
 //! *Safety invariant*: as [`super::avx`]'s: an [`Avx512`] value is only made inside code compiled for
-//! AVX-512 F and DQ and called after the run-time check that the CPU has them ([`crate::batch::fly_many`]);
+//! AVX-512 F and DQ and called after the run-time check that the CPU has them ([`available`], in [`crate::batch::fly_many`]);
 //! the type is private to the crate, and its operations are `#[inline(always)]`.
 #![allow(clippy::needless_range_loop)]
 
 use super::{L, LANES, Real, Wide, WideMask};
 use std::arch::x86_64::*;
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
+
+/// Whether this CPU has what code using [`Avx512`] is compiled for (`avx512f,avx512dq,avx2,fma`: the
+/// AVX2 helpers of the shared lane code come along), checked at run time.
+pub(crate) fn available() -> bool {
+    std::is_x86_feature_detected!("avx512f")
+        && std::is_x86_feature_detected!("avx512dq")
+        && std::is_x86_feature_detected!("avx2")
+        && std::is_x86_feature_detected!("fma")
+}
 
 /// Sixteen doubles in two AVX-512 registers.
 #[derive(Clone, Copy)]
@@ -221,23 +230,19 @@ impl WideMask for Avx512Mask {
 
 #[cfg(test)]
 mod tests {
-    use super::super::avx::tests::{every_operation, gathers_and_interpolation};
+    use super::super::tests::{every_operation, gathers_and_interpolation};
     use super::*;
-
-    fn avx512() -> bool {
-        std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512dq")
-    }
 
     #[test]
     fn avx512_lanes_give_the_portable_lanes_bits_in_every_operation() {
-        if avx512() {
+        if available() {
             every_operation::<Avx512>();
         }
     }
 
     #[test]
     fn the_avx512_gather_and_interpolation_take_each_lanes_row_and_clamp_like_the_portable_ones() {
-        if avx512() {
+        if available() {
             gathers_and_interpolation::<Avx512>();
         }
     }
