@@ -494,6 +494,10 @@ pub(crate) struct Air<T> {
     pub(crate) v: T,
     /// alpha = theta - psi_a in (-pi, pi], rad.
     pub(crate) alpha: T,
+    /// V sin alpha and V cos alpha, from theta and the air velocity (sin(theta - psi_a) with cos psi_a = ua / V
+    /// and sin psi_a = w / V): they wait for sin and cos of the stage's theta, not for atan2 and alpha.
+    pub(crate) v_sin: T,
+    pub(crate) v_cos: T,
 }
 
 impl<T: Real> Air<T> {
@@ -512,7 +516,10 @@ impl<T: Real> Air<T> {
             }
             Wrap::Any => a.map_each(wrap_angle),
         };
-        Air { ua, v2, v: v2.sqrt(), alpha }
+        let (st, ct) = lanes::sin_cos(theta);
+        let v_sin = st.mul_add(ua, -(ct * w));
+        let v_cos = ct.mul_add(ua, st * w);
+        Air { ua, v2, v: v2.sqrt(), alpha, v_sin, v_cos }
     }
 
     /// Too slow for air forces (and for the direction of the air velocity to mean anything).
@@ -641,19 +648,32 @@ impl<'a> Dynamics<'a> {
     #[inline(always)]
     pub(crate) fn rates<T: Real>(&self, air: &Air<T>, w: T, q: T, c: Coef<T>) -> Rates<T> {
         let k = T::splat;
-        let Air { ua, v2, v, alpha } = *air;
+        let Air { ua, v2, v, v_sin, v_cos, .. } = *air;
         // Below 1e-9 m/s the air exerts nothing: the dynamic pressure and the speed the forces see are 0.
         let slow = air.slow();
         let zero = k(0.0);
-        let (sa, ca) = lanes::sin_cos(alpha);
         let vf = T::select(slow, zero, v);
         let qs = T::select(slow, zero, k(0.5 * self.rho * self.area) * v2);
         let lift = qs * c.cl;
         let drag = qs * c.cd;
-        let normal = lift * ca + drag * sa;
+        // The normal force L cos alpha + D sin alpha is q S V (CL V cos alpha + CD V sin alpha) / V^2 = rho S V / 2
+        // (CL V cos alpha + CD V sin alpha): no sin_cos of alpha, no division.
+        let half_rho_s_v = k(0.5 * self.rho * self.area) * vf;
         // The damping q S l Cmq (q l / 2V) with q S / V = rho S V / 2: no division by V.
         let damping = k(0.5 * self.rho * self.area * self.ref_len * self.cmq * 0.5 * self.ref_len) * vf;
+        let normal = c.cl.mul_add(half_rho_s_v * v_cos, c.cd * (half_rho_s_v * v_sin));
         let moment = qs * k(self.ref_len) * c.cm + normal * k(self.cg_minus_ref) + damping * q;
+        // The pitch rate's derivative is the moment over the inertia: written as three fused multiply-adds from
+        // the coefficients, each of CM, CD and CL times its factor (all known before the model answers), on
+        // the step's chain of dependent operations.
+        let inv_i = k(self.inv_inertia);
+        let dq = c.cl.mul_add(
+            half_rho_s_v * v_cos * k(self.cg_minus_ref) * inv_i,
+            c.cd.mul_add(
+                half_rho_s_v * v_sin * k(self.cg_minus_ref) * inv_i,
+                c.cm.mul_add(qs * k(self.ref_len) * inv_i, damping * q * inv_i),
+            ),
+        );
         // du = (-D cos psi_a - L sin psi_a) / m and dw = (L cos psi_a - D sin psi_a) / m - g, with cos psi_a =
         // ua / V and sin psi_a = w / V: q S / m times them is rho S V / 2m times ua and w, no division by V
         // either. Those factors do not wait for the model: the rates are then two fused multiply-adds from
@@ -663,7 +683,7 @@ impl<'a> Dynamics<'a> {
         Rates {
             du: (-c.cd).mul_add(fc, -(c.cl * fs)),
             dw: c.cl.mul_add(fc, (-c.cd).mul_add(fs, k(-self.g))),
-            dq: moment * k(self.inv_inertia),
+            dq,
             lift,
             drag,
             moment,
