@@ -480,52 +480,71 @@ impl WideMask for Mask {
 }
 
 const PI: f64 = std::f64::consts::PI;
-const FRAC_PI_2: f64 = std::f64::consts::FRAC_PI_2;
-const FRAC_PI_4: f64 = std::f64::consts::FRAC_PI_4;
-const MOREBITS: f64 = 6.123_233_995_736_766e-17;
-const AT_P: [f64; 5] = [
-    -8.750_608_600_031_904e-1,
-    -1.615_753_718_733_365e1,
-    -7.500_855_792_314_705e1,
-    -1.228_866_684_490_136e2,
-    -6.485_021_904_942_025e1,
-];
-const AT_Q: [f64; 5] = [
-    2.485_846_490_142_306e1,
-    1.650_270_098_316_988_5e2,
-    4.328_810_604_912_903e2,
-    4.853_903_996_359_137e2,
-    1.945_506_571_482_614e2,
+/// tan(pi / 8): atan2 reduces its argument to |u| <= this.
+const TAN_PI_8: f64 = 0.414_213_562_373_095;
+/// The bases atan2 adds to atan(u) (0, pi/4, pi/2, 3 pi/4, pi), each as the double nearest and the rest.
+const PI_4: (f64, f64) = (std::f64::consts::FRAC_PI_4, 3.061_616_997_868_383e-17);
+const PI_2: (f64, f64) = (std::f64::consts::FRAC_PI_2, 6.123_233_995_736_766e-17);
+const PI_3_4: (f64, f64) = (2.356_194_490_192_345, 9.184_850_993_605_148e-17);
+const PI_1: (f64, f64) = (PI, 1.224_646_799_147_353_2e-16);
+/// atan(u) = u + u z g(z), z = u^2 <= tan^2(pi/8): g by Chebyshev interpolation of degree 10 on [0, 0.172]
+/// (nodes z_k = 0.086 (1 + cos((k + 1/2) pi / 11)), solved in 50-digit arithmetic with mpmath, then rounded:
+/// g times z within 5e-18 of the exact, a fiftieth of an ulp of atan(u)).
+const AT_G: [f64; 11] = [
+    -0.333_333_333_333_333_3,
+    0.199_999_999_999_954_16,
+    -0.142_857_142_846_448_96,
+    0.111_111_110_135_173_83,
+    -0.090_909_045_075_538_4,
+    0.076_921_815_534_322_91,
+    -0.066_644_884_117_987_39,
+    0.058_579_490_516_514_06,
+    -0.050_844_051_701_967_326,
+    0.039_201_518_733_558_92,
+    -0.019_140_021_905_694_565,
 ];
 
 /// atan2(y, x) in (-pi, pi], lane by lane; atan2(0, 0) = 0 (the flight never asks: it checks the speed).
+///
+/// The single flight's step is one chain of dependent operations and atan2 is most of it, so this one is
+/// built for a short chain: one division, then a polynomial of depth four, then one add. Which octant (x, y)
+/// is in is decided from |x| and |y| beside the division, not from its result: below the line |y| = tan(pi/8)
+/// |x|, u = |y| / |x| and the base is 0; above |x| = tan(pi/8) |y|, u = -|x| / |y| and the base pi/2 (atan t =
+/// pi/2 - atan 1/t); between, u = (|y| - |x|) / (|y| + |x|) and the base pi/4. For x < 0 the result is pi less
+/// that, which is (pi - base) + atan(-u): u's sign and the base are chosen before the division too.
 #[inline(always)]
 pub fn atan2<T: Real>(y: T, x: T) -> T {
     let c = T::splat;
     let (ax, ay) = (x.abs(), y.abs());
-    let (mx, mn) = (ax.max(ay), ax.min(ay));
-    // atan(t) for t = mn / mx in [0, 1]: above 0.66, atan(t) = pi/4 + atan((t - 1) / (t + 1)), and
-    // (t - 1) / (t + 1) = (mn - mx) / (mn + mx): one division either way (the divider is the step's
-    // bottleneck in the batch path).
-    let big = mn.gt(c(0.66) * mx);
-    let num = T::select(big, mn - mx, mn);
-    let den = T::select(big, mn + mx, mx);
-    let u = T::select(c(0.0).lt(mx), num / den, c(0.0));
-    let base = T::select(big, c(FRAC_PI_4), c(0.0));
-    let more = T::select(big, c(0.5 * MOREBITS), c(0.0));
+    let neg = x.lt(c(0.0));
+    let low = ay.le(c(TAN_PI_8) * ax);
+    let high = ax.le(c(TAN_PI_8) * ay);
+    // Numerator and denominator, signed for x < 0 (-x is |x| there and -|x| elsewhere).
+    let num = T::select(low, T::select(neg, -ay, ay), T::select(high, -x, T::select(neg, ax - ay, ay - ax)));
+    let den = T::select(low, ax, T::select(high, ay, ay + ax));
+    // 0 / 0 only at x = y = 0 (both lines hold there).
+    let u = T::select(low & high, c(0.0), num / den);
+    let pick = |b0: (f64, f64), b1: (f64, f64), b2: (f64, f64), f: fn((f64, f64)) -> f64| {
+        T::select(low, c(f(b0)), T::select(high, c(f(b2)), c(f(b1))))
+    };
+    let base_hi = T::select(neg, pick(PI_1, PI_3_4, PI_2, |b| b.0), pick((0.0, 0.0), PI_4, PI_2, |b| b.0));
+    let base_lo = T::select(neg, pick(PI_1, PI_3_4, PI_2, |b| b.1), pick((0.0, 0.0), PI_4, PI_2, |b| b.1));
     let z = u * u;
-    // P and Q by Estrin's scheme on fused multiply-adds: three levels deep instead of five (the step is a
-    // chain of dependent operations, and atan2 is on it).
+    // g by Estrin's scheme on fused multiply-adds: z, z^2, z^4 and z^8 beside four levels.
     let (z2, z4) = (z * z, z * z * (z * z));
-    let p = c(AT_P[0]).mul_add(z4, c(AT_P[1]).mul_add(z, c(AT_P[2])).mul_add(z2, c(AT_P[3]).mul_add(z, c(AT_P[4]))));
-    let q =
-        (z + c(AT_Q[0])).mul_add(z4, c(AT_Q[1]).mul_add(z, c(AT_Q[2])).mul_add(z2, c(AT_Q[3]).mul_add(z, c(AT_Q[4]))));
-    let r = base + (z * p / q).mul_add(u, u + more);
-    // Back to the octant and quadrant of (x, y).
-    let r = T::select(ay.gt(ax), c(FRAC_PI_2) - r + c(MOREBITS), r);
-    let r = T::select(x.lt(c(0.0)), c(PI) - r, r);
+    let z8 = z4 * z4;
+    let k = |i: usize| c(AT_G[i]);
+    let l1 = [
+        k(1).mul_add(z, k(0)),
+        k(3).mul_add(z, k(2)),
+        k(5).mul_add(z, k(4)),
+        k(7).mul_add(z, k(6)),
+        k(9).mul_add(z, k(8)),
+    ];
+    let l2 = [l1[1].mul_add(z2, l1[0]), l1[3].mul_add(z2, l1[2]), k(10).mul_add(z2, l1[4])];
+    let g = l2[2].mul_add(z8, l2[1].mul_add(z4, l2[0]));
     // r is in [0, pi]; its sign is y's (-0 included, as libm: atan2(-0, x) is -0 for x > 0, -pi for x < 0).
-    r.copysign(y)
+    (base_hi + (u * z).mul_add(g, u + base_lo)).copysign(y)
 }
 
 const PIO2_1: f64 = 1.570_796_326_734_125_6e0;
@@ -739,7 +758,7 @@ pub(crate) mod tests {
     fn the_shortcut_for_quadrant_zero_gives_the_reductions_bits() {
         // Sixteen lanes all within quadrant 0 take the shortcut; the same values beside one lane far out
         // (3 rad) take the reduction. Both must give the same bits, signed zeros and the edges included.
-        let q = FRAC_PI_4;
+        let q = std::f64::consts::FRAC_PI_4;
         let mut xs = vec![0.0, -0.0, 1e-300, -1e-300, 1e-9, -1e-9, q, -q, q * (1.0 + 1e-15), -q * (1.0 + 1e-15)];
         xs.extend([q.next_up(), q.next_down(), (-q).next_up(), (-q).next_down()]);
         xs.extend(values(4_000, 0.8));
