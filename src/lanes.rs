@@ -9,9 +9,10 @@
 //! batch path uses `avx::Avx` instead: the same sixteen values in four registers, the same bits (tested),
 //! without the arrays' loads and stores. Both are [`Wide`], the batch path's number type.
 //!
-//! The polynomials are Cephes' (Moshier): `atan` with the reduction at tan(pi/8)-like 0.66 and a rational
-//! approximation, `sin` and `cos` on [-pi/4, pi/4] after a three-part Cody-Waite reduction by pi/2; within
-//! a few ulp of libm over the whole range (tests below). They are evaluated by Estrin's scheme on fused
+//! `atan2` reduces to |u| <= tan(pi/8) with one division and takes atan(u) from a degree-10 polynomial in u^2
+//! (fitted for this crate: Chebyshev interpolation, see [`atan2`]); `sin` and `cos` are Cephes' (Moshier)
+//! polynomials on [-pi/4, pi/4] after a three-part Cody-Waite reduction by pi/2. Both are within a few ulp
+//! of libm over the whole range (tests below). They are evaluated by Estrin's scheme on fused
 //! multiply-adds, which keeps the chain of dependent operations short: every caller is compiled with FMA
 //! where the CPU has it (the single flight and the batch path check at run time); without FMA, `mul_add` is
 //! a correct but slow call into libm.
@@ -73,13 +74,20 @@ pub trait Real:
     fn to_quadrant(j: Self, sin_r: Self, cos_r: Self) -> (Self, Self) {
         to_quadrant_by_selects(j, sin_r, cos_r)
     }
-    /// Columns `from` to `from + 5` of `rows[k]` for each lane's whole number `k` (clamped to the rows, a
-    /// NaN to the first; zeros when there are none). Panics unless `from + 6 <= N`.
-    fn gather6<const N: usize>(k: Self, rows: &[[f64; N]], from: usize) -> [Self; 6];
+    /// A row's number for [`Real::gather6`]: a whole number of `Self` in each lane for the lane types, a
+    /// `usize` for one `f64` (so that the single flight's loads wait for one conversion, not for a floor,
+    /// two clamps and a conversion: its step is one chain of dependent operations).
+    type Row: Copy;
+    /// The row `pos` falls in among `rows` rows, floor(pos) clamped to them (a NaN to the first), and `pos`
+    /// less that row's number.
+    fn segment(pos: Self, rows: usize) -> (Self::Row, Self);
+    /// Columns `from` to `from + 5` of `rows[k]` for each lane's row `k` (clamped to the rows, a NaN to the
+    /// first; zeros when there are none). Panics unless `from + 6 <= N`.
+    fn gather6<const N: usize>(k: Self::Row, rows: &[[f64; N]], from: usize) -> [Self; 6];
     /// All twelve columns of `rows[k]` for each lane's whole number `k`, clamped as [`Real::gather6`] (the
     /// two speed tables' segments side by side).
     #[inline(always)]
-    fn gather12(k: Self, rows: &[[f64; 12]]) -> [Self; 12] {
+    fn gather12(k: Self::Row, rows: &[[f64; 12]]) -> [Self; 12] {
         let (a, b) = (Self::gather6(k, rows, 0), Self::gather6(k, rows, 6));
         std::array::from_fn(|j| if j < 6 { a[j] } else { b[j - 6] })
     }
@@ -88,13 +96,13 @@ pub trait Real:
     /// register's lanes as soon as they are loaded (`avx`: not all sixteen lanes' rows are live at once, which
     /// spilled them); the same operations, so the same bits.
     #[inline(always)]
-    fn interpolate6(k: Self, t: Self, rows: &[[f64; 6]]) -> [Self; 3] {
+    fn interpolate6(k: Self::Row, t: Self, rows: &[[f64; 6]]) -> [Self; 3] {
         at_segment(t, Self::gather6(k, rows, 0))
     }
     /// CL, CD and CM at `t` in the segments `rows[k]` of two speed tables side by side, and at `s` between
     /// the tables (`at_segments`); as [`Real::interpolate6`].
     #[inline(always)]
-    fn interpolate12(k: Self, t: Self, s: Self, rows: &[[f64; 12]]) -> [Self; 3] {
+    fn interpolate12(k: Self::Row, t: Self, s: Self, rows: &[[f64; 12]]) -> [Self; 3] {
         at_segments(t, s, Self::gather12(k, rows))
     }
     /// self > o.
@@ -143,6 +151,13 @@ pub(crate) fn at_segments<T: Fused>(t: T, s: T, r: [T; 12]) -> [T; 3] {
     [s.fma(hi[0] - lo[0], lo[0]), s.fma(hi[1] - lo[1], lo[1]), s.fma(hi[2] - lo[2], lo[2])]
 }
 
+/// [`Real::segment`] for the lane types, whose rows are whole numbers in floating point.
+#[inline(always)]
+pub(crate) fn float_segment<T: Real>(pos: T, rows: usize) -> (T, T) {
+    let k = pos.floor().max(T::splat(0.0)).min(T::splat(rows.saturating_sub(1) as f64));
+    (k, pos - k)
+}
+
 /// Six numbers of a row from column `from`, unchecked (a bounds check in the gather's inner loop kept it
 /// from being inlined: measured 1.6 times slower).
 ///
@@ -165,7 +180,7 @@ unsafe fn six_of<const N: usize>(r: &[f64; N], from: usize) -> [f64; 6] {
 
 /// The batch path's number type: [`LANES`] flights as one [`Real`], loaded from and stored to plain arrays
 /// (the state and the models' lane interface). [`Lanes`] everywhere; `avx::Avx` on CPUs with AVX2 and FMA.
-pub trait Wide: Real<Mask: WideMask> {
+pub trait Wide: Real<Mask: WideMask, Row = Self> {
     /// The lanes of `a`.
     fn load(a: &L) -> Self;
     /// The lanes as an array.
@@ -267,16 +282,21 @@ impl Real for f64 {
     fn map_each(self, f: impl Fn(f64) -> f64) -> f64 {
         f(self)
     }
+    type Row = usize;
     #[inline(always)]
-    fn gather6<const N: usize>(k: f64, rows: &[[f64; N]], from: usize) -> [f64; 6] {
+    fn segment(pos: f64, rows: usize) -> (usize, f64) {
+        // One saturating conversion and an integer clamp (a NaN gives 0): truncation is the floor from 0 up,
+        // and below 0 both clamp to row 0. The row's number back in floating point is exact, so `pos` less it
+        // has the lane types' bits.
+        let i = (pos as i64).min(rows as i64 - 1).max(0) as usize;
+        (i, pos - i as f64)
+    }
+    #[inline(always)]
+    fn gather6<const N: usize>(k: usize, rows: &[[f64; N]], from: usize) -> [f64; 6] {
         assert!(from + 6 <= N, "columns {from} to {} of rows of {N}", from + 6);
         let Some(last) = rows.len().checked_sub(1) else { return [0.0; 6] };
-        // One saturating conversion and an integer clamp (a NaN gives 0): fewer operations between the
-        // segment and its loads than a clamp in floating point and the magic-number conversion (the single
-        // flight's chain).
-        let i = (k as i64).clamp(0, last as i64) as usize;
-        // SAFETY: the index is at most `last` (the clamp), and from + 6 <= N (asserted above).
-        unsafe { six_of(rows.get_unchecked(i), from) }
+        // SAFETY: the index is at most `last` (the min), and from + 6 <= N (asserted above).
+        unsafe { six_of(rows.get_unchecked(k.min(last)), from) }
     }
 }
 
@@ -441,6 +461,11 @@ impl Real for Lanes {
     #[inline(always)]
     fn select(m: Mask, a: Lanes, b: Lanes) -> Lanes {
         each!(i => f64::from_bits((a.0[i].to_bits() & m.0[i]) | (b.0[i].to_bits() & !m.0[i])))
+    }
+    type Row = Lanes;
+    #[inline(always)]
+    fn segment(pos: Lanes, rows: usize) -> (Lanes, Lanes) {
+        float_segment(pos, rows)
     }
     #[inline(always)]
     fn gather6<const N: usize>(k: Lanes, rows: &[[f64; N]], from: usize) -> [Lanes; 6] {
@@ -903,9 +928,10 @@ pub(crate) mod tests {
             same(a6[j], p6[j], "interpolate6");
             same(a12[j], p12[j], "interpolate12");
             for i in 0..LANES {
-                let one = f64::interpolate6(k[i], t[i], &six)[j];
+                let row = f64::segment(k[i], six.len()).0;
+                let one = f64::interpolate6(row, t[i], &six)[j];
                 assert_eq!(a6[j].store()[i].to_bits(), one.to_bits(), "interpolate6 lane {i}");
-                let one = f64::interpolate12(k[i], t[i], s[i], &twelve)[j];
+                let one = f64::interpolate12(row, t[i], s[i], &twelve)[j];
                 assert_eq!(a12[j].store()[i].to_bits(), one.to_bits(), "interpolate12 lane {i}");
             }
         }

@@ -110,8 +110,8 @@ pub struct SpeedTable {
     /// 1 / the spacing of alpha when it is uniform (to 1e-12 relative): a direct index instead of a search.
     pub inv_uniform_step: Option<f64>,
     /// Segment k (alpha k to k + 1) as CL, its rise, CD, its rise, CM, its rise: the inline lookup's one
-    /// contiguous row a segment (the rises are the differences the interpolation takes, so it gives the
-    /// same bits).
+    /// contiguous row a segment (the rises are the differences the interpolation takes), after a row of the
+    /// first angle's values with no rise and before one of the last angle's.
     segments: Vec<[f64; 6]>,
 }
 
@@ -121,12 +121,19 @@ impl SpeedTable {
         let n = alpha_rad.len();
         let step = if n >= 2 { (alpha_rad[n - 1] - alpha_rad[0]) / (n - 1) as f64 } else { 0.0 };
         let uniform = n >= 2 && alpha_rad.windows(2).all(|w| ((w[1] - w[0]) - step).abs() <= 1e-12 * step.abs());
+        // Between a row for below the first angle and one for above the last, each with no rise: the inline
+        // lookup clamps alpha by clamping the row (no clamp of the fraction along it, on the single flight's
+        // chain), and gives the ends' values exactly.
+        let flat = |c: &Coefficients| [c.cl, 0.0, c.cd, 0.0, c.cm, 0.0];
         let segments = coefficients
-            .windows(2)
-            .map(|w| {
+            .first()
+            .map(flat)
+            .into_iter()
+            .chain(coefficients.windows(2).map(|w| {
                 let (lo, hi) = (w[0], w[1]);
                 [lo.cl, hi.cl - lo.cl, lo.cd, hi.cd - lo.cd, lo.cm, hi.cm - lo.cm]
-            })
+            }))
+            .chain(coefficients.last().map(flat))
             .collect();
         SpeedTable { airspeed_mps, alpha_rad, coefficients, inv_uniform_step: uniform.then_some(1.0 / step), segments }
     }
@@ -698,8 +705,9 @@ pub(crate) struct UniformTables<'a> {
     symmetric: bool,
     a0: f64,
     inv_step: f64,
+    /// The position of alpha = 0 among the rows: 1 - alpha 0 / step.
+    pos0: f64,
     a_last: f64,
-    last: usize,
     /// The slowest table's speed, and 1 / the difference of the two speeds (0 with one table).
     v0: f64,
     inv_dv: f64,
@@ -717,11 +725,10 @@ impl<'a> UniformTables<'a> {
         let n = first.alpha_rad.len();
         // The same grid, and a row for every angle: `lookup` relies on it.
         let same_grid = t.tables.iter().all(|s| s.alpha_rad == first.alpha_rad && s.coefficients.len() == n)
-            && (t.tables.len() == 1 || t.pairs.len() == n - 1);
+            && (t.tables.len() == 1 || t.pairs.len() == n + 1);
         if !same_grid || t.tables.len() > 2 || n < 2 {
             return None;
         }
-        let last = n - 1;
         let t1 = t.tables.get(1);
         let inv_dv = t1.map_or(0.0, |t1| 1.0 / (t1.airspeed_mps - first.airspeed_mps));
         Some(UniformTables {
@@ -732,8 +739,8 @@ impl<'a> UniformTables<'a> {
             symmetric: t.symmetric,
             a0: first.alpha_rad[0],
             inv_step,
-            a_last: first.alpha_rad[last],
-            last,
+            pos0: 1.0 - first.alpha_rad[0] * inv_step,
+            a_last: first.alpha_rad[n - 1],
             lift,
             drag,
         })
@@ -751,13 +758,12 @@ impl<'a> UniformTables<'a> {
             (alpha_rad, c(1.0))
         };
         let clamped = a.lt(c(self.a0)) | a.gt(c(self.a_last));
-        // The segment in floating point, then its rows: 0 <= k <= last - 1 and 0 <= t <= 1 whatever alpha is (a
-        // NaN clamps to 0). The floor comes before the clamps, so that the rows' loads wait for two fewer
-        // operations (the single flight's chain); t is clamped beside the loads. (The same k and t as
-        // clamping the position first.)
-        let pos = (a - c(self.a0)) * c(self.inv_step);
-        let kf = pos.floor().max(c(0.0)).min(c((self.last - 1) as f64));
-        let t = (pos - kf).max(c(0.0)).min(c(1.0));
+        // The position among the rows, whose first is for below the table (`SpeedTable::segments`): 1 + (alpha -
+        // alpha 0) / step, one fused multiply-add. Its row and the fraction along it: outside the table the
+        // row is an end's, with no rise, so the fraction needs no clamp.
+        let pos = a.mul_add(c(self.inv_step), c(self.pos0));
+        let rows = self.pairs.map_or(self.t0.len(), <[_]>::len);
+        let (kf, t) = T::segment(pos, rows);
         let [cl, cd, cm] = match self.pairs {
             // One table: a row of six a lane.
             None => T::interpolate6(kf, t, self.t0),
@@ -769,5 +775,48 @@ impl<'a> UniformTables<'a> {
         };
         let coef = Coef { cl: cl * (sign * c(self.lift)), cd: cd * c(self.drag), cm: cm * sign };
         (coef, clamped)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::catalog;
+
+    /// The inline lookup gives the model's own coefficients to rounding at every angle, inside the table,
+    /// on its grid points, at and beyond both ends (where alpha is clamped), for negative angles of the
+    /// symmetric tables, and between and beyond two speed tables; and it says where alpha was clamped.
+    #[test]
+    fn the_inline_lookup_gives_the_models_coefficients() {
+        for name in ["apollo-men-800", "aerodyne-ladies-600", "old-rules-men-800"] {
+            let model = catalog::bundled(name).expect("bundled");
+            let inline = UniformTables::new(&*model).expect("a uniform table");
+            let table = model.table().expect("a table model");
+            let grid = &table.tables()[0].alpha_rad;
+            let (first, last) = (grid[0], grid[grid.len() - 1]);
+            let mut alphas: Vec<f64> = (0..=4000).map(|i| -3.2 + 6.4 * f64::from(i) / 4000.0).collect();
+            alphas.extend(grid.iter().flat_map(|&a| [a, -a, a.next_up(), a.next_down()]));
+            for &a in &alphas {
+                for v in [5.0, 20.0, 24.0, 30.0, 45.0] {
+                    let want = model.coefficients(a, v).expect("answers");
+                    let (got, clamped) = inline.lookup(a, v);
+                    for (g, w, what) in [(got.cl, want.coefficients.cl, "cl"), (got.cd, want.coefficients.cd, "cd")]
+                        .into_iter()
+                        .chain([(got.cm, want.coefficients.cm, "cm")])
+                    {
+                        assert!((g - w).abs() <= 1e-14, "{name}: {what} at alpha {a}, {v} m/s: {g} vs {w}");
+                    }
+                    assert_eq!(clamped, want.clamped_alpha, "{name}: clamped at alpha {a}");
+                    let a_abs = if table.symmetric { a.abs() } else { a };
+                    if a_abs >= last || a_abs <= first {
+                        // Clamped to an end: that end's values exactly.
+                        assert_eq!(
+                            (got.cl, got.cd, got.cm),
+                            (want.coefficients.cl, want.coefficients.cd, want.coefficients.cm)
+                        );
+                    }
+                }
+            }
+        }
     }
 }

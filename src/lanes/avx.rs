@@ -289,6 +289,11 @@ impl Real for Avx {
     fn max(self, o: Avx) -> Avx {
         Avx(four!(k => _mm256_max_pd(self.0[k], o.0[k])))
     }
+    type Row = Avx;
+    #[inline(always)]
+    fn segment(pos: Avx, rows: usize) -> (Avx, Avx) {
+        super::float_segment(pos, rows)
+    }
     #[inline(always)]
     fn gather6<const N: usize>(k: Avx, rows: &[[f64; N]], from: usize) -> [Avx; 6] {
         assert!(from + 6 <= N, "columns {from} to {} of rows of {N}", from + 6);

@@ -176,6 +176,11 @@ impl Real for Avx512 {
     fn max(self, o: Avx512) -> Avx512 {
         Avx512(two!(k => _mm512_max_pd(self.0[k], o.0[k])))
     }
+    type Row = Avx512;
+    #[inline(always)]
+    fn segment(pos: Avx512, rows: usize) -> (Avx512, Avx512) {
+        super::float_segment(pos, rows)
+    }
     #[inline(always)]
     fn gather6<const N: usize>(k: Avx512, rows: &[[f64; N]], from: usize) -> [Avx512; 6] {
         assert!(from + 6 <= N, "columns {from} to {} of rows of {N}", from + 6);
