@@ -7,8 +7,10 @@ fn main() {
     let (release, env, settings) = (Release::default(), Environment::default(), Settings::summary_only());
     let n = 40_000;
     let (mut best, mut sum, mut steps) = (f64::INFINITY, 0.0, 0);
-    // The best of ten rounds: the machine is shared, and the fastest round is the code's own speed.
-    for _ in 0..10 {
+    // The best of ten rounds: the machine is shared, and the fastest round is the code's own speed. Under
+    // `valgrind --tool=callgrind` (instructions, repeatable), ROUNDS=1 is enough.
+    let rounds: usize = std::env::var("ROUNDS").ok().and_then(|r| r.parse().ok()).unwrap_or(10);
+    for _ in 0..rounds {
         let t = std::time::Instant::now();
         for _ in 0..n {
             let f = simulate(&*model, std::hint::black_box(&release), &env, &settings).expect("flies");

@@ -505,10 +505,10 @@ impl<T: Real> Air<T> {
     #[inline(always)]
     pub(crate) fn new(ua: T, w: T, theta: T, wrap: Wrap) -> Air<T> {
         let v2 = ua * ua + w * w;
-        // atan2 is the polynomial of crate::lanes: within a few ulp of libm, without its branches.
-        // atan2(0, 0) = 0, so a javelin at rest in the air has alpha = theta.
-        let psi_a = lanes::atan2(w, ua);
-        let a = theta - psi_a;
+        // theta - atan2 in one (crate::lanes: atan2 within a few ulp of libm, without its branches, the
+        // subtraction fused into its last operation). atan2(0, 0) = 0, so a javelin at rest in the air has
+        // alpha = theta.
+        let a = lanes::less_atan2(theta, w, ua);
         let alpha = match wrap {
             Wrap::Near => {
                 let c = T::splat;

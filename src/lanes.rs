@@ -539,6 +539,24 @@ const AT_G: [f64; 11] = [
 /// that, which is (pi - base) + atan(-u): u's sign and the base are chosen before the division too.
 #[inline(always)]
 pub fn atan2<T: Real>(y: T, x: T) -> T {
+    let (base, rest) = atan2_parts(y, x);
+    // r is in [0, pi]; its sign is y's (-0 included, as libm: atan2(-0, x) is -0 for x > 0, -pi for x < 0).
+    (base + rest).copysign(y)
+}
+
+/// theta - atan2(y, x) with the subtraction inside: |atan2| = base + rest, so theta - atan2 is (theta -/+
+/// base) -/+ rest, the first beside the polynomial and the second one fused multiply-add after it (three
+/// operations fewer at the end of the single flight's chain than atan2 and then the subtraction).
+#[inline(always)]
+pub fn less_atan2<T: Real>(theta: T, y: T, x: T) -> T {
+    let (base, rest) = atan2_parts(y, x);
+    let minus = -(T::splat(1.0).copysign(y));
+    minus.mul_add(rest, minus.mul_add(base, theta))
+}
+
+/// |atan2(y, x)| as a constant base and the rest, the polynomial's (their sum is in [0, pi]).
+#[inline(always)]
+fn atan2_parts<T: Real>(y: T, x: T) -> (T, T) {
     let c = T::splat;
     let (ax, ay) = (x.abs(), y.abs());
     let neg = x.lt(c(0.0));
@@ -568,8 +586,7 @@ pub fn atan2<T: Real>(y: T, x: T) -> T {
     ];
     let l2 = [l1[1].mul_add(z2, l1[0]), l1[3].mul_add(z2, l1[2]), k(10).mul_add(z2, l1[4])];
     let g = l2[2].mul_add(z8, l2[1].mul_add(z4, l2[0]));
-    // r is in [0, pi]; its sign is y's (-0 included, as libm: atan2(-0, x) is -0 for x > 0, -pi for x < 0).
-    (base_hi + (u * z).mul_add(g, u + base_lo)).copysign(y)
+    (base_hi, (u * z).mul_add(g, u + base_lo))
 }
 
 const PIO2_1: f64 = 1.570_796_326_734_125_6e0;
@@ -709,6 +726,41 @@ pub(crate) mod tests {
             }
         }
         assert!(worst <= 4.0, "{worst}");
+    }
+
+    #[test]
+    fn theta_less_atan2_is_the_difference_to_rounding() {
+        // theta - atan2(y, x) fused: within a few ulp of the larger of theta and atan2 (the difference is
+        // rounded once where the two are computed apart), the lanes' bits those of each f64.
+        let thetas = values(40_000, 7.0);
+        let mut ys = values(40_000, 50.0);
+        ys.rotate_left(3);
+        let mut xs = values(40_000, 50.0);
+        xs.rotate_left(11);
+        xs.extend([0.0, -0.0, 1.0, -1.0, 0.0, 5.0].map(|v| v * 3.0));
+        ys.extend([0.0, 0.0, -0.0, 0.0, -2.0, -0.0]);
+        let thetas: Vec<f64> = thetas.iter().cycle().take(xs.len()).copied().collect();
+        for ((t, y), x) in thetas.chunks(LANES).zip(ys.chunks(LANES)).zip(xs.chunks(LANES)) {
+            if t.len() < LANES {
+                continue;
+            }
+            let [t, y, x]: [L; 3] = [t.try_into().unwrap(), y.try_into().unwrap(), x.try_into().unwrap()];
+            let got = less_atan2(Lanes(t), Lanes(y), Lanes(x));
+            for i in 0..LANES {
+                let one = less_atan2(t[i], y[i], x[i]);
+                assert_eq!(got[i].to_bits(), one.to_bits(), "lane {i}");
+                let want = t[i] - atan2(y[i], x[i]);
+                let scale = t[i].abs().max(atan2(y[i], x[i]).abs()).max(f64::MIN_POSITIVE);
+                assert!(
+                    (one - want).abs() <= 2.0 * f64::EPSILON * scale,
+                    "{} - atan2({}, {}): {one} vs {want}",
+                    t[i],
+                    y[i],
+                    x[i]
+                );
+            }
+        }
+        assert_eq!(less_atan2(0.5, 0.0, 0.0), 0.5, "atan2(0, 0) = 0");
     }
 
     #[test]
