@@ -507,11 +507,8 @@ impl WideMask for Mask {
 const PI: f64 = std::f64::consts::PI;
 /// tan(pi / 8): atan2 reduces its argument to |u| <= this.
 const TAN_PI_8: f64 = 0.414_213_562_373_095;
-/// The bases atan2 adds to atan(u) (0, pi/4, pi/2, 3 pi/4, pi), each as the double nearest and the rest.
+/// pi/4 as the double nearest and the rest: atan2's bases are whole multiples of it.
 const PI_4: (f64, f64) = (std::f64::consts::FRAC_PI_4, 3.061_616_997_868_383e-17);
-const PI_2: (f64, f64) = (std::f64::consts::FRAC_PI_2, 6.123_233_995_736_766e-17);
-const PI_3_4: (f64, f64) = (2.356_194_490_192_345, 9.184_850_993_605_148e-17);
-const PI_1: (f64, f64) = (PI, 1.224_646_799_147_353_2e-16);
 /// atan(u) = u + u z g(z), z = u^2 <= tan^2(pi/8): g by Chebyshev interpolation of degree 10 on [0, 0.172]
 /// (nodes z_k = 0.086 (1 + cos((k + 1/2) pi / 11)), solved in 50-digit arithmetic with mpmath, then rounded:
 /// g times z within 5e-18 of the exact, a fiftieth of an ulp of atan(u)).
@@ -567,11 +564,12 @@ fn atan2_parts<T: Real>(y: T, x: T) -> (T, T) {
     let den = T::select(low, ax, T::select(high, ay, ay + ax));
     // 0 / 0 only at x = y = 0 (both lines hold there).
     let u = T::select(low & high, c(0.0), num / den);
-    let pick = |b0: (f64, f64), b1: (f64, f64), b2: (f64, f64), f: fn((f64, f64)) -> f64| {
-        T::select(low, c(f(b0)), T::select(high, c(f(b2)), c(f(b1))))
-    };
-    let base_hi = T::select(neg, pick(PI_1, PI_3_4, PI_2, |b| b.0), pick((0.0, 0.0), PI_4, PI_2, |b| b.0));
-    let base_lo = T::select(neg, pick(PI_1, PI_3_4, PI_2, |b| b.1), pick((0.0, 0.0), PI_4, PI_2, |b| b.1));
+    // The base is n pi/4, n = 0, 1 or 2 by the octant and 4 - n for x < 0: n times pi/4 as the double nearest
+    // and its rest, the product's rounding error recovered by a fused multiply-add (n is a small whole number).
+    let n = T::select(low, c(0.0), T::select(high, c(2.0), c(1.0)));
+    let n = T::select(neg, c(4.0) - n, n);
+    let base_hi = n * c(PI_4.0);
+    let base_lo = n.mul_add(c(PI_4.1), n.mul_add(c(PI_4.0), -base_hi));
     let z = u * u;
     // g by Estrin's scheme on fused multiply-adds: z, z^2, z^4 and z^8 beside four levels.
     let (z2, z4) = (z * z, z * z * (z * z));
