@@ -537,7 +537,8 @@ const AT_G: [f64; 11] = [
 #[inline(always)]
 pub fn atan2<T: Real>(y: T, x: T) -> T {
     let (base, rest) = atan2_parts(y, x);
-    // r is in [0, pi]; its sign is y's (-0 included, as libm: atan2(-0, x) is -0 for x > 0, -pi for x < 0).
+    // base + rest is in [0, pi]; the sign is y's (-0 included, as libm: atan2(-0, x) is -0 for x > 0, -pi for
+    // x < 0).
     (base + rest).copysign(y)
 }
 
