@@ -7,7 +7,8 @@
 //! (every operation alone, so none is left scalar by a neighbour that does not vectorise); comparisons give
 //! all-ones masks and `select` is a blend, so there is no branch per lane. On CPUs with AVX2 and FMA the
 //! batch path uses `avx::Avx` instead: the same sixteen values in four registers, the same bits (tested),
-//! without the arrays' loads and stores. Both are [`Wide`], the batch path's number type.
+//! without the arrays' loads and stores; with AVX-512 F and DQ, `avx512::Avx512`, two 512-bit registers. All
+//! three are [`Wide`], the batch path's number type.
 //!
 //! `atan2` reduces to |u| <= tan(pi/8) with one division and takes atan(u) from a degree-10 polynomial in u^2
 //! (fitted for this crate: Chebyshev interpolation, see [`atan2`]); `sin` and `cos` are Cephes' (Moshier)
