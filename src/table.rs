@@ -800,10 +800,8 @@ mod tests {
                 for v in [5.0, 20.0, 24.0, 30.0, 45.0] {
                     let want = model.coefficients(a, v).expect("answers");
                     let (got, clamped) = inline.lookup(a, v);
-                    for (g, w, what) in [(got.cl, want.coefficients.cl, "cl"), (got.cd, want.coefficients.cd, "cd")]
-                        .into_iter()
-                        .chain([(got.cm, want.coefficients.cm, "cm")])
-                    {
+                    let w = want.coefficients;
+                    for (g, w, what) in [(got.cl, w.cl, "cl"), (got.cd, w.cd, "cd"), (got.cm, w.cm, "cm")] {
                         assert!((g - w).abs() <= 1e-14, "{name}: {what} at alpha {a}, {v} m/s: {g} vs {w}");
                     }
                     assert_eq!(clamped, want.clamped_alpha, "{name}: clamped at alpha {a}");
