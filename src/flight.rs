@@ -590,6 +590,8 @@ pub(crate) struct Dynamics<'a> {
     pub(crate) g: f64,
     pub(crate) wind_1m: f64,
     pub(crate) profile: WindProfile,
+    /// The single flight's guess of its next table row (`table::RowGuess`: a hint, never an answer).
+    pub(crate) row: crate::table::RowGuess,
 }
 
 impl<'a> Dynamics<'a> {
@@ -609,6 +611,7 @@ impl<'a> Dynamics<'a> {
             g: env.g_mps2,
             wind_1m,
             profile: env.wind_profile,
+            row: crate::table::RowGuess::default(),
         }
     }
 
@@ -630,7 +633,7 @@ impl<'a> Dynamics<'a> {
         }
         let (c, clamped) = match (&self.table, air.slow()) {
             (_, true) => (Coef { cl: 0.0, cd: 0.0, cm: 0.0 }, false),
-            (Some(t), false) => t.lookup(air.alpha, air.v),
+            (Some(t), false) => t.lookup_guessed(air.alpha, air.v, &self.row),
             (None, false) => {
                 let Lookup { coefficients: c, clamped_alpha } = self.model.coefficients(air.alpha, air.v)?;
                 (Coef { cl: c.cl, cd: c.cd, cm: c.cm }, clamped_alpha)

@@ -10,6 +10,7 @@ use crate::aero::{AeroError, AeroModel, AeroReference, Coefficients, FieldProble
 use crate::flight::Coef;
 use crate::lanes::Real;
 use serde::Deserialize;
+use std::cell::Cell;
 use std::fmt;
 use toml::Spanned;
 
@@ -751,6 +752,24 @@ impl<'a> UniformTables<'a> {
     /// loads one contiguous row a table.
     #[inline(always)]
     pub(crate) fn lookup<T: Real>(&self, alpha_rad: T, airspeed_mps: T) -> (Coef<T>, T::Mask) {
+        self.lookup_by(alpha_rad, airspeed_mps, T::segment)
+    }
+
+    /// [`UniformTables::lookup`] for one flight, the row guessed from its last lookup (`guess`): the same bits
+    /// as `lookup`, whatever the guess.
+    #[inline(always)]
+    pub(crate) fn lookup_guessed(&self, alpha_rad: f64, airspeed_mps: f64, guess: &RowGuess) -> (Coef<f64>, bool) {
+        self.lookup_by(alpha_rad, airspeed_mps, |pos, rows| guess.segment(pos, rows))
+    }
+
+    /// The lookup, with `segment` for the row and the fraction along it ([`Real::segment`] or a guess).
+    #[inline(always)]
+    fn lookup_by<T: Real>(
+        &self,
+        alpha_rad: T,
+        airspeed_mps: T,
+        segment: impl FnOnce(T, usize) -> (T::Row, T),
+    ) -> (Coef<T>, T::Mask) {
         let c = T::splat;
         let (a, sign) = if self.symmetric {
             (alpha_rad.abs(), T::select(alpha_rad.lt(c(0.0)), c(-1.0), c(1.0)))
@@ -763,7 +782,7 @@ impl<'a> UniformTables<'a> {
         // row is an end's, with no rise, so the fraction needs no clamp.
         let pos = a.mul_add(c(self.inv_step), c(self.pos0));
         let rows = self.pairs.map_or(self.t0.len(), <[_]>::len);
-        let (kf, t) = T::segment(pos, rows);
+        let (kf, t) = segment(pos, rows);
         let [cl, cd, cm] = match self.pairs {
             // One table: a row of six a lane.
             None => T::interpolate6(kf, t, self.t0),
@@ -776,6 +795,44 @@ impl<'a> UniformTables<'a> {
         let coef = Coef { cl: cl * (sign * c(self.lift)), cd: cd * c(self.drag), cm: cm * sign };
         (coef, clamped)
     }
+}
+
+/// One flight's guess of the row its next table lookup falls in: the row of its last lookup (alpha moves
+/// little from one stage to the next, and the rows are a degree or more apart).
+///
+/// The single flight's step is one chain of dependent operations, and a row's loads that wait for its number
+/// (a conversion, a clamp, an address) put about 16 cycles a right-hand side on it. With the guess the loads
+/// do not wait: whether the guess is right is a branch, which the CPU predicts and checks beside the chain,
+/// and the fraction along the row is one subtraction. A wrong guess takes the cold path, `Real::segment`,
+/// and guesses that row next time. A hint, never an answer: any guess gives the bits of no guess. (Measured,
+/// the default flight: 11.46 -> 9.95 us, best of four alternated.) The lane types gather each lane's row as
+/// before: the batch's chains are many, and a guess a lane would be a branch a lane.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct RowGuess(Cell<usize>);
+
+impl RowGuess {
+    /// The row `pos` falls in among `rows` rows and `pos` less its number, as [`Real::segment`] gives them.
+    #[inline(always)]
+    fn segment(&self, pos: f64, rows: usize) -> (usize, f64) {
+        let k = self.0.get();
+        // For pos in [k, k + 1), pos - k is exact (Sterbenz, or k = 0), and it is what `segment` gives: the
+        // truncation of pos is k, within the rows (k came from `segment`, or is 0). A NaN fails both tests.
+        let t = pos - k as f64;
+        if (0.0..1.0).contains(&t) {
+            return (k, t);
+        }
+        let (k, t) = anew(pos, rows);
+        self.0.set(k);
+        (k, t)
+    }
+}
+
+/// [`Real::segment`] of one `f64`, out of line: a call, so that the guess's test stays a branch (a select
+/// would make the loads wait for it).
+#[cold]
+#[inline(never)]
+fn anew(pos: f64, rows: usize) -> (usize, f64) {
+    <f64 as Real>::segment(pos, rows)
 }
 
 #[cfg(test)]
@@ -813,6 +870,46 @@ mod tests {
                             (want.coefficients.cl, want.coefficients.cd, want.coefficients.cm)
                         );
                     }
+                }
+            }
+        }
+    }
+
+    /// The guessed row changes no bit, whatever the guess: every row, the rows beyond the table, and the
+    /// guess the lookups leave; at angles in every row, at and beside the grid points, beyond both ends, and
+    /// a NaN. And a lookup leaves its own row as the guess.
+    #[test]
+    fn a_guessed_row_gives_the_bits_of_no_guess() {
+        for name in ["apollo-men-800", "aerodyne-ladies-600", "old-rules-men-800"] {
+            let model = catalog::bundled(name).expect("bundled");
+            let inline = UniformTables::new(&*model).expect("a uniform table");
+            let grid = &model.table().expect("a table model").tables()[0].alpha_rad;
+            let mut alphas: Vec<f64> = (0..=800).map(|i| -3.2 + 6.4 * f64::from(i) / 800.0).collect();
+            alphas.extend(grid.iter().flat_map(|&a| [a, -a, a.next_up(), a.next_down()]));
+            alphas.push(f64::NAN);
+            let bits = |c: Coef<f64>| [c.cl.to_bits(), c.cd.to_bits(), c.cm.to_bits()];
+            let carried = RowGuess::default();
+            for guess in (0..grid.len() + 4).map(Some).chain([None]) {
+                for &a in &alphas {
+                    let guess = guess.map_or_else(|| carried.clone(), |k| RowGuess(Cell::new(k)));
+                    for v in [20.0, 24.0, 30.0] {
+                        let (want, want_clamped) = inline.lookup(a, v);
+                        let (got, clamped) = inline.lookup_guessed(a, v, &guess);
+                        assert_eq!(bits(got), bits(want), "{name}: alpha {a}, {v} m/s, guess {:?}", guess.0);
+                        assert_eq!(clamped, want_clamped);
+                        if !a.is_nan() {
+                            let a_t = if inline.symmetric { a.abs() } else { a };
+                            let pos = a_t.mul_add(inline.inv_step, inline.pos0);
+                            let last = inline.pairs.map_or(inline.t0.len(), <[_]>::len) - 1;
+                            let row = (pos.floor().max(0.0) as usize).min(last);
+                            // (A guess beyond the rows, which no lookup leaves, may stand: the gathers clamp it to
+                            // the last row, whose rise is 0.)
+                            if guess.0.get() <= last {
+                                assert_eq!(guess.0.get(), row, "{name}: the row of alpha {a}");
+                            }
+                        }
+                    }
+                    carried.0.set(guess.0.get());
                 }
             }
         }
