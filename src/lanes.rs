@@ -534,7 +534,9 @@ const AT_G: [f64; 11] = [
 /// is in is decided from |x| and |y| beside the division, not from its result: below the line |y| = tan(pi/8)
 /// |x|, u = |y| / |x| and the base is 0; above |x| = tan(pi/8) |y|, u = -|x| / |y| and the base pi/2 (atan t =
 /// pi/2 - atan 1/t); between, u = (|y| - |x|) / (|y| + |x|) and the base pi/4. For x < 0 the result is pi less
-/// that, which is (pi - base) + atan(-u): u's sign and the base are chosen before the division too.
+/// that, which is (pi - base) + atan(-u): the base is chosen before the division too, and u's sign after it,
+/// an exact multiplication beside u^2 (so the division's operands wait only for |x| and |y|: in the single
+/// flight, measured 10.05 -> 9.45 us).
 #[inline(always)]
 pub fn atan2<T: Real>(y: T, x: T) -> T {
     let (base, rest) = atan2_parts(y, x);
@@ -561,18 +563,21 @@ fn atan2_parts<T: Real>(y: T, x: T) -> (T, T) {
     let neg = x.lt(c(0.0));
     let low = ay.le(c(TAN_PI_8) * ax);
     let high = ax.le(c(TAN_PI_8) * ay);
-    // Numerator and denominator, signed for x < 0 (-x is |x| there and -|x| elsewhere).
-    let num = T::select(low, T::select(neg, -ay, ay), T::select(high, -x, T::select(neg, ax - ay, ay - ax)));
+    // The division's operands do not wait for x's sign: u0 is u for x >= 0 and -u for x < 0, and u = s u0 is
+    // exact (so it is -num / den exactly, where num would be negated).
+    let num = T::select(low, ay, T::select(high, -ax, ay - ax));
     let den = T::select(low, ax, T::select(high, ay, ay + ax));
     // 0 / 0 only at x = y = 0 (both lines hold there).
-    let u = T::select(low & high, c(0.0), num / den);
+    let u0 = T::select(low & high, c(0.0), num / den);
+    let s = T::select(neg, c(-1.0), c(1.0));
     // The base is n pi/4, n = 0, 1 or 2 by the octant and 4 - n for x < 0: n times pi/4 as the double nearest
     // and its rest, the product's rounding error recovered by a fused multiply-add (n is a small whole number).
     let n = T::select(low, c(0.0), T::select(high, c(2.0), c(1.0)));
     let n = T::select(neg, c(4.0) - n, n);
     let base_hi = n * c(PI_4.0);
     let base_lo = n.mul_add(c(PI_4.1), n.mul_add(c(PI_4.0), -base_hi));
-    let z = u * u;
+    let u = s * u0;
+    let z = u0 * u0;
     // g by Estrin's scheme on fused multiply-adds: z, z^2, z^4 and z^8 beside four levels.
     let (z2, z4) = (z * z, z * z * (z * z));
     let z8 = z4 * z4;
