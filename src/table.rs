@@ -752,24 +752,19 @@ impl<'a> UniformTables<'a> {
     /// loads one contiguous row a table.
     #[inline(always)]
     pub(crate) fn lookup<T: Real>(&self, alpha_rad: T, airspeed_mps: T) -> (Coef<T>, T::Mask) {
-        self.lookup_by(alpha_rad, airspeed_mps, T::segment)
+        self.lookup_by(alpha_rad, airspeed_mps, &Fresh)
     }
 
     /// [`UniformTables::lookup`] for one flight, the row guessed from its last lookup (`guess`): the same bits
     /// as `lookup`, whatever the guess.
     #[inline(always)]
     pub(crate) fn lookup_guessed(&self, alpha_rad: f64, airspeed_mps: f64, guess: &RowGuess) -> (Coef<f64>, bool) {
-        self.lookup_by(alpha_rad, airspeed_mps, |pos, rows| guess.segment(pos, rows))
+        self.lookup_by(alpha_rad, airspeed_mps, guess)
     }
 
-    /// The lookup, with `segment` for the row and the fraction along it ([`Real::segment`] or a guess).
+    /// The lookup, with `segment` for the row and the fraction along it.
     #[inline(always)]
-    fn lookup_by<T: Real>(
-        &self,
-        alpha_rad: T,
-        airspeed_mps: T,
-        segment: impl FnOnce(T, usize) -> (T::Row, T),
-    ) -> (Coef<T>, T::Mask) {
+    fn lookup_by<T: Real>(&self, alpha_rad: T, airspeed_mps: T, segment: &impl Segment<T>) -> (Coef<T>, T::Mask) {
         let c = T::splat;
         let (a, sign) = if self.symmetric {
             (alpha_rad.abs(), T::select(alpha_rad.lt(c(0.0)), c(-1.0), c(1.0)))
@@ -782,7 +777,7 @@ impl<'a> UniformTables<'a> {
         // row is an end's, with no rise, so the fraction needs no clamp.
         let pos = a.mul_add(c(self.inv_step), c(self.pos0));
         let rows = self.pairs.map_or(self.t0.len(), <[_]>::len);
-        let (kf, t) = segment(pos, rows);
+        let (kf, t) = segment.segment(pos, rows);
         let [cl, cd, cm] = match self.pairs {
             // One table: a row of six a lane.
             None => T::interpolate6(kf, t, self.t0),
@@ -810,8 +805,24 @@ impl<'a> UniformTables<'a> {
 #[derive(Debug, Clone, Default)]
 pub(crate) struct RowGuess(Cell<usize>);
 
-impl RowGuess {
+/// How a lookup finds its row and the fraction along it (a trait, not a closure, so that it is always
+/// inlined: a closure here was a call a right-hand side).
+trait Segment<T: Real> {
     /// The row `pos` falls in among `rows` rows and `pos` less its number, as [`Real::segment`] gives them.
+    fn segment(&self, pos: T, rows: usize) -> (T::Row, T);
+}
+
+/// [`Real::segment`] itself.
+struct Fresh;
+
+impl<T: Real> Segment<T> for Fresh {
+    #[inline(always)]
+    fn segment(&self, pos: T, rows: usize) -> (T::Row, T) {
+        T::segment(pos, rows)
+    }
+}
+
+impl Segment<f64> for RowGuess {
     #[inline(always)]
     fn segment(&self, pos: f64, rows: usize) -> (usize, f64) {
         let k = self.0.get();
