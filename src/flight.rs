@@ -1009,6 +1009,13 @@ fn contact(
     Ok(search.contact(to_tip, to_tail))
 }
 
+/// How near the ground, above or below, the contact search's lower end must be: a nanometre, a thousandth of
+/// the micrometre SPEC.md section 1 asks. The Hermite's root, the first trial, is mostly within that already
+/// (measured over 200 releases: 1e-15 to 1.3e-8 m, most 1e-10 to 1e-9 m): 1.44 trial steps a flight, where
+/// a search that had to end below the ground took 2.63. (10 nm would make it about one, measured 1% faster
+/// in the batch and no faster for the default flight: not worth a looser contact.)
+const CONTACT_TOLERANCE_M: f64 = 1e-9;
+
 /// One flight's search for h in (0, dt] where the lower end reaches the ground: the Illinois variant of
 /// regula falsi on h -> min(tip z, tail z) after an RK4 step of size h from the last step's start, the first
 /// trial at the root of a cubic Hermite.
@@ -1020,7 +1027,7 @@ fn contact(
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct ContactSearch {
     /// The bracket: below `a` the lower end is above the ground (height `fa`), at `b` at or below it (`fb`)
-    /// or within a nanometre above it (then `b` is the contact).
+    /// or within [`CONTACT_TOLERANCE_M`] above it (then `b` is the contact).
     a: f64,
     fa: f64,
     b: f64,
@@ -1058,11 +1065,11 @@ impl ContactSearch {
         }
     }
 
-    /// The next step size to try, or `None` when the contact is found (the lower end within a nanometre of
-    /// the ground, or the bracket closed to 1e-13 s). Once `None`, always `None`.
+    /// The next step size to try, or `None` when the contact is found (the lower end within
+    /// [`CONTACT_TOLERANCE_M`] of the ground, or the bracket closed to 1e-13 s). Once `None`, always `None`.
     #[inline(always)]
     pub(crate) fn trial(&mut self) -> Option<f64> {
-        if self.trials_left == 0 || self.fb.abs() < 1e-9 || (self.b - self.a) < 1e-13 {
+        if self.trials_left == 0 || self.fb.abs() < CONTACT_TOLERANCE_M || (self.b - self.a) < 1e-13 {
             return None;
         }
         self.trials_left -= 1;
@@ -1073,15 +1080,15 @@ impl ContactSearch {
 
     /// The state `sc` after the trial step `c` and its lower end's height `fc`.
     ///
-    /// A trial that ends within a nanometre above the ground is the contact, as one that ends within a
-    /// nanometre below: the Hermite's root is mostly that close already, and the search no longer takes two
-    /// more trials to find a step that ends below (measured over 200 releases: 2.63 -> 1.44 trials a flight).
+    /// A trial that ends within [`CONTACT_TOLERANCE_M`] above the ground is the contact, as one that ends
+    /// that near below: the Hermite's root is mostly that close already, and the search no longer takes two
+    /// more trials to find a step that ends below.
     #[inline(always)]
     pub(crate) fn told(&mut self, c: f64, sc: &State, fc: f64) -> Result<(), StepError> {
         if !fc.is_finite() {
             return Err(StepError::NotFinite);
         }
-        if fc >= 1e-9 {
+        if fc >= CONTACT_TOLERANCE_M {
             (self.a, self.fa) = (c, fc);
             if self.side == -1 {
                 self.fb *= 0.5;
