@@ -23,8 +23,8 @@
 
 use crate::aero::{AeroModel, LaneCoefficients};
 use crate::flight::{
-    self, Air, Coef, ContactSearch, Dynamics, End, Environment, FlightError, Release, Settings, State, StepError,
-    WindProfile, Wrap, rk4_update,
+    self, Air, Coef, ContactSearch, Dynamics, End, Environment, FlightError, Release, Settings, State, StepError, Wrap,
+    rk4_update,
 };
 use crate::lanes::{self, L, LANES, Lanes, Wide, WideMask};
 use rayon::prelude::*;
@@ -54,9 +54,8 @@ type Soa = [L; 6];
 /// The constant part of the right-hand side, and the wind of each lane.
 struct Rhs<'a> {
     d: Dynamics<'a>,
-    /// Wind at 1 m, lane by lane.
+    /// Wind at 1 m, lane by lane (its profile is `d`'s).
     wind: L,
-    exponent: Option<f64>,
 }
 
 impl Rhs<'_> {
@@ -69,14 +68,9 @@ impl Rhs<'_> {
     /// (Measured, a flight of the men's javelin: groups of 4 lanes one after the other 7.9 us, of 8 6.2 us,
     /// all 16 at once 5.5 us: the more independent work each operation has, the less the chains wait.)
     #[inline(always)]
-    fn eval<V: Wide>(&self, y: &Soa) -> Result<([L; 3], V::Mask), (usize, StepError)> {
+    fn eval<V: Wide>(&self, y: &Soa, ua: V) -> Result<([L; 3], V::Mask), (usize, StepError)> {
         let d = &self.d;
-        let [z, theta, u, w, q] = [V::load(&y[1]), V::load(&y[2]), V::load(&y[3]), V::load(&y[4]), V::load(&y[5])];
-        let wind = V::load(&self.wind);
-        let ua = match self.exponent {
-            None => u - wind,
-            Some(a) => u - wind * z.map_each(|z| z.max(0.1).powf(a)),
-        };
+        let [theta, w, q] = [V::load(&y[2]), V::load(&y[4]), V::load(&y[5])];
         // |theta| <= 2 pi and psi_a in (-pi, pi]: theta - psi_a is within a turn of the range, one add wraps it.
         let near = theta.abs().le(V::splat(2.0 * PI)).all();
         let air = Air::new(ua, w, theta, if near { Wrap::Near } else { Wrap::Any });
@@ -106,6 +100,14 @@ impl Rhs<'_> {
         Ok(([r.du.store(), r.dw.store(), r.dq.store()], clamped))
     }
 
+    /// [`Dynamics::stage_air_u`] of every lane at the stage `s` = y + h k, from `ua`, y's air-relative u, and
+    /// `du`, the rate of u in k. (A method, not a closure: a closure is compiled without the batch's target
+    /// features, and its fused multiply-adds were calls, 30% slower.)
+    #[inline(always)]
+    fn stage_air_u<V: Wide, H: Steps>(&self, ua: V, s: &Soa, h: H, du: &L) -> V {
+        self.d.stage_air_u(ua, h.wide(), V::load(du), (V::load(&s[3]), V::load(&s[1]), V::load(&self.wind)))
+    }
+
     /// One RK4 step for every lane, of size `h[i]` in lane i, as [`flight`] takes it, into `out`; and where
     /// any stage clamped alpha (lane i at bit i). (`out` is written in place: a step returned by value was two
     /// copies of the state.)
@@ -113,13 +115,16 @@ impl Rhs<'_> {
     fn rk4<V: Wide, H: Steps>(&self, y: &Soa, h: H, out: &mut Soa) -> Result<u32, (usize, StepError)> {
         let half = h.half();
         // Stage i's derivative is (u, w, q of its state, a_i): the state's own velocities are not copied.
-        let (a1, c1) = self.eval::<V>(y)?;
+        // Each stage's air-relative u as the single flight's (`Dynamics::stage_air_u`).
+        let wind = V::load(&self.wind);
+        let ua = self.d.air_u(V::load(&y[3]), V::load(&y[1]), wind);
+        let (a1, c1) = self.eval::<V>(y, ua)?;
         let s2 = stage(y, half, y, &a1);
-        let (a2, c2) = self.eval::<V>(&s2)?;
+        let (a2, c2) = self.eval::<V>(&s2, self.stage_air_u(ua, &s2, half, &a1[0]))?;
         let s3 = stage(y, half, &s2, &a2);
-        let (a3, c3) = self.eval::<V>(&s3)?;
+        let (a3, c3) = self.eval::<V>(&s3, self.stage_air_u(ua, &s3, half, &a2[0]))?;
         let s4 = stage(y, h, &s3, &a3);
-        let (a4, c4) = self.eval::<V>(&s4)?;
+        let (a4, c4) = self.eval::<V>(&s4, self.stage_air_u(ua, &s4, h, &a3[0]))?;
         for s in 0..3 {
             for i in 0..LANES {
                 let h6 = h.at(i) / 6.0;
@@ -152,12 +157,18 @@ fn stage<H: Steps>(y: &Soa, h: H, from: &Soa, a: &[L; 3]) -> Soa {
 trait Steps: Copy {
     fn half(self) -> Self;
     fn at(&self, i: usize) -> f64;
+    /// The steps as the lane type.
+    fn wide<V: Wide>(self) -> V;
 }
 
 impl Steps for f64 {
     #[inline(always)]
     fn half(self) -> f64 {
         0.5 * self
+    }
+    #[inline(always)]
+    fn wide<V: Wide>(self) -> V {
+        V::splat(self)
     }
     #[inline(always)]
     fn at(&self, _: usize) -> f64 {
@@ -169,6 +180,10 @@ impl Steps for L {
     #[inline(always)]
     fn half(self) -> L {
         self.map(|h| 0.5 * h)
+    }
+    #[inline(always)]
+    fn wide<V: Wide>(self) -> V {
+        V::load(&self)
     }
     #[inline(always)]
     fn at(&self, i: usize) -> f64 {
@@ -276,11 +291,7 @@ fn fly_many_generic<V: Wide>(
     let max_steps = (settings.max_time_s / dt).ceil() as usize;
     let j = model.javelin();
     let (to_tip, to_tail) = (j.cg_to_tip_m(), j.cg_to_tail_m());
-    let exponent = match env.wind_profile {
-        WindProfile::Uniform => None,
-        WindProfile::PowerLaw { exponent } => Some(exponent),
-    };
-    let mut rhs = Rhs { d: Dynamics::new(model, 0.0, env), wind: [0.0; LANES], exponent };
+    let mut rhs = Rhs { d: Dynamics::new(model, 0.0, env), wind: [0.0; LANES] };
     // The state before a step (`y`) and after it (`y1`): two buffers whose roles swap after each step, so
     // the state is never copied.
     let (mut y_a, mut y_b): (Soa, Soa) = ([[0.0; LANES]; 6], [[0.0; LANES]; 6]);
@@ -384,7 +395,7 @@ fn fly_many_generic<V: Wide>(
                     coming_down.push(Down { index, start: y0i, t, wind, search, steps, clamped_steps });
                     fill(i, y1, &mut rhs, &mut slots, &mut results);
                     if coming_down.len() == LANES {
-                        land::<V>(&rhs.d, exponent, &mut coming_down, to_tip, to_tail, &mut results);
+                        land::<V>(&rhs.d, &mut coming_down, to_tip, to_tail, &mut results);
                     }
                     continue;
                 }
@@ -397,7 +408,7 @@ fn fly_many_generic<V: Wide>(
         std::mem::swap(&mut y, &mut y1);
     }
     if !coming_down.is_empty() {
-        land::<V>(&rhs.d, exponent, &mut coming_down, to_tip, to_tail, &mut results);
+        land::<V>(&rhs.d, &mut coming_down, to_tip, to_tail, &mut results);
     }
     results.into_iter().map(|r| r.unwrap_or(Err(FlightError::BadRelease("not flown".into())))).collect()
 }
@@ -422,7 +433,6 @@ struct Down {
 #[inline(always)]
 fn land<V: Wide>(
     d: &Dynamics<'_>,
-    exponent: Option<f64>,
     down: &mut Vec<Down>,
     to_tip: f64,
     to_tail: f64,
@@ -432,7 +442,7 @@ fn land<V: Wide>(
     if n == 0 {
         return;
     }
-    let mut rhs = Rhs { d: d.clone(), wind: [0.0; LANES], exponent };
+    let mut rhs = Rhs { d: d.clone(), wind: [0.0; LANES] };
     let mut open = [false; LANES];
     open[..n].fill(true);
     let mut failed: [Option<StepError>; LANES] = std::array::from_fn(|_| None);
@@ -528,6 +538,7 @@ pub fn fly_many_par(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::flight::WindProfile;
 
     /// A model that hides its tables (the batch asks it through `coefficients_lanes`) and refuses air speeds
     /// above `refuse_above_mps`.
@@ -627,7 +638,7 @@ mod tests {
     /// 25 m/s refuses them), each with its step of 0.05 s to below the ground.
     fn coming_down(model: &dyn AeroModel, lanes: std::ops::Range<usize>) -> Vec<Down> {
         let j = model.javelin();
-        let rhs = Rhs { d: Dynamics::new(model, 0.0, &Environment::default()), wind: [0.0; LANES], exponent: None };
+        let rhs = Rhs { d: Dynamics::new(model, 0.0, &Environment::default()), wind: [0.0; LANES] };
         let mut start: Soa = [[0.0; LANES]; 6];
         for i in 0..LANES {
             set_lane(&mut start, i, &[0.0, 0.2, 0.0, 20.0, -5.0 - i as f64, 0.0]);
@@ -654,7 +665,7 @@ mod tests {
         let land_lanes = |lanes: std::ops::Range<usize>| {
             let mut results = vec![None; LANES];
             let mut down = coming_down(&*model, lanes);
-            land::<Lanes>(&d, None, &mut down, to_tip, to_tail, &mut results);
+            land::<Lanes>(&d, &mut down, to_tip, to_tail, &mut results);
             assert!(down.is_empty());
             results
         };

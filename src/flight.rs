@@ -615,18 +615,18 @@ impl<'a> Dynamics<'a> {
         }
     }
 
-    pub(crate) fn wind_at(&self, z: f64) -> f64 {
-        match self.profile {
-            WindProfile::Uniform => self.wind_1m,
-            WindProfile::PowerLaw { exponent } => self.wind_1m * z.max(0.1).powf(exponent),
-        }
-    }
-
     /// The right-hand side at one state: the derivatives and what was computed on the way.
     #[inline(always)]
     fn eval(&self, y: &State) -> Result<(State, Aux), StepError> {
-        let [_, z, theta, u, w, q] = *y;
-        let air = Air::new(u - self.wind_at(z), w, theta, Wrap::Any);
+        self.eval_air(y, self.air_u(y[3], y[1], self.wind_1m))
+    }
+
+    /// [`Dynamics::eval`] with the air-relative horizontal velocity `ua` given (an RK4 stage's, from
+    /// [`Dynamics::stage_air_u`]).
+    #[inline(always)]
+    fn eval_air(&self, y: &State, ua: f64) -> Result<(State, Aux), StepError> {
+        let [_, _, theta, u, w, q] = *y;
+        let air = Air::new(ua, w, theta, Wrap::Any);
         if !lanes::all_finite(&[air.v, theta]) {
             // Checked here so that the model is never asked about a non-finite state (and not blamed for it).
             return Err(StepError::NotFinite);
@@ -693,14 +693,41 @@ impl<'a> Dynamics<'a> {
         }
     }
 
+    /// The air-relative horizontal velocity of a state with horizontal velocity `u` at height `z`, in a wind
+    /// of `wind` at 1 m (one flight's, or each lane's).
+    #[inline(always)]
+    pub(crate) fn air_u<T: Real>(&self, u: T, z: T, wind: T) -> T {
+        match self.profile {
+            WindProfile::Uniform => u - wind,
+            WindProfile::PowerLaw { exponent } => u - wind * z.map_each(|z| z.max(0.1).powf(exponent)),
+        }
+    }
+
+    /// [`Dynamics::air_u`] at an RK4 stage y + c k, whose own u and z are `u` and `z`, from `ua`, y's: in a
+    /// uniform wind (u - wind) + c du, so that the wind's subtraction is not on the step's chain of dependent
+    /// operations (measured, the default flight: 9.04 -> 8.81 us; the batch 1.97 / 2.52 -> 1.84 / 2.45 us). The
+    /// batch's stages are the same code.
+    #[inline(always)]
+    pub(crate) fn stage_air_u<T: Real>(&self, ua: T, c: T, du: T, (u, z, wind): (T, T, T)) -> T {
+        match self.profile {
+            WindProfile::Uniform => c.mul_add(du, ua),
+            WindProfile::PowerLaw { .. } => self.air_u(u, z, wind),
+        }
+    }
+
     /// One classic RK4 step of size `h`; also returns what the first stage saw at `y` and whether any
     /// stage clamped alpha.
     #[inline(always)]
     fn rk4(&self, y: &State, h: f64) -> Result<(State, Aux, bool), StepError> {
-        let (k1, aux) = self.eval(y)?;
-        let (k2, a2) = self.eval(&axpy(y, 0.5 * h, &k1))?;
-        let (k3, a3) = self.eval(&axpy(y, 0.5 * h, &k2))?;
-        let (k4, a4) = self.eval(&axpy(y, h, &k3))?;
+        let wind = self.wind_1m;
+        let ua = self.air_u(y[3], y[1], wind);
+        let (k1, aux) = self.eval_air(y, ua)?;
+        let y2 = axpy(y, 0.5 * h, &k1);
+        let (k2, a2) = self.eval_air(&y2, self.stage_air_u(ua, 0.5 * h, k1[3], (y2[3], y2[1], wind)))?;
+        let y3 = axpy(y, 0.5 * h, &k2);
+        let (k3, a3) = self.eval_air(&y3, self.stage_air_u(ua, 0.5 * h, k2[3], (y3[3], y3[1], wind)))?;
+        let y4 = axpy(y, h, &k3);
+        let (k4, a4) = self.eval_air(&y4, self.stage_air_u(ua, h, k3[3], (y4[3], y4[1], wind)))?;
         let mut out = *y;
         for i in 0..6 {
             out[i] = rk4_update(y[i], h / 6.0, k1[i], k2[i], k3[i], k4[i]);

@@ -64,18 +64,26 @@ fn zero_coefficients_fly_the_closed_form_parabola() {
 #[test]
 fn rk4_error_falls_sixteen_fold_when_the_step_halves() {
     let m = analytic(smooth);
-    let r = Release { pitch_rate_dps: -20.0, attack_deg: 5.0, ..Release::default() };
-    let env = Environment::default();
-    let t_end = 3.2;
-    let reference = propagate(&m, &r, &env, t_end, 0.0005).unwrap();
-    let err = |dt: f64| {
-        let y = propagate(&m, &r, &env, t_end, dt).unwrap();
-        y.iter().zip(&reference).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max)
-    };
-    let (e1, e2, e3) = (err(0.2), err(0.1), err(0.05));
-    for (big, small) in [(e1, e2), (e2, e3)] {
-        let ratio = big / small;
-        assert!((12.0..20.0).contains(&ratio), "error ratio {ratio} ({big:e} / {small:e}) should be about 16");
+    // Calm, a uniform head wind, and a tail wind that grows with height (each stage's air velocity is its
+    // own: a stage that took the wind at the step's start would make the method first order in the wind).
+    let gusty =
+        Environment { wind_profile: javelin::flight::WindProfile::PowerLaw { exponent: 0.3 }, ..Default::default() };
+    for (wind_mps, env) in [(0.0, Environment::default()), (-4.0, Environment::default()), (6.0, gusty)] {
+        let r = Release { pitch_rate_dps: -20.0, attack_deg: 5.0, wind_mps, ..Release::default() };
+        let t_end = 3.2;
+        let reference = propagate(&m, &r, &env, t_end, 0.0005).unwrap();
+        let err = |dt: f64| {
+            let y = propagate(&m, &r, &env, t_end, dt).unwrap();
+            y.iter().zip(&reference).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max)
+        };
+        let (e1, e2, e3) = (err(0.1), err(0.05), err(0.025));
+        for (big, small) in [(e1, e2), (e2, e3)] {
+            let ratio = big / small;
+            assert!(
+                (12.0..20.0).contains(&ratio),
+                "wind {wind_mps}: error ratio {ratio} ({big:e} / {small:e}) should be about 16"
+            );
+        }
     }
 }
 
