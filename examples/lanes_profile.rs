@@ -69,7 +69,7 @@ fn main() {
         t.elapsed().as_secs_f64() * 1e9 / (20_000.0 * 320.0)
     });
     println!(
-        "one right-hand side of the single flight (in RK4 steps): {eval:.1} ns; 332 a flight: {:.1} us",
-        eval * 332.0 / 1000.0
+        "one right-hand side of the single flight (in RK4 steps): {eval:.1} ns; 325 a flight: {:.1} us",
+        eval * 325.0 / 1000.0
     );
 }

@@ -428,8 +428,9 @@ struct Down {
 
 /// Finds the contacts of up to [`LANES`] flights that have come down and writes their landings (or their
 /// errors) to `results`; empties `down`. A search a lane, as the single flight searches ([`ContactSearch`]),
-/// and every round's trial steps one RK4 step of the lane type for all the lanes at once. (Measured, the
-/// men's javelin: one flight's search took 2.8 scalar RK4 steps, 0.45 us of a batch flight's 3.2 us.)
+/// and every round's trial steps one RK4 step of the lane type for all the lanes at once: the rounds last as
+/// long as the slowest of the searches. (Measured over 200 releases: 1.44 trial steps a search, most searches
+/// done by the Hermite's root, the first trial.)
 #[inline(always)]
 fn land<V: Wide>(
     d: &Dynamics<'_>,
