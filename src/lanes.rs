@@ -563,8 +563,8 @@ fn atan2_parts<T: Real>(y: T, x: T) -> (T, T) {
     let neg = x.lt(c(0.0));
     let low = ay.le(c(TAN_PI_8) * ax);
     let high = ax.le(c(TAN_PI_8) * ay);
-    // The division's operands do not wait for x's sign: u0 is u for x >= 0 and -u for x < 0, and u = s u0 is
-    // exact (so it is -num / den exactly, where num would be negated).
+    // The division's operands wait only for |x| and |y|: u0 is u for x >= 0 and -u for x < 0, and u = s u0 is
+    // exact, the very quotient of the numerator negated for x < 0 (-a / b is -(a / b) in IEEE arithmetic).
     let num = T::select(low, ay, T::select(high, -ax, ay - ax));
     let den = T::select(low, ax, T::select(high, ay, ay + ax));
     // 0 / 0 only at x = y = 0 (both lines hold there).
