@@ -9,6 +9,7 @@
 
 use crate::aero::{AeroError, AeroModel, Coefficients, Lookup};
 use crate::lanes::{self, Real};
+use crate::table::RowGuess;
 use serde::Serialize;
 use std::f64::consts::PI;
 use std::fmt;
@@ -590,8 +591,6 @@ pub(crate) struct Dynamics<'a> {
     pub(crate) g: f64,
     pub(crate) wind_1m: f64,
     pub(crate) profile: WindProfile,
-    /// The single flight's guess of its next table row (`table::RowGuess`: a hint, never an answer).
-    pub(crate) row: crate::table::RowGuess,
 }
 
 impl<'a> Dynamics<'a> {
@@ -611,20 +610,21 @@ impl<'a> Dynamics<'a> {
             g: env.g_mps2,
             wind_1m,
             profile: env.wind_profile,
-            row: crate::table::RowGuess::default(),
         }
     }
 
-    /// The right-hand side at one state: the derivatives and what was computed on the way.
+    /// The right-hand side at one state: the derivatives and what was computed on the way. `row` is the
+    /// flight's guess of its table row (`table::RowGuess`: a hint, never an answer), the flight's own state
+    /// beside the shared `Dynamics`.
     #[inline(always)]
-    fn eval(&self, y: &State) -> Result<(State, Aux), StepError> {
-        self.eval_air(y, self.air_u(y[3], y[1], self.wind_1m))
+    fn eval(&self, y: &State, row: &RowGuess) -> Result<(State, Aux), StepError> {
+        self.eval_air(y, self.air_u(y[3], y[1], self.wind_1m), row)
     }
 
     /// [`Dynamics::eval`] with the air-relative horizontal velocity `ua` given (an RK4 stage's, from
     /// [`Dynamics::stage_air_u`]).
     #[inline(always)]
-    fn eval_air(&self, y: &State, ua: f64) -> Result<(State, Aux), StepError> {
+    fn eval_air(&self, y: &State, ua: f64, row: &RowGuess) -> Result<(State, Aux), StepError> {
         let [_, _, theta, u, w, q] = *y;
         let air = Air::new(ua, w, theta, Wrap::Any);
         if !lanes::all_finite(&[air.v, theta]) {
@@ -633,7 +633,7 @@ impl<'a> Dynamics<'a> {
         }
         let (c, clamped) = match (&self.table, air.slow()) {
             (_, true) => (Coef { cl: 0.0, cd: 0.0, cm: 0.0 }, false),
-            (Some(t), false) => t.lookup_guessed(air.alpha, air.v, &self.row),
+            (Some(t), false) => t.lookup_guessed(air.alpha, air.v, row),
             (None, false) => {
                 let Lookup { coefficients: c, clamped_alpha } = self.model.coefficients(air.alpha, air.v)?;
                 (Coef { cl: c.cl, cd: c.cd, cm: c.cm }, clamped_alpha)
@@ -716,18 +716,18 @@ impl<'a> Dynamics<'a> {
     }
 
     /// One classic RK4 step of size `h`; also returns what the first stage saw at `y` and whether any
-    /// stage clamped alpha.
+    /// stage clamped alpha. `row` as for [`Dynamics::eval`].
     #[inline(always)]
-    fn rk4(&self, y: &State, h: f64) -> Result<(State, Aux, bool), StepError> {
+    fn rk4(&self, y: &State, h: f64, row: &RowGuess) -> Result<(State, Aux, bool), StepError> {
         let wind = self.wind_1m;
         let ua = self.air_u(y[3], y[1], wind);
-        let (k1, aux) = self.eval_air(y, ua)?;
+        let (k1, aux) = self.eval_air(y, ua, row)?;
         let y2 = axpy(y, 0.5 * h, &k1);
-        let (k2, a2) = self.eval_air(&y2, self.stage_air_u(ua, 0.5 * h, k1[3], (y2[3], y2[1], wind)))?;
+        let (k2, a2) = self.eval_air(&y2, self.stage_air_u(ua, 0.5 * h, k1[3], (y2[3], y2[1], wind)), row)?;
         let y3 = axpy(y, 0.5 * h, &k2);
-        let (k3, a3) = self.eval_air(&y3, self.stage_air_u(ua, 0.5 * h, k2[3], (y3[3], y3[1], wind)))?;
+        let (k3, a3) = self.eval_air(&y3, self.stage_air_u(ua, 0.5 * h, k2[3], (y3[3], y3[1], wind)), row)?;
         let y4 = axpy(y, h, &k3);
-        let (k4, a4) = self.eval_air(&y4, self.stage_air_u(ua, h, k3[3], (y4[3], y4[1], wind)))?;
+        let (k4, a4) = self.eval_air(&y4, self.stage_air_u(ua, h, k3[3], (y4[3], y4[1], wind)), row)?;
         let mut out = *y;
         for i in 0..6 {
             out[i] = rk4_update(y[i], h / 6.0, k1[i], k2[i], k3[i], k4[i]);
@@ -937,6 +937,7 @@ fn simulate_generic(
     let (to_tip, to_tail) = (j.cg_to_tip_m(), j.cg_to_tail_m());
     let mut y = start(model, release)?;
     let dynamics = Dynamics::new(model, release.wind_mps, env);
+    let row = RowGuess::default();
     let mut samples = Vec::new();
     if settings.record_samples {
         samples.reserve(((8.0 / dt) as usize).min(1 << 16) + 2);
@@ -951,7 +952,7 @@ fn simulate_generic(
             return Err(FlightError::NoLanding { max_time_s: settings.max_time_s });
         }
         let t = steps as f64 * dt;
-        let (y1, aux, clamped) = dynamics.rk4(&y, dt).map_err(|e| e.at(t))?;
+        let (y1, aux, clamped) = dynamics.rk4(&y, dt, &row).map_err(|e| e.at(t))?;
         if settings.record_samples {
             samples.push(sample(t, &y, &aux));
         }
@@ -965,9 +966,9 @@ fn simulate_generic(
         steps += 1;
     };
     let t = steps as f64 * dt;
-    let Contact { h, state: yc, end, range_m } = contact(&dynamics, &y, &y1, t, dt, to_tip, to_tail)?;
+    let Contact { h, state: yc, end, range_m } = contact(&dynamics, &row, &y, &y1, t, dt, to_tip, to_tail)?;
     apex.update(&y, &yc, h);
-    let (_, aux_c) = dynamics.eval(&yc).map_err(|e| e.at(t + h))?;
+    let (_, aux_c) = dynamics.eval(&yc, &row).map_err(|e| e.at(t + h))?;
     let last = sample(t + h, &yc, &aux_c);
     if settings.record_samples {
         samples.push(last);
@@ -1019,8 +1020,10 @@ pub(crate) struct Contact {
 /// Locates the contact inside the last step, from `y` (at flight time `t`) to `y1`: one search, each trial
 /// step taken here.
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn contact(
     d: &Dynamics<'_>,
+    row: &RowGuess,
     y: &State,
     y1: &State,
     t: f64,
@@ -1030,7 +1033,7 @@ fn contact(
 ) -> Result<Contact, FlightError> {
     let mut search = ContactSearch::new(y, y1, dt, to_tip, to_tail);
     while let Some(c) = search.trial() {
-        let sc = d.rk4(y, c).map_err(|e| e.at(t))?.0;
+        let sc = d.rk4(y, c, row).map_err(|e| e.at(t))?.0;
         search.told(c, &sc, lowest_end(end_heights(&sc, to_tip, to_tail))).map_err(|e| e.at(t))?;
     }
     Ok(search.contact(to_tip, to_tail))
@@ -1219,11 +1222,11 @@ fn propagate_generic(
             crate::aero::num(t_end_s)
         )));
     }
-    let d = Dynamics::new(model, release.wind_mps, env);
+    let (d, row) = (Dynamics::new(model, release.wind_mps, env), RowGuess::default());
     let mut y = initial_state(release)?;
     let n = (t_end_s / dt_s).round() as usize;
     for i in 0..n {
-        y = d.rk4(&y, dt_s).map_err(|e| e.at(i as f64 * dt_s))?.0;
+        y = d.rk4(&y, dt_s, &row).map_err(|e| e.at(i as f64 * dt_s))?.0;
     }
     Ok(y)
 }

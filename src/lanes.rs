@@ -76,8 +76,8 @@ pub trait Real:
         to_quadrant_by_selects(j, sin_r, cos_r)
     }
     /// A row's number for [`Real::gather6`]: a whole number of `Self` in each lane for the lane types, a
-    /// `usize` for one `f64` (so that the single flight's loads wait for one conversion, not for a floor,
-    /// two clamps and a conversion: its step is one chain of dependent operations).
+    /// `usize` for one `f64` (one conversion instead of a floor, two clamps and a conversion; and the single
+    /// flight's guess of its row, `table::RowGuess`, is a `usize` its loads need not wait for).
     type Row: Copy;
     /// The row `pos` falls in among `rows` rows, floor(pos) clamped to them (a NaN to the first), and `pos`
     /// less that row's number.
@@ -930,6 +930,7 @@ pub(crate) mod tests {
                     && !<V::Mask as WideMask>::from_bools(&[false; LANES]).any()
             );
             same(atan2(ay, ax), atan2(py, px), "atan2");
+            same(less_atan2(ax, ay, ax), less_atan2(px, py, px), "less_atan2");
             let (sa, ca) = sin_cos(ax.min(V::splat(1e6)).max(V::splat(-1e6)));
             let (sp, cp) = sin_cos(px.min(Lanes::splat(1e6)).max(Lanes::splat(-1e6)));
             same(sa, sp, "sin");

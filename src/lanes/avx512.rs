@@ -1,13 +1,13 @@
 //! [`Lanes`](super::Lanes) in two AVX-512 registers: the batch path's number type on CPUs with AVX-512 F
 //! and DQ (measured 13% / 9% faster, men's / ladies' model, than [`super::avx`]'s four AVX2 registers on
 //! this project's machine: the same instructions a register, half as many registers, comparisons into
-//! mask registers, and a gather instruction a table column instead of transposes). The results are the same bits as the portable lanes
-//! and as `f64` (tests: the same IEEE operations, the same fused multiply-add, `vminpd`/`vmaxpd` giving the
-//! other operand when one is NaN, as [`Real::min`] says).
+//! mask registers, and a gather instruction a table column instead of transposes). The results are the
+//! same bits as the portable lanes and as `f64` (tests: the same IEEE operations, the same fused
+//! multiply-add, `vminpd`/`vmaxpd` giving the other operand when one is NaN, as [`Real::min`] says).
 //!
 //! *Safety invariant*: as [`super::avx`]'s: an [`Avx512`] value is only made inside code compiled for
-//! AVX-512 F and DQ and called after the run-time check that the CPU has them ([`available`], in [`crate::batch::fly_many`]);
-//! the type is private to the crate, and its operations are `#[inline(always)]`.
+//! AVX-512 F and DQ and called after the run-time check that the CPU has them ([`available`], in
+//! [`crate::batch::fly_many`]); the type is private to the crate, and its operations are `#[inline(always)]`.
 #![allow(clippy::needless_range_loop)]
 
 use super::{L, LANES, Real, Wide, WideMask};
