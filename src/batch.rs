@@ -100,12 +100,12 @@ impl Rhs<'_> {
         Ok(([r.du.store(), r.dw.store(), r.dq.store()], clamped))
     }
 
-    /// [`Dynamics::stage_air_u`] of every lane at the stage `s` = y + h k, from `ua`, y's air-relative u, and
-    /// `du`, the rate of u in k. (A method, not a closure: a closure is compiled without the batch's target
+    /// [`Dynamics::stage_air_u`] of every lane at the stage `s` = y + h k, from `ua`, y's air-relative u,
+    /// `du`, the rate of u in k, and the lanes' `wind`. (A method, not a closure: a closure is compiled without the batch's target
     /// features, and its fused multiply-adds were calls, 30% slower.)
     #[inline(always)]
-    fn stage_air_u<V: Wide, H: Steps>(&self, ua: V, s: &Soa, h: H, du: &L) -> V {
-        self.d.stage_air_u(ua, h.wide(), V::load(du), (V::load(&s[3]), V::load(&s[1]), V::load(&self.wind)))
+    fn stage_air_u<V: Wide, H: Steps>(&self, ua: V, s: &Soa, h: H, du: &L, wind: V) -> V {
+        self.d.stage_air_u(ua, h.wide(), V::load(du), (V::load(&s[3]), V::load(&s[1]), wind))
     }
 
     /// One RK4 step for every lane, of size `h[i]` in lane i, as [`flight`] takes it, into `out`; and where
@@ -120,11 +120,11 @@ impl Rhs<'_> {
         let ua = self.d.air_u(V::load(&y[3]), V::load(&y[1]), wind);
         let (a1, c1) = self.eval::<V>(y, ua)?;
         let s2 = stage(y, half, y, &a1);
-        let (a2, c2) = self.eval::<V>(&s2, self.stage_air_u(ua, &s2, half, &a1[0]))?;
+        let (a2, c2) = self.eval::<V>(&s2, self.stage_air_u(ua, &s2, half, &a1[0], wind))?;
         let s3 = stage(y, half, &s2, &a2);
-        let (a3, c3) = self.eval::<V>(&s3, self.stage_air_u(ua, &s3, half, &a2[0]))?;
+        let (a3, c3) = self.eval::<V>(&s3, self.stage_air_u(ua, &s3, half, &a2[0], wind))?;
         let s4 = stage(y, h, &s3, &a3);
-        let (a4, c4) = self.eval::<V>(&s4, self.stage_air_u(ua, &s4, h, &a3[0]))?;
+        let (a4, c4) = self.eval::<V>(&s4, self.stage_air_u(ua, &s4, h, &a3[0], wind))?;
         for s in 0..3 {
             for i in 0..LANES {
                 let h6 = h.at(i) / 6.0;

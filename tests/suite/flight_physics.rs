@@ -68,7 +68,15 @@ fn rk4_error_falls_sixteen_fold_when_the_step_halves() {
     // own: a stage that took the wind at the step's start would make the method first order in the wind).
     let gusty =
         Environment { wind_profile: javelin::flight::WindProfile::PowerLaw { exponent: 0.3 }, ..Default::default() };
-    for (wind_mps, env) in [(0.0, Environment::default()), (-4.0, Environment::default()), (6.0, gusty)] {
+    // Calm from 0.2 s down; in wind the error is in its h^4 regime from 0.1 s (the head wind's ratio from 0.2 to
+    // 0.1 s is 23).
+    let calm_steps: &[f64] = &[0.2, 0.1, 0.05, 0.025];
+    let wind_steps: &[f64] = &[0.1, 0.05, 0.025];
+    for (wind_mps, env, steps) in [
+        (0.0, Environment::default(), calm_steps),
+        (-4.0, Environment::default(), wind_steps),
+        (6.0, gusty, wind_steps),
+    ] {
         let r = Release { pitch_rate_dps: -20.0, attack_deg: 5.0, wind_mps, ..Release::default() };
         let t_end = 3.2;
         let reference = propagate(&m, &r, &env, t_end, 0.0005).unwrap();
@@ -76,8 +84,9 @@ fn rk4_error_falls_sixteen_fold_when_the_step_halves() {
             let y = propagate(&m, &r, &env, t_end, dt).unwrap();
             y.iter().zip(&reference).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max)
         };
-        let (e1, e2, e3) = (err(0.1), err(0.05), err(0.025));
-        for (big, small) in [(e1, e2), (e2, e3)] {
+        let errors: Vec<f64> = steps.iter().map(|&dt| err(dt)).collect();
+        for pair in errors.windows(2) {
+            let (big, small) = (pair[0], pair[1]);
             let ratio = big / small;
             assert!(
                 (12.0..20.0).contains(&ratio),
