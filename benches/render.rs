@@ -2,14 +2,14 @@
 //! optimisation and map computed beforehand. Run with `cargo bench --no-default-features --bench render`.
 use criterion::{Criterion, criterion_group, criterion_main};
 use javelin::fb::{Frame, Ink};
+use javelin::headless::{self, ShotOptions};
 use javelin::screens::Session;
-use javelin::script::{self, ShotOptions};
 use std::hint::black_box;
 
 fn screens(c: &mut Criterion) {
     let mut g = c.benchmark_group("render");
-    for screen in script::SHOT_SCREENS {
-        let app = script::shot(Session::bundled(), screen, &ShotOptions::default()).expect("screen");
+    for screen in headless::SHOT_SCREENS {
+        let app = headless::shot(Session::bundled(), screen, &ShotOptions::default()).expect("screen");
         let mut frame = Frame::new();
         g.bench_function(screen, |b| {
             b.iter(|| {
@@ -18,7 +18,7 @@ fn screens(c: &mut Criterion) {
             })
         });
     }
-    let app = script::shot(Session::bundled(), "graph", &ShotOptions::default()).expect("graph");
+    let app = headless::shot(Session::bundled(), "graph", &ShotOptions::default()).expect("graph");
     g.bench_function("graph + PNG encode", |b| {
         b.iter(|| app.render().png(Ink::Colour { phase: 0 }, 1).expect("png").len())
     });

@@ -1,11 +1,17 @@
 //! The aerodynamic model trait: what the simulator needs to know about a javelin.
 //!
 //! A model is a javelin (mass, length, CG, pitch inertia) plus CL, CD and CM as functions of the angle of
-//! attack and the air speed. TOML tables ([`crate::table`]), plugin libraries ([`crate::plugin`]) and any
-//! future kind implement [`AeroModel`]; the simulator never asks which it has.
+//! attack and the air speed. TOML tables, plugin libraries and any future kind implement
+//! [`AeroModel`]; the simulator never asks which it has.
 //!
 //! *Architecture invariant*: nothing here does IO, and nothing here panics on data from a file or a plugin.
 
+mod tables;
+
+pub use tables::{SpeedTable, Tables};
+
+use crate::lanes::Real;
+use crate::text::{num, text_problem};
 use serde::Serialize;
 use std::fmt;
 
@@ -46,15 +52,16 @@ pub struct AeroReference {
     pub pitch_damping_cmq: f64,
 }
 
-/// Lift, drag and pitching-moment coefficients at one angle of attack and air speed.
+/// Lift, drag and pitching-moment coefficients at one angle of attack and air speed: of one flight (`f64`),
+/// or of every lane of a batch (a lane type of [`crate::lanes`]), in the flight's inner loop.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
-pub struct Coefficients {
+pub struct Coefficients<T: Real = f64> {
     /// Lift coefficient (perpendicular to the air-relative velocity).
-    pub cl: f64,
+    pub cl: T,
     /// Drag coefficient (along the air-relative velocity, opposing it).
-    pub cd: f64,
+    pub cd: T,
     /// Pitching-moment coefficient about the model's moment reference point, nose-up positive.
-    pub cm: f64,
+    pub cm: T,
 }
 
 /// The answer of a model: the coefficients, and whether the angle of attack was outside the model's data
@@ -109,14 +116,18 @@ pub trait AeroModel: Send + Sync {
     fn notes(&self) -> Vec<String> {
         Vec::new()
     }
-    /// The tables, when the model is a table model (to write a corrected copy of it); `None` otherwise.
-    fn table(&self) -> Option<&crate::table::TableModel> {
+    /// Where the model's data came from (a table file's `source` note), when it says.
+    fn source_note(&self) -> Option<&str> {
         None
     }
-    /// The tables and the factors on CL and CD that give this model's coefficients, when it is a table
-    /// model (or one scaled): the batch path then looks the tables up itself, inlined in its loop.
-    fn scaled_table(&self) -> Option<(&crate::table::TableModel, f64, f64)> {
-        self.table().map(|t| (t, 1.0, 1.0))
+    /// The coefficient tables, when the model is made of them (to write a corrected copy); `None` otherwise.
+    fn tables(&self) -> Option<&Tables> {
+        None
+    }
+    /// The tables and the factors on CL and CD that give this model's coefficients, when it is made of
+    /// tables (or scales a model that is): the flight then looks the tables up itself, inlined in its loop.
+    fn scaled_tables(&self) -> Option<(&Tables, f64, f64)> {
+        self.tables().map(|t| (t, 1.0, 1.0))
     }
 
     /// The coefficients for a group of lanes of the batch path (one flight a lane): `out` gets CL, CD and
@@ -159,17 +170,6 @@ pub struct FieldProblem {
     pub field: String,
     /// What is wrong and what was expected.
     pub message: String,
-}
-
-/// Formats a number for a message: short and exact enough, never 300 digits (1e300 prints as `1e300`).
-pub fn num(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() || (1e-4..1e9).contains(&v.abs()) {
-        let s = format!("{v:.6}");
-        let s = if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
-        if s == "-0" { "0".into() } else { s }
-    } else {
-        format!("{v:e}")
-    }
 }
 
 /// The plausible range of each physical number of a javelin and its reference values (SPEC.md section 13):
@@ -304,18 +304,6 @@ impl AeroReference {
     }
 }
 
-/// What is wrong with a text from a file or a plugin (a name, a maker): control characters, which would be
-/// printed raw to a terminal, or a length no screen can show.
-pub fn text_problem(s: &str) -> Option<String> {
-    if let Some(c) = s.chars().find(|c| c.is_control()) {
-        return Some(format!("contains the control character U+{:04X}; names are printable text", c as u32));
-    }
-    if s.chars().count() > 200 {
-        return Some(format!("is {} characters long; at most 200", s.chars().count()));
-    }
-    None
-}
-
 impl Coefficients {
     /// Checks one answer of a model: finite, CD not negative, and every coefficient within `bounds`.
     pub fn problem(&self, bounds: &Coefficients) -> Option<String> {
@@ -382,7 +370,7 @@ impl AeroModel for Scaled<'_> {
     fn kind(&self) -> &'static str {
         self.inner.kind()
     }
-    fn scaled_table(&self) -> Option<(&crate::table::TableModel, f64, f64)> {
-        self.inner.scaled_table().map(|(t, l, d)| (t, l * self.lift, d * self.drag))
+    fn scaled_tables(&self) -> Option<(&Tables, f64, f64)> {
+        self.inner.scaled_tables().map(|(t, l, d)| (t, l * self.lift, d * self.drag))
     }
 }

@@ -21,9 +21,9 @@
 // Loops over lane indices are the form the compiler vectorises (several arrays indexed alike).
 #![allow(clippy::needless_range_loop)]
 
-use crate::aero::{AeroModel, LaneCoefficients};
+use crate::aero::{AeroModel, Coefficients, LaneCoefficients};
 use crate::flight::{
-    self, Air, Coef, ContactSearch, Dynamics, End, Environment, FlightError, Release, Settings, State, StepError, Wrap,
+    self, Air, ContactSearch, Dynamics, End, Environment, FlightError, Release, Settings, State, StepError, Wrap,
     rk4_update,
 };
 use crate::lanes::{self, L, LANES, Lanes, Wide, WideMask};
@@ -90,7 +90,7 @@ impl Rhs<'_> {
                     .coefficients_lanes(&air.alpha.store(), &air.v.store(), &mut c, &mut look_clamped)
                     .map_err(|(i, e)| (i, StepError::Aero(e)))?;
                 (
-                    Coef { cl: V::load(&c.cl), cd: V::load(&c.cd), cm: V::load(&c.cm) },
+                    Coefficients { cl: V::load(&c.cl), cd: V::load(&c.cd), cm: V::load(&c.cm) },
                     V::Mask::from_bools(&look_clamped),
                 )
             }
@@ -274,6 +274,10 @@ fn fly_many_checked<V: Wide>(
 ) -> Vec<Result<Landing, FlightError>> {
     if let Err(e) = settings.check() {
         return vec![Err(e); releases.len()];
+    }
+    if !V::available() {
+        // A lane type this CPU lacks: its instructions are never reached (`Wide`'s contract).
+        return fly_many_portable(model, releases, env, settings);
     }
     fly_many_generic::<V>(model, releases, env, settings)
 }

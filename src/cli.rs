@@ -366,7 +366,7 @@ fn weather_flag(flag: &str, v: Option<f64>, default: f64, lo: f64, hi: f64, unit
     match v {
         None => Ok(default),
         Some(x) if x.is_finite() && (lo..=hi).contains(&x) => Ok(x),
-        Some(x) => Err(format!("--{flag} {} {unit} is outside {lo} to {hi} {unit}", javelin::aero::num(x))),
+        Some(x) => Err(format!("--{flag} {} {unit} is outside {lo} to {hi} {unit}", javelin::text::num(x))),
     }
 }
 
@@ -393,7 +393,7 @@ impl ReleaseArgs {
                 if !(r.is_finite() && (lo..=hi).contains(&r)) {
                     return Err(format!(
                         "--rho {} kg/m^3 is outside {lo} to {hi} kg/m^3 (sea level is about 1.2)",
-                        javelin::aero::num(r)
+                        javelin::text::num(r)
                     ));
                 }
                 r
@@ -442,7 +442,7 @@ impl ReleaseArgs {
         let s = Settings { dt_s: self.dt.unwrap_or(flight::DT_DEFAULT_S), ..Settings::default() };
         s.check().map_err(|_| {
             let [lo, hi] = flight::DT_LIMITS_S;
-            format!("--dt {} s is outside {lo} to {hi} s", javelin::aero::num(s.dt_s))
+            format!("--dt {} s is outside {lo} to {hi} s", javelin::text::num(s.dt_s))
         })?;
         Ok(s)
     }
@@ -537,14 +537,14 @@ pub fn run(command: Command) -> Result<(), String> {
             session.select_model(&release.model)?;
             session.release = r;
             session.env = env;
-            let opts = javelin::script::ShotOptions { time_s: time, graph, var, throws };
-            let app = javelin::script::shot(session, &screen, &opts)?;
+            let opts = javelin::headless::ShotOptions { time_s: time, graph, var, throws };
+            let app = javelin::headless::shot(session, &screen, &opts)?;
             let ink = if bw {
                 javelin::fb::Ink::BlackAndWhite
             } else {
                 javelin::fb::Ink::Colour { phase: flash_phase.into() }
             };
-            javelin::script::save_png(&app.render(), &out, ink, scale.into())?;
+            javelin::headless::save_png(&app.render(), &out, ink, scale.into())?;
             Ok(())
         }
         Command::Script { file, out_dir, model } => {
@@ -555,7 +555,7 @@ pub fn run(command: Command) -> Result<(), String> {
                 session.select_model(&m)?;
             }
             let mut app = javelin::screens::App::new(session);
-            let written = javelin::script::run(&mut app, &steps, &out_dir)?;
+            let written = javelin::headless::run(&mut app, &steps, &out_dir)?;
             for p in written {
                 println!("{}", p.display());
             }

@@ -1,23 +1,27 @@
 //! One driver for the program, whoever runs it: the window (keys and real time), a keystroke script
 //! (headless, `javelin script`) or a script replayed in the window (`--replay`). A frame is one call:
-//! events in, the clock advanced, the app's requests served (dumps, quitting, reading a throws file), and,
-//! when asked, the screen drawn into a frame and an RGBA buffer that are kept and reused, so that a frame
-//! allocates nothing for the picture.
+//! events in, the clock advanced, and what the app asked for that only the host can do (dumps, reading a
+//! throws file) handed back as a [`Tick::Serve`]; and, when asked, the screen drawn into a frame and an RGBA
+//! buffer that are kept and reused, so that a frame allocates nothing for the picture.
 //!
 //! A script is interpreted here and only here: `key` and `type` steps are events, `wait` is that many frames
 //! of 1/60 s, `dump` hands the screen to the caller (who writes the frame, or reads its window back). The
-//! app's requests are served after every step and every frame of a wait.
+//! app's requests are handed back after every step and every frame of a wait.
+//!
+//! *Architecture invariant*: the driver does no IO; its host serves the requests.
 
 use crate::fb::{Frame, Ink};
-use crate::screens::{App, Event, Key};
-use crate::script::{FRAME_S, Script, Step, serve_requests};
-use std::path::PathBuf;
+use crate::screens::{App, Event, Key, Request};
+use crate::script::{FRAME_S, Script, Step};
 
 /// What a frame came to.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Tick {
     /// A frame passed; go on.
     Frame,
+    /// The app asked for what only the host can do (a screen dump, reading a throws file): serve them, then
+    /// go on (the next `frame` call carries on where this one stopped).
+    Serve(Vec<Request>),
     /// A script's `dump` step: the screen as it is now is to be saved as `name` (the clock does not move in
     /// this frame).
     Dump {
@@ -57,8 +61,9 @@ struct Cursor {
 /// Drives an [`App`] a frame at a time (see the module documentation).
 pub struct Driver<'a> {
     app: &'a mut App,
-    dump_dir: PathBuf,
     script: Option<Cursor>,
+    /// The app asked to quit; the quit tick is given once its other requests have been served.
+    quitting: bool,
     frame: Frame,
     rgba: Vec<u8>,
     /// F12 was a step of the script: the window's panel is to be toggled (the app has no F12).
@@ -66,11 +71,11 @@ pub struct Driver<'a> {
 }
 
 impl<'a> Driver<'a> {
-    /// Drives `app`; its dumps go to `dump_dir`; with a script, the script is the input.
-    pub fn new(app: &'a mut App, dump_dir: impl Into<PathBuf>, script: Option<Script>) -> Driver<'a> {
+    /// Drives `app`; with a script, the script is the input.
+    pub fn new(app: &'a mut App, script: Option<Script>) -> Driver<'a> {
         Driver {
             app,
-            dump_dir: dump_dir.into(),
+            quitting: false,
             script: script.map(|script| Cursor { script, next: 0, frames_left: 0 }),
             frame: Frame::new(),
             rgba: Vec::with_capacity(crate::fb::W * crate::fb::H * 4),
@@ -83,11 +88,22 @@ impl<'a> Driver<'a> {
         self.app
     }
 
-    /// Serves the app's requests; the quit tick when it asked to quit.
+    /// The app's requests for the host, or the quit tick when it asked to quit and has nothing else to
+    /// be served first.
     fn serve(&mut self) -> Option<Tick> {
-        if !serve_requests(self.app, &self.dump_dir) {
-            return None;
+        let mut requests = self.app.take_requests();
+        if requests.iter().any(|r| matches!(r, Request::Quit)) {
+            self.quitting = true;
+            requests.retain(|r| !matches!(r, Request::Quit));
         }
+        if !requests.is_empty() {
+            return Some(Tick::Serve(requests));
+        }
+        self.quitting.then(|| self.quit_tick())
+    }
+
+    /// The quit tick: with a script, the line of the step that quit and the steps left after it.
+    fn quit_tick(&self) -> Tick {
         let (line, steps_left) = match &self.script {
             Some(c) => {
                 let k = c.next.saturating_sub(1);
@@ -95,13 +111,16 @@ impl<'a> Driver<'a> {
             }
             None => (0, 0),
         };
-        Some(Tick::Quit { line, steps_left })
+        Tick::Quit { line, steps_left }
     }
 
     /// One frame. Without a script: `events` are fed to the app and the clock advances by `dt_s`. With one,
     /// the events are ignored and the script's steps run up to the next that takes a frame (a frame of a
     /// `wait`, 1/60 s) or a `dump`.
     pub fn frame(&mut self, events: &[Event], dt_s: f64) -> Tick {
+        if self.quitting {
+            return self.quit_tick();
+        }
         let Some(cursor) = self.script.as_mut() else {
             for ev in events {
                 self.app.event(*ev);

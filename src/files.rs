@@ -107,27 +107,6 @@ pub fn write_first_free(
     Ok(None)
 }
 
-/// Text made safe to print on a terminal or draw: control characters (ESC, newlines inside a name, ...)
-/// become `\u{1b}`-style escapes; everything else is kept.
-pub fn printable(s: &str) -> std::borrow::Cow<'_, str> {
-    if !s.chars().any(|c| c.is_control() && c != '\n' && c != '\t') {
-        return std::borrow::Cow::Borrowed(s);
-    }
-    std::borrow::Cow::Owned(
-        s.chars()
-            .map(
-                |c| {
-                    if c.is_control() && c != '\n' && c != '\t' {
-                        c.escape_unicode().to_string()
-                    } else {
-                        c.to_string()
-                    }
-                },
-            )
-            .collect(),
-    )
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -152,12 +131,5 @@ mod tests {
         assert_eq!(e.line, Some(3), "{e}");
         assert!(e.to_string().contains("latin1.txt:3: byte 0xe9 is not UTF-8"), "{e}");
         std::fs::remove_dir_all(&dir).ok();
-    }
-
-    #[test]
-    fn control_characters_are_escaped_for_printing() {
-        assert_eq!(printable("Apollo"), "Apollo");
-        assert_eq!(printable("a\u{1b}[31mred"), "a\\u{1b}[31mred");
-        assert_eq!(printable("légère"), "légère");
     }
 }

@@ -8,8 +8,8 @@
 //! does IO or panics on a model's answers.
 
 use crate::aero::{AeroError, AeroModel, Coefficients, Lookup};
+use crate::kernel::RowGuess;
 use crate::lanes::{self, Real};
-use crate::table::RowGuess;
 use serde::Serialize;
 use std::f64::consts::PI;
 use std::fmt;
@@ -170,13 +170,13 @@ impl Settings {
         if !(self.dt_s.is_finite() && (lo..=hi).contains(&self.dt_s)) {
             return Err(FlightError::BadSettings(format!(
                 "the step {} s is outside {lo} to {hi} s",
-                crate::aero::num(self.dt_s)
+                crate::text::num(self.dt_s)
             )));
         }
         if !(self.max_time_s.is_finite() && self.max_time_s > 0.0 && self.max_time_s <= 600.0) {
             return Err(FlightError::BadSettings(format!(
                 "the time limit {} s is outside 0 to 600 s",
-                crate::aero::num(self.max_time_s)
+                crate::text::num(self.max_time_s)
             )));
         }
         Ok(())
@@ -530,14 +530,6 @@ impl<T: Real> Air<T> {
     }
 }
 
-/// CL, CD and CM of one flight or of each lane.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Coef<T> {
-    pub(crate) cl: T,
-    pub(crate) cd: T,
-    pub(crate) cm: T,
-}
-
 /// The rates of u, w and q of one flight (or of each lane), and what was computed on the way.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Rates<T> {
@@ -580,7 +572,7 @@ pub fn wrap_angle(a: f64) -> f64 {
 pub(crate) struct Dynamics<'a> {
     pub(crate) model: &'a dyn AeroModel,
     /// A table model's tables, looked up inline instead of through the trait (same answers, to rounding).
-    pub(crate) table: Option<crate::table::UniformTables<'a>>,
+    pub(crate) table: Option<crate::kernel::UniformTables<'a>>,
     pub(crate) inv_mass: f64,
     pub(crate) inv_inertia: f64,
     pub(crate) area: f64,
@@ -599,7 +591,7 @@ impl<'a> Dynamics<'a> {
         let r = model.reference();
         Dynamics {
             model,
-            table: crate::table::UniformTables::new(model),
+            table: crate::kernel::UniformTables::new(model),
             inv_mass: 1.0 / j.mass_kg,
             inv_inertia: 1.0 / j.pitch_inertia_kgm2,
             area: r.reference_area_m2,
@@ -614,7 +606,7 @@ impl<'a> Dynamics<'a> {
     }
 
     /// The right-hand side at one state: the derivatives and what was computed on the way. `row` is the
-    /// flight's guess of its table row (`table::RowGuess`: a hint, never an answer), the flight's own state
+    /// flight's guess of its table row (`kernel::RowGuess`: a hint, never an answer), the flight's own state
     /// beside the shared `Dynamics`.
     #[inline(always)]
     fn eval(&self, y: &State, row: &RowGuess) -> Result<(State, Aux), StepError> {
@@ -632,15 +624,14 @@ impl<'a> Dynamics<'a> {
             return Err(StepError::NotFinite);
         }
         let (c, clamped) = match (&self.table, air.slow()) {
-            (_, true) => (Coef { cl: 0.0, cd: 0.0, cm: 0.0 }, false),
+            (_, true) => (Coefficients { cl: 0.0, cd: 0.0, cm: 0.0 }, false),
             (Some(t), false) => t.lookup_guessed(air.alpha, air.v, row),
             (None, false) => {
-                let Lookup { coefficients: c, clamped_alpha } = self.model.coefficients(air.alpha, air.v)?;
-                (Coef { cl: c.cl, cd: c.cd, cm: c.cm }, clamped_alpha)
+                let Lookup { coefficients, clamped_alpha } = self.model.coefficients(air.alpha, air.v)?;
+                (coefficients, clamped_alpha)
             }
         };
         let r = self.rates(&air, w, q, c);
-        let c = Coefficients { cl: c.cl, cd: c.cd, cm: c.cm };
         let aux =
             Aux { v: air.v, ua: air.ua, alpha: air.alpha, lift: r.lift, drag: r.drag, moment: r.moment, c, clamped };
         Ok(([u, w, q, r.du, r.dw, r.dq], aux))
@@ -649,7 +640,7 @@ impl<'a> Dynamics<'a> {
     /// The rates of u, w and q of one flight, or of every lane of a batch (the same code), from the air-relative
     /// velocity and the model's coefficients there; no air forces below 1e-9 m/s.
     #[inline(always)]
-    pub(crate) fn rates<T: Real>(&self, air: &Air<T>, w: T, q: T, c: Coef<T>) -> Rates<T> {
+    pub(crate) fn rates<T: Real>(&self, air: &Air<T>, w: T, q: T, c: Coefficients<T>) -> Rates<T> {
         let k = T::splat;
         let Air { ua, v2, v, v_sin, v_cos, .. } = *air;
         // Below 1e-9 m/s the air exerts nothing: the dynamic pressure and the speed the forces see are 0.
@@ -765,12 +756,12 @@ pub(crate) fn check_physical(y: &State, t_s: f64) -> Result<(), FlightError> {
     }
     let speed = (y[3] * y[3] + y[4] * y[4]).sqrt();
     if speed > MAX_SPEED_MPS {
-        let what = format!("the speed reached {} m/s (at most {MAX_SPEED_MPS})", crate::aero::num(speed));
+        let what = format!("the speed reached {} m/s (at most {MAX_SPEED_MPS})", crate::text::num(speed));
         return Err(FlightError::Unphysical { t_s, what });
     }
     let q = y[5].to_degrees().abs();
     if q > MAX_PITCH_RATE_DPS {
-        let what = format!("the pitch rate reached {} deg/s (at most {MAX_PITCH_RATE_DPS})", crate::aero::num(q));
+        let what = format!("the pitch rate reached {} deg/s (at most {MAX_PITCH_RATE_DPS})", crate::text::num(q));
         return Err(FlightError::Unphysical { t_s, what });
     }
     Ok(())
@@ -1219,7 +1210,7 @@ fn propagate_generic(
     if !(t_end_s.is_finite() && (0.0..=MAX_TIME_S).contains(&t_end_s)) {
         return Err(FlightError::BadSettings(format!(
             "the end time {} s is outside 0 to {MAX_TIME_S} s",
-            crate::aero::num(t_end_s)
+            crate::text::num(t_end_s)
         )));
     }
     let (d, row) = (Dynamics::new(model, release.wind_mps, env), RowGuess::default());

@@ -223,7 +223,7 @@ pub fn check(var: Var, value: f64) -> Verdict {
             "{} {} = {} {} is outside the limits: it must be {low} and at most {hi} {}",
             s.name,
             s.symbol,
-            crate::aero::num(value),
+            crate::text::num(value),
             s.unit,
             s.unit
         ));
@@ -234,7 +234,7 @@ pub fn check(var: Var, value: f64) -> Verdict {
             "{} {} = {} {} is unusual (usually {ulo} to {uhi} {})",
             s.name,
             s.symbol,
-            crate::aero::num(value),
+            crate::text::num(value),
             s.unit,
             s.unit
         ));

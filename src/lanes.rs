@@ -159,29 +159,36 @@ pub(crate) fn float_segment<T: Real>(pos: T, rows: usize) -> (T, T) {
     (k, pos - k)
 }
 
-/// Six numbers of a row from column `from`, unchecked (a bounds check in the gather's inner loop kept it
-/// from being inlined: measured 1.6 times slower).
-///
-/// # Safety
-/// `from + 6 <= N`.
+/// Six numbers of a row from column `from`, which is 0 or 6 (the first or the second table of a pair): a
+/// constant index each after inlining, so no bounds check is left in the gather's inner loop (a check there
+/// kept the gather from being inlined: measured 1.6 times slower).
 #[inline(always)]
-unsafe fn six_of<const N: usize>(r: &[f64; N], from: usize) -> [f64; 6] {
-    // SAFETY: from + 6 <= N (the caller's promise).
-    unsafe {
-        [
-            *r.get_unchecked(from),
-            *r.get_unchecked(from + 1),
-            *r.get_unchecked(from + 2),
-            *r.get_unchecked(from + 3),
-            *r.get_unchecked(from + 4),
-            *r.get_unchecked(from + 5),
-        ]
+fn six_of<const N: usize>(r: &[f64; N], from: usize) -> [f64; 6] {
+    match from {
+        0 => six_at::<0, N>(r),
+        _ => six_at::<6, N>(r),
     }
 }
 
+/// Columns `FROM` to `FROM + 5` of a row.
+#[inline(always)]
+fn six_at<const FROM: usize, const N: usize>(r: &[f64; N]) -> [f64; 6] {
+    [r[FROM], r[FROM + 1], r[FROM + 2], r[FROM + 3], r[FROM + 4], r[FROM + 5]]
+}
+
 /// The batch path's number type: [`LANES`] flights as one [`Real`], loaded from and stored to plain arrays
-/// (the state and the models' lane interface). [`Lanes`] everywhere; `avx::Avx` on CPUs with AVX2 and FMA.
-pub trait Wide: Real<Mask: WideMask, Row = Self> {
+/// (the state and the models' lane interface). [`Lanes`] everywhere; `avx::Avx` on CPUs with AVX2 and FMA,
+/// `avx512::Avx512` on CPUs with AVX-512 F and DQ.
+///
+/// # Safety
+/// An implementation's operations may use instructions that not every CPU has: they are sound on every CPU
+/// where [`Wide::available`] is true, and an implementation must not answer true where they are not. Code
+/// generic over `Wide` calls `available` before it makes a value (the batch entry does, and falls back to the
+/// portable lanes), so that no safe call with a lane type this CPU lacks reaches its instructions.
+pub unsafe trait Wide: Real<Mask: WideMask, Row = Self> {
+    /// Whether this CPU has every instruction the type's operations use (checked at run time; an atomic
+    /// load once the standard library has looked).
+    fn available() -> bool;
     /// The lanes of `a`.
     fn load(a: &L) -> Self;
     /// The lanes as an array.
@@ -294,10 +301,10 @@ impl Real for f64 {
     }
     #[inline(always)]
     fn gather6<const N: usize>(k: usize, rows: &[[f64; N]], from: usize) -> [f64; 6] {
-        assert!(from + 6 <= N, "columns {from} to {} of rows of {N}", from + 6);
+        assert!((from == 0 || from == 6) && from + 6 <= N, "columns {from} to {} of rows of {N}", from + 6);
         let Some(last) = rows.len().checked_sub(1) else { return [0.0; 6] };
-        // SAFETY: the index is at most `last` (the min), and from + 6 <= N (asserted above).
-        unsafe { six_of(rows.get_unchecked(k.min(last)), from) }
+        // SAFETY: the index is at most `last` (the min).
+        six_of(unsafe { rows.get_unchecked(k.min(last)) }, from)
     }
 }
 
@@ -470,20 +477,25 @@ impl Real for Lanes {
     }
     #[inline(always)]
     fn gather6<const N: usize>(k: Lanes, rows: &[[f64; N]], from: usize) -> [Lanes; 6] {
-        assert!(from + 6 <= N, "columns {from} to {} of rows of {N}", from + 6);
+        assert!((from == 0 || from == 6) && from + 6 <= N, "columns {from} to {} of rows of {N}", from + 6);
         let Some(last) = rows.len().checked_sub(1) else { return [Lanes([0.0; LANES]); 6] };
         let k = k.max(Lanes::splat(0.0)).min(Lanes::splat(last as f64));
         // Written in place (`from_fn`), not into zeroed arrays: a loop this long is not unrolled, and the
         // zeroing stayed (measured: a memset of the six a call).
         let six: [[f64; 6]; LANES] = std::array::from_fn(|i| {
-            // SAFETY: the index is at most `last` (`min`), and from + 6 <= N (asserted above).
-            unsafe { six_of(rows.get_unchecked(whole_to_index(k.0[i]).min(last)), from) }
+            // SAFETY: the index is at most `last` (`min`).
+            six_of(unsafe { rows.get_unchecked(whole_to_index(k.0[i]).min(last)) }, from)
         });
         std::array::from_fn(|j| Lanes(std::array::from_fn(|i| six[i][j])))
     }
 }
 
-impl Wide for Lanes {
+// SAFETY: plain arrays and the operations of `f64`: every CPU has them.
+unsafe impl Wide for Lanes {
+    #[inline(always)]
+    fn available() -> bool {
+        true
+    }
     #[inline(always)]
     fn load(a: &L) -> Lanes {
         Lanes(*a)

@@ -17,7 +17,7 @@ fn main() -> std::process::ExitCode {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(message) => {
             // Messages quote names and paths from files: control characters are escaped, never printed raw.
-            eprintln!("javelin: {}", javelin::files::printable(&message));
+            eprintln!("javelin: {}", javelin::text::printable(&message));
             std::process::ExitCode::FAILURE
         }
     }

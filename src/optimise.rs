@@ -387,7 +387,7 @@ impl Axis {
             if let inputs::Verdict::Refused(_) = inputs::check(var, v) {
                 return Err(format!(
                     "'{s}': {} is outside the limits of {} ({})",
-                    crate::aero::num(v),
+                    crate::text::num(v),
                     spec.name.to_lowercase(),
                     spec.limits_text()
                 ));

@@ -4,9 +4,9 @@
 
 use javelin::aero::AeroModel;
 use javelin::flight::{Settings, simulate};
+use javelin::headless;
 use javelin::inputs::{self, Var};
 use javelin::screens::App;
-use javelin::script;
 
 use egui_macroquad::egui;
 
@@ -170,7 +170,7 @@ impl Panel {
         }
         if open_throws {
             let path = app.session.throws_path.trim().to_string();
-            script::open_throws(&mut app.session, &path);
+            headless::open_throws(&mut app.session, &path);
         }
         if show_throws {
             let screen = javelin::screens::ThrowsScreen::new(&app.session);

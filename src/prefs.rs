@@ -42,9 +42,9 @@ fn check_release_value(r: &mut Release, key: &str, v: &toml::Value, say: &mut dy
     match check(var, value) {
         Verdict::Refused(_) => say(format!(
             "release.{key} = {} is outside the limits ({}); the default {} is used",
-            crate::aero::num(value),
+            crate::text::num(value),
             var.spec().limits_text(),
-            crate::aero::num(var.get(r))
+            crate::text::num(var.get(r))
         )),
         Verdict::Fine | Verdict::Caution(_) => var.set(r, value),
     }
@@ -162,7 +162,7 @@ impl Prefs {
             let full = key.as_str();
             match (full, value) {
                 ("format", _) => {}
-                ("model" | "dump_dir" | "throws_file", toml::Value::String(v)) => match crate::aero::text_problem(v) {
+                ("model" | "dump_dir" | "throws_file", toml::Value::String(v)) => match crate::text::text_problem(v) {
                     Some(why) => say(None, full, format!("{full} {why}; the default is used")),
                     None if full == "model" => p.model = v.clone(),
                     None if full == "throws_file" => p.throws_file = v.clone(),

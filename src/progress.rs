@@ -1,6 +1,6 @@
 //! Progress of long work (maps, spreads), and asking it to stop: the work reports what it has done and
 //! looks, between units, whether whoever waits for it still wants it. A plain closure `|done, total|` is a
-//! progress that is never cancelled; a screen's [`crate::screens::Job`] cancels its work when it is dropped
+//! progress that is never cancelled; a screen's job cancels its work when it is dropped
 //! (a new request replaces it).
 
 /// What long work reports to, and asks whether to go on.

@@ -1,7 +1,8 @@
 //! The implement rules (SPEC.md section 12): World Athletics javelin specifications kept as data in
 //! `help/rules.toml` (compiled in), and the check of a javelin against the rule set it names.
 
-use crate::aero::{Javelin, num};
+use crate::aero::Javelin;
+use crate::text::num;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::sync::OnceLock;

@@ -206,8 +206,8 @@ pub fn check_sd(sd: &[(Var, f64)]) -> Result<(), SpreadError> {
         if !(s.is_finite() && *s >= 0.0 && *s <= most) {
             return Err(SpreadError(format!(
                 "--sd {var}={}: a standard deviation of 0 to {} {} is expected",
-                crate::aero::num(*s),
-                crate::aero::num(most),
+                crate::text::num(*s),
+                crate::text::num(most),
                 spec.unit
             )));
         }

@@ -201,7 +201,7 @@ pub fn parse(text: &str, file: &str, opts: &ReadOptions) -> Result<ThrowsFile, T
             errors.push(bad(
                 header_line,
                 Some(h),
-                format!("unknown column '{}'; the columns are {}", crate::files::printable(h), COLUMNS.join(", ")),
+                format!("unknown column '{}'; the columns are {}", crate::text::printable(h), COLUMNS.join(", ")),
             ));
         } else if headers.iter().take(i).any(|g| g == h) {
             errors.push(bad(header_line, Some(h), "the column is named twice".into()));
@@ -287,7 +287,7 @@ pub fn parse(text: &str, file: &str, opts: &ReadOptions) -> Result<ThrowsFile, T
 
 /// A number from one column: finite, with the decimal point (or comma, when asked for).
 fn number(column: &'static str, text: &str, opts: &ReadOptions) -> Result<f64, (&'static str, String)> {
-    let shown = crate::files::printable(text);
+    let shown = crate::text::printable(text);
     let t = if opts.decimal_comma { text.replace(',', ".") } else { text.to_string() };
     match t.parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
@@ -318,7 +318,7 @@ fn within(
     if (lo..=hi).contains(&v) && !(lower_exclusive && v <= lo) {
         Ok(v)
     } else {
-        Err((column, format!("{} m is outside {what}", crate::aero::num(v))))
+        Err((column, format!("{} m is outside {what}", crate::text::num(v))))
     }
 }
 
@@ -360,10 +360,10 @@ fn check_row(raw: &RawRow, line: usize, opts: &ReadOptions) -> Result<Throw, Vec
                 "attitude_deg",
                 format!(
                     "attitude {} deg minus angle {} deg is {} deg, but attack_deg says {} deg (they may differ by {ATTACK_ATTITUDE_TOLERANCE_DEG} deg at most)",
-                    crate::aero::num(th),
-                    crate::aero::num(psi),
-                    crate::aero::num(th - psi),
-                    crate::aero::num(k)
+                    crate::text::num(th),
+                    crate::text::num(psi),
+                    crate::text::num(th - psi),
+                    crate::text::num(k)
                 ),
             )));
             None
@@ -379,20 +379,20 @@ fn check_row(raw: &RawRow, line: usize, opts: &ReadOptions) -> Result<Throw, Vec
     if let Some(d) = &raw.date
         && !is_date(d)
     {
-        checked(Err(("date", format!("'{}' is not a date written YYYY-MM-DD", crate::files::printable(d)))));
+        checked(Err(("date", format!("'{}' is not a date written YYYY-MM-DD", crate::text::printable(d)))));
     }
     let landing = match raw.landing.as_deref().map(str::to_ascii_lowercase).as_deref() {
         None => None,
         Some("tip") => Some(End::Tip),
         Some("tail") => Some(End::Tail),
         Some(_) => {
-            let shown = crate::files::printable(raw.landing.as_deref().unwrap_or_default());
+            let shown = crate::text::printable(raw.landing.as_deref().unwrap_or_default());
             checked(Err(("landing", format!("'{shown}' is not a landing: expected tip, tail or blank"))));
             None
         }
     };
     for (column, text) in [("athlete", &raw.athlete), ("javelin", &raw.javelin)] {
-        if let Some(p) = text.as_deref().and_then(crate::aero::text_problem) {
+        if let Some(p) = text.as_deref().and_then(crate::text::text_problem) {
             checked(Err((column, p)));
         }
     }

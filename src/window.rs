@@ -8,6 +8,7 @@
 use crate::panel::{PANEL_W, Panel};
 use javelin::driver::{Driver, Tick};
 use javelin::fb::{H, W};
+use javelin::headless;
 use javelin::prefs::Prefs;
 use javelin::screens::{App, Event, Key, Session};
 use javelin::script::{self, FRAME_S, Script};
@@ -103,7 +104,7 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
         session.throws_path = prefs.throws_file.clone();
     }
     if let Some(n) = note {
-        eprintln!("javelin: {}", javelin::files::printable(&n));
+        eprintln!("javelin: {}", javelin::text::printable(&n));
         session.say_also(n);
     }
     let mut app = App::new(session);
@@ -119,7 +120,8 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
     let mut log: Vec<(f32, f32)> = Vec::with_capacity(1 << 16);
     let mut events: Vec<Event> = Vec::with_capacity(64);
     // The library's driver: the same frame for keys and for a replayed script, the same requests served.
-    let mut driver = Driver::new(&mut app, PathBuf::from(&prefs.dump_dir), replay);
+    let dump_dir = PathBuf::from(&prefs.dump_dir);
+    let mut driver = Driver::new(&mut app, replay);
     loop {
         let started = Instant::now();
         events.clear();
@@ -154,6 +156,10 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
         let dump = match tick {
             Tick::Quit { .. } | Tick::Done => break,
             Tick::Dump { name, .. } => Some(name),
+            Tick::Serve(requests) => {
+                headless::serve_requests(driver.app(), requests, &dump_dir);
+                None
+            }
             Tick::Frame => None,
         };
         if is_quit_requested() {

@@ -102,14 +102,14 @@ pub fn text(e: &Evaluation) -> String {
 /// Writes `DIR/report.md`, `DIR/range.png` and `DIR/regions.png`; returns the files written. Nothing is
 /// overwritten: a folder that has them already is an error.
 fn report(e: &Evaluation, regions: &Regions, model: &str, against: &str, dir: &Path) -> Result<Vec<PathBuf>, String> {
-    javelin::script::dump_folder(dir)?;
+    javelin::headless::dump_folder(dir)?;
     let mut written = Vec::new();
     let mut picture = |name: &str, draw: &dyn Fn(&mut Frame)| -> Result<(), String> {
         let mut f = Frame::new();
         f.clear(javelin::fb::colour::BLACK);
         draw(&mut f);
         let path = dir.join(name);
-        javelin::script::write_new_file(&path, &f.png(Ink::Colour { phase: 0 }, 1)?)?;
+        javelin::headless::write_new_file(&path, &f.png(Ink::Colour { phase: 0 }, 1)?)?;
         written.push(path);
         Ok(())
     };
@@ -123,7 +123,7 @@ fn report(e: &Evaluation, regions: &Regions, model: &str, against: &str, dir: &P
     })?;
     let md = markdown(e, regions, model, against);
     let path = dir.join("report.md");
-    javelin::script::write_new_file(&path, md.as_bytes())?;
+    javelin::headless::write_new_file(&path, md.as_bytes())?;
     written.push(path);
     Ok(written)
 }

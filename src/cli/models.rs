@@ -2,8 +2,8 @@
 
 use super::{ModelsAction, out, write_or_fail};
 use javelin::catalog::{self, Model};
-use javelin::files::printable;
 use javelin::inputs::{self, Var};
+use javelin::text::printable;
 use std::io::Write;
 
 pub fn models(action: ModelsAction) -> Result<(), String> {

@@ -107,7 +107,7 @@ pub fn run(a: SpreadArgs) -> Result<(), String> {
         session.spread = Some((session.spread_key(), std::sync::Arc::new(s)));
         let app = javelin::screens::App::with_screen(session, Box::new(javelin::screens::SpreadScreen::new()));
         let png = app.render().png(javelin::fb::Ink::Colour { phase: 0 }, 1)?;
-        javelin::script::write_new_file(h, &png)?;
+        javelin::headless::write_new_file(h, &png)?;
         eprintln!("wrote {}", h.display());
     }
     Ok(())

@@ -202,7 +202,7 @@ fn write_corrected(r: &Report, javelins: &Javelins, model: &str, path: &Path, fi
     let Some((_, m)) = javelins.models.iter().find(|(k, _)| *k == chosen.key) else {
         return Err(format!("--write-corrected: javelin '{}' is not loaded", chosen.key));
     };
-    let table = m.table().ok_or_else(|| {
+    let tables = m.tables().ok_or_else(|| {
         format!(
             "--write-corrected: '{}' is a {} model; only a table model can be written with its tables scaled (apply lift_factor {:.4} and drag_factor {:.4} in the plugin)",
             chosen.javelin,
@@ -211,13 +211,23 @@ fn write_corrected(r: &Report, javelins: &Javelins, model: &str, path: &Path, fi
             fit.drag_factor
         )
     })?;
-    let old = if table.source.is_empty() { String::new() } else { format!("{}; ", table.source) };
+    let old = match m.source_note() {
+        None | Some("") => String::new(),
+        Some(s) => format!("{s}; "),
+    };
     let source = format!(
         "{old}corrected to the throws of {file}: CL x {:.4} (se {:.4}), CD x {:.4} (se {:.4}), RMS {:.2} m after over {} throws",
         fit.lift_factor, fit.lift_factor_se, fit.drag_factor, fit.drag_factor_se, fit.rms_after_m, chosen.throws
     );
-    let corrected =
-        table.scaled(fit.lift_factor, fit.drag_factor, &format!("{} (corrected)", m.javelin().name), &source);
+    let mut javelin_spec = m.javelin().clone();
+    javelin_spec.name = format!("{} (corrected)", javelin_spec.name);
+    let corrected = javelin::table::TableModel::from_parts(
+        javelin_spec,
+        m.reference().clone(),
+        tables.scaled(fit.lift_factor, fit.drag_factor),
+        &source,
+        "",
+    );
     let toml_text = format!(
         "# {} corrected to measured throws by `javelin throws` (javelin {}).\n{}",
         m.javelin().name,

@@ -9,7 +9,7 @@
 //! multiply-add, min and max as `minpd`/`maxpd` (the other operand when one is NaN, as [`Real::min`] says).
 //!
 //! *Safety invariant*: an [`Avx`] value is only made inside code compiled for AVX2 and FMA and called after
-//! the run-time check that the CPU has them ([`crate::batch::fly_many`]); the type is private to the crate,
+//! the run-time check that the CPU has them (`batch::fly_many`); the type is private to the crate,
 //! and its operations are `#[inline(always)]`, so that they become those instructions in their caller.
 
 // Each operation is four intrinsic calls, one per register; the loops over the four are written out.
@@ -370,7 +370,12 @@ impl Fused for Quad {
     }
 }
 
-impl Wide for Avx {
+// SAFETY: `available` answers true only where the CPU has AVX2 and FMA, all the operations use.
+unsafe impl Wide for Avx {
+    #[inline(always)]
+    fn available() -> bool {
+        std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")
+    }
     #[inline(always)]
     fn load(a: &L) -> Avx {
         Avx(four!(k => _mm256_loadu_pd(a.as_ptr().add(4 * k))))

@@ -7,7 +7,7 @@
 //!
 //! *Safety invariant*: as [`super::avx`]'s: an [`Avx512`] value is only made inside code compiled for
 //! AVX-512 F and DQ and called after the run-time check that the CPU has them ([`available`], in
-//! [`crate::batch::fly_many`]); the type is private to the crate, and its operations are `#[inline(always)]`.
+//! `batch::fly_many`); the type is private to the crate, and its operations are `#[inline(always)]`.
 #![allow(clippy::needless_range_loop)]
 
 use super::{L, LANES, Real, Wide, WideMask};
@@ -205,7 +205,12 @@ impl Real for Avx512 {
     }
 }
 
-impl Wide for Avx512 {
+// SAFETY: `available` answers true only where the CPU has every feature the operations use.
+unsafe impl Wide for Avx512 {
+    #[inline(always)]
+    fn available() -> bool {
+        available()
+    }
     #[inline(always)]
     fn load(a: &L) -> Avx512 {
         Avx512(two!(k => _mm512_loadu_pd(a.as_ptr().add(8 * k))))

@@ -327,7 +327,7 @@ impl Session {
         if !failed.is_empty() {
             let m = format!("Some models did not load: {}", failed.join("; "));
             // Also on stderr, whole: the message line shows at most 12 lines.
-            eprintln!("javelin: {}", crate::files::printable(&m));
+            eprintln!("javelin: {}", crate::text::printable(&m));
             s.say(m);
         }
         s

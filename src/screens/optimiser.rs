@@ -254,7 +254,7 @@ impl Screen for OptimiserScreen {
                 let sds: Vec<String> =
                     s.sd.iter()
                         .filter(|(_, v)| *v > 0.0)
-                        .map(|(v, x)| format!("{} {}", v.key(), crate::aero::num(*x)))
+                        .map(|(v, x)| format!("{} {}", v.key(), crate::text::num(*x)))
                         .collect();
                 f.text(12, 472, &format!("under sd {} ({} draws, common)", sds.join(", "), ROBUST_DRAWS), c::GREY, 1);
             }

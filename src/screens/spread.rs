@@ -156,7 +156,7 @@ impl SpreadScreen {
             let value = if i == self.selected && !self.typed.is_empty() {
                 format!("{}_", self.typed)
             } else {
-                crate::aero::num(*sd)
+                crate::text::num(*sd)
             };
             let colour = if i == self.selected { c::FLASH } else { c::WHITE };
             f.text(x, y, &format!("{:<10} {:>6} {}", spec.symbol, value, spec.unit), colour, 1);

@@ -86,7 +86,7 @@ fn the_batch_gives_the_single_flights_ranges_on_scaled_and_uneven_tables() {
     );
     let text = catalog::BUNDLED[0].1.replacen("[  2.0,", "[  2.5,", 1);
     let uneven = javelin::table::TableModel::from_toml(&text, "uneven.toml").unwrap();
-    assert!(uneven.tables()[0].inv_uniform_step.is_none());
+    assert!(javelin::aero::AeroModel::tables(&uneven).unwrap().tables()[0].inv_uniform_step.is_none());
     compare(&uneven, &random_releases(2_000, 19), &Environment::default());
 }
 

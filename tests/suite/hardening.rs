@@ -122,7 +122,7 @@ fn item_5_script_dumps_never_overwrite_and_never_follow_a_link() {
         std::fs::create_dir_all(&elsewhere).unwrap();
         std::os::unix::fs::symlink(&elsewhere, out.join("dumps")).unwrap();
         let shot = javelin::fb::Frame::new();
-        let e = javelin::script::dump_to_dir(&shot, &out.join("dumps"), false, 0).unwrap_err();
+        let e = javelin::headless::dump_to_dir(&shot, &out.join("dumps"), false, 0).unwrap_err();
         assert!(e.contains("the dump folder is a symbolic link"), "{e}");
         assert_eq!(std::fs::read_dir(&elsewhere).unwrap().count(), 0);
     }

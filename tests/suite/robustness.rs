@@ -179,7 +179,8 @@ fn a_monkey_on_the_keyboard_cannot_crash_the_program() {
             app.advance(rng.uniform(0.0, 0.5));
         }
         // The requests are served as the window serves them (dumps into a scratch folder, throws files read).
-        let _ = javelin::script::serve_requests(&mut app, &dir);
+        let requests = app.take_requests();
+        let _ = javelin::headless::serve_requests(&mut app, requests, &dir);
         let _ = app.render();
         screens.insert(app.screen_name());
         // Every so often, and at the end: the program still answers a key (F9 asks for a dump from anywhere).

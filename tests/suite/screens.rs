@@ -3,9 +3,10 @@
 //! regenerates the goldens; on a mismatch the test writes NAME.actual.png and NAME.diff.png beside them.
 use javelin::fb::{Frame, H, Ink, W};
 use javelin::flight::Release;
+use javelin::headless::{self, ShotOptions};
 use javelin::inputs::Var;
 use javelin::screens::{App, Session};
-use javelin::script::{self, ShotOptions};
+use javelin::script;
 use std::path::{Path, PathBuf};
 
 fn golden_dir() -> PathBuf {
@@ -17,7 +18,7 @@ fn check_golden(name: &str, frame: &Frame, ink: Ink) {
     let path = golden_dir().join(format!("{name}.png"));
     let actual = frame.to_rgb(ink, 1);
     if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
-        script::save_png(frame, &path, ink, 1).unwrap();
+        headless::save_png(frame, &path, ink, 1).unwrap();
         return;
     }
     let golden = image::open(&path).unwrap_or_else(|e| panic!("{}: {e} (UPDATE_SNAPSHOTS=1 makes it)", path.display()));
@@ -28,7 +29,7 @@ fn check_golden(name: &str, frame: &Frame, ink: Ink) {
     if differ > 0 {
         let actual_path = golden_dir().join(format!("{name}.actual.png"));
         let diff_path = golden_dir().join(format!("{name}.diff.png"));
-        script::save_png(frame, &actual_path, ink, 1).unwrap();
+        headless::save_png(frame, &actual_path, ink, 1).unwrap();
         let diff: Vec<u8> = actual
             .chunks(3)
             .zip(want.chunks(3))
@@ -47,7 +48,7 @@ fn check_golden(name: &str, frame: &Frame, ink: Ink) {
 fn shot(screen: &str, release: Release, opts: ShotOptions) -> App {
     let mut s = Session::bundled();
     s.release = release;
-    script::shot(s, screen, &opts).unwrap()
+    headless::shot(s, screen, &opts).unwrap()
 }
 
 fn colour() -> Ink {
@@ -106,7 +107,7 @@ fn a_script_walks_the_whole_program_and_its_dumps_equal_the_goldens() {
     let out = std::env::temp_dir().join(format!("javelin-walk-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     let mut app = App::new(Session::bundled());
-    let run = |app: &mut App, text: &str| script::run(app, &step_file(text), &out).unwrap();
+    let run = |app: &mut App, text: &str| headless::run(app, &step_file(text), &out).unwrap();
     run(&mut app, "dump walk-title\nkey Enter");
     assert_eq!(app.screen_name(), "input");
     // Each value in turn; a non-number is refused and the variable stays.
@@ -180,7 +181,7 @@ fn a_script_opens_a_throws_file_and_flies_a_throw_with_its_measured_distance() {
     let out = std::env::temp_dir().join(format!("javelin-walk-throws-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     let mut app = App::new(Session::bundled());
-    let run = |app: &mut App, text: &str| script::run(app, &step_file(text), &out).unwrap();
+    let run = |app: &mut App, text: &str| headless::run(app, &step_file(text), &out).unwrap();
     run(&mut app, "type T\ndump walk-throws-prompt");
     assert_eq!(app.screen_name(), "throws");
     // A file that is not there: a message, and the prompt stays.
@@ -219,7 +220,7 @@ fn a_script_shows_the_spread_edits_a_standard_deviation_and_finds_the_robust_opt
     let out = std::env::temp_dir().join(format!("javelin-walk-spread-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     let mut app = App::new(Session::bundled());
-    let run = |app: &mut App, text: &str| script::run(app, &step_file(text), &out).unwrap();
+    let run = |app: &mut App, text: &str| headless::run(app, &step_file(text), &out).unwrap();
     // The pre-1986 javelin released low and flat: some draws land tail first.
     run(&mut app, "key Down\nkey Down\nkey Enter\nkey Enter\ntype 25\nkey Enter\ntype -3\nkey Enter");
     run(&mut app, "key Enter\nkey Enter\nkey Enter\nkey Enter\nwait 6");
@@ -250,7 +251,7 @@ fn a_script_evaluates_a_javelin_against_another_from_compare() {
     let out = std::env::temp_dir().join(format!("javelin-walk-evaluate-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     let mut app = App::new(Session::bundled());
-    let run = |app: &mut App, text: &str| script::run(app, &step_file(text), &out).unwrap();
+    let run = |app: &mut App, text: &str| headless::run(app, &step_file(text), &out).unwrap();
     run(
         &mut app,
         "key Enter\nkey F5\nwait 6\ntype 8\nwait 0.05\ndump walk-compare\ntype E\nwait 0.1\ndump walk-evaluate",
@@ -291,7 +292,8 @@ fn scripts_with_mistakes_are_refused_with_the_line() {
 fn a_dump_to_an_unwritable_folder_is_a_message_not_a_crash() {
     let mut app = App::new(Session::bundled());
     app.event(javelin::screens::Event::Key(javelin::screens::Key::F(9)));
-    let quit = script::serve_requests(&mut app, Path::new("/proc/javelin-cannot-write-here"));
+    let requests = app.take_requests();
+    let quit = headless::serve_requests(&mut app, requests, Path::new("/proc/javelin-cannot-write-here"));
     assert!(!quit);
     let m = app.session.message.clone().unwrap().0;
     assert!(m.contains("cannot create the dump folder") || m.contains("cannot write"), "{m}");

@@ -45,7 +45,7 @@ fn the_window_shows_exactly_the_headless_screens() {
     // The same script headless.
     let steps = javelin::script::parse(&std::fs::read_to_string(script_path).unwrap()).unwrap();
     let mut app = javelin::screens::App::new(javelin::screens::Session::bundled());
-    let written = javelin::script::run(&mut app, &steps, &dir.join("headless")).unwrap();
+    let written = javelin::headless::run(&mut app, &steps, &dir.join("headless")).unwrap();
     assert_eq!(written.len(), 8);
     for path in written {
         let name = path.file_name().unwrap();

@@ -1,0 +1,235 @@
+//! The headless host: what the window does with the app's requests, done without a window. Runs keystroke
+//! scripts on the virtual clock (`javelin script`), sets screens up directly for screenshots (`javelin
+//! shot`), serves the app's requests (screen dumps with names that never overwrite an earlier one, reading a
+//! throws file) for the window and for scripts alike.
+//!
+//! *Architecture invariant*: the host is the edge; the driver and the screens hand their requests here and
+//! do no IO themselves.
+
+use crate::driver::{Driver, Tick};
+use crate::fb::{Frame, Ink};
+use crate::inputs::Var;
+use crate::screens::{
+    App, CompareScreen, FlightScreen, GraphScreen, HelpScreen, InputScreen, Key, MapScreen, MapView, OptimiserScreen,
+    PresetScreen, Request, ResultScreen, Screen, Session, TitleScreen,
+};
+use crate::script::{FRAME_S, Script};
+use std::path::{Path, PathBuf};
+
+/// Writes `bytes` to a new file at `path`: never over an existing file, and never through a symbolic link
+/// (the exclusive create refuses any existing name, a link included).
+pub fn write_new_file(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    match crate::files::write_first_free([path.to_path_buf()], bytes) {
+        Ok(Some(_)) => Ok(()),
+        Ok(None) => {
+            Err(format!("{}: exists already; a dump never overwrites a file (use an empty folder)", path.display()))
+        }
+        Err((p, e)) => Err(format!("{}: cannot write: {e}", p.display())),
+    }
+}
+
+/// Creates the dump folder `dir` when missing; refuses one that is a symbolic link (it would send the dumps
+/// out of their folder) or not a folder.
+pub fn dump_folder(dir: &Path) -> Result<(), String> {
+    match std::fs::symlink_metadata(dir) {
+        Ok(m) if m.file_type().is_symlink() => Err(format!(
+            "{}: the dump folder is a symbolic link; dumps are written only into a real folder",
+            dir.display()
+        )),
+        Ok(m) if !m.is_dir() => Err(format!("{}: the dump folder is not a folder", dir.display())),
+        Ok(_) => Ok(()),
+        Err(_) => {
+            std::fs::create_dir_all(dir).map_err(|e| format!("{}: cannot create the dump folder: {e}", dir.display()))
+        }
+    }
+}
+
+/// Writes a dump into `dir` as `javelin-NNNN.png` (or `-bw`), never overwriting: the first free number.
+pub fn dump_to_dir(frame: &Frame, dir: &Path, bw: bool, phase: usize) -> Result<PathBuf, String> {
+    dump_folder(dir)?;
+    let bytes = frame.png(if bw { Ink::BlackAndWhite } else { Ink::Colour { phase } }, 1)?;
+    let names = (1..100_000).map(|n| dir.join(format!("javelin-{n:04}{}.png", if bw { "-bw" } else { "" })));
+    match crate::files::write_first_free(names, &bytes) {
+        Ok(Some(path)) => Ok(path),
+        Ok(None) => Err(format!("{}: no free dump name left", dir.display())),
+        Err((p, e)) => Err(format!("{}: cannot write the screen dump: {e}", p.display())),
+    }
+}
+
+/// Serves the app's requests that only a host can (a driver's [`Tick::Serve`]): dumps go to `dump_dir` and
+/// are announced on screen, a throws file is read. Returns true when one of them asked to quit.
+pub fn serve_requests(app: &mut App, requests: Vec<Request>, dump_dir: &Path) -> bool {
+    let mut quit = false;
+    for r in requests {
+        match r {
+            Request::Dump { bw } => {
+                let frame = app.render();
+                let phase = app.session.phase();
+                match dump_to_dir(&frame, dump_dir, bw, phase) {
+                    Ok(p) => app.session.say(format!("Screen dumped to {}", p.display())),
+                    Err(e) => app.session.say(e),
+                }
+            }
+            Request::Quit => quit = true,
+            Request::OpenThrows(path) => open_throws(&mut app.session, &path),
+        }
+    }
+    quit
+}
+
+/// Writes a frame as a PNG file (over an existing one: for `shot --out` and golden images, where the user
+/// names the file); the message names the file when it cannot be written.
+pub fn save_png(frame: &Frame, path: &Path, ink: Ink, scale: usize) -> Result<(), String> {
+    let bytes = frame.png(ink, scale)?;
+    std::fs::write(path, bytes).map_err(|e| format!("{}: cannot write the screen dump: {e}", path.display()))
+}
+
+/// Reads a throws file for the screens (the driver's IO): on success the session has it, the path is
+/// remembered, and the message line says what was left out; on failure the message says why.
+pub fn open_throws(s: &mut crate::screens::Session, path: &str) {
+    s.throws_path = path.to_string();
+    let text = match crate::files::read_text(Path::new(path)) {
+        Ok(t) => t,
+        Err(e) => {
+            s.say(format!("Throws file: {e}"));
+            return;
+        }
+    };
+    let find = |k: &str| crate::catalog::find(k).map_err(|e| e.to_string());
+    let default = crate::prefs::Prefs::model_key(s.model().origin());
+    match crate::throws::Loaded::from_text(&text, path, &default, &find) {
+        Ok(l) => {
+            let n = l.report.throws.len();
+            let notes = l.notes.clone();
+            s.throws = Some(std::sync::Arc::new(l));
+            if notes.is_empty() {
+                s.say(format!("{n} throws read from {path}"));
+            } else {
+                s.say(format!("{n} throws read from {path}; {}", notes.join("; ")));
+            }
+        }
+        Err(e) => s.say(format!("Throws file not read: {e}")),
+    }
+}
+
+/// Runs a script on `app`; its `dump NAME` steps write `out_dir/NAME.png` (never over an existing file), and
+/// the program's own dumps (option 1 and 2, F9, F10) go to `out_dir/dumps`. Returns the files written. A
+/// program that quits before the script's last step is an error naming the line: the steps after it would
+/// silently not run.
+pub fn run(app: &mut App, script: &Script, out_dir: &Path) -> Result<Vec<PathBuf>, String> {
+    std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: cannot create: {e}", out_dir.display()))?;
+    let mut written = Vec::new();
+    let dump_dir = out_dir.join("dumps");
+    let mut driver = Driver::new(app, Some(script.clone()));
+    loop {
+        match driver.frame(&[], FRAME_S) {
+            Tick::Frame => {}
+            Tick::Serve(requests) => {
+                serve_requests(driver.app(), requests, &dump_dir);
+            }
+            Tick::Dump { name, bw, phase1 } => {
+                let ink = Tick::ink(bw, phase1, driver.app());
+                let path = out_dir.join(format!("{name}.png"));
+                write_new_file(&path, &driver.screen().png(ink, 1)?)?;
+                written.push(path);
+            }
+            Tick::Quit { line, steps_left } if steps_left > 0 => {
+                return Err(format!(
+                    "script line {line}: the program quit here; the {steps_left} steps after it were not run"
+                ));
+            }
+            Tick::Quit { .. } | Tick::Done => return Ok(written),
+        }
+    }
+}
+
+/// The screens `shot` can render.
+pub const SHOT_SCREENS: [&str; 15] = [
+    "title",
+    "input",
+    "help",
+    "presets",
+    "flight",
+    "result",
+    "optimise",
+    "graph",
+    "map",
+    "isometric",
+    "compare",
+    "caution",
+    "throws",
+    "spread",
+    "evaluate",
+];
+
+/// Options of a shot.
+#[derive(Debug, Clone, Default)]
+pub struct ShotOptions {
+    /// Flight time for the flight screen (None: at landing).
+    pub time_s: Option<f64>,
+    /// Graph key (see [`crate::screens::GRAPHS`], or `any:COLUMN[:x]`).
+    pub graph: Option<String>,
+    /// The variable flashing on the input screen or explained on the help screen.
+    pub var: Option<Var>,
+    /// The throws file of the throws screen.
+    pub throws: Option<String>,
+}
+
+/// Sets up the app at a screen, with the session's release flown where the screen needs a flight.
+pub fn shot(mut session: Session, screen: &str, opts: &ShotOptions) -> Result<App, String> {
+    let needs_flight = matches!(screen, "flight" | "result" | "graph" | "optimise");
+    if needs_flight {
+        session.fly().map_err(|e| e.to_string())?;
+    }
+    let var = opts.var.unwrap_or(Var::Angle);
+    let s: Box<dyn Screen> = match screen {
+        "title" => Box::new(TitleScreen::new()),
+        "input" => Box::new(InputScreen::at(var)),
+        "caution" => Box::new(InputScreen::at(var)),
+        "help" => Box::new(HelpScreen::new(var)),
+        "presets" => Box::new(PresetScreen::new()),
+        "flight" => {
+            let end = session.flight.as_ref().map_or(0.0, |f| f.summary.flight_time_s);
+            Box::new(FlightScreen::at(opts.time_s.unwrap_or(end).clamp(0.0, end)))
+        }
+        "result" => Box::new(ResultScreen::new()),
+        "optimise" => Box::new(OptimiserScreen::finished()),
+        "graph" => {
+            let key = opts.graph.as_deref().unwrap_or("forces");
+            Box::new(GraphScreen::by_key(key).ok_or_else(|| {
+                let names: Vec<&str> = crate::screens::GRAPHS.iter().map(|g| g.key).collect();
+                format!("unknown graph '{key}': expected one of {}, or any:COLUMN[:x]", names.join(", "))
+            })?)
+        }
+        "map" => Box::new(MapScreen::with_view(MapView::Contour)),
+        "isometric" => Box::new(MapScreen::with_view(MapView::Isometric)),
+        "compare" => Box::new(CompareScreen::new()),
+        "spread" => Box::new(crate::screens::SpreadScreen::new()),
+        "evaluate" => Box::new(crate::screens::EvaluateScreen::new()),
+        "throws" => {
+            let Some(path) = &opts.throws else {
+                return Err("the throws screen needs a throws file: --throws FILE".into());
+            };
+            open_throws(&mut session, path);
+            if session.throws.is_none() {
+                return Err(session.message.take().map_or_else(|| "the throws file was not read".into(), |m| m.0));
+            }
+            session.message = None;
+            Box::new(crate::screens::ThrowsScreen::new(&session))
+        }
+        other => return Err(format!("unknown screen '{other}': expected one of {}", SHOT_SCREENS.join(", "))),
+    };
+    let mut app = App::with_screen(session, s);
+    if screen == "caution" {
+        // A value outside the usual range, typed and entered: the caution box.
+        let spec = var.spec();
+        let unusual = spec.usual[1] + (spec.limits[1] - spec.usual[1]) / 2.0;
+        for ch in format!("{unusual}").chars() {
+            app.event(crate::screens::Event::Char(ch));
+        }
+        app.event(crate::screens::Event::Key(Key::Enter));
+    }
+    // One update with no time passing, so that screens that compute (optimiser, maps) do so.
+    app.advance(0.0);
+    Ok(app)
+}

@@ -1,0 +1,59 @@
+//! Text for people: numbers for messages, and names from files and plugins checked and shown safely.
+//!
+//! The bottom of the library: it uses nothing of the crate, and every layer above words its messages with it.
+
+/// Formats a number for a message: short and exact enough, never 300 digits (1e300 prints as `1e300`).
+pub fn num(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e9).contains(&v.abs()) {
+        let s = format!("{v:.6}");
+        let s = if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
+        if s == "-0" { "0".into() } else { s }
+    } else {
+        format!("{v:e}")
+    }
+}
+
+/// What is wrong with a text from a file or a plugin (a name, a maker): control characters, which would be
+/// printed raw to a terminal, or a length no screen can show.
+pub fn text_problem(s: &str) -> Option<String> {
+    if let Some(c) = s.chars().find(|c| c.is_control()) {
+        return Some(format!("contains the control character U+{:04X}; names are printable text", c as u32));
+    }
+    if s.chars().count() > 200 {
+        return Some(format!("is {} characters long; at most 200", s.chars().count()));
+    }
+    None
+}
+
+/// Text made safe to print on a terminal or draw: control characters (ESC, newlines inside a name, ...)
+/// become `\u{1b}`-style escapes; everything else is kept.
+pub fn printable(s: &str) -> std::borrow::Cow<'_, str> {
+    if !s.chars().any(|c| c.is_control() && c != '\n' && c != '\t') {
+        return std::borrow::Cow::Borrowed(s);
+    }
+    std::borrow::Cow::Owned(
+        s.chars()
+            .map(
+                |c| {
+                    if c.is_control() && c != '\n' && c != '\t' {
+                        c.escape_unicode().to_string()
+                    } else {
+                        c.to_string()
+                    }
+                },
+            )
+            .collect(),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn control_characters_are_escaped_for_printing() {
+        assert_eq!(printable("Apollo"), "Apollo");
+        assert_eq!(printable("a\u{1b}[31mred"), "a\\u{1b}[31mred");
+        assert_eq!(printable("légère"), "légère");
+    }
+}
