@@ -84,7 +84,7 @@ fn evaluation(c: &mut Criterion) {
     let env = Environment::default();
     let model = catalog::bundled("aerodyne-ladies-600").expect("bundled");
     let against = catalog::bundled("apollo-men-800").expect("bundled");
-    let speeds = evaluate::Speeds::parse("22:32:6").expect("speeds");
+    let speeds = evaluate::Speeds::new(22.0, 32.0, 6).expect("speeds");
     c.bench_function("evaluate/6 speeds x 2 javelins, two cores", |b| {
         b.iter(|| evaluate::evaluate(&*model, &*against, &speeds, 1.8, &env).expect("evaluates"))
     });

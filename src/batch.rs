@@ -289,132 +289,166 @@ fn fly_many_generic<V: Wide>(
     env: &Environment,
     settings: &Settings,
 ) -> Vec<Result<Landing, FlightError>> {
-    let n = releases.len();
-    let mut results: Vec<Option<Result<Landing, FlightError>>> = vec![None; n];
     let dt = settings.dt_s;
-    let max_steps = (settings.max_time_s / dt).ceil() as usize;
     let j = model.javelin();
-    let (to_tip, to_tail) = (j.cg_to_tip_m(), j.cg_to_tail_m());
-    let mut rhs = Rhs { d: Dynamics::new(model, 0.0, env), wind: [0.0; LANES] };
+    let mut b = Batch {
+        model,
+        releases,
+        next: 0,
+        results: vec![None; releases.len()],
+        rhs: Rhs { d: Dynamics::new(model, 0.0, env), wind: [0.0; LANES] },
+        slots: Slots { index: [None; LANES], steps: [0; LANES], clamped_steps: [0; LANES] },
+        coming_down: Vec::with_capacity(LANES),
+        dt,
+        max_steps: (settings.max_time_s / dt).ceil() as usize,
+        max_time_s: settings.max_time_s,
+        to_tip: j.cg_to_tip_m(),
+        to_tail: j.cg_to_tail_m(),
+    };
     // The state before a step (`y`) and after it (`y1`): two buffers whose roles swap after each step, so
     // the state is never copied.
     let (mut y_a, mut y_b): (Soa, Soa) = ([[0.0; LANES]; 6], [[0.0; LANES]; 6]);
     let (mut y, mut y1) = (&mut y_a, &mut y_b);
-    let mut slots = Slots { index: [None; LANES], steps: [0; LANES], clamped_steps: [0; LANES] };
-    let mut next = 0usize;
-    // Flights that have come down in their last step, waiting for their contact search.
-    let mut coming_down: Vec<Down> = Vec::with_capacity(LANES);
-    // Puts the next flyable release into lane i (releases that cannot be thrown get their error at once).
-    let mut fill = |i: usize,
-                    y: &mut Soa,
-                    rhs: &mut Rhs<'_>,
-                    slots: &mut Slots,
-                    results: &mut Vec<Option<Result<Landing, FlightError>>>| {
-        (slots.index[i], slots.steps[i], slots.clamped_steps[i]) = (None, 0, 0);
-        while next < n {
-            let index = next;
-            next += 1;
-            match flight::start(model, &releases[index]) {
-                Ok(s) => {
-                    set_lane(y, i, &s);
-                    rhs.wind[i] = releases[index].wind_mps;
-                    slots.index[i] = Some(index);
-                    return;
-                }
-                Err(e) => results[index] = Some(Err(e)),
-            }
-        }
-    };
     for i in 0..LANES {
-        fill(i, y, &mut rhs, &mut slots, &mut results);
+        b.fill(i, y);
     }
     // Idle lanes fly a copy of the first busy lane (harmless, ignored), so they never fail on their own.
-    while let Some(src) = (0..LANES).find(|&i| slots.index[i].is_some()) {
+    while let Some(src) = (0..LANES).find(|&i| b.slots.index[i].is_some()) {
         for i in 0..LANES {
-            if slots.index[i].is_none() {
+            if b.slots.index[i].is_none() {
                 let s = lane(y, src);
                 set_lane(y, i, &s);
-                rhs.wind[i] = rhs.wind[src];
-                slots.steps[i] = 0;
+                b.rhs.wind[i] = b.rhs.wind[src];
+                b.slots.steps[i] = 0;
             }
         }
-        let clamped = match rhs.rk4::<V, f64>(y, dt, y1) {
+        let clamped = match b.rhs.rk4::<V, f64>(y, dt, y1) {
             Ok(c) => c,
             Err((i, e)) => {
-                let i = if slots.index[i].is_some() { i } else { src };
-                if let Some(index) = slots.index[i] {
-                    results[index] = Some(Err(e.at(slots.steps[i] as f64 * dt)));
+                let i = if b.slots.index[i].is_some() { i } else { src };
+                if let Some(index) = b.slots.index[i] {
+                    b.results[index] = Some(Err(e.at(b.slots.steps[i] as f64 * dt)));
                 }
-                fill(i, y, &mut rhs, &mut slots, &mut results);
+                b.fill(i, y);
                 continue;
             }
         };
-        // The checks of every lane at once: the state finite and physical (as flight::check_physical, which
-        // gives the error), and the heights of both ends (as flight::end_heights, with the lanes' sine). Every
-        // lane counts the step; whether any needs a closer look is one flag.
-        let [x1, z1, theta1, u1, w1, q1] =
-            [V::load(&y1[0]), V::load(&y1[1]), V::load(&y1[2]), V::load(&y1[3]), V::load(&y1[4]), V::load(&y1[5])];
-        // A hair inside the limits, so that the scalar check decides every case near them.
-        let (max_v2, max_q) = (flight::MAX_SPEED_MPS * flight::MAX_SPEED_MPS, flight::MAX_PITCH_RATE_DPS.to_radians());
-        let suspect = (!lanes::all_finite(&[x1, z1, theta1, u1, w1, q1])
-            | u1.mul_add(u1, w1 * w1).gt(V::splat(max_v2 * (1.0 - 1e-9)))
-            | q1.abs().gt(V::splat(max_q * (1.0 - 1e-9))))
-        .bits();
-        // Far enough up, neither end can touch whatever theta is: the sine only when some lane is within an
-        // arm's length of the ground (elsewhere 0, so that the "lowest end" is z, above an arm).
-        let zero = V::splat(0.0);
-        let sin_theta = if z1.le(V::splat(to_tip.max(to_tail))).any() { lanes::sin_cos(theta1).0 } else { zero };
-        // (flight::end_heights_at and flight::lowest_end on the lanes.)
-        let lowest = (z1 + V::splat(to_tip) * sin_theta).min(z1 - V::splat(to_tail) * sin_theta);
-        let down = lowest.le(zero).bits();
+        let (suspect, down) = step_checks::<V>(y1, b.to_tip, b.to_tail);
         let mut late = false;
         for i in 0..LANES {
-            slots.steps[i] += 1;
-            slots.clamped_steps[i] += ((clamped >> i) & 1) as usize;
-            late |= slots.steps[i] >= max_steps;
+            b.slots.steps[i] += 1;
+            b.slots.clamped_steps[i] += ((clamped >> i) & 1) as usize;
+            late |= b.slots.steps[i] >= b.max_steps;
         }
         // Every lane steps on; the few that landed, failed or ran out of time are handled one by one (and
         // refilled into y1, the next step's state).
         if suspect | down != 0 || late {
             for i in 0..LANES {
-                let Some(index) = slots.index[i] else { continue };
-                let steps = slots.steps[i];
-                let (suspect, down) = ((suspect >> i) & 1 != 0, (down >> i) & 1 != 0);
-                if !(suspect | down | (steps >= max_steps)) {
-                    continue;
-                }
-                // The step just taken started at t.
-                let t = (steps - 1) as f64 * dt;
-                let (y0i, y1i) = (lane(y, i), lane(y1, i));
-                if suspect && let Err(e) = flight::check_physical(&y1i, t + dt) {
-                    results[index] = Some(Err(e));
-                    fill(i, y1, &mut rhs, &mut slots, &mut results);
-                    continue;
-                }
-                if down {
-                    // The contact is searched for later, with fifteen other flights' (`land`).
-                    let search = ContactSearch::new(&y0i, &y1i, dt, to_tip, to_tail);
-                    let wind = rhs.wind[i];
-                    let clamped_steps = slots.clamped_steps[i];
-                    coming_down.push(Down { index, start: y0i, t, wind, search, steps, clamped_steps });
-                    fill(i, y1, &mut rhs, &mut slots, &mut results);
-                    if coming_down.len() == LANES {
-                        land::<V>(&rhs.d, &mut coming_down, to_tip, to_tail, &mut results);
-                    }
-                    continue;
-                }
-                if steps >= max_steps {
-                    results[index] = Some(Err(FlightError::NoLanding { max_time_s: settings.max_time_s }));
-                    fill(i, y1, &mut rhs, &mut slots, &mut results);
-                }
+                b.settle::<V>(i, y, y1, (suspect >> i) & 1 != 0, (down >> i) & 1 != 0);
             }
         }
         std::mem::swap(&mut y, &mut y1);
     }
-    if !coming_down.is_empty() {
-        land::<V>(&rhs.d, &mut coming_down, to_tip, to_tail, &mut results);
+    if !b.coming_down.is_empty() {
+        land::<V>(&b.rhs.d, &mut b.coming_down, b.to_tip, b.to_tail, &mut b.results);
     }
-    results.into_iter().map(|r| r.unwrap_or(Err(FlightError::BadRelease("not flown".into())))).collect()
+    b.results.into_iter().map(|r| r.unwrap_or(Err(FlightError::BadRelease(flight::BadRelease::NotFlown)))).collect()
+}
+
+/// The checks of every lane after a step at once: where the state may be non-finite or unphysical (as
+/// `flight::check_physical`, which gives the error; a hair inside the limits, so that the scalar check
+/// decides every case near them), and where the lower end is at or below the ground (as
+/// `flight::end_heights`, with the lanes' sine). Lane i is bit i of each.
+#[inline(always)]
+fn step_checks<V: Wide>(y1: &Soa, to_tip: f64, to_tail: f64) -> (u32, u32) {
+    let [x1, z1, theta1, u1, w1, q1] =
+        [V::load(&y1[0]), V::load(&y1[1]), V::load(&y1[2]), V::load(&y1[3]), V::load(&y1[4]), V::load(&y1[5])];
+    let (max_v2, max_q) = (flight::MAX_SPEED_MPS * flight::MAX_SPEED_MPS, flight::MAX_PITCH_RATE_DPS.to_radians());
+    let suspect = (!lanes::all_finite(&[x1, z1, theta1, u1, w1, q1])
+        | u1.mul_add(u1, w1 * w1).gt(V::splat(max_v2 * (1.0 - 1e-9)))
+        | q1.abs().gt(V::splat(max_q * (1.0 - 1e-9))))
+    .bits();
+    // Far enough up, neither end can touch whatever theta is: the sine only when some lane is within an
+    // arm's length of the ground (elsewhere 0, so that the "lowest end" is z, above an arm).
+    let zero = V::splat(0.0);
+    let sin_theta = if z1.le(V::splat(to_tip.max(to_tail))).any() { lanes::sin_cos(theta1).0 } else { zero };
+    // (flight::end_heights_at and flight::lowest_end on the lanes.)
+    let lowest = (z1 + V::splat(to_tip) * sin_theta).min(z1 - V::splat(to_tail) * sin_theta);
+    (suspect, lowest.le(zero).bits())
+}
+
+/// A batch being flown: the releases and the next to start, the results so far, the lanes' right-hand side
+/// and slots, the flights waiting for their contact search, and the settings.
+struct Batch<'a> {
+    model: &'a dyn AeroModel,
+    releases: &'a [Release],
+    next: usize,
+    results: Vec<Option<Result<Landing, FlightError>>>,
+    rhs: Rhs<'a>,
+    slots: Slots,
+    coming_down: Vec<Down>,
+    dt: f64,
+    max_steps: usize,
+    max_time_s: f64,
+    to_tip: f64,
+    to_tail: f64,
+}
+
+impl Batch<'_> {
+    /// Puts the next flyable release into lane i of `y` (releases that cannot be thrown get their error at
+    /// once); the lane is idle when none is left.
+    #[inline(always)]
+    fn fill(&mut self, i: usize, y: &mut Soa) {
+        (self.slots.index[i], self.slots.steps[i], self.slots.clamped_steps[i]) = (None, 0, 0);
+        while self.next < self.releases.len() {
+            let index = self.next;
+            self.next += 1;
+            match flight::start(self.model, &self.releases[index]) {
+                Ok(s) => {
+                    set_lane(y, i, &s);
+                    self.rhs.wind[i] = self.releases[index].wind_mps;
+                    self.slots.index[i] = Some(index);
+                    return;
+                }
+                Err(e) => self.results[index] = Some(Err(e)),
+            }
+        }
+    }
+
+    /// Lane i after a step from `y` to `y1`, when it may have failed (`suspect`), come down (`down`) or run
+    /// out of time: its error, or its contact search queued (and run with fifteen others' when the queue is
+    /// full), and the lane refilled in `y1`.
+    #[inline(always)]
+    fn settle<V: Wide>(&mut self, i: usize, y: &Soa, y1: &mut Soa, suspect: bool, down: bool) {
+        let Some(index) = self.slots.index[i] else { return };
+        let steps = self.slots.steps[i];
+        if !(suspect | down | (steps >= self.max_steps)) {
+            return;
+        }
+        // The step just taken started at t.
+        let t = (steps - 1) as f64 * self.dt;
+        let (y0i, y1i) = (lane(y, i), lane(y1, i));
+        if suspect && let Err(e) = flight::check_physical(&y1i, t + self.dt) {
+            self.results[index] = Some(Err(e));
+            self.fill(i, y1);
+            return;
+        }
+        if down {
+            // The contact is searched for later, with fifteen other flights' (`land`).
+            let search = ContactSearch::new(&y0i, &y1i, self.dt, self.to_tip, self.to_tail);
+            let (wind, clamped_steps) = (self.rhs.wind[i], self.slots.clamped_steps[i]);
+            self.coming_down.push(Down { index, start: y0i, t, wind, search, steps, clamped_steps });
+            self.fill(i, y1);
+            if self.coming_down.len() == LANES {
+                land::<V>(&self.rhs.d, &mut self.coming_down, self.to_tip, self.to_tail, &mut self.results);
+            }
+            return;
+        }
+        if steps >= self.max_steps {
+            self.results[index] = Some(Err(FlightError::NoLanding { max_time_s: self.max_time_s }));
+            self.fill(i, y1);
+        }
+    }
 }
 
 /// A flight that has come down in its last step, waiting for its contact search: the searches are done

@@ -3,9 +3,10 @@
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use javelin::catalog::{self, Model};
+use javelin::evaluate::Speeds;
 use javelin::flight::{self, Environment, Release, Settings, WindProfile};
-use javelin::inputs::{self, Var};
-use javelin::optimise::OptimiseOptions;
+use javelin::inputs::{self, GridError, Var};
+use javelin::optimise::{Axis, OptimiseOptions};
 use std::path::PathBuf;
 
 mod evaluate;
@@ -36,117 +37,27 @@ pub struct Cli {
     pub replay_threads: bool,
 }
 
-/// The subcommands.
+/// The subcommands. Each parses into its own raw arguments (`XxxArgs`, typed by clap's value parsers), which
+/// its module checks into the values it runs on; every numeric flag takes negative numbers (a value out of
+/// range is then refused with its limits, not read as an unknown flag).
 #[derive(Subcommand, Debug)]
 pub enum Command {
     /// Fly one release and print the summary (text, JSON) or every sample (CSV).
-    Fly {
-        #[command(flatten)]
-        release: ReleaseArgs,
-        /// Output format.
-        #[arg(long, value_enum, default_value_t = Format::Text)]
-        format: Format,
-    },
+    #[command(allow_negative_numbers = true)]
+    Fly(FlyArgs),
     /// Find the release angle, attack angle and pitch rate that throw furthest for this thrower.
-    #[command(alias = "optimize")]
-    Optimise {
-        #[command(flatten)]
-        release: ReleaseArgs,
-        /// Hold a variable at its input value (repeatable).
-        #[arg(long, value_enum)]
-        hold: Vec<Held>,
-        /// Accept only tip-first (valid) landings.
-        #[arg(long)]
-        valid_only: bool,
-        /// Flight budget of the search (10 to 100000).
-        #[arg(long, default_value_t = 300, allow_negative_numbers = true,
-              value_parser = clap::value_parser!(u32).range(10..=100_000))]
-        max_flights: u32,
-        /// Output format.
-        #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
-        format: ReportFormat,
-        /// Also find the robust optimum: the release that does best under the scatter of --sd.
-        #[arg(long)]
-        robust: bool,
-        /// With --robust: a standard deviation, VAR=SD (repeatable; default the variability of SPEC.md
-        /// section 12: speed=0.3 angle=2 attack=3 pitch-rate=5).
-        #[arg(long, requires = "robust")]
-        sd: Vec<String>,
-        /// With --robust: draws per candidate (common random numbers).
-        #[arg(long, default_value_t = 2000, requires = "robust")]
-        n: usize,
-        /// With --robust: the seed of the draws.
-        #[arg(long, default_value_t = 1, requires = "robust")]
-        seed: u64,
-        /// With --robust: what to maximise.
-        #[arg(long, value_enum, default_value_t = ObjectiveArg::Score, requires = "robust")]
-        objective: ObjectiveArg,
-    },
+    #[command(alias = "optimize", allow_negative_numbers = true)]
+    Optimise(OptimiseArgs),
     /// The spread of range when the release scatters: statistics, P(valid), the expected score.
-    Spread {
-        #[command(flatten)]
-        release: ReleaseArgs,
-        /// A standard deviation, VAR=SD (repeatable), e.g. --sd angle=2 --sd attack=3.
-        #[arg(long)]
-        sd: Vec<String>,
-        /// Draws.
-        #[arg(long, default_value_t = 10_000)]
-        n: usize,
-        /// The seed: the same seed gives the same numbers on any number of threads.
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        /// Take the standard deviations of an athlete's measured throws (with --athlete).
-        #[arg(long)]
-        from_throws: Option<PathBuf>,
-        /// The athlete of --from-throws.
-        #[arg(long)]
-        athlete: Option<String>,
-        /// Output format.
-        #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
-        format: ReportFormat,
-        /// Write the SPREAD screen (histogram, statistics, scatter) to this PNG.
-        #[arg(long)]
-        hist: Option<PathBuf>,
-    },
+    #[command(allow_negative_numbers = true)]
+    Spread(spread::SpreadArgs),
     /// A prototype against a reference javelin, thrower by thrower: optima, gain, landing angle, attack
     /// margins, score and P(valid), and the rules.
-    Evaluate {
-        /// The prototype: a name or path.
-        #[arg(long)]
-        model: String,
-        /// The reference javelin: a name or path.
-        #[arg(long)]
-        against: String,
-        /// The throwers' VN: FROM:TO:N.
-        #[arg(long, default_value = "24:32:5")]
-        speeds: String,
-        /// Release height z(0), m.
-        #[arg(long, default_value_t = 1.8, allow_negative_numbers = true)]
-        height: f64,
-        /// Output format (md: DIR/report.md with its plots).
-        #[arg(long, value_enum, default_value_t = evaluate::EvaluateFormat::Text)]
-        format: evaluate::EvaluateFormat,
-        /// Where --format md writes the report (a new or empty folder).
-        #[arg(long)]
-        out_dir: Option<PathBuf>,
-    },
+    #[command(allow_negative_numbers = true)]
+    Evaluate(evaluate::EvaluateArgs),
     /// Range over a grid of two release variables, e.g. `--x angle:20:50:31 --y attack:-10:20:31`.
-    Map {
-        /// Columns: VAR:FROM:TO:N with VAR one of speed, angle, attack, pitch-rate, height, wind.
-        #[arg(long, allow_hyphen_values = true)]
-        x: String,
-        /// Rows: VAR:FROM:TO:N.
-        #[arg(long, allow_hyphen_values = true)]
-        y: String,
-        #[command(flatten)]
-        release: ReleaseArgs,
-        /// Optimise q(0) at every grid point.
-        #[arg(long)]
-        optimise_pitch_rate: bool,
-        /// Write the map to FILE.csv or FILE.json (default: CSV on stdout); other extensions are refused.
-        #[arg(long)]
-        out: Option<PathBuf>,
-    },
+    #[command(allow_negative_numbers = true)]
+    Map(MapArgs),
     /// List, show or check javelin models.
     Models {
         #[command(subcommand)]
@@ -157,80 +68,197 @@ pub enum Command {
     /// Screens: title, input, help, presets, flight, result, optimise, graph, map, isometric, compare, caution,
     /// throws (with --throws FILE), spread, evaluate (the chosen --model against the next bundled one).
     /// Graphs (--graph): forces, pitch-rate, speed, angles, height, coefficients, or any:COLUMN[:x] (e.g. any:alpha:x).
-    Shot {
-        /// The screen.
-        #[arg(long)]
-        screen: String,
-        #[command(flatten)]
-        release: ReleaseArgs,
-        /// Flight screen: the time of the flight to show, 0 s or more (default, and past it: the landing).
-        #[arg(long, allow_negative_numbers = true)]
-        time: Option<f64>,
-        /// Graph screen: which graph.
-        #[arg(long)]
-        graph: Option<String>,
-        /// Input, help and caution screens: the variable (speed, angle, attack, pitch-rate, height, wind).
-        #[arg(long)]
-        var: Option<String>,
-        /// Throws screen: the throws file.
-        #[arg(long)]
-        throws: Option<String>,
-        /// Black and white, as a printer would (white paper, black ink, dithered greys).
-        #[arg(long)]
-        bw: bool,
-        /// Which phase of the flashing colours (0 or 1).
-        #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u8).range(0..=1))]
-        flash_phase: u8,
-        /// Pixels per screen pixel (1 to 4).
-        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u8).range(1..=4))]
-        scale: u8,
-        /// The PNG to write.
-        #[arg(long)]
-        out: PathBuf,
-    },
+    #[command(allow_negative_numbers = true)]
+    Shot(ShotArgs),
     /// Drive the whole program headless with a keystroke script (key, type, wait, dump) on a virtual clock.
-    Script {
-        /// The script file.
-        file: PathBuf,
-        /// Where `dump NAME` writes NAME.png (and the program's own dumps go to DIR/dumps).
-        #[arg(long)]
-        out_dir: PathBuf,
-        /// Add this javelin (name or path) to the list and select it.
-        #[arg(long)]
-        model: Option<String>,
-    },
+    Script(ScriptArgs),
     /// Measured throws (CSV) flown and compared: by throw, by athlete (VN, spread, optimum), by javelin
     /// (residuals, and the fit of lift_factor and drag_factor). See README "Measured throws".
-    Throws {
-        /// The throws file (CSV with a header row; columns in README "Measured throws").
-        file: PathBuf,
-        /// The javelin for rows without a `javelin` column value: a name or a path.
-        #[arg(long, default_value = catalog::DEFAULT_MODEL)]
-        model: String,
-        /// Only this athlete's throws.
-        #[arg(long)]
-        athlete: Option<String>,
-        /// Fly the good rows, report and skip the bad ones.
-        #[arg(long)]
-        skip_bad: bool,
-        /// Output format (CSV: one row per throw).
-        #[arg(long, value_enum, default_value_t = TableFormat::Text)]
-        format: TableFormat,
-        /// Write the fitted javelin, its CL and CD scaled, to this new TOML file.
-        #[arg(long)]
-        write_corrected: Option<PathBuf>,
-        /// The field separator (`;` for files from spreadsheets in many locales).
-        #[arg(long, default_value_t = ',')]
-        delimiter: char,
-        /// Numbers are written with a decimal comma (30,5).
-        #[arg(long)]
-        decimal_comma: bool,
-    },
+    #[command(allow_negative_numbers = true)]
+    Throws(throws::ThrowsArgs),
     /// Print the HELP for one input, or for all of them and the sets of realistic inputs.
-    Help {
-        /// One of speed, angle, attack, pitch-rate, height, wind.
-        var: Option<String>,
-    },
+    Help(HelpArgs),
+}
+
+/// `javelin fly`.
+#[derive(Args, Debug)]
+pub struct FlyArgs {
+    #[command(flatten)]
+    pub release: ReleaseArgs,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+}
+
+/// `javelin optimise`.
+#[derive(Args, Debug)]
+pub struct OptimiseArgs {
+    #[command(flatten)]
+    pub release: ReleaseArgs,
+    /// Hold a variable at its input value (repeatable).
+    #[arg(long, value_enum)]
+    pub hold: Vec<Held>,
+    /// Accept only tip-first (valid) landings.
+    #[arg(long)]
+    pub valid_only: bool,
+    /// Flight budget of the search (10 to 100000).
+    #[arg(long, default_value_t = 300, value_parser = clap::value_parser!(u32).range(10..=100_000))]
+    pub max_flights: u32,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
+    pub format: ReportFormat,
+    /// Also find the robust optimum: the release that does best under the scatter of --sd.
+    #[arg(long)]
+    pub robust: bool,
+    /// With --robust: a standard deviation, VAR=SD (repeatable; default the variability of SPEC.md
+    /// section 12: speed=0.3 angle=2 attack=3 pitch-rate=5).
+    #[arg(long, requires = "robust", value_parser = spread::parse_sd)]
+    pub sd: Vec<(Var, f64)>,
+    /// With --robust: draws per candidate (common random numbers).
+    #[arg(long, default_value_t = 2000, requires = "robust", value_parser = parse_whole::<usize>)]
+    pub n: usize,
+    /// With --robust: the seed of the draws.
+    #[arg(long, default_value_t = 1, requires = "robust", value_parser = parse_whole::<u64>)]
+    pub seed: u64,
+    /// With --robust: what to maximise.
+    #[arg(long, value_enum, default_value_t = ObjectiveArg::Score, requires = "robust")]
+    pub objective: ObjectiveArg,
+}
+
+/// `javelin map`.
+#[derive(Args, Debug)]
+pub struct MapArgs {
+    /// Columns: VAR:FROM:TO:N with VAR one of speed, angle, attack, pitch-rate, height, wind.
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_axis)]
+    pub x: Axis,
+    /// Rows: VAR:FROM:TO:N.
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_axis)]
+    pub y: Axis,
+    #[command(flatten)]
+    pub release: ReleaseArgs,
+    /// Optimise q(0) at every grid point.
+    #[arg(long)]
+    pub optimise_pitch_rate: bool,
+    /// Write the map to FILE.csv or FILE.json (default: CSV on stdout); other extensions are refused.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// `javelin shot`.
+#[derive(Args, Debug)]
+pub struct ShotArgs {
+    /// The screen.
+    #[arg(long, value_parser = clap::builder::PossibleValuesParser::new(javelin::headless::SHOT_SCREENS))]
+    pub screen: String,
+    #[command(flatten)]
+    pub release: ReleaseArgs,
+    /// Flight screen: the time of the flight to show, 0 s or more (default, and past it: the landing).
+    #[arg(long)]
+    pub time: Option<f64>,
+    /// Graph screen: which graph.
+    #[arg(long)]
+    pub graph: Option<String>,
+    /// Input, help and caution screens: the variable (speed, angle, attack, pitch-rate, height, wind).
+    #[arg(long, value_parser = parse_var)]
+    pub var: Option<Var>,
+    /// Throws screen: the throws file.
+    #[arg(long)]
+    pub throws: Option<String>,
+    /// Black and white, as a printer would (white paper, black ink, dithered greys).
+    #[arg(long)]
+    pub bw: bool,
+    /// Which phase of the flashing colours (0 or 1).
+    #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u8).range(0..=1))]
+    pub flash_phase: u8,
+    /// Pixels per screen pixel (1 to 4).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u8).range(1..=4))]
+    pub scale: u8,
+    /// The PNG to write.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// `javelin script`.
+#[derive(Args, Debug)]
+pub struct ScriptArgs {
+    /// The script file.
+    pub file: PathBuf,
+    /// Where `dump NAME` writes NAME.png (and the program's own dumps go to DIR/dumps).
+    #[arg(long)]
+    pub out_dir: PathBuf,
+    /// Add this javelin (name or path) to the list and select it.
+    #[arg(long)]
+    pub model: Option<String>,
+}
+
+/// `javelin help`.
+#[derive(Args, Debug)]
+pub struct HelpArgs {
+    /// One of speed, angle, attack, pitch-rate, height, wind.
+    #[arg(value_parser = parse_var)]
+    pub var: Option<Var>,
+}
+
+/// A release variable by its key (`speed`, `angle`, `attack`, `pitch-rate`, `height`, `wind`).
+pub fn parse_var(s: &str) -> Result<Var, String> {
+    s.trim().parse().map_err(|e: javelin::inputs::UnknownVar| e.to_string())
+}
+
+/// A whole number of 0 or more (`--n`, `--seed`): a negative one is refused as such, not as "an invalid digit".
+pub fn parse_whole<T: std::str::FromStr>(s: &str) -> Result<T, String> {
+    let t = s.trim();
+    t.parse().map_err(|_| match t.parse::<f64>() {
+        Ok(v) if v < 0.0 => format!("{t} is negative: expected a whole number of 0 or more"),
+        Ok(_) => format!("{t} is not a whole number (or too large)"),
+        Err(_) => format!("'{t}' is not a number: expected a whole number of 0 or more"),
+    })
+}
+
+/// A number of a `FROM:TO:N`-like flag, finite.
+fn number(whole: &str, what: &str, t: &str) -> Result<f64, String> {
+    match t.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        _ => Err(format!("'{whole}': {what} '{t}' is not a finite number")),
+    }
+}
+
+/// A count of a `FROM:TO:N`-like flag.
+fn count(whole: &str, t: &str) -> Result<usize, String> {
+    t.trim().parse().map_err(|_| format!("'{whole}': N '{t}' is not a whole number"))
+}
+
+/// A map axis `VAR:FROM:TO:N`, checked as [`Axis::new`] checks it.
+pub fn parse_axis(s: &str) -> Result<Axis, String> {
+    let parts: Vec<&str> = s.split(':').collect();
+    let [var, from, to, n] = parts[..] else {
+        return Err(format!("'{s}': expected VAR:FROM:TO:N, e.g. angle:20:50:31"));
+    };
+    let var = parse_var(var)?;
+    let (from, to, n) = (number(s, "FROM", from)?, number(s, "TO", to)?, count(s, n)?);
+    Axis::new(var, from, to, n).map_err(|e| match e {
+        GridError::Order { .. } => format!("'{s}': FROM and TO must be different numbers"),
+        GridError::Points { n, allowed: [lo, hi] } => format!("'{s}': N must be {lo} to {hi}, found {n}"),
+        GridError::Outside(p) => format!(
+            "'{s}': {} is outside the limits of {} ({})",
+            javelin::text::num(p.value),
+            p.var.spec().name.to_lowercase(),
+            p.var.spec().limits_text()
+        ),
+    })
+}
+
+/// The throwers' speeds `FROM:TO:N`, checked as [`Speeds::new`] checks them.
+pub fn parse_speeds(s: &str) -> Result<Speeds, String> {
+    let parts: Vec<&str> = s.split(':').collect();
+    let [from, to, n] = parts[..] else {
+        return Err(format!("'{s}': expected FROM:TO:N, e.g. 24:32:5"));
+    };
+    let (from, to, n) = (number(s, "FROM", from)?, number(s, "TO", to)?, count(s, n)?);
+    Speeds::new(from, to, n).map_err(|e| match e {
+        GridError::Order { .. } => format!("'{s}': FROM must be below TO"),
+        GridError::Points { n, allowed: [lo, hi] } => format!("'{s}': N must be {lo} to {hi}, found {n}"),
+        GridError::Outside(p) => format!("'{s}': {p}"),
+    })
 }
 
 /// `javelin models ...`
@@ -432,7 +460,10 @@ impl ReleaseArgs {
                     eprintln!("caution: {c}");
                 }
             }
-            Err(refusals) => return Err(refusals.join("\n")),
+            Err(refusals) => {
+                let lines: Vec<String> = refusals.refused.iter().map(|p| format!("--{}: {p}", p.var.key())).collect();
+                return Err(lines.join("\n"));
+            }
         }
         Ok((model, release, self.environment()?))
     }
@@ -465,103 +496,84 @@ pub const RHO_LIMITS: [f64; 2] = [0.5, 1.6];
 /// Runs a subcommand; `Err` is the message for stderr.
 pub fn run(command: Command) -> Result<(), String> {
     match command {
-        Command::Fly { release, format } => flights::fly(&release, format),
-        Command::Optimise { release, hold, valid_only, max_flights, format, robust, sd, n, seed, objective } => {
-            release.no_dt("optimise")?;
-            if robust {
-                let sd = if sd.is_empty() {
+        Command::Fly(a) => flights::fly(&a.release, a.format),
+        Command::Optimise(a) => {
+            a.release.no_dt("optimise")?;
+            let opts = OptimiseOptions {
+                hold: a.hold.iter().map(|h| flights::held_var(*h)).collect(),
+                valid_only: a.valid_only,
+                max_flights: a.max_flights as usize,
+            };
+            if a.robust {
+                let sd = if a.sd.is_empty() {
                     javelin::spread::DEFAULT_SD.to_vec()
                 } else {
-                    spread::sds(&sd, None, None, &release.model)?
+                    spread::sds(&a.sd, None, None, &a.release.model)?
                 };
-                let opts = OptimiseOptions {
-                    hold: hold.iter().map(|h| flights::held_var(*h)).collect(),
-                    valid_only,
-                    max_flights: max_flights as usize,
-                };
-                let objective = match objective {
+                let objective = match a.objective {
                     ObjectiveArg::Score => javelin::spread::Objective::Score,
                     ObjectiveArg::P10 => javelin::spread::Objective::P10,
                 };
-                return spread::robust(&release, &opts, &sd, n, seed, objective, format);
+                return spread::robust(&a.release, &opts, &sd, a.n, a.seed, objective, a.format);
             }
-            flights::optimise_cmd(&release, &hold, valid_only, max_flights as usize, format)
+            flights::optimise_cmd(&a.release, &opts, a.format)
         }
-        Command::Evaluate { model, against, speeds, height, format, out_dir } => {
-            evaluate::run(evaluate::EvaluateArgs { model, against, speeds, height, format, out_dir })
-        }
-        Command::Spread { release, sd, n, seed, from_throws, athlete, format, hist } => {
-            spread::run(spread::SpreadArgs { release, sd, n, seed, from_throws, athlete, format, hist })
-        }
-        Command::Map { x, y, release, optimise_pitch_rate, out } => {
-            release.no_dt("map")?;
-            flights::map_cmd(&x, &y, &release, optimise_pitch_rate, out)
+        Command::Evaluate(a) => evaluate::run(a),
+        Command::Spread(a) => spread::run(a),
+        Command::Map(a) => {
+            a.release.no_dt("map")?;
+            flights::map_cmd(a.x, a.y, &a.release, a.optimise_pitch_rate, a.out)
         }
         Command::Models { action } => models::models(action),
-        Command::Throws { file, model, athlete, skip_bad, format, write_corrected, delimiter, decimal_comma } => {
-            throws::run(throws::ThrowsArgs {
-                file,
-                model,
-                athlete,
-                skip_bad,
-                format,
-                write_corrected,
-                delimiter,
-                decimal_comma,
-            })
-        }
-        Command::Help { var } => models::help(var.as_deref()),
-        Command::Shot { screen, release, time, graph, var, throws, bw, flash_phase, scale, out } => {
-            release.no_dt("shot")?;
-            let uses = |flag: &str, given: bool, screens: &[&str]| {
-                if given && !screens.contains(&screen.as_str()) {
-                    Err(format!("--{flag} applies to the {} screen(s), not to '{screen}'", screens.join(", ")))
-                } else {
-                    Ok(())
-                }
-            };
-            uses("time", time.is_some(), &["flight"])?;
-            uses("graph", graph.is_some(), &["graph"])?;
-            uses("var", var.is_some(), &["input", "help", "caution"])?;
-            uses("throws", throws.is_some(), &["throws"])?;
-            if let Some(t) = time
-                && !(t.is_finite() && t >= 0.0)
-            {
-                return Err(format!(
-                    "--time {t}: expected a time of 0 s or more (a time past the landing shows the landing)"
-                ));
-            }
-            let var = var.map(|v| v.parse::<Var>()).transpose()?;
-            let (_, r, env) = release.resolve()?;
+        Command::Throws(a) => throws::run(a),
+        Command::Help(a) => models::help(a.var),
+        Command::Shot(a) => shot(a),
+        Command::Script(a) => {
+            let text = javelin::files::read_text(&a.file).map_err(|e| e.to_string())?;
+            let steps = javelin::script::parse(&text).map_err(|e| format!("{}: {e}", a.file.display()))?;
             let mut session = javelin::screens::Session::bundled();
-            session.select_model(&release.model)?;
-            session.release = r;
-            session.env = env;
-            let opts = javelin::headless::ShotOptions { time_s: time, graph, var, throws };
-            let app = javelin::headless::shot(session, &screen, &opts)?;
-            let ink = if bw {
-                javelin::fb::Ink::BlackAndWhite
-            } else {
-                javelin::fb::Ink::Colour { phase: flash_phase.into() }
-            };
-            javelin::headless::save_png(&app.render(), &out, ink, scale.into())?;
-            Ok(())
-        }
-        Command::Script { file, out_dir, model } => {
-            let text = javelin::files::read_text(&file).map_err(|e| e.to_string())?;
-            let steps = javelin::script::parse(&text).map_err(|e| format!("{}: {e}", file.display()))?;
-            let mut session = javelin::screens::Session::bundled();
-            if let Some(m) = model {
-                session.select_model(&m)?;
+            if let Some(m) = a.model {
+                javelin::headless::select_model(&mut session, &m).map_err(|e| e.to_string())?;
             }
             let mut app = javelin::screens::App::new(session);
-            let written = javelin::headless::run(&mut app, &steps, &out_dir)?;
+            let written = javelin::headless::run(&mut app, &steps, &a.out_dir)?;
             for p in written {
                 println!("{}", p.display());
             }
             Ok(())
         }
     }
+}
+
+/// `javelin shot`: checks which flags apply to the screen, sets it up and writes the PNG.
+fn shot(a: ShotArgs) -> Result<(), String> {
+    let ShotArgs { screen, release, time, graph, var, throws, bw, flash_phase, scale, out } = a;
+    release.no_dt("shot")?;
+    let uses = |flag: &str, given: bool, screens: &[&str]| {
+        if given && !screens.contains(&screen.as_str()) {
+            Err(format!("--{flag} applies to the {} screen(s), not to '{screen}'", screens.join(", ")))
+        } else {
+            Ok(())
+        }
+    };
+    uses("time", time.is_some(), &["flight"])?;
+    uses("graph", graph.is_some(), &["graph"])?;
+    uses("var", var.is_some(), &["input", "help", "caution"])?;
+    uses("throws", throws.is_some(), &["throws"])?;
+    if let Some(t) = time
+        && !(t.is_finite() && t >= 0.0)
+    {
+        return Err(format!("--time {t}: expected a time of 0 s or more (a time past the landing shows the landing)"));
+    }
+    let (_, r, env) = release.resolve()?;
+    let mut session = javelin::screens::Session::bundled();
+    javelin::headless::select_model(&mut session, &release.model).map_err(|e| e.to_string())?;
+    session.release = r;
+    session.env = env;
+    let opts = javelin::headless::ShotOptions { time_s: time, graph, var, throws };
+    let app = javelin::headless::shot(session, &screen, &opts)?;
+    let ink = if bw { javelin::fb::Ink::BlackAndWhite } else { javelin::fb::Ink::Colour { phase: flash_phase.into() } };
+    javelin::headless::save_png(&app.render(), &out, ink, scale.into())
 }
 
 pub(crate) fn out() -> std::io::StdoutLock<'static> {

@@ -3,8 +3,8 @@
 //! landing, the expected score and P(valid) under the default variability, and the rules.
 
 use crate::aero::AeroModel;
-use crate::flight::{End, Environment, Release, Settings, simulate};
-use crate::inputs::{self, Var};
+use crate::flight::{End, Environment, FlightError, Release, Settings, simulate};
+use crate::inputs::{self, GridError, Var};
 use crate::optimise::{self, OptimiseOptions};
 use crate::rules::{self, RulesReport};
 use crate::spread;
@@ -36,27 +36,16 @@ impl Default for Speeds {
 }
 
 impl Speeds {
-    /// Parses `FROM:TO:N` (each VN inside the hard limits, N 1 to 50).
-    pub fn parse(s: &str) -> Result<Speeds, String> {
-        let parts: Vec<&str> = s.split(':').collect();
-        let [from, to, n] = parts[..] else {
-            return Err(format!("--speeds '{s}': expected FROM:TO:N, e.g. 24:32:5"));
-        };
-        let num = |t: &str| t.trim().parse::<f64>().ok().filter(|v| v.is_finite());
-        let (Some(from), Some(to)) = (num(from), num(to)) else {
-            return Err(format!("--speeds '{s}': FROM and TO must be numbers (m/s)"));
-        };
-        let n: usize = n.trim().parse().map_err(|_| format!("--speeds '{s}': N '{n}' is not a whole number"))?;
+    /// `n` speeds (1 to 50) from `from` to `to` (each VN inside the hard limits, `from` below `to` when
+    /// there are several).
+    pub fn new(from: f64, to: f64, n: usize) -> Result<Speeds, GridError> {
         if !(1..=50).contains(&n) {
-            return Err(format!("--speeds '{s}': N must be 1 to 50, found {n}"));
+            return Err(GridError::Points { n, allowed: [1, 50] });
         }
-        for v in [from, to] {
-            if let inputs::Verdict::Refused(m) = inputs::check(Var::Speed, v) {
-                return Err(format!("--speeds '{s}': {m}"));
-            }
-        }
+        inputs::grid_end(Var::Speed, from)?;
+        inputs::grid_end(Var::Speed, to)?;
         if n > 1 && from >= to {
-            return Err(format!("--speeds '{s}': FROM must be below TO"));
+            return Err(GridError::Order { from, to });
         }
         Ok(Speeds { from, to, n })
     }
@@ -178,17 +167,59 @@ pub fn attack_margin(model: &dyn AeroModel, r: &Release, env: &Environment, dire
     Some(outside)
 }
 
+/// Why an evaluation could not be made.
+#[derive(Debug, Clone, PartialEq)]
+pub enum EvaluateError {
+    /// The release height is outside its hard limits.
+    Height(inputs::InputProblem),
+    /// A javelin's optimum at one VN could not be found.
+    Optimise {
+        /// The javelin's name.
+        javelin: String,
+        /// The thrower's VN, m/s.
+        vn_mps: f64,
+        /// Why.
+        error: optimise::OptimiseError,
+    },
+    /// A javelin's optimum release could not be flown again.
+    Flight {
+        /// The javelin's name.
+        javelin: String,
+        /// The thrower's VN, m/s.
+        vn_mps: f64,
+        /// Why.
+        error: FlightError,
+    },
+}
+
+impl std::fmt::Display for EvaluateError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            EvaluateError::Height(p) => write!(f, "{p}"),
+            EvaluateError::Optimise { javelin, vn_mps, error } => write!(f, "{javelin} at VN {vn_mps} m/s: {error}"),
+            EvaluateError::Flight { javelin, vn_mps, error } => write!(f, "{javelin} at VN {vn_mps} m/s: {error}"),
+        }
+    }
+}
+
+impl std::error::Error for EvaluateError {}
+
 /// One javelin at one VN: its optimum (as `optimise` finds it from [`start`]) and what follows from it.
-pub fn at_speed(model: &dyn AeroModel, vn: f64, height_m: f64, env: &Environment) -> Result<AtSpeed, String> {
+pub fn at_speed(model: &dyn AeroModel, vn: f64, height_m: f64, env: &Environment) -> Result<AtSpeed, EvaluateError> {
+    let javelin = || model.javelin().name.clone();
     let o = optimise::optimise(model, &start(vn, height_m), env, &OptimiseOptions::default())
-        .map_err(|e| format!("{} at VN {vn} m/s: {e}", model.javelin().name))?;
+        .map_err(|error| EvaluateError::Optimise { javelin: javelin(), vn_mps: vn, error })?;
     let best = Release {
         angle_deg: o.optimum.angle_deg,
         attack_deg: o.optimum.attack_deg,
         pitch_rate_dps: o.optimum.pitch_rate_dps,
         ..start(vn, height_m)
     };
-    let f = simulate(model, &best, env, &Settings::summary_only()).map_err(|e| e.to_string())?;
+    let f = simulate(model, &best, env, &Settings::summary_only()).map_err(|error| EvaluateError::Flight {
+        javelin: javelin(),
+        vn_mps: vn,
+        error,
+    })?;
     let judged = spread::judge(model, &best, env, &spread::DEFAULT_SD, DRAWS, SEED);
     Ok(AtSpeed {
         angle_deg: best.angle_deg,
@@ -210,13 +241,13 @@ pub fn evaluate(
     speeds: &Speeds,
     height_m: f64,
     env: &Environment,
-) -> Result<Evaluation, String> {
+) -> Result<Evaluation, EvaluateError> {
     if let inputs::Verdict::Refused(m) = inputs::check(Var::Height, height_m) {
-        return Err(format!("--height: {m}"));
+        return Err(EvaluateError::Height(m));
     }
     let jobs: Vec<(usize, f64, bool)> =
         speeds.values().into_iter().enumerate().flat_map(|(i, v)| [(i, v, true), (i, v, false)]).collect();
-    let done: Vec<Result<AtSpeed, String>> = jobs
+    let done: Vec<Result<AtSpeed, EvaluateError>> = jobs
         .par_iter()
         .map(|(_, vn, proto)| at_speed(if *proto { model } else { against }, *vn, height_m, env))
         .collect();
@@ -245,6 +276,14 @@ pub fn tip_first_region(
     angles: &optimise::Axis,
     attacks: &optimise::Axis,
 ) -> Vec<Option<End>> {
-    let map = optimise::range_map(model, &start(vn, height_m), env, *angles, *attacks, false, &|_, _| {});
+    let map = optimise::range_map(
+        model,
+        &start(vn, height_m),
+        env,
+        *angles,
+        *attacks,
+        optimise::MapPitchRate::AsGiven,
+        &|_, _| {},
+    );
     map.map_or_else(|_| Vec::new(), |m| m.first_contact)
 }

@@ -168,16 +168,14 @@ impl Settings {
     pub fn check(&self) -> Result<(), FlightError> {
         let [lo, hi] = DT_LIMITS_S;
         if !(self.dt_s.is_finite() && (lo..=hi).contains(&self.dt_s)) {
-            return Err(FlightError::BadSettings(format!(
-                "the step {} s is outside {lo} to {hi} s",
-                crate::text::num(self.dt_s)
-            )));
+            return Err(FlightError::BadSettings(BadSetting { what: "step", value_s: self.dt_s, allowed_s: [lo, hi] }));
         }
         if !(self.max_time_s.is_finite() && self.max_time_s > 0.0 && self.max_time_s <= 600.0) {
-            return Err(FlightError::BadSettings(format!(
-                "the time limit {} s is outside 0 to 600 s",
-                crate::text::num(self.max_time_s)
-            )));
+            return Err(FlightError::BadSettings(BadSetting {
+                what: "time limit",
+                value_s: self.max_time_s,
+                allowed_s: [0.0, 600.0],
+            }));
         }
         Ok(())
     }
@@ -404,7 +402,7 @@ pub struct Flight {
 #[derive(Debug, Clone, PartialEq)]
 pub enum FlightError {
     /// An input is not a usable number (e.g. NaN, or a release speed at or below zero).
-    BadRelease(String),
+    BadRelease(BadRelease),
     /// Some part of the javelin is at or below the ground at release.
     BelowGround {
         /// The end that is lowest.
@@ -413,7 +411,7 @@ pub enum FlightError {
         height_m: f64,
     },
     /// The integration settings are not usable (a step of 0, say).
-    BadSettings(String),
+    BadSettings(BadSetting),
     /// The state stopped being finite.
     NotFinite {
         /// When, s (the flight's time, at the start of the step where it happened).
@@ -423,8 +421,10 @@ pub enum FlightError {
     Unphysical {
         /// When, s.
         t_s: f64,
-        /// What passed its limit, with the value.
-        what: String,
+        /// What passed its limit.
+        quantity: Unphysical,
+        /// Its value (the speed in m/s, the pitch rate's size in deg/s).
+        value: f64,
     },
     /// No landing within the time limit.
     NoLanding {
@@ -440,10 +440,17 @@ impl fmt::Display for FlightError {
         match self {
             FlightError::BadRelease(m) => write!(f, "cannot be thrown: {m}"),
             FlightError::BadSettings(m) => write!(f, "cannot be flown: {m}"),
-            FlightError::Unphysical { t_s, what } => write!(
-                f,
-                "the flight became unphysical at t = {t_s:.3} s: {what} (the model's numbers are probably wrong)"
-            ),
+            FlightError::Unphysical { t_s, quantity, value } => {
+                let (what, unit, most) = match quantity {
+                    Unphysical::Speed => ("speed", "m/s", MAX_SPEED_MPS),
+                    Unphysical::PitchRate => ("pitch rate", "deg/s", MAX_PITCH_RATE_DPS),
+                };
+                write!(
+                    f,
+                    "the flight became unphysical at t = {t_s:.3} s: the {what} reached {} {unit} (at most {most}) (the model's numbers are probably wrong)",
+                    crate::text::num(*value)
+                )
+            }
             FlightError::BelowGround { end, height_m } => write!(
                 f,
                 "cannot be thrown: the {} is at {height_m:.3} m, at or below the ground at release (raise z(0) or reduce the inclination)",
@@ -459,6 +466,65 @@ impl fmt::Display for FlightError {
 }
 
 impl std::error::Error for FlightError {}
+
+/// What is wrong with a release as a number (the inputs' own limits are [`crate::inputs`]'s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum BadRelease {
+    /// A value is not a finite number.
+    NotFinite {
+        /// Which value, in words ("release angle").
+        what: &'static str,
+        /// The value.
+        value: f64,
+    },
+    /// The release speed VK(0) is not above 0 (the speed/angle relation lowers VN at steep angles).
+    NoSpeed {
+        /// VK(0), m/s.
+        vk_mps: f64,
+    },
+    /// The batch left it unflown (a bug if ever seen).
+    NotFlown,
+}
+
+impl fmt::Display for BadRelease {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            BadRelease::NotFinite { what, value } => write!(f, "the {what} is not a finite number ({value})"),
+            BadRelease::NoSpeed { vk_mps } => write!(
+                f,
+                "the release speed VK(0) is {vk_mps:.3} m/s; it must be above 0 (the speed/angle relation lowers VN at steep angles)"
+            ),
+            BadRelease::NotFlown => f.write_str("not flown"),
+        }
+    }
+}
+
+/// An integration setting outside its range.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BadSetting {
+    /// Which setting, in words ("step", "time limit", "end time").
+    pub what: &'static str,
+    /// Its value, s.
+    pub value_s: f64,
+    /// The range allowed, s.
+    pub allowed_s: [f64; 2],
+}
+
+impl fmt::Display for BadSetting {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let [lo, hi] = self.allowed_s;
+        write!(f, "the {} {} s is outside {lo} to {hi} s", self.what, crate::text::num(self.value_s))
+    }
+}
+
+/// What became unphysical in a flight.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Unphysical {
+    /// The speed passed [`MAX_SPEED_MPS`].
+    Speed,
+    /// The pitch rate passed [`MAX_PITCH_RATE_DPS`].
+    PitchRate,
+}
 
 impl From<AeroError> for FlightError {
     fn from(e: AeroError) -> Self {
@@ -756,13 +822,11 @@ pub(crate) fn check_physical(y: &State, t_s: f64) -> Result<(), FlightError> {
     }
     let speed = (y[3] * y[3] + y[4] * y[4]).sqrt();
     if speed > MAX_SPEED_MPS {
-        let what = format!("the speed reached {} m/s (at most {MAX_SPEED_MPS})", crate::text::num(speed));
-        return Err(FlightError::Unphysical { t_s, what });
+        return Err(FlightError::Unphysical { t_s, quantity: Unphysical::Speed, value: speed });
     }
     let q = y[5].to_degrees().abs();
     if q > MAX_PITCH_RATE_DPS {
-        let what = format!("the pitch rate reached {} deg/s (at most {MAX_PITCH_RATE_DPS})", crate::text::num(q));
-        return Err(FlightError::Unphysical { t_s, what });
+        return Err(FlightError::Unphysical { t_s, quantity: Unphysical::PitchRate, value: q });
     }
     Ok(())
 }
@@ -816,13 +880,11 @@ pub fn initial_state(release: &Release) -> Result<State, FlightError> {
         ("wind", release.wind_mps),
     ];
     if let Some((name, v)) = fields.iter().find(|(_, v)| !v.is_finite()) {
-        return Err(FlightError::BadRelease(format!("the {name} is not a finite number ({v})")));
+        return Err(FlightError::BadRelease(BadRelease::NotFinite { what: name, value: *v }));
     }
     let vk = release.release_speed_mps();
     if vk <= 0.0 {
-        return Err(FlightError::BadRelease(format!(
-            "the release speed VK(0) is {vk:.3} m/s; it must be above 0 (the speed/angle relation lowers VN at steep angles)"
-        )));
+        return Err(FlightError::BadRelease(BadRelease::NoSpeed { vk_mps: vk }));
     }
     let psi = release.angle_deg.to_radians();
     let theta = psi + release.attack_deg.to_radians();
@@ -1208,10 +1270,11 @@ fn propagate_generic(
 ) -> Result<State, FlightError> {
     Settings { dt_s, ..Settings::default() }.check()?;
     if !(t_end_s.is_finite() && (0.0..=MAX_TIME_S).contains(&t_end_s)) {
-        return Err(FlightError::BadSettings(format!(
-            "the end time {} s is outside 0 to {MAX_TIME_S} s",
-            crate::text::num(t_end_s)
-        )));
+        return Err(FlightError::BadSettings(BadSetting {
+            what: "end time",
+            value_s: t_end_s,
+            allowed_s: [0.0, MAX_TIME_S],
+        }));
     }
     let (d, row) = (Dynamics::new(model, release.wind_mps, env), RowGuess::default());
     let mut y = initial_state(release)?;

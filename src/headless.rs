@@ -16,6 +16,35 @@ use crate::screens::{
 use crate::script::{FRAME_S, Script};
 use std::path::{Path, PathBuf};
 
+/// The bundled javelins plus every model in the model folders that loads; the models that do not load are
+/// named in the message line and in the returned note (for stderr: the message line shows at most 12
+/// lines).
+pub fn with_user_models(mut s: Session) -> (Session, Option<String>) {
+    let mut failed = Vec::new();
+    let mut loaded = Vec::new();
+    for e in crate::catalog::list().into_iter().filter(|e| e.origin != "bundled") {
+        match crate::catalog::load_path(Path::new(&e.origin)) {
+            Ok(m) => loaded.push(m),
+            Err(err) => failed.push(format!("{}: {err}", e.key)),
+        }
+    }
+    s.add_models(loaded);
+    if failed.is_empty() {
+        return (s, None);
+    }
+    let m = format!("Some models did not load: {}", failed.join("; "));
+    s.say(m.clone());
+    (s, Some(m))
+}
+
+/// Selects a model by short name or path (a file read when it is not bundled), adding it when it is not in
+/// the list yet.
+pub fn select_model(s: &mut Session, name: &str) -> Result<(), crate::catalog::ModelError> {
+    let m = crate::catalog::find(name)?;
+    s.select_loaded(&m);
+    Ok(())
+}
+
 /// Writes `bytes` to a new file at `path`: never over an existing file, and never through a symbolic link
 /// (the exclusive create refuses any existing name, a link included).
 pub fn write_new_file(path: &Path, bytes: &[u8]) -> Result<(), String> {

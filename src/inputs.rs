@@ -81,11 +81,71 @@ impl fmt::Display for Var {
 }
 
 impl FromStr for Var {
-    type Err = String;
+    type Err = UnknownVar;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Var::ALL.into_iter().find(|v| v.key() == s).ok_or_else(|| {
-            format!("unknown variable '{s}': expected one of speed, angle, attack, pitch-rate, height, wind")
-        })
+        Var::ALL.into_iter().find(|v| v.key() == s).ok_or_else(|| UnknownVar(s.to_string()))
+    }
+}
+
+/// A name that is not one of the release variables.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UnknownVar(pub String);
+
+impl fmt::Display for UnknownVar {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "unknown variable '{}': expected one of speed, angle, attack, pitch-rate, height, wind",
+            crate::text::printable(&self.0)
+        )
+    }
+}
+
+impl std::error::Error for UnknownVar {}
+
+/// A grid of values of one variable (a map's axis, an evaluation's speeds) that cannot be used.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum GridError {
+    /// Too few or too many points.
+    Points {
+        /// Points asked for.
+        n: usize,
+        /// The range allowed.
+        allowed: [usize; 2],
+    },
+    /// The first value is not below the last (an evaluation's speeds) or equals it (a map's axis).
+    Order {
+        /// First value.
+        from: f64,
+        /// Last value.
+        to: f64,
+    },
+    /// An end outside the variable's hard limits.
+    Outside(InputProblem),
+}
+
+impl fmt::Display for GridError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            GridError::Points { n, allowed: [lo, hi] } => write!(f, "{n} points: expected {lo} to {hi}"),
+            GridError::Order { from, to } => write!(
+                f,
+                "the first value {} must be below the last {}",
+                crate::text::num(*from),
+                crate::text::num(*to)
+            ),
+            GridError::Outside(p) => write!(f, "{p}"),
+        }
+    }
+}
+
+impl std::error::Error for GridError {}
+
+/// Checks that `v` is inside `var`'s hard limits, as a grid's end.
+pub fn grid_end(var: Var, v: f64) -> Result<(), GridError> {
+    match check(var, v) {
+        Verdict::Refused(p) => Err(GridError::Outside(p)),
+        _ => Ok(()),
     }
 }
 
@@ -207,9 +267,61 @@ pub enum Verdict {
     /// Within the usual range.
     Fine,
     /// Allowed, but unusual: the user is asked to keep or re-enter it.
-    Caution(String),
+    Caution(InputProblem),
     /// Outside the hard limits.
-    Refused(String),
+    Refused(InputProblem),
+}
+
+/// A value outside its usual range (a caution) or its hard limits (refused): the variable, the value, and
+/// the range it left. Worded by its `Display` in the program's own words (a variable's name and symbol, no
+/// flag); the command line and the screens add where the value came from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InputProblem {
+    /// The variable.
+    pub var: Var,
+    /// The value given.
+    pub value: f64,
+    /// Outside the hard limits (refused) or only the usual range (a caution).
+    pub severity: Severity,
+}
+
+/// How far outside its ranges a value is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Severity {
+    /// Outside the usual range, inside the hard limits.
+    Unusual,
+    /// Outside the hard limits.
+    Refused,
+}
+
+impl InputProblem {
+    /// The range the value left: the hard limits when refused, the usual range otherwise.
+    pub fn range(&self) -> [f64; 2] {
+        let s = self.var.spec();
+        if self.severity == Severity::Refused { s.limits } else { s.usual }
+    }
+}
+
+impl fmt::Display for InputProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let s = self.var.spec();
+        let value = crate::text::num(self.value);
+        match self.severity {
+            Severity::Refused => {
+                let [lo, hi] = s.limits;
+                let low = if s.lower_exclusive { format!("above {lo}") } else { format!("at least {lo}") };
+                write!(
+                    f,
+                    "{} {} = {value} {} is outside the limits: it must be {low} and at most {hi} {}",
+                    s.name, s.symbol, s.unit, s.unit
+                )
+            }
+            Severity::Unusual => {
+                let [ulo, uhi] = s.usual;
+                write!(f, "{} {} = {value} {} is unusual (usually {ulo} to {uhi} {})", s.name, s.symbol, s.unit, s.unit)
+            }
+        }
+    }
 }
 
 /// Checks one value against its usual range and hard limits.
@@ -218,51 +330,68 @@ pub fn check(var: Var, value: f64) -> Verdict {
     let [lo, hi] = s.limits;
     let below = if s.lower_exclusive { value <= lo } else { value < lo };
     if !value.is_finite() || below || value > hi {
-        let low = if s.lower_exclusive { format!("above {lo}") } else { format!("at least {lo}") };
-        return Verdict::Refused(format!(
-            "{} {} = {} {} is outside the limits: it must be {low} and at most {hi} {}",
-            s.name,
-            s.symbol,
-            crate::text::num(value),
-            s.unit,
-            s.unit
-        ));
+        return Verdict::Refused(InputProblem { var, value, severity: Severity::Refused });
     }
     let [ulo, uhi] = s.usual;
     if value < ulo || value > uhi {
-        return Verdict::Caution(format!(
-            "{} {} = {} {} is unusual (usually {ulo} to {uhi} {})",
-            s.name,
-            s.symbol,
-            crate::text::num(value),
-            s.unit,
-            s.unit
-        ));
+        return Verdict::Caution(InputProblem { var, value, severity: Severity::Unusual });
     }
     Verdict::Fine
 }
 
-/// Checks every input of a release: the refusals (if any) and the cautions.
-pub fn check_release(r: &Release) -> Result<Vec<String>, Vec<String>> {
-    let mut cautions = Vec::new();
-    let mut refusals = Vec::new();
+/// The problems of a release's inputs: the refusals (if any) and the cautions.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ReleaseProblems {
+    /// Values outside their hard limits: the release cannot be thrown.
+    pub refused: Vec<InputProblem>,
+    /// Values outside their usual range.
+    pub cautions: Vec<InputProblem>,
+}
+
+impl fmt::Display for ReleaseProblems {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let words: Vec<String> = self.refused.iter().map(ToString::to_string).collect();
+        f.write_str(&words.join("; "))
+    }
+}
+
+/// Checks every input of a release: `Ok` with the cautions, or `Err` with the refusals (and the cautions).
+pub fn check_release(r: &Release) -> Result<Vec<InputProblem>, ReleaseProblems> {
+    let mut p = ReleaseProblems::default();
     for v in Var::ALL {
         match check(v, v.get(r)) {
             Verdict::Fine => {}
-            Verdict::Caution(m) => cautions.push(m),
-            Verdict::Refused(m) => refusals.push(m),
+            Verdict::Caution(m) => p.cautions.push(m),
+            Verdict::Refused(m) => p.refused.push(m),
         }
     }
-    if refusals.is_empty() { Ok(cautions) } else { Err(refusals) }
+    if p.refused.is_empty() { Ok(p.cautions) } else { Err(p) }
 }
 
+/// What a user typed that is not a number, for the variable it was typed for.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NotANumber {
+    /// The variable being entered.
+    pub var: Var,
+    /// What was typed (trimmed).
+    pub typed: String,
+}
+
+impl fmt::Display for NotANumber {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let s = self.var.spec();
+        write!(f, "'{}' is not a number: type {} in {}, e.g. {}", self.typed, s.name.to_lowercase(), s.unit, s.usual[0])
+    }
+}
+
+impl std::error::Error for NotANumber {}
+
 /// Parses what a user typed as a number, with a message that says what was expected.
-pub fn parse_value(var: Var, text: &str) -> Result<f64, String> {
+pub fn parse_value(var: Var, text: &str) -> Result<f64, NotANumber> {
     let t = text.trim();
-    let s = var.spec();
     match t.parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
-        _ => Err(format!("'{t}' is not a number: type {} in {}, e.g. {}", s.name.to_lowercase(), s.unit, s.usual[0])),
+        _ => Err(NotANumber { var, typed: t.to_string() }),
     }
 }
 
@@ -317,7 +446,7 @@ mod tests {
 
     #[test]
     fn a_non_number_is_refused_with_what_was_expected() {
-        let e = parse_value(Var::Speed, "fast").unwrap_err();
+        let e = parse_value(Var::Speed, "fast").unwrap_err().to_string();
         assert!(e.contains("'fast' is not a number") && e.contains("m/s"), "{e}");
         assert_eq!(parse_value(Var::Attack, " -5 "), Ok(-5.0));
         assert!(parse_value(Var::Attack, "nan").is_err());

@@ -77,13 +77,14 @@ pub trait Real:
     }
     /// A row's number for [`Real::gather6`]: a whole number of `Self` in each lane for the lane types, a
     /// `usize` for one `f64` (one conversion instead of a floor, two clamps and a conversion; and the single
-    /// flight's guess of its row, `table::RowGuess`, is a `usize` its loads need not wait for).
+    /// flight's guess of its row, `kernel::RowGuess`, is a `usize` its loads need not wait for).
     type Row: Copy;
     /// The row `pos` falls in among `rows` rows, floor(pos) clamped to them (a NaN to the first), and `pos`
     /// less that row's number.
     fn segment(pos: Self, rows: usize) -> (Self::Row, Self);
     /// Columns `from` to `from + 5` of `rows[k]` for each lane's row `k` (clamped to the rows, a NaN to the
-    /// first; zeros when there are none). Panics unless `from + 6 <= N`.
+    /// first; zeros when there are none): `from` is 0 or 6, the first or the second table of a pair. Panics
+    /// unless `from` is one of them and `from + 6 <= N`.
     fn gather6<const N: usize>(k: Self::Row, rows: &[[f64; N]], from: usize) -> [Self; 6];
     /// All twelve columns of `rows[k]` for each lane's whole number `k`, clamped as [`Real::gather6`] (the
     /// two speed tables' segments side by side).
@@ -958,7 +959,7 @@ pub(crate) mod tests {
         k[3] = -4.0;
         k[7] = 40.0;
         k[11] = f64::NAN;
-        for from in [0, 3, 6] {
+        for from in [0, 6] {
             let a: [V; 6] = V::gather6(V::load(&k), &rows, from);
             let p: [Lanes; 6] = Lanes::gather6(Lanes(k), &rows, from);
             for j in 0..6 {

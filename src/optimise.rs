@@ -4,7 +4,7 @@
 
 use crate::aero::AeroModel;
 use crate::dsc::{self, DscOptions};
-use crate::flight::{End, Environment, Release, Settings, simulate};
+use crate::flight::{End, Environment, FlightError, Release, Settings, simulate};
 use crate::inputs::{self, Var};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -78,8 +78,10 @@ pub struct Optimum {
 /// Why an optimisation could not be made.
 #[derive(Debug, Clone, PartialEq)]
 pub enum OptimiseError {
-    /// The starting release cannot be thrown or flown (why, in words: the refusals or the flight's error).
-    CannotFly(String),
+    /// The starting release cannot be thrown (its refusals).
+    Refused(inputs::ReleaseProblems),
+    /// The starting release cannot be flown (the flight's error).
+    CannotFly(FlightError),
     /// psi(0), alpha_K(0) and q(0) are all held.
     NothingFree,
     /// The flight budget is not usable.
@@ -94,6 +96,7 @@ pub enum OptimiseError {
 impl std::fmt::Display for OptimiseError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
+            OptimiseError::Refused(why) => write!(f, "the starting release cannot be flown: {why}"),
             OptimiseError::CannotFly(why) => write!(f, "the starting release cannot be flown: {why}"),
             OptimiseError::NothingFree => {
                 f.write_str("nothing to optimise: psi(0), alpha_K(0) and q(0) are all held (hold at most two)")
@@ -101,7 +104,7 @@ impl std::fmt::Display for OptimiseError {
             OptimiseError::BadBudget(n) => write!(f, "a flight budget of {n} is not usable (1 to 1000000)"),
             OptimiseError::NoValidLanding { flights } => write!(
                 f,
-                "no tip-first (valid) landing was found for this thrower in {flights} flights: every release tried lands tail first (try a lower attack angle or without --valid-only)"
+                "no tip-first (valid) landing was found for this thrower in {flights} flights: every release tried lands tail first (try a lower attack angle, or let tail-first landings count)"
             ),
         }
     }
@@ -279,13 +282,14 @@ pub fn optimise(
 ) -> Result<Optimum, OptimiseError> {
     let input_range = range_of(model, release, env).ok_or_else(|| {
         // Only on failure, the reason in words: the refusals, or the flight's own error.
-        let why = match inputs::check_release(release) {
-            Err(refusals) => refusals.join("; "),
-            Ok(_) => simulate(model, release, env, &Settings::summary_only())
-                .err()
-                .map_or_else(String::new, |e| e.to_string()),
-        };
-        OptimiseError::CannotFly(why)
+        match inputs::check_release(release) {
+            Err(refusals) => OptimiseError::Refused(refusals),
+            Ok(_) => match simulate(model, release, env, &Settings::summary_only()) {
+                Err(e) => OptimiseError::CannotFly(e),
+                // (Not reached: the range was had just above.)
+                Ok(_) => OptimiseError::CannotFly(FlightError::BadRelease(crate::flight::BadRelease::NotFlown)),
+            },
+        }
     })?;
     let free: Vec<Var> = FREE.into_iter().filter(|v| !opts.hold.contains(v)).collect();
     if free.is_empty() {
@@ -362,36 +366,16 @@ impl Axis {
         self.from + (self.to - self.from) * i as f64 / (self.n.max(2) - 1) as f64
     }
 
-    /// Parses `VAR:FROM:TO:N`.
-    pub fn parse(s: &str) -> Result<Axis, String> {
-        let parts: Vec<&str> = s.split(':').collect();
-        let [var, from, to, n] = parts[..] else {
-            return Err(format!("'{s}': expected VAR:FROM:TO:N, e.g. angle:20:50:31"));
-        };
-        let var: Var = var.parse()?;
-        let num = |t: &str, what: &str| match t.parse::<f64>() {
-            Ok(v) if v.is_finite() => Ok(v),
-            _ => Err(format!("'{s}': {what} '{t}' is not a finite number")),
-        };
-        let (from, to) = (num(from, "FROM")?, num(to, "TO")?);
-        let n: usize = n.parse().map_err(|_| format!("'{s}': N '{n}' is not a whole number"))?;
+    /// An axis of `n` points (2 to 1001) from `from` to `to` (different, both inside the variable's hard
+    /// limits: every grid value is one that could be typed).
+    pub fn new(var: Var, from: f64, to: f64, n: usize) -> Result<Axis, inputs::GridError> {
         if !(2..=1001).contains(&n) {
-            return Err(format!("'{s}': N must be 2 to 1001, found {n}"));
+            return Err(inputs::GridError::Points { n, allowed: [2, 1001] });
         }
+        inputs::grid_end(var, from)?;
+        inputs::grid_end(var, to)?;
         if from == to {
-            return Err(format!("'{s}': FROM and TO must be different numbers"));
-        }
-        // Every grid value must be one that could be typed: inside the hard limits of the variable.
-        let spec = var.spec();
-        for v in [from, to] {
-            if let inputs::Verdict::Refused(_) = inputs::check(var, v) {
-                return Err(format!(
-                    "'{s}': {} is outside the limits of {} ({})",
-                    crate::text::num(v),
-                    spec.name.to_lowercase(),
-                    spec.limits_text()
-                ));
-            }
+            return Err(inputs::GridError::Order { from, to });
         }
         Ok(Axis { var, from, to, n })
     }
@@ -456,62 +440,97 @@ fn optimise_q_row(
     above: Option<&[f64]>,
     env: &Environment,
 ) -> (Vec<Cell>, usize) {
-    let n = row.len();
-    let mut flights = 0;
-    let scalar = |start: &Release, flights: &mut usize| -> (Option<(f64, End)>, Release) {
-        let (best, used, _) = search(model, start, env, &[Var::PitchRate], false, 60);
-        *flights += used + 1;
-        (range_of(model, &best, env), best)
-    };
-    let [lo, hi] = Var::PitchRate.spec().limits;
-    let mut failed = vec![false; n];
-    let mut best: Vec<Option<(f64, End, f64)>> = vec![None; n];
-    let fly = |qs: &[(usize, f64)], flights: &mut usize| -> Vec<Option<(f64, End)>> {
-        let releases: Vec<Release> = qs.iter().map(|&(i, q)| Release { pitch_rate_dps: q, ..row[i] }).collect();
-        *flights += releases.len();
-        landings_of(model, &releases, env)
-    };
+    let mut s = QRow { model, row, env, flights: 0, failed: vec![false; row.len()], best: vec![None; row.len()] };
     // The start: the optimum of the cell above, or for a first row the best of a coarse scan of q(0).
     let starts: Vec<f64> = match above {
         Some(a) => a.to_vec(),
-        None => {
-            const SCAN: [f64; 5] = [-40.0, -20.0, 0.0, 20.0, 40.0];
-            let points: Vec<(usize, f64)> = (0..n).flat_map(|i| SCAN.map(|q| (i, q))).collect();
-            let got = fly(&points, &mut flights);
-            (0..n)
-                .map(|i| {
-                    let scan = &got[SCAN.len() * i..SCAN.len() * (i + 1)];
-                    let k = (0..SCAN.len()).filter(|&k| scan[k].is_some()).max_by(|&a, &b| {
-                        scan[a].map_or(f64::MIN, |r| r.0).total_cmp(&scan[b].map_or(f64::MIN, |r| r.0))
-                    });
-                    k.map_or(row[i].pitch_rate_dps, |k| SCAN[k])
-                })
-                .collect()
-        }
+        None => s.scan(),
     };
     let mut q = starts.clone();
     for h in [8.0, 2.0] {
-        let mut active: Vec<usize> = (0..n).filter(|&i| !failed[i]).collect();
+        s.walk(&mut q, h);
+    }
+    // The final q of each cell, flown; the best point seen wins if it is further.
+    let finals: Vec<(usize, f64)> = (0..row.len()).filter(|&i| !s.failed[i]).map(|i| (i, q[i])).collect();
+    let got = s.fly(&finals);
+    for (&(i, qi), g) in finals.iter().zip(got) {
+        match g {
+            Some(r) if s.best[i].is_none_or(|b| r.0 >= b.0) => s.best[i] = Some((r.0, r.1, qi)),
+            Some(_) => {}
+            None => s.failed[i] = true,
+        }
+    }
+    let cells = (0..row.len())
+        .map(|i| match s.best[i] {
+            Some((r, e, qi)) if !s.failed[i] => (Some((r, e)), qi),
+            _ => {
+                let start = Release { pitch_rate_dps: starts[i], ..row[i] };
+                let (best, used, _) = search(model, &start, env, &[Var::PitchRate], false, 60);
+                s.flights += used + 1;
+                (range_of(model, &best, env), best.pitch_rate_dps)
+            }
+        })
+        .collect();
+    (cells, s.flights)
+}
+
+/// The search of one map row's best q(0): the row, the flights so far, the cells that failed, and the best
+/// point seen in each cell (range, first contact, q).
+struct QRow<'a> {
+    model: &'a dyn AeroModel,
+    row: &'a [Release],
+    env: &'a Environment,
+    flights: usize,
+    failed: Vec<bool>,
+    best: Vec<Option<(f64, End, f64)>>,
+}
+
+impl QRow<'_> {
+    /// Flies cell `i` of the row with q(0) `q`, for every `(i, q)`, as one batch.
+    fn fly(&mut self, qs: &[(usize, f64)]) -> Vec<Option<(f64, End)>> {
+        let releases: Vec<Release> = qs.iter().map(|&(i, q)| Release { pitch_rate_dps: q, ..self.row[i] }).collect();
+        self.flights += releases.len();
+        landings_of(self.model, &releases, self.env)
+    }
+
+    /// Each cell's best q(0) of a coarse scan from -40 to 40 deg/s (its own q(0) where none flies).
+    fn scan(&mut self) -> Vec<f64> {
+        const SCAN: [f64; 5] = [-40.0, -20.0, 0.0, 20.0, 40.0];
+        let n = self.row.len();
+        let points: Vec<(usize, f64)> = (0..n).flat_map(|i| SCAN.map(|q| (i, q))).collect();
+        let got = self.fly(&points);
+        (0..n)
+            .map(|i| {
+                let scan = &got[SCAN.len() * i..SCAN.len() * (i + 1)];
+                let k = (0..SCAN.len())
+                    .filter(|&k| scan[k].is_some())
+                    .max_by(|&a, &b| scan[a].map_or(f64::MIN, |r| r.0).total_cmp(&scan[b].map_or(f64::MIN, |r| r.0)));
+                k.map_or(self.row[i].pitch_rate_dps, |k| SCAN[k])
+            })
+            .collect()
+    }
+
+    /// Three points `h` apart around each cell's q, moved by `h` towards the better side while the middle
+    /// one is not the best, then the vertex of the parabola through them (at most 16 rounds, a batch each).
+    fn walk(&mut self, q: &mut [f64], h: f64) {
+        let [lo, hi] = Var::PitchRate.spec().limits;
+        let mut active: Vec<usize> = (0..self.row.len()).filter(|&i| !self.failed[i]).collect();
         for _ in 0..16 {
             if active.is_empty() {
                 break;
             }
-            let mut points = Vec::with_capacity(3 * active.len());
-            for &i in &active {
-                for d in [-h, 0.0, h] {
-                    points.push((i, (q[i] + d).clamp(lo, hi)));
-                }
-            }
-            let got = fly(&points, &mut flights);
+            let points: Vec<(usize, f64)> =
+                active.iter().flat_map(|&i| [-h, 0.0, h].map(|d| (i, (q[i] + d).clamp(lo, hi)))).collect();
+            let got = self.fly(&points);
             let mut still = Vec::new();
             for (k, &i) in active.iter().enumerate() {
                 let (Some(a), Some(b), Some(c)) = (got[3 * k], got[3 * k + 1], got[3 * k + 2]) else {
-                    failed[i] = true;
+                    self.failed[i] = true;
                     continue;
                 };
                 for (p, r) in [(points[3 * k].1, a), (points[3 * k + 1].1, b), (points[3 * k + 2].1, c)] {
-                    if best[i].is_none_or(|x| r.0 > x.0) {
-                        best[i] = Some((r.0, r.1, p));
+                    if self.best[i].is_none_or(|x| r.0 > x.0) {
+                        self.best[i] = Some((r.0, r.1, p));
                     }
                 }
                 let (ra, rb, rc) = (a.0, b.0, c.0);
@@ -531,129 +550,135 @@ fn optimise_q_row(
             active = still;
         }
     }
-    // The final q of each cell, flown; the best point seen wins if it is further.
-    let finals: Vec<(usize, f64)> = (0..n).filter(|&i| !failed[i]).map(|i| (i, q[i])).collect();
-    let got = fly(&finals, &mut flights);
-    for (&(i, qi), g) in finals.iter().zip(got) {
-        match g {
-            Some(r) if best[i].is_none_or(|b| r.0 >= b.0) => best[i] = Some((r.0, r.1, qi)),
-            Some(_) => {}
-            None => failed[i] = true,
-        }
-    }
-    let cells = (0..n)
-        .map(|i| match best[i] {
-            Some((r, e, qi)) if !failed[i] => (Some((r, e)), qi),
-            _ => {
-                let start = Release { pitch_rate_dps: starts[i], ..row[i] };
-                let (got, b) = scalar(&start, &mut flights);
-                (got, b.pitch_rate_dps)
-            }
-        })
-        .collect();
-    (cells, flights)
 }
 
-/// Computes a range map on all cores. `optimise_pitch_rate` runs a one-variable search on q(0) at every
-/// point. `progress(done, total)` is called from worker threads as rows finish.
+/// What a range map does with q(0) at each grid point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MapPitchRate {
+    /// The release's own q(0) (or the axis's, when q(0) is an axis): a row is one batch.
+    AsGiven,
+    /// The best q(0) of each point, by a one-variable search (row by row, each row's cells together).
+    Optimised,
+}
+
+/// Computes a range map on all cores, with q(0) as `pitch_rate` says. `progress(done, total)` is called
+/// from worker threads as rows finish.
 pub fn range_map(
     model: &dyn AeroModel,
     base: &Release,
     env: &Environment,
     x: Axis,
     y: Axis,
-    optimise_pitch_rate: bool,
+    pitch_rate: MapPitchRate,
     progress: &dyn crate::progress::Progress,
 ) -> Result<RangeMap, MapError> {
     if x.var == y.var {
         return Err(MapError::SameAxes(x.var));
     }
-    if optimise_pitch_rate && (x.var == Var::PitchRate || y.var == Var::PitchRate) {
+    if pitch_rate == MapPitchRate::Optimised && (x.var == Var::PitchRate || y.var == Var::PitchRate) {
         return Err(MapError::PitchRateTwice);
     }
-    let done = AtomicUsize::new(0);
-    let flights = AtomicUsize::new(0);
-    let grid = |j: usize| -> Vec<Release> {
-        (0..x.n)
+    let grid = Grid { base: *base, x, y };
+    let (cells, flights) = match pitch_rate {
+        MapPitchRate::AsGiven => map_as_given(model, env, &grid, progress),
+        MapPitchRate::Optimised => map_optimising_q(model, env, &grid, progress),
+    };
+    if progress.cancelled() {
+        return Err(MapError::Cancelled);
+    }
+    Ok(RangeMap {
+        x,
+        y,
+        range_m: cells.iter().map(|c| c.0.map(|v| v.0)).collect(),
+        first_contact: cells.iter().map(|c| c.0.map(|v| v.1)).collect(),
+        pitch_rate_dps: (pitch_rate == MapPitchRate::Optimised).then(|| cells.iter().map(|c| c.1).collect()),
+        base: *base,
+        flights,
+    })
+}
+
+/// A map's grid: the release the other variables come from, and the axes.
+struct Grid {
+    base: Release,
+    x: Axis,
+    y: Axis,
+}
+
+impl Grid {
+    /// The releases of row `j`.
+    fn row(&self, j: usize) -> Vec<Release> {
+        (0..self.x.n)
             .map(|i| {
-                let mut r = *base;
-                x.var.set(&mut r, x.value(i));
-                y.var.set(&mut r, y.value(j));
+                let mut r = self.base;
+                self.x.var.set(&mut r, self.x.value(i));
+                self.y.var.set(&mut r, self.y.value(j));
                 r
             })
             .collect()
-    };
-    if optimise_pitch_rate {
-        // Row by row, each row's cells searched together in batches, starting from the row above. The rows
-        // are cut into MAP_BLOCKS blocks, each a chain of rows on a thread of its own (no waiting between
-        // threads until the end); each block's first row is searched cell by cell. A fixed number of blocks,
-        // not one a thread, so that the map is the same on any number of threads.
-        let blocks = MAP_BLOCKS.clamp(1, y.n);
-        let per = y.n.div_ceil(blocks);
-        let chains: Vec<Vec<Cell>> = (0..y.n)
-            .step_by(per)
-            .collect::<Vec<_>>()
-            .into_par_iter()
-            .map(|first| {
-                let mut cells: Vec<Cell> = Vec::with_capacity(x.n * per);
-                let mut above: Option<Vec<f64>> = None;
-                for j in first..(first + per).min(y.n) {
-                    if progress.cancelled() {
-                        break;
-                    }
-                    let (row, used) = optimise_q_row(model, &grid(j), above.as_deref(), env);
-                    flights.fetch_add(used, Ordering::Relaxed);
-                    above = Some(row.iter().map(|c| c.1).collect());
-                    cells.extend(row);
-                    progress.done(done.fetch_add(1, Ordering::Relaxed) + 1, y.n);
-                }
-                cells
-            })
-            .collect();
-        if progress.cancelled() {
-            return Err(MapError::Cancelled);
-        }
-        let cells: Vec<Cell> = chains.into_iter().flatten().collect();
-        return Ok(RangeMap {
-            x,
-            y,
-            range_m: cells.iter().map(|c| c.0.map(|v| v.0)).collect(),
-            first_contact: cells.iter().map(|c| c.0.map(|v| v.1)).collect(),
-            pitch_rate_dps: Some(cells.iter().map(|c| c.1).collect()),
-            base: *base,
-            flights: flights.into_inner(),
-        });
     }
-    let rows: Vec<Vec<Cell>> = (0..y.n)
+}
+
+/// Every cell of the grid as given, a row a batch, rows on all cores; and the flights.
+fn map_as_given(
+    model: &dyn AeroModel,
+    env: &Environment,
+    grid: &Grid,
+    progress: &dyn crate::progress::Progress,
+) -> (Vec<Cell>, usize) {
+    let (done, flights) = (AtomicUsize::new(0), AtomicUsize::new(0));
+    let rows: Vec<Vec<Cell>> = (0..grid.y.n)
         .into_par_iter()
         .map(|j| {
             if progress.cancelled() {
                 return Vec::new();
             }
             // A row is one batch: the lanes stay full across the row.
-            let releases = grid(j);
+            let releases = grid.row(j);
             flights.fetch_add(releases.len(), Ordering::Relaxed);
             let row: Vec<Cell> = landings_of(model, &releases, env)
                 .into_iter()
                 .zip(&releases)
                 .map(|(l, r)| (l, r.pitch_rate_dps))
                 .collect();
-            let d = done.fetch_add(1, Ordering::Relaxed) + 1;
-            progress.done(d, y.n);
+            progress.done(done.fetch_add(1, Ordering::Relaxed) + 1, grid.y.n);
             row
         })
         .collect();
-    if progress.cancelled() {
-        return Err(MapError::Cancelled);
-    }
-    let cells: Vec<Cell> = rows.into_iter().flatten().collect();
-    Ok(RangeMap {
-        x,
-        y,
-        range_m: cells.iter().map(|c| c.0.map(|v| v.0)).collect(),
-        first_contact: cells.iter().map(|c| c.0.map(|v| v.1)).collect(),
-        pitch_rate_dps: None,
-        base: *base,
-        flights: flights.into_inner(),
-    })
+    (rows.into_iter().flatten().collect(), flights.into_inner())
+}
+
+/// Every cell with its best q(0): row by row, each row's cells searched together in batches, starting from
+/// the row above. The rows are cut into [`MAP_BLOCKS`] blocks, each a chain of rows on a thread of its own
+/// (no waiting between threads until the end); each block's first row starts from a coarse scan. A fixed
+/// number of blocks, not one a thread, so that the map is the same on any number of threads.
+fn map_optimising_q(
+    model: &dyn AeroModel,
+    env: &Environment,
+    grid: &Grid,
+    progress: &dyn crate::progress::Progress,
+) -> (Vec<Cell>, usize) {
+    let (done, flights) = (AtomicUsize::new(0), AtomicUsize::new(0));
+    let n = grid.y.n;
+    let per = n.div_ceil(MAP_BLOCKS.clamp(1, n));
+    let chains: Vec<Vec<Cell>> = (0..n)
+        .step_by(per)
+        .collect::<Vec<_>>()
+        .into_par_iter()
+        .map(|first| {
+            let mut cells: Vec<Cell> = Vec::with_capacity(grid.x.n * per);
+            let mut above: Option<Vec<f64>> = None;
+            for j in first..(first + per).min(n) {
+                if progress.cancelled() {
+                    break;
+                }
+                let (row, used) = optimise_q_row(model, &grid.row(j), above.as_deref(), env);
+                flights.fetch_add(used, Ordering::Relaxed);
+                above = Some(row.iter().map(|c| c.1).collect());
+                cells.extend(row);
+                progress.done(done.fetch_add(1, Ordering::Relaxed) + 1, n);
+            }
+            cells
+        })
+        .collect();
+    (chains.into_iter().flatten().collect(), flights.into_inner())
 }

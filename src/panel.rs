@@ -6,7 +6,7 @@ use javelin::aero::AeroModel;
 use javelin::flight::{Settings, simulate};
 use javelin::headless;
 use javelin::inputs::{self, Var};
-use javelin::screens::App;
+use javelin::screens::{App, Session};
 
 use egui_macroquad::egui;
 
@@ -44,125 +44,25 @@ impl Panel {
 
     /// Draws the panel and applies what was changed in it.
     pub fn show(&mut self, app: &mut App) {
-        let mut fly = false;
-        let mut open_throws = false;
-        let mut show_throws = false;
+        let (mut fly, mut open_throws, mut show_throws) = (false, false, false);
         egui_macroquad::ui(|ctx| {
             egui::SidePanel::right("workshop").exact_width(PANEL_W).resizable(false).show(ctx, |ui| {
-              egui::ScrollArea::vertical().show(ui, |ui| {
-                ui.spacing_mut().slider_width = 170.0;
-                ui.heading("Workshop panel");
-                ui.label("F12 hides it. The values are the retro screen's.");
-                let s = &mut app.session;
-                let names: Vec<String> = s.models.iter().map(|m| m.javelin().name.clone()).collect();
-                egui::ComboBox::from_label("javelin").selected_text(names[s.model_index].clone()).show_ui(ui, |ui| {
-                    for (i, n) in names.iter().enumerate() {
-                        ui.selectable_value(&mut s.model_index, i, n);
-                    }
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    ui.spacing_mut().slider_width = 170.0;
+                    ui.heading("Workshop panel");
+                    ui.label("F12 hides it. The values are the retro screen's.");
+                    let s = &mut app.session;
+                    release_section(ui, s);
+                    ui.separator();
+                    fly = self.flight_section(ui, s);
+                    ui.separator();
+                    ui.label("CL (red), CD (green), CM x10 (cyan) against alpha, 0 to 90 deg, at 25 m/s");
+                    coefficient_plot(ui, &**s.model());
+                    ui.separator();
+                    self.scatter_section(ui, s);
+                    ui.separator();
+                    (open_throws, show_throws) = throws_section(ui, s);
                 });
-                ui.separator();
-                for var in Var::ALL {
-                    let sp = var.spec();
-                    let mut v = var.get(&s.release);
-                    let lo = if sp.lower_exclusive { sp.limits[0] + 0.5 } else { sp.limits[0] };
-                    let resp = ui.add(
-                        egui::Slider::new(&mut v, lo..=sp.limits[1]).text(format!("{} {}", sp.symbol, sp.unit)),
-                    );
-                    if resp.changed() {
-                        var.set(&mut s.release, v);
-                    }
-                    if let inputs::Verdict::Caution(_) = inputs::check(var, v) {
-                        ui.colored_label(egui::Color32::YELLOW, format!("unusual: usually {} to {}", sp.usual[0], sp.usual[1]));
-                    }
-                }
-                let mut nominal = s.release.speed_kind == javelin::flight::SpeedKind::Nominal;
-                if ui.checkbox(&mut nominal, "speed/angle relation (VN at 35 deg)").changed() {
-                    s.release.speed_kind = if nominal {
-                        javelin::flight::SpeedKind::Nominal
-                    } else {
-                        javelin::flight::SpeedKind::AtRelease
-                    };
-                }
-                ui.separator();
-                let key = (s.model_index, s.release);
-                if self.cache.as_ref().is_none_or(|(k, _)| *k != key) {
-                    let text = match simulate(&**s.model(), &s.release, &s.env, &Settings::summary_only()) {
-                        Ok(f) => format!(
-                            "Range {:.2} m, {} first\nlanding theta {:.1} deg, gamma {:.1} deg\nflight {:.2} s, apex {:.2} m",
-                            f.summary.range_m,
-                            f.summary.first_contact.as_str(),
-                            f.summary.landing_theta_deg,
-                            f.summary.landing_gamma_deg,
-                            f.summary.flight_time_s,
-                            f.summary.apex_m
-                        ),
-                        Err(e) => format!("Cannot be thrown: {e}"),
-                    };
-                    self.cache = Some((key, text));
-                }
-                if let Some((_, text)) = &self.cache {
-                    ui.label(egui::RichText::new(text).strong());
-                }
-                if ui.button("Fly on the retro screen").clicked() {
-                    fly = true;
-                }
-                ui.separator();
-                ui.label("CL (red), CD (green), CM x10 (cyan) against alpha, 0 to 90 deg, at 25 m/s");
-                coefficient_plot(ui, &**s.model());
-                ui.separator();
-                ui.label(egui::RichText::new("Release scatter (standard deviations)").strong());
-                for (var, sd) in s.sd.iter_mut() {
-                    let sp = var.spec();
-                    let most = (sp.limits[1] - sp.limits[0]) / 4.0;
-                    let top: f64 = match var {
-                        Var::Speed => 2.0,
-                        Var::PitchRate => 30.0,
-                        Var::Height => 0.3,
-                        _ => 10.0,
-                    };
-                    ui.add(egui::Slider::new(sd, 0.0..=top.min(most)).text(format!("sd {} {}", sp.symbol, sp.unit)));
-                }
-                let key = s.spread_key();
-                if self.spread_cache.as_ref().is_none_or(|(k, _)| *k != key) {
-                    let text = if key.sd.is_empty() {
-                        "No scatter: every throw is the release itself.".to_string()
-                    } else {
-                        match javelin::spread::spread(&**s.model(), &s.release, &s.env, &key.sd, PANEL_DRAWS, 1, &|_, _| {}) {
-                            Ok(sp) => format!(
-                                "P(valid) {:.3}, score {:.2} m, p10 {:.2} m ({PANEL_DRAWS} draws)",
-                                sp.p_valid,
-                                sp.score_m,
-                                sp.p10_m()
-                            ),
-                            Err(e) => e.to_string(),
-                        }
-                    };
-                    self.spread_cache = Some((key, text));
-                }
-                if let Some((_, text)) = &self.spread_cache {
-                    ui.label(egui::RichText::new(text).strong());
-                }
-                ui.separator();
-                ui.label(egui::RichText::new("Measured throws").strong());
-                ui.horizontal(|ui| {
-                    ui.add(egui::TextEdit::singleline(&mut s.throws_path).desired_width(PANEL_W - 110.0));
-                    open_throws = ui.button("Open").clicked();
-                });
-                if let Some(l) = &s.throws {
-                    for a in &l.report.athletes {
-                        let gain = a.gain_over_mean_m.map_or("no optimum".to_string(), |g| format!("optimum {g:+.2} m"));
-                        ui.label(format!("{}: {} throws, VN {:.2} m/s, {gain}", a.athlete, a.throws, a.vn_mean_mps));
-                    }
-                    for m in &l.report.models {
-                        let fit = m.fit.map_or_else(
-                            || m.note.clone().unwrap_or_default(),
-                            |f| format!("lift x {:.3}, drag x {:.3}", f.lift_factor, f.drag_factor),
-                        );
-                        ui.label(format!("{}: RMS {:.2} m; {fit}", m.javelin, m.residual_rms_m));
-                    }
-                    show_throws = ui.button("Show on the retro screen (THROWS)").clicked();
-                }
-            });
             });
         });
         if fly {
@@ -177,6 +77,120 @@ impl Panel {
             app.push(Box::new(screen));
         }
     }
+
+    /// The flight of the release as set, in words (cached while nothing changes); true when the user asks
+    /// to fly it on the retro screen.
+    fn flight_section(&mut self, ui: &mut egui::Ui, s: &mut Session) -> bool {
+        let key = (s.model_index, s.release);
+        if self.cache.as_ref().is_none_or(|(k, _)| *k != key) {
+            let text = match simulate(&**s.model(), &s.release, &s.env, &Settings::summary_only()) {
+                Ok(f) => format!(
+                    "Range {:.2} m, {} first\nlanding theta {:.1} deg, gamma {:.1} deg\nflight {:.2} s, apex {:.2} m",
+                    f.summary.range_m,
+                    f.summary.first_contact.as_str(),
+                    f.summary.landing_theta_deg,
+                    f.summary.landing_gamma_deg,
+                    f.summary.flight_time_s,
+                    f.summary.apex_m
+                ),
+                Err(e) => format!("Cannot be thrown: {e}"),
+            };
+            self.cache = Some((key, text));
+        }
+        if let Some((_, text)) = &self.cache {
+            ui.label(egui::RichText::new(text).strong());
+        }
+        ui.button("Fly on the retro screen").clicked()
+    }
+
+    /// The release scatter's standard deviations, and the spread they give (cached while nothing changes).
+    fn scatter_section(&mut self, ui: &mut egui::Ui, s: &mut Session) {
+        ui.label(egui::RichText::new("Release scatter (standard deviations)").strong());
+        for (var, sd) in s.sd.iter_mut() {
+            let sp = var.spec();
+            let most = (sp.limits[1] - sp.limits[0]) / 4.0;
+            let top: f64 = match var {
+                Var::Speed => 2.0,
+                Var::PitchRate => 30.0,
+                Var::Height => 0.3,
+                _ => 10.0,
+            };
+            ui.add(egui::Slider::new(sd, 0.0..=top.min(most)).text(format!("sd {} {}", sp.symbol, sp.unit)));
+        }
+        let key = s.spread_key();
+        if self.spread_cache.as_ref().is_none_or(|(k, _)| *k != key) {
+            let text = if key.sd.is_empty() {
+                "No scatter: every throw is the release itself.".to_string()
+            } else {
+                match javelin::spread::spread(&**s.model(), &s.release, &s.env, &key.sd, PANEL_DRAWS, 1, &|_, _| {}) {
+                    Ok(sp) => format!(
+                        "P(valid) {:.3}, score {:.2} m, p10 {:.2} m ({PANEL_DRAWS} draws)",
+                        sp.p_valid,
+                        sp.score_m,
+                        sp.p10_m()
+                    ),
+                    Err(e) => e.to_string(),
+                }
+            };
+            self.spread_cache = Some((key, text));
+        }
+        if let Some((_, text)) = &self.spread_cache {
+            ui.label(egui::RichText::new(text).strong());
+        }
+    }
+}
+
+/// The javelin and the six release inputs, with a note where a value is unusual.
+fn release_section(ui: &mut egui::Ui, s: &mut Session) {
+    let names: Vec<String> = s.models.iter().map(|m| m.javelin().name.clone()).collect();
+    egui::ComboBox::from_label("javelin").selected_text(names[s.model_index].clone()).show_ui(ui, |ui| {
+        for (i, n) in names.iter().enumerate() {
+            ui.selectable_value(&mut s.model_index, i, n);
+        }
+    });
+    ui.separator();
+    for var in Var::ALL {
+        let sp = var.spec();
+        let mut v = var.get(&s.release);
+        let lo = if sp.lower_exclusive { sp.limits[0] + 0.5 } else { sp.limits[0] };
+        let resp = ui.add(egui::Slider::new(&mut v, lo..=sp.limits[1]).text(format!("{} {}", sp.symbol, sp.unit)));
+        if resp.changed() {
+            var.set(&mut s.release, v);
+        }
+        if let inputs::Verdict::Caution(_) = inputs::check(var, v) {
+            ui.colored_label(egui::Color32::YELLOW, format!("unusual: usually {} to {}", sp.usual[0], sp.usual[1]));
+        }
+    }
+    let mut nominal = s.release.speed_kind == javelin::flight::SpeedKind::Nominal;
+    if ui.checkbox(&mut nominal, "speed/angle relation (VN at 35 deg)").changed() {
+        s.release.speed_kind =
+            if nominal { javelin::flight::SpeedKind::Nominal } else { javelin::flight::SpeedKind::AtRelease };
+    }
+}
+
+/// A throws file to open, and what it gave; (open asked, show on the retro screen asked).
+fn throws_section(ui: &mut egui::Ui, s: &mut Session) -> (bool, bool) {
+    let (mut open_throws, mut show_throws) = (false, false);
+    ui.label(egui::RichText::new("Measured throws").strong());
+    ui.horizontal(|ui| {
+        ui.add(egui::TextEdit::singleline(&mut s.throws_path).desired_width(PANEL_W - 110.0));
+        open_throws = ui.button("Open").clicked();
+    });
+    if let Some(l) = &s.throws {
+        for a in &l.report.athletes {
+            let gain = a.gain_over_mean_m.map_or("no optimum".to_string(), |g| format!("optimum {g:+.2} m"));
+            ui.label(format!("{}: {} throws, VN {:.2} m/s, {gain}", a.athlete, a.throws, a.vn_mean_mps));
+        }
+        for m in &l.report.models {
+            let fit = m.fit.map_or_else(
+                || m.note.clone().unwrap_or_default(),
+                |f| format!("lift x {:.3}, drag x {:.3}", f.lift_factor, f.drag_factor),
+            );
+            ui.label(format!("{}: RMS {:.2} m; {fit}", m.javelin, m.residual_rms_m));
+        }
+        show_throws = ui.button("Show on the retro screen (THROWS)").clicked();
+    }
+    (open_throws, show_throws)
 }
 
 fn coefficient_plot(ui: &mut egui::Ui, model: &dyn AeroModel) {

@@ -44,8 +44,58 @@ pub struct Script {
     pub lines: Vec<usize>,
 }
 
+/// A line of a script that cannot be run: its number, what is wrong, and the line as written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScriptError {
+    /// The 1-based line.
+    pub line: usize,
+    /// What is wrong.
+    pub problem: ScriptProblem,
+    /// The line as written.
+    pub text: String,
+}
+
+/// What is wrong with a script line.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ScriptProblem {
+    /// `key` with a name that is not a key.
+    UnknownKey,
+    /// `wait` without a number of seconds.
+    WaitNeedsSeconds,
+    /// `wait` outside 0 to 600 s.
+    WaitOutOfRange,
+    /// `dump` without a name.
+    DumpNeedsName,
+    /// A dump name with other characters than letters, digits, - and _.
+    DumpName,
+    /// An option of `dump` that is not `bw` or `phase1`.
+    DumpOption(String),
+    /// A verb that is not a step.
+    UnknownStep(String),
+}
+
+impl std::fmt::Display for ScriptError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let what = match &self.problem {
+            ScriptProblem::UnknownKey => {
+                "unknown key (expected Enter, Esc, Backspace, Up, Down, Left, Right, Tab or F1..F12)".to_string()
+            }
+            ScriptProblem::WaitNeedsSeconds => "wait needs seconds, e.g. `wait 1.5`".into(),
+            ScriptProblem::WaitOutOfRange => "wait must be 0 to 600 s".into(),
+            ScriptProblem::DumpNeedsName => "dump needs a name".into(),
+            ScriptProblem::DumpName => "a dump name is letters, digits, - and _".into(),
+            ScriptProblem::DumpOption(o) => format!("unknown dump option '{o}' (bw, phase1)"),
+            ScriptProblem::UnknownStep(v) => format!("unknown step '{v}' (key, type, wait, dump)"),
+        };
+        write!(f, "script line {}: {what}: {:?}", self.line, self.text)
+    }
+}
+
+impl std::error::Error for ScriptError {}
+
 /// Parses a script; errors name the line.
-pub fn parse(text: &str) -> Result<Script, String> {
+pub fn parse(text: &str) -> Result<Script, ScriptError> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut steps = Vec::new();
     let mut lines = Vec::new();
     for (i, raw) in text.lines().enumerate() {
@@ -55,36 +105,34 @@ pub fn parse(text: &str) -> Result<Script, String> {
             continue;
         }
         let (verb, rest) = line.split_once(' ').unwrap_or((line.trim(), ""));
-        let err = |m: String| format!("script line {}: {m}: {raw:?}", i + 1);
+        let err = |problem: ScriptProblem| ScriptError { line: i + 1, problem, text: raw.to_string() };
         let step = match verb {
-            "key" => Step::Key(Key::parse(rest.trim()).ok_or_else(|| {
-                err("unknown key (expected Enter, Esc, Backspace, Up, Down, Left, Right, Tab or F1..F12)".into())
-            })?),
+            "key" => Step::Key(Key::parse(rest.trim()).ok_or_else(|| err(ScriptProblem::UnknownKey))?),
             "type" => Step::Type(rest.to_string()),
             "wait" => {
-                let s: f64 = rest.trim().parse().map_err(|_| err("wait needs seconds, e.g. `wait 1.5`".into()))?;
+                let s: f64 = rest.trim().parse().map_err(|_| err(ScriptProblem::WaitNeedsSeconds))?;
                 if !(s.is_finite() && (0.0..=600.0).contains(&s)) {
-                    return Err(err("wait must be 0 to 600 s".into()));
+                    return Err(err(ScriptProblem::WaitOutOfRange));
                 }
                 Step::Wait(s)
             }
             "dump" => {
                 let mut words = rest.split_whitespace();
-                let name = words.next().ok_or_else(|| err("dump needs a name".into()))?.to_string();
+                let name = words.next().ok_or_else(|| err(ScriptProblem::DumpNeedsName))?.to_string();
                 if !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_') {
-                    return Err(err("a dump name is letters, digits, - and _".into()));
+                    return Err(err(ScriptProblem::DumpName));
                 }
                 let (mut bw, mut phase1) = (false, false);
                 for w in words {
                     match w {
                         "bw" => bw = true,
                         "phase1" => phase1 = true,
-                        other => return Err(err(format!("unknown dump option '{other}' (bw, phase1)"))),
+                        other => return Err(err(ScriptProblem::DumpOption(other.to_string()))),
                     }
                 }
                 Step::Dump { name, bw, phase1 }
             }
-            other => return Err(err(format!("unknown step '{other}' (key, type, wait, dump)"))),
+            other => return Err(err(ScriptProblem::UnknownStep(other.to_string()))),
         };
         steps.push(step);
         lines.push(i + 1);

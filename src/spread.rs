@@ -185,13 +185,52 @@ fn scores(draws: &[Draw]) -> Vec<f64> {
     draws.iter().map(|d| if let Some((r, End::Tip)) = d.landing { r } else { 0.0 }).collect()
 }
 
-/// Why a spread could not be made.
+/// Why a spread (or a robust optimum) could not be made. Worded in the program's own terms; the command
+/// line names its flags around it.
 #[derive(Debug, Clone, PartialEq)]
-pub struct SpreadError(pub String);
+pub enum SpreadError {
+    /// A standard deviation that is not 0 to `most` (a quarter of the variable's hard-limit span).
+    BadSd {
+        /// The variable.
+        var: Var,
+        /// The standard deviation given.
+        sd: f64,
+        /// The largest allowed.
+        most: f64,
+    },
+    /// A variable given twice.
+    SdTwice(Var),
+    /// A number of draws outside `allowed`.
+    BadDraws {
+        /// Draws asked for.
+        n: usize,
+        /// The range allowed.
+        allowed: [usize; 2],
+    },
+    /// The centre release itself cannot be thrown.
+    Refused(inputs::ReleaseProblems),
+    /// The robust search's start, the nominal optimum, could not be found.
+    Optimise(optimise::OptimiseError),
+    /// The work was no longer wanted.
+    Cancelled,
+}
 
 impl std::fmt::Display for SpreadError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
+        match self {
+            SpreadError::BadSd { var, sd, most } => write!(
+                f,
+                "a standard deviation of 0 to {} {} is expected for {var}, found {}",
+                crate::text::num(*most),
+                var.spec().unit,
+                crate::text::num(*sd)
+            ),
+            SpreadError::SdTwice(var) => write!(f, "the standard deviation of {var} is given twice"),
+            SpreadError::BadDraws { n, allowed: [lo, hi] } => write!(f, "{n} draws: expected {lo} to {hi}"),
+            SpreadError::Refused(p) => write!(f, "the release itself cannot be thrown: {p}"),
+            SpreadError::Optimise(e) => write!(f, "{e}"),
+            SpreadError::Cancelled => f.write_str("the spread was cancelled"),
+        }
     }
 }
 
@@ -204,15 +243,10 @@ pub fn check_sd(sd: &[(Var, f64)]) -> Result<(), SpreadError> {
         let spec = var.spec();
         let most = (spec.limits[1] - spec.limits[0]) / 4.0;
         if !(s.is_finite() && *s >= 0.0 && *s <= most) {
-            return Err(SpreadError(format!(
-                "--sd {var}={}: a standard deviation of 0 to {} {} is expected",
-                crate::text::num(*s),
-                crate::text::num(most),
-                spec.unit
-            )));
+            return Err(SpreadError::BadSd { var: *var, sd: *s, most });
         }
         if sd[..i].iter().any(|(v, _)| v == var) {
-            return Err(SpreadError(format!("--sd {var} is given twice")));
+            return Err(SpreadError::SdTwice(*var));
         }
     }
     Ok(())
@@ -235,16 +269,16 @@ pub fn spread(
 ) -> Result<Spread, SpreadError> {
     check_sd(sd)?;
     if !(1..=MAX_DRAWS).contains(&n) {
-        return Err(SpreadError(format!("--n {n}: expected 1 to {MAX_DRAWS} draws")));
+        return Err(SpreadError::BadDraws { n, allowed: [1, MAX_DRAWS] });
     }
     if let Err(refusals) = inputs::check_release(base) {
-        return Err(SpreadError(format!("the release itself cannot be thrown: {}", refusals.join("; "))));
+        return Err(SpreadError::Refused(refusals));
     }
     let releases = draws(base, sd, n, seed);
     let mut landings = Vec::with_capacity(n);
     for chunk in releases.chunks(PROGRESS_CHUNK) {
         if progress.cancelled() {
-            return Err(SpreadError("the spread was cancelled".into()));
+            return Err(SpreadError::Cancelled);
         }
         landings.extend(fly_draws(model, chunk, env));
         progress.done(landings.len(), n);
@@ -362,9 +396,9 @@ pub fn robust_optimum(
 ) -> Result<RobustOptimum, SpreadError> {
     check_sd(sd)?;
     if !(10..=MAX_ROBUST_DRAWS).contains(&n) {
-        return Err(SpreadError(format!("--n {n}: the robust search needs 10 to {MAX_ROBUST_DRAWS} draws")));
+        return Err(SpreadError::BadDraws { n, allowed: [10, MAX_ROBUST_DRAWS] });
     }
-    let nominal = optimise::optimise(model, release, env, opts).map_err(|e| SpreadError(e.to_string()))?;
+    let nominal = optimise::optimise(model, release, env, opts).map_err(SpreadError::Optimise)?;
     let start = Release {
         angle_deg: nominal.optimum.angle_deg,
         attack_deg: nominal.optimum.attack_deg,

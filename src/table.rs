@@ -189,6 +189,63 @@ fn field_at_line(text: &str, line: usize) -> String {
     if field.is_empty() { "(file)".into() } else { field }
 }
 
+/// A TOML syntax error as a data error: its line, and the field that line belongs to.
+fn syntax_error(text: &str, file: &str, e: &toml::de::Error) -> DataErrors {
+    let line = e.span().map(|s| line_of(text, s.start));
+    let field = line.map(|l| field_at_line(text, l)).unwrap_or_else(|| "(file)".into());
+    DataErrors(vec![DataError { file: file.into(), line, field, message: e.message().trim().to_string() }])
+}
+
+impl RawJavelin {
+    /// The javelin as written (checked afterwards).
+    fn javelin(&self) -> Javelin {
+        let text = |s: &Option<Spanned<String>>| s.as_ref().map_or_else(String::new, |m| m.get_ref().clone());
+        Javelin {
+            name: self.name.get_ref().clone(),
+            maker: text(&self.maker),
+            rules: text(&self.rules),
+            rule_set: self.rule_set.as_ref().map(|m| m.get_ref().clone()),
+            mass_kg: *self.mass_kg.get_ref(),
+            length_m: *self.length_m.get_ref(),
+            diameter_m: *self.diameter_m.get_ref(),
+            cg_from_tip_m: *self.cg_from_tip_m.get_ref(),
+            pitch_inertia_kgm2: *self.pitch_inertia_kgm2.get_ref(),
+        }
+    }
+}
+
+impl RawAero {
+    /// The reference values as written (checked afterwards).
+    fn reference(&self) -> AeroReference {
+        AeroReference {
+            reference_area_m2: *self.reference_area_m2.get_ref(),
+            reference_length_m: *self.reference_length_m.get_ref(),
+            moment_reference_from_tip_m: *self.moment_reference_from_tip_m.get_ref(),
+            pitch_damping_cmq: self.pitch_damping_cmq.as_ref().map_or(0.0, |s| *s.get_ref()),
+        }
+    }
+}
+
+/// Where in the text a checked field of `[javelin]` or `[aero]` was written.
+fn span_of(j: &RawJavelin, a: &RawAero, field: &str) -> Option<std::ops::Range<usize>> {
+    match field {
+        "javelin.name" => Some(j.name.span()),
+        "javelin.maker" => j.maker.as_ref().map(|s| s.span()),
+        "javelin.rules" => j.rules.as_ref().map(|s| s.span()),
+        "javelin.rule_set" => j.rule_set.as_ref().map(|s| s.span()),
+        "javelin.mass_kg" => Some(j.mass_kg.span()),
+        "javelin.length_m" => Some(j.length_m.span()),
+        "javelin.diameter_m" => Some(j.diameter_m.span()),
+        "javelin.cg_from_tip_m" => Some(j.cg_from_tip_m.span()),
+        "javelin.pitch_inertia_kgm2" => Some(j.pitch_inertia_kgm2.span()),
+        "aero.reference_area_m2" => Some(a.reference_area_m2.span()),
+        "aero.reference_length_m" => Some(a.reference_length_m.span()),
+        "aero.moment_reference_from_tip_m" => Some(a.moment_reference_from_tip_m.span()),
+        "aero.pitch_damping_cmq" => a.pitch_damping_cmq.as_ref().map(|s| s.span()),
+        _ => None,
+    }
+}
+
 struct Checker<'a> {
     file: &'a str,
     text: &'a str,
@@ -210,19 +267,7 @@ impl Checker<'_> {
 impl TableModel {
     /// Parses and checks a format-1 model. `file` names the text in messages (a path, or `bundled:NAME`).
     pub fn from_toml(text: &str, file: &str) -> Result<TableModel, DataErrors> {
-        let raw: RawFile = match toml::from_str(text) {
-            Ok(raw) => raw,
-            Err(e) => {
-                let line = e.span().map(|s| line_of(text, s.start));
-                let field = line.map(|l| field_at_line(text, l)).unwrap_or_else(|| "(file)".into());
-                return Err(DataErrors(vec![DataError {
-                    file: file.into(),
-                    line,
-                    field,
-                    message: e.message().trim().to_string(),
-                }]));
-            }
-        };
+        let raw: RawFile = toml::from_str(text).map_err(|e| syntax_error(text, file, &e))?;
         let mut ck = Checker { file, text, errors: Vec::new() };
         if *raw.format.get_ref() != FORMAT {
             ck.at(
@@ -232,43 +277,9 @@ impl TableModel {
             );
             return Err(DataErrors(ck.errors));
         }
-        let j = &raw.javelin;
-        let javelin = Javelin {
-            name: j.name.get_ref().clone(),
-            maker: j.maker.as_ref().map_or_else(String::new, |m| m.get_ref().clone()),
-            rules: j.rules.as_ref().map_or_else(String::new, |m| m.get_ref().clone()),
-            rule_set: j.rule_set.as_ref().map(|m| m.get_ref().clone()),
-            mass_kg: *j.mass_kg.get_ref(),
-            length_m: *j.length_m.get_ref(),
-            diameter_m: *j.diameter_m.get_ref(),
-            cg_from_tip_m: *j.cg_from_tip_m.get_ref(),
-            pitch_inertia_kgm2: *j.pitch_inertia_kgm2.get_ref(),
-        };
-        let a = &raw.aero;
-        let reference = AeroReference {
-            reference_area_m2: *a.reference_area_m2.get_ref(),
-            reference_length_m: *a.reference_length_m.get_ref(),
-            moment_reference_from_tip_m: *a.moment_reference_from_tip_m.get_ref(),
-            pitch_damping_cmq: a.pitch_damping_cmq.as_ref().map_or(0.0, |s| *s.get_ref()),
-        };
-        let span_of = |field: &str| -> Option<std::ops::Range<usize>> {
-            match field {
-                "javelin.name" => Some(j.name.span()),
-                "javelin.maker" => j.maker.as_ref().map(|s| s.span()),
-                "javelin.rules" => j.rules.as_ref().map(|s| s.span()),
-                "javelin.rule_set" => j.rule_set.as_ref().map(|s| s.span()),
-                "javelin.mass_kg" => Some(j.mass_kg.span()),
-                "javelin.length_m" => Some(j.length_m.span()),
-                "javelin.diameter_m" => Some(j.diameter_m.span()),
-                "javelin.cg_from_tip_m" => Some(j.cg_from_tip_m.span()),
-                "javelin.pitch_inertia_kgm2" => Some(j.pitch_inertia_kgm2.span()),
-                "aero.reference_area_m2" => Some(a.reference_area_m2.span()),
-                "aero.reference_length_m" => Some(a.reference_length_m.span()),
-                "aero.moment_reference_from_tip_m" => Some(a.moment_reference_from_tip_m.span()),
-                "aero.pitch_damping_cmq" => a.pitch_damping_cmq.as_ref().map(|s| s.span()),
-                _ => None,
-            }
-        };
+        let (j, a) = (&raw.javelin, &raw.aero);
+        let (javelin, reference) = (j.javelin(), a.reference());
+        let span_of = |field: &str| span_of(j, a, field);
         let problems: Vec<FieldProblem> =
             javelin.problems().into_iter().chain(reference.problems(javelin.length_m)).collect();
         // Coefficient bounds need sane reference values; with bad ones only finiteness and signs are checked.

@@ -95,6 +95,24 @@ pub struct BadRow {
     pub column: Option<String>,
     /// What is wrong and what was expected.
     pub message: String,
+    /// How the file might be read instead, when its rows look written for another locale.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hint: Option<ReadHint>,
+}
+
+/// How a file that looks written by a spreadsheet in another locale might be read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ReadHint {
+    /// Fields separated by semicolons, numbers with decimal commas.
+    Semicolons,
+    /// Numbers with decimal commas.
+    DecimalComma,
+}
+
+/// Whether `text` is a number written with a decimal comma (30,5), and not one as it is.
+fn has_decimal_comma(text: &str) -> bool {
+    text.parse::<f64>().is_err() && text.contains(',') && text.replace(',', ".").parse::<f64>().is_ok()
 }
 
 impl fmt::Display for BadRow {
@@ -150,122 +168,23 @@ const EXPORT_HINT: &str = "export the sheet as comma-separated CSV with decimal 
 
 /// Reads and checks a throws file. `file` names it in messages.
 pub fn parse(text: &str, file: &str, opts: &ReadOptions) -> Result<ThrowsFile, ThrowsError> {
-    let bad = |line: usize, column: Option<&str>, message: String| BadRow {
-        file: file.to_string(),
-        line,
-        column: column.map(str::to_string),
-        message,
-    };
-    let whole = |line: usize, message: String| ThrowsError(vec![bad(line, None, message)]);
+    let rd = Reader { file, opts };
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     // One record a line, so that every message has the line of the file: blank lines and `#` comments are
     // skipped (a quoted field cannot run over two lines in a throws file).
     let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
-    let split = |l: &str| -> Result<csv::StringRecord, csv::Error> {
-        let mut r = csv::ReaderBuilder::new()
-            .delimiter(opts.delimiter)
-            .trim(csv::Trim::All)
-            .flexible(true)
-            .has_headers(false)
-            .from_reader(l.as_bytes());
-        let mut record = csv::StringRecord::new();
-        r.read_record(&mut record)?;
-        Ok(record)
-    };
-    let (header_line, headers) = match lines.next() {
-        None => (1, csv::StringRecord::new()),
-        Some((i, l)) => match split(l) {
-            Ok(h) => (i + 1, h),
-            Err(e) => return Err(whole(i + 1, format!("the header row cannot be read: {e}"))),
-        },
-    };
-    if headers.is_empty() || headers.iter().all(str::is_empty) {
-        return Err(whole(
-            1,
-            format!("the file is empty: expected a header row naming the columns ({})", REQUIRED.join(", ")),
-        ));
-    }
-    let sep = char::from(opts.delimiter);
-    if opts.delimiter == b',' && headers.len() == 1 && headers[0].contains(';') {
-        return Err(whole(
-            header_line,
-            format!(
-                "the header is separated by semicolons ('{}'), as spreadsheets write CSV in many locales: {EXPORT_HINT}, or read it with --delimiter ';' (and --decimal-comma if numbers are written 30,5)",
-                &headers[0]
-            ),
-        ));
-    }
-    let mut errors = Vec::new();
-    for (i, h) in headers.iter().enumerate() {
-        if !COLUMNS.contains(&h) {
-            errors.push(bad(
-                header_line,
-                Some(h),
-                format!("unknown column '{}'; the columns are {}", crate::text::printable(h), COLUMNS.join(", ")),
-            ));
-        } else if headers.iter().take(i).any(|g| g == h) {
-            errors.push(bad(header_line, Some(h), "the column is named twice".into()));
-        }
-    }
-    for r in REQUIRED {
-        if !headers.iter().any(|h| h == r) {
-            errors.push(bad(header_line, Some(r), "this column is needed and the header does not have it".into()));
-        }
-    }
-    if !headers.iter().any(|h| h == "attack_deg" || h == "attitude_deg") {
-        errors.push(bad(
-            header_line,
-            Some("attack_deg"),
-            "one of attack_deg (alpha_K(0)) or attitude_deg (theta(0)) is needed".into(),
-        ));
-    }
-    if !errors.is_empty() {
-        return Err(ThrowsError(errors));
-    }
+    let (header_line, headers) = rd.header(lines.next())?;
     let mut throws = Vec::new();
     let mut bad_rows = Vec::new();
     for (i, l) in lines {
-        let line = i + 1;
-        let record = match split(l) {
-            Ok(r) => r,
-            Err(e) => {
-                bad_rows.push(bad(line, None, format!("cannot be read as CSV: {e}")));
-                continue;
-            }
-        };
-        if record.iter().all(str::is_empty) {
-            continue;
-        }
-        if record.len() != headers.len() {
-            let decimal_commas = sep == ',' && record.iter().any(|f| f.chars().all(|c| c.is_ascii_digit() || c == '-'));
-            let hint = if decimal_commas && record.len() > headers.len() {
-                format!(
-                    " (numbers with decimal commas, like 30,5, split a field in two: {EXPORT_HINT}, or read with --delimiter ';' --decimal-comma)"
-                )
-            } else {
-                String::new()
-            };
-            bad_rows.push(bad(
-                line,
-                None,
-                format!("{} fields where the header has {}{hint}", record.len(), headers.len()),
-            ));
-            continue;
-        }
-        let raw: RawRow = match record.deserialize(Some(&headers)) {
-            Ok(r) => r,
-            Err(e) => {
-                bad_rows.push(bad(line, None, format!("cannot be read: {e}")));
-                continue;
-            }
-        };
-        match check_row(&raw, line, opts) {
-            Ok(t) => throws.push(t),
-            Err(problems) => bad_rows.extend(problems.into_iter().map(|(c, m)| bad(line, Some(c), m))),
+        match rd.row(i + 1, l, &headers) {
+            Ok(Some(t)) => throws.push(t),
+            Ok(None) => {}
+            Err(bad) => bad_rows.extend(bad),
         }
     }
     if throws.len() > MAX_THROWS {
-        return Err(whole(
+        return Err(rd.whole(
             header_line,
             format!(
                 "{} throws: at most {MAX_THROWS} are read at once (split the file by athlete or season)",
@@ -279,10 +198,128 @@ pub fn parse(text: &str, file: &str, opts: &ReadOptions) -> Result<ThrowsFile, T
     if throws.is_empty() {
         let why = if bad_rows.is_empty() { "the file has a header and no throws" } else { "every row is bad" };
         let mut all = bad_rows;
-        all.push(bad(header_line, None, format!("{why}: nothing to fly")));
+        all.push(rd.bad(header_line, None, format!("{why}: nothing to fly")));
         return Err(ThrowsError(all));
     }
     Ok(ThrowsFile { throws, skipped: bad_rows })
+}
+
+/// Reading one throws file: its name for messages and how it is read.
+struct Reader<'a> {
+    file: &'a str,
+    opts: &'a ReadOptions,
+}
+
+impl Reader<'_> {
+    /// A bad row at `line`.
+    fn bad(&self, line: usize, column: Option<&str>, message: String) -> BadRow {
+        BadRow { file: self.file.to_string(), line, column: column.map(str::to_string), message, hint: None }
+    }
+
+    /// The whole file refused for one reason.
+    fn whole(&self, line: usize, message: String) -> ThrowsError {
+        ThrowsError(vec![self.bad(line, None, message)])
+    }
+
+    /// One line as a CSV record.
+    fn split(&self, l: &str) -> Result<csv::StringRecord, csv::Error> {
+        let mut r = csv::ReaderBuilder::new()
+            .delimiter(self.opts.delimiter)
+            .trim(csv::Trim::All)
+            .flexible(true)
+            .has_headers(false)
+            .from_reader(l.as_bytes());
+        let mut record = csv::StringRecord::new();
+        r.read_record(&mut record)?;
+        Ok(record)
+    }
+
+    /// The header row (the first line that is not blank or a comment), checked: its line and the names.
+    fn header(&self, first: Option<(usize, &str)>) -> Result<(usize, csv::StringRecord), ThrowsError> {
+        let (line, headers) = match first {
+            None => (1, csv::StringRecord::new()),
+            Some((i, l)) => match self.split(l) {
+                Ok(h) => (i + 1, h),
+                Err(e) => return Err(self.whole(i + 1, format!("the header row cannot be read: {e}"))),
+            },
+        };
+        if headers.is_empty() || headers.iter().all(str::is_empty) {
+            return Err(self.whole(
+                1,
+                format!("the file is empty: expected a header row naming the columns ({})", REQUIRED.join(", ")),
+            ));
+        }
+        if self.opts.delimiter == b',' && headers.len() == 1 && headers[0].contains(';') {
+            let message = format!(
+                "the header is separated by semicolons ('{}'), as spreadsheets write CSV in many locales: {EXPORT_HINT}, or read it as separated by semicolons (with decimal commas if numbers are written 30,5)",
+                &headers[0]
+            );
+            let row = BadRow { hint: Some(ReadHint::Semicolons), ..self.bad(line, None, message) };
+            return Err(ThrowsError(vec![row]));
+        }
+        let errors = self.header_problems(line, &headers);
+        if errors.is_empty() { Ok((line, headers)) } else { Err(ThrowsError(errors)) }
+    }
+
+    /// Unknown, repeated and missing columns of the header.
+    fn header_problems(&self, line: usize, headers: &csv::StringRecord) -> Vec<BadRow> {
+        let mut errors = Vec::new();
+        for (i, h) in headers.iter().enumerate() {
+            if !COLUMNS.contains(&h) {
+                errors.push(self.bad(
+                    line,
+                    Some(h),
+                    format!("unknown column '{}'; the columns are {}", crate::text::printable(h), COLUMNS.join(", ")),
+                ));
+            } else if headers.iter().take(i).any(|g| g == h) {
+                errors.push(self.bad(line, Some(h), "the column is named twice".into()));
+            }
+        }
+        for r in REQUIRED {
+            if !headers.iter().any(|h| h == r) {
+                errors.push(self.bad(line, Some(r), "this column is needed and the header does not have it".into()));
+            }
+        }
+        if !headers.iter().any(|h| h == "attack_deg" || h == "attitude_deg") {
+            errors.push(self.bad(
+                line,
+                Some("attack_deg"),
+                "one of attack_deg (alpha_K(0)) or attitude_deg (theta(0)) is needed".into(),
+            ));
+        }
+        errors
+    }
+
+    /// One data row: the throw, nothing for a row of empty fields, or its problems.
+    fn row(&self, line: usize, l: &str, headers: &csv::StringRecord) -> Result<Option<Throw>, Vec<BadRow>> {
+        let record = self.split(l).map_err(|e| vec![self.bad(line, None, format!("cannot be read as CSV: {e}"))])?;
+        if record.iter().all(str::is_empty) {
+            return Ok(None);
+        }
+        if record.len() != headers.len() {
+            let sep = char::from(self.opts.delimiter);
+            let decimal_commas = sep == ',' && record.iter().any(|f| f.chars().all(|c| c.is_ascii_digit() || c == '-'));
+            let split = decimal_commas && record.len() > headers.len();
+            let hint = if split {
+                format!(
+                    " (numbers with decimal commas, like 30,5, split a field in two: {EXPORT_HINT}, or read it as separated by semicolons with decimal commas)"
+                )
+            } else {
+                String::new()
+            };
+            let row =
+                self.bad(line, None, format!("{} fields where the header has {}{hint}", record.len(), headers.len()));
+            return Err(vec![BadRow { hint: split.then_some(ReadHint::Semicolons), ..row }]);
+        }
+        let raw: RawRow = record
+            .deserialize(Some(headers))
+            .map_err(|e| vec![self.bad(line, None, format!("cannot be read: {e}"))])?;
+        check_row(&raw, line, self.opts).map(Some).map_err(|problems| {
+            let commas = !self.opts.decimal_comma && record.iter().any(has_decimal_comma);
+            let hint = commas.then_some(ReadHint::DecimalComma);
+            problems.into_iter().map(|(c, m)| BadRow { hint, ..self.bad(line, Some(c), m) }).collect()
+        })
+    }
 }
 
 /// A number from one column: finite, with the decimal point (or comma, when asked for).
@@ -293,7 +330,7 @@ fn number(column: &'static str, text: &str, opts: &ReadOptions) -> Result<f64, (
         Ok(v) if v.is_finite() => Ok(v),
         Ok(_) => Err((column, format!("'{shown}' is not a finite number"))),
         Err(_) if !opts.decimal_comma && text.replace(',', ".").parse::<f64>().is_ok() => {
-            Err((column, format!("'{shown}' has a decimal comma: {EXPORT_HINT}, or read with --decimal-comma")))
+            Err((column, format!("'{shown}' has a decimal comma: {EXPORT_HINT}, or read it with decimal commas")))
         }
         Err(_) => Err((column, format!("'{shown}' is not a number"))),
     }
@@ -302,7 +339,7 @@ fn number(column: &'static str, text: &str, opts: &ReadOptions) -> Result<f64, (
 /// Checks a value of a release variable against its hard limits (SPEC.md section 6).
 fn limited(column: &'static str, var: Var, v: f64) -> Result<f64, (&'static str, String)> {
     match inputs::check(var, v) {
-        Verdict::Refused(m) => Err((column, m)),
+        Verdict::Refused(m) => Err((column, m.to_string())),
         _ => Ok(v),
     }
 }
@@ -354,48 +391,17 @@ fn check_row(raw: &RawRow, line: usize, opts: &ReadOptions) -> Result<Throw, Vec
     checked(limited("pitch_rate_dps", Var::PitchRate, pitch));
     checked(limited("wind_mps", Var::Wind, wind));
     checked(within("behind_line_m", behind, BEHIND_LINE_LIMITS_M, false, "0 to 10 m"));
-    let attack = match (attack, attitude, angle) {
-        (Some(k), Some(th), Some(psi)) if (th - psi - k).abs() > ATTACK_ATTITUDE_TOLERANCE_DEG => {
-            checked(Err((
-                "attitude_deg",
-                format!(
-                    "attitude {} deg minus angle {} deg is {} deg, but attack_deg says {} deg (they may differ by {ATTACK_ATTITUDE_TOLERANCE_DEG} deg at most)",
-                    crate::text::num(th),
-                    crate::text::num(psi),
-                    crate::text::num(th - psi),
-                    crate::text::num(k)
-                ),
-            )));
-            None
-        }
-        (Some(k), _, _) => checked(limited("attack_deg", Var::Attack, k)),
-        (None, Some(th), Some(psi)) => checked(limited("attitude_deg", Var::Attack, th - psi)),
-        (None, None, _) => {
-            checked(Err(("attack_deg", "is empty, and so is attitude_deg: one of them is needed".into())));
-            None
-        }
-        (None, Some(_), None) => None,
+    let attack = match attack_of(attack, attitude, angle) {
+        Ok(k) => k.and_then(|k| checked(Ok(k))),
+        Err(e) => checked(Err(e)),
     };
-    if let Some(d) = &raw.date
-        && !is_date(d)
-    {
-        checked(Err(("date", format!("'{}' is not a date written YYYY-MM-DD", crate::text::printable(d)))));
-    }
-    let landing = match raw.landing.as_deref().map(str::to_ascii_lowercase).as_deref() {
-        None => None,
-        Some("tip") => Some(End::Tip),
-        Some("tail") => Some(End::Tail),
-        Some(_) => {
-            let shown = crate::text::printable(raw.landing.as_deref().unwrap_or_default());
-            checked(Err(("landing", format!("'{shown}' is not a landing: expected tip, tail or blank"))));
+    let landing = match text_fields(raw) {
+        Ok(landing) => landing,
+        Err(p) => {
+            problems.extend(p);
             None
         }
     };
-    for (column, text) in [("athlete", &raw.athlete), ("javelin", &raw.javelin)] {
-        if let Some(p) = text.as_deref().and_then(crate::text::text_problem) {
-            checked(Err((column, p)));
-        }
-    }
     match (speed, angle, attack, height, distance) {
         (Some(speed), Some(angle), Some(attack), Some(height), Some(distance)) if problems.is_empty() => Ok(Throw {
             line,
@@ -417,6 +423,57 @@ fn check_row(raw: &RawRow, line: usize, opts: &ReadOptions) -> Result<Throw, Vec
         }),
         _ => Err(problems),
     }
+}
+
+/// alpha_K(0) from the row's attack angle, or from its attitude and release angle; an error where they
+/// disagree or neither is given (`None`: it cannot be had, and another column says why).
+fn attack_of(
+    attack: Option<f64>,
+    attitude: Option<f64>,
+    angle: Option<f64>,
+) -> Result<Option<f64>, (&'static str, String)> {
+    match (attack, attitude, angle) {
+        (Some(k), Some(th), Some(psi)) if (th - psi - k).abs() > ATTACK_ATTITUDE_TOLERANCE_DEG => Err((
+            "attitude_deg",
+            format!(
+                "attitude {} deg minus angle {} deg is {} deg, but attack_deg says {} deg (they may differ by {ATTACK_ATTITUDE_TOLERANCE_DEG} deg at most)",
+                crate::text::num(th),
+                crate::text::num(psi),
+                crate::text::num(th - psi),
+                crate::text::num(k)
+            ),
+        )),
+        (Some(k), _, _) => limited("attack_deg", Var::Attack, k).map(Some),
+        (None, Some(th), Some(psi)) => limited("attitude_deg", Var::Attack, th - psi).map(Some),
+        (None, None, _) => Err(("attack_deg", "is empty, and so is attitude_deg: one of them is needed".into())),
+        (None, Some(_), None) => Ok(None),
+    }
+}
+
+/// The row's text columns checked (date, landing, names): the landing recorded, or the problems.
+fn text_fields(raw: &RawRow) -> Result<Option<End>, Vec<(&'static str, String)>> {
+    let mut problems = Vec::new();
+    if let Some(d) = &raw.date
+        && !is_date(d)
+    {
+        problems.push(("date", format!("'{}' is not a date written YYYY-MM-DD", crate::text::printable(d))));
+    }
+    let landing = match raw.landing.as_deref().map(str::to_ascii_lowercase).as_deref() {
+        None => None,
+        Some("tip") => Some(End::Tip),
+        Some("tail") => Some(End::Tail),
+        Some(_) => {
+            let shown = crate::text::printable(raw.landing.as_deref().unwrap_or_default());
+            problems.push(("landing", format!("'{shown}' is not a landing: expected tip, tail or blank")));
+            None
+        }
+    };
+    for (column, text) in [("athlete", &raw.athlete), ("javelin", &raw.javelin)] {
+        if let Some(p) = text.as_deref().and_then(crate::text::text_problem) {
+            problems.push((column, p));
+        }
+    }
+    if problems.is_empty() { Ok(landing) } else { Err(problems) }
 }
 
 fn is_date(s: &str) -> bool {
@@ -657,8 +714,9 @@ impl Javelins {
             errors.push(BadRow {
                 file: file.into(),
                 line: t.line,
-                column: Some(if t.javelin.is_some() { "javelin" } else { "--model" }.into()),
-                message: why,
+                column: t.javelin.is_some().then(|| "javelin".into()),
+                message: if t.javelin.is_some() { why } else { format!("the javelin of rows that name none: {why}") },
+                hint: None,
             });
         }
         (Javelins { models }, errors)
@@ -696,6 +754,7 @@ fn flown_throws<'a>(
                     line: throws[i].line,
                     column: matches!(e, FlightError::BelowGround { .. }).then(|| "height_m".into()),
                     message: e.to_string(),
+                    hint: None,
                 }),
             }
         }
@@ -805,7 +864,7 @@ pub fn analyse(
         } else {
             match fit_lift_drag(&**model, &throws_of, &env) {
                 Ok((f, used)) => (Some(f), None, used),
-                Err((why, used)) => (None, Some(why), used),
+                Err(FitFailure { why, flights: used }) => (None, Some(why.to_string()), used),
             }
         };
         flights += used;
@@ -852,7 +911,7 @@ impl Loaded {
         let mut opts = ReadOptions { skip_bad: true, ..ReadOptions::default() };
         let mut notes = Vec::new();
         let parsed = match parse(text, file, &opts) {
-            Err(e) if e.0.len() == 1 && e.0[0].message.contains("separated by semicolons") => {
+            Err(e) if e.0.len() == 1 && e.0[0].hint == Some(ReadHint::Semicolons) => {
                 opts = ReadOptions { delimiter: b';', decimal_comma: true, skip_bad: true };
                 notes.push("read as separated by semicolons with decimal commas".to_string());
                 parse(text, file, &opts)
@@ -1029,14 +1088,44 @@ fn simulated(model: &dyn AeroModel, throws: &[&Throw], env: &Environment, p: [f6
         .collect()
 }
 
+/// Why a fit of lift and drag factors was not made.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FitError {
+    /// A throw cannot be flown with the model as it is.
+    NotFlyable,
+    /// The search left the factors with which every throw can be flown.
+    LeftFlyableRange,
+    /// The throws do not tell lift from drag apart.
+    Indistinct,
+}
+
+impl fmt::Display for FitError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            FitError::NotFlyable => "a throw cannot be flown with the model as it is",
+            FitError::LeftFlyableRange => "the fit left the range where every throw can be flown",
+            FitError::Indistinct => {
+                "the throws do not tell lift from drag (too alike: throw at different angles and attack angles)"
+            }
+        })
+    }
+}
+
+impl std::error::Error for FitError {}
+
+/// A fit not made: why, and the flights it took to find out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FitFailure {
+    /// Why.
+    pub why: FitError,
+    /// Flights flown.
+    pub flights: usize,
+}
+
 /// The factors on CL and CD that fit the throws best (least squares on the residuals), by
 /// Levenberg-Marquardt with a central-difference Jacobian, and the standard errors from it. Returns the fit
 /// and the flights used, or why there is none.
-pub fn fit_lift_drag(
-    model: &dyn AeroModel,
-    throws: &[&Throw],
-    env: &Environment,
-) -> Result<(Fit, usize), (String, usize)> {
+pub fn fit_lift_drag(model: &dyn AeroModel, throws: &[&Throw], env: &Environment) -> Result<(Fit, usize), FitFailure> {
     const H: f64 = 1e-4;
     const LIMITS: [f64; 2] = [0.05, 20.0];
     let n = throws.len();
@@ -1049,7 +1138,7 @@ pub fn fit_lift_drag(
     let ssr = |r: &[f64]| r.iter().map(|x| x * x).sum::<f64>();
     let mut p = [1.0, 1.0];
     let Some(mut r) = residuals(p, &mut flights) else {
-        return Err(("a throw cannot be flown with the model as it is".into(), flights));
+        return Err(FitFailure { why: FitError::NotFlyable, flights });
     };
     let mut lambda = 1e-3;
     let mut jac = vec![[0.0; 2]; n];
@@ -1060,7 +1149,7 @@ pub fn fit_lift_drag(
             up[k] += H;
             down[k] -= H;
             let (Some(ru), Some(rd)) = (residuals(up, &mut flights), residuals(down, &mut flights)) else {
-                return Err(("the fit left the range where every throw can be flown".into(), flights));
+                return Err(FitFailure { why: FitError::LeftFlyableRange, flights });
             };
             for i in 0..n {
                 jac[i][k] = (ru[i] - rd[i]) / (2.0 * H);
@@ -1091,10 +1180,7 @@ pub fn fit_lift_drag(
     let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
     let scale = a[0][0] * a[1][1];
     if !(det.is_finite() && det > 1e-12 * scale && scale > 0.0) {
-        return Err((
-            "the throws do not tell lift from drag (too alike: throw at different angles and attack angles)".into(),
-            flights,
-        ));
+        return Err(FitFailure { why: FitError::Indistinct, flights });
     }
     let dof = n.saturating_sub(2).max(1) as f64;
     let sigma2 = ssr(&r) / dof;

@@ -94,22 +94,9 @@ fn key_of(k: KeyCode) -> Option<Key> {
 
 async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Option<String>) -> Result<(), String> {
     prevent_quit();
-    let mut session = if replay.is_some() { Session::bundled() } else { Session::with_user_models() };
-    session.background = replay.is_none() || opts.replay_threads;
-    if replay.is_none() {
-        if session.select_model(&prefs.model).is_err() {
-            session.say_also(format!("The last javelin '{}' is not to be found; using the first", prefs.model));
-        }
-        session.release = prefs.release;
-        session.throws_path = prefs.throws_file.clone();
-    }
-    if let Some(n) = note {
-        eprintln!("javelin: {}", javelin::text::printable(&n));
-        session.say_also(n);
-    }
-    let mut app = App::new(session);
-    let out = opts.replay_out.clone().unwrap_or_else(|| PathBuf::from("replay"));
     let replaying = replay.is_some();
+    let mut app = App::new(start_session(replaying, opts.replay_threads, &prefs, note));
+    let out = opts.replay_out.clone().unwrap_or_else(|| PathBuf::from("replay"));
     if replaying {
         std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     }
@@ -126,27 +113,7 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
         let started = Instant::now();
         events.clear();
         if !replaying {
-            while let Some(ch) = get_char_pressed() {
-                if !ch.is_control() && !panel.wants_keyboard() {
-                    events.push(Event::Char(ch));
-                }
-            }
-            for k in get_keys_pressed() {
-                match k {
-                    KeyCode::F11 => {
-                        fullscreen = !fullscreen;
-                        set_fullscreen(fullscreen);
-                    }
-                    KeyCode::F12 => panel.open = !panel.open,
-                    other => {
-                        if let Some(key) = key_of(other)
-                            && !panel.wants_keyboard()
-                        {
-                            events.push(Event::Key(key));
-                        }
-                    }
-                }
-            }
+            read_keys(&mut panel, &mut fullscreen, &mut events);
         }
         let dt = if replaying { FRAME_S } else { f64::from(get_frame_time()).min(0.25) };
         let tick = driver.frame(&events, dt);
@@ -165,17 +132,8 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
         if is_quit_requested() {
             break;
         }
-        // Draw: the retro screen letterboxed in the space the panel leaves.
         texture.update_from_bytes(W as u32, H as u32, driver.rgba());
-        clear_background(BLACK);
-        let panel_w = if panel.open { PANEL_W } else { 0.0 };
-        let (aw, ah) = (screen_width() - panel_w, screen_height());
-        let raw = (aw / W as f32).min(ah / H as f32);
-        let scale = if raw >= 1.0 { raw.floor() } else { raw.max(0.1) };
-        let (dw, dh) = (W as f32 * scale, H as f32 * scale);
-        let (x, y) = (((aw - dw) / 2.0).floor(), ((ah - dh) / 2.0).floor());
-        let params = DrawTextureParams { dest_size: Some(vec2(dw, dh)), ..Default::default() };
-        draw_texture_ex(&texture, x, y, WHITE, params);
+        present(&texture, if panel.open { PANEL_W } else { 0.0 });
         if panel.open {
             panel.show(driver.app());
             egui_macroquad::draw();
@@ -192,19 +150,86 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
         write_frame_log(path, &log)?;
     }
     if !replaying {
-        let p = Prefs {
-            model: Prefs::model_key(app.session.model().origin()),
-            release: app.session.release,
-            throws_file: app.session.throws_path.clone(),
-            window_width: screen_width().round().max(320.0) as u32,
-            window_height: screen_height().round().max(256.0) as u32,
-            ..prefs
-        };
-        if let Err(e) = p.save_default() {
-            eprintln!("javelin: {e}");
-        }
+        save_prefs(&app, prefs);
     }
     Ok(())
+}
+
+/// The session the window starts with: with the user's models and the last settings, or for a replay the
+/// bundled models and the defaults (so that a replay is the same everywhere).
+fn start_session(replaying: bool, replay_threads: bool, prefs: &Prefs, note: Option<String>) -> Session {
+    let mut session = Session::bundled();
+    session.background = !replaying || replay_threads;
+    if !replaying {
+        let (s, failed) = headless::with_user_models(session);
+        session = s;
+        if let Some(m) = failed {
+            eprintln!("javelin: {}", javelin::text::printable(&m));
+        }
+        if let Err(e) = headless::select_model(&mut session, &prefs.model) {
+            session.say_also(format!("The last javelin '{}' did not load ({e}); using the first", prefs.model));
+        }
+        session.release = prefs.release;
+        session.throws_path = prefs.throws_file.clone();
+    }
+    if let Some(n) = note {
+        eprintln!("javelin: {}", javelin::text::printable(&n));
+        session.say_also(n);
+    }
+    session
+}
+
+/// The keys and characters of this frame as the app's events; F11 (full screen) and F12 (the panel) are
+/// the window's own, and what the panel's text fields take is not the app's.
+fn read_keys(panel: &mut Panel, fullscreen: &mut bool, events: &mut Vec<Event>) {
+    while let Some(ch) = get_char_pressed() {
+        if !ch.is_control() && !panel.wants_keyboard() {
+            events.push(Event::Char(ch));
+        }
+    }
+    for k in get_keys_pressed() {
+        match k {
+            KeyCode::F11 => {
+                *fullscreen = !*fullscreen;
+                set_fullscreen(*fullscreen);
+            }
+            KeyCode::F12 => panel.open = !panel.open,
+            other => {
+                if let Some(key) = key_of(other)
+                    && !panel.wants_keyboard()
+                {
+                    events.push(Event::Key(key));
+                }
+            }
+        }
+    }
+}
+
+/// Draws the retro screen letterboxed in the space the panel (`panel_w` wide) leaves.
+fn present(texture: &Texture2D, panel_w: f32) {
+    clear_background(BLACK);
+    let (aw, ah) = (screen_width() - panel_w, screen_height());
+    let raw = (aw / W as f32).min(ah / H as f32);
+    let scale = if raw >= 1.0 { raw.floor() } else { raw.max(0.1) };
+    let (dw, dh) = (W as f32 * scale, H as f32 * scale);
+    let (x, y) = (((aw - dw) / 2.0).floor(), ((ah - dh) / 2.0).floor());
+    let params = DrawTextureParams { dest_size: Some(vec2(dw, dh)), ..Default::default() };
+    draw_texture_ex(texture, x, y, WHITE, params);
+}
+
+/// Saves the settings: the javelin, the release, the throws file and the window's size.
+fn save_prefs(app: &App, prefs: Prefs) {
+    let p = Prefs {
+        model: Prefs::model_key(app.session.model().origin()),
+        release: app.session.release,
+        throws_file: app.session.throws_path.clone(),
+        window_width: screen_width().round().max(320.0) as u32,
+        window_height: screen_height().round().max(256.0) as u32,
+        ..prefs
+    };
+    if let Err(e) = p.save_default() {
+        eprintln!("javelin: {e}");
+    }
 }
 
 /// Saves the window's contents (rows come bottom-up from `get_screen_data`) as a PNG.

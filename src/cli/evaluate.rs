@@ -22,17 +22,30 @@ pub enum EvaluateFormat {
 }
 
 /// The flags of `javelin evaluate`.
+#[derive(clap::Args, Debug)]
 pub struct EvaluateArgs {
+    /// The prototype: a name or path.
+    #[arg(long)]
     pub model: String,
+    /// The reference javelin: a name or path.
+    #[arg(long)]
     pub against: String,
-    pub speeds: String,
+    /// The throwers' VN: FROM:TO:N.
+    #[arg(long, default_value = "24:32:5", allow_hyphen_values = true, value_parser = super::parse_speeds)]
+    pub speeds: Speeds,
+    /// Release height z(0), m.
+    #[arg(long, default_value_t = 1.8)]
     pub height: f64,
+    /// Output format (md: DIR/report.md with its plots).
+    #[arg(long, value_enum, default_value_t = EvaluateFormat::Text)]
     pub format: EvaluateFormat,
+    /// Where --format md writes the report (a new or empty folder).
+    #[arg(long)]
     pub out_dir: Option<PathBuf>,
 }
 
 pub fn run(a: EvaluateArgs) -> Result<(), String> {
-    let speeds = Speeds::parse(&a.speeds)?;
+    let speeds = a.speeds;
     if a.format == EvaluateFormat::Md && a.out_dir.is_none() {
         return Err("--format md writes DIR/report.md and its plots: give --out-dir DIR".into());
     }
@@ -44,7 +57,10 @@ pub fn run(a: EvaluateArgs) -> Result<(), String> {
     let bar = super::progress_bar(1, "evaluate");
     bar.set_message(format!("{} speeds x 2 javelins", speeds.n));
     let env = javelin::flight::Environment::default();
-    let e = evaluate::evaluate(&*model, &*against, &speeds, a.height, &env)?;
+    let e = evaluate::evaluate(&*model, &*against, &speeds, a.height, &env).map_err(|e| match e {
+        evaluate::EvaluateError::Height(p) => format!("--height: {p}"),
+        other => other.to_string(),
+    })?;
     bar.finish_and_clear();
     let mut o = out();
     match a.format {

@@ -130,16 +130,13 @@ pub fn held_var(h: Held) -> Var {
     }
 }
 
-pub fn optimise_cmd(
-    args: &ReleaseArgs,
-    hold: &[Held],
-    valid_only: bool,
-    max_flights: usize,
-    format: ReportFormat,
-) -> Result<(), String> {
+pub fn optimise_cmd(args: &ReleaseArgs, opts: &OptimiseOptions, format: ReportFormat) -> Result<(), String> {
     let (model, release, env) = args.resolve()?;
-    let opts = OptimiseOptions { hold: hold.iter().map(|h| held_var(*h)).collect(), valid_only, max_flights };
-    let o = optimise::optimise(&*model, &release, &env, &opts).map_err(|e| e.to_string())?;
+    let valid_only = opts.valid_only;
+    let o = optimise::optimise(&*model, &release, &env, opts).map_err(|e| match e {
+        optimise::OptimiseError::NoValidLanding { .. } => format!("{e} (or without --valid-only)"),
+        other => other.to_string(),
+    })?;
     let mut w = out();
     match format {
         ReportFormat::Json => {
@@ -188,9 +185,7 @@ pub fn optimise_cmd(
     }
 }
 
-pub fn map_cmd(x: &str, y: &str, args: &ReleaseArgs, opt_q: bool, out_path: Option<PathBuf>) -> Result<(), String> {
-    let x = Axis::parse(x).map_err(|e| format!("--x {e}"))?;
-    let y = Axis::parse(y).map_err(|e| format!("--y {e}"))?;
+pub fn map_cmd(x: Axis, y: Axis, args: &ReleaseArgs, opt_q: bool, out_path: Option<PathBuf>) -> Result<(), String> {
     let json = match out_path.as_ref().map(|p| p.extension().and_then(|e| e.to_str())) {
         None | Some(Some("csv")) => false,
         Some(Some("json")) => true,
@@ -205,7 +200,8 @@ pub fn map_cmd(x: &str, y: &str, args: &ReleaseArgs, opt_q: bool, out_path: Opti
     let bar = progress_bar(y.n as u64, "map");
     bar.set_message("rows");
     let progress = |done: usize, _total: usize| bar.set_position(done as u64);
-    let map = optimise::range_map(&*model, &release, &env, x, y, opt_q, &progress).map_err(|e| e.to_string())?;
+    let q = if opt_q { optimise::MapPitchRate::Optimised } else { optimise::MapPitchRate::AsGiven };
+    let map = optimise::range_map(&*model, &release, &env, x, y, q, &progress).map_err(|e| e.to_string())?;
     bar.finish_and_clear();
     let text = if json {
         serde_json::to_string_pretty(&map).unwrap_or_default()

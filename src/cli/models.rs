@@ -107,9 +107,9 @@ fn describe(m: &Model) -> String {
     t
 }
 
-pub fn help(var: Option<&str>) -> Result<(), String> {
+pub fn help(var: Option<Var>) -> Result<(), String> {
     let vars: Vec<Var> = match var {
-        Some(v) => vec![v.parse()?],
+        Some(v) => vec![v],
         None => Var::ALL.to_vec(),
     };
     let mut t = String::new();

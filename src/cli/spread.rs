@@ -7,18 +7,37 @@ use javelin::spread::{self, Objective, RobustOptimum, Spread};
 use std::io::Write;
 use std::path::PathBuf;
 
-/// Parses `VAR=SD`.
+/// Parses `VAR=SD` (clap's value parser of `--sd`: its error is worded after the flag's name).
 pub fn parse_sd(s: &str) -> Result<(Var, f64), String> {
-    let (var, sd) = s.split_once('=').ok_or_else(|| format!("--sd '{s}': expected VAR=SD, e.g. angle=2"))?;
-    let var: Var = var.trim().parse().map_err(|e| format!("--sd '{s}': {e}"))?;
-    let sd: f64 = sd.trim().parse().map_err(|_| format!("--sd '{s}': '{sd}' is not a number"))?;
+    let (var, sd) = s.split_once('=').ok_or_else(|| format!("'{s}': expected VAR=SD, e.g. angle=2"))?;
+    let var: Var = var.trim().parse().map_err(|e| format!("'{s}': {e}"))?;
+    let sd: f64 = sd.trim().parse().map_err(|_| format!("'{s}': '{sd}' is not a number"))?;
     Ok((var, sd))
+}
+
+/// A spread's error in the command line's words: the flag that gave the value.
+pub fn worded(e: &spread::SpreadError) -> String {
+    use spread::SpreadError as E;
+    match e {
+        E::BadSd { var, sd, most } => format!(
+            "--sd {var}={}: a standard deviation of 0 to {} {} is expected",
+            javelin::text::num(*sd),
+            javelin::text::num(*most),
+            var.spec().unit
+        ),
+        E::SdTwice(var) => format!("--sd {var} is given twice"),
+        E::BadDraws { n, allowed: [lo, hi] } if *lo > 1 => {
+            format!("--n {n}: the robust search needs {lo} to {hi} draws")
+        }
+        E::BadDraws { n, allowed: [lo, hi] } => format!("--n {n}: expected {lo} to {hi} draws"),
+        other => other.to_string(),
+    }
 }
 
 /// The standard deviations: the athlete's from a throws file (speed, angle, attack, pitch rate, height),
 /// then each `--sd` (which wins for its variable).
 pub fn sds(
-    given: &[String],
+    given: &[(Var, f64)],
     from_throws: Option<&PathBuf>,
     athlete: Option<&str>,
     model: &str,
@@ -47,10 +66,9 @@ pub fn sds(
         (None, Some(_)) => return Err("--athlete applies with --from-throws FILE".into()),
         (None, None) => {}
     }
-    for g in given {
-        let (var, s) = parse_sd(g)?;
+    for &(var, s) in given {
         if let Some(slot) = sd.iter_mut().find(|(v, _)| *v == var) {
-            if given.iter().filter(|x| parse_sd(x).is_ok_and(|p| p.0 == var)).count() > 1 {
+            if given.iter().filter(|p| p.0 == var).count() > 1 {
                 return Err(format!("--sd {var} is given twice"));
             }
             slot.1 = s;
@@ -64,19 +82,35 @@ pub fn sds(
                 .into(),
         );
     }
-    spread::check_sd(&sd).map_err(|e| e.to_string())?;
+    spread::check_sd(&sd).map_err(|e| worded(&e))?;
     Ok(sd)
 }
 
 /// The flags of `javelin spread`.
+#[derive(clap::Args, Debug)]
 pub struct SpreadArgs {
+    #[command(flatten)]
     pub release: ReleaseArgs,
-    pub sd: Vec<String>,
+    /// A standard deviation, VAR=SD (repeatable), e.g. --sd angle=2 --sd attack=3.
+    #[arg(long, value_parser = parse_sd)]
+    pub sd: Vec<(Var, f64)>,
+    /// Draws.
+    #[arg(long, default_value_t = 10_000, value_parser = super::parse_whole::<usize>)]
     pub n: usize,
+    /// The seed: the same seed gives the same numbers on any number of threads.
+    #[arg(long, default_value_t = 1, value_parser = super::parse_whole::<u64>)]
     pub seed: u64,
+    /// Take the standard deviations of an athlete's measured throws (with --athlete).
+    #[arg(long)]
     pub from_throws: Option<PathBuf>,
+    /// The athlete of --from-throws.
+    #[arg(long)]
     pub athlete: Option<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
     pub format: ReportFormat,
+    /// Write the SPREAD screen (histogram, statistics, scatter) to this PNG.
+    #[arg(long)]
     pub hist: Option<PathBuf>,
 }
 
@@ -91,7 +125,7 @@ pub fn run(a: SpreadArgs) -> Result<(), String> {
     let (model, release, env) = a.release.resolve()?;
     let bar = super::progress_bar(a.n as u64, "spread");
     let show = |done: usize, _total: usize| bar.set_position(done as u64);
-    let s = spread::spread(&*model, &release, &env, &sd, a.n, a.seed, &show).map_err(|e| e.to_string())?;
+    let s = spread::spread(&*model, &release, &env, &sd, a.n, a.seed, &show).map_err(|e| worded(&e))?;
     bar.finish_and_clear();
     let mut o = out();
     match a.format {
@@ -170,7 +204,7 @@ pub fn robust(
 ) -> Result<(), String> {
     let (model, release, env) = args.resolve()?;
     let r: RobustOptimum =
-        spread::robust_optimum(&*model, &release, &env, sd, n, seed, objective, opts).map_err(|e| e.to_string())?;
+        spread::robust_optimum(&*model, &release, &env, sd, n, seed, objective, opts).map_err(|e| worded(&e))?;
     let mut o = out();
     match format {
         ReportFormat::Json => {

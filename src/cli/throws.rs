@@ -7,15 +7,45 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// The flags of `javelin throws`.
+#[derive(clap::Args, Debug)]
 pub struct ThrowsArgs {
+    /// The throws file (CSV with a header row; columns in README "Measured throws").
     pub file: PathBuf,
+    /// The javelin for rows without a `javelin` column value: a name or a path.
+    #[arg(long, default_value = catalog::DEFAULT_MODEL)]
     pub model: String,
+    /// Only this athlete's throws.
+    #[arg(long)]
     pub athlete: Option<String>,
+    /// Fly the good rows, report and skip the bad ones.
+    #[arg(long)]
     pub skip_bad: bool,
+    /// Output format (CSV: one row per throw).
+    #[arg(long, value_enum, default_value_t = TableFormat::Text)]
     pub format: TableFormat,
+    /// Write the fitted javelin, its CL and CD scaled, to this new TOML file.
+    #[arg(long)]
     pub write_corrected: Option<PathBuf>,
+    /// The field separator (`;` for files from spreadsheets in many locales).
+    #[arg(long, default_value_t = ',')]
     pub delimiter: char,
+    /// Numbers are written with a decimal comma (30,5).
+    #[arg(long)]
     pub decimal_comma: bool,
+}
+
+/// A bad row in the command line's words: the flags that read a file written for another locale.
+pub fn worded(b: &throws::BadRow) -> String {
+    match b.hint {
+        Some(throws::ReadHint::Semicolons) => format!("{b} [--delimiter ';' --decimal-comma]"),
+        Some(throws::ReadHint::DecimalComma) => format!("{b} [--decimal-comma]"),
+        None => b.to_string(),
+    }
+}
+
+/// Bad rows in the command line's words, one a line.
+pub fn worded_rows(rows: &[throws::BadRow]) -> String {
+    rows.iter().map(worded).collect::<Vec<_>>().join("\n")
 }
 
 /// Reads, checks and resolves a throws file: the throws (only `athlete`'s when given), their javelins, and
@@ -28,8 +58,8 @@ pub fn load(
 ) -> Result<(Vec<throws::Throw>, Javelins, Vec<String>), String> {
     let text = javelin::files::read_text(file).map_err(|e| e.to_string())?;
     let name = file.display().to_string();
-    let parsed = throws::parse(&text, &name, opts).map_err(|e| e.to_string())?;
-    let mut warnings: Vec<String> = parsed.skipped.iter().map(|b| format!("skipped: {b}")).collect();
+    let parsed = throws::parse(&text, &name, opts).map_err(|e| worded_rows(&e.0))?;
+    let mut warnings: Vec<String> = parsed.skipped.iter().map(|b| format!("skipped: {}", worded(b))).collect();
     let mut list = parsed.throws;
     if let Some(a) = athlete {
         if !list.iter().any(|t| t.athlete == a) {

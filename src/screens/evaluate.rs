@@ -55,7 +55,7 @@ impl Regions {
 /// The evaluate screen.
 pub struct EvaluateScreen {
     against: Option<usize>,
-    job: Option<Job<Result<(Evaluation, Regions), String>>>,
+    job: Option<Job<Result<(Evaluation, Regions), evaluate::EvaluateError>>>,
     regions: bool,
 }
 
@@ -136,7 +136,7 @@ impl Screen for EvaluateScreen {
                 footer(f, keys);
             }
             Some(Err(e)) => {
-                super::draw::paragraph(f, 12, 40, 76, e, c::RED);
+                super::draw::paragraph(f, 12, 40, 76, &e.to_string(), c::RED);
                 footer(f, keys);
             }
             Some(Ok((e, regions))) => {

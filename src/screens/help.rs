@@ -95,8 +95,8 @@ impl Screen for PresetScreen {
             Event::Key(Key::Enter) => {
                 let p = &inputs::presets()[self.index];
                 s.release = p.release();
-                if let Err(e) = s.select_model(&p.model) {
-                    s.say(e);
+                if !s.select_bundled(&p.model) {
+                    s.say(format!("The set's javelin '{}' is not a bundled one", p.model));
                 }
                 s.say(format!("Using '{}'", p.name));
                 return Command::Pop;

@@ -50,17 +50,17 @@ impl InputScreen {
         }
         match inputs::parse_value(var, &self.typed) {
             Err(m) => {
-                self.note = Some((m, c::RED));
+                self.note = Some((m.to_string(), c::RED));
                 self.typed.clear();
             }
             Ok(v) => match inputs::check(var, v) {
                 Verdict::Fine => self.accept(s, var, v),
                 Verdict::Caution(m) => {
-                    self.caution = Some((v, m));
+                    self.caution = Some((v, m.to_string()));
                     self.note = None;
                 }
                 Verdict::Refused(m) => {
-                    self.note = Some((m, c::RED));
+                    self.note = Some((m.to_string(), c::RED));
                     self.typed.clear();
                 }
             },
@@ -70,7 +70,7 @@ impl InputScreen {
     /// Checks that the whole release can be thrown; a message when it cannot.
     fn ready_to_fly(&mut self, s: &Session) -> bool {
         if let Err(refusals) = inputs::check_release(&s.release) {
-            self.note = Some((refusals.join("; "), c::RED));
+            self.note = Some((refusals.to_string(), c::RED));
             return false;
         }
         let j = s.model().javelin();

@@ -6,7 +6,7 @@ use super::{Command, Event, Job, Key, MapKey, Screen, Session};
 use crate::fb::{Colour, Frame, colour as c};
 use crate::flight::End;
 use crate::inputs::Var;
-use crate::optimise::{Axis, RangeMap, range_map};
+use crate::optimise::{Axis, MapPitchRate, RangeMap, range_map};
 use std::sync::Arc;
 
 /// The axis pairs the map can show (x, y), with their spans.
@@ -118,7 +118,8 @@ impl Screen for MapScreen {
             let ya = Axis { var: yv, from: y.0, to: y.1, n: GRID_N };
             let (model, release, env, opt_q) = (s.model().clone(), s.release, s.env, self.optimise_q);
             let job = Job::start(s.background, GRID_N, move |progress| {
-                range_map(&*model, &release, &env, xa, ya, opt_q, progress)
+                let q = if opt_q { MapPitchRate::Optimised } else { MapPitchRate::AsGiven };
+                range_map(&*model, &release, &env, xa, ya, q, progress)
             });
             self.job = Some((key.clone(), job));
         }
@@ -252,28 +253,8 @@ fn contour(f: &mut Frame, s: &Session, map: &RangeMap, band: &dyn Fn(f64) -> usi
         }
     }
     f.rect(x0 - 1, y0 - 1, x1, y1, c::WHITE);
-    // Axes: five labelled points each.
+    contour_axes(f, map, (x0, y0, x1, y1));
     let (xs, ys) = (&map.x, &map.y);
-    for k in 0..5 {
-        let fx = k as f64 / 4.0;
-        let vx = xs.from + fx * (xs.to - xs.from);
-        let px = x0 + (fx * (x1 - x0) as f64) as i32;
-        f.line(px, y1, px, y1 + 4, c::WHITE);
-        f.text_centred(px, y1 + 7, &label(vx, (xs.to - xs.from) / 4.0), c::WHITE, 1);
-        let vy = ys.from + fx * (ys.to - ys.from);
-        let py = y1 - (fx * (y1 - y0) as f64) as i32;
-        f.line(x0 - 5, py, x0 - 1, py, c::WHITE);
-        f.text_right(x0 - 7, py - 3, &label(vy, (ys.to - ys.from) / 4.0), c::WHITE);
-    }
-    let (sx, sy) = (xs.var.spec(), ys.var.spec());
-    f.text_centred(
-        (x0 + x1) / 2,
-        y1 + 20,
-        &format!("{} {} ({})", sx.name.to_lowercase(), sx.symbol, sx.unit),
-        c::WHITE,
-        1,
-    );
-    f.text(4, y0 - 12, &format!("{} ({})", sy.symbol, sy.unit), c::WHITE, 1);
     let to_px = |vx: f64, vy: f64| {
         let fx = (vx - xs.from) / (xs.to - xs.from);
         let fy = (vy - ys.from) / (ys.to - ys.from);
@@ -372,4 +353,30 @@ fn isometric(f: &mut Frame, map: &RangeMap, band: &dyn Fn(f64) -> usize, base: f
         f.line(px - 5, py - 5, px + 5, py + 5, c::WHITE);
         f.line(px - 5, py + 5, px + 5, py - 5, c::WHITE);
     }
+}
+
+/// The contour map's axes in the box (x0, y0, x1, y1): five labelled points each, and their names.
+fn contour_axes(f: &mut Frame, map: &RangeMap, (x0, y0, x1, y1): (i32, i32, i32, i32)) {
+    // Axes: five labelled points each.
+    let (xs, ys) = (&map.x, &map.y);
+    for k in 0..5 {
+        let fx = k as f64 / 4.0;
+        let vx = xs.from + fx * (xs.to - xs.from);
+        let px = x0 + (fx * (x1 - x0) as f64) as i32;
+        f.line(px, y1, px, y1 + 4, c::WHITE);
+        f.text_centred(px, y1 + 7, &label(vx, (xs.to - xs.from) / 4.0), c::WHITE, 1);
+        let vy = ys.from + fx * (ys.to - ys.from);
+        let py = y1 - (fx * (y1 - y0) as f64) as i32;
+        f.line(x0 - 5, py, x0 - 1, py, c::WHITE);
+        f.text_right(x0 - 7, py - 3, &label(vy, (ys.to - ys.from) / 4.0), c::WHITE);
+    }
+    let (sx, sy) = (xs.var.spec(), ys.var.spec());
+    f.text_centred(
+        (x0 + x1) / 2,
+        y1 + 20,
+        &format!("{} {} ({})", sx.name.to_lowercase(), sx.symbol, sx.unit),
+        c::WHITE,
+        1,
+    );
+    f.text(4, y0 - 12, &format!("{} ({})", sy.symbol, sy.unit), c::WHITE, 1);
 }

@@ -313,24 +313,9 @@ impl Session {
         }
     }
 
-    /// The bundled javelins plus every model in the model directories that loads; those that do not are
-    /// reported in the message line.
-    pub fn with_user_models() -> Session {
-        let mut s = Session::bundled();
-        let mut failed = Vec::new();
-        for e in catalog::list().into_iter().filter(|e| e.origin != "bundled") {
-            match catalog::load_path(std::path::Path::new(&e.origin)) {
-                Ok(m) => s.models.push(m),
-                Err(err) => failed.push(format!("{}: {err}", e.key)),
-            }
-        }
-        if !failed.is_empty() {
-            let m = format!("Some models did not load: {}", failed.join("; "));
-            // Also on stderr, whole: the message line shows at most 12 lines.
-            eprintln!("javelin: {}", crate::text::printable(&m));
-            s.say(m);
-        }
-        s
+    /// Adds models to the list (the host's user models), after the bundled ones.
+    pub fn add_models(&mut self, models: impl IntoIterator<Item = Model>) {
+        self.models.extend(models);
     }
 
     /// Selects a model already loaded (a throw's javelin), adding it when it is not in the list yet.
@@ -344,18 +329,16 @@ impl Session {
         };
     }
 
-    /// Selects a model by short name or path, adding it when it is not in the list yet.
-    pub fn select_model(&mut self, name: &str) -> Result<(), String> {
-        let m = catalog::find(name).map_err(|e| e.to_string())?;
-        let pos = self.models.iter().position(|x| x.origin() == m.origin());
-        self.model_index = match pos {
-            Some(i) => i,
-            None => {
-                self.models.push(m);
-                self.models.len() - 1
+    /// Selects a bundled model by its short name (compiled in: no file is read), adding it when it is not
+    /// in the list yet; false when there is none of that name.
+    pub fn select_bundled(&mut self, name: &str) -> bool {
+        match catalog::bundled(name) {
+            Some(m) => {
+                self.select_loaded(&m);
+                true
             }
-        };
-        Ok(())
+            None => false,
+        }
     }
 
     /// The chosen javelin.

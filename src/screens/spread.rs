@@ -64,7 +64,7 @@ impl Screen for SpreadScreen {
                     Ok(v) => {
                         let mut all = s.sd.clone();
                         all[self.selected].1 = v;
-                        spread::check_sd(&all).map(|_| v).map_err(|e| e.to_string().replace("--sd ", ""))
+                        spread::check_sd(&all).map(|_| v).map_err(|e| e.to_string())
                     }
                     Err(_) => Err(format!("'{}' is not a number", self.typed)),
                 };

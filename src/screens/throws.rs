@@ -6,7 +6,7 @@ use super::draw::{footer, header};
 use super::{Command, Event, GraphScreen, Key, Measured, Screen, Session};
 use crate::fb::{Colour, Frame, W, colour as c};
 use crate::flight::{Release, Settings, simulate};
-use crate::throws::Loaded;
+use crate::throws::{Loaded, Throw, ThrowResult};
 use std::sync::Arc;
 
 /// The throws screen.
@@ -20,6 +20,42 @@ pub struct ThrowsScreen {
 }
 
 impl ThrowsScreen {
+    /// The athlete's throws (the first 12), the selected one highlighted.
+    fn draw_table(&self, own: &[(&Throw, &ThrowResult)], y0: i32, f: &mut Frame) {
+        // The table.
+        let head = format!(
+            "{:>4} {:>6} {:>6} {:>5} {:>5} {:>4} {:>5} {:>8} {:>6} {:>6}  {}",
+            "line", "VK(0)", "psi", "aK", "q", "z", "wind", "measured", "sim.", "resid.", "sim/rec"
+        );
+        f.text(16, y0, &head, c::CYAN, 1);
+        for (i, (t, r)) in own.iter().take(12).enumerate() {
+            let y = y0 + 12 + 10 * i as i32;
+            let sel = i == self.throw;
+            if sel {
+                f.fill_rect(12, y - 2, W as i32 - 12, y + 8, c::BLUE);
+            }
+            let rel = &t.release;
+            let recorded = r.landing_recorded.map_or("-", |e| e.as_str());
+            let row = format!(
+                "{:>4} {:>6.2} {:>6.1} {:>5.1} {:>5.0} {:>4.2} {:>5.1} {:>8.2} {:>6.2}",
+                t.line,
+                rel.speed_mps,
+                rel.angle_deg,
+                rel.attack_deg,
+                rel.pitch_rate_dps + 0.0,
+                rel.height_m,
+                rel.wind_mps + 0.0,
+                r.measured_m,
+                r.simulated_m
+            );
+            f.text(16, y, &row, if sel { c::YELLOW } else { c::WHITE }, 1);
+            f.text(16 + 8 * 58, y, &format!("{:>+6.2}", r.residual_m), residual_colour(r.residual_m), 1);
+            let land = format!("{}/{recorded}", r.first_contact.as_str());
+            let agree = r.landing_recorded.is_none_or(|e| e == r.first_contact);
+            f.text(16 + 8 * 66, y, &land, if agree { c::WHITE } else { c::RED }, 1);
+        }
+    }
+
     /// The screen; it asks for a file when the session has none.
     pub fn new(s: &Session) -> ThrowsScreen {
         ThrowsScreen {
@@ -138,21 +174,7 @@ impl Screen for ThrowsScreen {
         let file = s.throws.as_ref().map_or(String::new(), |l| l.path.clone());
         header(f, "MEASURED THROWS", &short(&file, 44));
         if let Some(t) = &self.typing {
-            f.text(16, 40, "Throws file (CSV, see README \"Measured throws\"):", c::WHITE, 1);
-            let shown = short(t, 74);
-            f.text(16, 58, &shown, c::YELLOW, 1);
-            f.text(16 + 8 * shown.chars().count() as i32, 58, "_", c::FLASH, 1);
-            let help = [
-                "Columns: athlete, date, javelin, release_speed_mps, angle_deg,",
-                "attack_deg or attitude_deg, pitch_rate_dps, height_m, wind_mps,",
-                "behind_line_m, distance_m, landing (tip or tail).",
-                "",
-                "An example with made-up athletes: examples/throws/workshop.csv",
-            ];
-            for (i, h) in help.iter().enumerate() {
-                f.text(16, 84 + 12 * i as i32, h, c::GREY, 1);
-            }
-            footer(f, "type the path   Enter read   Esc back");
+            draw_prompt(t, f);
             return;
         }
         let Some(l) = &s.throws else { return };
@@ -166,65 +188,9 @@ impl Screen for ThrowsScreen {
             c::GREY,
             1,
         );
-        // The table.
         let y0 = 58;
-        let head = format!(
-            "{:>4} {:>6} {:>6} {:>5} {:>5} {:>4} {:>5} {:>8} {:>6} {:>6}  {}",
-            "line", "VK(0)", "psi", "aK", "q", "z", "wind", "measured", "sim.", "resid.", "sim/rec"
-        );
-        f.text(16, y0, &head, c::CYAN, 1);
-        for (i, (t, r)) in own.iter().take(12).enumerate() {
-            let y = y0 + 12 + 10 * i as i32;
-            let sel = i == self.throw;
-            if sel {
-                f.fill_rect(12, y - 2, W as i32 - 12, y + 8, c::BLUE);
-            }
-            let rel = &t.release;
-            let recorded = r.landing_recorded.map_or("-", |e| e.as_str());
-            let row = format!(
-                "{:>4} {:>6.2} {:>6.1} {:>5.1} {:>5.0} {:>4.2} {:>5.1} {:>8.2} {:>6.2}",
-                t.line,
-                rel.speed_mps,
-                rel.angle_deg,
-                rel.attack_deg,
-                rel.pitch_rate_dps + 0.0,
-                rel.height_m,
-                rel.wind_mps + 0.0,
-                r.measured_m,
-                r.simulated_m
-            );
-            f.text(16, y, &row, if sel { c::YELLOW } else { c::WHITE }, 1);
-            f.text(16 + 8 * 58, y, &format!("{:>+6.2}", r.residual_m), residual_colour(r.residual_m), 1);
-            let land = format!("{}/{recorded}", r.first_contact.as_str());
-            let agree = r.landing_recorded.is_none_or(|e| e == r.first_contact);
-            f.text(16 + 8 * 66, y, &land, if agree { c::WHITE } else { c::RED }, 1);
-        }
-        // Measured against simulated, as bars on an axis that starts near the shortest throw (5 m ticks).
-        let rows = own.len().min(12) as i32;
-        let by = y0 + 12 + 10 * rows + 8;
-        let lo = own.iter().map(|(_, r)| r.measured_m.min(r.simulated_m)).fold(f64::INFINITY, f64::min);
-        let hi = own.iter().map(|(_, r)| r.measured_m.max(r.simulated_m)).fold(0.0, f64::max);
-        let lo = ((lo / 5.0).floor() * 5.0 - 5.0).max(0.0);
-        let hi = ((hi / 5.0).ceil() * 5.0).max(lo + 5.0);
-        let (bx0, bx1) = (56, W as i32 - 24);
-        let px = |d: f64| bx0 + (((d - lo) / (hi - lo)).clamp(0.0, 1.0) * f64::from(bx1 - bx0)) as i32;
-        f.text(16, by, "measured (grey) and simulated (green within 1 m, yellow 3 m, red more)", c::GREY, 1);
-        for (i, (t, r)) in own.iter().take(12).enumerate() {
-            let y = by + 12 + 10 * i as i32;
-            f.text(16, y, &format!("{:>4}", t.line), c::GREY, 1);
-            f.fill_rect(bx0, y, px(r.measured_m), y + 2, c::GREY);
-            f.fill_rect(bx0, y + 4, px(r.simulated_m), y + 6, residual_colour(r.residual_m));
-        }
-        let ay = by + 12 + 10 * rows;
-        f.line(bx0, ay, bx1, ay, c::WHITE);
-        let mut d = lo;
-        while d <= hi + 1e-9 {
-            let x = px(d);
-            f.line(x, ay, x, ay + 3, c::WHITE);
-            f.text_centred(x, ay + 6, &format!("{d:.0}"), c::WHITE, 1);
-            d += 5.0;
-        }
-        f.text_right(bx1, ay + 16, "m", c::GREY);
+        self.draw_table(&own, y0, f);
+        let ay = draw_bars(&own, y0, f);
         // The athlete's summary and the javelin's model check.
         let sy = (ay + 30).max(340);
         let lines = summary_lines(l, a);
@@ -307,4 +273,55 @@ fn summary_lines(l: &Loaded, a: &crate::throws::AthleteReport) -> Vec<(String, C
         }
     }
     out
+}
+
+/// The prompt for a throws file's path, with the columns it needs.
+fn draw_prompt(t: &str, f: &mut Frame) {
+    f.text(16, 40, "Throws file (CSV, see README \"Measured throws\"):", c::WHITE, 1);
+    let shown = short(t, 74);
+    f.text(16, 58, &shown, c::YELLOW, 1);
+    f.text(16 + 8 * shown.chars().count() as i32, 58, "_", c::FLASH, 1);
+    let help = [
+        "Columns: athlete, date, javelin, release_speed_mps, angle_deg,",
+        "attack_deg or attitude_deg, pitch_rate_dps, height_m, wind_mps,",
+        "behind_line_m, distance_m, landing (tip or tail).",
+        "",
+        "An example with made-up athletes: examples/throws/workshop.csv",
+    ];
+    for (i, h) in help.iter().enumerate() {
+        f.text(16, 84 + 12 * i as i32, h, c::GREY, 1);
+    }
+    footer(f, "type the path   Enter read   Esc back");
+}
+
+/// Measured against simulated, as bars on an axis that starts near the shortest throw (5 m ticks), below the
+/// table at `y0`; the axis's height.
+fn draw_bars(own: &[(&Throw, &ThrowResult)], y0: i32, f: &mut Frame) -> i32 {
+    // Measured against simulated, as bars on an axis that starts near the shortest throw (5 m ticks).
+    let rows = own.len().min(12) as i32;
+    let by = y0 + 12 + 10 * rows + 8;
+    let lo = own.iter().map(|(_, r)| r.measured_m.min(r.simulated_m)).fold(f64::INFINITY, f64::min);
+    let hi = own.iter().map(|(_, r)| r.measured_m.max(r.simulated_m)).fold(0.0, f64::max);
+    let lo = ((lo / 5.0).floor() * 5.0 - 5.0).max(0.0);
+    let hi = ((hi / 5.0).ceil() * 5.0).max(lo + 5.0);
+    let (bx0, bx1) = (56, W as i32 - 24);
+    let px = |d: f64| bx0 + (((d - lo) / (hi - lo)).clamp(0.0, 1.0) * f64::from(bx1 - bx0)) as i32;
+    f.text(16, by, "measured (grey) and simulated (green within 1 m, yellow 3 m, red more)", c::GREY, 1);
+    for (i, (t, r)) in own.iter().take(12).enumerate() {
+        let y = by + 12 + 10 * i as i32;
+        f.text(16, y, &format!("{:>4}", t.line), c::GREY, 1);
+        f.fill_rect(bx0, y, px(r.measured_m), y + 2, c::GREY);
+        f.fill_rect(bx0, y + 4, px(r.simulated_m), y + 6, residual_colour(r.residual_m));
+    }
+    let ay = by + 12 + 10 * rows;
+    f.line(bx0, ay, bx1, ay, c::WHITE);
+    let mut d = lo;
+    while d <= hi + 1e-9 {
+        let x = px(d);
+        f.line(x, ay, x, ay + 3, c::WHITE);
+        f.text_centred(x, ay + 6, &format!("{d:.0}"), c::WHITE, 1);
+        d += 5.0;
+    }
+    f.text_right(bx1, ay + 16, "m", c::GREY);
+    ay
 }

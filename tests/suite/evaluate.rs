@@ -85,7 +85,7 @@ fn the_optima_are_those_of_optimise_for_the_same_thrower() {
     let m = catalog::find("apollo-men-800").unwrap();
     let r = catalog::find("aerodyne-ladies-600").unwrap();
     let env = Environment::default();
-    let speeds = Speeds::parse("26:30:3").unwrap();
+    let speeds = Speeds::new(26.0, 30.0, 3).unwrap();
     let e = evaluate::evaluate(&*m, &*r, &speeds, 1.9, &env).unwrap();
     for row in &e.rows {
         for (model, got) in [(&m, &row.model), (&r, &row.against)] {

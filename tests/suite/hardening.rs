@@ -177,7 +177,7 @@ fn item_8_optimise_refuses_what_it_cannot_do() {
 fn item_9_map_axes_are_checked_and_printed_as_typed() {
     fails(
         &["map", "--x", "speed:1e308:-1e308:3", "--y", "angle:30:40:2"],
-        "--x 'speed:1e308:-1e308:3': 1e308 is outside the limits",
+        "'--x <X>': 'speed:1e308:-1e308:3': 1e308 is outside the limits",
     );
     fails(
         &["map", "--x", "angle:-20:50:3", "--y", "attack:0:5:2"],

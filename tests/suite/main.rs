@@ -2,6 +2,7 @@
 //! of what a fresh `cargo test` costs on a small machine (SPEC.md section 8). Run one part with a filter,
 //! e.g. `cargo test --test suite screens::`.
 
+mod architecture;
 mod batch;
 mod cli;
 mod common;

@@ -214,10 +214,18 @@ fn range_maps_cover_the_grid_in_parallel_and_report_progress() {
     let x = Axis { var: Var::Angle, from: 25.0, to: 45.0, n: 11 };
     let y = Axis { var: Var::Attack, from: -5.0, to: 15.0, n: 9 };
     let done = AtomicUsize::new(0);
-    let map = optimise::range_map(&*m, &Release::default(), &Environment::default(), x, y, false, &|d, total| {
-        assert_eq!(total, 9);
-        done.fetch_max(d, Ordering::Relaxed);
-    })
+    let map = optimise::range_map(
+        &*m,
+        &Release::default(),
+        &Environment::default(),
+        x,
+        y,
+        optimise::MapPitchRate::AsGiven,
+        &|d, total| {
+            assert_eq!(total, 9);
+            done.fetch_max(d, Ordering::Relaxed);
+        },
+    )
     .unwrap();
     assert_eq!(done.load(Ordering::Relaxed), 9);
     assert_eq!(map.range_m.len(), 99);
@@ -237,7 +245,16 @@ fn range_maps_cover_the_grid_in_parallel_and_report_progress() {
     assert!(map.range_m.iter().flatten().all(|&r| r <= best));
     assert_eq!(map.at(i, j), Some(best));
     // With q optimised at each point every cell is at least as far as with q fixed.
-    let q = optimise::range_map(&*m, &Release::default(), &Environment::default(), x, y, true, &|_, _| {}).unwrap();
+    let q = optimise::range_map(
+        &*m,
+        &Release::default(),
+        &Environment::default(),
+        x,
+        y,
+        optimise::MapPitchRate::Optimised,
+        &|_, _| {},
+    )
+    .unwrap();
     for k in 0..99 {
         assert!(q.range_m[k].unwrap() >= map.range_m[k].unwrap() - 1e-6);
     }
@@ -252,7 +269,9 @@ fn a_q_optimised_map_finds_each_cells_best_pitch_rate() {
         let m = catalog::bundled(name).unwrap();
         let x = Axis { var: Var::Angle, from: 20.0, to: 48.0, n: 8 };
         let y = Axis { var: Var::Attack, from: -10.0, to: 20.0, n: 11 };
-        let map = optimise::range_map(&*m, &Release::default(), &env, x, y, true, &|_, _| {}).unwrap();
+        let map =
+            optimise::range_map(&*m, &Release::default(), &env, x, y, optimise::MapPitchRate::Optimised, &|_, _| {})
+                .unwrap();
         let qs = map.pitch_rate_dps.clone().unwrap();
         for j in 0..y.n {
             for i in 0..x.n {
@@ -272,24 +291,50 @@ fn a_q_optimised_map_finds_each_cells_best_pitch_rate() {
         }
         // The same map on one thread as on all.
         let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
-        let one = pool.install(|| optimise::range_map(&*m, &Release::default(), &env, x, y, true, &|_, _| {}).unwrap());
+        let one = pool.install(|| {
+            optimise::range_map(&*m, &Release::default(), &env, x, y, optimise::MapPitchRate::Optimised, &|_, _| {})
+                .unwrap()
+        });
         assert_eq!(one, map);
     }
 }
 
 #[test]
 fn map_axes_parse_and_refuse_nonsense() {
-    let a = Axis::parse("angle:20:50:31").unwrap();
+    let a = Axis::new(Var::Angle, 20.0, 50.0, 31).unwrap();
     assert_eq!((a.var, a.from, a.to, a.n), (Var::Angle, 20.0, 50.0, 31));
     assert_eq!(a.value(30), 50.0);
-    assert!(Axis::parse("attack:-10:20:5").is_ok());
-    for bad in ["angle:20:50", "colour:1:2:3", "angle:x:50:3", "angle:20:50:1", "angle:20:20:5"] {
-        assert!(Axis::parse(bad).is_err(), "{bad}");
+    assert!(Axis::new(Var::Attack, -10.0, 20.0, 5).is_ok());
+    use javelin::inputs::GridError;
+    assert!(matches!(Axis::new(Var::Angle, 20.0, 50.0, 1), Err(GridError::Points { n: 1, .. })));
+    assert!(matches!(Axis::new(Var::Angle, 20.0, 20.0, 5), Err(GridError::Order { .. })));
+    assert!(matches!(Axis::new(Var::Angle, 20.0, 95.0, 5), Err(GridError::Outside(p)) if p.value == 95.0));
+    // The text forms are the command line's: `map --x` says what was wrong with each.
+    for (bad, says) in [
+        ("angle:20:50", "expected VAR:FROM:TO:N"),
+        ("colour:1:2:3", "unknown variable 'colour'"),
+        ("angle:x:50:3", "FROM 'x' is not a finite number"),
+        ("angle:20:50:1", "N must be 2 to 1001, found 1"),
+        ("angle:20:20:5", "FROM and TO must be different"),
+    ] {
+        let o = crate::common::run_javelin(&["map", "--x", bad, "--y", "attack:0:5:2"], 30);
+        assert!(!o.status.success(), "{bad}");
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(e.contains(says), "{bad}: {e}");
     }
     let m = catalog::bundled("apollo-men-800").unwrap();
     let same = Axis { var: Var::Angle, from: 20.0, to: 40.0, n: 3 };
     assert!(
-        optimise::range_map(&*m, &Release::default(), &Environment::default(), same, same, false, &|_, _| {}).is_err()
+        optimise::range_map(
+            &*m,
+            &Release::default(),
+            &Environment::default(),
+            same,
+            same,
+            optimise::MapPitchRate::AsGiven,
+            &|_, _| {}
+        )
+        .is_err()
     );
 }
 
@@ -311,12 +356,12 @@ fn maps_and_spreads_stop_when_they_are_no_longer_wanted() {
     let env = Environment::default();
     let x = Axis { var: Var::Angle, from: 20.0, to: 50.0, n: 101 };
     let y = Axis { var: Var::Attack, from: -10.0, to: 20.0, n: 101 };
-    for opt_q in [false, true] {
+    for opt_q in [optimise::MapPitchRate::AsGiven, optimise::MapPitchRate::Optimised] {
         let stop = StopAfter(AtomicUsize::new(0), 3);
         let r = optimise::range_map(&*m, &Release::default(), &env, x, y, opt_q, &stop);
         assert_eq!(r.unwrap_err(), optimise::MapError::Cancelled);
         let rows = stop.0.load(Ordering::Relaxed);
-        assert!(rows < 20, "q optimised {opt_q}: {rows} of 101 rows were computed after the cancel");
+        assert!(rows < 20, "q {opt_q:?}: {rows} of 101 rows were computed after the cancel");
     }
     let stop = StopAfter(AtomicUsize::new(0), 1);
     let sd = javelin::spread::DEFAULT_SD;
@@ -333,7 +378,7 @@ fn maps_and_spreads_stop_when_they_are_no_longer_wanted() {
             &Environment::default(),
             x,
             y,
-            true,
+            optimise::MapPitchRate::Optimised,
             p,
         );
         *seen.lock().unwrap() = Some(r.is_err());

@@ -142,8 +142,16 @@ fn plugin_flights_from_many_threads_match_one_thread() {
     let m = catalog::load_path(&c_plugin(Path::new("examples/c_plugin/prototype.c"), &[], "prototype_mt")).unwrap();
     let x = Axis { var: Var::Angle, from: 25.0, to: 45.0, n: 9 };
     let y = Axis { var: Var::Attack, from: -5.0, to: 15.0, n: 9 };
-    let parallel =
-        optimise::range_map(&*m, &Release::default(), &Environment::default(), x, y, false, &|_, _| {}).unwrap();
+    let parallel = optimise::range_map(
+        &*m,
+        &Release::default(),
+        &Environment::default(),
+        x,
+        y,
+        optimise::MapPitchRate::AsGiven,
+        &|_, _| {},
+    )
+    .unwrap();
     let serial: Vec<Option<f64>> = (0..9)
         .flat_map(|j| (0..9).map(move |i| (i, j)))
         .map(|(i, j)| {

@@ -283,7 +283,7 @@ fn scripts_with_mistakes_are_refused_with_the_line() {
         ("dump ../etc", "letters, digits"),
         ("jump", "unknown step 'jump'"),
     ] {
-        let e = script::parse(text).unwrap_err();
+        let e = script::parse(text).unwrap_err().to_string();
         assert!(e.contains(says), "{text:?}: {e}");
     }
 }

@@ -1,0 +1,208 @@
+//! The architecture invariants of ARCHITECTURE.md that a reading of the source can check: layers without
+//! cycles, no IO in the core, no flag names in the core's messages, functions that do one job.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::Path;
+
+/// The library's top-level modules and the source of each (a module's submodules count as the module).
+fn modules() -> BTreeMap<String, String> {
+    let mut out: BTreeMap<String, String> = BTreeMap::new();
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut stack = vec![src.clone()];
+    while let Some(dir) = stack.pop() {
+        for e in std::fs::read_dir(&dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+                continue;
+            }
+            if p.extension().and_then(|x| x.to_str()) != Some("rs") {
+                continue;
+            }
+            let rel = p.strip_prefix(&src).unwrap();
+            let top =
+                rel.components().next().unwrap().as_os_str().to_string_lossy().trim_end_matches(".rs").to_string();
+            out.entry(top).or_default().push_str(&std::fs::read_to_string(&p).unwrap());
+        }
+    }
+    // The binary's modules are the edge, not the library.
+    for bin in ["main", "lib", "cli", "window", "panel"] {
+        out.remove(bin);
+    }
+    out
+}
+
+/// The code of a source file without comments (line comments, doc comments) and without string literals.
+fn code(text: &str) -> String {
+    text.lines()
+        .map(|l| {
+            let t = l.trim_start();
+            if t.starts_with("//") { "" } else { l }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// The string literals of the non-comment code (escapes kept as written).
+fn literals(text: &str) -> Vec<String> {
+    let code = code(text);
+    let mut out = Vec::new();
+    let mut chars = code.chars().peekable();
+    while let Some(c) = chars.next() {
+        if c == '\'' {
+            // A char literal or a lifetime: skip `'x'` and `'\x'`.
+            let mut ahead = chars.clone();
+            match (ahead.next(), ahead.next(), ahead.next()) {
+                (Some('\\'), Some(_), Some('\'')) => {
+                    chars.nth(2);
+                }
+                (Some(_), Some('\''), _) => {
+                    chars.nth(1);
+                }
+                _ => {}
+            }
+            continue;
+        }
+        if c != '"' {
+            continue;
+        }
+        let mut s = String::new();
+        while let Some(c) = chars.next() {
+            match c {
+                '\\' => {
+                    s.push(c);
+                    if let Some(n) = chars.next() {
+                        s.push(n);
+                    }
+                }
+                '"' => break,
+                _ => s.push(c),
+            }
+        }
+        out.push(s);
+    }
+    out
+}
+
+/// Which crate modules a module's code names (`crate::x`).
+fn uses(text: &str, names: &BTreeSet<String>) -> BTreeSet<String> {
+    let code = code(text);
+    let mut out = BTreeSet::new();
+    for (i, _) in code.match_indices("crate::") {
+        let rest = &code[i + 7..];
+        let name: String = rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
+        if names.contains(&name) {
+            out.insert(name);
+        }
+    }
+    out
+}
+
+#[test]
+fn the_library_modules_form_layers_without_cycles() {
+    let mods = modules();
+    let names: BTreeSet<String> = mods.keys().cloned().collect();
+    let deps: BTreeMap<&String, BTreeSet<String>> =
+        mods.iter().map(|(m, t)| (m, uses(t, &names).into_iter().filter(|d| d != m).collect())).collect();
+    // A cycle is a module that reaches itself: report the path.
+    for start in deps.keys() {
+        let mut seen = BTreeSet::new();
+        let mut stack: Vec<(String, Vec<String>)> = vec![((*start).clone(), vec![(*start).clone()])];
+        while let Some((m, path)) = stack.pop() {
+            for d in deps.get(&m).into_iter().flatten() {
+                if d == *start {
+                    panic!("module cycle: {} -> {d}", path.join(" -> "));
+                }
+                if seen.insert(d.clone()) {
+                    let mut p = path.clone();
+                    p.push(d.clone());
+                    stack.push((d.clone(), p));
+                }
+            }
+        }
+    }
+    // And the layers ARCHITECTURE.md draws: nothing at the bottom uses anything of the crate.
+    for bottom in ["text", "lanes", "dsc", "progress", "fb", "files"] {
+        assert!(deps[&bottom.to_string()].is_empty(), "{bottom} uses {:?}", deps[&bottom.to_string()]);
+    }
+    for core in ["aero", "kernel", "flight", "table"] {
+        for above in ["catalog", "batch", "optimise", "screens", "headless", "driver"] {
+            assert!(!deps[&core.to_string()].contains(above), "{core} uses {above}, a layer above it");
+        }
+    }
+}
+
+/// The core: every module but the edges that read and write files (ARCHITECTURE.md, invariants).
+const CORE: [&str; 15] = [
+    "aero", "kernel", "flight", "table", "dsc", "optimise", "batch", "throws", "spread", "evaluate", "inputs", "fb",
+    "screens", "script", "driver",
+];
+
+#[test]
+fn the_core_does_no_io() {
+    let mods = modules();
+    for m in CORE {
+        let code = code(&mods[m]);
+        for io in ["std::fs", "println!", "eprintln!", "print!(", "File::", "read_dir", "catalog::find"] {
+            assert!(!code.contains(io), "the core module {m} does IO: it has {io}");
+        }
+    }
+}
+
+#[test]
+fn no_core_message_names_a_command_line_flag() {
+    let mods = modules();
+    for m in CORE {
+        for s in literals(&mods[m]) {
+            let flag = s.match_indices("--").any(|(i, _)| {
+                s[i + 2..].chars().next().is_some_and(|c| c.is_ascii_lowercase()) && (i == 0 || !s[..i].ends_with('-'))
+            });
+            assert!(!flag, "the core module {m} words a message with a flag: {s:?}");
+        }
+    }
+}
+
+#[test]
+fn no_function_is_longer_than_90_lines() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut stack = vec![src];
+    let mut long = Vec::new();
+    while let Some(dir) = stack.pop() {
+        for e in std::fs::read_dir(&dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+                continue;
+            }
+            let text = std::fs::read_to_string(&p).unwrap();
+            let lines: Vec<&str> = text.lines().collect();
+            for (i, l) in lines.iter().enumerate() {
+                let t = l.trim_start();
+                let is_fn = ["fn ", "pub fn ", "pub(crate) fn ", "unsafe fn ", "async fn ", "const fn "]
+                    .iter()
+                    .any(|p| t.starts_with(p));
+                if !is_fn || t.ends_with(';') {
+                    continue;
+                }
+                let indent = l.len() - t.len();
+                let end = lines[i..]
+                    .iter()
+                    .position(|m| m.len() - m.trim_start().len() == indent && m.trim_start().starts_with('}'))
+                    .unwrap_or(0);
+                if end + 1 > 90 {
+                    long.push(format!("{}:{}: {} lines", p.display(), i + 1, end + 1));
+                }
+            }
+        }
+    }
+    assert!(long.is_empty(), "functions over 90 lines:\n{}", long.join("\n"));
+}
+
+#[test]
+fn architecture_md_is_a_map_of_at_most_250_lines() {
+    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("ARCHITECTURE.md")).unwrap();
+    assert!(text.lines().count() <= 250, "ARCHITECTURE.md has {} lines", text.lines().count());
+    for m in modules().keys() {
+        assert!(text.contains(&format!("src/{m}")), "ARCHITECTURE.md's code map lacks src/{m}");
+    }
+}
