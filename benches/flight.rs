@@ -101,16 +101,28 @@ fn maps(c: &mut Criterion) {
     g.sample_size(10).measurement_time(Duration::from_secs(10));
     g.bench_function("101x101 angle x attack, q fixed", |b| {
         b.iter(|| {
-            optimise::range_map(&*model, &base, &env, x, y, optimise::MapPitchRate::AsGiven, &|_, _| {})
-                .expect("maps")
-                .flights
+            optimise::range_map(
+                &*model,
+                &env,
+                &optimise::MapGrid { base, x, y },
+                optimise::MapPitchRate::AsGiven,
+                &|_, _| {},
+            )
+            .expect("maps")
+            .flights
         })
     });
     g.bench_function("101x101 angle x attack, q optimised", |b| {
         b.iter(|| {
-            optimise::range_map(&*model, &base, &env, x, y, optimise::MapPitchRate::Optimised, &|_, _| {})
-                .expect("maps")
-                .flights
+            optimise::range_map(
+                &*model,
+                &env,
+                &optimise::MapGrid { base, x, y },
+                optimise::MapPitchRate::Optimised,
+                &|_, _| {},
+            )
+            .expect("maps")
+            .flights
         })
     });
     g.finish();

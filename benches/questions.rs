@@ -48,7 +48,7 @@ fn throws_fit(c: &mut Criterion) {
     let run = || {
         let t = throws::parse(&text, "bench.csv", &ReadOptions::default()).expect("reads");
         let j: Javelins = Javelins::resolve(&t.throws, "apollo-men-800", "bench.csv", &find).expect("found");
-        throws::analyse(&t.throws, &j, "apollo-men-800", "bench.csv", false, &|_| {}).expect("flies")
+        throws::analyse(&t.throws, &j, "apollo-men-800", "bench.csv", throws::BadRows::Refuse, &|_| {}).expect("flies")
     };
     let r = run();
     let fit = r.models[0].fit.expect("fit");
@@ -74,7 +74,14 @@ fn spreads(c: &mut Criterion) {
     let robust = || {
         let opts = OptimiseOptions::default();
         let (sd, score) = (&spread::DEFAULT_SD, spread::Objective::Score);
-        spread::robust_optimum(&*model, &Release::default(), &env, sd, 2000, 1, score, &opts).expect("robust")
+        spread::robust_optimum(
+            &*model,
+            &Release::default(),
+            &env,
+            &spread::RobustSearch { sd, n: 2000, seed: 1, objective: score },
+            &opts,
+        )
+        .expect("robust")
     };
     println!("robust: {} candidates x 2000 draws", robust().candidates);
     c.bench_function("spread/robust optimisation, 2000 draws, two cores", |b| b.iter(robust));

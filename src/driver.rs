@@ -10,9 +10,9 @@
 //!
 //! *Architecture invariant*: the driver does no IO; its host serves the requests.
 
-use crate::fb::{Frame, Ink};
+use crate::fb::Frame;
 use crate::screens::{App, Event, Key, Request};
-use crate::script::{FRAME_S, Script, Step};
+use crate::script::{DumpInk, FRAME_S, Script, Step};
 
 /// What a frame came to.
 #[derive(Debug, Clone, PartialEq)]
@@ -27,10 +27,8 @@ pub enum Tick {
     Dump {
         /// File stem.
         name: String,
-        /// Black and white.
-        bw: bool,
-        /// Flash phase 1 instead of the clock's.
-        phase1: bool,
+        /// How the screen is written.
+        ink: DumpInk,
     },
     /// The program asked to quit. With a script, the line of the step that quit it and how many steps were
     /// left after it (they will not run).
@@ -42,13 +40,6 @@ pub enum Tick {
     },
     /// The script has run to its end.
     Done,
-}
-
-impl Tick {
-    /// The ink a dump tick asks for, at the app's flash phase.
-    pub fn ink(bw: bool, phase1: bool, app: &App) -> Ink {
-        if bw { Ink::BlackAndWhite } else { Ink::Colour { phase: if phase1 { 1 } else { app.session.phase() } } }
-    }
 }
 
 /// A script being run: the next step and the frames left of a wait.
@@ -149,7 +140,7 @@ impl<'a> Driver<'a> {
                         return self.serve().unwrap_or(Tick::Frame);
                     }
                 }
-                Step::Dump { name, bw, phase1 } => return Tick::Dump { name, bw, phase1 },
+                Step::Dump { name, ink } => return Tick::Dump { name, ink },
             }
             // Requests made by a step (a dump option, quitting) are served at once.
             if let Some(quit) = self.serve() {

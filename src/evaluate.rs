@@ -148,7 +148,7 @@ pub fn attack_margin(model: &dyn AeroModel, r: &Release, env: &Environment, dire
         .map(|k| Release { attack_deg: r.attack_deg + direction * STEP * k as f64, ..*r })
         .chain((room > steps as f64 * STEP).then_some(Release { attack_deg: r.attack_deg + direction * room, ..*r }))
         .collect();
-    let flown = optimise::landings(model, &tried, env, false);
+    let flown = optimise::landings(model, &tried, env, optimise::Threads::This);
     let first_tail = flown.iter().position(|l| matches!(l, Some((_, End::Tail))))?;
     // Stop at a release that cannot be thrown before any tail-first one: the margin is not reached.
     if flown[..first_tail].iter().any(Option::is_none) {
@@ -278,10 +278,8 @@ pub fn tip_first_region(
 ) -> Vec<Option<End>> {
     let map = optimise::range_map(
         model,
-        &start(vn, height_m),
         env,
-        *angles,
-        *attacks,
+        &optimise::MapGrid { base: start(vn, height_m), x: *angles, y: *attacks },
         optimise::MapPitchRate::AsGiven,
         &|_, _| {},
     );

@@ -184,17 +184,17 @@ impl Frame {
 
     /// A one-pixel line (Bresenham).
     pub fn line(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: Colour) {
-        self.pattern_line(x0, y0, x1, y1, c, u32::MAX, 32);
+        self.pattern_line((x0, y0), (x1, y1), c, u32::MAX, 32);
     }
 
     /// A dashed line: `on` pixels drawn, `off` skipped.
-    pub fn dashed(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: Colour, on: u32, off: u32) {
+    pub fn dashed(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: Colour, (on, off): (u32, u32)) {
         let len = (on + off).clamp(1, 32);
         let mask = if on >= 32 { u32::MAX } else { (1u32 << on) - 1 };
-        self.pattern_line(x0, y0, x1, y1, c, mask, len);
+        self.pattern_line((x0, y0), (x1, y1), c, mask, len);
     }
 
-    fn pattern_line(&mut self, x0: i32, y0: i32, x1: i32, y1: i32, c: Colour, mask: u32, len: u32) {
+    fn pattern_line(&mut self, (x0, y0): (i32, i32), (x1, y1): (i32, i32), c: Colour, mask: u32, len: u32) {
         // Far-off coordinates (a zoomed plot) are clamped so the loop stays bounded.
         let lim = 4 * W as i32;
         let (mut x0, mut y0) = (x0.clamp(-lim, lim), y0.clamp(-lim, lim));

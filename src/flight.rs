@@ -1019,7 +1019,7 @@ fn simulate_generic(
         steps += 1;
     };
     let t = steps as f64 * dt;
-    let Contact { h, state: yc, end, range_m } = contact(&dynamics, &row, &y, &y1, t, dt, to_tip, to_tail)?;
+    let Contact { h, state: yc, end, range_m } = contact(&dynamics, &row, (&y, &y1), (t, dt), (to_tip, to_tail))?;
     apex.update(&y, &yc, h);
     let (_, aux_c) = dynamics.eval(&yc, &row).map_err(|e| e.at(t + h))?;
     let last = sample(t + h, &yc, &aux_c);
@@ -1047,7 +1047,7 @@ fn simulate_generic(
 
 /// The release state, refused when part of the javelin is at or below the ground.
 #[inline(always)]
-pub(crate) fn start(model: &dyn AeroModel, release: &Release) -> Result<State, FlightError> {
+pub fn start(model: &dyn AeroModel, release: &Release) -> Result<State, FlightError> {
     let j = model.javelin();
     let y = initial_state(release)?;
     let (tip0, tail0) = end_heights(&y, j.cg_to_tip_m(), j.cg_to_tail_m());
@@ -1073,16 +1073,12 @@ pub(crate) struct Contact {
 /// Locates the contact inside the last step, from `y` (at flight time `t`) to `y1`: one search, each trial
 /// step taken here.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 fn contact(
     d: &Dynamics<'_>,
     row: &RowGuess,
-    y: &State,
-    y1: &State,
-    t: f64,
-    dt: f64,
-    to_tip: f64,
-    to_tail: f64,
+    (y, y1): (&State, &State),
+    (t, dt): (f64, f64),
+    (to_tip, to_tail): (f64, f64),
 ) -> Result<Contact, FlightError> {
     let mut search = ContactSearch::new(y, y1, dt, to_tip, to_tail);
     while let Some(c) = search.trial() {

@@ -74,10 +74,11 @@ pub fn dump_folder(dir: &Path) -> Result<(), String> {
 }
 
 /// Writes a dump into `dir` as `javelin-NNNN.png` (or `-bw`), never overwriting: the first free number.
-pub fn dump_to_dir(frame: &Frame, dir: &Path, bw: bool, phase: usize) -> Result<PathBuf, String> {
+pub fn dump_to_dir(frame: &Frame, dir: &Path, ink: Ink) -> Result<PathBuf, String> {
     dump_folder(dir)?;
-    let bytes = frame.png(if bw { Ink::BlackAndWhite } else { Ink::Colour { phase } }, 1)?;
-    let names = (1..100_000).map(|n| dir.join(format!("javelin-{n:04}{}.png", if bw { "-bw" } else { "" })));
+    let bytes = frame.png(ink, 1)?;
+    let bw = if ink == Ink::BlackAndWhite { "-bw" } else { "" };
+    let names = (1..100_000).map(|n| dir.join(format!("javelin-{n:04}{bw}.png")));
     match crate::files::write_first_free(names, &bytes) {
         Ok(Some(path)) => Ok(path),
         Ok(None) => Err(format!("{}: no free dump name left", dir.display())),
@@ -94,7 +95,8 @@ pub fn serve_requests(app: &mut App, requests: Vec<Request>, dump_dir: &Path) ->
             Request::Dump { bw } => {
                 let frame = app.render();
                 let phase = app.session.phase();
-                match dump_to_dir(&frame, dump_dir, bw, phase) {
+                let ink = if bw { Ink::BlackAndWhite } else { Ink::Colour { phase } };
+                match dump_to_dir(&frame, dump_dir, ink) {
                     Ok(p) => app.session.say(format!("Screen dumped to {}", p.display())),
                     Err(e) => app.session.say(e),
                 }
@@ -156,8 +158,8 @@ pub fn run(app: &mut App, script: &Script, out_dir: &Path) -> Result<Vec<PathBuf
             Tick::Serve(requests) => {
                 serve_requests(driver.app(), requests, &dump_dir);
             }
-            Tick::Dump { name, bw, phase1 } => {
-                let ink = Tick::ink(bw, phase1, driver.app());
+            Tick::Dump { name, ink } => {
+                let ink = ink.ink(driver.app().session.phase());
                 let path = out_dir.join(format!("{name}.png"));
                 write_new_file(&path, &driver.screen().png(ink, 1)?)?;
                 written.push(path);

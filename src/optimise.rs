@@ -200,25 +200,41 @@ pub fn ranges_of(model: &dyn AeroModel, releases: &[Release], env: &Environment)
 
 /// The range and first contact of many releases through the batch path, on this thread.
 fn landings_of(model: &dyn AeroModel, releases: &[Release], env: &Environment) -> Vec<Option<(f64, End)>> {
-    landings(model, releases, env, false)
+    landings(model, releases, env, Threads::This)
+}
+
+/// Where a batch of flights runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Threads {
+    /// On this thread (for callers that are themselves one of many parallel jobs).
+    This,
+    /// On all cores.
+    All,
+}
+
+/// Which landings a search accepts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Accept {
+    /// Tip first or tail first.
+    Any,
+    /// Tip first only (a valid throw).
+    TipFirst,
 }
 
 /// The range and first contact of many releases through the batch path, in order: `None` where a release
-/// breaks a hard limit (not flown) or its flight fails. On all cores, or on this thread (for callers that are
-/// themselves one of many parallel jobs).
+/// breaks a hard limit (not flown) or its flight fails.
 pub fn landings(
     model: &dyn AeroModel,
     releases: &[Release],
     env: &Environment,
-    all_cores: bool,
+    threads: Threads,
 ) -> Vec<Option<(f64, End)>> {
     let ok: Vec<bool> = releases.iter().map(|r| inputs::check_release(r).is_ok()).collect();
     let flyable: Vec<Release> = releases.iter().zip(&ok).filter(|(_, ok)| **ok).map(|(r, _)| *r).collect();
     let settings = Settings::summary_only();
-    let flown = if all_cores {
-        crate::batch::fly_many_par(model, &flyable, env, &settings)
-    } else {
-        crate::batch::fly_many(model, &flyable, env, &settings)
+    let flown = match threads {
+        Threads::All => crate::batch::fly_many_par(model, &flyable, env, &settings),
+        Threads::This => crate::batch::fly_many(model, &flyable, env, &settings),
     };
     let mut flown = flown.into_iter();
     ok.iter()
@@ -245,7 +261,7 @@ pub fn search(
     release: &Release,
     env: &Environment,
     free: &[Var],
-    valid_only: bool,
+    accept: Accept,
     max_flights: usize,
 ) -> (Release, usize, Vec<[f64; 4]>) {
     let to_release = |y: &[f64]| {
@@ -256,7 +272,7 @@ pub fn search(
         r
     };
     let objective = |y: &[f64]| match range_of(model, &to_release(y), env) {
-        Some((range, end)) if !valid_only || end == End::Tip => -range,
+        Some((range, end)) if accept == Accept::Any || end == End::Tip => -range,
         _ => f64::INFINITY,
     };
     let y0: Vec<f64> = free.iter().map(|v| v.get(release) / scale_of(*v)).collect();
@@ -306,7 +322,8 @@ pub fn optimise(
         (*release, 0)
     };
     let budget = opts.max_flights.saturating_sub(scanned).max(1);
-    let (best, used, path) = search(model, &start, env, &free, opts.valid_only, budget);
+    let accept = if opts.valid_only { Accept::TipFirst } else { Accept::Any };
+    let (best, used, path) = search(model, &start, env, &free, accept, budget);
     let evaluations = used + scanned;
     let best_range = range_of(model, &best, env).unwrap_or(input_range);
     if opts.valid_only && best_range.1 != End::Tip {
@@ -465,7 +482,7 @@ fn optimise_q_row(
             Some((r, e, qi)) if !s.failed[i] => (Some((r, e)), qi),
             _ => {
                 let start = Release { pitch_rate_dps: starts[i], ..row[i] };
-                let (best, used, _) = search(model, &start, env, &[Var::PitchRate], false, 60);
+                let (best, used, _) = search(model, &start, env, &[Var::PitchRate], Accept::Any, 60);
                 s.flights += used + 1;
                 (range_of(model, &best, env), best.pitch_rate_dps)
             }
@@ -565,23 +582,21 @@ pub enum MapPitchRate {
 /// from worker threads as rows finish.
 pub fn range_map(
     model: &dyn AeroModel,
-    base: &Release,
     env: &Environment,
-    x: Axis,
-    y: Axis,
+    grid: &MapGrid,
     pitch_rate: MapPitchRate,
     progress: &dyn crate::progress::Progress,
 ) -> Result<RangeMap, MapError> {
+    let MapGrid { base, x, y } = *grid;
     if x.var == y.var {
         return Err(MapError::SameAxes(x.var));
     }
     if pitch_rate == MapPitchRate::Optimised && (x.var == Var::PitchRate || y.var == Var::PitchRate) {
         return Err(MapError::PitchRateTwice);
     }
-    let grid = Grid { base: *base, x, y };
     let (cells, flights) = match pitch_rate {
-        MapPitchRate::AsGiven => map_as_given(model, env, &grid, progress),
-        MapPitchRate::Optimised => map_optimising_q(model, env, &grid, progress),
+        MapPitchRate::AsGiven => map_as_given(model, env, grid, progress),
+        MapPitchRate::Optimised => map_optimising_q(model, env, grid, progress),
     };
     if progress.cancelled() {
         return Err(MapError::Cancelled);
@@ -592,19 +607,23 @@ pub fn range_map(
         range_m: cells.iter().map(|c| c.0.map(|v| v.0)).collect(),
         first_contact: cells.iter().map(|c| c.0.map(|v| v.1)).collect(),
         pitch_rate_dps: (pitch_rate == MapPitchRate::Optimised).then(|| cells.iter().map(|c| c.1).collect()),
-        base: *base,
+        base,
         flights,
     })
 }
 
 /// A map's grid: the release the other variables come from, and the axes.
-struct Grid {
-    base: Release,
-    x: Axis,
-    y: Axis,
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MapGrid {
+    /// The release the other variables come from.
+    pub base: Release,
+    /// Columns.
+    pub x: Axis,
+    /// Rows.
+    pub y: Axis,
 }
 
-impl Grid {
+impl MapGrid {
     /// The releases of row `j`.
     fn row(&self, j: usize) -> Vec<Release> {
         (0..self.x.n)
@@ -622,7 +641,7 @@ impl Grid {
 fn map_as_given(
     model: &dyn AeroModel,
     env: &Environment,
-    grid: &Grid,
+    grid: &MapGrid,
     progress: &dyn crate::progress::Progress,
 ) -> (Vec<Cell>, usize) {
     let (done, flights) = (AtomicUsize::new(0), AtomicUsize::new(0));
@@ -654,7 +673,7 @@ fn map_as_given(
 fn map_optimising_q(
     model: &dyn AeroModel,
     env: &Environment,
-    grid: &Grid,
+    grid: &MapGrid,
     progress: &dyn crate::progress::Progress,
 ) -> (Vec<Cell>, usize) {
     let (done, flights) = (AtomicUsize::new(0), AtomicUsize::new(0));

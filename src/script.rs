@@ -28,11 +28,31 @@ pub enum Step {
     Dump {
         /// File stem.
         name: String,
-        /// Black and white.
-        bw: bool,
-        /// Flash phase 1 instead of the phase of the clock.
-        phase1: bool,
+        /// How the screen is written.
+        ink: DumpInk,
     },
+}
+
+/// How a script's dump writes the screen (`dump NAME`, `dump NAME phase1`, `dump NAME bw`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DumpInk {
+    /// In colour, at the flash phase of the clock.
+    Colour,
+    /// In colour, at flash phase 1 (the other colour of each flashing pair).
+    Phase1,
+    /// In black and white, as a printer would.
+    BlackAndWhite,
+}
+
+impl DumpInk {
+    /// The framebuffer's ink for this dump, when the clock's flash phase is `phase`.
+    pub fn ink(self, phase: usize) -> crate::fb::Ink {
+        match self {
+            DumpInk::Colour => crate::fb::Ink::Colour { phase },
+            DumpInk::Phase1 => crate::fb::Ink::Colour { phase: 1 },
+            DumpInk::BlackAndWhite => crate::fb::Ink::BlackAndWhite,
+        }
+    }
 }
 
 /// A parsed script: its steps and the line each came from.
@@ -130,7 +150,14 @@ pub fn parse(text: &str) -> Result<Script, ScriptError> {
                         other => return Err(err(ScriptProblem::DumpOption(other.to_string()))),
                     }
                 }
-                Step::Dump { name, bw, phase1 }
+                let ink = if bw {
+                    DumpInk::BlackAndWhite
+                } else if phase1 {
+                    DumpInk::Phase1
+                } else {
+                    DumpInk::Colour
+                };
+                Step::Dump { name, ink }
             }
             other => return Err(err(ScriptProblem::UnknownStep(other.to_string()))),
         };

@@ -254,7 +254,7 @@ pub fn check_sd(sd: &[(Var, f64)]) -> Result<(), SpreadError> {
 
 /// Flies the draws (on all cores): each one's landing, `None` where refused.
 pub fn fly_draws(model: &dyn AeroModel, releases: &[Release], env: &Environment) -> Vec<Option<(f64, End)>> {
-    optimise::landings(model, releases, env, true)
+    optimise::landings(model, releases, env, optimise::Threads::All)
 }
 
 /// The spread of range around `base`.
@@ -381,19 +381,30 @@ pub fn judge(
     }
 }
 
+/// What a robust search judges a candidate by: the scatter, the draws (common to every candidate) and what
+/// it maximises.
+#[derive(Debug, Clone, Copy)]
+pub struct RobustSearch<'a> {
+    /// The standard deviations.
+    pub sd: &'a [(Var, f64)],
+    /// Draws a candidate.
+    pub n: usize,
+    /// The seed of the draws.
+    pub seed: u64,
+    /// What is maximised.
+    pub objective: Objective,
+}
+
 /// The release (free: psi(0), alpha_K(0), q(0) unless held) that maximises the expected score or its 10th
 /// percentile under the variability, by DSC from the nominal optimum, with the same draws for every candidate.
-#[allow(clippy::too_many_arguments)]
 pub fn robust_optimum(
     model: &dyn AeroModel,
     release: &Release,
     env: &Environment,
-    sd: &[(Var, f64)],
-    n: usize,
-    seed: u64,
-    objective: Objective,
+    search: &RobustSearch<'_>,
     opts: &OptimiseOptions,
 ) -> Result<RobustOptimum, SpreadError> {
+    let RobustSearch { sd, n, seed, objective } = *search;
     check_sd(sd)?;
     if !(10..=MAX_ROBUST_DRAWS).contains(&n) {
         return Err(SpreadError::BadDraws { n, allowed: [10, MAX_ROBUST_DRAWS] });

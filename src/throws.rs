@@ -487,10 +487,10 @@ fn is_date(s: &str) -> bool {
     (1..=12).contains(&month) && (1..=31).contains(&day)
 }
 
-/// VN from a measured VK(0) and psi(0): the speed/angle relation of SPEC.md section 1 inverted,
-/// VN = VK(0) + 0.02825 (psi - 35) + 0.00223 (psi^2 - 35^2).
+/// VN from a measured VK(0) and psi(0): the speed/angle relation of SPEC.md section 1 inverted (the
+/// relation is VN less a function of psi alone, so VN is VK(0) plus that function).
 pub fn nominal_speed(release_speed_mps: f64, angle_deg: f64) -> f64 {
-    release_speed_mps + 0.02825 * (angle_deg - 35.0) + 0.00223 * (angle_deg * angle_deg - 35.0 * 35.0)
+    release_speed_mps - crate::flight::speed_angle_relation(0.0, angle_deg)
 }
 
 /// One throw flown and compared.
@@ -728,17 +728,26 @@ impl Javelins {
     }
 }
 
+/// What to do with a throw whose flight fails.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BadRows {
+    /// Refuse the file, naming every bad row.
+    Refuse,
+    /// Leave the row out and say so.
+    Skip,
+}
+
 /// The throws that fly, with their landings (first contact and range).
 type Flown<'a> = Vec<(&'a Throw, (f64, End))>;
 
 /// Flies every throw, each javelin's as one batch: the throws that fly, and a bad row for each that does not
-/// (refused, unless `skip_bad`, and an error when none flies).
+/// (refused, unless `BadRows::Skip`, and an error when none flies).
 fn flown_throws<'a>(
     throws: &'a [Throw],
     javelins: &Javelins,
     default: &str,
     file: &str,
-    skip_bad: bool,
+    bad: BadRows,
     env: &Environment,
 ) -> Result<(Flown<'a>, Vec<BadRow>), ThrowsError> {
     let mut results: Vec<Option<(f64, End)>> = vec![None; throws.len()];
@@ -759,7 +768,7 @@ fn flown_throws<'a>(
             }
         }
     }
-    if !errors.is_empty() && !skip_bad {
+    if !errors.is_empty() && bad == BadRows::Refuse {
         return Err(ThrowsError(errors));
     }
     let flown: Flown<'a> = throws.iter().zip(&results).filter_map(|(t, r)| r.map(|r| (t, r))).collect();
@@ -778,15 +787,15 @@ pub fn athlete_scatter(
     default: &str,
     file: &str,
     athlete: &str,
-    skip_bad: bool,
+    bad: BadRows,
 ) -> Result<Option<(usize, ReleaseStats)>, ThrowsError> {
     let own: Vec<Throw> = throws.iter().filter(|t| t.athlete == athlete).cloned().collect();
     if own.is_empty() {
         return Ok(None);
     }
-    let (flown, _) = match flown_throws(&own, javelins, default, file, skip_bad, &Environment::default()) {
+    let (flown, _) = match flown_throws(&own, javelins, default, file, bad, &Environment::default()) {
         Ok(f) => f,
-        Err(e) if !skip_bad => return Err(e),
+        Err(e) if bad == BadRows::Refuse => return Err(e),
         // Skipping bad rows, an error means that none flew.
         Err(_) => return Ok(None),
     };
@@ -795,18 +804,18 @@ pub fn athlete_scatter(
 }
 
 /// Flies every throw and sums up. `default` is the javelin for rows without one. Throws whose flight
-/// fails are bad rows: refused, or left out with `skip_bad` (in `Report::skipped`).
+/// fails are bad rows: refused, or left out with `BadRows::Skip` (in `Report::skipped`).
 pub fn analyse(
     throws: &[Throw],
     javelins: &Javelins,
     default: &str,
     file: &str,
-    skip_bad: bool,
+    bad: BadRows,
     progress: &(dyn Fn(&str) + Sync),
 ) -> Result<Report, ThrowsError> {
     let env = Environment::default();
     let mut flights = throws.len();
-    let (flown, errors) = flown_throws(throws, javelins, default, file, skip_bad, &env)?;
+    let (flown, errors) = flown_throws(throws, javelins, default, file, bad, &env)?;
     let name_of = |t: &Throw| javelins.models[javelins.of(t, default)].1.javelin().name.clone();
     let throw_results: Vec<ThrowResult> = flown
         .iter()
@@ -926,7 +935,8 @@ impl Loaded {
             return Err(ThrowsError(bad).to_string());
         }
         notes.extend(bad.iter().map(|b| format!("skipped {b}")));
-        let report = analyse(&list, &javelins, default_model, file, true, &|_| {}).map_err(|e| e.to_string())?;
+        let report =
+            analyse(&list, &javelins, default_model, file, BadRows::Skip, &|_| {}).map_err(|e| e.to_string())?;
         notes.extend(report.skipped.iter().map(|b| format!("skipped {b}")));
         Ok(Loaded {
             path: file.to_string(),

@@ -201,7 +201,8 @@ pub fn map_cmd(x: Axis, y: Axis, args: &ReleaseArgs, opt_q: bool, out_path: Opti
     bar.set_message("rows");
     let progress = |done: usize, _total: usize| bar.set_position(done as u64);
     let q = if opt_q { optimise::MapPitchRate::Optimised } else { optimise::MapPitchRate::AsGiven };
-    let map = optimise::range_map(&*model, &release, &env, x, y, q, &progress).map_err(|e| e.to_string())?;
+    let map = optimise::range_map(&*model, &env, &optimise::MapGrid { base: release, x, y }, q, &progress)
+        .map_err(|e| e.to_string())?;
     bar.finish_and_clear();
     let text = if json {
         serde_json::to_string_pretty(&map).unwrap_or_default()

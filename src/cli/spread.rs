@@ -52,9 +52,10 @@ pub fn sds(
             }
             let name = file.display().to_string();
             // Only the scatter: the throws flown (to leave out those that cannot be), not optimised or fitted.
-            let (n, scatter) = javelin::throws::athlete_scatter(&list, &javelins, model, &name, a, true)
-                .map_err(|e| e.to_string())?
-                .ok_or_else(|| format!("{name}: no throws by '{a}' could be flown"))?;
+            let (n, scatter) =
+                javelin::throws::athlete_scatter(&list, &javelins, model, &name, a, javelin::throws::BadRows::Skip)
+                    .map_err(|e| e.to_string())?
+                    .ok_or_else(|| format!("{name}: no throws by '{a}' could be flown"))?;
             if n < 2 {
                 return Err(format!("{name}: '{a}' has {n} throw; a standard deviation needs 2 or more"));
             }
@@ -204,7 +205,8 @@ pub fn robust(
 ) -> Result<(), String> {
     let (model, release, env) = args.resolve()?;
     let r: RobustOptimum =
-        spread::robust_optimum(&*model, &release, &env, sd, n, seed, objective, opts).map_err(|e| worded(&e))?;
+        spread::robust_optimum(&*model, &release, &env, &spread::RobustSearch { sd, n, seed, objective }, opts)
+            .map_err(|e| worded(&e))?;
     let mut o = out();
     match format {
         ReportFormat::Json => {

@@ -100,7 +100,15 @@ pub fn run(a: ThrowsArgs) -> Result<(), String> {
         bar.set_message(what.to_string());
         bar.inc(1);
     };
-    let report = throws::analyse(&list, &javelins, &a.model, &name, a.skip_bad, &tick).map_err(|e| e.to_string())?;
+    let report = throws::analyse(
+        &list,
+        &javelins,
+        &a.model,
+        &name,
+        if a.skip_bad { throws::BadRows::Skip } else { throws::BadRows::Refuse },
+        &tick,
+    )
+    .map_err(|e| e.to_string())?;
     bar.finish_and_clear();
     warnings.extend(report.skipped.iter().map(|b| format!("skipped: {b}")));
     for w in &warnings {

@@ -86,7 +86,14 @@ pub fn arrow(f: &mut Frame, x0: f64, y0: f64, x1: f64, y1: f64, col: Colour) {
 
 /// The javelin as a spindle from tail to tip, centred on the CG at (cx, cy) in screen pixels, inclined
 /// `theta` (rad, nose-up positive), `scale` px per m, with a grip cord at the CG.
-pub fn javelin(f: &mut Frame, cx: f64, cy: f64, theta: f64, to_tip_m: f64, to_tail_m: f64, scale: f64, col: Colour) {
+pub fn javelin(
+    f: &mut Frame,
+    (cx, cy): (f64, f64),
+    theta: f64,
+    (to_tip_m, to_tail_m): (f64, f64),
+    scale: f64,
+    col: Colour,
+) {
     let (ct, st) = (theta.cos(), -theta.sin());
     let tip = (cx + to_tip_m * scale * ct, cy + to_tip_m * scale * st);
     let tail = (cx - to_tail_m * scale * ct, cy - to_tail_m * scale * st);
@@ -131,15 +138,15 @@ pub fn release_diagram(f: &mut Frame, r: &Release, to_tip_m: f64, to_tail_m: f64
     }
     // z(0): dashed drop from the CG to the ground.
     let zc = el(Var::Height, current, c::WHITE);
-    f.dashed(cx as i32, cy as i32, cx as i32, ground as i32, zc, 3, 3);
+    f.dashed(cx as i32, cy as i32, cx as i32, ground as i32, zc, (3, 3));
     f.text(cx as i32 - 44, ((cy + ground) / 2.0) as i32 - 4, "z(0)", zc, 1);
     f.text(cx as i32 - 52, ((cy + ground) / 2.0) as i32 + 6, &format!("{:.2} m", r.height_m), zc, 1);
     // Horizontal reference.
-    f.dashed(cx as i32, cy as i32, (cx + 2.2 * scale) as i32, cy as i32, c::GREY, 2, 3);
+    f.dashed(cx as i32, cy as i32, (cx + 2.2 * scale) as i32, cy as i32, c::GREY, (2, 3));
     let psi = r.angle_deg.to_radians();
     let theta = psi + r.attack_deg.to_radians();
     // The javelin.
-    javelin(f, cx, cy, theta, to_tip_m, to_tail_m, scale, c::WHITE);
+    javelin(f, (cx, cy), theta, (to_tip_m, to_tail_m), scale, c::WHITE);
     // Velocity vector VK at psi(0).
     let vcol = el(Var::Speed, current, c::YELLOW);
     let vlen = 2.4 * scale;
@@ -249,7 +256,7 @@ impl Field {
             let p = self.at(s.x_m, s.z_m);
             if let Some(l) = last {
                 if dashed {
-                    f.dashed(l.0 as i32, l.1 as i32, p.0 as i32, p.1 as i32, col, 2, 2);
+                    f.dashed(l.0 as i32, l.1 as i32, p.0 as i32, p.1 as i32, col, (2, 2));
                 } else {
                     f.line(l.0 as i32, l.1 as i32, p.0 as i32, p.1 as i32, col);
                 }
@@ -363,7 +370,7 @@ pub fn plot(f: &mut Frame, bx: [i32; 4], x_label: &str, y_label: &str, curves: &
     for (i, &x) in xs.iter().enumerate() {
         let sx = px(x) as i32;
         if i > 0 {
-            f.dashed(sx, y0, sx, y1, c::DARK_GREY, 1, 3);
+            f.dashed(sx, y0, sx, y1, c::DARK_GREY, (1, 3));
         }
         f.line(sx, y1, sx, y1 + 4, c::WHITE);
         f.text_centred(sx, y1 + 7, &label(x, xs[1] - xs[0]), c::WHITE, 1);
@@ -371,7 +378,7 @@ pub fn plot(f: &mut Frame, bx: [i32; 4], x_label: &str, y_label: &str, curves: &
     for (i, &y) in ys.iter().enumerate() {
         let sy = py(y) as i32;
         if i > 0 {
-            f.dashed(x0, sy, x1, sy, c::DARK_GREY, 1, 3);
+            f.dashed(x0, sy, x1, sy, c::DARK_GREY, (1, 3));
         }
         f.line(x0 - 4, sy, x0, sy, c::WHITE);
         f.text_right(x0 - 6, sy - 3, &label(y, ys[1] - ys[0]), c::WHITE);
@@ -397,7 +404,7 @@ pub fn plot(f: &mut Frame, bx: [i32; 4], x_label: &str, y_label: &str, curves: &
             let p = (px(x) as i32, py(y) as i32);
             if let Some(l) = last {
                 if cv.dashed {
-                    f.dashed(l.0, l.1, p.0, p.1, cv.colour, 3, 3);
+                    f.dashed(l.0, l.1, p.0, p.1, cv.colour, (3, 3));
                 } else {
                     f.thick_line(l.0, l.1, p.0, p.1, width, cv.colour);
                 }
@@ -411,7 +418,7 @@ pub fn plot(f: &mut Frame, bx: [i32; 4], x_label: &str, y_label: &str, curves: &
     f.fill_rect(kx - 4, y0 + 1, x1 - 1, y0 + 6 + 11 * curves.len() as i32, c::BLACK);
     for cv in curves {
         if cv.dashed {
-            f.dashed(kx, ky + 3, kx + 16, ky + 3, cv.colour, 3, 3);
+            f.dashed(kx, ky + 3, kx + 16, ky + 3, cv.colour, (3, 3));
         } else {
             f.thick_line(kx, ky + 3, kx + 16, ky + 3, 2, cv.colour);
         }

@@ -117,7 +117,7 @@ impl Screen for FlightScreen {
         }
         field.trace(f, flight, t, c::YELLOW, false);
         let (px, py) = field.at(now.x_m, now.z_m);
-        javelin(f, px, py, now.theta_deg.to_radians(), m.cg_to_tip_m(), m.cg_to_tail_m(), field.scale, c::WHITE);
+        javelin(f, (px, py), now.theta_deg.to_radians(), (m.cg_to_tip_m(), m.cg_to_tail_m()), field.scale, c::WHITE);
         // The readouts.
         let rows = [
             ("time", format!("{:6.2} s", now.t_s)),
@@ -163,15 +163,15 @@ fn zoom_window(f: &mut Frame, s: &crate::flight::Sample, to_tip: f64, to_tail: f
     let scale = 60.0;
     f.text(x0 + 6, y0 + 4, &format!("ZOOM x{:.0}", scale / field_scale), c::CYAN, 1);
     let (cx, cy) = (((x0 + x1) / 2) as f64, (y0 + 70) as f64);
-    f.dashed(x0 + 4, cy as i32, x1 - 4, cy as i32, c::DARK_GREY, 2, 3);
+    f.dashed(x0 + 4, cy as i32, x1 - 4, cy as i32, c::DARK_GREY, (2, 3));
     let th = s.theta_deg.to_radians();
-    javelin(f, cx, cy, th, to_tip, to_tail, scale, c::WHITE);
+    javelin(f, (cx, cy), th, (to_tip, to_tail), scale, c::WHITE);
     let g = s.gamma_deg.to_radians();
     let len = 80.0;
     arrow(f, cx, cy, cx + len * g.cos(), cy - len * g.sin(), c::YELLOW);
     let pa = s.psi_a_deg.to_radians();
     if (pa - g).abs() > 1e-3 {
-        f.dashed(cx as i32, cy as i32, (cx + len * pa.cos()) as i32, (cy - len * pa.sin()) as i32, c::CYAN, 3, 2);
+        f.dashed(cx as i32, cy as i32, (cx + len * pa.cos()) as i32, (cy - len * pa.sin()) as i32, c::CYAN, (3, 2));
     }
     f.arc(cx as i32, cy as i32, 50.0, pa, th, c::MAGENTA);
     f.arc(cx as i32, cy as i32, 51.0, pa, th, c::MAGENTA);

@@ -4,7 +4,6 @@
 use super::draw::{footer, header, release_diagram};
 use super::{Command, Event, HelpScreen, Key, PresetScreen, Screen, Session, TitleScreen};
 use crate::fb::{Colour, Frame, W, colour as c};
-use crate::flight::{End, FlightError, initial_state};
 use crate::inputs::{self, Var, Verdict};
 
 /// The input screen.
@@ -73,22 +72,13 @@ impl InputScreen {
             self.note = Some((refusals.to_string(), c::RED));
             return false;
         }
-        let j = s.model().javelin();
-        let problem = initial_state(&s.release).err().or_else(|| {
-            let th = (s.release.angle_deg + s.release.attack_deg).to_radians();
-            let (tip, tail) =
-                (s.release.height_m + j.cg_to_tip_m() * th.sin(), s.release.height_m - j.cg_to_tail_m() * th.sin());
-            (tip.min(tail) <= 0.0).then(|| FlightError::BelowGround {
-                end: if tip <= tail { End::Tip } else { End::Tail },
-                height_m: tip.min(tail),
-            })
-        });
-        match problem {
-            Some(e) => {
+        // The flight's own start check (the same sine, the same boundary as the flight itself).
+        match crate::flight::start(&**s.model(), &s.release) {
+            Err(e) => {
                 self.note = Some((e.to_string(), c::RED));
                 false
             }
-            None => true,
+            Ok(_) => true,
         }
     }
 }

@@ -6,7 +6,7 @@ use super::{Command, Event, Job, Key, MapKey, Screen, Session};
 use crate::fb::{Colour, Frame, colour as c};
 use crate::flight::End;
 use crate::inputs::Var;
-use crate::optimise::{Axis, MapPitchRate, RangeMap, range_map};
+use crate::optimise::{Axis, MapGrid, MapPitchRate, RangeMap, range_map};
 use std::sync::Arc;
 
 /// The axis pairs the map can show (x, y), with their spans.
@@ -119,7 +119,7 @@ impl Screen for MapScreen {
             let (model, release, env, opt_q) = (s.model().clone(), s.release, s.env, self.optimise_q);
             let job = Job::start(s.background, GRID_N, move |progress| {
                 let q = if opt_q { MapPitchRate::Optimised } else { MapPitchRate::AsGiven };
-                range_map(&*model, &release, &env, xa, ya, q, progress)
+                range_map(&*model, &env, &MapGrid { base: release, x: xa, y: ya }, q, progress)
             });
             self.job = Some((key.clone(), job));
         }

@@ -142,8 +142,14 @@ impl Screen for OptimiserScreen {
                 let model = s.model().clone();
                 let (release, env, opts) = (s.release, s.env, self.opts.clone());
                 self.robust = Some(Job::start(s.background, 1, move |_| {
-                    spread::robust_optimum(&*model, &release, &env, &sd, ROBUST_DRAWS, 1, Objective::Score, &opts)
-                        .map_err(|e| e.to_string())
+                    spread::robust_optimum(
+                        &*model,
+                        &release,
+                        &env,
+                        &spread::RobustSearch { sd: &sd, n: ROBUST_DRAWS, seed: 1, objective: Objective::Score },
+                        &opts,
+                    )
+                    .map_err(|e| e.to_string())
                 }));
                 return Command::None;
             }

@@ -71,12 +71,19 @@ impl Screen for ResultScreen {
         field.trace(f, flight, sm.flight_time_s, c::YELLOW, false);
         if let Some(last) = flight.samples.last() {
             let (px, py) = field.at(last.x_m, last.z_m);
-            javelin(f, px, py, last.theta_deg.to_radians(), m.cg_to_tip_m(), m.cg_to_tail_m(), field.scale, c::WHITE);
+            javelin(
+                f,
+                (px, py),
+                last.theta_deg.to_radians(),
+                (m.cg_to_tip_m(), m.cg_to_tail_m()),
+                field.scale,
+                c::WHITE,
+            );
         }
         let (lx, ly) = field.at(sm.range_m, 0.0);
         f.line(lx as i32, ly as i32 - 10, lx as i32, ly as i32 + 5, c::RED);
         let (ax, ay) = field.at(sm.apex_x_m, sm.apex_m);
-        f.dashed(ax as i32, ay as i32, ax as i32, field.ground_y as i32, c::DARK_GREY, 2, 3);
+        f.dashed(ax as i32, ay as i32, ax as i32, field.ground_y as i32, c::DARK_GREY, (2, 3));
         f.text(ax as i32 + 4, ay as i32 - 10, &format!("apex {:.1} m", sm.apex_m), c::GREY, 1);
 
         f.text(16, 26, "DISTANCE THROWN", c::WHITE, 1);

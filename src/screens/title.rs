@@ -45,7 +45,7 @@ impl Screen for TitleScreen {
         f.text_centred(W as i32 / 2, 76, "FLIGHT  SIMULATION", c::CYAN, 2);
         f.text_centred(W as i32 / 2, 100, "interactive software for research and coaches", c::WHITE, 1);
         // A javelin in flight across the title.
-        javelin(f, 320.0, 150.0, 0.25, 1.0, 1.7, 110.0, c::WHITE);
+        javelin(f, (320.0, 150.0), 0.25, (1.0, 1.7), 110.0, c::WHITE);
         f.arc(320, 150, 40.0, 0.25, 0.9, c::GREEN);
         f.text(60, 205, "Choose a javelin:", c::WHITE, 1);
         for (i, m) in s.models.iter().enumerate().take(18) {

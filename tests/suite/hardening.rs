@@ -37,7 +37,7 @@ fn model_with(dir: &Path, name: &str, from: &str, to: &str) -> String {
 }
 
 #[test]
-fn item_1_the_step_is_bounded_and_refused_where_it_does_not_apply() {
+fn the_step_is_bounded_and_refused_where_it_does_not_apply() {
     fails(&["fly", "--dt", "1e-9"], "--dt 1e-9 s is outside 0.0001 to 0.2 s");
     fails(&["fly", "--dt", "0"], "--dt 0 s is outside");
     fails(&["fly", "--dt", "-0.05"], "--dt -0.05 s is outside");
@@ -61,7 +61,7 @@ fn item_1_the_step_is_bounded_and_refused_where_it_does_not_apply() {
 }
 
 #[test]
-fn item_2_models_that_would_hang_a_flight_are_refused_and_flights_end() {
+fn models_that_would_hang_a_flight_are_refused_and_flights_end() {
     let d = scratch("item2");
     let far = model_with(&d, "far.toml", "moment_reference_from_tip_m = 0.99", "moment_reference_from_tip_m = 1e300");
     fails(
@@ -91,7 +91,7 @@ fn item_2_models_that_would_hang_a_flight_are_refused_and_flights_end() {
 }
 
 #[test]
-fn item_4_a_message_with_non_ascii_letters_is_drawn_not_a_panic() {
+fn a_message_with_non_ascii_letters_is_drawn_not_a_panic() {
     let mut s = javelin::screens::Session::bundled();
     s.say("Some models did not load: prototype-légère: models/prototype-légère.toml:12: javelin.mass_kg: -8 kg is not plausible for a javelin: expected 0.1 to 5 kg ✓ 日本");
     let app = javelin::screens::App::new(s);
@@ -101,7 +101,7 @@ fn item_4_a_message_with_non_ascii_letters_is_drawn_not_a_panic() {
 }
 
 #[test]
-fn item_5_script_dumps_never_overwrite_and_never_follow_a_link() {
+fn script_dumps_never_overwrite_and_never_follow_a_link() {
     let d = scratch("item5");
     let script = d.join("s.txt");
     std::fs::write(&script, "dump first\n").unwrap();
@@ -122,7 +122,8 @@ fn item_5_script_dumps_never_overwrite_and_never_follow_a_link() {
         std::fs::create_dir_all(&elsewhere).unwrap();
         std::os::unix::fs::symlink(&elsewhere, out.join("dumps")).unwrap();
         let shot = javelin::fb::Frame::new();
-        let e = javelin::headless::dump_to_dir(&shot, &out.join("dumps"), false, 0).unwrap_err();
+        let e = javelin::headless::dump_to_dir(&shot, &out.join("dumps"), javelin::fb::Ink::Colour { phase: 0 })
+            .unwrap_err();
         assert!(e.contains("the dump folder is a symbolic link"), "{e}");
         assert_eq!(std::fs::read_dir(&elsewhere).unwrap().count(), 0);
     }
@@ -130,7 +131,7 @@ fn item_5_script_dumps_never_overwrite_and_never_follow_a_link() {
 }
 
 #[test]
-fn item_6_a_truncated_or_foreign_library_is_refused_before_the_loader() {
+fn a_truncated_or_foreign_library_is_refused_before_the_loader() {
     let d = scratch("item6");
     let exe = std::fs::read(env!("CARGO_BIN_EXE_javelin")).unwrap();
     let trunc = d.join("libtrunc.so");
@@ -146,7 +147,7 @@ fn item_6_a_truncated_or_foreign_library_is_refused_before_the_loader() {
 }
 
 #[test]
-fn item_7_the_order_error_names_the_right_table() {
+fn the_order_error_names_the_right_table() {
     let text = men_toml().replace(
         "[[aero.table]]\n",
         "[[aero.table]]\nairspeed_mps = 10.0\npoints = [[0.0, 0.0, 0.02, 0.0]]\n\n[[aero.table]]\nairspeed_mps = 30.0\npoints = [[0.0, 0.0, 0.02, 0.0], [10.0, 0.03, 0.03, -0.002]]\n\n[[aero.table]]\nairspeed_mps = 20.0\n",
@@ -161,7 +162,7 @@ fn item_7_the_order_error_names_the_right_table() {
 }
 
 #[test]
-fn item_8_optimise_refuses_what_it_cannot_do() {
+fn optimise_refuses_what_it_cannot_do() {
     fails(&["optimise", "--hold", "angle", "--hold", "attack", "--hold", "pitch-rate"], "nothing to optimise");
     fails(&["optimise", "--format", "csv"], "invalid value 'csv'");
     fails(&["optimise", "--max-flights", "0"], "0 is not in 10..=100000");
@@ -174,7 +175,7 @@ fn item_8_optimise_refuses_what_it_cannot_do() {
 }
 
 #[test]
-fn item_9_map_axes_are_checked_and_printed_as_typed() {
+fn map_axes_are_checked_and_printed_as_typed() {
     fails(
         &["map", "--x", "speed:1e308:-1e308:3", "--y", "angle:30:40:2"],
         "'--x <X>': 'speed:1e308:-1e308:3': 1e308 is outside the limits",
@@ -193,7 +194,7 @@ fn item_9_map_axes_are_checked_and_printed_as_typed() {
 }
 
 #[test]
-fn item_10_weather_flags_are_checked_alone() {
+fn weather_flags_are_checked_alone() {
     fails(&["fly", "--temperature", "1e6"], "--temperature 1000000 deg C is outside -50 to 60 deg C");
     fails(&["fly", "--pressure", "1e-300"], "--pressure 1e-300 hPa is outside 850 to 1100 hPa");
     fails(&["fly", "--temperature", "-274"], "--temperature -274 deg C is outside");
@@ -203,12 +204,22 @@ fn item_10_weather_flags_are_checked_alone() {
 }
 
 #[test]
-fn item_11_negative_values_paths_and_messages() {
+fn negative_values_parse_and_odd_paths_get_clear_messages() {
     fails(
         &["shot", "--screen", "flight", "--time", "-5", "--out", "/tmp/x.png"],
         "--time -5: expected a time of 0 s or more",
     );
     fails(&["optimise", "--max-flights", "-1"], "-1 is not in 10..=100000");
+    // Every numeric flag takes a negative number as its value and says what is wrong with it.
+    fails(&["spread", "--sd", "angle=2", "--seed", "-3"], "-3 is negative: expected a whole number of 0 or more");
+    fails(&["spread", "--sd", "angle=2", "--n", "-1"], "-1 is negative");
+    fails(&["optimise", "--robust", "--n", "-1"], "-1 is negative");
+    fails(
+        &["evaluate", "--model", "apollo-men-800", "--against", "apollo-men-800", "--speeds", "-2:30:3"],
+        "Nominal speed VN = -2 m/s is outside the limits",
+    );
+    fails(&["fly", "--height", "-1"], "Release height z(0) = -1 m is outside the limits");
+    fails(&["evaluate", "--model", "apollo-men-800", "--against", "apollo-men-800", "--height", "-1"], "--height");
     let d = scratch("item11");
     fails(&["fly", "--model", d.to_str().unwrap()], "a directory, not a file");
     #[cfg(unix)]
@@ -267,7 +278,7 @@ impl AeroModel for Blowing {
 }
 
 #[test]
-fn item_11_a_host_side_nan_is_not_blamed_on_the_model() {
+fn a_host_side_nan_is_not_blamed_on_the_model() {
     let (javelin, reference) = crate::common::men_body();
     let m = Blowing { javelin, reference, asked_nan: false.into() };
     let e = simulate(&m, &Release::default(), &Environment::default(), &Settings::default()).unwrap_err();
@@ -276,7 +287,7 @@ fn item_11_a_host_side_nan_is_not_blamed_on_the_model() {
 }
 
 #[test]
-fn item_12_what_was_accepted_silently() {
+fn values_once_accepted_silently_are_refused_with_words() {
     let d = scratch("item12");
     let wide = model_with(&d, "wide.toml", "diameter_m = 0.029", "diameter_m = 100");
     fails(
@@ -313,7 +324,7 @@ fn item_12_what_was_accepted_silently() {
 }
 
 #[test]
-fn item_13_devices_and_fifos_are_not_read() {
+fn devices_and_fifos_are_not_read() {
     #[cfg(unix)]
     {
         fails(&["models", "check", "/dev/zero"], "/dev/zero: a device, not a regular file");

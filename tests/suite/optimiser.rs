@@ -216,10 +216,8 @@ fn range_maps_cover_the_grid_in_parallel_and_report_progress() {
     let done = AtomicUsize::new(0);
     let map = optimise::range_map(
         &*m,
-        &Release::default(),
         &Environment::default(),
-        x,
-        y,
+        &optimise::MapGrid { base: Release::default(), x, y },
         optimise::MapPitchRate::AsGiven,
         &|d, total| {
             assert_eq!(total, 9);
@@ -247,10 +245,8 @@ fn range_maps_cover_the_grid_in_parallel_and_report_progress() {
     // With q optimised at each point every cell is at least as far as with q fixed.
     let q = optimise::range_map(
         &*m,
-        &Release::default(),
         &Environment::default(),
-        x,
-        y,
+        &optimise::MapGrid { base: Release::default(), x, y },
         optimise::MapPitchRate::Optimised,
         &|_, _| {},
     )
@@ -269,14 +265,19 @@ fn a_q_optimised_map_finds_each_cells_best_pitch_rate() {
         let m = catalog::bundled(name).unwrap();
         let x = Axis { var: Var::Angle, from: 20.0, to: 48.0, n: 8 };
         let y = Axis { var: Var::Attack, from: -10.0, to: 20.0, n: 11 };
-        let map =
-            optimise::range_map(&*m, &Release::default(), &env, x, y, optimise::MapPitchRate::Optimised, &|_, _| {})
-                .unwrap();
+        let map = optimise::range_map(
+            &*m,
+            &env,
+            &optimise::MapGrid { base: Release::default(), x, y },
+            optimise::MapPitchRate::Optimised,
+            &|_, _| {},
+        )
+        .unwrap();
         let qs = map.pitch_rate_dps.clone().unwrap();
         for j in 0..y.n {
             for i in 0..x.n {
                 let cell = Release { angle_deg: x.value(i), attack_deg: y.value(j), ..Release::default() };
-                let (best, _, _) = optimise::search(&*m, &cell, &env, &[Var::PitchRate], false, 400);
+                let (best, _, _) = optimise::search(&*m, &cell, &env, &[Var::PitchRate], optimise::Accept::Any, 400);
                 let own = range_of(&*m, &best, &env).unwrap().0;
                 let got = map.at(i, j).unwrap();
                 assert!(
@@ -292,8 +293,14 @@ fn a_q_optimised_map_finds_each_cells_best_pitch_rate() {
         // The same map on one thread as on all.
         let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
         let one = pool.install(|| {
-            optimise::range_map(&*m, &Release::default(), &env, x, y, optimise::MapPitchRate::Optimised, &|_, _| {})
-                .unwrap()
+            optimise::range_map(
+                &*m,
+                &env,
+                &optimise::MapGrid { base: Release::default(), x, y },
+                optimise::MapPitchRate::Optimised,
+                &|_, _| {},
+            )
+            .unwrap()
         });
         assert_eq!(one, map);
     }
@@ -327,10 +334,8 @@ fn map_axes_parse_and_refuse_nonsense() {
     assert!(
         optimise::range_map(
             &*m,
-            &Release::default(),
             &Environment::default(),
-            same,
-            same,
+            &optimise::MapGrid { base: Release::default(), x: same, y: same },
             optimise::MapPitchRate::AsGiven,
             &|_, _| {}
         )
@@ -358,7 +363,7 @@ fn maps_and_spreads_stop_when_they_are_no_longer_wanted() {
     let y = Axis { var: Var::Attack, from: -10.0, to: 20.0, n: 101 };
     for opt_q in [optimise::MapPitchRate::AsGiven, optimise::MapPitchRate::Optimised] {
         let stop = StopAfter(AtomicUsize::new(0), 3);
-        let r = optimise::range_map(&*m, &Release::default(), &env, x, y, opt_q, &stop);
+        let r = optimise::range_map(&*m, &env, &optimise::MapGrid { base: Release::default(), x, y }, opt_q, &stop);
         assert_eq!(r.unwrap_err(), optimise::MapError::Cancelled);
         let rows = stop.0.load(Ordering::Relaxed);
         assert!(rows < 20, "q {opt_q:?}: {rows} of 101 rows were computed after the cancel");
@@ -374,10 +379,8 @@ fn maps_and_spreads_stop_when_they_are_no_longer_wanted() {
     let job = javelin::screens::Job::start(true, 101, move |p| {
         let r = optimise::range_map(
             &*catalog::bundled("apollo-men-800").unwrap(),
-            &Release::default(),
             &Environment::default(),
-            x,
-            y,
+            &optimise::MapGrid { base: Release::default(), x, y },
             optimise::MapPitchRate::Optimised,
             p,
         );

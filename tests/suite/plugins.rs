@@ -144,10 +144,8 @@ fn plugin_flights_from_many_threads_match_one_thread() {
     let y = Axis { var: Var::Attack, from: -5.0, to: 15.0, n: 9 };
     let parallel = optimise::range_map(
         &*m,
-        &Release::default(),
         &Environment::default(),
-        x,
-        y,
+        &optimise::MapGrid { base: Release::default(), x, y },
         optimise::MapPitchRate::AsGiven,
         &|_, _| {},
     )

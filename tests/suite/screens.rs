@@ -55,37 +55,67 @@ fn colour() -> Ink {
     Ink::Colour { phase: 0 }
 }
 
+/// One golden case: the screen set up as `shot` sets it up, its name checked, and the frame compared.
+fn golden(name: &str, screen: &str, opts: ShotOptions, ink: Ink) {
+    let app = shot(screen, Release::default(), opts);
+    assert_eq!(app.screen_name(), if screen == "caution" { "input" } else { screen });
+    check_golden(name, &app.render(), ink);
+}
+
+/// A test a golden image: a failure names the screen that changed.
+macro_rules! goldens {
+    ($($test:ident: $name:literal, $screen:literal, $opts:expr, $ink:expr;)*) => {
+        $(
+            #[test]
+            fn $test() {
+                golden($name, $screen, $opts, $ink);
+            }
+        )*
+    };
+}
+
+fn with_var(v: Var) -> ShotOptions {
+    ShotOptions { var: Some(v), ..ShotOptions::default() }
+}
+
+fn graph(key: &str) -> ShotOptions {
+    ShotOptions { graph: Some(key.into()), ..ShotOptions::default() }
+}
+
+goldens! {
+    golden_title: "title", "title", ShotOptions::default(), colour();
+    golden_input: "input", "input", with_var(Var::Angle), colour();
+    golden_input_phase1: "input-phase1", "input", with_var(Var::Angle), Ink::Colour { phase: 1 };
+    golden_input_pitch_rate: "input-pitch-rate", "input", with_var(Var::PitchRate), colour();
+    golden_caution: "caution", "caution", with_var(Var::Wind), colour();
+    golden_help: "help", "help", with_var(Var::Attack), colour();
+    golden_presets: "presets", "presets", ShotOptions::default(), colour();
+    golden_flight_mid: "flight-mid", "flight", ShotOptions { time_s: Some(1.6), ..ShotOptions::default() }, colour();
+    golden_flight_landed: "flight-landed", "flight", ShotOptions::default(), colour();
+    golden_result: "result", "result", ShotOptions::default(), colour();
+    golden_result_bw: "result-bw", "result", ShotOptions::default(), Ink::BlackAndWhite;
+    golden_optimise: "optimise", "optimise", ShotOptions::default(), colour();
+    golden_map: "map", "map", ShotOptions::default(), colour();
+    golden_isometric: "isometric", "isometric", ShotOptions::default(), colour();
+    golden_compare: "compare", "compare", ShotOptions::default(), colour();
+    golden_spread: "spread", "spread", ShotOptions::default(), colour();
+    golden_throws: "throws", "throws",
+        ShotOptions { throws: Some("examples/throws/workshop.csv".into()), ..ShotOptions::default() }, colour();
+    golden_graph_forces: "graph-forces", "graph", graph("forces"), colour();
+    golden_graph_pitch_rate: "graph-pitch-rate", "graph", graph("pitch-rate"), colour();
+    golden_graph_speed: "graph-speed", "graph", graph("speed"), colour();
+    golden_graph_angles: "graph-angles", "graph", graph("angles"), colour();
+    golden_graph_height: "graph-height", "graph", graph("height"), colour();
+    golden_graph_coefficients: "graph-coefficients", "graph", graph("coefficients"), colour();
+    golden_graph_any_alpha_k_x: "graph-any-alpha_K-x", "graph", graph("any:alpha_K:x"), colour();
+}
+
 #[test]
-fn golden_every_screen() {
-    let r = Release::default();
-    let none = ShotOptions::default;
-    let cases: Vec<(&str, &str, ShotOptions, Ink)> = vec![
-        ("title", "title", none(), colour()),
-        ("input", "input", ShotOptions { var: Some(Var::Angle), ..none() }, colour()),
-        ("input-phase1", "input", ShotOptions { var: Some(Var::Angle), ..none() }, Ink::Colour { phase: 1 }),
-        ("input-pitch-rate", "input", ShotOptions { var: Some(Var::PitchRate), ..none() }, colour()),
-        ("caution", "caution", ShotOptions { var: Some(Var::Wind), ..none() }, colour()),
-        ("help", "help", ShotOptions { var: Some(Var::Attack), ..none() }, colour()),
-        ("presets", "presets", none(), colour()),
-        ("flight-mid", "flight", ShotOptions { time_s: Some(1.6), ..none() }, colour()),
-        ("flight-landed", "flight", none(), colour()),
-        ("result", "result", none(), colour()),
-        ("result-bw", "result", none(), Ink::BlackAndWhite),
-        ("optimise", "optimise", none(), colour()),
-        ("map", "map", none(), colour()),
-        ("isometric", "isometric", none(), colour()),
-        ("compare", "compare", none(), colour()),
-        ("spread", "spread", none(), colour()),
-        ("throws", "throws", ShotOptions { throws: Some("examples/throws/workshop.csv".into()), ..none() }, colour()),
-    ];
-    for (name, screen, opts, ink) in cases {
-        let app = shot(screen, r, opts);
-        assert_eq!(app.screen_name(), if screen == "caution" { "input" } else { screen });
-        check_golden(name, &app.render(), ink);
-    }
-    for g in javelin::screens::GRAPHS.iter().map(|g| g.key).chain(["any:alpha_K:x"]) {
-        let app = shot("graph", r, ShotOptions { graph: Some(g.into()), ..none() });
-        check_golden(&format!("graph-{}", g.replace(':', "-")), &app.render(), colour());
+fn every_graph_has_its_golden_test() {
+    // The list above names each graph; a new graph needs its golden too.
+    let text = include_str!("screens.rs");
+    for g in javelin::screens::GRAPHS.iter().map(|g| g.key) {
+        assert!(text.contains(&format!("graph(\"{g}\")")), "no golden test for the graph {g}");
     }
 }
 

@@ -238,8 +238,14 @@ fn the_robust_optimum_scores_at_least_the_nominal_under_new_draws() {
     let env = Environment::default();
     let base = Release::default();
     let sd = spread::DEFAULT_SD;
-    let r = spread::robust_optimum(&*model, &base, &env, &sd, 2000, 1, Objective::Score, &OptimiseOptions::default())
-        .unwrap();
+    let r = spread::robust_optimum(
+        &*model,
+        &base,
+        &env,
+        &spread::RobustSearch { sd: &sd, n: 2000, seed: 1, objective: Objective::Score },
+        &OptimiseOptions::default(),
+    )
+    .unwrap();
     assert!(r.robust.score_m >= r.nominal.score_m, "on its own draws");
     let at = |j: &spread::Judged| Release {
         angle_deg: j.angle_deg,

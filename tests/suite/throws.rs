@@ -70,7 +70,7 @@ fn find(name: &str) -> Result<Model, String> {
 fn analyse(text: &str) -> throws::Report {
     let t = throws::parse(text, "t.csv", &ReadOptions::default()).unwrap();
     let j = Javelins::resolve(&t.throws, "apollo-men-800", "t.csv", &find).unwrap();
-    throws::analyse(&t.throws, &j, "apollo-men-800", "t.csv", false, &|_| {}).unwrap()
+    throws::analyse(&t.throws, &j, "apollo-men-800", "t.csv", throws::BadRows::Refuse, &|_| {}).unwrap()
 }
 
 #[test]
@@ -239,7 +239,9 @@ fn a_throw_below_the_ground_is_a_bad_row() {
     let text = row("A,apollo-men-800,28,-10,-50,0,0.3,0,0.5,80,tip");
     let t = throws::parse(&text, "t.csv", &ReadOptions::default()).unwrap();
     let j = Javelins::resolve(&t.throws, "apollo-men-800", "t.csv", &find).unwrap();
-    let e = throws::analyse(&t.throws, &j, "apollo-men-800", "t.csv", false, &|_| {}).unwrap_err().to_string();
+    let e = throws::analyse(&t.throws, &j, "apollo-men-800", "t.csv", throws::BadRows::Refuse, &|_| {})
+        .unwrap_err()
+        .to_string();
     assert!(e.starts_with("t.csv:2: column height_m: cannot be thrown"), "{e}");
 }
 
