@@ -209,12 +209,7 @@ pub fn at_speed(model: &dyn AeroModel, vn: f64, height_m: f64, env: &Environment
     let javelin = || model.javelin().name.clone();
     let o = optimise::optimise(model, &start(vn, height_m), env, &OptimiseOptions::default())
         .map_err(|error| EvaluateError::Optimise { javelin: javelin(), vn_mps: vn, error })?;
-    let best = Release {
-        angle_deg: o.optimum.angle_deg,
-        attack_deg: o.optimum.attack_deg,
-        pitch_rate_dps: o.optimum.pitch_rate_dps,
-        ..start(vn, height_m)
-    };
+    let best = start(vn, height_m).with_technique(o.optimum.technique());
     let f = simulate(model, &best, env, &Settings::summary_only()).map_err(|error| EvaluateError::Flight {
         javelin: javelin(),
         vn_mps: vn,

@@ -81,7 +81,29 @@ impl Default for Release {
     }
 }
 
+/// How a thrower releases the javelin, apart from how fast and from where: the three variables the
+/// optimiser searches, psi(0), alpha_K(0) and q(0).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct Technique {
+    /// Release angle psi(0), deg.
+    pub angle_deg: f64,
+    /// Attack angle alpha_K(0), deg.
+    pub attack_deg: f64,
+    /// Pitch rate q(0), deg/s.
+    pub pitch_rate_dps: f64,
+}
+
 impl Release {
+    /// This release's technique.
+    pub fn technique(&self) -> Technique {
+        Technique { angle_deg: self.angle_deg, attack_deg: self.attack_deg, pitch_rate_dps: self.pitch_rate_dps }
+    }
+
+    /// This release with technique `t` (speed, height and wind kept).
+    pub fn with_technique(self, t: Technique) -> Release {
+        Release { angle_deg: t.angle_deg, attack_deg: t.attack_deg, pitch_rate_dps: t.pitch_rate_dps, ..self }
+    }
+
     /// The release in one line, as the command line and the screens give it: `VN 30.00 m/s -> VK(0) 30.00
     /// m/s, psi(0) 35.0 deg, ...`, or `VK(0) given 28.00 m/s, ...` with the speed/angle relation off.
     pub fn describe(&self) -> String {

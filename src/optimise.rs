@@ -4,7 +4,7 @@
 
 use crate::aero::AeroModel;
 use crate::dsc::{self, DscOptions};
-use crate::flight::{End, Environment, FlightError, Release, Settings, simulate};
+use crate::flight::{End, Environment, FlightError, Release, Settings, Technique, simulate};
 use crate::inputs::{self, Var};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -240,6 +240,13 @@ pub fn landings(
     ok.iter()
         .map(|ok| if *ok { flown.next().and_then(|l| l.ok()).map(|l| (l.range_m, l.first_contact)) } else { None })
         .collect()
+}
+
+impl Point {
+    /// The technique of this release.
+    pub fn technique(&self) -> Technique {
+        Technique { angle_deg: self.angle_deg, attack_deg: self.attack_deg, pitch_rate_dps: self.pitch_rate_dps }
+    }
 }
 
 fn point(model: &dyn AeroModel, r: &Release, env: &Environment, range: (f64, End)) -> Point {

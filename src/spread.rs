@@ -410,12 +410,7 @@ pub fn robust_optimum(
         return Err(SpreadError::BadDraws { n, allowed: [10, MAX_ROBUST_DRAWS] });
     }
     let nominal = optimise::optimise(model, release, env, opts).map_err(SpreadError::Optimise)?;
-    let start = Release {
-        angle_deg: nominal.optimum.angle_deg,
-        attack_deg: nominal.optimum.attack_deg,
-        pitch_rate_dps: nominal.optimum.pitch_rate_dps,
-        ..*release
-    };
+    let start = release.with_technique(nominal.optimum.technique());
     let free: Vec<Var> = optimise::FREE.into_iter().filter(|v| !opts.hold.contains(v)).collect();
     let scale = |v: Var| if v == Var::PitchRate { 10.0 } else { 2.0 };
     let to_release = |y: &[f64]| {

@@ -556,6 +556,17 @@ pub struct AthleteOptimum {
     pub range_m: f64,
 }
 
+impl AthleteOptimum {
+    /// The optimum's technique.
+    pub fn technique(&self) -> crate::flight::Technique {
+        crate::flight::Technique {
+            angle_deg: self.angle_deg,
+            attack_deg: self.attack_deg,
+            pitch_rate_dps: self.pitch_rate_dps,
+        }
+    }
+}
+
 /// The change of one variable by one standard deviation that gains most.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SingleChange {
@@ -1052,10 +1063,11 @@ fn athlete_report(
     match optimise::optimise(model, &base, env, &OptimiseOptions::default()) {
         Ok(o) => {
             flights += o.evaluations;
+            let t = o.optimum.technique();
             report.optimum = Some(AthleteOptimum {
-                angle_deg: o.optimum.angle_deg,
-                attack_deg: o.optimum.attack_deg,
-                pitch_rate_dps: o.optimum.pitch_rate_dps,
+                angle_deg: t.angle_deg,
+                attack_deg: t.attack_deg,
+                pitch_rate_dps: t.pitch_rate_dps,
                 range_m: o.optimum.range_m,
             });
             report.gain_over_mean_m = Some(o.gain_m);

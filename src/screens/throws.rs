@@ -142,12 +142,11 @@ impl Screen for ThrowsScreen {
                 s.release = Release {
                     speed_mps: a.vn_mean_mps,
                     speed_kind: crate::flight::SpeedKind::Nominal,
-                    angle_deg: o.angle_deg,
-                    attack_deg: o.attack_deg,
-                    pitch_rate_dps: o.pitch_rate_dps,
                     height_m: a.mean.height_m,
                     wind_mps: 0.0,
-                };
+                    ..Release::default()
+                }
+                .with_technique(o.technique());
                 return Command::FlyHere;
             }
             Event::Char('g' | 'G') => {
