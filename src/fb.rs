@@ -422,17 +422,36 @@ impl Frame {
     }
 
     /// Encodes a PNG.
-    pub fn png(&self, ink: Ink, scale: usize) -> Result<Vec<u8>, String> {
+    pub fn png(&self, ink: Ink, scale: usize) -> Result<Vec<u8>, PngError> {
         let scale = scale.max(1);
         let rgb = self.to_rgb(ink, scale);
-        let img = image::RgbImage::from_raw((W * scale) as u32, (H * scale) as u32, rgb)
-            .ok_or_else(|| "internal: image size mismatch".to_string())?;
+        let img = image::RgbImage::from_raw((W * scale) as u32, (H * scale) as u32, rgb).ok_or(PngError::Size)?;
         let mut bytes = Vec::new();
         img.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
-            .map_err(|e| format!("cannot encode PNG: {e}"))?;
+            .map_err(|e| PngError::Encode(e.to_string()))?;
         Ok(bytes)
     }
 }
+
+/// A frame that could not be encoded as PNG.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum PngError {
+    /// The pixels did not fill the image (a defect).
+    Size,
+    /// The encoder's own error.
+    Encode(String),
+}
+
+impl std::fmt::Display for PngError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            PngError::Size => f.write_str("internal: image size mismatch"),
+            PngError::Encode(e) => write!(f, "cannot encode PNG: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for PngError {}
 
 #[cfg(test)]
 mod tests {

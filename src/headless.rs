@@ -76,7 +76,7 @@ pub fn dump_folder(dir: &Path) -> Result<(), String> {
 /// Writes a dump into `dir` as `javelin-NNNN.png` (or `-bw`), never overwriting: the first free number.
 pub fn dump_to_dir(frame: &Frame, dir: &Path, ink: Ink) -> Result<PathBuf, String> {
     dump_folder(dir)?;
-    let bytes = frame.png(ink, 1)?;
+    let bytes = frame.png(ink, 1).map_err(|e| e.to_string())?;
     let bw = if ink == Ink::BlackAndWhite { "-bw" } else { "" };
     let names = (1..100_000).map(|n| dir.join(format!("javelin-{n:04}{bw}.png")));
     match crate::files::write_first_free(names, &bytes) {
@@ -111,7 +111,7 @@ pub fn serve_requests(app: &mut App, requests: Vec<Request>, dump_dir: &Path) ->
 /// Writes a frame as a PNG file (over an existing one: for `shot --out` and golden images, where the user
 /// names the file); the message names the file when it cannot be written.
 pub fn save_png(frame: &Frame, path: &Path, ink: Ink, scale: usize) -> Result<(), String> {
-    let bytes = frame.png(ink, scale)?;
+    let bytes = frame.png(ink, scale).map_err(|e| e.to_string())?;
     std::fs::write(path, bytes).map_err(|e| format!("{}: cannot write the screen dump: {e}", path.display()))
 }
 
@@ -126,7 +126,7 @@ pub fn open_throws(s: &mut crate::screens::Session, path: &str) {
             return;
         }
     };
-    let find = |k: &str| crate::catalog::find(k).map_err(|e| e.to_string());
+    let find = |k: &str| crate::catalog::find(k);
     let default = crate::prefs::Prefs::model_key(s.model().origin());
     match crate::throws::Loaded::from_text(&text, path, &default, &find) {
         Ok(l) => {
@@ -161,7 +161,7 @@ pub fn run(app: &mut App, script: &Script, out_dir: &Path) -> Result<Vec<PathBuf
             Tick::Dump { name, ink } => {
                 let ink = ink.ink(driver.app().session.phase());
                 let path = out_dir.join(format!("{name}.png"));
-                write_new_file(&path, &driver.screen().png(ink, 1)?)?;
+                write_new_file(&path, &driver.screen().png(ink, 1).map_err(|e| e.to_string())?)?;
                 written.push(path);
             }
             Tick::Quit { line, steps_left } if steps_left > 0 => {

@@ -7,7 +7,7 @@
 
 use crate::aero::{AeroModel, Scaled};
 use crate::batch;
-use crate::catalog::Model;
+use crate::catalog::{Model, ModelError};
 use crate::flight::{End, Environment, FlightError, Release, Settings};
 use crate::inputs::{self, Var, Verdict};
 use crate::optimise::{self, OptimiseOptions};
@@ -675,7 +675,7 @@ impl Javelins {
         throws: &[Throw],
         default: &str,
         file: &str,
-        find: &dyn Fn(&str) -> Result<Model, String>,
+        find: &dyn Fn(&str) -> Result<Model, ModelError>,
     ) -> Result<Javelins, ThrowsError> {
         let (javelins, bad) = Javelins::resolve_all(throws, default, file, find);
         if bad.is_empty() { Ok(javelins) } else { Err(ThrowsError(bad)) }
@@ -687,7 +687,7 @@ impl Javelins {
         throws: &mut Vec<Throw>,
         default: &str,
         file: &str,
-        find: &dyn Fn(&str) -> Result<Model, String>,
+        find: &dyn Fn(&str) -> Result<Model, ModelError>,
     ) -> (Javelins, Vec<BadRow>) {
         let (javelins, bad) = Javelins::resolve_all(throws, default, file, find);
         throws.retain(|t| !bad.iter().any(|b| b.line == t.line));
@@ -699,7 +699,7 @@ impl Javelins {
         throws: &[Throw],
         default: &str,
         file: &str,
-        find: &dyn Fn(&str) -> Result<Model, String>,
+        find: &dyn Fn(&str) -> Result<Model, ModelError>,
     ) -> (Javelins, Vec<BadRow>) {
         let mut models: Vec<(String, Model)> = Vec::new();
         let mut failed: BTreeMap<String, String> = BTreeMap::new();
@@ -717,8 +717,9 @@ impl Javelins {
                         continue;
                     }
                     Err(e) => {
-                        failed.insert(key.clone(), e.clone());
-                        e
+                        let why = e.to_string();
+                        failed.insert(key.clone(), why.clone());
+                        why
                     }
                 },
             };
@@ -926,8 +927,8 @@ impl Loaded {
         text: &str,
         file: &str,
         default_model: &str,
-        find: &dyn Fn(&str) -> Result<Model, String>,
-    ) -> Result<Loaded, String> {
+        find: &dyn Fn(&str) -> Result<Model, ModelError>,
+    ) -> Result<Loaded, ThrowsError> {
         let mut opts = ReadOptions { skip_bad: true, ..ReadOptions::default() };
         let mut notes = Vec::new();
         let parsed = match parse(text, file, &opts) {
@@ -937,17 +938,15 @@ impl Loaded {
                 parse(text, file, &opts)
             }
             other => other,
-        }
-        .map_err(|e| e.to_string())?;
+        }?;
         notes.extend(parsed.skipped.iter().map(|b| format!("skipped {b}")));
         let mut list = parsed.throws;
         let (javelins, bad) = Javelins::resolve_skipping(&mut list, default_model, file, find);
         if list.is_empty() {
-            return Err(ThrowsError(bad).to_string());
+            return Err(ThrowsError(bad));
         }
         notes.extend(bad.iter().map(|b| format!("skipped {b}")));
-        let report =
-            analyse(&list, &javelins, default_model, file, BadRows::Skip, &|_| {}).map_err(|e| e.to_string())?;
+        let report = analyse(&list, &javelins, default_model, file, BadRows::Skip, &|_| {})?;
         notes.extend(report.skipped.iter().map(|b| format!("skipped {b}")));
         Ok(Loaded {
             path: file.to_string(),

@@ -125,7 +125,7 @@ fn report(e: &Evaluation, regions: &Regions, model: &str, against: &str, dir: &P
         f.clear(javelin::fb::colour::BLACK);
         draw(&mut f);
         let path = dir.join(name);
-        javelin::headless::write_new_file(&path, &f.png(Ink::Colour { phase: 0 }, 1)?)?;
+        javelin::headless::write_new_file(&path, &f.png(Ink::Colour { phase: 0 }, 1).map_err(|e| e.to_string())?)?;
         written.push(path);
         Ok(())
     };

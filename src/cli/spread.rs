@@ -141,7 +141,7 @@ pub fn run(a: SpreadArgs) -> Result<(), String> {
         session.sd = Var::ALL.iter().map(|v| (*v, sd.iter().find(|d| d.0 == *v).map_or(0.0, |d| d.1))).collect();
         session.spread = Some((session.spread_key(), std::sync::Arc::new(s)));
         let app = javelin::screens::App::with_screen(session, Box::new(javelin::screens::SpreadScreen::new()));
-        let png = app.render().png(javelin::fb::Ink::Colour { phase: 0 }, 1)?;
+        let png = app.render().png(javelin::fb::Ink::Colour { phase: 0 }, 1).map_err(|e| e.to_string())?;
         javelin::headless::write_new_file(h, &png)?;
         eprintln!("wrote {}", h.display());
     }

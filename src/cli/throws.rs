@@ -70,7 +70,7 @@ pub fn load(
         }
         list.retain(|t| t.athlete == a);
     }
-    let find = |k: &str| catalog::find(k).map_err(|e| e.to_string());
+    let find = |k: &str| catalog::find(k);
     let javelins = if opts.skip_bad {
         let (javelins, bad) = Javelins::resolve_skipping(&mut list, model, &name, &find);
         warnings.extend(bad.iter().map(|b| format!("skipped: {b}")));

@@ -8,7 +8,7 @@ use crate::flight::{Flight, Release, Settings, simulate};
 const COLOURS: [Colour; 5] = [c::YELLOW, c::CYAN, c::MAGENTA, c::GREEN, c::RED];
 
 /// One javelin's name and its flight (or why it could not fly).
-type Entry = (String, Result<Flight, String>);
+type Entry = (String, Result<Flight, crate::flight::FlightError>);
 
 /// The compare screen: every javelin of the session (up to five) with the session's release.
 #[derive(Default)]
@@ -46,7 +46,7 @@ impl Screen for CompareScreen {
                 .iter()
                 .take(5)
                 .map(|m| {
-                    let r = simulate(&**m, &s.release, &s.env, &Settings::default()).map_err(|e| e.to_string());
+                    let r = simulate(&**m, &s.release, &s.env, &Settings::default());
                     (m.javelin().name.clone(), r)
                 })
                 .collect();
@@ -100,7 +100,13 @@ impl Screen for CompareScreen {
                     let (lx, ly) = field.at(sm.range_m, 0.0);
                     f.line(lx as i32, ly as i32 - 6, lx as i32, ly as i32 + 4, col);
                 }
-                Err(e) => f.text(30, y, &format!("{short:<34} {}", e.chars().take(40).collect::<String>()), c::RED, 1),
+                Err(e) => f.text(
+                    30,
+                    y,
+                    &format!("{short:<34} {}", e.to_string().chars().take(40).collect::<String>()),
+                    c::RED,
+                    1,
+                ),
             }
         }
         footer(f, "E evaluate the chosen javelin against another, thrower by thrower   Esc back");

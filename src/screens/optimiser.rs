@@ -13,11 +13,11 @@ const STAGE_S: f64 = 0.15;
 
 /// The optimiser screen.
 pub struct OptimiserScreen {
-    job: Option<Job<Result<Optimum, String>>>,
+    job: Option<Job<Result<Optimum, crate::optimise::OptimiseError>>>,
     shown_s: f64,
     opts: OptimiseOptions,
     /// The robust optimum under the session's standard deviations (key R).
-    robust: Option<Job<Result<RobustOptimum, String>>>,
+    robust: Option<Job<Result<RobustOptimum, spread::SpreadError>>>,
 }
 
 /// Draws per candidate of the screen's robust search.
@@ -100,12 +100,10 @@ impl OptimiserScreen {
     fn start(&mut self, s: &Session) {
         let model = s.model().clone();
         let (release, env, opts) = (s.release, s.env, self.opts.clone());
-        self.job = Some(Job::start(s.background, 1, move |_| {
-            optimise(&*model, &release, &env, &opts).map_err(|e| e.to_string())
-        }));
+        self.job = Some(Job::start(s.background, 1, move |_| optimise(&*model, &release, &env, &opts)));
     }
 
-    fn result(&self) -> Option<&Result<Optimum, String>> {
+    fn result(&self) -> Option<&Result<Optimum, crate::optimise::OptimiseError>> {
         self.job.as_ref().and_then(|j| j.value.as_ref())
     }
 }
@@ -149,7 +147,6 @@ impl Screen for OptimiserScreen {
                         &spread::RobustSearch { sd: &sd, n: ROBUST_DRAWS, seed: 1, objective: Objective::Score },
                         &opts,
                     )
-                    .map_err(|e| e.to_string())
                 }));
                 return Command::None;
             }
@@ -207,7 +204,7 @@ impl Screen for OptimiserScreen {
         let o = match res {
             Ok(o) => o,
             Err(e) => {
-                super::draw::paragraph(f, 12, 80, 76, e, c::RED);
+                super::draw::paragraph(f, 12, 80, 76, &e.to_string(), c::RED);
                 footer(f, "Esc back");
                 return;
             }

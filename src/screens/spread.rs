@@ -16,7 +16,7 @@ pub const SCREEN_SEED: u64 = 1;
 
 /// The spread screen.
 pub struct SpreadScreen {
-    job: Option<Job<Result<Spread, String>>>,
+    job: Option<Job<Result<Spread, spread::SpreadError>>>,
     /// The variable whose standard deviation is being edited, and what has been typed.
     selected: usize,
     typed: String,
@@ -90,7 +90,7 @@ impl Screen for SpreadScreen {
             let model = s.model().clone();
             let (release, env, sd) = (key.release, key.env, key.sd.clone());
             self.job = Some(Job::start(s.background, SCREEN_DRAWS, move |p| {
-                spread::spread(&*model, &release, &env, &sd, SCREEN_DRAWS, SCREEN_SEED, p).map_err(|e| e.to_string())
+                spread::spread(&*model, &release, &env, &sd, SCREEN_DRAWS, SCREEN_SEED, p)
             }));
         }
         if let Some(job) = &mut self.job

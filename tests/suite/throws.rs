@@ -63,8 +63,8 @@ fn flown_file(model: &dyn AeroModel, lift: f64, drag: f64) -> String {
     text
 }
 
-fn find(name: &str) -> Result<Model, String> {
-    catalog::find(name).map_err(|e| e.to_string())
+fn find(name: &str) -> Result<Model, catalog::ModelError> {
+    catalog::find(name)
 }
 
 fn analyse(text: &str) -> throws::Report {
