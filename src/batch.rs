@@ -542,11 +542,11 @@ fn land<V: Wide>(
             Some(e) => Err(e.at(f.t)),
             None => {
                 let c = f.search.contact(to_tip, to_tail);
-                Ok(Landing {
+                flight::landed_ahead(c.end, c.range_m).map(|()| Landing {
                     range_m: c.range_m,
                     first_contact: c.end,
                     flight_time_s: f.t + c.h,
-                    landing_theta_deg: c.state[2].to_degrees(),
+                    landing_theta_deg: flight::wrap_deg(c.state[2].to_degrees()),
                     steps: f.steps,
                     clamped_steps: f.clamped_steps,
                 })

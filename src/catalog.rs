@@ -98,8 +98,14 @@ pub fn load_path(path: &Path) -> Result<Model, ModelError> {
     TableModel::from_toml(&text, &path.display().to_string()).map(|m| Arc::new(m) as Model).map_err(ModelError::Data)
 }
 
-/// Finds a model: a bundled short name, a file stem in the model directories, or a path.
+/// Finds a model: a file in the model directories named by its stem (`my-prototype`) or its file name
+/// (`my-prototype.toml`), a bundled short name, or a path. A user's file with a bundled model's name wins
+/// over the bundled one unless it is a copy of it ([`shadowing`] names it, for a note); a copy of a bundled
+/// file is the bundled model.
 pub fn find(name: &str) -> Result<Model, ModelError> {
+    if let Some(user) = shadowing(name) {
+        return load_path(&user);
+    }
     if let Some(m) = bundled(name) {
         return Ok(m);
     }
@@ -111,15 +117,42 @@ pub fn find(name: &str) -> Result<Model, ModelError> {
     }
     let mut searched = vec!["bundled".to_string()];
     for dir in model_dirs() {
-        for ext in ["toml", plugin::LIB_EXT] {
-            let candidate = dir.join(format!("{name}.{ext}"));
-            if candidate.is_file() {
-                return load_path(&candidate);
-            }
+        if let Some(candidate) = in_folder(&dir, name) {
+            return load_path(&candidate);
         }
         searched.push(dir.display().to_string());
     }
     Err(ModelError::NotFound { name: name.to_string(), searched })
+}
+
+/// The model file `name` names in `dir`: `NAME.toml` or `NAME.so` by its stem, or `NAME` itself when it is
+/// a file name with a model's extension (a bare file name, not a path).
+fn in_folder(dir: &Path, name: &str) -> Option<PathBuf> {
+    let bare = Path::new(name).components().count() == 1;
+    let by_name = (bare && (name.ends_with(".toml") || is_library(Path::new(name)))).then(|| dir.join(name));
+    let by_stem = ["toml", plugin::LIB_EXT].map(|ext| dir.join(format!("{name}.{ext}")));
+    by_name.into_iter().chain(by_stem).find(|p| p.is_file())
+}
+
+/// A file in the model directories that goes by a bundled model's name and is not a copy of it: the file a
+/// lookup of that name loads instead of the bundled model (the command line says so).
+pub fn shadowing(name: &str) -> Option<PathBuf> {
+    let (_, text) = BUNDLED.iter().find(|(n, _)| *n == name)?;
+    model_dirs().into_iter().find_map(|dir| {
+        let p = dir.join(format!("{name}.toml"));
+        let bytes = std::fs::read(&p).ok()?;
+        (bytes != text.as_bytes()).then_some(p)
+    })
+}
+
+/// A model file named on the command line (`models check FILE`): the path itself, or, when nothing is
+/// there and it is a bare file name, the file of that name in the model directories.
+pub fn resolve_file(path: &Path) -> PathBuf {
+    if std::fs::symlink_metadata(path).is_ok() || path.components().count() != 1 {
+        return path.to_path_buf();
+    }
+    let name = path.to_string_lossy();
+    model_dirs().into_iter().find_map(|dir| in_folder(&dir, &name)).unwrap_or_else(|| path.to_path_buf())
 }
 
 /// A model the user can pick: its short name and where it lives.
@@ -145,12 +178,93 @@ pub fn list() -> Vec<Entry> {
                 continue;
             }
             let Some(stem) = p.file_stem().and_then(|s| s.to_str()) else { continue };
-            // A copy of a bundled file in ./models is the bundled model; list it once.
-            if out.iter().any(|e| e.key == stem) {
+            // A copy of a bundled file in ./models is the bundled model; list it once. A different file of a
+            // bundled name is listed too (it is what the name loads: `shadowing`).
+            if out.iter().any(|e| e.key == stem) && shadowing(stem).as_deref() != Some(p.as_path()) {
                 continue;
             }
             out.push(Entry { key: stem.to_string(), origin: p.display().to_string() });
         }
     }
     out
+}
+
+/// Where a model came from: the identity of its data, for provenance (SPEC.md section 15).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ModelSource {
+    /// Compiled in from `models/NAME.toml`.
+    Bundled {
+        /// The short name.
+        name: String,
+    },
+    /// A TOML file.
+    File {
+        /// Its path, as given.
+        path: PathBuf,
+    },
+    /// A plugin library.
+    Plugin {
+        /// Its path, as given.
+        path: PathBuf,
+    },
+    /// Made in the program (a test model, a scaled copy) with no file behind it.
+    Made {
+        /// Its origin as the model says it.
+        origin: String,
+    },
+}
+
+impl ModelSource {
+    /// The source of `model`, from its origin and kind.
+    pub fn of(model: &dyn AeroModel) -> ModelSource {
+        let origin = model.origin();
+        if let Some(name) = origin.strip_prefix("bundled:") {
+            return ModelSource::Bundled { name: name.to_string() };
+        }
+        let path = PathBuf::from(origin);
+        if origin.is_empty() || !path.is_file() {
+            return ModelSource::Made { origin: origin.to_string() };
+        }
+        if model.kind() == "plugin" { ModelSource::Plugin { path } } else { ModelSource::File { path } }
+    }
+
+    /// "bundled", "file", "plugin" or "made".
+    pub fn kind(&self) -> &'static str {
+        match self {
+            ModelSource::Bundled { .. } => "bundled",
+            ModelSource::File { .. } => "file",
+            ModelSource::Plugin { .. } => "plugin",
+            ModelSource::Made { .. } => "made",
+        }
+    }
+}
+
+/// What identifies a model's data: its name, where it came from, and the SHA-256 of the bytes it was read
+/// from (the file's, or the bundled TOML text's; `None` for a model with no file behind it).
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
+pub struct Provenance {
+    /// The javelin's name.
+    pub name: String,
+    /// "bundled", "file", "plugin" or "made".
+    pub origin: &'static str,
+    /// The file's path (`models/NAME.toml` for a bundled model).
+    pub path: Option<String>,
+    /// The SHA-256 of the file's bytes, lowercase hexadecimal.
+    pub sha256: Option<String>,
+}
+
+/// The provenance of `model` (reads its file to hash it: this module is the models' IO).
+pub fn provenance(model: &dyn AeroModel) -> Provenance {
+    let source = ModelSource::of(model);
+    let (path, sha256) = match &source {
+        ModelSource::Bundled { name } => {
+            let text = BUNDLED.iter().find(|(n, _)| n == name).map(|(_, t)| *t);
+            (Some(format!("models/{name}.toml")), text.map(|t| crate::sha256::hex(t.as_bytes())))
+        }
+        ModelSource::File { path } | ModelSource::Plugin { path } => {
+            (Some(path.display().to_string()), std::fs::read(path).ok().map(|b| crate::sha256::hex(&b)))
+        }
+        ModelSource::Made { .. } => (None, None),
+    };
+    Provenance { name: model.javelin().name.clone(), origin: source.kind(), path, sha256 }
 }

@@ -11,6 +11,7 @@ use std::path::PathBuf;
 
 mod evaluate;
 mod flights;
+mod meta;
 mod models;
 mod spread;
 mod throws;
@@ -142,6 +143,9 @@ pub struct MapArgs {
     /// Write the map to FILE.csv or FILE.json (default: CSV on stdout); other extensions are refused.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Overwrite --out when it exists.
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// `javelin shot`.
@@ -173,9 +177,12 @@ pub struct ShotArgs {
     /// Pixels per screen pixel (1 to 4).
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u8).range(1..=4))]
     pub scale: u8,
-    /// The PNG to write.
+    /// The PNG to write (a new file, or with --force over one).
     #[arg(long)]
     pub out: PathBuf,
+    /// Overwrite --out when it exists.
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// `javelin script`.
@@ -194,9 +201,26 @@ pub struct ScriptArgs {
 /// `javelin help`.
 #[derive(Args, Debug)]
 pub struct HelpArgs {
-    /// One of speed, angle, attack, pitch-rate, height, wind.
-    #[arg(value_parser = parse_var)]
-    pub var: Option<Var>,
+    /// One of speed, angle, attack, pitch-rate, height, wind; or `columns` (the columns of `fly --format csv`).
+    #[arg(value_parser = parse_topic)]
+    pub topic: Option<HelpTopic>,
+}
+
+/// What `javelin help` explains.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HelpTopic {
+    /// One release input.
+    Var(Var),
+    /// The columns of `fly --format csv`.
+    Columns,
+}
+
+/// `columns` or a release variable.
+pub fn parse_topic(s: &str) -> Result<HelpTopic, String> {
+    if s.trim() == "columns" {
+        return Ok(HelpTopic::Columns);
+    }
+    parse_var(s).map(HelpTopic::Var).map_err(|e| format!("{e}; or columns"))
 }
 
 /// A release variable by its key (`speed`, `angle`, `attack`, `pitch-rate`, `height`, `wind`).
@@ -270,6 +294,9 @@ pub enum ModelsAction {
     Show {
         /// A name from `models list`, or a path.
         name: String,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
+        format: ReportFormat,
     },
     /// Check model files (TOML or plugin libraries): exit 0 when all are valid, 1 with the errors when not.
     Check {
@@ -453,6 +480,13 @@ impl ReleaseArgs {
     /// The model, the release (checked against the hard limits; cautions printed) and the air.
     pub fn resolve(&self) -> Result<(Model, Release, Environment), String> {
         let model = catalog::find(&self.model).map_err(|e| e.to_string())?;
+        if let Some(user) = catalog::shadowing(&self.model) {
+            eprintln!(
+                "note: '{}' is {}, a file of the bundled model's name (it is used instead)",
+                self.model,
+                user.display()
+            );
+        }
         let release = self.release();
         match inputs::check_release(&release) {
             Ok(cautions) => {
@@ -522,11 +556,14 @@ pub fn run(command: Command) -> Result<(), String> {
         Command::Spread(a) => spread::run(a),
         Command::Map(a) => {
             a.release.no_dt("map")?;
-            flights::map_cmd(a.x, a.y, &a.release, a.optimise_pitch_rate, a.out)
+            let overwrite = if a.force { javelin::files::Overwrite::Allowed } else { javelin::files::Overwrite::Never };
+            flights::map_cmd(a.x, a.y, &a.release, a.optimise_pitch_rate, a.out.map(|p| (p, overwrite)))
         }
         Command::Models { action } => models::models(action),
         Command::Throws(a) => throws::run(a),
-        Command::Help(a) => models::help(a.var),
+        Command::Help(HelpArgs { topic: Some(HelpTopic::Columns) }) => models::columns(),
+        Command::Help(HelpArgs { topic: Some(HelpTopic::Var(v)) }) => models::help(Some(v)),
+        Command::Help(HelpArgs { topic: None }) => models::help(None),
         Command::Shot(a) => shot(a),
         Command::Script(a) => {
             let text = javelin::files::read_text(&a.file).map_err(|e| e.to_string())?;
@@ -547,8 +584,9 @@ pub fn run(command: Command) -> Result<(), String> {
 
 /// `javelin shot`: checks which flags apply to the screen, sets it up and writes the PNG.
 fn shot(a: ShotArgs) -> Result<(), String> {
-    let ShotArgs { screen, release, time, graph, var, throws, bw, flash_phase, scale, out } = a;
+    let ShotArgs { screen, release, time, graph, var, throws, bw, flash_phase, scale, out, force } = a;
     release.no_dt("shot")?;
+    javelin::files::check_extension(&out, &["png"], "a screen").map_err(|e| format!("--out {e}"))?;
     let uses = |flag: &str, given: bool, screens: &[&str]| {
         if given && !screens.contains(&screen.as_str()) {
             Err(format!("--{flag} applies to the {} screen(s), not to '{screen}'", screens.join(", ")))
@@ -573,7 +611,10 @@ fn shot(a: ShotArgs) -> Result<(), String> {
     let opts = javelin::headless::ShotOptions { time_s: time, graph, var, throws };
     let app = javelin::headless::shot(session, &screen, &opts)?;
     let ink = if bw { javelin::fb::Ink::BlackAndWhite } else { javelin::fb::Ink::Colour { phase: flash_phase.into() } };
-    javelin::headless::save_png(&app.render(), &out, ink, scale.into())
+    let overwrite = if force { javelin::files::Overwrite::Allowed } else { javelin::files::Overwrite::Never };
+    javelin::headless::save_png(&app.render(), &out, ink, scale.into(), overwrite).map_err(|e| {
+        if out.exists() && !force { format!("--out {e} (--force overwrites it)") } else { format!("--out {e}") }
+    })
 }
 
 pub(crate) fn out() -> std::io::StdoutLock<'static> {

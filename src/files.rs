@@ -2,7 +2,11 @@
 //! only regular files, at most [`MAX_TEXT_BYTES`], UTF-8 with the line of the first bad byte named. A FIFO
 //! would block, `/dev/zero` would grow without end, a directory or a dangling link deserves its own words.
 //!
-//! With `catalog`, `prefs` and `script`, this is where the library touches the file system.
+//! And the one writer of every file the program writes ([`write_file`]): never through a symbolic link,
+//! never over an existing file unless asked, never half a result (a temporary file in the same folder, then
+//! renamed into place).
+//!
+//! With `catalog`, `prefs` and `headless`, this is where the library touches the file system.
 
 use std::fmt;
 use std::io::Read;
@@ -87,6 +91,140 @@ pub fn read_text(path: &Path) -> Result<String, FileError> {
         let line = bytes[..at].iter().filter(|&&b| b == b'\n').count() + 1;
         fail(Some(line), format!("byte {:#04x} is not UTF-8 text (save the file as UTF-8)", bytes[at]))
     })
+}
+
+/// Whether a file the program writes may replace one that is there.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Overwrite {
+    /// Never (the default of every output: a report, a dump, a corrected table).
+    Never,
+    /// Yes: the user asked (`--force`), or the file is the program's own (the settings).
+    Allowed,
+}
+
+/// Why a file was not written. Nothing is left behind: no temporary file, no half a result.
+#[derive(Debug)]
+pub enum WriteError {
+    /// The path is a symbolic link: the program writes only real files.
+    Symlink(PathBuf),
+    /// A file is there and overwriting was not asked for.
+    Exists(PathBuf),
+    /// Something other than a regular file is there (a directory, a device ...).
+    NotAFile(PathBuf, String),
+    /// The folder to write into does not exist.
+    NoFolder(PathBuf),
+    /// The system refused (permissions, a full disk ...).
+    Io(PathBuf, std::io::Error),
+}
+
+impl fmt::Display for WriteError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            WriteError::Symlink(p) => {
+                write!(
+                    f,
+                    "{}: is a symbolic link; the program writes only real files, never through a link",
+                    p.display()
+                )
+            }
+            WriteError::Exists(p) => write!(f, "{}: exists already; it is not overwritten", p.display()),
+            WriteError::NotAFile(p, what) => write!(f, "{}: is {what}; a file cannot be written there", p.display()),
+            WriteError::NoFolder(p) => write!(f, "{}: the folder does not exist", p.display()),
+            WriteError::Io(p, e) => write!(f, "{}: cannot write: {e}", p.display()),
+        }
+    }
+}
+
+impl std::error::Error for WriteError {}
+
+/// Writes `bytes` to `path`: never through a symbolic link, never over an existing file unless `overwrite`
+/// allows it, and never half a result. The bytes go to a temporary file in the same folder, which is then
+/// linked into place without replacing anything (`Overwrite::Never`: a file that appeared meanwhile is not
+/// clobbered) or renamed over the old file (`Overwrite::Allowed`: readers see the old file or the new one).
+pub fn write_file(path: &Path, bytes: &[u8], overwrite: Overwrite) -> Result<(), WriteError> {
+    use std::io::Write;
+    match std::fs::symlink_metadata(path) {
+        Ok(m) if m.file_type().is_symlink() => return Err(WriteError::Symlink(path.to_path_buf())),
+        Ok(m) if !m.is_file() => return Err(WriteError::NotAFile(path.to_path_buf(), kind(&m))),
+        Ok(_) if overwrite == Overwrite::Never => return Err(WriteError::Exists(path.to_path_buf())),
+        _ => {}
+    }
+    let folder = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    if !folder.is_dir() {
+        return Err(WriteError::NoFolder(folder));
+    }
+    let name = path.file_name().map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
+    let io = |e: std::io::Error| WriteError::Io(path.to_path_buf(), e);
+    let (tmp, mut file) = (0..1000)
+        .find_map(|k| {
+            let tmp = folder.join(format!(".{name}.{}-{k}.tmp", std::process::id()));
+            match std::fs::OpenOptions::new().write(true).create_new(true).open(&tmp) {
+                Ok(file) => Some(Ok((tmp, file))),
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => None,
+                Err(e) => Some(Err(e)),
+            }
+        })
+        .unwrap_or_else(|| Err(std::io::Error::other("no free temporary name")))
+        .map_err(io)?;
+    let written = file.write_all(bytes).and_then(|()| file.sync_all());
+    drop(file);
+    let placed = written.and_then(|()| match overwrite {
+        Overwrite::Allowed => std::fs::rename(&tmp, path),
+        // A hard link never replaces a name; where the file system has none, a checked rename.
+        Overwrite::Never => match std::fs::hard_link(&tmp, path) {
+            Ok(()) => std::fs::remove_file(&tmp),
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => Err(e),
+            Err(_) if std::fs::symlink_metadata(path).is_err() => std::fs::rename(&tmp, path),
+            Err(e) => Err(e),
+        },
+    });
+    if let Err(e) = placed {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(if e.kind() == std::io::ErrorKind::AlreadyExists {
+            WriteError::Exists(path.to_path_buf())
+        } else {
+            io(e)
+        });
+    }
+    Ok(())
+}
+
+/// Refuses a path whose extension is not one of `allowed` (what the program writes there): `flag` names it.
+pub fn check_extension(path: &Path, allowed: &[&str], what: &str) -> Result<(), String> {
+    let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    if ext.as_deref().is_some_and(|e| allowed.contains(&e)) {
+        return Ok(());
+    }
+    let names: Vec<String> = allowed.iter().map(|e| format!("FILE.{e}")).collect();
+    Err(format!("{}: {what} is written as {}", path.display(), names.join(" or ")))
+}
+
+/// Makes the folder `dir` for a report (or takes an empty one): refused when it is a symbolic link, a file,
+/// or already holds any of `files` (checked before the first file is written, so a refused report writes
+/// nothing).
+pub fn report_folder(dir: &Path, files: &[&str]) -> Result<(), String> {
+    match std::fs::symlink_metadata(dir) {
+        Ok(m) if m.file_type().is_symlink() => {
+            return Err(format!("{}: is a symbolic link; a report is written only into a real folder", dir.display()));
+        }
+        Ok(m) if !m.is_dir() => return Err(format!("{}: is {}, not a folder", dir.display(), kind(&m))),
+        Ok(_) => {}
+        Err(_) => {
+            std::fs::create_dir_all(dir).map_err(|e| format!("{}: cannot create the folder: {e}", dir.display()))?
+        }
+    }
+    let there: Vec<&str> = files.iter().copied().filter(|f| std::fs::symlink_metadata(dir.join(f)).is_ok()).collect();
+    if !there.is_empty() {
+        return Err(format!(
+            "{}: holds {} already; a report never overwrites (use a new or empty folder)",
+            dir.display(),
+            there.join(", ")
+        ));
+    }
+    Ok(())
 }
 
 /// Writes `bytes` to the first of `names` that does not exist yet, with an exclusive create: never over an

@@ -292,6 +292,39 @@ pub const SAMPLE_COLUMNS: [Column; 19] = [
     ("CM", "", |s| s.cm),
 ];
 
+/// What each of [`SAMPLE_COLUMNS`] is: (name, frame, meaning), in the same order (test), for `javelin help
+/// columns` and the README. Earth axes: x forward along the ground, z up, from the release point; air: relative
+/// to the moving air (wind included); body: the javelin's own axis.
+pub const COLUMN_HELP: [(&str, &str, &str); 19] = [
+    ("t", "-", "time since release"),
+    ("x", "earth", "horizontal distance of the CG from its release point (the range is taken at the contact point)"),
+    ("z", "earth", "height of the CG above the ground"),
+    ("theta", "earth", "inclination of the javelin's long axis above the horizontal, nose-up positive"),
+    ("u", "earth", "horizontal component of the CG's velocity relative to the ground (not to the air)"),
+    ("w", "earth", "vertical component of the CG's velocity relative to the ground, up positive"),
+    ("q", "body", "pitch rate d(theta)/dt, nose-up positive"),
+    ("V", "air", "air speed: the CG's speed relative to the air (the wind subtracted)"),
+    ("VK", "earth", "the CG's speed relative to the ground (VK(0) at release)"),
+    (
+        "psi_a",
+        "air",
+        "flight-path angle relative to the air: direction of the air-relative velocity above the horizontal",
+    ),
+    ("gamma", "earth", "flight-path angle relative to the ground (angle of climb), atan2(w, u)"),
+    ("alpha", "air", "angle of attack relative to the air, theta - psi_a: what the aerodynamic tables are read at"),
+    ("alpha_K", "earth", "angle of attack relative to the ground, theta - gamma (alpha_K(0) at release)"),
+    ("L", "air", "lift: the aerodynamic force perpendicular to the air-relative velocity"),
+    ("D", "air", "drag: the aerodynamic force along the air-relative velocity, opposing it"),
+    (
+        "M",
+        "body",
+        "pitching moment about the CG, nose-up positive: the coefficient's moment, the normal force's about the CG, and the pitch damping (Cmq)",
+    ),
+    ("CL", "air", "lift coefficient, L / (rho V^2 S / 2)"),
+    ("CD", "air", "drag coefficient, D / (rho V^2 S / 2)"),
+    ("CM", "body", "pitching-moment coefficient about the model's moment reference point (without the damping)"),
+];
+
 /// A column of [`SAMPLE_COLUMNS`] named in code: a misspelt column is a compile error, not an empty graph.
 /// The variants are in the order of the table (test).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -448,6 +481,14 @@ pub enum FlightError {
         /// Its value (the speed in m/s, the pitch rate's size in deg/s).
         value: f64,
     },
+    /// The javelin came down behind its release point: a throw of no distance (the release is too slow, or too
+    /// steep, to carry the javelin forward of where it left the hand).
+    LandedBehind {
+        /// The end that touched first.
+        end: End,
+        /// Where it touched, m (negative: behind the release point).
+        range_m: f64,
+    },
     /// No landing within the time limit.
     NoLanding {
         /// The limit, s.
@@ -482,6 +523,12 @@ impl fmt::Display for FlightError {
                 write!(f, "the flight stopped being finite at t = {t_s:.3} s (the model or the release is unphysical)")
             }
             FlightError::NoLanding { max_time_s } => write!(f, "the javelin had not landed after {max_time_s} s"),
+            FlightError::LandedBehind { end, range_m } => write!(
+                f,
+                "the {} came down {} m behind the release point: no distance (a faster or flatter release carries it forward)",
+                end.as_str(),
+                crate::text::num(-range_m)
+            ),
             FlightError::Aero(e) => write!(f, "{e}"),
         }
     }
@@ -1042,6 +1089,7 @@ fn simulate_generic(
     };
     let t = steps as f64 * dt;
     let Contact { h, state: yc, end, range_m } = contact(&dynamics, &row, (&y, &y1), (t, dt), (to_tip, to_tail))?;
+    landed_ahead(end, range_m)?;
     apex.update(&y, &yc, h);
     let (_, aux_c) = dynamics.eval(&yc, &row).map_err(|e| e.at(t + h))?;
     let last = sample(t + h, &yc, &aux_c);
@@ -1055,7 +1103,7 @@ fn simulate_generic(
             range_m,
             first_contact: end,
             flight_time_s: t + h,
-            landing_theta_deg: last.theta_deg,
+            landing_theta_deg: wrap_deg(last.theta_deg),
             landing_gamma_deg: last.gamma_deg,
             landing_alpha_deg: last.alpha_deg,
             apex_m: apex.z_m,
@@ -1065,6 +1113,18 @@ fn simulate_generic(
         },
         samples,
     })
+}
+
+/// A landing behind the release point is no throw: the error that says so.
+#[inline]
+pub(crate) fn landed_ahead(end: End, range_m: f64) -> Result<(), FlightError> {
+    if range_m < 0.0 { Err(FlightError::LandedBehind { end, range_m }) } else { Ok(()) }
+}
+
+/// An angle in degrees within -180 to 180 (the same bits when it is already there): a tumbling javelin's
+/// inclination has turned many times by the time it lands.
+pub fn wrap_deg(deg: f64) -> f64 {
+    if (-180.0..=180.0).contains(&deg) { deg } else { deg - 360.0 * (deg / 360.0).round() }
 }
 
 /// The release state, refused when part of the javelin is at or below the ground.

@@ -8,6 +8,7 @@
 
 use crate::driver::{Driver, Tick};
 use crate::fb::{Frame, Ink};
+use crate::files::Overwrite;
 use crate::inputs::Var;
 use crate::screens::{
     App, CompareScreen, FlightScreen, GraphScreen, HelpScreen, InputScreen, Key, MapScreen, MapView, OptimiserScreen,
@@ -48,13 +49,7 @@ pub fn select_model(s: &mut Session, name: &str) -> Result<(), crate::catalog::M
 /// Writes `bytes` to a new file at `path`: never over an existing file, and never through a symbolic link
 /// (the exclusive create refuses any existing name, a link included).
 pub fn write_new_file(path: &Path, bytes: &[u8]) -> Result<(), String> {
-    match crate::files::write_first_free([path.to_path_buf()], bytes) {
-        Ok(Some(_)) => Ok(()),
-        Ok(None) => {
-            Err(format!("{}: exists already; a dump never overwrites a file (use an empty folder)", path.display()))
-        }
-        Err((p, e)) => Err(format!("{}: cannot write: {e}", p.display())),
-    }
+    crate::files::write_file(path, bytes, crate::files::Overwrite::Never).map_err(|e| e.to_string())
 }
 
 /// Creates the dump folder `dir` when missing; refuses one that is a symbolic link (it would send the dumps
@@ -73,17 +68,43 @@ pub fn dump_folder(dir: &Path) -> Result<(), String> {
     }
 }
 
-/// Writes a dump into `dir` as `javelin-NNNN.png` (or `-bw`), never overwriting: the first free number.
+/// Writes a dump into `dir` as `javelin-NNNN.png` (or `-bw`), never overwriting: the number after the
+/// highest in the folder. The folder is listed once a process; after that the next number is remembered, so
+/// a dump costs the same after 99 999 dumps as after one.
 pub fn dump_to_dir(frame: &Frame, dir: &Path, ink: Ink) -> Result<PathBuf, String> {
+    use std::collections::HashMap;
+    use std::sync::Mutex;
+    static NEXT: Mutex<Option<HashMap<(PathBuf, bool), u32>>> = Mutex::new(None);
     dump_folder(dir)?;
     let bytes = frame.png(ink, 1).map_err(|e| e.to_string())?;
-    let bw = if ink == Ink::BlackAndWhite { "-bw" } else { "" };
-    let names = (1..100_000).map(|n| dir.join(format!("javelin-{n:04}{bw}.png")));
-    match crate::files::write_first_free(names, &bytes) {
-        Ok(Some(path)) => Ok(path),
-        Ok(None) => Err(format!("{}: no free dump name left", dir.display())),
-        Err((p, e)) => Err(format!("{}: cannot write the screen dump: {e}", p.display())),
+    let bw = ink == Ink::BlackAndWhite;
+    let suffix = if bw { "-bw.png" } else { ".png" };
+    let mut next = NEXT.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+    let slot = next.get_or_insert_with(HashMap::new).entry((dir.to_path_buf(), bw)).or_insert_with(|| {
+        // The highest number of this kind already in the folder.
+        std::fs::read_dir(dir)
+            .into_iter()
+            .flatten()
+            .filter_map(|e| {
+                let name = e.ok()?.file_name().into_string().ok()?;
+                let n = name.strip_prefix("javelin-")?.strip_suffix(suffix)?;
+                n.chars().all(|c| c.is_ascii_digit()).then(|| n.parse::<u32>().ok()).flatten()
+            })
+            .max()
+            .unwrap_or(0)
+            + 1
+    });
+    // A name taken meanwhile (another program) moves on to the next; never over a file.
+    for _ in 0..1000 {
+        let path = dir.join(format!("javelin-{:04}{suffix}", *slot));
+        *slot += 1;
+        match crate::files::write_file(&path, &bytes, crate::files::Overwrite::Never) {
+            Ok(()) => return Ok(path),
+            Err(crate::files::WriteError::Exists(_)) => continue,
+            Err(e) => return Err(format!("cannot write the screen dump: {e}")),
+        }
     }
+    Err(format!("{}: no free dump name found", dir.display()))
 }
 
 /// Serves the app's requests that only a host can (a driver's [`Tick::Serve`]): dumps go to `dump_dir` and
@@ -108,11 +129,12 @@ pub fn serve_requests(app: &mut App, requests: Vec<Request>, dump_dir: &Path) ->
     quit
 }
 
-/// Writes a frame as a PNG file (over an existing one: for `shot --out` and golden images, where the user
-/// names the file); the message names the file when it cannot be written.
-pub fn save_png(frame: &Frame, path: &Path, ink: Ink, scale: usize) -> Result<(), String> {
+/// Writes a frame as a PNG file (`shot --out`, golden images): over an existing file only when `overwrite`
+/// allows it; the message names the file when it cannot be written.
+pub fn save_png(frame: &Frame, path: &Path, ink: Ink, scale: usize, overwrite: Overwrite) -> Result<(), String> {
+    crate::files::check_extension(path, &["png"], "a screen")?;
     let bytes = frame.png(ink, scale).map_err(|e| e.to_string())?;
-    std::fs::write(path, bytes).map_err(|e| format!("{}: cannot write the screen dump: {e}", path.display()))
+    crate::files::write_file(path, &bytes, overwrite).map_err(|e| e.to_string())
 }
 
 /// Reads a throws file for the screens (the driver's IO): on success the session has it, the path is
@@ -148,7 +170,7 @@ pub fn open_throws(s: &mut crate::screens::Session, path: &str) {
 /// program that quits before the script's last step is an error naming the line: the steps after it would
 /// silently not run.
 pub fn run(app: &mut App, script: &Script, out_dir: &Path) -> Result<Vec<PathBuf>, String> {
-    std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: cannot create: {e}", out_dir.display()))?;
+    dump_folder(out_dir).map_err(|e| format!("the script's output folder: {e}"))?;
     let mut written = Vec::new();
     let dump_dir = out_dir.join("dumps");
     let mut driver = Driver::new(app, Some(script.clone()));

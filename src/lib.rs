@@ -55,6 +55,7 @@ pub mod progress;
 pub mod rules;
 pub mod screens;
 pub mod script;
+pub mod sha256;
 pub mod spread;
 pub mod table;
 pub mod text;

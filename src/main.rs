@@ -8,10 +8,20 @@ mod panel;
 mod window;
 
 fn main() -> std::process::ExitCode {
-    let args = cli::Cli::parse();
-    let result = match args.command {
-        Some(command) => cli::run(command),
-        None => open_window(&args),
+    let mut args = cli::Cli::parse();
+    let window_only = [
+        ("--frame-log", args.frame_log.is_some()),
+        ("--replay", args.replay.is_some()),
+        ("--replay-out", args.replay_out.is_some()),
+        ("--replay-threads", args.replay_threads),
+    ];
+    let result = match (args.command.take(), window_only.iter().find(|(_, given)| *given)) {
+        // Flags that do not apply to what was asked are refused, not ignored (SPEC.md section 13).
+        (Some(_), Some((flag, _))) => {
+            Err(format!("{flag} applies to the window only (javelin {flag} ...), not to a subcommand"))
+        }
+        (Some(command), None) => cli::run(command),
+        (None, _) => open_window(&args),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

@@ -274,7 +274,8 @@ impl Prefs {
         if let Some(dir) = path.parent() {
             std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
         }
-        std::fs::write(path, self.to_toml()).map_err(|e| format!("{}: cannot save settings: {e}", path.display()))
+        crate::files::write_file(path, self.to_toml().as_bytes(), crate::files::Overwrite::Allowed)
+            .map_err(|e| format!("cannot save settings: {e}"))
     }
 
     /// The short name or path of a model's origin, as `Session::select_model` takes it.

@@ -128,10 +128,17 @@ impl fmt::Display for BadRow {
 #[derive(Debug, Clone, PartialEq)]
 pub struct ThrowsError(pub Vec<BadRow>);
 
+/// The most bad rows a message names; the rest are counted ("and N more").
+pub const MAX_ROWS_SHOWN: usize = 50;
+
 impl fmt::Display for ThrowsError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let lines: Vec<String> = self.0.iter().map(|b| b.to_string()).collect();
-        f.write_str(&lines.join("\n"))
+        let lines: Vec<String> = self.0.iter().take(MAX_ROWS_SHOWN).map(|b| b.to_string()).collect();
+        f.write_str(&lines.join("\n"))?;
+        if self.0.len() > MAX_ROWS_SHOWN {
+            write!(f, "\nand {} more problems (the first {MAX_ROWS_SHOWN} are shown)", self.0.len() - MAX_ROWS_SHOWN)?;
+        }
+        Ok(())
     }
 }
 

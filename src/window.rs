@@ -98,7 +98,7 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
     let mut app = App::new(start_session(replaying, opts.replay_threads, &prefs, note));
     let out = opts.replay_out.clone().unwrap_or_else(|| PathBuf::from("replay"));
     if replaying {
-        std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+        headless::dump_folder(&out).map_err(|e| format!("--replay-out: {e}"))?;
     }
     let texture = Texture2D::from_rgba8(W as u16, H as u16, &app.render().to_rgba(0));
     texture.set_filter(FilterMode::Nearest);
@@ -121,6 +121,11 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
             panel.open = !panel.open;
         }
         let dump = match tick {
+            Tick::Quit { line, steps_left } if steps_left > 0 => {
+                return Err(format!(
+                    "replay line {line}: the program quit here; the {steps_left} steps after it were not run"
+                ));
+            }
             Tick::Quit { .. } | Tick::Done => break,
             Tick::Dump { name, .. } => Some(name),
             Tick::Serve(requests) => {
@@ -242,10 +247,11 @@ fn save_read_back(path: &Path) -> Result<(), String> {
             rgb.extend_from_slice(&px[..3]);
         }
     }
-    image::RgbImage::from_raw(w as u32, h as u32, rgb)
-        .ok_or("read-back size mismatch")?
-        .save(path)
-        .map_err(|e| format!("{}: {e}", path.display()))
+    let img = image::RgbImage::from_raw(w as u32, h as u32, rgb).ok_or("read-back size mismatch")?;
+    let mut bytes = Vec::new();
+    img.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
+        .map_err(|e| format!("{}: cannot encode PNG: {e}", path.display()))?;
+    javelin::files::write_file(path, &bytes, javelin::files::Overwrite::Never).map_err(|e| e.to_string())
 }
 
 fn write_frame_log(path: &Path, log: &[(f32, f32)]) -> Result<(), String> {
@@ -253,5 +259,6 @@ fn write_frame_log(path: &Path, log: &[(f32, f32)]) -> Result<(), String> {
     for (i, (dt, work)) in log.iter().enumerate() {
         text += &format!("{i},{dt:.3},{work:.3}\n");
     }
-    std::fs::write(path, text).map_err(|e| format!("{}: cannot write the frame log: {e}", path.display()))
+    javelin::files::write_file(path, text.as_bytes(), javelin::files::Overwrite::Never)
+        .map_err(|e| format!("the frame log: {e}"))
 }

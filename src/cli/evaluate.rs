@@ -64,7 +64,17 @@ pub fn run(a: EvaluateArgs) -> Result<(), String> {
     bar.finish_and_clear();
     let mut o = out();
     match a.format {
-        EvaluateFormat::Json => write_or_fail(writeln!(o, "{}", serde_json::to_string_pretty(&e).unwrap_or_default())),
+        EvaluateFormat::Json => {
+            let mut meta = super::meta::Meta::new(&*model, &env, None)
+                .with("dt_s", javelin::flight::DT_DEFAULT_S)
+                .with("speeds", speeds)
+                .with("height_m", a.height)
+                .with("sd", super::meta::sds(&javelin::spread::DEFAULT_SD))
+                .with("draws", evaluate::DRAWS)
+                .with("seed", evaluate::SEED);
+            meta.against = Some(catalog::provenance(&*against));
+            write_or_fail(writeln!(o, "{}", meta.json(&e)))
+        }
         EvaluateFormat::Text => write_or_fail(o.write_all(text(&e).as_bytes())),
         EvaluateFormat::Md => {
             let dir = a.out_dir.unwrap_or_default();
@@ -118,7 +128,7 @@ pub fn text(e: &Evaluation) -> String {
 /// Writes `DIR/report.md`, `DIR/range.png` and `DIR/regions.png`; returns the files written. Nothing is
 /// overwritten: a folder that has them already is an error.
 fn report(e: &Evaluation, regions: &Regions, model: &str, against: &str, dir: &Path) -> Result<Vec<PathBuf>, String> {
-    javelin::headless::dump_folder(dir)?;
+    javelin::files::report_folder(dir, &["report.md", "range.png", "regions.png"])?;
     let mut written = Vec::new();
     let mut picture = |name: &str, draw: &dyn Fn(&mut Frame)| -> Result<(), String> {
         let mut f = Frame::new();

@@ -1,5 +1,6 @@
 //! `fly`, `optimise` and `map`: one release, its optimum, and a grid of releases, with their reports.
 
+use super::meta::Meta;
 use super::{Format, Held, ReleaseArgs, ReportFormat, out, progress_bar, write_or_fail};
 use javelin::catalog::Model;
 use javelin::flight::{self, Flight, Release, SAMPLE_COLUMNS};
@@ -33,6 +34,11 @@ pub fn summary_text(model: &Model, f: &Flight) -> String {
     t
 }
 
+/// A sample column's CSV name: its name and unit (`u_mps`, `M_Nm`, `CL`).
+pub fn column_name(name: &str, unit: &str) -> String {
+    if unit.is_empty() || unit == "-" { name.to_string() } else { format!("{name}_{}", unit_key(unit)) }
+}
+
 pub fn fly(args: &ReleaseArgs, format: Format) -> Result<(), String> {
     let (model, release, env) = args.resolve()?;
     let settings = args.settings()?;
@@ -49,13 +55,11 @@ pub fn fly(args: &ReleaseArgs, format: Format) -> Result<(), String> {
                 rho_kgm3: env.rho_kgm3,
                 dt_s: settings.dt_s,
             };
-            write_or_fail(writeln!(o, "{}", serde_json::to_string_pretty(&report).unwrap_or_default()))
+            let meta = Meta::new(&*model, &env, Some(release)).with("dt_s", settings.dt_s);
+            write_or_fail(writeln!(o, "{}", meta.json(&report)))
         }
         Format::Csv => {
-            let header: Vec<String> = SAMPLE_COLUMNS
-                .iter()
-                .map(|(n, u, _)| if u.is_empty() { n.to_string() } else { format!("{n}_{}", unit_key(u)) })
-                .collect();
+            let header: Vec<String> = SAMPLE_COLUMNS.iter().map(|(n, u, _)| column_name(n, u)).collect();
             let rows: Vec<Vec<String>> = f
                 .samples
                 .iter()
@@ -153,7 +157,12 @@ pub fn optimise_cmd(args: &ReleaseArgs, opts: &OptimiseOptions, format: ReportFo
                 valid_only,
                 sensitivity: Sensitivities { input: &o.input.sensitivity, optimum: &o.optimum.sensitivity },
             };
-            write_or_fail(writeln!(w, "{}", serde_json::to_string_pretty(&report).unwrap_or_default()))
+            let meta = Meta::new(&*model, &env, Some(release))
+                .with("dt_s", javelin::flight::DT_DEFAULT_S)
+                .with("max_flights", opts.max_flights)
+                .with("valid_only", opts.valid_only)
+                .with("hold", opts.hold.iter().map(|v| v.key()).collect::<Vec<_>>());
+            write_or_fail(writeln!(w, "{}", meta.json(&report)))
         }
         ReportFormat::Text => {
             let mut t = format!(
@@ -185,7 +194,14 @@ pub fn optimise_cmd(args: &ReleaseArgs, opts: &OptimiseOptions, format: ReportFo
     }
 }
 
-pub fn map_cmd(x: Axis, y: Axis, args: &ReleaseArgs, opt_q: bool, out_path: Option<PathBuf>) -> Result<(), String> {
+pub fn map_cmd(
+    x: Axis,
+    y: Axis,
+    args: &ReleaseArgs,
+    opt_q: bool,
+    out: Option<(PathBuf, javelin::files::Overwrite)>,
+) -> Result<(), String> {
+    let out_path = out.as_ref().map(|(p, _)| p.clone());
     let json = match out_path.as_ref().map(|p| p.extension().and_then(|e| e.to_str())) {
         None | Some(Some("csv")) => false,
         Some(Some("json")) => true,
@@ -205,7 +221,10 @@ pub fn map_cmd(x: Axis, y: Axis, args: &ReleaseArgs, opt_q: bool, out_path: Opti
         .map_err(|e| e.to_string())?;
     bar.finish_and_clear();
     let text = if json {
-        serde_json::to_string_pretty(&map).unwrap_or_default()
+        Meta::new(&*model, &env, Some(release))
+            .with("dt_s", javelin::flight::DT_DEFAULT_S)
+            .with("optimise_pitch_rate", opt_q)
+            .json(&map)
     } else {
         let mut header = vec![
             format!("{}_{}", x.var, unit_key(optimise::unit_of(x.var))),
@@ -235,8 +254,14 @@ pub fn map_cmd(x: Axis, y: Axis, args: &ReleaseArgs, opt_q: bool, out_path: Opti
         csv_table(&header, &rows)?
     };
     match out_path {
-        Some(p) => std::fs::write(&p, text).map_err(|e| format!("{}: cannot write: {e}", p.display()))?,
-        None => write_or_fail(out().write_all(text.as_bytes()))?,
+        Some(p) => {
+            javelin::files::write_file(&p, text.as_bytes(), out.map_or(javelin::files::Overwrite::Never, |o| o.1))
+                .map_err(|e| match e {
+                    javelin::files::WriteError::Exists(_) => format!("--out {e} (--force overwrites it)"),
+                    other => format!("--out {other}"),
+                })?
+        }
+        None => write_or_fail(super::out().write_all(text.as_bytes()))?,
     }
     if let Some((i, j, r)) = map.best() {
         eprintln!(

@@ -1,10 +1,20 @@
 //! `models` and `help`: the javelins that can be found, shown and checked, and the inputs' HELP.
 
-use super::{ModelsAction, out, write_or_fail};
+use super::{ModelsAction, ReportFormat, out, write_or_fail};
 use javelin::catalog::{self, Model};
 use javelin::inputs::{self, Var};
 use javelin::text::printable;
 use std::io::Write;
+
+/// `models show --format json`: the model as it was read.
+#[derive(serde::Serialize)]
+struct ModelShow<'a> {
+    kind: &'static str,
+    javelin: &'a javelin::aero::Javelin,
+    reference: &'a javelin::aero::AeroReference,
+    notes: Vec<String>,
+    rules: String,
+}
 
 pub fn models(action: ModelsAction) -> Result<(), String> {
     let mut o = out();
@@ -12,22 +22,45 @@ pub fn models(action: ModelsAction) -> Result<(), String> {
         ModelsAction::List => {
             let mut t = String::new();
             for e in catalog::list() {
-                match catalog::find(if e.origin == "bundled" { &e.key } else { &e.origin }) {
-                    Ok(m) => t += &format!("{:<24} {:<36} {}\n", e.key, m.javelin().name, e.origin),
+                let loaded = if e.origin == "bundled" {
+                    catalog::bundled(&e.key).ok_or_else(|| "not bundled".to_string())
+                } else {
+                    catalog::load_path(std::path::Path::new(&e.origin)).map_err(|e| e.to_string())
+                };
+                let shadows = e.origin != "bundled" && catalog::bundled(&e.key).is_some();
+                let note = if shadows {
+                    format!(" (the name {} loads this file, not the bundled one)", e.key)
+                } else {
+                    String::new()
+                };
+                match loaded {
+                    Ok(m) => t += &format!("{:<24} {:<36} {}{note}\n", e.key, m.javelin().name, e.origin),
                     Err(err) => t += &format!("{:<24} {:<36} {} (broken: {})\n", e.key, "?", e.origin, err),
                 }
             }
             write_or_fail(o.write_all(printable(&t).as_bytes()))
         }
-        ModelsAction::Show { name } => {
+        ModelsAction::Show { name, format: ReportFormat::Text } => {
             let m = catalog::find(&name).map_err(|e| e.to_string())?;
             write_or_fail(o.write_all(printable(&describe(&m)).as_bytes()))
+        }
+        ModelsAction::Show { name, format: ReportFormat::Json } => {
+            let m = catalog::find(&name).map_err(|e| e.to_string())?;
+            let show = ModelShow {
+                kind: m.kind(),
+                javelin: m.javelin(),
+                reference: m.reference(),
+                notes: m.notes(),
+                rules: javelin::rules::check(m.javelin()).summary(),
+            };
+            let meta = super::meta::Meta::new(&*m, &javelin::flight::Environment::default(), None);
+            write_or_fail(writeln!(o, "{}", meta.json(&show)))
         }
         ModelsAction::Check { files } => {
             let mut failed = 0;
             for f in &files {
                 let started = std::time::Instant::now();
-                match catalog::load_path(f) {
+                match catalog::load_path(&catalog::resolve_file(f)) {
                     Ok(m) => {
                         let _ = writeln!(o, "{}", printable(&format!("{}: ok: {}", f.display(), describe_short(&m))));
                         // The rules: reported, not an error (a non-conforming prototype still flies).
@@ -105,6 +138,21 @@ fn describe(m: &Model) -> String {
         }
     }
     t
+}
+
+/// `javelin help columns`: every column of `fly --format csv` with its unit, frame and meaning.
+pub fn columns() -> Result<(), String> {
+    let mut t =
+        String::from("The columns of `javelin fly --format csv` (one row per RK4 step, the last at contact):\n\n");
+    t += &format!("{:<14} {:<6} {:<6} meaning\n", "column", "unit", "frame");
+    for ((name, unit, _), (_, frame, meaning)) in
+        javelin::flight::SAMPLE_COLUMNS.iter().zip(javelin::flight::COLUMN_HELP)
+    {
+        let unit = if unit.is_empty() { "-" } else { unit };
+        t += &format!("{:<14} {:<6} {:<6} {meaning}\n", super::flights::column_name(name, unit), unit, frame);
+    }
+    t += "\nFrames: earth = axes fixed to the ground (x forward, z up, from the release point); air = relative to the\nmoving air, wind included; body = about the javelin's own axis and its CG.\n";
+    write_or_fail(out().write_all(t.as_bytes()))
 }
 
 pub fn help(var: Option<Var>) -> Result<(), String> {

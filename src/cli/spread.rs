@@ -113,6 +113,33 @@ pub struct SpreadArgs {
     /// Write the SPREAD screen (histogram, statistics, scatter) to this PNG.
     #[arg(long)]
     pub hist: Option<PathBuf>,
+    /// Write every draw to this new CSV file: index, the drawn release, range, first contact, status.
+    #[arg(long)]
+    pub draws: Option<PathBuf>,
+}
+
+/// The draws of a spread as CSV: one row a draw, with the release as drawn, its range and first contact
+/// (empty when it has none) and its status: `tip` or `tail` (flown), `refused` (outside the inputs' hard
+/// limits, or part of the javelin at or below the ground) or `failed` (the flight itself failed).
+pub fn draws_csv(model: &dyn javelin::aero::AeroModel, s: &Spread) -> String {
+    let mut t = String::from(
+        "index,speed_mps,angle_deg,attack_deg,pitch_rate_dps,height_m,wind_mps,range_m,first_contact,status\n",
+    );
+    for (i, d) in s.draws.iter().enumerate() {
+        let r = &d.release;
+        let (range, contact, status) = match d.landing {
+            Some((range, end)) => (format!("{range}"), end.as_str(), end.as_str()),
+            None => {
+                let refused = javelin::inputs::check_release(r).is_err() || javelin::flight::start(model, r).is_err();
+                (String::new(), "", if refused { "refused" } else { "failed" })
+            }
+        };
+        t += &format!(
+            "{i},{},{},{},{},{},{},{range},{contact},{status}\n",
+            r.speed_mps, r.angle_deg, r.attack_deg, r.pitch_rate_dps, r.height_m, r.wind_mps
+        );
+    }
+    t
 }
 
 pub fn run(a: SpreadArgs) -> Result<(), String> {
@@ -122,6 +149,11 @@ pub fn run(a: SpreadArgs) -> Result<(), String> {
     {
         return Err(format!("--hist {}: the histogram is written as FILE.png", h.display()));
     }
+    if let Some(d) = &a.draws
+        && d.extension().and_then(|e| e.to_str()) != Some("csv")
+    {
+        return Err(format!("--draws {}: the draws are written as FILE.csv", d.display()));
+    }
     let sd = sds(&a.sd, a.from_throws.as_ref(), a.athlete.as_deref(), &a.release.model)?;
     let (model, release, env) = a.release.resolve()?;
     let bar = super::progress_bar(a.n as u64, "spread");
@@ -130,8 +162,22 @@ pub fn run(a: SpreadArgs) -> Result<(), String> {
     bar.finish_and_clear();
     let mut o = out();
     match a.format {
-        ReportFormat::Json => write_or_fail(writeln!(o, "{}", serde_json::to_string_pretty(&s).unwrap_or_default()))?,
+        ReportFormat::Json => {
+            let meta = super::meta::Meta::new(&*model, &env, Some(release))
+                .with("dt_s", javelin::flight::DT_DEFAULT_S)
+                .with("n", a.n)
+                .with("seed", a.seed)
+                .with("sd", super::meta::sds(&sd));
+            let mut value = serde_json::to_value(&s).unwrap_or_default();
+            if let Some(o) = value.as_object_mut() {
+                o.insert("p10_m".into(), serde_json::Value::from(s.p10_m()));
+            }
+            write_or_fail(writeln!(o, "{}", meta.json(&value)))?
+        }
         ReportFormat::Text => write_or_fail(o.write_all(text(&s, &model.javelin().name).as_bytes()))?,
+    }
+    if let Some(d) = &a.draws {
+        javelin::headless::write_new_file(d, draws_csv(&*model, &s).as_bytes())?;
     }
     if let Some(h) = &a.hist {
         let mut session = javelin::screens::Session::bundled();
@@ -223,7 +269,14 @@ pub fn robust(
                 nominal: &r.nominal,
                 candidates: r.candidates,
             };
-            write_or_fail(writeln!(o, "{}", serde_json::to_string_pretty(&report).unwrap_or_default()))
+            let meta = super::meta::Meta::new(&*model, &env, Some(release))
+                .with("dt_s", javelin::flight::DT_DEFAULT_S)
+                .with("n", n)
+                .with("seed", seed)
+                .with("sd", super::meta::sds(sd))
+                .with("max_flights", opts.max_flights)
+                .with("hold", opts.hold.iter().map(|v| v.key()).collect::<Vec<_>>());
+            write_or_fail(writeln!(o, "{}", meta.json(&report)))
         }
         ReportFormat::Text => {
             let sds: Vec<String> = sd.iter().map(|(v, s)| format!("{v} {s}")).collect();

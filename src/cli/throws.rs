@@ -43,9 +43,17 @@ pub fn worded(b: &throws::BadRow) -> String {
     }
 }
 
-/// Bad rows in the command line's words, one a line.
+/// Bad rows in the command line's words, one a line: the first [`throws::MAX_ROWS_SHOWN`], then how many more.
 pub fn worded_rows(rows: &[throws::BadRow]) -> String {
-    rows.iter().map(worded).collect::<Vec<_>>().join("\n")
+    let mut text = rows.iter().take(throws::MAX_ROWS_SHOWN).map(worded).collect::<Vec<_>>().join("\n");
+    if rows.len() > throws::MAX_ROWS_SHOWN {
+        text += &format!(
+            "\nand {} more problems (the first {} are shown)",
+            rows.len() - throws::MAX_ROWS_SHOWN,
+            throws::MAX_ROWS_SHOWN
+        );
+    }
+    text
 }
 
 /// Reads, checks and resolves a throws file: the throws (only `athlete`'s when given), their javelins, and
@@ -90,8 +98,21 @@ pub fn load(
 pub fn run(a: ThrowsArgs) -> Result<(), String> {
     let delimiter = u8::try_from(a.delimiter)
         .ok()
-        .filter(|d| d.is_ascii_punctuation() || *d == b'\t')
-        .ok_or_else(|| format!("--delimiter '{}': expected one ASCII character such as , ; or a tab", a.delimiter))?;
+        .filter(|d| (d.is_ascii_punctuation() && *d != b'#') || *d == b'\t')
+        .ok_or_else(|| {
+            format!(
+                "--delimiter '{}': expected one ASCII character such as , ; or a tab (not #, which starts a comment)",
+                a.delimiter
+            )
+        })?;
+    // What is written where is checked before any work: the corrected table is TOML, a new file.
+    if let Some(path) = &a.write_corrected {
+        javelin::files::check_extension(path, &["toml"], "the corrected javelin (a TOML table)")
+            .map_err(|e| format!("--write-corrected {e}"))?;
+        if std::fs::symlink_metadata(path).is_ok_and(|m| m.is_dir()) {
+            return Err(format!("--write-corrected {}: is a folder; name the new TOML file to write", path.display()));
+        }
+    }
     let opts = ReadOptions { delimiter, decimal_comma: a.decimal_comma, skip_bad: a.skip_bad };
     let (list, javelins, mut warnings) = load(&a.file, &a.model, a.athlete.as_deref(), &opts)?;
     let name = a.file.display().to_string();
@@ -111,13 +132,26 @@ pub fn run(a: ThrowsArgs) -> Result<(), String> {
     .map_err(|e| e.to_string())?;
     bar.finish_and_clear();
     warnings.extend(report.skipped.iter().map(|b| format!("skipped: {b}")));
-    for w in &warnings {
+    // The first rows skipped, then how many more: a file of bad rows never floods the terminal.
+    let shown = throws::MAX_ROWS_SHOWN;
+    for w in warnings.iter().take(shown) {
         eprintln!("{w}");
+    }
+    if warnings.len() > shown {
+        eprintln!("and {} more skipped rows (the first {shown} are shown)", warnings.len() - shown);
     }
     let mut o = out();
     match a.format {
         TableFormat::Json => {
-            write_or_fail(writeln!(o, "{}", serde_json::to_string_pretty(&report).unwrap_or_default()))?
+            let model = catalog::find(&a.model).map_err(|e| e.to_string())?;
+            let meta = super::meta::Meta::new(&*model, &javelin::flight::Environment::default(), None)
+                .with("file", &name)
+                .with("dt_s", javelin::flight::DT_DEFAULT_S)
+                .with("delimiter", a.delimiter.to_string())
+                .with("decimal_comma", a.decimal_comma)
+                .with("skip_bad", a.skip_bad)
+                .with("javelins", javelins.models.iter().map(|(_, m)| catalog::provenance(&**m)).collect::<Vec<_>>());
+            write_or_fail(writeln!(o, "{}", meta.json(&report)))?
         }
         TableFormat::Csv => write_or_fail(o.write_all(csv_text(&report)?.as_bytes()))?,
         TableFormat::Text => write_or_fail(o.write_all(text(&report, &name).as_bytes()))?,
@@ -274,16 +308,10 @@ fn write_corrected(r: &Report, javelins: &Javelins, model: &str, path: &Path, fi
     );
     javelin::table::TableModel::from_toml(&toml_text, &path.display().to_string())
         .map_err(|e| format!("the corrected table does not load back (a bug): {e}"))?;
-    match javelin::files::write_first_free([path.to_path_buf()], toml_text.as_bytes()) {
-        Ok(Some(_)) => {}
-        Ok(None) => {
-            return Err(format!(
-                "--write-corrected {}: exists already; it is not overwritten (choose a new name)",
-                path.display()
-            ));
-        }
-        Err((p, e)) => return Err(format!("--write-corrected {}: cannot write: {e}", p.display())),
-    }
+    javelin::files::write_file(path, toml_text.as_bytes(), javelin::files::Overwrite::Never).map_err(|e| match e {
+        javelin::files::WriteError::Exists(_) => format!("--write-corrected {e} (choose a new name)"),
+        other => format!("--write-corrected {other}"),
+    })?;
     let back = catalog::load_path(path).map_err(|e| e.to_string())?;
     javelin::flight::simulate(
         &*back,

@@ -176,7 +176,7 @@ fn the_command_gives_the_json_keys_of_the_spec_and_a_report_that_reads() {
         k.sort();
         k
     };
-    assert_eq!(keys(&v), ["rows", "rules"]);
+    assert_eq!(keys(&v), ["meta", "rows", "rules"]);
     assert_eq!(keys(&v["rows"][0]), ["against", "gain_m", "model", "speed_mps"]);
     assert_eq!(
         keys(&v["rows"][0]["model"]),
@@ -216,7 +216,7 @@ fn the_command_gives_the_json_keys_of_the_spec_and_a_report_that_reads() {
         let img = image::open(dir.join(png)).unwrap();
         assert_eq!((img.width(), img.height()), (640, 512));
     }
-    fails(&args, "exists already");
+    fails(&args, "holds report.md, range.png, regions.png already");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

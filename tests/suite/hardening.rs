@@ -108,14 +108,14 @@ fn script_dumps_never_overwrite_and_never_follow_a_link() {
     let out = d.join("out");
     let (s, o) = (script.to_str().unwrap(), out.to_str().unwrap());
     succeeds(&["script", s, "--out-dir", o]);
-    fails(&["script", s, "--out-dir", o], "first.png: exists already; a dump never overwrites a file");
+    fails(&["script", s, "--out-dir", o], "first.png: exists already; it is not overwritten");
     #[cfg(unix)]
     {
         let victim = d.join("victim.txt");
         std::fs::write(&victim, "keep me").unwrap();
         std::fs::write(&script, "dump linked\n").unwrap();
         std::os::unix::fs::symlink(&victim, out.join("linked.png")).unwrap();
-        fails(&["script", s, "--out-dir", o], "linked.png: exists already");
+        fails(&["script", s, "--out-dir", o], "linked.png: is a symbolic link");
         assert_eq!(std::fs::read_to_string(&victim).unwrap(), "keep me", "nothing written through the link");
         // The program's own dumps (F9) refuse a `dumps` folder that is a link, and say so on screen.
         let elsewhere = d.join("elsewhere");
@@ -347,4 +347,189 @@ fn models_check_times_a_plugin_probe() {
     let lib = crate::plugins::rust_plugin("rust_plugin");
     let out = succeeds(&["models", "check", lib.to_str().unwrap()]);
     assert!(out.contains("probe: ") && out.contains(" us a call"), "{out}");
+}
+
+/// The binary run in folder `dir` (for the user model folder `dir/models`).
+fn run_in(dir: &Path, args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_javelin")).args(args).current_dir(dir).output().expect("runs")
+}
+
+#[test]
+fn every_output_file_refuses_an_existing_file_and_a_symbolic_link() {
+    let d = scratch("writer");
+    let taken = d.join("taken");
+    std::fs::create_dir_all(&taken).unwrap();
+    let target = d.join("target.txt");
+    std::fs::write(&target, "keep me").unwrap();
+    let throws = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/throws/workshop.csv");
+    // Each output flag, with the file it writes.
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (vec!["shot".into(), "--screen".into(), "title".into(), "--out".into()], "png"),
+        (
+            vec![
+                "map".into(),
+                "--x".into(),
+                "angle:30:40:2".into(),
+                "--y".into(),
+                "attack:0:2:2".into(),
+                "--out".into(),
+            ],
+            "csv",
+        ),
+        (vec!["spread".into(), "--sd".into(), "angle=2".into(), "--n".into(), "20".into(), "--hist".into()], "png"),
+        (vec!["spread".into(), "--sd".into(), "angle=2".into(), "--n".into(), "20".into(), "--draws".into()], "csv"),
+        (vec!["throws".into(), throws.into(), "--write-corrected".into()], "toml"),
+    ];
+    for (i, (args, ext)) in cases.iter().enumerate() {
+        let existing = d.join(format!("existing-{i}.{ext}"));
+        std::fs::write(&existing, "old").unwrap();
+        let link = d.join(format!("link-{i}.{ext}"));
+        std::os::unix::fs::symlink(&target, &link).unwrap();
+        for (path, says) in [(&existing, "exists already"), (&link, "symbolic link")] {
+            let mut a: Vec<&str> = args.iter().map(String::as_str).collect();
+            a.push(path.to_str().unwrap());
+            let o = run_javelin(&a, 120);
+            let e = String::from_utf8_lossy(&o.stderr);
+            assert!(!o.status.success() && e.contains(says), "{a:?}: {e}");
+        }
+        assert_eq!(std::fs::read_to_string(&existing).unwrap(), "old", "{args:?} wrote over a file");
+        assert_eq!(std::fs::read_to_string(&target).unwrap(), "keep me", "{args:?} wrote through a link");
+        // No temporary file is left behind.
+        let left: Vec<String> = std::fs::read_dir(&d)
+            .unwrap()
+            .filter_map(|e| e.ok()?.file_name().into_string().ok())
+            .filter(|n| n.ends_with(".tmp"))
+            .collect();
+        assert!(left.is_empty(), "{args:?} left {left:?}");
+    }
+    // Where overwriting is what users want, --force asks for it (and still never through a link).
+    let png = d.join("existing-0.png");
+    succeeds(&["shot", "--screen", "title", "--out", png.to_str().unwrap(), "--force"]);
+    assert!(std::fs::read(&png).unwrap().starts_with(b"\x89PNG"));
+    fails(&["shot", "--screen", "title", "--out", d.join("link-0.png").to_str().unwrap(), "--force"], "symbolic link");
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[test]
+fn the_extension_is_what_is_written_and_a_folder_is_said_to_be_one() {
+    let d = scratch("extensions");
+    fails(&["shot", "--screen", "title", "--out", d.join("x.jpg").to_str().unwrap()], "is written as FILE.png");
+    let throws = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/throws/workshop.csv");
+    fails(&["throws", throws, "--write-corrected", d.join("x.so").to_str().unwrap()], "is written as FILE.toml");
+    assert!(!d.join("x.so").exists() && !d.join("x.jpg").exists());
+    let folder = d.join("folder.toml");
+    std::fs::create_dir_all(&folder).unwrap();
+    fails(&["throws", throws, "--write-corrected", folder.to_str().unwrap()], "is a folder");
+    let file = d.join("file");
+    std::fs::write(&file, "x").unwrap();
+    let script = d.join("empty.txt");
+    std::fs::write(&script, "").unwrap();
+    fails(&["script", script.to_str().unwrap(), "--out-dir", file.to_str().unwrap()], "not a folder");
+    fails(&["throws", throws, "--delimiter", "#"], "not #, which starts a comment");
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[test]
+fn a_report_folder_is_checked_before_its_first_file_is_written() {
+    let d = scratch("report");
+    std::fs::write(d.join("report.md"), "mine").unwrap();
+    fails(
+        &[
+            "evaluate",
+            "--model",
+            "apollo-men-800",
+            "--against",
+            "apollo-men-800",
+            "--speeds",
+            "30:30:1",
+            "--format",
+            "md",
+            "--out-dir",
+            d.to_str().unwrap(),
+        ],
+        "holds report.md already",
+    );
+    assert!(!d.join("range.png").exists() && !d.join("regions.png").exists(), "nothing is written");
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[test]
+fn a_dump_takes_the_number_after_the_highest_in_its_folder() {
+    let d = scratch("dumpnumbers");
+    std::fs::write(d.join("javelin-0007.png"), "old").unwrap();
+    std::fs::write(d.join("javelin-0002.png"), "old").unwrap();
+    let shot =
+        javelin::headless::shot(javelin::screens::Session::bundled(), "title", &Default::default()).unwrap().render();
+    let colour = javelin::fb::Ink::Colour { phase: 0 };
+    let first = javelin::headless::dump_to_dir(&shot, &d, colour).unwrap();
+    let second = javelin::headless::dump_to_dir(&shot, &d, colour).unwrap();
+    assert_eq!(first.file_name().unwrap(), "javelin-0008.png");
+    assert_eq!(second.file_name().unwrap(), "javelin-0009.png");
+    assert_eq!(std::fs::read_to_string(d.join("javelin-0007.png")).unwrap(), "old");
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[test]
+fn a_release_too_slow_to_carry_the_javelin_forward_has_no_distance_not_a_negative_one() {
+    fails(&["fly", "--speed", "0.0000001"], "behind the release point: no distance");
+    // A map's cells there are empty, never negative.
+    let csv = succeeds(&["map", "--x", "speed:0.001:2:3", "--y", "angle:30:70:3"]);
+    for line in csv.lines().skip(1) {
+        let range = line.split(',').nth(2).unwrap();
+        assert!(range.is_empty() || range.parse::<f64>().unwrap() >= 0.0, "{line}");
+    }
+    assert_eq!(javelin::flight::wrap_deg(-4313.0), -4313.0 + 12.0 * 360.0);
+    assert_eq!(javelin::flight::wrap_deg(-29.1), -29.1);
+}
+
+#[test]
+fn window_only_flags_on_a_subcommand_are_refused() {
+    fails(&["fly", "--frame-log", "x.csv"], "--frame-log applies to the window only");
+}
+
+#[test]
+fn a_throws_file_of_many_bad_rows_names_the_first_fifty_and_counts_the_rest() {
+    let d = scratch("badrows");
+    let header = "athlete,release_speed_mps,angle_deg,attack_deg,height_m,distance_m\n";
+    let rows: String = (0..500).map(|i| format!("A,{},35,0,1.8,80\n", 100 + i)).collect();
+    let file = d.join("bad.csv");
+    std::fs::write(&file, format!("{header}{rows}")).unwrap();
+    let o = run_javelin(&["throws", file.to_str().unwrap()], 60);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success());
+    assert_eq!(e.lines().filter(|l| l.contains("bad.csv:")).count(), 50, "{e}");
+    assert!(e.contains("and 450 more problems"), "{e}");
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[test]
+fn the_guides_user_model_is_found_by_its_file_name_and_a_bundled_name_is_shadowed_with_a_note() {
+    let d = scratch("guide");
+    std::fs::create_dir_all(d.join("models")).unwrap();
+    let mine = men_toml().replace("Apollo 800 g new rules (men)", "My prototype");
+    std::fs::write(d.join("models/my-prototype.toml"), &mine).unwrap();
+    for args in [
+        &["models", "check", "my-prototype.toml"][..],
+        &["fly", "--model", "my-prototype.toml"],
+        &["fly", "--model", "my-prototype"],
+    ] {
+        let o = run_in(&d, args);
+        assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+    }
+    // A user's file of a bundled name is used, with a note, and listed beside the bundled one.
+    std::fs::write(d.join("models/apollo-men-800.toml"), men_toml().replace("Apollo 800 g new rules (men)", "Mine"))
+        .unwrap();
+    let o = run_in(&d, &["fly", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["meta"]["model"]["name"], "Mine");
+    assert_eq!(v["meta"]["model"]["origin"], "file");
+    assert!(String::from_utf8_lossy(&o.stderr).contains("note: 'apollo-men-800' is models/apollo-men-800.toml"));
+    let list = String::from_utf8_lossy(&run_in(&d, &["models", "list"]).stdout).to_string();
+    assert_eq!(list.lines().filter(|l| l.starts_with("apollo-men-800 ")).count(), 2, "{list}");
+    // A copy of the bundled file is the bundled model.
+    std::fs::write(d.join("models/apollo-men-800.toml"), men_toml()).unwrap();
+    let o = run_in(&d, &["fly", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["meta"]["model"]["origin"], "bundled");
+    std::fs::remove_dir_all(&d).ok();
 }

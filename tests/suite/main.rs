@@ -10,6 +10,7 @@ mod evaluate;
 mod flight_physics;
 mod hardening;
 mod optimiser;
+mod outputs;
 mod plugins;
 mod robustness;
 mod screens;

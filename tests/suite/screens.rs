@@ -18,7 +18,7 @@ fn check_golden(name: &str, frame: &Frame, ink: Ink) {
     let path = golden_dir().join(format!("{name}.png"));
     let actual = frame.to_rgb(ink, 1);
     if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
-        headless::save_png(frame, &path, ink, 1).unwrap();
+        headless::save_png(frame, &path, ink, 1, javelin::files::Overwrite::Allowed).unwrap();
         return;
     }
     let golden = image::open(&path).unwrap_or_else(|e| panic!("{}: {e} (UPDATE_SNAPSHOTS=1 makes it)", path.display()));
@@ -29,7 +29,7 @@ fn check_golden(name: &str, frame: &Frame, ink: Ink) {
     if differ > 0 {
         let actual_path = golden_dir().join(format!("{name}.actual.png"));
         let diff_path = golden_dir().join(format!("{name}.diff.png"));
-        headless::save_png(frame, &actual_path, ink, 1).unwrap();
+        headless::save_png(frame, &actual_path, ink, 1, javelin::files::Overwrite::Allowed).unwrap();
         let diff: Vec<u8> = actual
             .chunks(3)
             .zip(want.chunks(3))

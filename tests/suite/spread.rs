@@ -269,7 +269,10 @@ fn the_spread_command_gives_the_json_keys_of_the_spec() {
         k.sort();
         k
     };
-    assert_eq!(keys(&v), ["n", "p_refused", "p_valid", "range_m", "score_m", "sd", "seed", "valid_range_m"]);
+    assert_eq!(
+        keys(&v),
+        ["meta", "n", "p10_m", "p_refused", "p_valid", "range_m", "score_m", "sd", "seed", "valid_range_m"]
+    );
     assert_eq!(keys(&v["range_m"]), ["mean", "p05", "p25", "p50", "p75", "p95", "sd"]);
     assert_eq!(v["sd"]["angle"], 2.0);
     let o = run_javelin(&["optimise", "--robust", "--n", "300", "--format", "json"], 60);

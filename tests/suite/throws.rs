@@ -276,7 +276,7 @@ fn the_command_gives_the_json_keys_of_the_spec_and_a_corrected_table_that_flies(
         k.sort();
         k
     };
-    assert_eq!(keys(&v), ["athletes", "models", "throws"]);
+    assert_eq!(keys(&v), ["athletes", "meta", "models", "throws"]);
     assert_eq!(
         keys(&v["throws"][0]),
         ["athlete", "first_contact", "javelin", "landing_recorded", "line", "measured_m", "residual_m", "simulated_m"]
