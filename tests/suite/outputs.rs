@@ -141,10 +141,9 @@ fn the_spread_gives_its_p10_and_writes_every_draw() {
     let refused = rows.iter().filter(|r| r[9] == "refused").count();
     // A speed sd of 12 m/s around 30 m/s draws speeds past the 50 m/s limit and below 0: refused, with no range.
     assert!(refused > 0, "some draws are refused");
-    assert!(
-        (refused as f64 / 300.0 - v["p_refused"].as_f64().unwrap()).abs() < 1e-9,
-        "the CSV's refusals are the JSON's"
-    );
+    // The JSON's p_refused counts every draw with no landing: refused, and failed (landed behind the release).
+    let none = rows.iter().filter(|r| r[9] == "refused" || r[9] == "failed").count();
+    assert!((none as f64 / 300.0 - v["p_refused"].as_f64().unwrap()).abs() < 1e-9, "the CSV's draws are the JSON's");
     for (i, r) in rows.iter().enumerate() {
         assert_eq!(r[0], i.to_string());
         match r[9] {
