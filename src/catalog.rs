@@ -69,9 +69,25 @@ pub fn bundled(name: &str) -> Option<Model> {
     })
 }
 
-/// The directories searched for user models, in order: `models/` in the working directory, then the
-/// user's data directory (`$XDG_DATA_HOME/javelin/models` on Linux).
+/// The model folders set for this process (`--models-dir`), replacing the defaults.
+static MODEL_DIRS: std::sync::OnceLock<Vec<PathBuf>> = std::sync::OnceLock::new();
+
+/// Sets the user model folders for this process (`--models-dir DIR`): they replace `./models` and the
+/// user's data directory everywhere (the window, `shot`, `script`). The first call wins.
+pub fn set_model_dirs(dirs: Vec<PathBuf>) {
+    let _ = MODEL_DIRS.set(dirs);
+}
+
+/// The directories searched for user models, in order: those set by [`set_model_dirs`], else the folder of
+/// `JAVELIN_MODELS_DIR`, else `models/` in the working directory, then the user's data directory
+/// (`$XDG_DATA_HOME/javelin/models` on Linux).
 pub fn model_dirs() -> Vec<PathBuf> {
+    if let Some(d) = MODEL_DIRS.get() {
+        return d.clone();
+    }
+    if let Some(d) = std::env::var_os("JAVELIN_MODELS_DIR").filter(|d| !d.is_empty()) {
+        return vec![PathBuf::from(d)];
+    }
     let mut dirs = vec![PathBuf::from("models")];
     if let Some(d) = dirs::data_dir() {
         dirs.push(d.join("javelin").join("models"));

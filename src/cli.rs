@@ -23,6 +23,10 @@ pub struct Cli {
     /// What to do (none: open the window).
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// The user model folder: replaces ./models and the user data directory, for the window, `shot` and
+    /// `script` alike (or set JAVELIN_MODELS_DIR).
+    #[arg(long, global = true)]
+    pub models_dir: Option<PathBuf>,
     /// Window only: write one line per frame (frame time) to this file.
     #[arg(long, global = true, hide = true)]
     pub frame_log: Option<PathBuf>,
@@ -183,6 +187,9 @@ pub struct ShotArgs {
     /// Overwrite --out when it exists.
     #[arg(long)]
     pub force: bool,
+    /// Also write the texts drawn (string, box, ink and paper in RGB) to this new JSON file.
+    #[arg(long)]
+    pub texts: Option<PathBuf>,
 }
 
 /// `javelin script`.
@@ -568,7 +575,8 @@ pub fn run(command: Command) -> Result<(), String> {
         Command::Script(a) => {
             let text = javelin::files::read_text(&a.file).map_err(|e| e.to_string())?;
             let steps = javelin::script::parse(&text).map_err(|e| format!("{}: {e}", a.file.display()))?;
-            let mut session = javelin::screens::Session::bundled();
+            let (mut session, _) = javelin::headless::with_user_models(javelin::screens::Session::bundled());
+            session.message = None;
             if let Some(m) = a.model {
                 javelin::headless::select_model(&mut session, &m).map_err(|e| e.to_string())?;
             }
@@ -584,7 +592,10 @@ pub fn run(command: Command) -> Result<(), String> {
 
 /// `javelin shot`: checks which flags apply to the screen, sets it up and writes the PNG.
 fn shot(a: ShotArgs) -> Result<(), String> {
-    let ShotArgs { screen, release, time, graph, var, throws, bw, flash_phase, scale, out, force } = a;
+    let ShotArgs { screen, release, time, graph, var, throws, bw, flash_phase, scale, out, force, texts } = a;
+    if let Some(t) = &texts {
+        javelin::files::check_extension(t, &["json"], "the texts").map_err(|e| format!("--texts {e}"))?;
+    }
     release.no_dt("shot")?;
     javelin::files::check_extension(&out, &["png"], "a screen").map_err(|e| format!("--out {e}"))?;
     let uses = |flag: &str, given: bool, screens: &[&str]| {
@@ -604,7 +615,8 @@ fn shot(a: ShotArgs) -> Result<(), String> {
         return Err(format!("--time {t}: expected a time of 0 s or more (a time past the landing shows the landing)"));
     }
     let (_, r, env) = release.resolve()?;
-    let mut session = javelin::screens::Session::bundled();
+    let (mut session, _) = javelin::headless::with_user_models(javelin::screens::Session::bundled());
+    session.message = None;
     javelin::headless::select_model(&mut session, &release.model).map_err(|e| e.to_string())?;
     session.release = r;
     session.env = env;
@@ -612,7 +624,12 @@ fn shot(a: ShotArgs) -> Result<(), String> {
     let app = javelin::headless::shot(session, &screen, &opts)?;
     let ink = if bw { javelin::fb::Ink::BlackAndWhite } else { javelin::fb::Ink::Colour { phase: flash_phase.into() } };
     let overwrite = if force { javelin::files::Overwrite::Allowed } else { javelin::files::Overwrite::Never };
-    javelin::headless::save_png(&app.render(), &out, ink, scale.into(), overwrite).map_err(|e| {
+    let frame = app.render();
+    if let Some(t) = &texts {
+        let json = javelin::headless::texts_json(&frame, flash_phase.into());
+        javelin::files::write_file(t, json.as_bytes(), overwrite).map_err(|e| format!("--texts {e}"))?;
+    }
+    javelin::headless::save_png(&frame, &out, ink, scale.into(), overwrite).map_err(|e| {
         if out.exists() && !force { format!("--out {e} (--force overwrites it)") } else { format!("--out {e}") }
     })
 }

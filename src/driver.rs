@@ -38,6 +38,18 @@ pub enum Tick {
         /// Steps not run.
         steps_left: usize,
     },
+    /// A script's `expect` (or `expect-not`) step failed: its line, what it looked for, and the texts on
+    /// screen.
+    ExpectFailed {
+        /// The script line.
+        line: usize,
+        /// What was looked for.
+        text: String,
+        /// True for `expect`, false for `expect-not`.
+        present: bool,
+        /// The texts drawn in that frame.
+        on_screen: Vec<String>,
+    },
     /// The script has run to its end.
     Done,
 }
@@ -141,6 +153,14 @@ impl<'a> Driver<'a> {
                     }
                 }
                 Step::Dump { name, ink } => return Tick::Dump { name, ink },
+                Step::Expect { text, present } => {
+                    let line = cursor.script.lines.get(cursor.next - 1).copied().unwrap_or(0);
+                    self.app.draw(&mut self.frame);
+                    if self.frame.shows(&text) != present {
+                        let on_screen = self.frame.texts().map(|(s, _)| s.to_string()).collect();
+                        return Tick::ExpectFailed { line, text, present, on_screen };
+                    }
+                }
             }
             // Requests made by a step (a dump option, quitting) are served at once.
             if let Some(quit) = self.serve() {

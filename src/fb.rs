@@ -108,10 +108,35 @@ pub fn flash_phase(t_s: f64) -> usize {
     ((t_s / FLASH_PERIOD_S).floor() as i64).rem_euclid(2) as usize
 }
 
-/// A palette-indexed frame.
+/// A palette-indexed frame, and the texts drawn into it (for screenshot tests: what is on screen, where,
+/// in which ink on which paper).
 #[derive(Clone, PartialEq, Eq)]
 pub struct Frame {
     px: Vec<u8>,
+    texts: Vec<DrawnText>,
+    /// The strings of `texts`, end to end (one buffer, kept between frames: drawing allocates nothing once
+    /// the first frames have grown it).
+    text_buf: String,
+}
+
+/// A text drawn into a frame: the box it covers in pixels of the 640 x 512 frame, its ink, and the paper
+/// under it (the colour most of its box had before the text was drawn).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DrawnText {
+    /// Where its string is in the frame's text buffer.
+    span: (usize, usize),
+    /// Left edge, px.
+    pub x: i32,
+    /// Top edge, px.
+    pub y: i32,
+    /// Width, px (clipped to the frame).
+    pub w: i32,
+    /// Height, px.
+    pub h: i32,
+    /// The ink.
+    pub ink: Colour,
+    /// The paper under it.
+    pub paper: Colour,
 }
 
 impl Default for Frame {
@@ -143,12 +168,36 @@ const BAYER4: [[u8; 4]; 4] = [[0, 8, 2, 10], [12, 4, 14, 6], [3, 11, 1, 9], [15,
 impl Frame {
     /// A black frame.
     pub fn new() -> Frame {
-        Frame { px: vec![0; W * H] }
+        Frame { px: vec![0; W * H], texts: Vec::new(), text_buf: String::new() }
     }
 
-    /// Fills the frame with one colour (VDU 16, CLG).
+    /// Fills the frame with one colour (VDU 16, CLG); the texts drawn are forgotten.
     pub fn clear(&mut self, c: Colour) {
         self.px.fill(c.number());
+        self.texts.clear();
+        self.text_buf.clear();
+    }
+
+    /// The texts drawn since the frame was last cleared, in drawing order, with their strings.
+    pub fn texts(&self) -> impl Iterator<Item = (&str, &DrawnText)> {
+        self.texts.iter().map(|t| (&self.text_buf[t.span.0..t.span.1], t))
+    }
+
+    /// Whether any text drawn contains `needle`.
+    pub fn shows(&self, needle: &str) -> bool {
+        self.texts().any(|(s, _)| s.contains(needle))
+    }
+
+    /// The colour most of the box (x0, y0)-(x1, y1) (exclusive ends, clipped) has now.
+    fn paper_under(&self, x0: i32, y0: i32, x1: i32, y1: i32) -> Colour {
+        let mut counts = [0u32; 16];
+        for y in y0.max(0)..y1.min(H as i32) {
+            for x in x0.max(0)..x1.min(W as i32) {
+                counts[usize::from(self.px[y as usize * W + x as usize] & 15)] += 1;
+            }
+        }
+        let best = (0..16).max_by_key(|&i| (counts[i], usize::MAX - i)).unwrap_or(0);
+        Colour(best as u8)
     }
 
     /// The logical colour at (x, y).
@@ -332,6 +381,16 @@ impl Frame {
     pub fn text(&mut self, x: i32, y: i32, s: &str, c: Colour, scale: i32) {
         /// An open box, 6 x 7 pixels, for characters the 8x8 font does not have.
         const BOX: [u8; 8] = [0x00, 0x3f, 0x21, 0x21, 0x21, 0x21, 0x3f, 0x00];
+        let scale = scale.max(1);
+        let chars = s.chars().count().min(W) as i32;
+        let (w, h) = (((x + chars * 8 * scale).min(W as i32) - x.max(0)).max(0), 8 * scale);
+        if w > 0 && !s.is_empty() {
+            let paper = self.paper_under(x, y, x + chars * 8 * scale, y + h);
+            let start = self.text_buf.len();
+            self.text_buf.push_str(s);
+            let span = (start, self.text_buf.len());
+            self.texts.push(DrawnText { span, x: x.max(0), y, w, h, ink: c, paper });
+        }
         let mut cx = x;
         for ch in s.chars() {
             if cx >= W as i32 {

@@ -186,6 +186,9 @@ pub fn run(app: &mut App, script: &Script, out_dir: &Path) -> Result<Vec<PathBuf
                 write_new_file(&path, &driver.screen().png(ink, 1).map_err(|e| e.to_string())?)?;
                 written.push(path);
             }
+            Tick::ExpectFailed { line, text, present, on_screen } => {
+                return Err(expect_failed(line, &text, present, &on_screen));
+            }
             Tick::Quit { line, steps_left } if steps_left > 0 => {
                 return Err(format!(
                     "script line {line}: the program quit here; the {steps_left} steps after it were not run"
@@ -194,6 +197,28 @@ pub fn run(app: &mut App, script: &Script, out_dir: &Path) -> Result<Vec<PathBuf
             Tick::Quit { .. } | Tick::Done => return Ok(written),
         }
     }
+}
+
+/// The message of a failed `expect` step: its line, what it looked for, and the texts on screen.
+pub fn expect_failed(line: usize, text: &str, present: bool, on_screen: &[String]) -> String {
+    let what = if present { "no text on the screen contains" } else { "a text on the screen contains" };
+    let shown: Vec<String> = on_screen.iter().map(|t| format!("{:?}", crate::text::printable(t))).collect();
+    format!("script line {line}: {what} {text:?}; the texts on screen: {}", shown.join(", "))
+}
+
+/// The texts a frame drew, as `shot --texts` writes them: each string, the box it covers in pixels of the
+/// 640 x 512 frame, its ink and the paper under it in RGB, in the colours of `phase`.
+pub fn texts_json(frame: &Frame, phase: usize) -> String {
+    let texts: Vec<serde_json::Value> = frame
+        .texts()
+        .map(|(s, t)| {
+            serde_json::json!({
+                "text": s, "x": t.x, "y": t.y, "w": t.w, "h": t.h,
+                "ink_rgb": t.ink.rgb(phase), "paper_rgb": t.paper.rgb(phase),
+            })
+        })
+        .collect();
+    serde_json::to_string_pretty(&serde_json::json!({ "texts": texts })).unwrap_or_default()
 }
 
 /// The screens `shot` can render.

@@ -9,6 +9,9 @@ mod window;
 
 fn main() -> std::process::ExitCode {
     let mut args = cli::Cli::parse();
+    if let Some(dir) = &args.models_dir {
+        javelin::catalog::set_model_dirs(vec![dir.clone()]);
+    }
     let window_only = [
         ("--frame-log", args.frame_log.is_some()),
         ("--replay", args.replay.is_some()),

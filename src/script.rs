@@ -8,6 +8,8 @@
 //! type 31.5          # characters, as typed (the rest of the line, spaces included)
 //! wait 1.5           # let 1.5 s of the program's clock pass, in frames of 1/60 s
 //! dump input         # write the screen to NAME.png (add `bw` for black and white, `phase1` for the other flash phase)
+//! expect VN 30.0     # some text drawn on the screen now contains this (the rest of the line)
+//! expect-not Search  # no text drawn on the screen now contains this
 //! ```
 
 use crate::screens::Key;
@@ -24,6 +26,13 @@ pub enum Step {
     Type(String),
     /// Time passing, s.
     Wait(f64),
+    /// A check of the texts on screen: some text contains `text` (`present`), or none does.
+    Expect {
+        /// What a text must (or must not) contain.
+        text: String,
+        /// True for `expect`, false for `expect-not`.
+        present: bool,
+    },
     /// A screen dump.
     Dump {
         /// File stem.
@@ -92,6 +101,8 @@ pub enum ScriptProblem {
     DumpOption(String),
     /// A verb that is not a step.
     UnknownStep(String),
+    /// `expect` or `expect-not` without a text.
+    ExpectNeedsText,
 }
 
 impl std::fmt::Display for ScriptError {
@@ -105,7 +116,8 @@ impl std::fmt::Display for ScriptError {
             ScriptProblem::DumpNeedsName => "dump needs a name".into(),
             ScriptProblem::DumpName => "a dump name is letters, digits, - and _".into(),
             ScriptProblem::DumpOption(o) => format!("unknown dump option '{o}' (bw, phase1)"),
-            ScriptProblem::UnknownStep(v) => format!("unknown step '{v}' (key, type, wait, dump)"),
+            ScriptProblem::UnknownStep(v) => format!("unknown step '{v}' (key, type, wait, dump, expect, expect-not)"),
+            ScriptProblem::ExpectNeedsText => "expect needs the text to look for, e.g. `expect VN 30.0`".into(),
         };
         write!(f, "script line {}: {what}: {:?}", self.line, self.text)
     }
@@ -129,6 +141,9 @@ pub fn parse(text: &str) -> Result<Script, ScriptError> {
         let step = match verb {
             "key" => Step::Key(Key::parse(rest.trim()).ok_or_else(|| err(ScriptProblem::UnknownKey))?),
             "type" => Step::Type(rest.to_string()),
+            "expect" | "expect-not" if rest.trim().is_empty() => return Err(err(ScriptProblem::ExpectNeedsText)),
+            "expect" => Step::Expect { text: rest.trim().to_string(), present: true },
+            "expect-not" => Step::Expect { text: rest.trim().to_string(), present: false },
             "wait" => {
                 let s: f64 = rest.trim().parse().map_err(|_| err(ScriptProblem::WaitNeedsSeconds))?;
                 if !(s.is_finite() && (0.0..=600.0).contains(&s)) {

@@ -121,6 +121,9 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
             panel.open = !panel.open;
         }
         let dump = match tick {
+            Tick::ExpectFailed { line, text, present, on_screen } => {
+                return Err(headless::expect_failed(line, &text, present, &on_screen));
+            }
             Tick::Quit { line, steps_left } if steps_left > 0 => {
                 return Err(format!(
                     "replay line {line}: the program quit here; the {steps_left} steps after it were not run"

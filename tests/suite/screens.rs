@@ -328,3 +328,103 @@ fn a_dump_to_an_unwritable_folder_is_a_message_not_a_crash() {
     let m = app.session.message.clone().unwrap().0;
     assert!(m.contains("cannot create the dump folder") || m.contains("cannot write"), "{m}");
 }
+
+#[test]
+fn shot_writes_the_texts_it_drew_with_their_boxes_ink_and_paper() {
+    let d = std::env::temp_dir().join(format!("javelin-texts-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    let (png, json) = (d.join("input.png"), d.join("input.json"));
+    let o = crate::common::run_javelin(
+        &["shot", "--screen", "input", "--out", png.to_str().unwrap(), "--texts", json.to_str().unwrap()],
+        30,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let texts = v["texts"].as_array().unwrap();
+    let title = texts.iter().find(|t| t["text"] == "RELEASE DATA").expect("the heading");
+    assert_eq!(
+        (title["x"].as_i64(), title["y"].as_i64(), title["w"].as_i64(), title["h"].as_i64()),
+        (Some(8), Some(4), Some(96), Some(8))
+    );
+    // The heading is yellow on the blue title bar: the paper is what was under the text.
+    assert_eq!(title["ink_rgb"], serde_json::json!([255, 255, 0]));
+    assert_eq!(title["paper_rgb"], serde_json::json!([0, 0, 255]));
+    for t in texts {
+        let (x, y, w, h) =
+            (t["x"].as_i64().unwrap(), t["y"].as_i64().unwrap(), t["w"].as_i64().unwrap(), t["h"].as_i64().unwrap());
+        assert!(x >= 0 && x + w <= 640 && y >= 0 && y + h <= 512 && w > 0, "{t}");
+    }
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[test]
+fn a_scripts_expect_steps_check_the_texts_on_screen_and_name_the_line() {
+    let out = std::env::temp_dir().join(format!("javelin-expect-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let mut app = App::new(Session::bundled());
+    headless::run(&mut app, &step_file("key Enter\nwait 0.1\nexpect RELEASE DATA\nexpect-not Zebra\n"), &out).unwrap();
+    let mut app = App::new(Session::bundled());
+    let e = headless::run(&mut app, &step_file("key Enter\n# a comment\nexpect Zebra\n"), &out).unwrap_err();
+    assert!(e.starts_with("script line 3: no text on the screen contains \"Zebra\""), "{e}");
+    assert!(e.contains("\"RELEASE DATA\""), "the texts on screen are listed: {e}");
+    let mut app = App::new(Session::bundled());
+    let e = headless::run(&mut app, &step_file("key Enter\nexpect-not RELEASE\n"), &out).unwrap_err();
+    assert!(e.starts_with("script line 2: a text on the screen contains \"RELEASE\""), "{e}");
+    assert!(script::parse("expect\n").unwrap_err().to_string().contains("expect needs the text"));
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn models_dir_gives_shot_and_script_the_same_title_screen_as_the_window() {
+    let d = std::env::temp_dir().join(format!("javelin-models-dir-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(d.join("mine")).unwrap();
+    let men = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/models/apollo-men-800.toml")).unwrap();
+    std::fs::write(d.join("mine/proto.toml"), men.replace("Apollo 800 g new rules (men)", "Workshop prototype"))
+        .unwrap();
+    let json = d.join("title.json");
+    let o = crate::common::run_javelin(
+        &[
+            "shot",
+            "--screen",
+            "title",
+            "--models-dir",
+            d.join("mine").to_str().unwrap(),
+            "--out",
+            d.join("title.png").to_str().unwrap(),
+            "--texts",
+            json.to_str().unwrap(),
+        ],
+        30,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(std::fs::read_to_string(&json).unwrap().contains("Workshop prototype"));
+    std::fs::write(d.join("s.txt"), "expect Workshop prototype\n").unwrap();
+    let o = crate::common::run_javelin(
+        &[
+            "script",
+            d.join("s.txt").to_str().unwrap(),
+            "--out-dir",
+            d.join("out").to_str().unwrap(),
+            "--models-dir",
+            d.join("mine").to_str().unwrap(),
+        ],
+        30,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // Without it, the prototype is not there.
+    let o = crate::common::run_javelin(
+        &[
+            "script",
+            d.join("s.txt").to_str().unwrap(),
+            "--out-dir",
+            d.join("out2").to_str().unwrap(),
+            "--models-dir",
+            d.to_str().unwrap(),
+        ],
+        30,
+    );
+    assert!(!o.status.success());
+    std::fs::remove_dir_all(&d).ok();
+}
