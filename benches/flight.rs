@@ -83,7 +83,9 @@ fn optimisation(c: &mut Criterion) {
         let opts = OptimiseOptions::default();
         let free = [Var::Angle, Var::Attack, Var::PitchRate];
         c.bench_function(&format!("optimise/{name} search"), |b| {
-            b.iter(|| optimise::search(&*model, black_box(&release), &env, &free, false, opts.max_flights).1)
+            b.iter(|| {
+                optimise::search(&*model, black_box(&release), &env, &free, optimise::Accept::Any, opts.max_flights).1
+            })
         });
         c.bench_function(&format!("optimise/{name} with sensitivities"), |b| {
             b.iter(|| optimise::optimise(&*model, black_box(&release), &env, &opts).expect("optimises").gain_m)

@@ -44,7 +44,7 @@ fn hundred_throws() -> String {
 
 fn throws_fit(c: &mut Criterion) {
     let text = hundred_throws();
-    let find = |k: &str| catalog::find(k).map_err(|e| e.to_string());
+    let find = |k: &str| catalog::find(k);
     let run = || {
         let t = throws::parse(&text, "bench.csv", &ReadOptions::default()).expect("reads");
         let j: Javelins = Javelins::resolve(&t.throws, "apollo-men-800", "bench.csv", &find).expect("found");

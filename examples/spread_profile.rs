@@ -20,12 +20,12 @@ fn main() {
     let model = catalog::bundled(&name).expect("bundled");
     let (env, base, sd) = (Environment::default(), Release::default(), &spread::DEFAULT_SD);
     let releases = spread::draws(&base, sd, 10_000, 1);
-    let landings = optimise::landings(&*model, &releases, &env, true);
+    let landings = optimise::landings(&*model, &releases, &env, optimise::Threads::All);
     let flown: Vec<spread::Draw> =
         releases.iter().zip(&landings).map(|(r, l)| spread::Draw { release: *r, landing: *l }).collect();
     let draw = best_ms(|| spread::draws(&base, sd, 10_000, 1));
-    let one = best_ms(|| optimise::landings(&*model, &releases, &env, false));
-    let all = best_ms(|| optimise::landings(&*model, &releases, &env, true));
+    let one = best_ms(|| optimise::landings(&*model, &releases, &env, optimise::Threads::This));
+    let all = best_ms(|| optimise::landings(&*model, &releases, &env, optimise::Threads::All));
     let summary = best_ms(|| spread::summarise(flown.clone(), sd, 1));
     let whole = best_ms(|| spread::spread(&*model, &base, &env, sd, 10_000, 1, &|_, _| {}).expect("spread"));
     println!(
