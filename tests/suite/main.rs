@@ -12,6 +12,7 @@ mod hardening;
 mod optimiser;
 mod outputs;
 mod plugins;
+mod readme;
 mod robustness;
 mod screens;
 mod spread;
