@@ -555,6 +555,17 @@ fn land<V: Wide>(
     }
 }
 
+/// The stack a thread that flies batches is given, bytes: an unoptimised build (`cargo build`) keeps every
+/// temporary of the thousands of inlined lane operations on the stack, far past the 2 MiB of a default
+/// thread (an optimised build needs a few KiB). Reserved address space, not memory: only what is touched is.
+pub const WORKER_STACK_BYTES: usize = 256 << 20;
+
+/// Sets up the global thread pool of [`fly_many_par`] with threads of [`WORKER_STACK_BYTES`]; the binary
+/// calls it at start. Without it (a library user's own pool) optimised builds need nothing more.
+pub fn init_thread_pool() {
+    let _ = rayon::ThreadPoolBuilder::new().stack_size(WORKER_STACK_BYTES).build_global();
+}
+
 /// [`fly_many`] on all cores: the releases in chunks, each chunk a batch on one thread. The results are
 /// the same as on one thread, in the same order.
 pub fn fly_many_par(

@@ -93,7 +93,9 @@ pub const PALETTE: [[[u8; 3]; 2]; 16] = [
     [[80, 80, 80], [80, 80, 80]],
     [RED, CYAN],
     [GREEN, MAGENTA],
-    [YELLOW, BLUE],
+    // The entered variable's flash: yellow and cyan, both readable on black and on blue (dark blue is a
+    // background, never ink on black: SPEC.md section 14).
+    [YELLOW, CYAN],
     [BLUE, YELLOW],
     [MAGENTA, GREEN],
     [CYAN, RED],
@@ -512,9 +514,51 @@ impl std::fmt::Display for PngError {
 
 impl std::error::Error for PngError {}
 
+/// The largest 5:4 box of the frame that fits an area of `(width, height)` pixels, centred, in whole pixels:
+/// its left, top, width, height, and the scale from the frame (the window's letterbox; a whole scale is drawn
+/// with nearest filtering, any other "sharp bilinear").
+pub fn fit_box((aw, ah): (f32, f32)) -> (f32, f32, f32, f32, f32) {
+    let s = (aw / W as f32).min(ah / H as f32).max(0.05);
+    let (w, h) = ((W as f32 * s).floor().max(1.0), (H as f32 * s).floor().max(1.0));
+    (((aw - w) / 2.0).floor().max(0.0), ((ah - h) / 2.0).floor().max(0.0), w, h, s)
+}
+
+/// The window's size at start from the saved one: the saved size when it fits every common projector
+/// (1024 x 768), else 960 x 768, the largest 5:4 window that does (a saved 16384 x 16384 opens at 960 x 768;
+/// the frame then fills whatever size the window is made).
+pub fn start_size(saved: (u32, u32)) -> (i32, i32) {
+    if (320..=1024).contains(&saved.0) && (256..=768).contains(&saved.1) {
+        (saved.0 as i32, saved.1 as i32)
+    } else {
+        (960, 768)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The frame fills the largest 5:4 box at projector sizes, whole and centred.
+    #[test]
+    fn the_frame_fills_the_largest_box_at_projector_sizes() {
+        for ((w, h), want) in [
+            ((1280.0, 1024.0), (0.0, 0.0, 1280.0, 1024.0)),
+            ((1280.0, 800.0), (140.0, 0.0, 1000.0, 800.0)),
+            ((1024.0, 768.0), (32.0, 0.0, 960.0, 768.0)),
+            ((1366.0, 768.0), (203.0, 0.0, 960.0, 768.0)),
+            ((1920.0, 1080.0), (285.0, 0.0, 1350.0, 1080.0)),
+            ((3840.0, 2160.0), (570.0, 0.0, 2700.0, 2160.0)),
+            ((640.0, 1000.0), (0.0, 244.0, 640.0, 512.0)),
+        ] {
+            let (x, y, bw, bh, _) = fit_box((w, h));
+            assert_eq!((x, y, bw, bh), want, "{w} x {h}");
+            assert!(x + bw <= w && y + bh <= h);
+        }
+        assert_eq!(fit_box((1280.0, 1024.0)).4, 2.0);
+        assert_eq!(start_size((16384, 16384)), (960, 768));
+        assert_eq!(start_size((1280, 1024)), (960, 768));
+        assert_eq!(start_size((800, 640)), (800, 640));
+    }
 
     #[test]
     fn a_colour_number_past_15_is_taken_modulo_16_and_never_panics() {

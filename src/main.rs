@@ -9,6 +9,7 @@ mod window;
 
 fn main() -> std::process::ExitCode {
     let mut args = cli::Cli::parse();
+    javelin::batch::init_thread_pool();
     if let Some(dir) = &args.models_dir {
         javelin::catalog::set_model_dirs(vec![dir.clone()]);
     }

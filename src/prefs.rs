@@ -90,8 +90,8 @@ impl Default for Prefs {
             format: 1,
             model: crate::catalog::DEFAULT_MODEL.into(),
             release: Release::default(),
-            window_width: 1280,
-            window_height: 1024,
+            window_width: 960,
+            window_height: 768,
             dump_dir: "dumps".into(),
             throws_file: String::new(),
         }

@@ -1,5 +1,5 @@
-//! The window: a macroquad loop that presents the framebuffer as a nearest-filtered texture, letterboxed at
-//! the largest whole scale that fits, turns real keys and typed characters into the app's events, advances
+//! The window: a macroquad loop that presents the framebuffer in the largest 5:4 box that fits (nearest
+//! filtering at whole multiples, sharp bilinear between them), turns real keys and typed characters into the app's events, advances
 //! it by real elapsed time, and draws the egui workshop panel beside it.
 //!
 //! This is the only module that knows macroquad. It owns the real clock, the keyboard, the dump folder and
@@ -40,8 +40,16 @@ pub fn run(opts: Options) -> Result<(), String> {
     let (prefs, note) = if replay.is_some() { (Prefs::default(), None) } else { Prefs::load_default() };
     let conf = Conf {
         window_title: "Javelin flight simulation".into(),
-        window_width: if replay.is_some() { 2 * W as i32 } else { prefs.window_width as i32 },
-        window_height: if replay.is_some() { 2 * H as i32 } else { prefs.window_height as i32 },
+        window_width: if replay.is_some() {
+            2 * W as i32
+        } else {
+            javelin::fb::start_size((prefs.window_width, prefs.window_height)).0
+        },
+        window_height: if replay.is_some() {
+            2 * H as i32
+        } else {
+            javelin::fb::start_size((prefs.window_width, prefs.window_height)).1
+        },
         high_dpi: false,
         window_resizable: replay.is_none(),
         ..Default::default()
@@ -103,6 +111,7 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
     let texture = Texture2D::from_rgba8(W as u16, H as u16, &app.render().to_rgba(0));
     texture.set_filter(FilterMode::Nearest);
     let mut panel = Panel::new();
+    let mut presenter = Presenter::new();
     let mut fullscreen = false;
     let mut log: Vec<(f32, f32)> = Vec::with_capacity(1 << 16);
     let mut events: Vec<Event> = Vec::with_capacity(64);
@@ -141,8 +150,10 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
             break;
         }
         texture.update_from_bytes(W as u32, H as u32, driver.rgba());
-        present(&texture, if panel.open { PANEL_W } else { 0.0 });
+        let ppp = panel_scale();
+        presenter.present(&texture, if panel.open { PANEL_W * ppp } else { 0.0 });
         if panel.open {
+            egui_macroquad::cfg(|ctx| ctx.set_pixels_per_point(ppp));
             panel.show(driver.app());
             egui_macroquad::draw();
         }
@@ -213,16 +224,58 @@ fn read_keys(panel: &mut Panel, fullscreen: &mut bool, events: &mut Vec<Event>) 
     }
 }
 
-/// Draws the retro screen letterboxed in the space the panel (`panel_w` wide) leaves.
-fn present(texture: &Texture2D, panel_w: f32) {
-    clear_background(BLACK);
-    let (aw, ah) = (screen_width() - panel_w, screen_height());
-    let raw = (aw / W as f32).min(ah / H as f32);
-    let scale = if raw >= 1.0 { raw.floor() } else { raw.max(0.1) };
-    let (dw, dh) = (W as f32 * scale, H as f32 * scale);
-    let (x, y) = (((aw - dw) / 2.0).floor(), ((ah - dh) / 2.0).floor());
-    let params = DrawTextureParams { dest_size: Some(vec2(dw, dh)), ..Default::default() };
-    draw_texture_ex(texture, x, y, WHITE, params);
+/// Presents the frame's texture in the largest 5:4 box the window leaves beside the panel: with nearest
+/// filtering where the box is a whole multiple of 640 x 512, and "sharp bilinear" otherwise, as retro
+/// emulators do: the frame drawn with nearest filtering into a render target at the next whole multiple, and
+/// that drawn with linear filtering into the box, so the 8x8 font stays crisp and even at any size. The render
+/// target is made when the multiple changes, not every frame.
+struct Presenter {
+    target: Option<(u32, RenderTarget)>,
+}
+
+impl Presenter {
+    fn new() -> Presenter {
+        Presenter { target: None }
+    }
+
+    fn present(&mut self, texture: &Texture2D, panel_w: f32) {
+        clear_background(BLACK);
+        let (x, y, w, h, s) = javelin::fb::fit_box(((screen_width() - panel_w).max(1.0), screen_height()));
+        let whole = (s - s.round()).abs() < 1e-4 && s >= 1.0;
+        if whole || s < 1.0 {
+            // A whole multiple (or a shrink): the texture's own nearest filtering is exact.
+            let params = DrawTextureParams { dest_size: Some(vec2(w, h)), ..Default::default() };
+            draw_texture_ex(texture, x, y, WHITE, params);
+            return;
+        }
+        let k = s.ceil() as u32;
+        if self.target.as_ref().is_none_or(|(m, _)| *m != k) {
+            let rt = render_target(W as u32 * k, H as u32 * k);
+            rt.texture.set_filter(FilterMode::Linear);
+            self.target = Some((k, rt));
+        }
+        let Some((_, rt)) = &self.target else { return };
+        let (tw, th) = ((W as u32 * k) as f32, (H as u32 * k) as f32);
+        let mut camera = Camera2D::from_display_rect(Rect::new(0.0, 0.0, tw, th));
+        camera.render_target = Some(rt.clone());
+        set_camera(&camera);
+        clear_background(BLACK);
+        draw_texture_ex(
+            texture,
+            0.0,
+            0.0,
+            WHITE,
+            DrawTextureParams { dest_size: Some(vec2(tw, th)), ..Default::default() },
+        );
+        set_default_camera();
+        let params = DrawTextureParams { dest_size: Some(vec2(w, h)), flip_y: true, ..Default::default() };
+        draw_texture_ex(&rt.texture, x, y, WHITE, params);
+    }
+}
+
+/// egui's points per pixel: the panel's text grows with the window's height (1 at 768 pixels).
+fn panel_scale() -> f32 {
+    (screen_height() / 768.0).clamp(0.75, 3.0)
 }
 
 /// Saves the settings: the javelin, the release, the throws file and the window's size.

@@ -244,7 +244,7 @@ impl Field {
         while z <= z_max_m {
             // Labels only: a tick before the number would read as a minus sign.
             let (x, y) = self.at(0.0, z);
-            f.text(x as i32, y as i32 - 3, &format!("{z:.0} m"), c::DARK_GREY, 1);
+            f.text(x as i32, y as i32 - 3, &format!("{z:.0} m"), c::GREY, 1);
             z += 5.0;
         }
     }

@@ -122,8 +122,10 @@ impl Screen for PresetScreen {
                 p.name, p.speed_mps, p.angle_deg, p.attack_deg, p.pitch_rate_dps, p.height_m, p.wind_mps
             );
             f.text(12, y, &row, if sel { c::YELLOW } else { c::WHITE }, 1);
-            f.text(20, y + 11, &p.note, c::GREY, 1);
-            f.text(20, y + 22, &format!("javelin: {}", p.model), c::GREY, 1);
+            // On the blue bar of the selected set, white: grey on blue reads at 2.9:1 only.
+            let note = if sel { c::WHITE } else { c::GREY };
+            f.text(20, y + 11, &p.note, note, 1);
+            f.text(20, y + 22, &format!("javelin: {}", p.model), note, 1);
         }
         footer(f, "Up/Down choose   Enter use this set   Esc back");
     }

@@ -221,7 +221,9 @@ impl Screen for InputScreen {
         if let Some((_, m)) = &self.caution {
             let top = 410;
             f.fill_rect(8, top, W as i32 - 8, top + 44, c::YELLOW);
-            f.text(16, top + 6, "CAUTION", c::RED, 1);
+            // Black on a red tab: red ink on the yellow box would read at 3.7:1 only.
+            f.fill_rect(12, top + 3, 12 + 8 * 7 + 7, top + 14, c::RED);
+            f.text(16, top + 6, "CAUTION", c::BLACK, 1);
             super::draw::paragraph(f, 84, top + 6, 66, m, c::BLACK);
             f.text(16, top + 30, "K keep this value     R re-enter", c::BLUE, 1);
         } else if let Some((m, col)) = &self.note {

@@ -436,10 +436,16 @@ impl<T: Send + 'static> Job<T> {
         if background {
             let p = progress.clone();
             let (tx, rx) = mpsc::channel();
-            std::thread::spawn(move || {
+            // A large stack (reserved, not touched): an unoptimised build keeps every temporary of the
+            // batch flight's inlined lane operations on it.
+            let spawned = std::thread::Builder::new().stack_size(crate::batch::WORKER_STACK_BYTES).spawn(move || {
                 let v = work(&p);
                 let _ = tx.send(v);
             });
+            if spawned.is_err() {
+                // No thread to be had: nothing will come (the screen shows its progress, and Esc leaves).
+                return Job { progress, total, rx: None, value: None };
+            }
             Job { progress, total, rx: Some(rx), value: None }
         } else {
             let v = work(&progress);

@@ -80,10 +80,10 @@ impl Screen for TitleScreen {
             W as i32 / 2,
             450,
             "Reconstructed aerodynamic data: a parametric slender-body model,",
-            c::DARK_GREY,
+            c::GREY,
             1,
         );
-        f.text_centred(W as i32 / 2, 460, "not the authors' wind-tunnel tables (see README).", c::DARK_GREY, 1);
+        f.text_centred(W as i32 / 2, 460, "not the authors' wind-tunnel tables (see README).", c::GREY, 1);
         footer(f, "Up/Down or 1-9 choose   Enter release data   T measured throws   Q quit");
     }
 }

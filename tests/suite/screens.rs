@@ -428,3 +428,52 @@ fn models_dir_gives_shot_and_script_the_same_title_screen_as_the_window() {
     assert!(!o.status.success());
     std::fs::remove_dir_all(&d).ok();
 }
+
+/// WCAG 2 relative luminance of an sRGB colour.
+fn luminance(rgb: [u8; 3]) -> f64 {
+    let lin = |c: u8| {
+        let c = f64::from(c) / 255.0;
+        if c <= 0.03928 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) }
+    };
+    0.2126 * lin(rgb[0]) + 0.7152 * lin(rgb[1]) + 0.0722 * lin(rgb[2])
+}
+
+/// WCAG 2 contrast ratio of two colours.
+fn contrast(a: [u8; 3], b: [u8; 3]) -> f64 {
+    let (la, lb) = (luminance(a), luminance(b));
+    (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
+}
+
+#[test]
+fn the_contrast_measure_is_wcags() {
+    assert!((contrast([0, 0, 0], [255, 255, 255]) - 21.0).abs() < 1e-9);
+    assert!((contrast([0, 0, 255], [0, 0, 0]) - 2.444).abs() < 1e-3);
+}
+
+/// Every text on every screen `shot` renders, in both flash phases, has a contrast of at least 4.5:1 between
+/// its ink and the paper under it (SPEC.md section 14). Prints every text that does not, then fails.
+#[test]
+fn every_text_on_every_screen_reads_at_four_and_a_half_to_one() {
+    let mut bad = Vec::new();
+    for screen in headless::SHOT_SCREENS {
+        let opts = if screen == "throws" {
+            ShotOptions { throws: Some("examples/throws/workshop.csv".into()), ..ShotOptions::default() }
+        } else {
+            ShotOptions::default()
+        };
+        let frame = shot(screen, Release::default(), opts).render();
+        for phase in [0, 1] {
+            for (text, t) in frame.texts() {
+                let r = contrast(t.ink.rgb(phase), t.paper.rgb(phase));
+                if r < 4.5 && !text.trim().is_empty() {
+                    bad.push(format!(
+                        "{screen} phase {phase}: {text:?} ink {:?} on {:?}: {r:.2}",
+                        t.ink.rgb(phase),
+                        t.paper.rgb(phase)
+                    ));
+                }
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{} texts below 4.5:1:\n{}", bad.len(), bad.join("\n"));
+}
