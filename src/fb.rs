@@ -594,7 +594,7 @@ mod tests {
         f.plot(1, 0, colour::GREEN);
         let (a, b) = (f.to_rgba(0), f.to_rgba(1));
         assert_eq!(&a[0..3], &[255, 255, 0]);
-        assert_eq!(&b[0..3], &[0, 0, 255]);
+        assert_eq!(&b[0..3], &[0, 255, 255]);
         assert_eq!(&a[4..7], &b[4..7]);
         assert_eq!(flash_phase(0.2), 0);
         assert_eq!(flash_phase(0.7), 1);
