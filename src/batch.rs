@@ -64,9 +64,9 @@ impl Rhs<'_> {
     /// flight's instructions against bits a stage).
     ///
     /// This is the single flight's right-hand side ([`Air::new`], the model, [`Dynamics::rates`]) on the
-    /// lane type `V` instead of `f64`: the same code, each operation vector instructions over all the lanes.
-    /// (Measured, a flight of the men's javelin: groups of 4 lanes one after the other 7.9 us, of 8 6.2 us,
-    /// all 16 at once 5.5 us: the more independent work each operation has, the less the chains wait.)
+    /// lane type `V` instead of `f64`: the same code, each operation vector instructions over all the lanes
+    /// (all sixteen at once: the more independent work each operation has, the less the chains wait;
+    /// `docs/performance-log.md` has the measurement).
     #[inline(always)]
     fn eval<V: Wide>(&self, y: &Soa, ua: V) -> Result<([L; 3], V::Mask), (usize, StepError)> {
         let d = &self.d;

@@ -831,8 +831,7 @@ impl<'a> Dynamics<'a> {
 
     /// [`Dynamics::air_u`] at an RK4 stage y + c k, whose own u and z are `u` and `z`, from `ua`, y's: in a
     /// uniform wind (u - wind) + c du, so that the wind's subtraction is not on the step's chain of dependent
-    /// operations (measured, the default flight: 9.04 -> 8.81 us; the batch 1.97 / 2.52 -> 1.84 / 2.45 us). The
-    /// batch's stages are the same code.
+    /// operations (`docs/performance-log.md`, tenth round). The batch's stages are the same code.
     #[inline(always)]
     pub(crate) fn stage_air_u<T: Real>(&self, ua: T, c: T, du: T, (u, z, wind): (T, T, T)) -> T {
         match self.profile {
@@ -1172,9 +1171,8 @@ fn contact(
 
 /// How near the ground, above or below, the contact search's lower end must be: a nanometre, a thousandth of
 /// the micrometre SPEC.md section 1 asks. The Hermite's root, the first trial, is mostly within that already
-/// (measured over 200 releases: 1e-15 to 1.3e-8 m, most 1e-10 to 1e-9 m): 1.44 trial steps a flight, where
-/// a search that had to end below the ground took 2.63. (10 nm would make it about one, measured 1% faster
-/// in the batch and no faster for the default flight: not worth a looser contact.)
+/// (`docs/performance-log.md` has the errors measured): fewer trial steps a flight than a search that had to
+/// end below the ground, and a looser contact would gain almost nothing.
 const CONTACT_TOLERANCE_M: f64 = 1e-9;
 
 /// One flight's search for h in (0, dt] where the lower end reaches the ground: the Illinois variant of

@@ -30,7 +30,7 @@ pub(crate) mod avx512;
 
 /// Flights flown side by side in one lane group: four AVX2 registers of doubles. A step is a chain of
 /// dependent operations (square root, division, atan2, sine): four independent registers in flight hide its
-/// latency where two could not (measured: 7.6 us a flight with 8 lanes, 6.4 with 16, no better with 32).
+/// latency where two could not (eight lanes were slower and 32 no better: `docs/performance-log.md`).
 pub const LANES: usize = 16;
 
 /// One value per lane, as plain arrays (the batch path's state, the models' lane interface).
@@ -230,7 +230,7 @@ pub fn all_finite<T: Real>(xs: &[T]) -> T::Mask {
 /// A whole number from 0 to 2^52 as an index, exactly: its bits after adding 2^52 (the magic-number
 /// conversion). The same as `as usize` for these numbers, without the saturating checks of `as`, and a
 /// vector integer subtraction in the batch path, where AVX2 has no conversion of doubles to 64-bit integers
-/// (measured: `as usize` there was 7% of a batch).
+/// (`as usize` there was a measurable part of a batch: `docs/performance-log.md`).
 #[inline(always)]
 pub fn whole_to_index(k: f64) -> usize {
     const TWO_52: f64 = 4_503_599_627_370_496.0;
@@ -548,8 +548,8 @@ const AT_G: [f64; 11] = [
 /// |x|, u = |y| / |x| and the base is 0; above |x| = tan(pi/8) |y|, u = -|x| / |y| and the base pi/2 (atan t =
 /// pi/2 - atan 1/t); between, u = (|y| - |x|) / (|y| + |x|) and the base pi/4. For x < 0 the result is pi less
 /// that, which is (pi - base) + atan(-u): the base is chosen before the division too, and u's sign after it,
-/// an exact multiplication beside u^2 (so the division's operands wait only for |x| and |y|: in the single
-/// flight, measured 10.05 -> 9.45 us).
+/// an exact multiplication beside u^2 (so the division's operands wait only for |x| and |y|, shortening the
+/// single flight's chain: `docs/performance-log.md`, tenth round).
 #[inline(always)]
 pub fn atan2<T: Real>(y: T, x: T) -> T {
     let (base, rest) = atan2_parts(y, x);

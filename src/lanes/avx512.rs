@@ -1,7 +1,7 @@
 //! [`Lanes`](super::Lanes) in two AVX-512 registers: the batch path's number type on CPUs with AVX-512 F
-//! and DQ (measured 13% / 9% faster, men's / ladies' model, than [`super::avx`]'s four AVX2 registers on
-//! this project's machine: the same instructions a register, half as many registers, comparisons into
-//! mask registers, and a gather instruction a table column instead of transposes). The results are the
+//! and DQ (faster than [`super::avx`]'s four AVX2 registers, as `docs/performance-log.md` measures: the
+//! same instructions a register, half as many registers, comparisons into mask registers, and a gather
+//! instruction a table column instead of transposes). The results are the
 //! same bits as the portable lanes and as `f64` (tests: the same IEEE operations, the same fused
 //! multiply-add, `vminpd`/`vmaxpd` giving the other operand when one is NaN, as [`Real::min`] says).
 //!
