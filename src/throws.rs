@@ -741,9 +741,11 @@ impl Javelins {
         (Javelins { models }, errors)
     }
 
-    fn of(&self, t: &Throw, default: &str) -> usize {
+    /// The index of the javelin `t` is flown with (its own, or `default`); `None` for a throw whose javelin
+    /// was not resolved (one left out as a bad row), never silently the first javelin.
+    fn of(&self, t: &Throw, default: &str) -> Option<usize> {
         let key = t.javelin.as_deref().unwrap_or(default);
-        self.models.iter().position(|(k, _)| k == key).unwrap_or(0)
+        self.models.iter().position(|(k, _)| k == key)
     }
 }
 
@@ -772,7 +774,7 @@ fn flown_throws<'a>(
     let mut results: Vec<Option<(f64, End)>> = vec![None; throws.len()];
     let mut errors = Vec::new();
     for (j, (_, model)) in javelins.models.iter().enumerate() {
-        let idx: Vec<usize> = (0..throws.len()).filter(|&i| javelins.of(&throws[i], default) == j).collect();
+        let idx: Vec<usize> = (0..throws.len()).filter(|&i| javelins.of(&throws[i], default) == Some(j)).collect();
         let releases: Vec<Release> = idx.iter().map(|&i| throws[i].release).collect();
         for (&i, r) in idx.iter().zip(batch::fly_many_par(&**model, &releases, env, &Settings::summary_only())) {
             match r {
@@ -835,7 +837,12 @@ pub fn analyse(
     let env = Environment::default();
     let mut flights = throws.len();
     let (flown, errors) = flown_throws(throws, javelins, default, file, bad, &env)?;
-    let name_of = |t: &Throw| javelins.models[javelins.of(t, default)].1.javelin().name.clone();
+    let name_of = |t: &Throw| {
+        javelins.of(t, default).map_or_else(
+            || t.javelin.clone().unwrap_or_else(|| default.to_string()),
+            |k| javelins.models[k].1.javelin().name.clone(),
+        )
+    };
     let throw_results: Vec<ThrowResult> = flown
         .iter()
         .map(|(t, (range, end))| {
@@ -875,7 +882,7 @@ pub fn analyse(
         let own: Vec<(&Throw, f64)> = flown
             .iter()
             .zip(&throw_results)
-            .filter(|((t, _), _)| javelins.of(t, default) == j)
+            .filter(|((t, _), _)| javelins.of(t, default) == Some(j))
             .map(|((t, _), r)| (*t, r.residual_m))
             .collect();
         if own.is_empty() {
@@ -977,8 +984,8 @@ impl Loaded {
     }
 
     /// The javelin a throw was flown with.
-    pub fn model_of(&self, t: &Throw) -> &Model {
-        &self.javelins.models[self.javelins.of(t, &self.default_model)].1
+    pub fn model_of(&self, t: &Throw) -> Option<&Model> {
+        self.javelins.of(t, &self.default_model).map(|k| &self.javelins.models[k].1)
     }
 
     /// The report of the javelin named `name`.
@@ -1039,7 +1046,9 @@ fn athlete_report(
     // The athlete's javelin: the one used most (the first of equals).
     let mut counts = vec![0usize; javelins.models.len()];
     for t in own {
-        counts[javelins.of(t, default)] += 1;
+        if let Some(k) = javelins.of(t, default) {
+            counts[k] += 1;
+        }
     }
     let j = (0..counts.len()).max_by_key(|&i| (counts[i], usize::MAX - i)).unwrap_or(0);
     let model = &*javelins.models[j].1;

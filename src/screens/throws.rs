@@ -125,8 +125,10 @@ impl Screen for ThrowsScreen {
             Event::Key(Key::Down) if !own.is_empty() => self.throw = (self.throw + 1) % own.len(),
             Event::Key(Key::Up) if !own.is_empty() => self.throw = (self.throw + own.len() - 1) % own.len(),
             Event::Key(Key::Enter) => {
-                if let Some((t, _)) = own.get(self.throw) {
-                    s.select_loaded(l.model_of(t));
+                if let Some((t, _)) = own.get(self.throw)
+                    && let Some(m) = l.model_of(t)
+                {
+                    s.select_loaded(m);
                     s.release = t.release;
                     s.measured_next = Some(Measured { distance_m: t.distance_m, behind_line_m: t.behind_line_m });
                     return Command::FlyHere;
@@ -138,7 +140,9 @@ impl Screen for ThrowsScreen {
                     s.say(format!("No optimum for {}: {}", a.athlete, a.note.clone().unwrap_or_default()));
                     return Command::None;
                 };
-                s.select_loaded(l.model_of(t));
+                if let Some(m) = l.model_of(t) {
+                    s.select_loaded(m);
+                }
                 s.release = Release {
                     speed_mps: a.vn_mean_mps,
                     speed_kind: crate::flight::SpeedKind::Nominal,
@@ -153,7 +157,7 @@ impl Screen for ThrowsScreen {
                 let flights: Vec<(String, crate::flight::Flight)> = own
                     .iter()
                     .filter_map(|(t, r)| {
-                        let f = simulate(&**l.model_of(t), &t.release, &s.env, &Settings::default()).ok()?;
+                        let f = simulate(&**l.model_of(t)?, &t.release, &s.env, &Settings::default()).ok()?;
                         Some((format!("line {} ({:.1} m)", t.line, r.measured_m), f))
                     })
                     .collect();
