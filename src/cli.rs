@@ -575,8 +575,7 @@ pub fn run(command: Command) -> Result<(), String> {
         Command::Script(a) => {
             let text = javelin::files::read_text(&a.file).map_err(|e| e.to_string())?;
             let steps = javelin::script::parse(&text).map_err(|e| format!("{}: {e}", a.file.display()))?;
-            let (mut session, _) = javelin::headless::with_user_models(javelin::screens::Session::bundled());
-            session.message = None;
+            let mut session = user_session();
             if let Some(m) = a.model {
                 javelin::headless::select_model(&mut session, &m).map_err(|e| e.to_string())?;
             }
@@ -588,6 +587,17 @@ pub fn run(command: Command) -> Result<(), String> {
             Ok(())
         }
     }
+}
+
+/// The session of `shot` and `script`: the bundled and user models, as the window has them. Models that do not
+/// load are said on stderr, and kept off the screen's message line (a shot is of the screen, not of the folder).
+fn user_session() -> javelin::screens::Session {
+    let (mut session, failed) = javelin::headless::with_user_models(javelin::screens::Session::bundled());
+    if let Some(m) = failed {
+        eprintln!("javelin: {}", javelin::text::printable(&m));
+    }
+    session.message = None;
+    session
 }
 
 /// `javelin shot`: checks which flags apply to the screen, sets it up and writes the PNG.
@@ -615,8 +625,7 @@ fn shot(a: ShotArgs) -> Result<(), String> {
         return Err(format!("--time {t}: expected a time of 0 s or more (a time past the landing shows the landing)"));
     }
     let (_, r, env) = release.resolve()?;
-    let (mut session, _) = javelin::headless::with_user_models(javelin::screens::Session::bundled());
-    session.message = None;
+    let mut session = user_session();
     javelin::headless::select_model(&mut session, &release.model).map_err(|e| e.to_string())?;
     session.release = r;
     session.env = env;

@@ -192,7 +192,7 @@ pub fn write_file(path: &Path, bytes: &[u8], overwrite: Overwrite) -> Result<(),
     Ok(())
 }
 
-/// Refuses a path whose extension is not one of `allowed` (what the program writes there): `flag` names it.
+/// Refuses a path whose extension is not one of `allowed`; `what` names what the program writes there.
 pub fn check_extension(path: &Path, allowed: &[&str], what: &str) -> Result<(), String> {
     let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
     if ext.as_deref().is_some_and(|e| allowed.contains(&e)) {

@@ -336,7 +336,7 @@ fn number(column: &'static str, text: &str, opts: &ReadOptions) -> Result<f64, (
     match t.parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
         Ok(_) => Err((column, format!("'{shown}' is not a finite number"))),
-        Err(_) if !opts.decimal_comma && text.replace(',', ".").parse::<f64>().is_ok() => {
+        Err(_) if !opts.decimal_comma && has_decimal_comma(text) => {
             Err((column, format!("'{shown}' has a decimal comma: {EXPORT_HINT}, or read it with decimal commas")))
         }
         Err(_) => Err((column, format!("'{shown}' is not a number"))),

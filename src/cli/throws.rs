@@ -143,7 +143,11 @@ pub fn run(a: ThrowsArgs) -> Result<(), String> {
     let mut o = out();
     match a.format {
         TableFormat::Json => {
-            let model = catalog::find(&a.model).map_err(|e| e.to_string())?;
+            // The default javelin as flown (loaded already when a row used it).
+            let model = match javelins.models.iter().find(|(k, _)| *k == a.model) {
+                Some((_, m)) => m.clone(),
+                None => catalog::find(&a.model).map_err(|e| e.to_string())?,
+            };
             let meta = super::meta::Meta::new(&*model, &javelin::flight::Environment::default(), None)
                 .with("file", &name)
                 .with("dt_s", javelin::flight::DT_DEFAULT_S)

@@ -2,28 +2,33 @@
 //! cycles, no IO in the core, no flag names in the core's messages, functions that do one job.
 
 use std::collections::{BTreeMap, BTreeSet};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-/// The library's top-level modules and the source of each (a module's submodules count as the module).
-fn modules() -> BTreeMap<String, String> {
-    let mut out: BTreeMap<String, String> = BTreeMap::new();
+/// Every Rust source file under `src/`, with its path relative to `src/`.
+fn source_files() -> Vec<(PathBuf, String)> {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut out = Vec::new();
     let mut stack = vec![src.clone()];
     while let Some(dir) = stack.pop() {
         for e in std::fs::read_dir(&dir).unwrap() {
             let p = e.unwrap().path();
             if p.is_dir() {
                 stack.push(p);
-                continue;
+            } else if p.extension().and_then(|x| x.to_str()) == Some("rs") {
+                let text = std::fs::read_to_string(&p).unwrap();
+                out.push((p.strip_prefix(&src).unwrap().to_path_buf(), text));
             }
-            if p.extension().and_then(|x| x.to_str()) != Some("rs") {
-                continue;
-            }
-            let rel = p.strip_prefix(&src).unwrap();
-            let top =
-                rel.components().next().unwrap().as_os_str().to_string_lossy().trim_end_matches(".rs").to_string();
-            out.entry(top).or_default().push_str(&std::fs::read_to_string(&p).unwrap());
         }
+    }
+    out
+}
+
+/// The library's top-level modules and the source of each (a module's submodules count as the module).
+fn modules() -> BTreeMap<String, String> {
+    let mut out: BTreeMap<String, String> = BTreeMap::new();
+    for (rel, text) in source_files() {
+        let top = rel.components().next().unwrap().as_os_str().to_string_lossy().trim_end_matches(".rs").to_string();
+        out.entry(top).or_default().push_str(&text);
     }
     // The binary's modules are the edge, not the library.
     for bin in ["main", "lib", "cli", "window", "panel"] {
@@ -164,34 +169,24 @@ fn no_core_message_names_a_command_line_flag() {
 
 #[test]
 fn no_function_is_longer_than_90_lines() {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-    let mut stack = vec![src];
     let mut long = Vec::new();
-    while let Some(dir) = stack.pop() {
-        for e in std::fs::read_dir(&dir).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
+    for (p, text) in source_files() {
+        let lines: Vec<&str> = text.lines().collect();
+        for (i, l) in lines.iter().enumerate() {
+            let t = l.trim_start();
+            let is_fn = ["fn ", "pub fn ", "pub(crate) fn ", "unsafe fn ", "async fn ", "const fn "]
+                .iter()
+                .any(|p| t.starts_with(p));
+            if !is_fn || t.ends_with(';') {
                 continue;
             }
-            let text = std::fs::read_to_string(&p).unwrap();
-            let lines: Vec<&str> = text.lines().collect();
-            for (i, l) in lines.iter().enumerate() {
-                let t = l.trim_start();
-                let is_fn = ["fn ", "pub fn ", "pub(crate) fn ", "unsafe fn ", "async fn ", "const fn "]
-                    .iter()
-                    .any(|p| t.starts_with(p));
-                if !is_fn || t.ends_with(';') {
-                    continue;
-                }
-                let indent = l.len() - t.len();
-                let end = lines[i..]
-                    .iter()
-                    .position(|m| m.len() - m.trim_start().len() == indent && m.trim_start().starts_with('}'))
-                    .unwrap_or(0);
-                if end + 1 > 90 {
-                    long.push(format!("{}:{}: {} lines", p.display(), i + 1, end + 1));
-                }
+            let indent = l.len() - t.len();
+            let end = lines[i..]
+                .iter()
+                .position(|m| m.len() - m.trim_start().len() == indent && m.trim_start().starts_with('}'))
+                .unwrap_or(0);
+            if end + 1 > 90 {
+                long.push(format!("src/{}:{}: {} lines", p.display(), i + 1, end + 1));
             }
         }
     }

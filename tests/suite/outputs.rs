@@ -177,3 +177,10 @@ fn help_columns_explains_every_column_of_the_flight_csv() {
     assert!(help.lines().any(|l| l.starts_with("M_Nm") && l.contains("damping")));
     assert!(help.lines().any(|l| l.starts_with("psi_a_deg") && l.contains("relative to the air")));
 }
+
+#[test]
+fn every_sample_column_has_its_help_in_the_same_order() {
+    let names: Vec<&str> = javelin::flight::SAMPLE_COLUMNS.iter().map(|c| c.0).collect();
+    let helped: Vec<&str> = javelin::flight::COLUMN_HELP.iter().map(|c| c.0).collect();
+    assert_eq!(names, helped);
+}
