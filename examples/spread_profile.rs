@@ -22,7 +22,7 @@ fn main() {
     let releases = spread::draws(&base, sd, 10_000, 1);
     let landings = optimise::landings(&*model, &releases, &env, optimise::Threads::All);
     let flown: Vec<spread::Draw> =
-        releases.iter().zip(&landings).map(|(r, l)| spread::Draw { release: *r, landing: *l }).collect();
+        releases.iter().zip(&landings).map(|(r, l)| spread::Draw { release: *r, outcome: *l }).collect();
     let draw = best_ms(|| spread::draws(&base, sd, 10_000, 1));
     let one = best_ms(|| optimise::landings(&*model, &releases, &env, optimise::Threads::This));
     let all = best_ms(|| optimise::landings(&*model, &releases, &env, optimise::Threads::All));

@@ -14,6 +14,7 @@ use crate::lanes::Real;
 use crate::text::{num, text_problem};
 use serde::Serialize;
 use std::fmt;
+use std::path::{Path, PathBuf};
 
 /// The physical javelin: the numbers a manufacturer measures on the implement itself.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -99,6 +100,71 @@ impl fmt::Display for AeroError {
 
 impl std::error::Error for AeroError {}
 
+/// Where a model came from: the identity of its data, for provenance (SPEC.md section 15).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ModelSource {
+    /// Compiled in from `models/NAME.toml`.
+    Bundled {
+        /// The short name.
+        name: String,
+    },
+    /// A TOML file.
+    File {
+        /// Its path, as given.
+        path: PathBuf,
+    },
+    /// A plugin library.
+    Plugin {
+        /// Its path, as given.
+        path: PathBuf,
+    },
+    /// Made in the program (a test model, a copy computed from another) with no file behind it.
+    Made {
+        /// What it was made from, in words.
+        origin: String,
+    },
+}
+
+impl ModelSource {
+    /// What selects this model again (the settings' `model`, `--model`): the short name of a bundled model,
+    /// the path of a file or library, the name of a made one.
+    pub fn key(&self) -> String {
+        match self {
+            ModelSource::Bundled { name } => name.clone(),
+            ModelSource::File { path } | ModelSource::Plugin { path } => path.display().to_string(),
+            ModelSource::Made { origin } => origin.clone(),
+        }
+    }
+
+    /// The file or library behind the model, when there is one.
+    pub fn path(&self) -> Option<&Path> {
+        match self {
+            ModelSource::File { path } | ModelSource::Plugin { path } => Some(path),
+            ModelSource::Bundled { .. } | ModelSource::Made { .. } => None,
+        }
+    }
+
+    /// "bundled", "file", "plugin" or "made".
+    pub fn kind(&self) -> &'static str {
+        match self {
+            ModelSource::Bundled { .. } => "bundled",
+            ModelSource::File { .. } => "file",
+            ModelSource::Plugin { .. } => "plugin",
+            ModelSource::Made { .. } => "made",
+        }
+    }
+}
+
+/// `bundled:NAME`, the path, or what a made model was made from: how the screens and `models show` name it.
+impl fmt::Display for ModelSource {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ModelSource::Bundled { name } => write!(f, "bundled:{name}"),
+            _ => f.write_str(&self.key()),
+        }
+    }
+}
+
 /// An aerodynamic model of a javelin. Implementations must be cheap to call (the simulator calls
 /// [`AeroModel::coefficients`] four times per integration step) and safe to call from several threads.
 pub trait AeroModel: Send + Sync {
@@ -108,8 +174,8 @@ pub trait AeroModel: Send + Sync {
     fn reference(&self) -> &AeroReference;
     /// CL, CD, CM at angle of attack `alpha_rad` (in (-pi, pi], nose-up positive) and air speed `airspeed_mps`.
     fn coefficients(&self, alpha_rad: f64, airspeed_mps: f64) -> Result<Lookup, AeroError>;
-    /// Where the model came from, for the user: "bundled", a file path, a library path.
-    fn origin(&self) -> &str;
+    /// Where the model came from: bundled, a file, a library, or made in the program.
+    fn source(&self) -> &ModelSource;
     /// What kind of model it is ("table", "plugin", ...).
     fn kind(&self) -> &'static str;
     /// Lines about the model for `javelin models show` and `check` (its source, ABI version, ...).
@@ -304,25 +370,59 @@ impl AeroReference {
     }
 }
 
+/// What is wrong with one answer of a model (a table row, a plugin's reply).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CoefProblem {
+    /// A coefficient (`"cl"`, `"cd"` or `"cm"`) is NaN or infinite.
+    NotFinite {
+        /// Which coefficient.
+        what: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A coefficient is larger in size than a body in air can have for this javelin's reference values.
+    TooLarge {
+        /// Which coefficient.
+        what: &'static str,
+        /// Its value.
+        value: f64,
+        /// The largest size allowed.
+        limit: f64,
+    },
+    /// CD is negative (a drag that pushes the javelin forward).
+    NegativeDrag(f64),
+}
+
+impl fmt::Display for CoefProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            CoefProblem::NotFinite { what, value } => write!(f, "{what} is not a finite number ({value})"),
+            CoefProblem::TooLarge { what, value, limit } => write!(
+                f,
+                "{what} {} is larger than a body in air can have: |{what}| at most {} for this javelin's reference values",
+                num(value),
+                num(limit)
+            ),
+            CoefProblem::NegativeDrag(cd) => write!(f, "cd must not be negative, found {}", num(cd)),
+        }
+    }
+}
+
+impl std::error::Error for CoefProblem {}
+
 impl Coefficients {
     /// Checks one answer of a model: finite, CD not negative, and every coefficient within `bounds`.
-    pub fn problem(&self, bounds: &Coefficients) -> Option<String> {
-        for (what, v, lim) in [("cl", self.cl, bounds.cl), ("cd", self.cd, bounds.cd), ("cm", self.cm, bounds.cm)] {
-            if !v.is_finite() {
-                return Some(format!("{what} is not a finite number ({v})"));
+    pub fn problem(&self, bounds: &Coefficients) -> Option<CoefProblem> {
+        for (what, value, limit) in [("cl", self.cl, bounds.cl), ("cd", self.cd, bounds.cd), ("cm", self.cm, bounds.cm)]
+        {
+            if !value.is_finite() {
+                return Some(CoefProblem::NotFinite { what, value });
             }
-            if v.abs() > lim {
-                return Some(format!(
-                    "{what} {} is larger than a body in air can have: |{what}| at most {} for this javelin's reference values",
-                    num(v),
-                    num(lim)
-                ));
+            if value.abs() > limit {
+                return Some(CoefProblem::TooLarge { what, value, limit });
             }
         }
-        if self.cd < 0.0 {
-            return Some(format!("cd must not be negative, found {}", num(self.cd)));
-        }
-        None
+        (self.cd < 0.0).then_some(CoefProblem::NegativeDrag(self.cd))
     }
 }
 
@@ -364,8 +464,8 @@ impl AeroModel for Scaled<'_> {
         }
         Ok(())
     }
-    fn origin(&self) -> &str {
-        self.inner.origin()
+    fn source(&self) -> &ModelSource {
+        self.inner.source()
     }
     fn kind(&self) -> &'static str {
         self.inner.kind()

@@ -48,6 +48,52 @@ pub struct Landing {
     pub clamped_steps: usize,
 }
 
+/// What became of one release of a batch that was checked before it flew.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Outcome {
+    /// It flew and came down.
+    Landed(Landing),
+    /// It could not be thrown: outside the inputs' hard limits, or refused by the flight itself (see
+    /// [`FlightError::is_refusal`]).
+    Refused,
+    /// It was thrown, but the flight failed: the model gave an error or numbers no javelin has.
+    Failed,
+}
+
+impl Outcome {
+    /// The outcome of a flight's result.
+    pub fn of(result: &Result<Landing, FlightError>) -> Outcome {
+        match result {
+            Ok(l) => Outcome::Landed(*l),
+            Err(e) if e.is_refusal() => Outcome::Refused,
+            Err(_) => Outcome::Failed,
+        }
+    }
+
+    /// The landing, when it landed.
+    pub fn landing(&self) -> Option<&Landing> {
+        match self {
+            Outcome::Landed(l) => Some(l),
+            Outcome::Refused | Outcome::Failed => None,
+        }
+    }
+
+    /// The range, when it landed.
+    pub fn range_m(&self) -> Option<f64> {
+        self.landing().map(|l| l.range_m)
+    }
+
+    /// The range when it landed tip first (a valid throw).
+    pub fn tip_first_m(&self) -> Option<f64> {
+        self.landing().filter(|l| l.first_contact == End::Tip).map(|l| l.range_m)
+    }
+
+    /// What a throw scores: the range when tip first, 0 otherwise (a foul, a refusal, a failure).
+    pub fn score_m(&self) -> f64 {
+        self.tip_first_m().unwrap_or(0.0)
+    }
+}
+
 /// The six states of every lane, structure of arrays.
 type Soa = [L; 6];
 
@@ -619,8 +665,10 @@ mod tests {
             }
             self.inner.coefficients(alpha_rad, airspeed_mps)
         }
-        fn origin(&self) -> &str {
-            "test"
+        fn source(&self) -> &crate::aero::ModelSource {
+            static MADE: std::sync::LazyLock<crate::aero::ModelSource> =
+                std::sync::LazyLock::new(|| crate::aero::ModelSource::Made { origin: "test".into() });
+            &MADE
         }
         fn kind(&self) -> &'static str {
             "opaque"

@@ -3,7 +3,7 @@
 //!
 //! This is the one module of the library that reads model files; the parsers themselves do no IO.
 
-use crate::aero::AeroModel;
+use crate::aero::{AeroModel, ModelSource};
 use crate::plugin::{self, PluginError};
 use crate::table::{DataErrors, TableModel};
 use std::fmt;
@@ -64,7 +64,8 @@ impl std::error::Error for ModelError {}
 pub fn bundled(name: &str) -> Option<Model> {
     BUNDLED.iter().find(|(n, _)| *n == name).map(|(n, text)| {
         let m = TableModel::from_toml(text, &format!("bundled:{n}"))
-            .unwrap_or_else(|e| panic!("bundled model {n} is invalid (a build defect, tested): {e}"));
+            .unwrap_or_else(|e| panic!("bundled model {n} is invalid (a build defect, tested): {e}"))
+            .with_source(ModelSource::Bundled { name: n.to_string() });
         Arc::new(m) as Model
     })
 }
@@ -176,14 +177,16 @@ pub fn resolve_file(path: &Path) -> PathBuf {
 pub struct Entry {
     /// Short name (file stem) to pass to [`find`].
     pub key: String,
-    /// "bundled" or the file's path.
-    pub origin: String,
+    /// Bundled, or the file or library it is read from.
+    pub source: ModelSource,
 }
 
 /// Every model that can be found: bundled first, then the files in the model directories.
 pub fn list() -> Vec<Entry> {
-    let mut out: Vec<Entry> =
-        BUNDLED.iter().map(|(n, _)| Entry { key: n.to_string(), origin: "bundled".into() }).collect();
+    let mut out: Vec<Entry> = BUNDLED
+        .iter()
+        .map(|(n, _)| Entry { key: n.to_string(), source: ModelSource::Bundled { name: n.to_string() } })
+        .collect();
     for dir in model_dirs() {
         let Ok(rd) = std::fs::read_dir(&dir) else { continue };
         let mut files: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).collect();
@@ -199,60 +202,12 @@ pub fn list() -> Vec<Entry> {
             if out.iter().any(|e| e.key == stem) && shadowing(stem).as_deref() != Some(p.as_path()) {
                 continue;
             }
-            out.push(Entry { key: stem.to_string(), origin: p.display().to_string() });
+            let source =
+                if is_toml { ModelSource::File { path: p.clone() } } else { ModelSource::Plugin { path: p.clone() } };
+            out.push(Entry { key: stem.to_string(), source });
         }
     }
     out
-}
-
-/// Where a model came from: the identity of its data, for provenance (SPEC.md section 15).
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum ModelSource {
-    /// Compiled in from `models/NAME.toml`.
-    Bundled {
-        /// The short name.
-        name: String,
-    },
-    /// A TOML file.
-    File {
-        /// Its path, as given.
-        path: PathBuf,
-    },
-    /// A plugin library.
-    Plugin {
-        /// Its path, as given.
-        path: PathBuf,
-    },
-    /// Made in the program (a test model, a scaled copy) with no file behind it.
-    Made {
-        /// Its origin as the model says it.
-        origin: String,
-    },
-}
-
-impl ModelSource {
-    /// The source of `model`, from its origin and kind.
-    pub fn of(model: &dyn AeroModel) -> ModelSource {
-        let origin = model.origin();
-        if let Some(name) = origin.strip_prefix("bundled:") {
-            return ModelSource::Bundled { name: name.to_string() };
-        }
-        let path = PathBuf::from(origin);
-        if origin.is_empty() || !path.is_file() {
-            return ModelSource::Made { origin: origin.to_string() };
-        }
-        if model.kind() == "plugin" { ModelSource::Plugin { path } } else { ModelSource::File { path } }
-    }
-
-    /// "bundled", "file", "plugin" or "made".
-    pub fn kind(&self) -> &'static str {
-        match self {
-            ModelSource::Bundled { .. } => "bundled",
-            ModelSource::File { .. } => "file",
-            ModelSource::Plugin { .. } => "plugin",
-            ModelSource::Made { .. } => "made",
-        }
-    }
 }
 
 /// What identifies a model's data: its name, where it came from, and the SHA-256 of the bytes it was read
@@ -271,8 +226,8 @@ pub struct Provenance {
 
 /// The provenance of `model` (reads its file to hash it: this module is the models' IO).
 pub fn provenance(model: &dyn AeroModel) -> Provenance {
-    let source = ModelSource::of(model);
-    let (path, sha256) = match &source {
+    let source = model.source();
+    let (path, sha256) = match source {
         ModelSource::Bundled { name } => {
             let text = BUNDLED.iter().find(|(n, _)| n == name).map(|(_, t)| *t);
             (Some(format!("models/{name}.toml")), text.map(|t| crate::sha256::hex(t.as_bytes())))

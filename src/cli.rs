@@ -547,7 +547,7 @@ pub fn run(command: Command) -> Result<(), String> {
             };
             if a.robust {
                 let sd = if a.sd.is_empty() {
-                    javelin::spread::DEFAULT_SD.to_vec()
+                    javelin::spread::DEFAULT_SD
                 } else {
                     spread::sds(&a.sd, None, None, &a.release.model)?
                 };

@@ -60,7 +60,7 @@ impl Speeds {
 }
 
 /// One javelin at one VN.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct AtSpeed {
     /// The optimum psi(0), deg.
     pub angle_deg: f64,
@@ -81,10 +81,15 @@ pub struct AtSpeed {
     pub score_m: f64,
     /// P(tip first) under the default variability.
     pub p_valid: f64,
+    /// The share of those draws whose flight failed (the model's errors; never for a bundled table).
+    pub p_failed: f64,
+    /// The first failed draw's error, in words.
+    #[serde(serialize_with = "crate::text::display_or_null")]
+    pub first_failure: Option<FlightError>,
 }
 
 /// One VN: both javelins and the gain.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Row {
     /// VN, m/s.
     pub speed_mps: f64,
@@ -149,9 +154,9 @@ pub fn attack_margin(model: &dyn AeroModel, r: &Release, env: &Environment, dire
         .chain((room > steps as f64 * STEP).then_some(Release { attack_deg: r.attack_deg + direction * room, ..*r }))
         .collect();
     let flown = optimise::landings(model, &tried, env, optimise::Threads::This);
-    let first_tail = flown.iter().position(|l| matches!(l, Some((_, End::Tail))))?;
+    let first_tail = flown.iter().position(|l| l.landing().is_some_and(|l| l.first_contact == End::Tail))?;
     // Stop at a release that cannot be thrown before any tail-first one: the margin is not reached.
-    if flown[..first_tail].iter().any(Option::is_none) {
+    if flown[..first_tail].iter().any(|l| l.landing().is_none()) {
         return None;
     }
     let at = |d: f64| Release { attack_deg: r.attack_deg + direction * d, ..*r };
@@ -226,6 +231,8 @@ pub fn at_speed(model: &dyn AeroModel, vn: f64, height_m: f64, env: &Environment
         attack_margin_up_deg: attack_margin(model, &best, env, 1.0),
         score_m: judged.score_m,
         p_valid: judged.p_valid,
+        p_failed: judged.p_failed,
+        first_failure: judged.first_failure,
     })
 }
 
@@ -250,7 +257,7 @@ pub fn evaluate(
     for pair in jobs.chunks(2).zip(done.chunks(2)) {
         let ((_, vn, _), [m, a]) = (&pair.0[0], pair.1) else { continue };
         let (m, a) = (m.clone()?, a.clone()?);
-        rows.push(Row { speed_mps: *vn, model: m, against: a, gain_m: m.range_m - a.range_m });
+        rows.push(Row { speed_mps: *vn, gain_m: m.range_m - a.range_m, model: m, against: a });
     }
     Ok(Evaluation {
         rows,

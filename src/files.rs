@@ -115,6 +115,21 @@ pub enum WriteError {
     NoFolder(PathBuf),
     /// The system refused (permissions, a full disk ...).
     Io(PathBuf, std::io::Error),
+    /// The name's extension is not one of what the program writes there.
+    Extension {
+        /// The path given.
+        path: PathBuf,
+        /// What is written there, in words ("a screen").
+        what: &'static str,
+        /// The extensions allowed.
+        allowed: &'static [&'static str],
+    },
+    /// A report's folder holds some of the report's files already (a report never overwrites).
+    Holds(PathBuf, Vec<String>),
+    /// Something other than a folder is where a folder is wanted.
+    NotAFolder(PathBuf),
+    /// Every one of the names tried is taken.
+    NoFreeName(PathBuf),
 }
 
 impl fmt::Display for WriteError {
@@ -131,6 +146,18 @@ impl fmt::Display for WriteError {
             WriteError::NotAFile(p, what) => write!(f, "{}: is {what}; a file cannot be written there", p.display()),
             WriteError::NoFolder(p) => write!(f, "{}: the folder does not exist", p.display()),
             WriteError::Io(p, e) => write!(f, "{}: cannot write: {e}", p.display()),
+            WriteError::Extension { path, what, allowed } => {
+                let names: Vec<String> = allowed.iter().map(|e| format!("FILE.{e}")).collect();
+                write!(f, "{}: {what} is written as {}", path.display(), names.join(" or "))
+            }
+            WriteError::Holds(dir, there) => write!(
+                f,
+                "{}: holds {} already; a report never overwrites (use a new or empty folder)",
+                dir.display(),
+                there.join(", ")
+            ),
+            WriteError::NotAFolder(p) => write!(f, "{}: is not a folder", p.display()),
+            WriteError::NoFreeName(p) => write!(f, "{}: no free name found", p.display()),
         }
     }
 }
@@ -193,38 +220,33 @@ pub fn write_file(path: &Path, bytes: &[u8], overwrite: Overwrite) -> Result<(),
 }
 
 /// Refuses a path whose extension is not one of `allowed`; `what` names what the program writes there.
-pub fn check_extension(path: &Path, allowed: &[&str], what: &str) -> Result<(), String> {
+pub fn check_extension(path: &Path, allowed: &'static [&'static str], what: &'static str) -> Result<(), WriteError> {
     let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
     if ext.as_deref().is_some_and(|e| allowed.contains(&e)) {
         return Ok(());
     }
-    let names: Vec<String> = allowed.iter().map(|e| format!("FILE.{e}")).collect();
-    Err(format!("{}: {what} is written as {}", path.display(), names.join(" or ")))
+    Err(WriteError::Extension { path: path.to_path_buf(), what, allowed })
 }
 
-/// Makes the folder `dir` for a report (or takes an empty one): refused when it is a symbolic link, a file,
-/// or already holds any of `files` (checked before the first file is written, so a refused report writes
-/// nothing).
-pub fn report_folder(dir: &Path, files: &[&str]) -> Result<(), String> {
+/// Makes the folder `dir` when missing, or takes the folder that is there: refused when it is a symbolic
+/// link (it would send the files out of their folder) or not a folder. Dumps and reports are written there.
+pub fn make_folder(dir: &Path) -> Result<(), WriteError> {
     match std::fs::symlink_metadata(dir) {
-        Ok(m) if m.file_type().is_symlink() => {
-            return Err(format!("{}: is a symbolic link; a report is written only into a real folder", dir.display()));
-        }
-        Ok(m) if !m.is_dir() => return Err(format!("{}: is {}, not a folder", dir.display(), kind(&m))),
-        Ok(_) => {}
-        Err(_) => {
-            std::fs::create_dir_all(dir).map_err(|e| format!("{}: cannot create the folder: {e}", dir.display()))?
-        }
+        Ok(m) if m.file_type().is_symlink() => Err(WriteError::Symlink(dir.to_path_buf())),
+        Ok(m) if !m.is_dir() => Err(WriteError::NotAFolder(dir.to_path_buf())),
+        Ok(_) => Ok(()),
+        Err(_) => std::fs::create_dir_all(dir).map_err(|e| WriteError::Io(dir.to_path_buf(), e)),
     }
-    let there: Vec<&str> = files.iter().copied().filter(|f| std::fs::symlink_metadata(dir.join(f)).is_ok()).collect();
-    if !there.is_empty() {
-        return Err(format!(
-            "{}: holds {} already; a report never overwrites (use a new or empty folder)",
-            dir.display(),
-            there.join(", ")
-        ));
-    }
-    Ok(())
+}
+
+/// Makes the folder `dir` for a report (or takes one): refused when it is a symbolic link, a file, or
+/// already holds any of `files` (checked before the first file is written, so a refused report writes
+/// nothing).
+pub fn report_folder(dir: &Path, files: &[&str]) -> Result<(), WriteError> {
+    make_folder(dir)?;
+    let there: Vec<String> =
+        files.iter().filter(|f| std::fs::symlink_metadata(dir.join(f)).is_ok()).map(|f| f.to_string()).collect();
+    if there.is_empty() { Ok(()) } else { Err(WriteError::Holds(dir.to_path_buf(), there)) }
 }
 
 /// Writes `bytes` to the first of `names` that does not exist yet, with an exclusive create: never over an

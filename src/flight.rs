@@ -498,6 +498,14 @@ pub enum FlightError {
     Aero(AeroError),
 }
 
+impl FlightError {
+    /// True when the release itself cannot be thrown (a bad number, the javelin at or below the ground, a
+    /// throw that comes down behind the thrower): a refusal, not a failure of the model or the integration.
+    pub fn is_refusal(&self) -> bool {
+        matches!(self, FlightError::BadRelease(_) | FlightError::BelowGround { .. } | FlightError::LandedBehind { .. })
+    }
+}
+
 impl fmt::Display for FlightError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {

@@ -8,7 +8,7 @@
 
 use crate::driver::{Driver, Tick};
 use crate::fb::{Frame, Ink};
-use crate::files::Overwrite;
+use crate::files::{Overwrite, WriteError};
 use crate::inputs::Var;
 use crate::screens::{
     App, CompareScreen, FlightScreen, GraphScreen, HelpScreen, InputScreen, Key, MapScreen, MapView, OptimiserScreen,
@@ -23,8 +23,9 @@ use std::path::{Path, PathBuf};
 pub fn with_user_models(mut s: Session) -> (Session, Option<String>) {
     let mut failed = Vec::new();
     let mut loaded = Vec::new();
-    for e in crate::catalog::list().into_iter().filter(|e| e.origin != "bundled") {
-        match crate::catalog::load_path(Path::new(&e.origin)) {
+    for e in crate::catalog::list() {
+        let Some(path) = e.source.path() else { continue };
+        match crate::catalog::load_path(path) {
             Ok(m) => loaded.push(m),
             Err(err) => failed.push(format!("{}: {err}", e.key)),
         }
@@ -48,35 +49,51 @@ pub fn select_model(s: &mut Session, name: &str) -> Result<(), crate::catalog::M
 
 /// Writes `bytes` to a new file at `path`: never over an existing file, and never through a symbolic link
 /// (the exclusive create refuses any existing name, a link included).
-pub fn write_new_file(path: &Path, bytes: &[u8]) -> Result<(), String> {
-    crate::files::write_file(path, bytes, crate::files::Overwrite::Never).map_err(|e| e.to_string())
+pub fn write_new_file(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
+    crate::files::write_file(path, bytes, crate::files::Overwrite::Never)
 }
 
-/// Creates the dump folder `dir` when missing; refuses one that is a symbolic link (it would send the dumps
-/// out of their folder) or not a folder.
-pub fn dump_folder(dir: &Path) -> Result<(), String> {
-    match std::fs::symlink_metadata(dir) {
-        Ok(m) if m.file_type().is_symlink() => Err(format!(
-            "{}: the dump folder is a symbolic link; dumps are written only into a real folder",
-            dir.display()
-        )),
-        Ok(m) if !m.is_dir() => Err(format!("{}: the dump folder is not a folder", dir.display())),
-        Ok(_) => Ok(()),
-        Err(_) => {
-            std::fs::create_dir_all(dir).map_err(|e| format!("{}: cannot create the dump folder: {e}", dir.display()))
+/// Why a frame was not written as a PNG file.
+#[derive(Debug)]
+pub enum SaveError {
+    /// The picture could not be encoded.
+    Png(crate::fb::PngError),
+    /// The file could not be written.
+    Write(WriteError),
+}
+
+impl std::fmt::Display for SaveError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SaveError::Png(e) => write!(f, "cannot make the picture: {e}"),
+            SaveError::Write(e) => e.fmt(f),
         }
+    }
+}
+
+impl std::error::Error for SaveError {}
+
+impl From<WriteError> for SaveError {
+    fn from(e: WriteError) -> Self {
+        SaveError::Write(e)
+    }
+}
+
+impl From<crate::fb::PngError> for SaveError {
+    fn from(e: crate::fb::PngError) -> Self {
+        SaveError::Png(e)
     }
 }
 
 /// Writes a dump into `dir` as `javelin-NNNN.png` (or `-bw`), never overwriting: the number after the
 /// highest in the folder. The folder is listed once a process; after that the next number is remembered, so
 /// a dump costs the same after 99 999 dumps as after one.
-pub fn dump_to_dir(frame: &Frame, dir: &Path, ink: Ink) -> Result<PathBuf, String> {
+pub fn dump_to_dir(frame: &Frame, dir: &Path, ink: Ink) -> Result<PathBuf, SaveError> {
     use std::collections::HashMap;
     use std::sync::Mutex;
     static NEXT: Mutex<Option<HashMap<(PathBuf, bool), u32>>> = Mutex::new(None);
-    dump_folder(dir)?;
-    let bytes = frame.png(ink, 1).map_err(|e| e.to_string())?;
+    crate::files::make_folder(dir)?;
+    let bytes = frame.png(ink, 1)?;
     let bw = ink == Ink::BlackAndWhite;
     let suffix = if bw { "-bw.png" } else { ".png" };
     let mut next = NEXT.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
@@ -101,10 +118,10 @@ pub fn dump_to_dir(frame: &Frame, dir: &Path, ink: Ink) -> Result<PathBuf, Strin
         match crate::files::write_file(&path, &bytes, crate::files::Overwrite::Never) {
             Ok(()) => return Ok(path),
             Err(crate::files::WriteError::Exists(_)) => continue,
-            Err(e) => return Err(format!("cannot write the screen dump: {e}")),
+            Err(e) => return Err(e.into()),
         }
     }
-    Err(format!("{}: no free dump name found", dir.display()))
+    Err(WriteError::NoFreeName(dir.to_path_buf()).into())
 }
 
 /// Serves the app's requests that only a host can (a driver's [`Tick::Serve`]): dumps go to `dump_dir` and
@@ -119,7 +136,7 @@ pub fn serve_requests(app: &mut App, requests: Vec<Request>, dump_dir: &Path) ->
                 let ink = if bw { Ink::BlackAndWhite } else { Ink::Colour { phase } };
                 match dump_to_dir(&frame, dump_dir, ink) {
                     Ok(p) => app.session.say(format!("Screen dumped to {}", p.display())),
-                    Err(e) => app.session.say(e),
+                    Err(e) => app.session.say(format!("Cannot write the screen dump: {e}")),
                 }
             }
             Request::Quit => quit = true,
@@ -131,10 +148,10 @@ pub fn serve_requests(app: &mut App, requests: Vec<Request>, dump_dir: &Path) ->
 
 /// Writes a frame as a PNG file (`shot --out`, golden images): over an existing file only when `overwrite`
 /// allows it; the message names the file when it cannot be written.
-pub fn save_png(frame: &Frame, path: &Path, ink: Ink, scale: usize, overwrite: Overwrite) -> Result<(), String> {
+pub fn save_png(frame: &Frame, path: &Path, ink: Ink, scale: usize, overwrite: Overwrite) -> Result<(), SaveError> {
     crate::files::check_extension(path, &["png"], "a screen")?;
-    let bytes = frame.png(ink, scale).map_err(|e| e.to_string())?;
-    crate::files::write_file(path, &bytes, overwrite).map_err(|e| e.to_string())
+    let bytes = frame.png(ink, scale)?;
+    Ok(crate::files::write_file(path, &bytes, overwrite)?)
 }
 
 /// Reads a throws file for the screens (the driver's IO): on success the session has it, the path is
@@ -149,7 +166,7 @@ pub fn open_throws(s: &mut crate::screens::Session, path: &str) {
         }
     };
     let find = |k: &str| crate::catalog::find(k);
-    let default = crate::prefs::Prefs::model_key(s.model().origin());
+    let default = s.model().source().key();
     match crate::throws::Loaded::from_text(&text, path, &default, &find) {
         Ok(l) => {
             let n = l.report.throws.len();
@@ -170,7 +187,7 @@ pub fn open_throws(s: &mut crate::screens::Session, path: &str) {
 /// program that quits before the script's last step is an error naming the line: the steps after it would
 /// silently not run.
 pub fn run(app: &mut App, script: &Script, out_dir: &Path) -> Result<Vec<PathBuf>, String> {
-    dump_folder(out_dir).map_err(|e| format!("the script's output folder: {e}"))?;
+    crate::files::make_folder(out_dir).map_err(|e| format!("the script's output folder: {e}"))?;
     let mut written = Vec::new();
     let dump_dir = out_dir.join("dumps");
     let mut driver = Driver::new(app, Some(script.clone()));
@@ -183,7 +200,7 @@ pub fn run(app: &mut App, script: &Script, out_dir: &Path) -> Result<Vec<PathBuf
             Tick::Dump { name, ink } => {
                 let ink = ink.ink(driver.app().session.phase());
                 let path = out_dir.join(format!("{name}.png"));
-                write_new_file(&path, &driver.screen().png(ink, 1).map_err(|e| e.to_string())?)?;
+                save_png(driver.screen(), &path, ink, 1, Overwrite::Never).map_err(|e| e.to_string())?;
                 written.push(path);
             }
             Tick::ExpectFailed { line, text, present, on_screen } => {

@@ -66,11 +66,94 @@ impl Var {
         }
     }
 
+    /// Its place in [`Var::ALL`].
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
     /// Its description from `help/inputs.toml`.
     pub fn spec(self) -> &'static InputSpec {
         let all = &data().inputs;
         // Tested: the data file has an entry for every variable (inputs::tests).
         all.iter().find(|s| s.key == self.key()).unwrap_or(&all[0])
+    }
+}
+
+/// A number for some of the six release variables, at most one each, kept in the order of [`Var::ALL`]: the
+/// standard deviations of a scatter, the values a measured throw gives. Indexed by the variable, so no
+/// search and no variable twice.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PerVar {
+    values: [Option<f64>; 6],
+}
+
+impl PerVar {
+    /// None set.
+    pub const fn new() -> Self {
+        PerVar { values: [None; 6] }
+    }
+
+    /// These values with `var` set to `value` (for constants).
+    pub const fn with(mut self, var: Var, value: f64) -> Self {
+        self.values[var.index()] = Some(value);
+        self
+    }
+
+    /// The value of `var`, when it has one.
+    pub fn get(&self, var: Var) -> Option<f64> {
+        self.values[var.index()]
+    }
+
+    /// The value of `var`, 0 when it has none.
+    pub fn get_or_zero(&self, var: Var) -> f64 {
+        self.get(var).unwrap_or(0.0)
+    }
+
+    /// Sets the value of `var`; returns the one it replaced.
+    pub fn insert(&mut self, var: Var, value: f64) -> Option<f64> {
+        self.values[var.index()].replace(value)
+    }
+
+    /// The variables that have a value, with it, in the order of [`Var::ALL`].
+    pub fn iter(&self) -> impl Iterator<Item = (Var, f64)> + '_ {
+        Var::ALL.iter().filter_map(|v| self.get(*v).map(|x| (*v, x)))
+    }
+
+    /// Each value that is set, to change in place, in the order of [`Var::ALL`].
+    pub fn iter_mut(&mut self) -> impl Iterator<Item = (Var, &mut f64)> + '_ {
+        Var::ALL.iter().zip(self.values.iter_mut()).filter_map(|(v, x)| x.as_mut().map(|x| (*v, x)))
+    }
+
+    /// How many variables have a value.
+    pub fn len(&self) -> usize {
+        self.values.iter().flatten().count()
+    }
+
+    /// True when none has.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Only the values above 0 (a scatter without the variables that do not scatter).
+    pub fn positive(&self) -> PerVar {
+        self.iter().filter(|(_, x)| *x > 0.0).collect()
+    }
+}
+
+/// From pairs; a later pair for the same variable wins.
+impl FromIterator<(Var, f64)> for PerVar {
+    fn from_iter<I: IntoIterator<Item = (Var, f64)>>(pairs: I) -> Self {
+        let mut out = PerVar::new();
+        for (v, x) in pairs {
+            out.insert(v, x);
+        }
+        out
+    }
+}
+
+impl<const N: usize> From<[(Var, f64); N]> for PerVar {
+    fn from(pairs: [(Var, f64); N]) -> Self {
+        pairs.into_iter().collect()
     }
 }
 

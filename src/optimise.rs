@@ -3,6 +3,7 @@
 //! unless held. The search is [`crate::dsc`] on the simulator's range.
 
 use crate::aero::AeroModel;
+use crate::batch::Outcome;
 use crate::dsc::{self, DscOptions};
 use crate::flight::{End, Environment, FlightError, Release, Settings, Technique, simulate};
 use crate::inputs::{self, Var};
@@ -195,11 +196,11 @@ pub fn sensitivities(model: &dyn AeroModel, release: &Release, env: &Environment
 /// The ranges of many releases through the batch path (`None` where one cannot be flown or breaks a hard
 /// limit), in order.
 pub fn ranges_of(model: &dyn AeroModel, releases: &[Release], env: &Environment) -> Vec<Option<f64>> {
-    landings_of(model, releases, env).into_iter().map(|l| l.map(|l| l.0)).collect()
+    landings_of(model, releases, env).iter().map(Outcome::range_m).collect()
 }
 
-/// The range and first contact of many releases through the batch path, on this thread.
-fn landings_of(model: &dyn AeroModel, releases: &[Release], env: &Environment) -> Vec<Option<(f64, End)>> {
+/// What became of many releases through the batch path, on this thread.
+fn landings_of(model: &dyn AeroModel, releases: &[Release], env: &Environment) -> Vec<Outcome> {
     landings(model, releases, env, Threads::This)
 }
 
@@ -221,14 +222,14 @@ pub enum Accept {
     TipFirst,
 }
 
-/// The range and first contact of many releases through the batch path, in order: `None` where a release
-/// breaks a hard limit (not flown) or its flight fails.
-pub fn landings(
+/// What became of many releases through the batch path, in order (a release that breaks a hard limit is
+/// refused without flying), with the first failed flight's error.
+pub fn outcomes(
     model: &dyn AeroModel,
     releases: &[Release],
     env: &Environment,
     threads: Threads,
-) -> Vec<Option<(f64, End)>> {
+) -> (Vec<Outcome>, Option<FlightError>) {
     let ok: Vec<bool> = releases.iter().map(|r| inputs::check_release(r).is_ok()).collect();
     let flyable: Vec<Release> = releases.iter().zip(&ok).filter(|(_, ok)| **ok).map(|(r, _)| *r).collect();
     let settings = Settings::summary_only();
@@ -236,10 +237,16 @@ pub fn landings(
         Threads::All => crate::batch::fly_many_par(model, &flyable, env, &settings),
         Threads::This => crate::batch::fly_many(model, &flyable, env, &settings),
     };
-    let mut flown = flown.into_iter();
-    ok.iter()
-        .map(|ok| if *ok { flown.next().and_then(|l| l.ok()).map(|l| (l.range_m, l.first_contact)) } else { None })
-        .collect()
+    let first_failure = flown.iter().find_map(|r| r.as_ref().err().filter(|e| !e.is_refusal()).cloned());
+    let mut flown = flown.iter();
+    let each =
+        ok.iter().map(|ok| if *ok { flown.next().map_or(Outcome::Failed, Outcome::of) } else { Outcome::Refused });
+    (each.collect(), first_failure)
+}
+
+/// What became of many releases through the batch path, in order.
+pub fn landings(model: &dyn AeroModel, releases: &[Release], env: &Environment, threads: Threads) -> Vec<Outcome> {
+    outcomes(model, releases, env, threads).0
 }
 
 impl Point {
@@ -515,6 +522,9 @@ impl QRow<'_> {
         let releases: Vec<Release> = qs.iter().map(|&(i, q)| Release { pitch_rate_dps: q, ..self.row[i] }).collect();
         self.flights += releases.len();
         landings_of(self.model, &releases, self.env)
+            .iter()
+            .map(|o| o.landing().map(|l| (l.range_m, l.first_contact)))
+            .collect()
     }
 
     /// Each cell's best q(0) of a coarse scan from -40 to 40 deg/s (its own q(0) where none flies).
@@ -664,7 +674,7 @@ fn map_as_given(
             let row: Vec<Cell> = landings_of(model, &releases, env)
                 .into_iter()
                 .zip(&releases)
-                .map(|(l, r)| (l, r.pitch_rate_dps))
+                .map(|(l, r)| (l.landing().map(|l| (l.range_m, l.first_contact)), r.pitch_rate_dps))
                 .collect();
             progress.done(done.fetch_add(1, Ordering::Relaxed) + 1, grid.y.n);
             row

@@ -11,7 +11,7 @@
 //! unmapped code: libloading issue 41); loading the same path again reuses it. Plugins are trusted code,
 //! loaded only from paths the user gave or from the model directories.
 
-use crate::aero::{AeroError, AeroModel, AeroReference, Coefficients, FieldProblem, Javelin, Lookup};
+use crate::aero::{AeroError, AeroModel, AeroReference, Coefficients, FieldProblem, Javelin, Lookup, ModelSource};
 use std::collections::HashMap;
 use std::ffi::{CStr, c_char};
 use std::fmt;
@@ -79,11 +79,18 @@ unsafe impl Sync for JavelinModelV1 {}
 /// Why a plugin could not be used.
 #[derive(Debug, Clone, PartialEq)]
 pub enum PluginError {
-    /// The library could not be opened.
+    /// The file is not a complete shared library for this platform (checked before the loader sees it).
+    NotALibrary {
+        /// The library.
+        path: PathBuf,
+        /// What is wrong with the file.
+        problem: LibraryProblem,
+    },
+    /// The dynamic loader could not open the library.
     Open {
         /// The library.
         path: PathBuf,
-        /// The loader's message.
+        /// The loader's own message.
         message: String,
     },
     /// The library does not export `javelin_model_v1`.
@@ -92,24 +99,126 @@ pub enum PluginError {
         path: PathBuf,
     },
     /// Something in the descriptor is wrong.
-    Bad {
+    Descriptor {
         /// The library.
         path: PathBuf,
         /// What is wrong.
-        message: String,
+        problem: DescriptorProblem,
     },
+}
+
+/// Why a file is not a shared library this program can open ([`check_library_file`]).
+#[derive(Debug, Clone, PartialEq)]
+pub enum LibraryProblem {
+    /// Not a regular file: what is there, in words.
+    NotAFile(String),
+    /// The system could not read it.
+    Unreadable(String),
+    /// Larger than [`MAX_LIBRARY_BYTES`].
+    TooLarge(u64),
+    /// No ELF header.
+    NoElfHeader,
+    /// A 32-bit or other-endian ELF file.
+    WrongClass,
+    /// An ELF file of another type than a shared object.
+    WrongType(u16),
+    /// Built for another machine.
+    WrongMachine {
+        /// The file's ELF machine.
+        found: u16,
+        /// This program's architecture.
+        arch: &'static str,
+        /// Its ELF machine.
+        machine: u16,
+    },
+    /// A part of the file lies past its end.
+    Truncated {
+        /// Which part.
+        part: String,
+        /// The file's length, bytes.
+        len: u64,
+    },
+}
+
+impl fmt::Display for LibraryProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let not = "not a shared library of this platform";
+        match self {
+            LibraryProblem::NotAFile(why) => f.write_str(why),
+            LibraryProblem::Unreadable(e) => write!(f, "cannot read: {e}"),
+            LibraryProblem::TooLarge(n) => {
+                write!(f, "{n} bytes is larger than a plugin can be (at most {MAX_LIBRARY_BYTES})")
+            }
+            LibraryProblem::NoElfHeader => write!(f, "{not}: no ELF header"),
+            LibraryProblem::WrongClass => write!(f, "{not}: a 32-bit or other-endian ELF file"),
+            LibraryProblem::WrongType(t) => write!(f, "{not}: an ELF file of type {t} (a shared object is type 3)"),
+            LibraryProblem::WrongMachine { found, arch, machine } => {
+                write!(f, "{not}: built for ELF machine {found} (this is {arch}, machine {machine})")
+            }
+            LibraryProblem::Truncated { part, len } => {
+                write!(f, "truncated or damaged: its {part} lies past the end of the file ({len} bytes)")
+            }
+        }
+    }
+}
+
+/// What is wrong in a plugin's descriptor.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DescriptorProblem {
+    /// `javelin_model_v1()` returned null.
+    NullDescriptor,
+    /// Another ABI version.
+    Version(u32),
+    /// A string field is a null pointer.
+    NullString(&'static str),
+    /// A string field is not UTF-8.
+    NotUtf8(&'static str),
+    /// The coefficient function is null.
+    NullFunction,
+    /// Physical numbers out of range.
+    Fields(Vec<FieldProblem>),
+    /// The coefficients failed at a probe point.
+    Probe(AeroError),
+}
+
+impl fmt::Display for DescriptorProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DescriptorProblem::NullDescriptor => write!(f, "`{SYMBOL}()` returned a null pointer"),
+            DescriptorProblem::Version(v) => write!(
+                f,
+                "plugin ABI version {v}, but this program speaks version {ABI_VERSION}; rebuild the plugin against javelin_model.h version {ABI_VERSION}"
+            ),
+            DescriptorProblem::NullString(field) => write!(f, "the descriptor's `{field}` is a null pointer"),
+            DescriptorProblem::NotUtf8(field) => write!(f, "the descriptor's `{field}` is not valid UTF-8"),
+            DescriptorProblem::NullFunction => {
+                f.write_str("the descriptor's `coefficients` is a null function pointer")
+            }
+            DescriptorProblem::Fields(problems) => {
+                let list: Vec<String> = problems
+                    .iter()
+                    .map(|p| format!("{}: {}", p.field.rsplit('.').next().unwrap_or(&p.field), p.message))
+                    .collect();
+                write!(f, "bad descriptor: {}", list.join("; "))
+            }
+            DescriptorProblem::Probe(e) => write!(f, "probe failed: {e}"),
+        }
+    }
 }
 
 impl fmt::Display for PluginError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            PluginError::NotALibrary { path, problem } => {
+                write!(f, "{}: cannot load the library: {problem}", path.display())
+            }
             PluginError::Open { path, message } => write!(f, "{}: cannot load the library: {message}", path.display()),
             PluginError::MissingSymbol { path } => write!(
                 f,
                 "{}: not a javelin plugin: it does not export the symbol `{SYMBOL}` (see examples/c_plugin/javelin_model.h)",
                 path.display()
             ),
-            PluginError::Bad { path, message } => write!(f, "{}: {message}", path.display()),
+            PluginError::Descriptor { path, problem } => write!(f, "{}: {problem}", path.display()),
         }
     }
 }
@@ -124,7 +233,7 @@ pub struct PluginModel {
     func: CoefficientsFn,
     /// The largest coefficients accepted from the plugin (see [`Javelin::coefficient_bounds`]).
     bounds: Coefficients,
-    origin: String,
+    from: ModelSource,
     /// The ABI version the plugin declared.
     pub abi_version: u32,
     /// How many (alpha, speed) points were probed when it was loaded.
@@ -143,7 +252,7 @@ fn library(path: &Path) -> Result<&'static libloading::Library, PluginError> {
     }
     // SAFETY: loading a library runs its initialisers; plugins are trusted code that the user chose to load
     // (the guide says so), and this is the documented contract of libloading.
-    check_library_file(&key).map_err(|message| PluginError::Open { path: path.to_path_buf(), message })?;
+    check_library_file(&key).map_err(|problem| PluginError::NotALibrary { path: path.to_path_buf(), problem })?;
     // SAFETY: as above; the file was checked to be a complete shared library of this platform, so the loader
     // does not map past its end (a truncated library kills the process with SIGBUS inside the loader).
     let lib = unsafe { libloading::Library::new(&key) }
@@ -173,13 +282,13 @@ pub const MAX_LIBRARY_BYTES: u64 = 1 << 30;
 /// Checks that `path` is a regular file holding a complete shared library for this platform before the
 /// dynamic loader sees it: on ELF systems the header (class, byte order, machine, a shared object) and that
 /// every segment and the section table lie inside the file. Elsewhere only that it is a regular file.
-pub fn check_library_file(path: &Path) -> Result<(), String> {
+pub fn check_library_file(path: &Path) -> Result<(), LibraryProblem> {
     if let Some(why) = crate::files::not_a_regular_file(path) {
-        return Err(why);
+        return Err(LibraryProblem::NotAFile(why));
     }
-    let meta = std::fs::metadata(path).map_err(|e| format!("cannot read: {e}"))?;
+    let meta = std::fs::metadata(path).map_err(|e| LibraryProblem::Unreadable(e.to_string()))?;
     if meta.len() > MAX_LIBRARY_BYTES {
-        return Err(format!("{} bytes is larger than a plugin can be (at most {MAX_LIBRARY_BYTES})", meta.len()));
+        return Err(LibraryProblem::TooLarge(meta.len()));
     }
     #[cfg(all(unix, not(target_vendor = "apple"), target_pointer_width = "64"))]
     {
@@ -187,7 +296,7 @@ pub fn check_library_file(path: &Path) -> Result<(), String> {
         let mut head = Vec::new();
         std::fs::File::open(path)
             .and_then(|f| f.take(64 * 1024).read_to_end(&mut head))
-            .map_err(|e| format!("cannot read: {e}"))?;
+            .map_err(|e| LibraryProblem::Unreadable(e.to_string()))?;
         check_elf(&head, meta.len())?;
     }
     Ok(())
@@ -195,14 +304,13 @@ pub fn check_library_file(path: &Path) -> Result<(), String> {
 
 /// The ELF checks of [`check_library_file`] on the first bytes of a file of `len` bytes.
 #[cfg(all(unix, not(target_vendor = "apple"), target_pointer_width = "64"))]
-fn check_elf(b: &[u8], len: u64) -> Result<(), String> {
-    let not = "not a shared library of this platform";
+fn check_elf(b: &[u8], len: u64) -> Result<(), LibraryProblem> {
     if b.len() < 64 || b[..4] != [0x7f, b'E', b'L', b'F'] {
-        return Err(format!("{not}: no ELF header"));
+        return Err(LibraryProblem::NoElfHeader);
     }
     let little = cfg!(target_endian = "little");
     if b[4] != 2 || b[5] != if little { 1 } else { 2 } {
-        return Err(format!("{not}: a 32-bit or other-endian ELF file"));
+        return Err(LibraryProblem::WrongClass);
     }
     let u16_at =
         |o: usize| if little { u16::from_le_bytes([b[o], b[o + 1]]) } else { u16::from_be_bytes([b[o], b[o + 1]]) };
@@ -211,7 +319,7 @@ fn check_elf(b: &[u8], len: u64) -> Result<(), String> {
         if little { u64::from_le_bytes(a) } else { u64::from_be_bytes(a) }
     };
     if u16_at(16) != 3 {
-        return Err(format!("{not}: an ELF file of type {} (a shared object is type 3)", u16_at(16)));
+        return Err(LibraryProblem::WrongType(u16_at(16)));
     }
     let machine = match std::env::consts::ARCH {
         "x86_64" => Some(62),
@@ -223,14 +331,9 @@ fn check_elf(b: &[u8], len: u64) -> Result<(), String> {
     if let Some(m) = machine
         && u16_at(18) != m
     {
-        return Err(format!(
-            "{not}: built for ELF machine {} (this is {}, machine {m})",
-            u16_at(18),
-            std::env::consts::ARCH
-        ));
+        return Err(LibraryProblem::WrongMachine { found: u16_at(18), arch: std::env::consts::ARCH, machine: m });
     }
-    let truncated =
-        |what: &str| format!("truncated or damaged: its {what} lies past the end of the file ({len} bytes)");
+    let truncated = |part: &str| LibraryProblem::Truncated { part: part.to_string(), len };
     let (phoff, phentsize, phnum) = (u64_at(32), u64::from(u16_at(54)), u64::from(u16_at(56)));
     let (shoff, shentsize, shnum) = (u64_at(40), u64::from(u16_at(58)), u64::from(u16_at(60)));
     if phoff.saturating_add(phentsize.saturating_mul(phnum)) > len {
@@ -256,13 +359,13 @@ fn check_elf(b: &[u8], len: u64) -> Result<(), String> {
 ///
 /// # Safety
 /// `p` is null or points to a NUL-terminated string that lives as long as the library.
-unsafe fn c_string(p: *const c_char, field: &str) -> Result<String, String> {
+unsafe fn c_string(p: *const c_char, field: &'static str) -> Result<String, DescriptorProblem> {
     if p.is_null() {
-        return Err(format!("the descriptor's `{field}` is a null pointer"));
+        return Err(DescriptorProblem::NullString(field));
     }
     // SAFETY: non-null, and the caller promises NUL termination.
     let s = unsafe { CStr::from_ptr(p) };
-    s.to_str().map(str::to_string).map_err(|_| format!("the descriptor's `{field}` is not valid UTF-8"))
+    s.to_str().map(str::to_string).map_err(|_| DescriptorProblem::NotUtf8(field))
 }
 
 /// The alphas (deg) and air speeds (m/s) a plugin is probed at before it is accepted.
@@ -273,7 +376,7 @@ pub fn probe_grid() -> impl Iterator<Item = (f64, f64)> {
 
 /// Loads, checks and probes a plugin library.
 pub fn load(path: &Path) -> Result<PluginModel, PluginError> {
-    let bad = |message: String| PluginError::Bad { path: path.to_path_buf(), message };
+    let bad = |problem: DescriptorProblem| PluginError::Descriptor { path: path.to_path_buf(), problem };
     let lib = library(path)?;
     // SAFETY: the symbol's type is the ABI's: a C function with no arguments returning a pointer.
     let entry: libloading::Symbol<'static, unsafe extern "C" fn() -> *const JavelinModelV1> =
@@ -281,15 +384,13 @@ pub fn load(path: &Path) -> Result<PluginModel, PluginError> {
     // SAFETY: calling the plugin's entry point is the ABI's contract; it returns a pointer to static data.
     let desc = unsafe { entry() };
     if desc.is_null() {
-        return Err(bad(format!("`{SYMBOL}()` returned a null pointer")));
+        return Err(bad(DescriptorProblem::NullDescriptor));
     }
     // The version is read alone first: a later ABI may lay out the rest differently.
     // SAFETY: `desc` is non-null and every version of the ABI starts with a u32 version.
     let version = unsafe { std::ptr::read(desc.cast::<u32>()) };
     if version != ABI_VERSION {
-        return Err(bad(format!(
-            "plugin ABI version {version}, but this program speaks version {ABI_VERSION}; rebuild the plugin against javelin_model.h version {ABI_VERSION}"
-        )));
+        return Err(bad(DescriptorProblem::Version(version)));
     }
     // SAFETY: version 1 guarantees the whole JavelinModelV1 layout behind the pointer, static for the
     // lifetime of the library, which is never unloaded.
@@ -298,8 +399,7 @@ pub fn load(path: &Path) -> Result<PluginModel, PluginError> {
     let name = unsafe { c_string(d.name, "name") }.map_err(bad)?;
     // SAFETY: as above.
     let maker = unsafe { c_string(d.maker, "maker") }.map_err(bad)?;
-    let func =
-        d.coefficients.ok_or_else(|| bad("the descriptor's `coefficients` is a null function pointer".into()))?;
+    let func = d.coefficients.ok_or_else(|| bad(DescriptorProblem::NullFunction))?;
     let javelin = Javelin {
         name,
         maker,
@@ -320,11 +420,7 @@ pub fn load(path: &Path) -> Result<PluginModel, PluginError> {
     let problems: Vec<FieldProblem> =
         javelin.problems().into_iter().chain(reference.problems(javelin.length_m)).collect();
     if !problems.is_empty() {
-        let list: Vec<String> = problems
-            .iter()
-            .map(|p| format!("{}: {}", p.field.rsplit('.').next().unwrap_or(&p.field), p.message))
-            .collect();
-        return Err(bad(format!("bad descriptor: {}", list.join("; "))));
+        return Err(bad(DescriptorProblem::Fields(problems)));
     }
     let bounds = javelin.coefficient_bounds(&reference);
     let mut model = PluginModel {
@@ -332,12 +428,12 @@ pub fn load(path: &Path) -> Result<PluginModel, PluginError> {
         javelin,
         reference,
         func,
-        origin: path.display().to_string(),
+        from: ModelSource::Plugin { path: path.to_path_buf() },
         abi_version: version,
         probed_points: 0,
     };
     for (alpha_deg, v) in probe_grid() {
-        model.coefficients(alpha_deg.to_radians(), v).map_err(|e| bad(format!("probe failed: {e}")))?;
+        model.coefficients(alpha_deg.to_radians(), v).map_err(|e| bad(DescriptorProblem::Probe(e)))?;
         model.probed_points += 1;
     }
     Ok(model)
@@ -364,17 +460,17 @@ impl AeroModel for PluginModel {
             message,
         };
         if rc != 0 {
-            return Err(fail(format!("the plugin {} returned error code {rc}", self.origin)));
+            return Err(fail(format!("the plugin {} returned error code {rc}", self.from)));
         }
         let c = Coefficients { cl: out.cl, cd: out.cd, cm: out.cm };
         if let Some(p) = c.problem(&self.bounds) {
-            return Err(fail(format!("the plugin {} returned a bad answer: {p}", self.origin)));
+            return Err(fail(format!("the plugin {} returned a bad answer: {p}", self.from)));
         }
         Ok(Lookup { coefficients: c, clamped_alpha: false })
     }
 
-    fn origin(&self) -> &str {
-        &self.origin
+    fn source(&self) -> &ModelSource {
+        &self.from
     }
 
     fn kind(&self) -> &'static str {

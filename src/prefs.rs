@@ -2,6 +2,7 @@
 //! size, as a small TOML file in the user's config directory. A corrupt file is reported and replaced, never
 //! fatal. Besides `catalog`, this is the one module of the library that touches files.
 
+use crate::files::WriteError;
 use crate::flight::Release;
 use serde::Serialize;
 
@@ -51,8 +52,8 @@ fn check_release_value(r: &mut Release, key: &str, v: &toml::Value, say: &mut dy
 }
 
 /// Copies a bad settings file to the first free `NAME.bad`, `NAME.bad.2`, ... beside it (never overwriting).
-fn keep_bad_copy(path: &std::path::Path) -> Result<std::path::PathBuf, String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+fn keep_bad_copy(path: &std::path::Path) -> Result<std::path::PathBuf, WriteError> {
+    let bytes = std::fs::read(path).map_err(|e| WriteError::Io(path.to_path_buf(), e))?;
     let name = path.file_name().map_or_else(|| "settings.toml".into(), |n| n.to_string_lossy().into_owned());
     let names = (1..1000).map(|n| {
         let suffix = if n == 1 { ".bad".to_string() } else { format!(".bad.{n}") };
@@ -60,8 +61,8 @@ fn keep_bad_copy(path: &std::path::Path) -> Result<std::path::PathBuf, String> {
     });
     match crate::files::write_first_free(names, &bytes) {
         Ok(Some(bad)) => Ok(bad),
-        Ok(None) => Err("no free name for the copy of the bad file".into()),
-        Err((p, e)) => Err(format!("cannot write {}: {e}", p.display())),
+        Ok(None) => Err(WriteError::NoFreeName(path.with_file_name(format!("{name}.bad")))),
+        Err((p, e)) => Err(WriteError::Io(p, e)),
     }
 }
 
@@ -106,6 +107,17 @@ pub struct PrefsProblem {
     /// What was wrong and what was used instead.
     pub message: String,
 }
+
+impl std::fmt::Display for PrefsProblem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.line {
+            Some(l) => write!(f, "line {l}: {}", self.message),
+            None => f.write_str(&self.message),
+        }
+    }
+}
+
+impl std::error::Error for PrefsProblem {}
 
 /// The line of `key` in the TOML text, inside `[section]` when given: a scan, good enough for the flat
 /// settings file this program writes.
@@ -201,15 +213,9 @@ impl Prefs {
     }
 
     /// Parses saved settings strictly: the first problem is an error (for tests and tools).
-    pub fn from_toml(text: &str) -> Result<Prefs, String> {
-        let (p, problems) = Prefs::from_toml_checked(text);
-        match problems.first() {
-            None => Ok(p),
-            Some(pr) => Err(match pr.line {
-                Some(l) => format!("line {l}: {}", pr.message),
-                None => pr.message.clone(),
-            }),
-        }
+    pub fn from_toml(text: &str) -> Result<Prefs, PrefsProblem> {
+        let (p, mut problems) = Prefs::from_toml_checked(text);
+        if problems.is_empty() { Ok(p) } else { Err(problems.swap_remove(0)) }
     }
 
     /// The text to save.
@@ -239,13 +245,7 @@ impl Prefs {
         if problems.is_empty() {
             return (prefs, None);
         }
-        let list: Vec<String> = problems
-            .iter()
-            .map(|p| match p.line {
-                Some(l) => format!("line {l}: {}", p.message),
-                None => p.message.clone(),
-            })
-            .collect();
+        let list: Vec<String> = problems.iter().map(PrefsProblem::to_string).collect();
         let kept = keep_bad_copy(path);
         let saved = match (&kept, prefs.save(path)) {
             (Ok(bad), Ok(())) => format!("kept as {} and corrected", bad.display()),
@@ -265,22 +265,16 @@ impl Prefs {
     }
 
     /// Saves the settings to the user's config directory (nothing when there is none).
-    pub fn save_default(&self) -> Result<(), String> {
+    pub fn save_default(&self) -> Result<(), WriteError> {
         Prefs::default_path().map_or(Ok(()), |path| self.save(&path))
     }
 
     /// Saves the settings, creating the folder.
-    pub fn save(&self, path: &std::path::Path) -> Result<(), String> {
+    pub fn save(&self, path: &std::path::Path) -> Result<(), WriteError> {
         if let Some(dir) = path.parent() {
-            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+            std::fs::create_dir_all(dir).map_err(|e| WriteError::Io(dir.to_path_buf(), e))?;
         }
         crate::files::write_file(path, self.to_toml().as_bytes(), crate::files::Overwrite::Allowed)
-            .map_err(|e| format!("cannot save settings: {e}"))
-    }
-
-    /// The short name or path of a model's origin, as `Session::select_model` takes it.
-    pub fn model_key(origin: &str) -> String {
-        origin.strip_prefix("bundled:").unwrap_or(origin).to_string()
     }
 }
 
@@ -297,7 +291,7 @@ mod tests {
         assert_eq!(read("speed_kind = \"at_release\""), Ok(SpeedKind::AtRelease));
         assert_eq!(read("speed_kind = \"nominal\""), Ok(SpeedKind::Nominal));
         assert_eq!(read("speed_is_nominal = false"), Ok(SpeedKind::AtRelease));
-        assert!(read("speed_kind = \"fast\"").unwrap_err().contains("\"nominal\" or \"at_release\""));
+        assert!(read("speed_kind = \"fast\"").unwrap_err().message.contains("\"nominal\" or \"at_release\""));
         let p =
             Prefs { release: Release { speed_kind: SpeedKind::AtRelease, ..Release::default() }, ..Prefs::default() };
         assert_eq!(Prefs::from_toml(&p.to_toml()), Ok(p));
@@ -312,9 +306,7 @@ mod tests {
         }
         let p = Prefs { window_width: 10, ..Prefs::default() };
         let e = Prefs::from_toml(&p.to_toml()).unwrap_err();
-        assert!(e.contains("window_width = 10 is outside 320 to 16384"), "{e}");
-        assert_eq!(Prefs::model_key("bundled:apollo-men-800"), "apollo-men-800");
-        assert_eq!(Prefs::model_key("/x/libp.so"), "/x/libp.so");
+        assert!(e.message.contains("window_width = 10 is outside 320 to 16384"), "{e}");
     }
 
     #[test]

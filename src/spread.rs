@@ -7,17 +7,18 @@
 //! batch path ([`crate::batch::fly_many_par`]).
 
 use crate::aero::AeroModel;
+use crate::batch::Outcome;
 use crate::dsc::{self, DscOptions};
-use crate::flight::{End, Environment, Release};
-use crate::inputs::{self, Var};
+use crate::flight::{Environment, FlightError, Release};
+use crate::inputs::{self, PerVar, Var};
 use crate::optimise::{self, OptimiseOptions};
 use serde::Serialize;
 use std::collections::BTreeMap;
 
 /// The variability SPEC.md section 12 evaluates javelins under: sd speed 0.3 m/s, angle 2 deg, attack 3 deg,
 /// pitch rate 5 deg/s.
-pub const DEFAULT_SD: [(Var, f64); 4] =
-    [(Var::Speed, 0.3), (Var::Angle, 2.0), (Var::Attack, 3.0), (Var::PitchRate, 5.0)];
+pub const DEFAULT_SD: PerVar =
+    PerVar::new().with(Var::Speed, 0.3).with(Var::Angle, 2.0).with(Var::Attack, 3.0).with(Var::PitchRate, 5.0);
 /// The most draws a spread takes (every draw is kept for the screens: about 100 bytes each).
 pub const MAX_DRAWS: usize = 1_000_000;
 /// The most draws a candidate of the robust search takes (each candidate flies them all).
@@ -46,33 +47,33 @@ pub fn normal(seed: u64, index: u64, k: u64) -> f64 {
 /// The `n` releases of a spread around `base`: each named variable drawn from a normal distribution with its
 /// standard deviation, independently. Drawn on all cores (each draw's numbers depend only on the seed, its
 /// index and the variable, so the draws are the same on any number of threads).
-pub fn draws(base: &Release, sd: &[(Var, f64)], n: usize, seed: u64) -> Vec<Release> {
+pub fn draws(base: &Release, sd: &PerVar, n: usize, seed: u64) -> Vec<Release> {
     use rayon::prelude::*;
     (0..n as u64)
         .into_par_iter()
-        .map(|i| shifted_by(base, sd, sd.iter().map(|(var, s)| shift(*var, *s, seed, i))))
+        .map(|i| shifted_by(base, sd, sd.iter().map(|(var, s)| shift(var, s, seed, i))))
         .collect()
 }
 
-/// The shift of each variable of `sd` in each of the `n` draws: standard deviation x deviate. A variable's
-/// deviates depend on the variable itself, not on its place in `sd`.
-pub fn shifts(sd: &[(Var, f64)], n: usize, seed: u64) -> Vec<Vec<f64>> {
-    (0..n as u64).map(|i| sd.iter().map(|(var, s)| shift(*var, *s, seed, i)).collect()).collect()
+/// The shift of each variable of `sd` in each of the `n` draws (in the order of [`Var::ALL`]): standard
+/// deviation x deviate. A variable's deviates depend on the variable itself, not on the others.
+pub fn shifts(sd: &PerVar, n: usize, seed: u64) -> Vec<Vec<f64>> {
+    (0..n as u64).map(|i| sd.iter().map(|(var, s)| shift(var, s, seed, i)).collect()).collect()
 }
 
 /// Draw `index`'s shift of `var`, whose standard deviation is `sd`.
 fn shift(var: Var, sd: f64, seed: u64, index: u64) -> f64 {
-    let k = Var::ALL.iter().position(|v| *v == var).unwrap_or(0) as u64;
+    let k = var.index() as u64;
     sd * normal(seed, index, k)
 }
 
 /// `base` with each variable of `sd` moved by its shift.
-pub fn shifted(base: &Release, sd: &[(Var, f64)], shift: &[f64]) -> Release {
+pub fn shifted(base: &Release, sd: &PerVar, shift: &[f64]) -> Release {
     shifted_by(base, sd, shift.iter().copied())
 }
 
 /// [`shifted`] with the shifts from an iterator (the spread's draws make them as they go).
-fn shifted_by(base: &Release, sd: &[(Var, f64)], shift: impl IntoIterator<Item = f64>) -> Release {
+fn shifted_by(base: &Release, sd: &PerVar, shift: impl IntoIterator<Item = f64>) -> Release {
     let mut r = *base;
     for ((var, _), d) in sd.iter().zip(shift) {
         var.set(&mut r, var.get(base) + d);
@@ -139,9 +140,9 @@ impl Stats {
 pub struct Draw {
     /// The release drawn.
     pub release: Release,
-    /// Its range and first contact; `None` when refused (outside the hard limits, part of the javelin at or
-    /// below the ground, or not flyable).
-    pub landing: Option<(f64, End)>,
+    /// What became of it: landed, refused (outside the hard limits, part of the javelin at or below the
+    /// ground, a throw that comes down behind the thrower) or failed (the model's error).
+    pub outcome: Outcome,
 }
 
 /// A spread of range (the JSON keys of SPEC.md section 11).
@@ -159,8 +160,13 @@ pub struct Spread {
     pub valid_range_m: Option<Stats>,
     /// Tip-first draws / n.
     pub p_valid: f64,
-    /// Refused draws / n.
+    /// Refused draws / n: releases that cannot be thrown.
     pub p_refused: f64,
+    /// Failed draws / n: thrown, but the model or the integration failed (never for the bundled tables).
+    pub p_failed: f64,
+    /// The first failed draw's error, in words.
+    #[serde(serialize_with = "crate::text::display_or_null")]
+    pub first_failure: Option<FlightError>,
     /// The mean over all n draws of the range when tip first and 0 otherwise (a foul scores nothing), m.
     pub score_m: f64,
     /// Every draw, for screens and plots.
@@ -182,7 +188,7 @@ impl Spread {
 }
 
 fn scores(draws: &[Draw]) -> Vec<f64> {
-    draws.iter().map(|d| if let Some((r, End::Tip)) = d.landing { r } else { 0.0 }).collect()
+    draws.iter().map(|d| d.outcome.score_m()).collect()
 }
 
 /// Why a spread (or a robust optimum) could not be made. Worded in the program's own terms; the command
@@ -198,8 +204,6 @@ pub enum SpreadError {
         /// The largest allowed.
         most: f64,
     },
-    /// A variable given twice.
-    SdTwice(Var),
     /// A number of draws outside `allowed`.
     BadDraws {
         /// Draws asked for.
@@ -225,7 +229,6 @@ impl std::fmt::Display for SpreadError {
                 var.spec().unit,
                 crate::text::num(*sd)
             ),
-            SpreadError::SdTwice(var) => write!(f, "the standard deviation of {var} is given twice"),
             SpreadError::BadDraws { n, allowed: [lo, hi] } => write!(f, "{n} draws: expected {lo} to {hi}"),
             SpreadError::Refused(p) => write!(f, "the release itself cannot be thrown: {p}"),
             SpreadError::Optimise(e) => write!(f, "{e}"),
@@ -236,25 +239,26 @@ impl std::fmt::Display for SpreadError {
 
 impl std::error::Error for SpreadError {}
 
-/// Checks the standard deviations: finite, 0 or more, each variable once, at most a quarter of the
-/// variable's hard-limit span (a wider spread is not a scatter around a release).
-pub fn check_sd(sd: &[(Var, f64)]) -> Result<(), SpreadError> {
-    for (i, (var, s)) in sd.iter().enumerate() {
+/// Checks the standard deviations: finite, 0 or more, at most a quarter of the variable's hard-limit span
+/// (a wider spread is not a scatter around a release).
+pub fn check_sd(sd: &PerVar) -> Result<(), SpreadError> {
+    for (var, s) in sd.iter() {
         let spec = var.spec();
         let most = (spec.limits[1] - spec.limits[0]) / 4.0;
-        if !(s.is_finite() && *s >= 0.0 && *s <= most) {
-            return Err(SpreadError::BadSd { var: *var, sd: *s, most });
-        }
-        if sd[..i].iter().any(|(v, _)| v == var) {
-            return Err(SpreadError::SdTwice(*var));
+        if !(s.is_finite() && s >= 0.0 && s <= most) {
+            return Err(SpreadError::BadSd { var, sd: s, most });
         }
     }
     Ok(())
 }
 
-/// Flies the draws (on all cores): each one's landing, `None` where refused.
-pub fn fly_draws(model: &dyn AeroModel, releases: &[Release], env: &Environment) -> Vec<Option<(f64, End)>> {
-    optimise::landings(model, releases, env, optimise::Threads::All)
+/// Flies the draws (on all cores): what became of each, and the first failed flight's error.
+pub fn fly_draws(
+    model: &dyn AeroModel,
+    releases: &[Release],
+    env: &Environment,
+) -> (Vec<Outcome>, Option<FlightError>) {
+    optimise::outcomes(model, releases, env, optimise::Threads::All)
 }
 
 /// The spread of range around `base`.
@@ -262,7 +266,7 @@ pub fn spread(
     model: &dyn AeroModel,
     base: &Release,
     env: &Environment,
-    sd: &[(Var, f64)],
+    sd: &PerVar,
     n: usize,
     seed: u64,
     progress: &dyn crate::progress::Progress,
@@ -275,39 +279,44 @@ pub fn spread(
         return Err(SpreadError::Refused(refusals));
     }
     let releases = draws(base, sd, n, seed);
-    let mut landings = Vec::with_capacity(n);
+    let (mut landings, mut first_failure) = (Vec::with_capacity(n), None);
     for chunk in releases.chunks(PROGRESS_CHUNK) {
         if progress.cancelled() {
             return Err(SpreadError::Cancelled);
         }
-        landings.extend(fly_draws(model, chunk, env));
+        let (outcomes, failure) = fly_draws(model, chunk, env);
+        landings.extend(outcomes);
+        first_failure = first_failure.or(failure);
         progress.done(landings.len(), n);
     }
-    let draws: Vec<Draw> = releases.iter().zip(&landings).map(|(r, l)| Draw { release: *r, landing: *l }).collect();
-    Ok(summarise(draws, sd, seed))
+    let draws: Vec<Draw> = releases.iter().zip(&landings).map(|(r, o)| Draw { release: *r, outcome: *o }).collect();
+    Ok(Spread { first_failure, ..summarise(draws, sd, seed) })
 }
 
 /// Draws flown between two calls of a spread's progress.
 pub const PROGRESS_CHUNK: usize = 16_384;
 
-/// The statistics of flown draws.
-pub fn summarise(draws: Vec<Draw>, sd: &[(Var, f64)], seed: u64) -> Spread {
+/// The statistics of flown draws (without the first failure's error, which the flights alone know).
+pub fn summarise(draws: Vec<Draw>, sd: &PerVar, seed: u64) -> Spread {
     let n = draws.len();
-    let all: Vec<f64> = draws.iter().filter_map(|d| d.landing.map(|l| l.0)).collect();
-    let valid: Vec<f64> = draws.iter().filter_map(|d| d.landing.filter(|l| l.1 == End::Tip).map(|l| l.0)).collect();
+    let all: Vec<f64> = draws.iter().filter_map(|d| d.outcome.range_m()).collect();
+    let valid: Vec<f64> = draws.iter().filter_map(|d| d.outcome.tip_first_m()).collect();
     let mut sorted = valid.clone();
     sorted.sort_unstable_by(f64::total_cmp);
     let valid_quintiles_m = [1, 2, 3, 4].map(|q| quantile(&sorted, f64::from(q) / 5.0));
-    let refused = draws.iter().filter(|d| d.landing.is_none()).count();
+    let refused = draws.iter().filter(|d| d.outcome == Outcome::Refused).count();
+    let failed = draws.iter().filter(|d| d.outcome == Outcome::Failed).count();
     let score = scores(&draws).iter().sum::<f64>() / n.max(1) as f64;
     Spread {
         n,
         seed,
-        sd: sd.iter().map(|(v, s)| (v.key().to_string(), *s)).collect(),
+        sd: sd.iter().map(|(v, s)| (v.key().to_string(), s)).collect(),
         range_m: Stats::of(&all),
         valid_range_m: Stats::of_sorted(&valid, &sorted),
         p_valid: valid.len() as f64 / n.max(1) as f64,
         p_refused: refused as f64 / n.max(1) as f64,
+        p_failed: failed as f64 / n.max(1) as f64,
+        first_failure: None,
         score_m: score,
         draws,
         valid_quintiles_m,
@@ -325,7 +334,7 @@ pub enum Objective {
 }
 
 /// A release judged under the variability: the JSON object of `optimise --robust`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Judged {
     /// psi(0), deg.
     pub angle_deg: f64,
@@ -341,6 +350,13 @@ pub struct Judged {
     pub p10_m: f64,
     /// The nominal range of the release itself (no scatter), m.
     pub range_m: f64,
+    /// Draws refused / n.
+    pub p_refused: f64,
+    /// Draws whose flight failed / n (the model's errors).
+    pub p_failed: f64,
+    /// The first failed draw's error, in words.
+    #[serde(serialize_with = "crate::text::display_or_null")]
+    pub first_failure: Option<FlightError>,
 }
 
 /// The robust optimum beside the nominal one.
@@ -359,14 +375,7 @@ pub struct RobustOptimum {
 }
 
 /// Judges `release` under `sd` with the draws of `seed` (the same for every release: common random numbers).
-pub fn judge(
-    model: &dyn AeroModel,
-    release: &Release,
-    env: &Environment,
-    sd: &[(Var, f64)],
-    n: usize,
-    seed: u64,
-) -> Judged {
+pub fn judge(model: &dyn AeroModel, release: &Release, env: &Environment, sd: &PerVar, n: usize, seed: u64) -> Judged {
     // A release that cannot be thrown scores nothing and is never valid.
     let s = spread(model, release, env, sd, n, seed, &|_, _| {}).unwrap_or_else(|_| summarise(Vec::new(), sd, seed));
     let range = optimise::range_of(model, release, env).map_or(f64::NAN, |r| r.0);
@@ -378,6 +387,9 @@ pub fn judge(
         p_valid: s.p_valid,
         p10_m: s.p10_m(),
         range_m: range,
+        p_refused: s.p_refused,
+        p_failed: s.p_failed,
+        first_failure: s.first_failure,
     }
 }
 
@@ -386,7 +398,7 @@ pub fn judge(
 #[derive(Debug, Clone, Copy)]
 pub struct RobustSearch<'a> {
     /// The standard deviations.
-    pub sd: &'a [(Var, f64)],
+    pub sd: &'a PerVar,
     /// Draws a candidate.
     pub n: usize,
     /// The seed of the draws.
@@ -427,8 +439,8 @@ pub fn robust_optimum(
             return f64::NEG_INFINITY;
         }
         let releases: Vec<Release> = shifts.iter().map(|d| shifted(r, sd, d)).collect();
-        let landings = fly_draws(model, &releases, env);
-        let mut s: Vec<f64> = landings.iter().map(|l| if let Some((r, End::Tip)) = l { *r } else { 0.0 }).collect();
+        let (landings, _) = fly_draws(model, &releases, env);
+        let mut s: Vec<f64> = landings.iter().map(Outcome::score_m).collect();
         match objective {
             Objective::Score => s.iter().sum::<f64>() / n as f64,
             Objective::P10 => {
@@ -454,19 +466,20 @@ pub fn robust_optimum(
 mod tests {
     use super::*;
 
-    /// The spread's draws (made on all cores) are the robust search's shifts applied to the release, in order,
-    /// whatever the order of the variables.
+    /// The spread's draws (made on all cores) are the robust search's shifts applied to the release, in order;
+    /// a variable's draws do not depend on which others scatter.
     #[test]
     fn the_draws_are_the_shifts_applied() {
         let base = Release::default();
-        let sd = [(Var::Attack, 3.0), (Var::Speed, 0.3), (Var::PitchRate, 5.0)];
+        let sd = PerVar::from([(Var::Attack, 3.0), (Var::Speed, 0.3), (Var::PitchRate, 5.0)]);
         let (draws, shifts) = (draws(&base, &sd, 5000, 11), shifts(&sd, 5000, 11));
         assert_eq!(draws.len(), 5000);
         for (d, s) in draws.iter().zip(&shifts) {
             assert_eq!(*d, shifted(&base, &sd, s));
         }
-        let swapped = [sd[1], sd[0], sd[2]];
-        assert_eq!(draws, super::draws(&base, &swapped, 5000, 11));
+        let alone = super::draws(&base, &PerVar::from([(Var::Attack, 3.0)]), 5000, 11);
+        assert!(draws.iter().zip(&alone).all(|(a, b)| a.attack_deg == b.attack_deg));
+        assert!(draws.iter().zip(&alone).all(|(a, b)| a.speed_mps != b.speed_mps));
         assert_ne!(draws, super::draws(&base, &sd, 5000, 12));
     }
 

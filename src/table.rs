@@ -7,7 +7,8 @@
 //! *Architecture invariant*: this module reads no files itself; callers hand it the text and a name for it.
 
 use crate::aero::{
-    AeroError, AeroModel, AeroReference, Coefficients, FieldProblem, Javelin, Lookup, SpeedTable, Tables,
+    AeroError, AeroModel, AeroReference, CoefProblem, Coefficients, FieldProblem, Javelin, Lookup, ModelSource,
+    SpeedTable, Tables,
 };
 use serde::Deserialize;
 use std::fmt;
@@ -108,7 +109,8 @@ pub struct TableModel {
     pub source: String,
     /// The tables, in increasing air speed.
     tables: Tables,
-    origin: String,
+    /// Where the model came from.
+    from: ModelSource,
 }
 
 fn line_of(text: &str, offset: usize) -> usize {
@@ -318,7 +320,7 @@ impl TableModel {
             reference,
             source: a.source.as_ref().map_or_else(String::new, |s| s.get_ref().clone()),
             tables: Tables::new(a.symmetric, tables),
-            origin: file.to_string(),
+            from: ModelSource::File { path: file.into() },
         })
     }
 
@@ -361,11 +363,92 @@ impl TableModel {
     }
 
     /// A model of `javelin` and `reference` with these `tables` (a corrected copy, a table computed from a
-    /// profile), under `origin`.
-    pub fn from_parts(javelin: Javelin, reference: AeroReference, tables: Tables, source: &str, origin: &str) -> Self {
-        TableModel { javelin, reference, source: source.to_string(), tables, origin: origin.to_string() }
+    /// profile), from `from`; `source` is its note of where the data came from.
+    pub fn from_parts(
+        javelin: Javelin,
+        reference: AeroReference,
+        tables: Tables,
+        source: &str,
+        from: ModelSource,
+    ) -> Self {
+        TableModel { javelin, reference, source: source.to_string(), tables, from }
+    }
+
+    /// This model, said to come from `from` (a bundled model is read from its text, then named so).
+    pub fn with_source(self, from: ModelSource) -> Self {
+        TableModel { from, ..self }
     }
 }
+
+/// What is wrong with one row `[alpha_deg, cl, cd, cm]` of a table.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum RowProblem {
+    /// Not four numbers.
+    Length(usize),
+    /// A number (named by its column) is NaN or infinite.
+    NotFinite {
+        /// The column's name.
+        column: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// alpha outside -180 to 180 deg.
+    AlphaRange(f64),
+    /// A negative alpha in a symmetric table.
+    NegativeInSymmetric(f64),
+    /// The same alpha as the row before.
+    AlphaTwice(f64),
+    /// An alpha below the row before's.
+    AlphaDecreasing {
+        /// This row's alpha, deg.
+        alpha: f64,
+        /// The row before's, deg.
+        before: f64,
+    },
+    /// A symmetric table's first row is not at alpha 0.
+    SymmetricStart(f64),
+    /// A symmetric table with cl or cm not 0 at alpha 0.
+    SymmetricZero {
+        /// cl at alpha 0.
+        cl: f64,
+        /// cm at alpha 0.
+        cm: f64,
+    },
+    /// The coefficients themselves.
+    Coefficients(CoefProblem),
+}
+
+impl fmt::Display for RowProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use crate::text::num;
+        match *self {
+            RowProblem::Length(n) => write!(f, "expected 4 numbers [alpha_deg, cl, cd, cm], found {n}"),
+            RowProblem::NotFinite { column, value } => write!(f, "{column} is not a finite number ({value})"),
+            RowProblem::AlphaRange(a) => write!(f, "alpha_deg must be within -180 to 180, found {}", num(a)),
+            RowProblem::NegativeInSymmetric(a) => {
+                write!(f, "symmetric tables give alpha >= 0 only, found {}", num(a))
+            }
+            RowProblem::AlphaTwice(a) => {
+                write!(f, "alpha {} deg appears twice: alpha must be strictly increasing", num(a))
+            }
+            RowProblem::AlphaDecreasing { alpha, before } => {
+                write!(f, "alpha {} deg comes after {} deg: alpha must be strictly increasing", num(alpha), num(before))
+            }
+            RowProblem::SymmetricStart(a) => {
+                write!(f, "a symmetric table starts at alpha 0 (it is mirrored there), found {}", num(a))
+            }
+            RowProblem::SymmetricZero { cl, cm } => write!(
+                f,
+                "a symmetric table has cl = cm = 0 at alpha 0 (they are odd in alpha), found cl {} and cm {}",
+                num(cl),
+                num(cm)
+            ),
+            RowProblem::Coefficients(p) => p.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for RowProblem {}
 
 /// Checks one row `[alpha_deg, cl, cd, cm]` of a table, given the alpha of the row before it (None for the
 /// first row). A pure check: the row's alpha in radians and its coefficients, or what is wrong.
@@ -374,53 +457,35 @@ fn check_row(
     prev_deg: Option<f64>,
     symmetric: bool,
     bounds: &Coefficients,
-) -> Result<(f64, Coefficients), String> {
+) -> Result<(f64, Coefficients), RowProblem> {
     if r.len() != 4 {
-        return Err(format!("expected 4 numbers [alpha_deg, cl, cd, cm], found {}", r.len()));
+        return Err(RowProblem::Length(r.len()));
     }
     if let Some(bad) = r.iter().position(|v| !v.is_finite()) {
-        return Err(format!("{} is not a finite number ({})", ["alpha_deg", "cl", "cd", "cm"][bad], r[bad]));
+        return Err(RowProblem::NotFinite { column: ["alpha_deg", "cl", "cd", "cm"][bad], value: r[bad] });
     }
     let (alpha, c) = (r[0], Coefficients { cl: r[1], cd: r[2], cm: r[3] });
     if !(-180.0..=180.0).contains(&alpha) {
-        return Err(format!("alpha_deg must be within -180 to 180, found {}", crate::text::num(alpha)));
+        return Err(RowProblem::AlphaRange(alpha));
     }
     if symmetric && alpha < 0.0 {
-        return Err(format!("symmetric tables give alpha >= 0 only, found {}", crate::text::num(alpha)));
+        return Err(RowProblem::NegativeInSymmetric(alpha));
     }
     match prev_deg {
-        Some(p) if alpha == p => {
-            return Err(format!(
-                "alpha {} deg appears twice: alpha must be strictly increasing",
-                crate::text::num(alpha)
-            ));
-        }
-        Some(p) if alpha < p => {
-            return Err(format!(
-                "alpha {} deg comes after {} deg: alpha must be strictly increasing",
-                crate::text::num(alpha),
-                crate::text::num(p)
-            ));
-        }
+        Some(p) if alpha == p => return Err(RowProblem::AlphaTwice(alpha)),
+        Some(before) if alpha < before => return Err(RowProblem::AlphaDecreasing { alpha, before }),
         _ => {}
     }
     if symmetric {
         if prev_deg.is_none() && alpha != 0.0 {
-            return Err(format!(
-                "a symmetric table starts at alpha 0 (it is mirrored there), found {}",
-                crate::text::num(alpha)
-            ));
+            return Err(RowProblem::SymmetricStart(alpha));
         }
         if alpha == 0.0 && (c.cl != 0.0 || c.cm != 0.0) {
-            return Err(format!(
-                "a symmetric table has cl = cm = 0 at alpha 0 (they are odd in alpha), found cl {} and cm {}",
-                crate::text::num(c.cl),
-                crate::text::num(c.cm)
-            ));
+            return Err(RowProblem::SymmetricZero { cl: c.cl, cm: c.cm });
         }
     }
     match c.problem(bounds) {
-        Some(p) => Err(p),
+        Some(p) => Err(RowProblem::Coefficients(p)),
         None => Ok((alpha.to_radians(), c)),
     }
 }
@@ -478,7 +543,7 @@ fn check_tables(ck: &mut Checker<'_>, a: &RawAero, bounds: &Coefficients) -> Vec
                     alpha_rad.push(alpha);
                     coefficients.push(c);
                 }
-                Err(m) => ck.at(Some(row.span()), format!("{tname}.points[{ri}]"), m),
+                Err(m) => ck.at(Some(row.span()), format!("{tname}.points[{ri}]"), m.to_string()),
             }
         }
         tables.push((ti, SpeedTable::new(speed, alpha_rad, coefficients)));
@@ -527,8 +592,8 @@ impl AeroModel for TableModel {
         Ok(())
     }
 
-    fn origin(&self) -> &str {
-        &self.origin
+    fn source(&self) -> &ModelSource {
+        &self.from
     }
 
     fn kind(&self) -> &'static str {

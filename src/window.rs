@@ -106,7 +106,7 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
     let mut app = App::new(start_session(replaying, opts.replay_threads, &prefs, note));
     let out = opts.replay_out.clone().unwrap_or_else(|| PathBuf::from("replay"));
     if replaying {
-        headless::dump_folder(&out).map_err(|e| format!("--replay-out: {e}"))?;
+        javelin::files::make_folder(&out).map_err(|e| format!("--replay-out: {e}"))?;
     }
     let texture = Texture2D::from_rgba8(W as u16, H as u16, &app.render().to_rgba(0));
     texture.set_filter(FilterMode::Nearest);
@@ -281,7 +281,7 @@ fn panel_scale() -> f32 {
 /// Saves the settings: the javelin, the release, the throws file and the window's size.
 fn save_prefs(app: &App, prefs: Prefs) {
     let p = Prefs {
-        model: Prefs::model_key(app.session.model().origin()),
+        model: app.session.model().source().key(),
         release: app.session.release,
         throws_file: app.session.throws_path.clone(),
         window_width: screen_width().round().max(320.0) as u32,
@@ -289,7 +289,7 @@ fn save_prefs(app: &App, prefs: Prefs) {
         ..prefs
     };
     if let Err(e) = p.save_default() {
-        eprintln!("javelin: {e}");
+        eprintln!("javelin: cannot save the settings: {e}");
     }
 }
 

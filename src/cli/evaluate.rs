@@ -120,6 +120,11 @@ pub fn text(e: &Evaluation) -> String {
             );
         }
         t += &format!("      gain {:+.2} m\n", r.gain_m);
+        for (label, a) in [("prototype", &r.model), ("reference", &r.against)] {
+            if let Some(f) = super::spread::failures(a.p_failed, evaluate::DRAWS, a.first_failure.as_ref()) {
+                t += &format!("      {label}: {f}\n");
+            }
+        }
     }
     t += &format!("\nrules: prototype {}\n       reference {}\n", e.rules.model.summary(), e.rules.against.summary());
     t
@@ -128,14 +133,15 @@ pub fn text(e: &Evaluation) -> String {
 /// Writes `DIR/report.md`, `DIR/range.png` and `DIR/regions.png`; returns the files written. Nothing is
 /// overwritten: a folder that has them already is an error.
 fn report(e: &Evaluation, regions: &Regions, model: &str, against: &str, dir: &Path) -> Result<Vec<PathBuf>, String> {
-    javelin::files::report_folder(dir, &["report.md", "range.png", "regions.png"])?;
+    javelin::files::report_folder(dir, &["report.md", "range.png", "regions.png"]).map_err(|e| e.to_string())?;
     let mut written = Vec::new();
     let mut picture = |name: &str, draw: &dyn Fn(&mut Frame)| -> Result<(), String> {
         let mut f = Frame::new();
         f.clear(javelin::fb::colour::BLACK);
         draw(&mut f);
         let path = dir.join(name);
-        javelin::headless::write_new_file(&path, &f.png(Ink::Colour { phase: 0 }, 1).map_err(|e| e.to_string())?)?;
+        javelin::headless::save_png(&f, &path, Ink::Colour { phase: 0 }, 1, javelin::files::Overwrite::Never)
+            .map_err(|e| e.to_string())?;
         written.push(path);
         Ok(())
     };
@@ -149,7 +155,7 @@ fn report(e: &Evaluation, regions: &Regions, model: &str, against: &str, dir: &P
     })?;
     let md = markdown(e, regions, model, against);
     let path = dir.join("report.md");
-    javelin::headless::write_new_file(&path, md.as_bytes())?;
+    javelin::headless::write_new_file(&path, md.as_bytes()).map_err(|e| e.to_string())?;
     written.push(path);
     Ok(written)
 }

@@ -49,7 +49,7 @@ pub fn fly(args: &ReleaseArgs, format: Format) -> Result<(), String> {
         Format::Json => {
             let report = FlyReport {
                 model: &model.javelin().name,
-                model_origin: model.origin(),
+                model_origin: model.source().to_string(),
                 release: &f.release,
                 summary: &f.summary,
                 rho_kgm3: env.rho_kgm3,
@@ -74,7 +74,7 @@ pub fn fly(args: &ReleaseArgs, format: Format) -> Result<(), String> {
 #[derive(serde::Serialize)]
 struct FlyReport<'a> {
     model: &'a str,
-    model_origin: &'a str,
+    model_origin: String,
     release: &'a Release,
     #[serde(flatten)]
     summary: &'a flight::Summary,

@@ -83,6 +83,6 @@ impl Meta {
 }
 
 /// Standard deviations as a JSON object, variable by variable.
-pub fn sds(sd: &[(javelin::inputs::Var, f64)]) -> Map<String, Value> {
-    sd.iter().map(|(v, s)| (v.key().to_string(), Value::from(*s))).collect()
+pub fn sds(sd: &javelin::inputs::PerVar) -> Map<String, Value> {
+    sd.iter().map(|(v, s)| (v.key().to_string(), Value::from(s))).collect()
 }

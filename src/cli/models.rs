@@ -22,20 +22,23 @@ pub fn models(action: ModelsAction) -> Result<(), String> {
         ModelsAction::List => {
             let mut t = String::new();
             for e in catalog::list() {
-                let loaded = if e.origin == "bundled" {
-                    catalog::bundled(&e.key).ok_or_else(|| "not bundled".to_string())
-                } else {
-                    catalog::load_path(std::path::Path::new(&e.origin)).map_err(|e| e.to_string())
+                let loaded = match e.source.path() {
+                    None => catalog::bundled(&e.key).ok_or_else(|| "not bundled".to_string()),
+                    Some(path) => catalog::load_path(path).map_err(|e| e.to_string()),
                 };
-                let shadows = e.origin != "bundled" && catalog::bundled(&e.key).is_some();
+                let shadows = e.source.path().is_some() && catalog::bundled(&e.key).is_some();
+                let origin = match e.source.path() {
+                    None => "bundled".to_string(),
+                    Some(path) => path.display().to_string(),
+                };
                 let note = if shadows {
                     format!(" (the name {} loads this file, not the bundled one)", e.key)
                 } else {
                     String::new()
                 };
                 match loaded {
-                    Ok(m) => t += &format!("{:<24} {:<36} {}{note}\n", e.key, m.javelin().name, e.origin),
-                    Err(err) => t += &format!("{:<24} {:<36} {} (broken: {})\n", e.key, "?", e.origin, err),
+                    Ok(m) => t += &format!("{:<24} {:<36} {}{note}\n", e.key, m.javelin().name, origin),
+                    Err(err) => t += &format!("{:<24} {:<36} {} (broken: {})\n", e.key, "?", origin, err),
                 }
             }
             write_or_fail(o.write_all(printable(&t).as_bytes()))
@@ -110,7 +113,7 @@ fn describe(m: &Model) -> String {
         "name                 {}\nmaker                {}\nrules                {}\n",
         j.name, j.maker, j.rules
     );
-    t += &format!("kind                 {}\norigin               {}\n", m.kind(), m.origin());
+    t += &format!("kind                 {}\norigin               {}\n", m.kind(), m.source());
     for n in m.notes() {
         t += &format!("note                 {n}\n");
     }

@@ -1,7 +1,8 @@
 //! `javelin spread` and `javelin optimise --robust` (SPEC.md section 11).
 
 use super::{ReleaseArgs, ReportFormat, out, write_or_fail};
-use javelin::inputs::Var;
+use javelin::batch::Outcome;
+use javelin::inputs::{PerVar, Var};
 use javelin::optimise::OptimiseOptions;
 use javelin::spread::{self, Objective, RobustOptimum, Spread};
 use std::io::Write;
@@ -25,7 +26,6 @@ pub fn worded(e: &spread::SpreadError) -> String {
             javelin::text::num(*most),
             var.spec().unit
         ),
-        E::SdTwice(var) => format!("--sd {var} is given twice"),
         E::BadDraws { n, allowed: [lo, hi] } if *lo > 1 => {
             format!("--n {n}: the robust search needs {lo} to {hi} draws")
         }
@@ -41,8 +41,8 @@ pub fn sds(
     from_throws: Option<&PathBuf>,
     athlete: Option<&str>,
     model: &str,
-) -> Result<Vec<(Var, f64)>, String> {
-    let mut sd: Vec<(Var, f64)> = Vec::new();
+) -> Result<PerVar, String> {
+    let mut sd = PerVar::new();
     match (from_throws, athlete) {
         (Some(file), Some(a)) => {
             let opts = javelin::throws::ReadOptions { skip_bad: true, ..Default::default() };
@@ -60,22 +60,19 @@ pub fn sds(
                 return Err(format!("{name}: '{a}' has {n} throw; a standard deviation needs 2 or more"));
             }
             for v in [Var::Speed, Var::Angle, Var::Attack, Var::PitchRate, Var::Height] {
-                sd.push((v, scatter.get(v)));
+                sd.insert(v, scatter.get(v));
             }
         }
         (Some(_), None) => return Err("--from-throws needs --athlete NAME (whose scatter to take)".into()),
         (None, Some(_)) => return Err("--athlete applies with --from-throws FILE".into()),
         (None, None) => {}
     }
+    let mut seen = PerVar::new();
     for &(var, s) in given {
-        if let Some(slot) = sd.iter_mut().find(|(v, _)| *v == var) {
-            if given.iter().filter(|p| p.0 == var).count() > 1 {
-                return Err(format!("--sd {var} is given twice"));
-            }
-            slot.1 = s;
-        } else {
-            sd.push((var, s));
+        if seen.insert(var, s).is_some() {
+            return Err(format!("--sd {var} is given twice"));
         }
+        sd.insert(var, s);
     }
     if sd.is_empty() {
         return Err(
@@ -120,19 +117,18 @@ pub struct SpreadArgs {
 
 /// The draws of a spread as CSV: one row a draw, with the release as drawn, its range and first contact
 /// (empty when it has none) and its status: `tip` or `tail` (flown), `refused` (outside the inputs' hard
-/// limits, or part of the javelin at or below the ground) or `failed` (the flight itself failed).
-pub fn draws_csv(model: &dyn javelin::aero::AeroModel, s: &Spread) -> String {
+/// limits, part of the javelin at or below the ground, or a throw that comes down behind the thrower) or
+/// `failed` (the flight itself failed: the model's error).
+pub fn draws_csv(s: &Spread) -> String {
     let mut t = String::from(
         "index,speed_mps,angle_deg,attack_deg,pitch_rate_dps,height_m,wind_mps,range_m,first_contact,status\n",
     );
     for (i, d) in s.draws.iter().enumerate() {
         let r = &d.release;
-        let (range, contact, status) = match d.landing {
-            Some((range, end)) => (format!("{range}"), end.as_str(), end.as_str()),
-            None => {
-                let refused = javelin::inputs::check_release(r).is_err() || javelin::flight::start(model, r).is_err();
-                (String::new(), "", if refused { "refused" } else { "failed" })
-            }
+        let (range, contact, status) = match d.outcome {
+            Outcome::Landed(l) => (format!("{}", l.range_m), l.first_contact.as_str(), l.first_contact.as_str()),
+            Outcome::Refused => (String::new(), "", "refused"),
+            Outcome::Failed => (String::new(), "", "failed"),
         };
         t += &format!(
             "{i},{},{},{},{},{},{},{range},{contact},{status}\n",
@@ -160,6 +156,9 @@ pub fn run(a: SpreadArgs) -> Result<(), String> {
     let show = |done: usize, _total: usize| bar.set_position(done as u64);
     let s = spread::spread(&*model, &release, &env, &sd, a.n, a.seed, &show).map_err(|e| worded(&e))?;
     bar.finish_and_clear();
+    if let Some(f) = failures(s.p_failed, s.n, s.first_failure.as_ref()) {
+        eprintln!("javelin: {f}");
+    }
     let mut o = out();
     match a.format {
         ReportFormat::Json => {
@@ -177,18 +176,18 @@ pub fn run(a: SpreadArgs) -> Result<(), String> {
         ReportFormat::Text => write_or_fail(o.write_all(text(&s, &model.javelin().name).as_bytes()))?,
     }
     if let Some(d) = &a.draws {
-        javelin::headless::write_new_file(d, draws_csv(&*model, &s).as_bytes())?;
+        javelin::headless::write_new_file(d, draws_csv(&s).as_bytes()).map_err(|e| e.to_string())?;
     }
     if let Some(h) = &a.hist {
         let mut session = javelin::screens::Session::bundled();
         session.select_loaded(&model);
         session.release = release;
         session.env = env;
-        session.sd = Var::ALL.iter().map(|v| (*v, sd.iter().find(|d| d.0 == *v).map_or(0.0, |d| d.1))).collect();
+        session.sd = Var::ALL.iter().map(|v| (*v, sd.get_or_zero(*v))).collect();
         session.spread = Some((session.spread_key(), std::sync::Arc::new(s)));
         let app = javelin::screens::App::with_screen(session, Box::new(javelin::screens::SpreadScreen::new()));
         let png = app.render().png(javelin::fb::Ink::Colour { phase: 0 }, 1).map_err(|e| e.to_string())?;
-        javelin::headless::write_new_file(h, &png)?;
+        javelin::headless::write_new_file(h, &png).map_err(|e| e.to_string())?;
         eprintln!("wrote {}", h.display());
     }
     Ok(())
@@ -204,6 +203,19 @@ fn stats_line(label: &str, s: &Option<spread::Stats>) -> String {
     }
 }
 
+/// The line that says how many draws failed in the model and why the first did; `None` when none did.
+pub fn failures(p_failed: f64, n: usize, first: Option<&javelin::flight::FlightError>) -> Option<String> {
+    if p_failed <= 0.0 {
+        return None;
+    }
+    let count = (p_failed * n as f64).round() as usize;
+    let why = first.map_or_else(String::new, |e| format!("; the first: {e}"));
+    Some(format!(
+        "FAILED: {count} of {n} draws ({:.1}%) were thrown but their flight failed (the model's error, not a refused release){why}",
+        100.0 * p_failed
+    ))
+}
+
 /// The readable spread.
 pub fn text(s: &Spread, javelin: &str) -> String {
     let sd: Vec<String> = s.sd.iter().map(|(k, v)| format!("{k} {v}")).collect();
@@ -217,6 +229,9 @@ pub fn text(s: &Spread, javelin: &str) -> String {
         s.score_m,
         s.p10_m()
     );
+    if let Some(f) = failures(s.p_failed, s.n, s.first_failure.as_ref()) {
+        t += &format!("{f}\n");
+    }
     t
 }
 
@@ -243,7 +258,7 @@ type Row = (&'static str, fn(&spread::Judged) -> f64, usize);
 pub fn robust(
     args: &ReleaseArgs,
     opts: &OptimiseOptions,
-    sd: &[(Var, f64)],
+    sd: &PerVar,
     n: usize,
     seed: u64,
     objective: Objective,
@@ -253,6 +268,11 @@ pub fn robust(
     let r: RobustOptimum =
         spread::robust_optimum(&*model, &release, &env, &spread::RobustSearch { sd, n, seed, objective }, opts)
             .map_err(|e| worded(&e))?;
+    for (which, j) in [("nominal", &r.nominal), ("robust", &r.robust)] {
+        if let Some(f) = failures(j.p_failed, n, j.first_failure.as_ref()) {
+            eprintln!("javelin: the {which} release: {f}");
+        }
+    }
     let mut o = out();
     match format {
         ReportFormat::Json => {
@@ -261,7 +281,7 @@ pub fn robust(
                 speed_mps: release.speed_mps,
                 height_m: release.height_m,
                 wind_mps: release.wind_mps,
-                sd: sd.iter().map(|(v, s)| (v.key(), *s)).collect(),
+                sd: sd.iter().map(|(v, s)| (v.key(), s)).collect(),
                 n,
                 seed,
                 objective,

@@ -302,7 +302,7 @@ fn write_corrected(r: &Report, javelins: &Javelins, model: &str, path: &Path, fi
         m.reference().clone(),
         tables.scaled(fit.lift_factor, fit.drag_factor),
         &source,
-        "",
+        javelin::aero::ModelSource::Made { origin: format!("{} corrected to {file}", m.javelin().name) },
     );
     let toml_text = format!(
         "# {} corrected to measured throws by `javelin throws` (javelin {}).\n{}",

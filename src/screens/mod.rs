@@ -37,6 +37,7 @@ pub use title::TitleScreen;
 use crate::catalog::{self, Model};
 use crate::fb::{Frame, colour};
 use crate::flight::{Environment, Flight, FlightError, Release, Settings, simulate};
+use crate::inputs::{PerVar, Var};
 use crate::optimise::{Optimum, RangeMap};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -241,7 +242,7 @@ pub struct Session {
     pub measured_next: Option<Measured>,
     /// The release variability: a standard deviation per variable (0: none), for the SPREAD screen, the
     /// optimiser's robust optimum and the panel.
-    pub sd: Vec<(crate::inputs::Var, f64)>,
+    pub sd: PerVar,
     /// The last spread, with what it was made for.
     pub spread: Option<(SpreadKey, Arc<crate::spread::Spread>)>,
 }
@@ -256,7 +257,7 @@ pub struct SpreadKey {
     /// The air.
     pub env: Environment,
     /// The standard deviations.
-    pub sd: Vec<(crate::inputs::Var, f64)>,
+    pub sd: PerVar,
 }
 
 /// A measured distance to mark on the field.
@@ -320,7 +321,7 @@ impl Session {
 
     /// Selects a model already loaded (a throw's javelin), adding it when it is not in the list yet.
     pub fn select_loaded(&mut self, m: &Model) {
-        self.model_index = match self.models.iter().position(|x| x.origin() == m.origin()) {
+        self.model_index = match self.models.iter().position(|x| x.source() == m.source()) {
             Some(i) => i,
             None => {
                 self.models.push(m.clone());
@@ -374,12 +375,7 @@ impl Session {
 
     /// What a spread made now would be for.
     pub fn spread_key(&self) -> SpreadKey {
-        SpreadKey {
-            model: self.model().origin().to_string(),
-            release: self.release,
-            env: self.env,
-            sd: self.sd.iter().copied().filter(|(_, s)| *s > 0.0).collect(),
-        }
+        SpreadKey { model: self.model().source().key(), release: self.release, env: self.env, sd: self.sd.positive() }
     }
 
     /// The flash phase now.
@@ -389,11 +385,8 @@ impl Session {
 }
 
 /// The six variables with the default variability of SPEC.md section 12 (0 for height and wind).
-pub fn default_sd() -> Vec<(crate::inputs::Var, f64)> {
-    crate::inputs::Var::ALL
-        .iter()
-        .map(|v| (*v, crate::spread::DEFAULT_SD.iter().find(|d| d.0 == *v).map_or(0.0, |d| d.1)))
-        .collect()
+pub fn default_sd() -> PerVar {
+    Var::ALL.iter().map(|v| (*v, crate::spread::DEFAULT_SD.get_or_zero(*v))).collect()
 }
 
 /// A computation that runs inline (headless: deterministic) or on a worker thread (the window: the loop

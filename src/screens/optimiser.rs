@@ -78,10 +78,7 @@ impl OptimiserScreen {
                 f.text(12, 446, &format!("nominal {}", line(&r.nominal)), c::WHITE, 1);
                 f.text(12, 458, &format!("robust  {}", line(&r.robust)), c::GREEN, 1);
                 let sds: Vec<String> =
-                    s.sd.iter()
-                        .filter(|(_, v)| *v > 0.0)
-                        .map(|(v, x)| format!("{} {}", v.key(), crate::text::num(*x)))
-                        .collect();
+                    s.sd.positive().iter().map(|(v, x)| format!("{} {}", v.key(), crate::text::num(x))).collect();
                 f.text(12, 472, &format!("under sd {} ({} draws, common)", sds.join(", "), ROBUST_DRAWS), c::GREY, 1);
             }
         }
@@ -132,7 +129,7 @@ impl Screen for OptimiserScreen {
             }
             Event::Key(Key::Escape) => return Command::Pop,
             Event::Char('r' | 'R') => {
-                let sd: Vec<(Var, f64)> = s.sd.iter().copied().filter(|(_, v)| *v > 0.0).collect();
+                let sd = s.sd.positive();
                 if sd.is_empty() {
                     s.say("No scatter to be robust against: set standard deviations on the SPREAD screen (summary 9)");
                     return Command::None;

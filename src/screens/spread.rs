@@ -6,6 +6,7 @@ use super::draw::{footer, header};
 use super::{Command, Event, Job, Key, Screen, Session};
 use crate::fb::{Colour, Frame, W, colour as c};
 use crate::flight::End;
+use crate::inputs::{PerVar, Var};
 use crate::spread::{self, Spread};
 use std::sync::Arc;
 
@@ -44,7 +45,7 @@ impl Screen for SpreadScreen {
     }
 
     fn event(&mut self, s: &mut Session, ev: Event) -> Command {
-        let n = s.sd.len();
+        let n = Var::ALL.len();
         match ev {
             Event::Key(Key::Up) => {
                 self.selected = (self.selected + n - 1) % n;
@@ -59,17 +60,13 @@ impl Screen for SpreadScreen {
                 self.typed.pop();
             }
             Event::Key(Key::Enter) if !self.typed.is_empty() => {
-                let var = s.sd[self.selected].0;
+                let var = Var::ALL[self.selected % Var::ALL.len()];
                 let candidate = match self.typed.parse::<f64>() {
-                    Ok(v) => {
-                        let mut all = s.sd.clone();
-                        all[self.selected].1 = v;
-                        spread::check_sd(&all).map(|_| v).map_err(|e| e.to_string())
-                    }
+                    Ok(v) => spread::check_sd(&PerVar::new().with(var, v)).map(|_| v).map_err(|e| e.to_string()),
                     Err(_) => Err(format!("'{}' is not a number", self.typed)),
                 };
                 match candidate {
-                    Ok(v) => s.sd[self.selected].1 = v,
+                    Ok(v) => _ = s.sd.insert(var, v),
                     Err(e) => s.say(format!("Standard deviation of {}: {e}", var.spec().name.to_lowercase())),
                 }
                 self.typed.clear();
@@ -88,7 +85,7 @@ impl Screen for SpreadScreen {
         // A spread for the values shown: start one unless it is running for them already.
         if self.job.is_none() {
             let model = s.model().clone();
-            let (release, env, sd) = (key.release, key.env, key.sd.clone());
+            let (release, env, sd) = (key.release, key.env, key.sd);
             self.job = Some(Job::start(s.background, SCREEN_DRAWS, move |p| {
                 spread::spread(&*model, &release, &env, &sd, SCREEN_DRAWS, SCREEN_SEED, p)
             }));
@@ -101,7 +98,7 @@ impl Screen for SpreadScreen {
                 Err(e) => {
                     let e = e.clone();
                     s.say(format!("No spread: {e}"));
-                    s.spread = Some((key, Arc::new(spread::summarise(Vec::new(), &[], SCREEN_SEED))));
+                    s.spread = Some((key, Arc::new(spread::summarise(Vec::new(), &PerVar::new(), SCREEN_SEED))));
                 }
             }
             self.job = None;
@@ -148,7 +145,8 @@ impl SpreadScreen {
     fn draw_sds(&self, s: &Session, f: &mut Frame) {
         let y0 = 392;
         f.text(12, y0, "RELEASE SCATTER (standard deviations, normal, independent)", c::YELLOW, 1);
-        for (i, (var, sd)) in s.sd.iter().enumerate() {
+        for (i, var) in Var::ALL.into_iter().enumerate() {
+            let sd = s.sd.get_or_zero(var);
             let spec = var.spec();
             let (col, row) = (i % 3, i / 3);
             let x = 12 + 208 * col as i32;
@@ -156,7 +154,7 @@ impl SpreadScreen {
             let value = if i == self.selected && !self.typed.is_empty() {
                 format!("{}_", self.typed)
             } else {
-                crate::text::num(*sd)
+                crate::text::num(sd)
             };
             let colour = if i == self.selected { c::FLASH } else { c::WHITE };
             f.text(x, y, &format!("{:<10} {:>6} {}", spec.symbol, value, spec.unit), colour, 1);
@@ -169,7 +167,7 @@ fn histogram(f: &mut Frame, sp: &Spread, bx: [i32; 4]) {
     let [x0, y0, x1, y1] = bx;
     const BINS: usize = 40;
     // Two passes over the draws, nothing collected: the screen draws a frame without allocating.
-    let ranges = || sp.draws.iter().filter_map(|d| d.landing);
+    let ranges = || sp.draws.iter().filter_map(|d| d.outcome.landing().map(|l| (l.range_m, l.first_contact)));
     let (lo, hi) = ranges().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), r| (l.min(r.0), h.max(r.0)));
     if lo > hi {
         return;
@@ -211,7 +209,7 @@ fn histogram(f: &mut Frame, sp: &Spread, bx: [i32; 4]) {
 /// The draws on the psi(0)/alpha_K(0) plane: tip first coloured by range quintile, tail first red.
 fn scatter(f: &mut Frame, sp: &Spread, bx: [i32; 4]) {
     let [x0, y0, x1, y1] = bx;
-    let pts = || sp.draws.iter().map(|d| (d.release.angle_deg, d.release.attack_deg, d.landing));
+    let pts = || sp.draws.iter().map(|d| (d.release.angle_deg, d.release.attack_deg, d.outcome));
     let (alo, ahi) = pts().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| (l.min(p.0), h.max(p.0)));
     let (klo, khi) = pts().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| (l.min(p.1), h.max(p.1)));
     let xs = super::draw::five_points(alo, ahi.max(alo + 0.5));
@@ -221,9 +219,9 @@ fn scatter(f: &mut Frame, sp: &Spread, bx: [i32; 4]) {
     let py = |v: f64| y1 - ((v - ys[0]) / (ys[4] - ys[0]) * f64::from(y1 - y0)) as i32;
     f.rect(x0, y0, x1, y1, c::DARK_GREY);
     for (a, k, l) in pts() {
-        let colour = match l {
-            Some((r, End::Tip)) => BANDS[cuts.iter().filter(|&&c| r > c).count()],
-            Some((_, End::Tail)) => c::RED,
+        let colour = match l.landing() {
+            Some(l) if l.first_contact == End::Tip => BANDS[cuts.iter().filter(|&&c| l.range_m > c).count()],
+            Some(_) => c::RED,
             None => c::MAGENTA,
         };
         f.plot(px(a), py(k), colour);
@@ -264,9 +262,10 @@ fn statistics(f: &mut Frame, sp: &Spread, y0: i32) {
         12,
         y0 + 42,
         &format!(
-            "P(valid) {:.3}   refused {:.3}   score {:.2} m   p10 {:.2} m",
+            "P(valid) {:.3}   refused {:.3}{}   score {:.2} m   p10 {:.2} m",
             sp.p_valid,
             sp.p_refused,
+            if sp.p_failed > 0.0 { format!("   FAILED {:.3}", sp.p_failed) } else { String::new() },
             sp.score_m,
             sp.p10_m()
         ),

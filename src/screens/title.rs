@@ -66,7 +66,7 @@ impl Screen for TitleScreen {
         if !m.javelin().rules.is_empty() {
             f.text(60, y + 12, &format!("rules: {}", m.javelin().rules), c::GREY, 1);
         }
-        f.text(60, y + 24, &format!("from:  {}", m.origin()), c::GREY, 1);
+        f.text(60, y + 24, &format!("from:  {}", m.source()), c::GREY, 1);
         let rules = crate::rules::check(m.javelin());
         let colour = match rules.conforms {
             Some(true) => c::GREEN,

@@ -47,8 +47,10 @@ impl<F: Fn(f64, f64) -> Coefficients + Send + Sync> AeroModel for Analytic<F> {
     fn coefficients(&self, alpha_rad: f64, airspeed_mps: f64) -> Result<Lookup, AeroError> {
         Ok(Lookup { coefficients: (self.f)(alpha_rad, airspeed_mps), clamped_alpha: false })
     }
-    fn origin(&self) -> &str {
-        "tests"
+    fn source(&self) -> &javelin::aero::ModelSource {
+        static MADE: std::sync::LazyLock<javelin::aero::ModelSource> =
+            std::sync::LazyLock::new(|| javelin::aero::ModelSource::Made { origin: "tests".into() });
+        &MADE
     }
     fn kind(&self) -> &'static str {
         "analytic"

@@ -124,7 +124,7 @@ fn script_dumps_never_overwrite_and_never_follow_a_link() {
         let shot = javelin::fb::Frame::new();
         let e = javelin::headless::dump_to_dir(&shot, &out.join("dumps"), javelin::fb::Ink::Colour { phase: 0 })
             .unwrap_err();
-        assert!(e.contains("the dump folder is a symbolic link"), "{e}");
+        assert!(e.to_string().contains("dumps: is a symbolic link"), "{e}");
         assert_eq!(std::fs::read_dir(&elsewhere).unwrap().count(), 0);
     }
     std::fs::remove_dir_all(&d).ok();
@@ -269,8 +269,10 @@ impl AeroModel for Blowing {
         // Finite, but so large that the next stage's state is not.
         Ok(Lookup { coefficients: Coefficients { cl: 1e300, cd: 1e300, cm: 0.0 }, clamped_alpha: false })
     }
-    fn origin(&self) -> &str {
-        "tests"
+    fn source(&self) -> &javelin::aero::ModelSource {
+        static MADE: std::sync::LazyLock<javelin::aero::ModelSource> =
+            std::sync::LazyLock::new(|| javelin::aero::ModelSource::Made { origin: "tests".into() });
+        &MADE
     }
     fn kind(&self) -> &'static str {
         "test"

@@ -261,12 +261,12 @@ fn a_script_shows_the_spread_edits_a_standard_deviation_and_finds_the_robust_opt
     assert!(first.p_valid < 1.0 && first.p_valid > 0.0, "P(valid) {}", first.p_valid);
     // The attack angle's standard deviation (the selected line after Down), typed: 1 deg scatters less.
     run(&mut app, "key Down\ntype 1\nkey Enter\nwait 0.05\ndump walk-spread-sd");
-    assert_eq!(app.session.sd[2], (javelin::inputs::Var::Attack, 1.0));
+    assert_eq!(app.session.sd.get(javelin::inputs::Var::Attack), Some(1.0));
     let (_, second) = app.session.spread.clone().unwrap();
     assert!(second.p_valid > first.p_valid, "{} then {}", first.p_valid, second.p_valid);
     // A bad value is a message and changes nothing.
     run(&mut app, "type 99\nkey Enter\nwait 0.05");
-    assert_eq!(app.session.sd[2].1, 1.0);
+    assert_eq!(app.session.sd.get(javelin::inputs::Var::Attack), Some(1.0));
     assert!(app.session.message.as_ref().unwrap().0.contains("a standard deviation of 0 to"));
     run(&mut app, "wait 8\nkey Esc\ntype 5\nwait 3\ntype R\nwait 0.1\ndump walk-optimise-robust");
     for name in ["walk-spread", "walk-spread-sd", "walk-optimise-robust"] {

@@ -3,9 +3,10 @@
 //! a standard deviation of 0, the same numbers on 1 and 2 threads, and the robust optimum's score.
 
 use crate::common::{fails, run_javelin};
+use javelin::batch::Outcome;
 use javelin::catalog;
 use javelin::flight::{End, Environment, Release, Settings, simulate};
-use javelin::inputs::Var;
+use javelin::inputs::{PerVar, Var};
 use javelin::optimise::OptimiseOptions;
 use javelin::spread::{self, Objective};
 
@@ -103,7 +104,8 @@ fn one_standard_deviation_agrees_with_gauss_hermite_quadrature_of_single_flights
         let var_r = m2 - m1 * m1;
         let m4 = expect(|z| (at(z) - m1).powi(4), 24);
         let n = 10_000;
-        let s = spread::spread(&*model, &base, &Environment::default(), &[(var, sd)], n, 3, &|_, _| {}).unwrap();
+        let s = spread::spread(&*model, &base, &Environment::default(), &PerVar::from([(var, sd)]), n, 3, &|_, _| {})
+            .unwrap();
         let st = s.range_m.unwrap();
         let se_mean = (var_r / n as f64).sqrt();
         let se_sd = ((m4 - var_r * var_r) / n as f64).sqrt() / (2.0 * var_r.sqrt());
@@ -136,12 +138,21 @@ fn near_the_flat_landing_boundary_p_valid_is_the_normal_probability_beyond_it() 
     let n = 10_000;
     for offset in [1.5, 0.0, -1.0] {
         let at = Release { attack_deg: boundary + offset, ..base };
-        let s = spread::spread(&*model, &at, &Environment::default(), &[(Var::Attack, sd)], n, 11, &|_, _| {}).unwrap();
+        let s = spread::spread(
+            &*model,
+            &at,
+            &Environment::default(),
+            &PerVar::from([(Var::Attack, sd)]),
+            n,
+            11,
+            &|_, _| {},
+        )
+        .unwrap();
         let p = phi(offset / sd);
         let se = (p * (1.0 - p) / n as f64).sqrt();
         assert!((s.p_valid - p).abs() < 4.0 * se, "offset {offset}: P(valid) {} against {p} (se {se})", s.p_valid);
         // A flat landing scores nothing: the score is the tip-first ranges' sum over all draws.
-        let tips: f64 = s.draws.iter().filter_map(|d| d.landing.filter(|l| l.1 == End::Tip).map(|l| l.0)).sum();
+        let tips: f64 = s.draws.iter().filter_map(|d| d.outcome.tip_first_m()).sum();
         assert!((s.score_m - tips / n as f64).abs() < 1e-9);
     }
 }
@@ -154,7 +165,7 @@ fn a_standard_deviation_of_zero_gives_the_single_flight() {
         &*model,
         &base,
         &Environment::default(),
-        &[(Var::Angle, 0.0), (Var::Attack, 0.0)],
+        &PerVar::from([(Var::Angle, 0.0), (Var::Attack, 0.0)]),
         500,
         1,
         &|_, _| {},
@@ -197,7 +208,7 @@ fn the_quintiles_of_the_tip_first_ranges_split_them_in_fifths() {
     let model = catalog::find("apollo-men-800").unwrap();
     let sd = &spread::DEFAULT_SD;
     let sp = spread::spread(&*model, &Release::default(), &Environment::default(), sd, 2000, 7, &|_, _| {}).unwrap();
-    let tips: Vec<f64> = sp.draws.iter().filter_map(|d| d.landing.filter(|l| l.1 == End::Tip).map(|l| l.0)).collect();
+    let tips: Vec<f64> = sp.draws.iter().filter_map(|d| d.outcome.tip_first_m()).collect();
     assert!(tips.len() > 1000, "{}", tips.len());
     for (k, cut) in sp.valid_quintiles_m.iter().enumerate() {
         // The share of tip-first ranges below the cut is k + 1 fifths, to one draw.
@@ -217,16 +228,24 @@ fn refused_draws_are_counted_not_flown() {
     let model = catalog::find("apollo-men-800").unwrap();
     let j = model.javelin();
     let base = Release { height_m: 0.35, angle_deg: 5.0, attack_deg: -5.0, ..Release::default() };
-    let s =
-        spread::spread(&*model, &base, &Environment::default(), &[(Var::Attack, 6.0)], 2000, 1, &|_, _| {}).unwrap();
+    let s = spread::spread(
+        &*model,
+        &base,
+        &Environment::default(),
+        &PerVar::from([(Var::Attack, 6.0)]),
+        2000,
+        1,
+        &|_, _| {},
+    )
+    .unwrap();
     let below = |r: &Release| {
         let th = (r.angle_deg + r.attack_deg).to_radians();
         r.height_m + j.cg_to_tip_m() * th.sin() <= 0.0 || r.height_m - j.cg_to_tail_m() * th.sin() <= 0.0
     };
     for d in &s.draws {
-        assert_eq!(d.landing.is_none(), below(&d.release), "{:?}", d.release);
+        assert_eq!(d.outcome == Outcome::Refused, below(&d.release), "{:?}", d.release);
     }
-    let refused = s.draws.iter().filter(|d| d.landing.is_none()).count();
+    let refused = s.draws.iter().filter(|d| d.outcome == Outcome::Refused).count();
     assert!(refused > 20, "{refused} refused");
     assert_eq!(s.p_refused, refused as f64 / 2000.0);
     assert!(s.p_valid + s.p_refused <= 1.0);
@@ -271,7 +290,20 @@ fn the_spread_command_gives_the_json_keys_of_the_spec() {
     };
     assert_eq!(
         keys(&v),
-        ["meta", "n", "p10_m", "p_refused", "p_valid", "range_m", "score_m", "sd", "seed", "valid_range_m"]
+        [
+            "first_failure",
+            "meta",
+            "n",
+            "p10_m",
+            "p_failed",
+            "p_refused",
+            "p_valid",
+            "range_m",
+            "score_m",
+            "sd",
+            "seed",
+            "valid_range_m"
+        ]
     );
     assert_eq!(keys(&v["range_m"]), ["mean", "p05", "p25", "p50", "p75", "p95", "sd"]);
     assert_eq!(v["sd"]["angle"], 2.0);
@@ -281,7 +313,18 @@ fn the_spread_command_gives_the_json_keys_of_the_spec() {
     for k in ["robust", "nominal"] {
         assert_eq!(
             keys(&v[k]),
-            ["angle_deg", "attack_deg", "p10_m", "p_valid", "pitch_rate_dps", "range_m", "score_m"],
+            [
+                "angle_deg",
+                "attack_deg",
+                "first_failure",
+                "p10_m",
+                "p_failed",
+                "p_refused",
+                "p_valid",
+                "pitch_rate_dps",
+                "range_m",
+                "score_m"
+            ],
             "{k}"
         );
     }
@@ -335,4 +378,59 @@ fn an_athletes_scatter_comes_from_the_throws_file_and_the_histogram_is_a_png() {
     let img = image::open(&hist).unwrap();
     assert_eq!((img.width(), img.height()), (640, 512));
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A model that fails for the faster draws: its failures are counted apart from the refused releases, with
+/// the first one's reason, in the spread, its CSV and the robust optimum's judgement.
+#[test]
+fn failed_flights_are_counted_apart_from_refused_releases() {
+    use javelin::aero::{AeroError, AeroModel, AeroReference, Javelin, Lookup};
+    struct FailsWhenFast(javelin::catalog::Model);
+    impl AeroModel for FailsWhenFast {
+        fn javelin(&self) -> &Javelin {
+            self.0.javelin()
+        }
+        fn reference(&self) -> &AeroReference {
+            self.0.reference()
+        }
+        fn coefficients(&self, alpha_rad: f64, airspeed_mps: f64) -> Result<Lookup, AeroError> {
+            if airspeed_mps > 30.3 {
+                return Err(AeroError {
+                    model: "fails when fast".into(),
+                    alpha_deg: alpha_rad.to_degrees(),
+                    airspeed_mps,
+                    message: "no data above 30.3 m/s".into(),
+                });
+            }
+            self.0.coefficients(alpha_rad, airspeed_mps)
+        }
+        fn source(&self) -> &javelin::aero::ModelSource {
+            self.0.source()
+        }
+        fn kind(&self) -> &'static str {
+            "test"
+        }
+    }
+    let model = FailsWhenFast(catalog::find("apollo-men-800").unwrap());
+    let base = Release { speed_mps: 30.0, ..Release::default() };
+    let sd = PerVar::from([(Var::Speed, 0.5)]);
+    let s = spread::spread(&model, &base, &Environment::default(), &sd, 2000, 1, &|_, _| {}).unwrap();
+    let fast = s.draws.iter().filter(|d| d.release.speed_mps > 30.3).count();
+    assert!(fast > 200 && fast < 1000, "{fast} fast draws");
+    assert_eq!(s.p_failed, fast as f64 / 2000.0);
+    assert_eq!(s.p_refused, 0.0);
+    for d in &s.draws {
+        assert_eq!(d.outcome == Outcome::Failed, d.release.speed_mps > 30.3, "{:?}", d.release);
+    }
+    let why = s.first_failure.as_ref().expect("the first failure's reason").to_string();
+    assert!(why.contains("no data above 30.3 m/s"), "{why}");
+    let json = serde_json::to_value(&s).unwrap();
+    assert_eq!(json["p_failed"], serde_json::json!(s.p_failed));
+    assert!(json["first_failure"].as_str().unwrap().contains("no data above"));
+    let judged = spread::judge(&model, &base, &Environment::default(), &sd, 2000, 1);
+    assert_eq!((judged.p_failed, judged.p_refused), (s.p_failed, 0.0));
+    // The bundled table never fails.
+    let plain = catalog::find("apollo-men-800").unwrap();
+    let s = spread::spread(&*plain, &base, &Environment::default(), &sd, 2000, 1, &|_, _| {}).unwrap();
+    assert_eq!((s.p_failed, s.first_failure.is_none()), (0.0, true));
 }
