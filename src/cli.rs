@@ -596,7 +596,7 @@ fn user_session() -> javelin::screens::Session {
     if let Some(m) = failed {
         eprintln!("javelin: {}", javelin::text::printable(&m));
     }
-    session.message = None;
+    session.take_message();
     session
 }
 

@@ -190,6 +190,19 @@ impl Frame {
         self.texts().any(|(s, _)| s.contains(needle))
     }
 
+    /// For each pixel, the ink of the text over it when that text was drawn on paper other than black (a bar,
+    /// a message line): where black and white prints solid paper under the letters.
+    fn text_boxes(&self) -> Vec<Option<Colour>> {
+        let mut boxes = vec![None; W * H];
+        for t in self.texts.iter().filter(|t| t.paper != colour::BLACK) {
+            for y in t.y.max(0)..(t.y + t.h).min(H as i32) {
+                let row = y as usize * W;
+                boxes[row + t.x as usize..row + (t.x + t.w) as usize].fill(Some(t.ink));
+            }
+        }
+        boxes
+    }
+
     /// The colour most of the box (x0, y0)-(x1, y1) (exclusive ends, clipped) has now.
     fn paper_under(&self, x0: i32, y0: i32, x1: i32, y1: i32) -> Colour {
         let mut counts = [0u32; 16];
@@ -437,11 +450,21 @@ impl Frame {
         let scale = scale.max(1);
         let (w, h) = (W * scale, H * scale);
         let mut out = vec![0u8; w * h * 3];
+        let boxes = if ink == Ink::BlackAndWhite { self.text_boxes() } else { Vec::new() };
         for y in 0..h {
             for x in 0..w {
-                let c = Colour(self.px[(y / scale) * W + x / scale]);
+                let at = (y / scale) * W + x / scale;
+                let c = Colour(self.px[at]);
                 let rgb = match ink {
                     Ink::Colour { phase } => c.rgb(phase),
+                    // Text on a coloured bar is solid ink on solid paper: a dithered bar would eat the letters.
+                    Ink::BlackAndWhite if boxes[at].is_some() => {
+                        if Some(c) == boxes[at] {
+                            BLACK
+                        } else {
+                            WHITE
+                        }
+                    }
                     Ink::BlackAndWhite => {
                         // Ink density is the colour's brightness: black screen is white paper, white is solid
                         // ink; the square root darkens the middle so that grey and coloured text stays legible, and blue

@@ -35,7 +35,7 @@ pub fn with_user_models(mut s: Session) -> (Session, Option<String>) {
         return (s, None);
     }
     let m = format!("Some models did not load: {}", failed.join("; "));
-    s.say(m.clone());
+    s.say_problem(m.clone());
     (s, Some(m))
 }
 
@@ -131,12 +131,12 @@ pub fn serve_requests(app: &mut App, requests: Vec<Request>, dump_dir: &Path) ->
     for r in requests {
         match r {
             Request::Dump { bw } => {
-                let frame = app.render();
+                let frame = app.render_screen();
                 let phase = app.session.phase();
                 let ink = if bw { Ink::BlackAndWhite } else { Ink::Colour { phase } };
                 match dump_to_dir(&frame, dump_dir, ink) {
-                    Ok(p) => app.session.say(format!("Screen dumped to {}", p.display())),
-                    Err(e) => app.session.say(format!("Cannot write the screen dump: {e}")),
+                    Ok(p) => app.session.say_done(format!("Screen dumped to {}", p.display())),
+                    Err(e) => app.session.say_problem(format!("Cannot write the screen dump: {e}")),
                 }
             }
             Request::Quit => quit = true,
@@ -161,7 +161,7 @@ pub fn open_throws(s: &mut crate::screens::Session, path: &str) {
     let text = match crate::files::read_text(Path::new(path)) {
         Ok(t) => t,
         Err(e) => {
-            s.say(format!("Throws file: {e}"));
+            s.say_problem(format!("Throws file: {e}"));
             return;
         }
     };
@@ -173,12 +173,12 @@ pub fn open_throws(s: &mut crate::screens::Session, path: &str) {
             let notes = l.notes.clone();
             s.throws = Some(std::sync::Arc::new(l));
             if notes.is_empty() {
-                s.say(format!("{n} throws read from {path}"));
+                s.say_done(format!("{n} throws read from {path}"));
             } else {
-                s.say(format!("{n} throws read from {path}; {}", notes.join("; ")));
+                s.say_done(format!("{n} throws read from {path}; {}", notes.join("; ")));
             }
         }
-        Err(e) => s.say(format!("Throws file not read: {e}")),
+        Err(e) => s.say_problem(format!("Throws file not read: {e}")),
     }
 }
 
@@ -284,7 +284,7 @@ pub fn shot(mut session: Session, screen: &str, opts: &ShotOptions) -> Result<Ap
         "help" => Box::new(HelpScreen::new(var)),
         "presets" => Box::new(PresetScreen::new()),
         "flight" => {
-            let end = session.flight.as_ref().map_or(0.0, |f| f.summary.flight_time_s);
+            let end = session.flight().map_or(0.0, |f| f.summary.flight_time_s);
             Box::new(FlightScreen::at(opts.time_s.unwrap_or(end).clamp(0.0, end)))
         }
         "result" => Box::new(ResultScreen::new()),
@@ -307,9 +307,9 @@ pub fn shot(mut session: Session, screen: &str, opts: &ShotOptions) -> Result<Ap
             };
             open_throws(&mut session, path);
             if session.throws.is_none() {
-                return Err(session.message.take().map_or_else(|| "the throws file was not read".into(), |m| m.0));
+                return Err(session.take_message().map_or_else(|| "the throws file was not read".into(), |m| m.text));
             }
-            session.message = None;
+            session.take_message();
             Box::new(crate::screens::ThrowsScreen::new(&session))
         }
         other => return Err(format!("unknown screen '{other}': expected one of {}", SHOT_SCREENS.join(", "))),

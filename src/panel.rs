@@ -81,7 +81,7 @@ impl Panel {
     /// The flight of the release as set, in words (cached while nothing changes); true when the user asks
     /// to fly it on the retro screen.
     fn flight_section(&mut self, ui: &mut egui::Ui, s: &mut Session) -> bool {
-        let key = (s.model_index, s.release);
+        let key = (s.model_index(), s.release);
         if self.cache.as_ref().is_none_or(|(k, _)| *k != key) {
             let text = match simulate(&**s.model(), &s.release, &s.env, &Settings::summary_only()) {
                 Ok(f) => format!(
@@ -142,12 +142,14 @@ impl Panel {
 
 /// The javelin and the six release inputs, with a note where a value is unusual.
 fn release_section(ui: &mut egui::Ui, s: &mut Session) {
-    let names: Vec<String> = s.models.iter().map(|m| m.javelin().name.clone()).collect();
-    egui::ComboBox::from_label("javelin").selected_text(names[s.model_index].clone()).show_ui(ui, |ui| {
+    let names: Vec<String> = s.models().iter().map(|m| m.javelin().name.clone()).collect();
+    let mut chosen = s.model_index();
+    egui::ComboBox::from_label("javelin").selected_text(names[chosen].clone()).show_ui(ui, |ui| {
         for (i, n) in names.iter().enumerate() {
-            ui.selectable_value(&mut s.model_index, i, n);
+            ui.selectable_value(&mut chosen, i, n);
         }
     });
+    s.choose_model(chosen);
     ui.separator();
     for var in Var::ALL {
         let sp = var.spec();

@@ -19,7 +19,7 @@ pub fn footer(f: &mut Frame, keys: &str) {
 }
 
 /// A message over everything, just above the footer.
-pub fn message_line(f: &mut Frame, m: &str) {
+pub fn message_line(f: &mut Frame, m: &str, (paper, ink): (Colour, Colour)) {
     // At most 12 lines over the screen; the rest is cut with a mark (the window prints start-up notes
     // whole on stderr too).
     let mut lines = wrap(m, 76);
@@ -28,9 +28,9 @@ pub fn message_line(f: &mut Frame, m: &str) {
         lines[11] = format!("{} ...", lines[11].chars().take(72).collect::<String>());
     }
     let top = H as i32 - 16 - 10 * lines.len() as i32 - 4;
-    f.fill_rect(0, top, W as i32 - 1, H as i32 - 15, c::RED);
+    f.fill_rect(0, top, W as i32 - 1, H as i32 - 15, paper);
     for (i, l) in lines.iter().enumerate() {
-        f.text(12, top + 4 + 10 * i as i32, l, c::WHITE, 1);
+        f.text(12, top + 4 + 10 * i as i32, l, ink, 1);
     }
 }
 
@@ -458,7 +458,7 @@ mod tests {
             assert!(l.iter().all(|x| x.chars().count() <= width), "{width}: {l:?}");
         }
         let mut f = Frame::new();
-        message_line(&mut f, m);
+        message_line(&mut f, m, (c::RED, c::BLACK));
         assert_eq!(wrap("légère", 3), vec!["lég"]);
     }
 

@@ -67,7 +67,7 @@ impl EvaluateScreen {
 
     fn start(&mut self, s: &Session, against: usize) {
         let model: Model = s.model().clone();
-        let other: Model = s.models[against].clone();
+        let other: Model = s.models()[against].clone();
         let height = s.release.height_m;
         self.job = Some(Job::start(s.background, 1, move |_| {
             let env = crate::flight::Environment::default();
@@ -90,7 +90,7 @@ impl Screen for EvaluateScreen {
     }
 
     fn event(&mut self, s: &mut Session, ev: Event) -> Command {
-        let n = s.models.len();
+        let n = s.models().len();
         match ev {
             Event::Key(Key::Right) | Event::Key(Key::Left) if n > 1 => {
                 let step = if ev == Event::Key(Key::Right) { 1 } else { n - 1 };

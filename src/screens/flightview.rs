@@ -36,7 +36,7 @@ impl Default for FlightScreen {
 }
 
 fn end_time(s: &Session) -> f64 {
-    s.flight.as_ref().map_or(0.0, |f| f.summary.flight_time_s)
+    s.flight().map_or(0.0, |f| f.summary.flight_time_s)
 }
 
 /// The field box used by the flight and result screens: the whole flight, and the measured landing when
@@ -100,7 +100,7 @@ impl Screen for FlightScreen {
     fn draw(&self, s: &Session, f: &mut Frame) {
         let m = s.model().javelin();
         header(f, "FLIGHT", &m.name);
-        let Some(flight) = &s.flight else {
+        let Some(flight) = s.flight() else {
             f.text(20, 40, "No flight yet.", c::RED, 1);
             return;
         };
@@ -112,7 +112,7 @@ impl Screen for FlightScreen {
         if let Some(m) = &s.measured {
             mark_measured(f, &field, m);
         }
-        if let Some(prev) = &s.previous {
+        if let Some(prev) = s.previous() {
             field.trace(f, prev, prev.summary.flight_time_s, c::DARK_GREY, true);
         }
         field.trace(f, flight, t, c::YELLOW, false);

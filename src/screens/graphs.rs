@@ -189,7 +189,7 @@ impl Screen for GraphScreen {
         if !self.extra.is_empty() {
             return self.draw_extra(s, f);
         }
-        let Some(flight) = &s.flight else {
+        let Some(flight) = s.flight() else {
             header(f, "GRAPHS", "");
             f.text(20, 40, "No flight yet.", c::RED, 1);
             return;
@@ -197,7 +197,7 @@ impl Screen for GraphScreen {
         let (title, y_label, x, ys) = self.what();
         header(f, &format!("GRAPH {}: {title}", self.index + 1), &s.model().javelin().name);
         let data: Vec<Vec<(f64, f64)>> = ys.iter().map(|y| points(flight, x, *y)).collect();
-        let prev: Vec<Vec<(f64, f64)>> = match (&s.previous, self.overlay) {
+        let prev: Vec<Vec<(f64, f64)>> = match (s.previous(), self.overlay) {
             (Some(p), true) => ys.iter().map(|y| points(p, x, *y)).collect(),
             _ => Vec::new(),
         };

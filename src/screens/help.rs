@@ -96,9 +96,9 @@ impl Screen for PresetScreen {
                 let p = &inputs::presets()[self.index];
                 s.release = p.release();
                 if !s.select_bundled(&p.model) {
-                    s.say(format!("The set's javelin '{}' is not a bundled one", p.model));
+                    s.say_problem(format!("The set's javelin '{}' is not a bundled one", p.model));
                 }
-                s.say(format!("Using '{}'", p.name));
+                s.say_done(format!("Using '{}'", p.name));
                 return Command::Pop;
             }
             Event::Key(Key::Escape) | Event::Char('q' | 'Q') => return Command::Pop,

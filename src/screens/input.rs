@@ -144,7 +144,14 @@ impl Screen for InputScreen {
             Event::Key(Key::F(2)) | Event::Char('p' | 'P') => return Command::Push(Box::new(PresetScreen::new())),
             Event::Key(Key::F(5)) | Event::Char('f' | 'F') if self.ready_to_fly(s) => return Command::Fly,
             Event::Key(Key::F(3)) | Event::Char('m' | 'M') => {
-                s.model_index = (s.model_index + 1) % s.models.len();
+                s.step_model(1);
+            }
+            // Every value is in: a character that is not a command is answered, not dropped.
+            Event::Char(ch) if ch.is_ascii_graphic() => {
+                self.note = Some((
+                    format!("'{ch}': all six values are in. F or Enter flies; Up goes back to a value to change it"),
+                    c::YELLOW,
+                ));
             }
             _ => {}
         }
@@ -189,7 +196,7 @@ impl Screen for InputScreen {
                     12,
                     py + 12,
                     &format!(
-                        "usually {} to {} {}; Enter alone keeps {}",
+                        "usually {} to {} {}; Enter alone keeps {:.2}",
                         sp.usual[0],
                         sp.usual[1],
                         sp.unit,

@@ -88,7 +88,7 @@ impl Screen for MapScreen {
         }
     }
 
-    fn event(&mut self, _s: &mut Session, ev: Event) -> Command {
+    fn event(&mut self, s: &mut Session, ev: Event) -> Command {
         match ev {
             Event::Char('i' | 'I' | 'c' | 'C') | Event::Char(' ') => {
                 self.view = if self.view == MapView::Contour { MapView::Isometric } else { MapView::Contour }
@@ -100,6 +100,7 @@ impl Screen for MapScreen {
             {
                 self.optimise_q = !self.optimise_q;
             }
+            Event::Char('q' | 'Q') => s.say_note("q(0) is an axis of this map: it is not optimised at each point"),
             Event::Key(Key::Escape) => return Command::Pop,
             _ => {}
         }
@@ -128,7 +129,7 @@ impl Screen for MapScreen {
         {
             match res {
                 Ok(m) => s.map = Some((k.clone(), Arc::new(m.clone()))),
-                Err(e) => s.say(e.to_string()),
+                Err(e) => s.say_problem(e.to_string()),
             }
             self.job = None;
         }
@@ -142,7 +143,12 @@ impl Screen for MapScreen {
             MapView::Isometric => "RANGE POSSIBILITIES: ISOMETRIC SURFACE",
         };
         header(f, title, &s.model().javelin().name);
-        let keys = "I contour/isometric   Tab axes   Q optimise q(0) at each point   Esc back";
+        let q_on_axis = AXIS_PAIRS[self.pair].0 == Var::PitchRate || AXIS_PAIRS[self.pair].1 == Var::PitchRate;
+        let keys = if q_on_axis {
+            "I contour/isometric   Tab axes   (q(0) is an axis here)   Esc back"
+        } else {
+            "I contour/isometric   Tab axes   Q optimise q(0) at each point   Esc back"
+        };
         let Some(map) = self.current(s) else {
             let p = self.job.as_ref().map_or(0.0, |(_, j)| j.progress());
             f.text(40, 200, &format!("Computing {GRID_N} x {GRID_N} ranges on all cores..."), c::FLASH, 1);

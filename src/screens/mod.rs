@@ -114,6 +114,8 @@ pub enum Command {
     Fly,
     /// Fly the session's release with the flight on top of this screen (back here after the summary).
     FlyHere,
+    /// Back to the input screen, entering the first value again (the summary's key 4).
+    EditRelease,
     /// Ask the driver for a screen dump.
     Dump {
         /// Black and white (printer style) instead of colour.
@@ -208,26 +210,63 @@ pub trait Screen {
     fn draw(&self, s: &Session, f: &mut Frame);
 }
 
+/// What a message tells, which gives it its colours (SPEC.md section 14).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MessageKind {
+    /// Something was done (a dump written, a file read): black on green.
+    Done,
+    /// Something to know (the start-up notes, what a key does here): white on blue.
+    Note,
+    /// Something went wrong or was refused: black on red.
+    Problem,
+}
+
+impl MessageKind {
+    /// The paper and the ink of its line.
+    pub fn colours(self) -> (crate::fb::Colour, crate::fb::Colour) {
+        match self {
+            MessageKind::Done => (colour::GREEN, colour::BLACK),
+            MessageKind::Note => (colour::BLUE, colour::WHITE),
+            MessageKind::Problem => (colour::RED, colour::BLACK),
+        }
+    }
+}
+
+/// A line for the user, shown over the screen it was said on for a few seconds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Message {
+    /// What it says.
+    pub text: String,
+    /// What kind of message it is.
+    pub kind: MessageKind,
+    /// Seconds left to show it.
+    secs_left: f64,
+    /// The event it was said in (a message said before the screen changes goes with the old screen).
+    said_in: u64,
+}
+
 /// Everything the screens share: the javelins, the release and what was computed from it.
 pub struct Session {
-    /// The javelins to choose from.
-    pub models: Vec<Model>,
-    /// The chosen one.
-    pub model_index: usize,
+    /// The javelins to choose from (never empty).
+    models: Vec<Model>,
+    /// The chosen one: always an index into `models`.
+    model_index: usize,
     /// The release being entered.
     pub release: Release,
     /// The air.
     pub env: Environment,
     /// The last flight.
-    pub flight: Option<Flight>,
+    flight: Option<Flight>,
     /// The flight before it, for overlays.
-    pub previous: Option<Flight>,
+    previous: Option<Flight>,
     /// The last optimisation.
     pub optimum: Option<Optimum>,
     /// The last range map, with the settings it was made for.
     pub map: Option<(MapKey, Arc<RangeMap>)>,
-    /// A line for the user (a dump's file name, a model that failed to load), with seconds left to show.
-    pub message: Option<(String, f64)>,
+    /// A line for the user (a dump's file name, a model that failed to load).
+    message: Option<Message>,
+    /// Events handled so far (each key and each frame): when a message was said.
+    events: u64,
     /// Run long jobs (optimiser, maps) on worker threads instead of inline.
     pub background: bool,
     /// The app's clock, s (drives flashing).
@@ -303,6 +342,7 @@ impl Session {
             optimum: None,
             map: None,
             message: None,
+            events: 0,
             background: false,
             clock_s: 0.0,
             throws_path: String::new(),
@@ -347,21 +387,81 @@ impl Session {
         &self.models[self.model_index.min(self.models.len() - 1)]
     }
 
-    /// Shows a message for a few seconds.
-    pub fn say(&mut self, text: impl Into<String>) {
+    /// Shows a message of `kind` for a few seconds over this screen.
+    pub fn say(&mut self, kind: MessageKind, text: impl Into<String>) {
         let text = text.into();
         // Long messages (a settings file with several bad values) stay long enough to be read: 2 s a line.
-        let secs = (2.0 * draw::wrap(&text, 76).len() as f64).max(6.0);
-        self.message = Some((text, secs));
+        let secs_left = (2.0 * draw::wrap(&text, 76).len() as f64).max(6.0);
+        self.message = Some(Message { text, kind, secs_left, said_in: self.events });
     }
 
-    /// Adds to the message showing (if any) instead of replacing it: for the notes at start-up.
+    /// Says that something was done.
+    pub fn say_done(&mut self, text: impl Into<String>) {
+        self.say(MessageKind::Done, text);
+    }
+
+    /// Says something to know.
+    pub fn say_note(&mut self, text: impl Into<String>) {
+        self.say(MessageKind::Note, text);
+    }
+
+    /// Says what went wrong.
+    pub fn say_problem(&mut self, text: impl Into<String>) {
+        self.say(MessageKind::Problem, text);
+    }
+
+    /// Adds a note to the message showing (if any) instead of replacing it: for the notes at start-up.
     pub fn say_also(&mut self, text: impl Into<String>) {
         let text = text.into();
         match self.message.take() {
-            Some((old, _)) => self.say(format!("{old} / {text}")),
-            None => self.say(text),
+            Some(old) => self.say(old.kind, format!("{} / {text}", old.text)),
+            None => self.say_note(text),
         }
+    }
+
+    /// The message showing, if any.
+    pub fn message(&self) -> Option<&Message> {
+        self.message.as_ref()
+    }
+
+    /// Takes the message away (a host that reports it elsewhere).
+    pub fn take_message(&mut self) -> Option<Message> {
+        self.message.take()
+    }
+
+    /// The javelins to choose from.
+    pub fn models(&self) -> &[Model] {
+        &self.models
+    }
+
+    /// The index of the chosen javelin in [`Session::models`].
+    pub fn model_index(&self) -> usize {
+        self.model_index
+    }
+
+    /// Chooses the javelin at `index` of [`Session::models`]; false (and nothing changes) when there is none.
+    pub fn choose_model(&mut self, index: usize) -> bool {
+        let there = index < self.models.len();
+        if there {
+            self.model_index = index;
+        }
+        there
+    }
+
+    /// Chooses the javelin `step` places after the chosen one (before it when negative), round the list.
+    pub fn step_model(&mut self, step: isize) {
+        let n = self.models.len() as isize;
+        self.model_index = (self.model_index as isize + step).rem_euclid(n) as usize;
+    }
+
+    /// The last flight.
+    pub fn flight(&self) -> Option<&Flight> {
+        self.flight.as_ref()
+    }
+
+    /// The flight before it.
+    pub fn previous(&self) -> Option<&Flight> {
+        self.previous.as_ref()
     }
 
     /// Flies the session's release; on success it becomes the last flight and the old one the previous.
@@ -465,23 +565,28 @@ impl<T: Send + 'static> Job<T> {
     }
 }
 
+/// What the first quit key says.
+const QUIT_NOTE: &str = "Q again to quit; any other key goes on";
+
 /// The program: a stack of screens over a session.
 pub struct App {
     /// The shared state.
     pub session: Session,
     stack: Vec<Box<dyn Screen>>,
     requests: Vec<Request>,
+    /// The last key asked to quit: the next quit key quits, any other key goes on.
+    quit_asked: bool,
 }
 
 impl App {
     /// Starts at the title screen.
     pub fn new(session: Session) -> App {
-        App { session, stack: vec![Box::new(TitleScreen::new())], requests: Vec::new() }
+        App::with_screen(session, Box::new(TitleScreen::new()))
     }
 
     /// Starts at a given screen (for `shot` and tests).
     pub fn with_screen(session: Session, screen: Box<dyn Screen>) -> App {
-        App { session, stack: vec![screen], requests: Vec::new() }
+        App { session, stack: vec![screen], requests: Vec::new(), quit_asked: false }
     }
 
     /// The name of the screen on top.
@@ -496,6 +601,8 @@ impl App {
 
     /// Handles one event. F9 and F10 dump the screen (colour, black and white) from anywhere.
     pub fn event(&mut self, ev: Event) {
+        self.session.events += 1;
+        let quit_asked = std::mem::take(&mut self.quit_asked);
         let cmd = match ev {
             Event::Key(Key::F(9)) => Command::Dump { bw: false },
             Event::Key(Key::F(10)) => Command::Dump { bw: true },
@@ -504,15 +611,23 @@ impl App {
                 None => Command::None,
             },
         };
+        if quit_asked && matches!(cmd, Command::Quit) {
+            self.requests.push(Request::Quit);
+            return;
+        }
+        if quit_asked && self.session.message.as_ref().is_some_and(|m| m.text == QUIT_NOTE) {
+            self.session.message = None;
+        }
         self.apply(cmd);
     }
 
     /// Advances the clock by `dt_s`.
     pub fn advance(&mut self, dt_s: f64) {
+        self.session.events += 1;
         self.session.clock_s += dt_s;
-        if let Some((_, left)) = &mut self.session.message {
-            *left -= dt_s;
-            if *left <= 0.0 {
+        if let Some(m) = &mut self.session.message {
+            m.secs_left -= dt_s;
+            if m.secs_left <= 0.0 {
                 self.session.message = None;
             }
         }
@@ -523,7 +638,17 @@ impl App {
         self.apply(cmd);
     }
 
+    /// A message said before this event goes with the screen it was said on.
+    fn leave_screen(&mut self) {
+        if self.session.message.as_ref().is_some_and(|m| m.said_in < self.session.events) {
+            self.session.message = None;
+        }
+    }
+
     fn apply(&mut self, cmd: Command) {
+        if matches!(cmd, Command::Push(_) | Command::Replace(_) | Command::Pop) {
+            self.leave_screen();
+        }
         match cmd {
             Command::None => {}
             Command::Push(s) => self.stack.push(s),
@@ -540,6 +665,7 @@ impl App {
             }
             Command::Fly => match self.session.fly() {
                 Ok(()) => {
+                    self.leave_screen();
                     let keep = self.stack.iter().position(|s| s.id() == ScreenId::Input).map_or(0, |i| i + 1);
                     self.stack.truncate(keep);
                     if keep == 0 {
@@ -547,14 +673,27 @@ impl App {
                     }
                     self.stack.push(Box::new(FlightScreen::new()));
                 }
-                Err(e) => self.session.say(format!("Cannot fly: {e}")),
+                Err(e) => self.session.say_problem(format!("Cannot fly: {e}")),
             },
+            Command::EditRelease => {
+                self.leave_screen();
+                let keep = self.stack.iter().position(|s| s.id() == ScreenId::Input).unwrap_or(0);
+                self.stack.truncate(keep);
+                self.stack.push(Box::new(InputScreen::new()));
+            }
             Command::FlyHere => match self.session.fly() {
-                Ok(()) => self.stack.push(Box::new(FlightScreen::new())),
-                Err(e) => self.session.say(format!("Cannot fly: {e}")),
+                Ok(()) => {
+                    self.leave_screen();
+                    self.stack.push(Box::new(FlightScreen::new()))
+                }
+                Err(e) => self.session.say_problem(format!("Cannot fly: {e}")),
             },
             Command::Dump { bw } => self.requests.push(Request::Dump { bw }),
-            Command::Quit => self.requests.push(Request::Quit),
+            // Quitting asks once: a slip of the finger on a workshop's keyboard loses nothing.
+            Command::Quit => {
+                self.quit_asked = true;
+                self.session.say_note(QUIT_NOTE);
+            }
             Command::OpenThrows(p) => self.requests.push(Request::OpenThrows(p)),
         }
     }
@@ -576,13 +715,26 @@ impl App {
 
     /// Draws the screen on top, and the message line over it.
     pub fn draw(&self, f: &mut Frame) {
+        self.draw_screen(f);
+        if let Some(m) = &self.session.message {
+            draw::message_line(f, &m.text, m.kind.colours());
+        }
+    }
+
+    /// Draws the screen on top without the message line: what a screen dump holds (a dump is of the screen,
+    /// not of the last dump's message).
+    pub fn draw_screen(&self, f: &mut Frame) {
         f.clear(colour::BLACK);
         if let Some(top) = self.stack.last() {
             top.draw(&self.session, f);
         }
-        if let Some((m, _)) = &self.session.message {
-            draw::message_line(f, m);
-        }
+    }
+
+    /// The screen without the message line, in a new frame (for dumps).
+    pub fn render_screen(&self) -> Frame {
+        let mut f = Frame::new();
+        self.draw_screen(&mut f);
+        f
     }
 
     /// Draws into a new frame.

@@ -131,7 +131,9 @@ impl Screen for OptimiserScreen {
             Event::Char('r' | 'R') => {
                 let sd = s.sd.positive();
                 if sd.is_empty() {
-                    s.say("No scatter to be robust against: set standard deviations on the SPREAD screen (summary 9)");
+                    s.say_note(
+                        "No scatter to be robust against: set standard deviations on the SPREAD screen (summary 9)",
+                    );
                     return Command::None;
                 }
                 let model = s.model().clone();

@@ -43,7 +43,8 @@ impl Screen for ResultScreen {
             Event::Char('1') => Command::Dump { bw: false },
             Event::Char('2') => Command::Dump { bw: true },
             Event::Char('3') => Command::Replace(Box::new(FlightScreen::new())),
-            Event::Char('4') | Event::Key(Key::Escape) => Command::Pop,
+            Event::Char('4') => Command::EditRelease,
+            Event::Key(Key::Escape) => Command::Pop,
             Event::Char('5') => Command::Push(Box::new(OptimiserScreen::new())),
             Event::Char('6') => Command::Push(Box::new(GraphScreen::new(0))),
             Event::Char('7') => Command::Push(Box::new(MapScreen::new())),
@@ -57,7 +58,7 @@ impl Screen for ResultScreen {
     fn draw(&self, s: &Session, f: &mut Frame) {
         let m = s.model().javelin();
         header(f, "POST-FLIGHT SUMMARY", &m.name);
-        let Some(flight) = &s.flight else {
+        let Some(flight) = s.flight() else {
             f.text(20, 40, "No flight yet.", c::RED, 1);
             return;
         };
@@ -128,7 +129,7 @@ impl Screen for ResultScreen {
             let official = sm.range_m - m.behind_line_m;
             f.text(340, 124, &format!("measured   {:.2} m official", m.distance_m), c::GREEN, 1);
             f.text(340, 135, &format!("simulated  {official:.2} m ({:+.2} m)", m.distance_m - official), c::GREEN, 1);
-        } else if let Some(p) = &s.previous {
+        } else if let Some(p) = s.previous() {
             let d = sm.range_m - p.summary.range_m;
             f.text(340, 124, &format!("previous flight {:.2} m ({:+.2} m)", p.summary.range_m, d), c::GREY, 1);
         }

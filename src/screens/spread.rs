@@ -67,7 +67,7 @@ impl Screen for SpreadScreen {
                 };
                 match candidate {
                     Ok(v) => _ = s.sd.insert(var, v),
-                    Err(e) => s.say(format!("Standard deviation of {}: {e}", var.spec().name.to_lowercase())),
+                    Err(e) => s.say_problem(format!("Standard deviation of {}: {e}", var.spec().name.to_lowercase())),
                 }
                 self.typed.clear();
             }
@@ -97,7 +97,7 @@ impl Screen for SpreadScreen {
                 Ok(sp) => s.spread = Some((key, Arc::new(sp.clone()))),
                 Err(e) => {
                     let e = e.clone();
-                    s.say(format!("No spread: {e}"));
+                    s.say_problem(format!("No spread: {e}"));
                     s.spread = Some((key, Arc::new(spread::summarise(Vec::new(), &PerVar::new(), SCREEN_SEED))));
                 }
             }

@@ -137,7 +137,7 @@ impl Screen for ThrowsScreen {
             Event::Char('5') => {
                 let Some(a) = athletes.get(self.athlete) else { return Command::None };
                 let (Some(o), Some((t, _))) = (a.optimum, own.first()) else {
-                    s.say(format!("No optimum for {}: {}", a.athlete, a.note.clone().unwrap_or_default()));
+                    s.say_problem(format!("No optimum for {}: {}", a.athlete, a.note.clone().unwrap_or_default()));
                     return Command::None;
                 };
                 if let Some(m) = l.model_of(t) {

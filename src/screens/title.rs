@@ -21,15 +21,14 @@ impl Screen for TitleScreen {
     }
 
     fn event(&mut self, s: &mut Session, ev: Event) -> Command {
-        let n = s.models.len();
         match ev {
-            Event::Key(Key::Up) => s.model_index = (s.model_index + n - 1) % n,
-            Event::Key(Key::Down) => s.model_index = (s.model_index + 1) % n,
+            Event::Key(Key::Up) => s.step_model(-1),
+            Event::Key(Key::Down) => s.step_model(1),
             Event::Key(Key::Enter) | Event::Char(' ') => return Command::Replace(Box::new(InputScreen::new())),
             Event::Char(d) if d.is_ascii_digit() => {
                 let i = d.to_digit(10).unwrap_or(0) as usize;
-                if (1..=n).contains(&i) {
-                    s.model_index = i - 1;
+                if i > 0 {
+                    s.choose_model(i - 1);
                 }
             }
             Event::Char('t' | 'T') => return Command::Push(Box::new(super::ThrowsScreen::new(s))),
@@ -48,10 +47,10 @@ impl Screen for TitleScreen {
         javelin(f, (320.0, 150.0), 0.25, (1.0, 1.7), 110.0, c::WHITE);
         f.arc(320, 150, 40.0, 0.25, 0.9, c::GREEN);
         f.text(60, 205, "Choose a javelin:", c::WHITE, 1);
-        for (i, m) in s.models.iter().enumerate().take(18) {
+        for (i, m) in s.models().iter().enumerate().take(18) {
             let y = 222 + 14 * i as i32;
             let j = m.javelin();
-            let sel = i == s.model_index;
+            let sel = i == s.model_index();
             if sel {
                 f.fill_rect(52, y - 3, W as i32 - 52, y + 9, c::BLUE);
             }
@@ -61,7 +60,7 @@ impl Screen for TitleScreen {
             f.text_right(W as i32 - 60, y, &kind, if sel { c::YELLOW } else { c::GREY });
         }
         let m = s.model();
-        let y = 232 + 14 * s.models.len().min(18) as i32;
+        let y = 232 + 14 * s.models().len().min(18) as i32;
         f.text(60, y, &format!("maker: {}", m.javelin().maker), c::GREY, 1);
         if !m.javelin().rules.is_empty() {
             f.text(60, y + 12, &format!("rules: {}", m.javelin().rules), c::GREY, 1);

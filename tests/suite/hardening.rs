@@ -93,7 +93,7 @@ fn models_that_would_hang_a_flight_are_refused_and_flights_end() {
 #[test]
 fn a_message_with_non_ascii_letters_is_drawn_not_a_panic() {
     let mut s = javelin::screens::Session::bundled();
-    s.say("Some models did not load: prototype-légère: models/prototype-légère.toml:12: javelin.mass_kg: -8 kg is not plausible for a javelin: expected 0.1 to 5 kg ✓ 日本");
+    s.say_problem("Some models did not load: prototype-légère: models/prototype-légère.toml:12: javelin.mass_kg: -8 kg is not plausible for a javelin: expected 0.1 to 5 kg ✓ 日本");
     let app = javelin::screens::App::new(s);
     let f = app.render();
     // The characters the font lacks are boxes (drawn, so the row has ink), not a panic or nothing.
@@ -316,11 +316,12 @@ fn values_once_accepted_silently_are_refused_with_words() {
     fails(&["shot", "--screen", "map", "--var", "angle", "--out", "/tmp/x.png"], "--var applies to");
     fails(&["shot", "--screen", "title", "--scale", "5", "--out", "/tmp/x.png"], "5 is not in 1..=4");
     let script = d.join("quit.txt");
-    std::fs::write(&script, "key Enter\nkey F5\nwait 6\nkey Enter\n# comment\ntype q\nwait 0.1\ndump never\n").unwrap();
+    std::fs::write(&script, "key Enter\nkey F5\nwait 6\nkey Enter\n# comment\ntype q\ntype q\nwait 0.1\ndump never\n")
+        .unwrap();
     let out = d.join("out");
     fails(
         &["script", script.to_str().unwrap(), "--out-dir", out.to_str().unwrap()],
-        "script line 6: the program quit here; the 2 steps after it were not run",
+        "script line 7: the program quit here; the 2 steps after it were not run",
     );
     std::fs::remove_dir_all(&d).ok();
 }

@@ -179,7 +179,7 @@ fn a_script_walks_the_whole_program_and_its_dumps_equal_the_goldens() {
         std::fs::read_dir(out.join("dumps")).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
     dumps.sort();
     assert_eq!(dumps, ["javelin-0001-bw.png", "javelin-0001.png", "javelin-0002.png"]);
-    assert!(app.session.message.as_ref().unwrap().0.contains("javelin-0002.png"), "the screen says where it went");
+    assert!(app.session.message().unwrap().text.contains("javelin-0002.png"), "the screen says where it went");
     // The optimum flies from the optimiser.
     run(&mut app, "type 5\nwait 3\ntype F\nwait 0.5");
     assert_eq!(app.screen_name(), "flight");
@@ -216,7 +216,7 @@ fn a_script_opens_a_throws_file_and_flies_a_throw_with_its_measured_distance() {
     assert_eq!(app.screen_name(), "throws");
     // A file that is not there: a message, and the prompt stays.
     run(&mut app, "type nowhere.csv\nkey Enter\nwait 0.05");
-    assert!(app.session.message.as_ref().unwrap().0.contains("nowhere.csv"));
+    assert!(app.session.message().unwrap().text.contains("nowhere.csv"));
     assert!(app.session.throws.is_none());
     let backspaces = "key Backspace\n".repeat("nowhere.csv".len());
     run(&mut app, &format!("{backspaces}type examples/throws/workshop.csv\nkey Enter\nwait 0.05\nkey Right\nkey Down"));
@@ -229,7 +229,7 @@ fn a_script_opens_a_throws_file_and_flies_a_throw_with_its_measured_distance() {
     assert_eq!(app.session.release, throw.release);
     let m = app.session.measured.expect("the flight is of a measured throw");
     assert_eq!(m.distance_m, throw.distance_m);
-    let sim = app.session.flight.as_ref().unwrap().summary.range_m - throw.behind_line_m;
+    let sim = app.session.flight().unwrap().summary.range_m - throw.behind_line_m;
     assert!((sim - result.simulated_m).abs() < 1e-9, "the screen flies what the report flew");
     run(&mut app, "wait 6\ndump walk-throws-result\nkey Esc");
     assert_eq!(app.screen_name(), "throws", "back to the throws after the summary");
@@ -267,7 +267,7 @@ fn a_script_shows_the_spread_edits_a_standard_deviation_and_finds_the_robust_opt
     // A bad value is a message and changes nothing.
     run(&mut app, "type 99\nkey Enter\nwait 0.05");
     assert_eq!(app.session.sd.get(javelin::inputs::Var::Attack), Some(1.0));
-    assert!(app.session.message.as_ref().unwrap().0.contains("a standard deviation of 0 to"));
+    assert!(app.session.message().unwrap().text.contains("a standard deviation of 0 to"));
     run(&mut app, "wait 8\nkey Esc\ntype 5\nwait 3\ntype R\nwait 0.1\ndump walk-optimise-robust");
     for name in ["walk-spread", "walk-spread-sd", "walk-optimise-robust"] {
         let img = image::open(out.join(format!("{name}.png"))).unwrap().to_rgb8();
@@ -325,7 +325,7 @@ fn a_dump_to_an_unwritable_folder_is_a_message_not_a_crash() {
     let requests = app.take_requests();
     let quit = headless::serve_requests(&mut app, requests, Path::new("/proc/javelin-cannot-write-here"));
     assert!(!quit);
-    let m = app.session.message.clone().unwrap().0;
+    let m = app.session.message().unwrap().text.clone();
     assert!(m.contains("cannot create the dump folder") || m.contains("cannot write"), "{m}");
 }
 
@@ -476,4 +476,110 @@ fn every_text_on_every_screen_reads_at_four_and_a_half_to_one() {
         }
     }
     assert!(bad.is_empty(), "{} texts below 4.5:1:\n{}", bad.len(), bad.join("\n"));
+}
+
+/// The three kinds of message each have their colours, all readable (SPEC.md section 14).
+#[test]
+fn each_kind_of_message_has_its_colours_and_reads_at_four_and_a_half_to_one() {
+    use javelin::screens::MessageKind;
+    let kinds = [MessageKind::Done, MessageKind::Note, MessageKind::Problem];
+    let papers: Vec<_> = kinds.iter().map(|k| k.colours().0).collect();
+    assert!(papers[0] != papers[1] && papers[1] != papers[2] && papers[0] != papers[2], "{papers:?}");
+    for kind in kinds {
+        let mut app = App::new(Session::bundled());
+        app.session.say(kind, "a message");
+        let f = app.render();
+        let (_, t) = f.texts().find(|(s, _)| s.contains("a message")).expect("drawn");
+        assert_eq!((t.paper, t.ink), kind.colours(), "{kind:?}");
+        let r = contrast(t.ink.rgb(0), t.paper.rgb(0));
+        assert!(r >= 4.5, "{kind:?}: {r:.2}");
+    }
+}
+
+/// A message said on a screen goes when the screen does; one said while leaving (the set chosen) stays for
+/// the next screen; a dump holds the screen, not the last dump's message.
+#[test]
+fn a_message_goes_with_its_screen_and_dumps_hold_no_message() {
+    let out = std::env::temp_dir().join(format!("javelin-messages-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let mut app = App::new(Session::bundled());
+    let run = |app: &mut App, text: &str| headless::run(app, &step_file(text), &out).unwrap();
+    run(&mut app, "key Enter\nkey F2\nkey Enter\nwait 0.05");
+    assert_eq!(app.screen_name(), "input");
+    assert!(app.session.message().is_some_and(|m| m.text.starts_with("Using")), "said while leaving the sets");
+    run(&mut app, "key F1\nwait 0.05");
+    assert_eq!(app.screen_name(), "help");
+    assert!(app.session.message().is_none(), "gone with the input screen");
+    app.session.say_problem("about the help screen");
+    run(&mut app, "wait 0.05");
+    assert!(app.session.message().is_some());
+    run(&mut app, "key Esc\nwait 0.05");
+    assert!(app.session.message().is_none(), "gone with the help screen");
+    // Two dumps: the second holds the screen, not the first dump's message.
+    run(&mut app, "key F9\nwait 0.05\nkey F10\nwait 0.05");
+    assert!(app.session.message().is_some_and(|m| m.text.contains("Screen dumped")));
+    assert!(app.render().shows("Screen dumped"), "the window shows the message");
+    assert!(!app.render_screen().shows("Screen dumped"), "a dump does not");
+    std::fs::remove_dir_all(&out).ok();
+}
+
+/// Quitting asks once; any other key in between goes on. Q on a map with q(0) on an axis says why it does
+/// nothing.
+#[test]
+fn quitting_asks_once() {
+    use javelin::screens::Request;
+    let mut app = App::new(Session::bundled());
+    let quits = |app: &mut App| app.take_requests().contains(&Request::Quit);
+    app.event(javelin::screens::Event::Char('q'));
+    assert!(!quits(&mut app), "one Q does not quit");
+    assert!(app.session.message().unwrap().text.contains("Q again to quit"));
+    app.event(javelin::screens::Event::Key(javelin::screens::Key::Down));
+    assert!(app.session.message().is_none(), "another key takes the question back");
+    app.event(javelin::screens::Event::Char('q'));
+    assert!(!quits(&mut app), "the question is asked again");
+    app.event(javelin::screens::Event::Char('Q'));
+    assert!(quits(&mut app), "Q twice quits");
+}
+
+/// The summary's key 4 goes back to the release data entering the first value: digits typed are that value
+/// and Enter takes it (it flew the old release before). With all six in, a typed digit gets a word.
+#[test]
+fn summary_key_4_edits_the_first_value_and_no_typed_character_vanishes() {
+    let out = std::env::temp_dir().join(format!("javelin-key4-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let mut app = App::new(Session::bundled());
+    let run = |app: &mut App, text: &str| headless::run(app, &step_file(text), &out).unwrap();
+    run(&mut app, "key Enter\nkey F5\nkey Enter\nwait 6");
+    assert_eq!(app.screen_name(), "result");
+    run(&mut app, "type 4\nwait 0.05\ntype 25\nkey Enter\nwait 0.05");
+    assert_eq!(app.screen_name(), "input");
+    assert_eq!(app.session.release.speed_mps, 25.0, "the digits are the first value");
+    run(&mut app, "key Enter\nkey Enter\nkey Enter\nkey Enter\nkey Enter\nwait 0.05");
+    run(&mut app, "type 7\nwait 0.05\nexpect all six values are in");
+    std::fs::remove_dir_all(&out).ok();
+}
+
+/// In black and white, a text on a coloured bar is solid ink on solid paper: no dither inside its box.
+#[test]
+fn black_and_white_prints_text_on_bars_on_solid_paper() {
+    let mut f = Frame::new();
+    f.fill_rect(0, 100, 639, 120, javelin::fb::colour::BLUE);
+    f.text(20, 106, "ON A BAR", javelin::fb::colour::CYAN, 1);
+    let rgb = f.to_rgb(Ink::BlackAndWhite, 1);
+    let at = |x: usize, y: usize| [rgb[(y * W + x) * 3], rgb[(y * W + x) * 3 + 1], rgb[(y * W + x) * 3 + 2]];
+    let (_, t) = f.texts().next().unwrap();
+    let mut ink = 0;
+    for y in t.y as usize..(t.y + t.h) as usize {
+        for x in t.x as usize..(t.x + t.w) as usize {
+            let p = at(x, y);
+            assert!(p == [0, 0, 0] || p == [255, 255, 255], "{p:?} at {x},{y}");
+            let is_ink = f.get(x, y) == javelin::fb::colour::CYAN;
+            assert_eq!(p == [0, 0, 0], is_ink, "ink black, paper white at {x},{y}");
+            ink += usize::from(is_ink);
+        }
+    }
+    assert!(ink > 50);
+    // The bar outside the text is still a dither of the blue.
+    let bar: Vec<[u8; 3]> = (300..340).map(|x| at(x, 104)).collect();
+    assert!(bar.contains(&[0, 0, 0]) && bar.contains(&[255, 255, 255]));
 }
