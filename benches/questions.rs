@@ -1,62 +1,68 @@
-//! Benchmarks for the questions users bring (SPEC.md section 8): `throws` with the fit on 100 throws, a
-//! spread of 10 000 draws, a robust optimisation with 2 000 draws, `evaluate` over 6 speeds.
+//! Benchmarks for the questions users bring (SPEC.md section 8): `throws` with the fit on 100 and on
+//! 100 000 throws (the documented maximum, SPEC.md section 13), a spread of 10 000 draws, a robust
+//! optimisation with 2 000 draws, `evaluate` over 6 speeds.
 //! Run with `cargo bench --no-default-features --bench questions`; figures go in the README.
 use criterion::{Criterion, criterion_group, criterion_main};
 use javelin::aero::Scaled;
 use javelin::catalog;
 use javelin::evaluate;
-use javelin::flight::{Environment, Release, Settings, simulate};
+use javelin::flight::{Environment, Release, Settings};
 use javelin::optimise::OptimiseOptions;
 use javelin::spread;
 use javelin::throws::{self, Javelins, ReadOptions};
 use std::time::Duration;
 
-/// 100 throws by 5 throwers, flown with CL x 0.97 and CD x 1.05, as a throws file.
-fn hundred_throws() -> String {
+/// `n` throws by `athletes` throwers, flown with CL x 0.97 and CD x 1.05 plus up to 0.5 m of
+/// deterministic noise on the tape, as a throws file.
+fn throws_file(n: usize, athletes: usize) -> String {
     let model = catalog::bundled("apollo-men-800").expect("bundled");
     let scaled = Scaled { inner: &*model, lift: 0.97, drag: 1.05 };
+    let releases: Vec<Release> = (0..n)
+        .map(|i| {
+            let f = i as f64;
+            Release {
+                speed_mps: 25.0 + (i % 5) as f64 + 0.3 * (f * 0.7).sin(),
+                speed_kind: javelin::flight::SpeedKind::AtRelease,
+                angle_deg: 33.0 + 4.0 * (f * 1.3).sin(),
+                attack_deg: 2.0 + 5.0 * (f * 0.9).cos(),
+                pitch_rate_dps: 10.0 * (f * 2.1).sin(),
+                height_m: 1.8,
+                wind_mps: 0.0,
+            }
+        })
+        .collect();
+    let flown = javelin::batch::fly_many_par(&scaled, &releases, &Environment::default(), &Settings::summary_only());
     let mut t = String::from("athlete,release_speed_mps,angle_deg,attack_deg,pitch_rate_dps,height_m,distance_m\n");
-    for i in 0..100 {
-        let f = f64::from(i);
-        let r = Release {
-            speed_mps: 25.0 + (i % 5) as f64 + 0.3 * (f * 0.7).sin(),
-            speed_kind: javelin::flight::SpeedKind::AtRelease,
-            angle_deg: 33.0 + 4.0 * (f * 1.3).sin(),
-            attack_deg: 2.0 + 5.0 * (f * 0.9).cos(),
-            pitch_rate_dps: 10.0 * (f * 2.1).sin(),
-            height_m: 1.8,
-            wind_mps: 0.0,
-        };
-        let d =
-            simulate(&scaled, &r, &Environment::default(), &Settings::summary_only()).expect("flies").summary.range_m;
-        t += &format!(
-            "T{},{},{},{},{},{},{d}\n",
-            i % 5,
-            r.speed_mps,
-            r.angle_deg,
-            r.attack_deg,
-            r.pitch_rate_dps,
-            r.height_m
-        );
+    for (i, (r, l)) in releases.iter().zip(flown).enumerate() {
+        let noise = if n > 100 { 0.5 * (i as f64 * 12.9898).sin() } else { 0.0 };
+        let d = l.expect("flies").range_m + noise;
+        let (v, a, k, q, z) = (r.speed_mps, r.angle_deg, r.attack_deg, r.pitch_rate_dps, r.height_m);
+        t += &format!("T{},{v},{a},{k},{q},{z},{d}\n", i % athletes);
     }
     t
 }
 
-fn throws_fit(c: &mut Criterion) {
-    let text = hundred_throws();
+/// Reads, flies, sums up and fits a throws file, as `javelin throws` does.
+fn read_and_analyse(text: &str) -> throws::Report {
     let find = |k: &str| catalog::find(k);
-    let run = || {
-        let t = throws::parse(&text, "bench.csv", &ReadOptions::default()).expect("reads");
-        let j: Javelins = Javelins::resolve(&t.throws, "apollo-men-800", "bench.csv", &find).expect("found");
-        throws::analyse(&t.throws, &j, "apollo-men-800", "bench.csv", throws::BadRows::Refuse, &|_| {}).expect("flies")
-    };
-    let r = run();
-    let fit = r.models[0].fit.expect("fit");
-    println!(
-        "throws: {} flights, lift {:.5} drag {:.5} (flown with 0.97, 1.05)",
-        r.flights, fit.lift_factor, fit.drag_factor
-    );
-    c.bench_function("throws/100 throws, 5 athletes, with the fit", |b| b.iter(run));
+    let t = throws::parse(text, "bench.csv", &ReadOptions::default()).expect("reads");
+    let j: Javelins = Javelins::resolve(&t.throws, "apollo-men-800", "bench.csv", &find).expect("found");
+    throws::analyse(&t.throws, &j, "apollo-men-800", "bench.csv", throws::BadRows::Refuse, &|_| {}).expect("flies")
+}
+
+fn throws_fit(c: &mut Criterion) {
+    for (n, athletes) in [(100, 5), (100_000, 200)] {
+        let text = throws_file(n, athletes);
+        let r = read_and_analyse(&text);
+        let fit = r.models[0].fit.expect("fit");
+        println!(
+            "throws: {n} throws, {} flights, lift {:.5} drag {:.5} (flown with 0.97, 1.05)",
+            r.flights, fit.lift_factor, fit.drag_factor
+        );
+        c.bench_function(&format!("throws/{n} throws, {athletes} athletes, with the fit"), |b| {
+            b.iter(|| read_and_analyse(&text))
+        });
+    }
 }
 
 fn spreads(c: &mut Criterion) {

@@ -140,6 +140,7 @@ pub fn serve_requests(app: &mut App, requests: Vec<Request>, dump_dir: &Path) ->
                 }
             }
             Request::Quit => quit = true,
+            Request::OpenThrows(path) if app.session.background => open_throws_in_background(&mut app.session, &path),
             Request::OpenThrows(path) => open_throws(&mut app.session, &path),
         }
     }
@@ -154,31 +155,44 @@ pub fn save_png(frame: &Frame, path: &Path, ink: Ink, scale: usize, overwrite: O
     Ok(crate::files::write_file(path, &bytes, overwrite)?)
 }
 
-/// Reads a throws file for the screens (the driver's IO): on success the session has it, the path is
-/// remembered, and the message line says what was left out; on failure the message says why.
+/// Reads a throws file for the screens (the driver's IO) and flies it, the throws of rows that name none with
+/// `default`; `stage` hears what it is doing.
+pub fn read_throws(path: &str, default: &str, stage: &(dyn Fn(&str) + Sync)) -> Result<crate::throws::Loaded, String> {
+    let text = crate::files::read_text(Path::new(path)).map_err(|e| format!("Throws file: {e}"))?;
+    let find = |k: &str| crate::catalog::find(k);
+    crate::throws::Loaded::from_text_with(&text, path, default, &find, stage)
+        .map_err(|e| format!("Throws file not read: {e}"))
+}
+
+/// Reads a throws file for the screens, here and now (scripts and tests: deterministic): on success the
+/// session has it, the path is remembered, and the message line says what was left out; on failure the
+/// message says why.
 pub fn open_throws(s: &mut crate::screens::Session, path: &str) {
     s.throws_path = path.to_string();
-    let text = match crate::files::read_text(Path::new(path)) {
-        Ok(t) => t,
-        Err(e) => {
-            s.say_problem(format!("Throws file: {e}"));
-            return;
+    let read = read_throws(path, &s.model().source().key(), &|_| {});
+    s.take_throws(path, read);
+}
+
+/// Reads a throws file on a worker thread (the window): the THROWS screen shows its stage and keeps
+/// drawing; Esc cancels (the worker's result is dropped); the session takes it when it is there.
+pub fn open_throws_in_background(s: &mut crate::screens::Session, path: &str) {
+    use std::sync::{Arc, Mutex, atomic::AtomicBool};
+    s.throws_path = path.to_string();
+    let (tx, rx) = std::sync::mpsc::channel();
+    let stage = Arc::new(Mutex::new(format!("reading {path}")));
+    let cancelled = Arc::new(AtomicBool::new(false));
+    let (p, default, st) = (path.to_string(), s.model().source().key(), stage.clone());
+    let spawned = std::thread::Builder::new().name("throws".into()).stack_size(crate::batch::WORKER_STACK_BYTES).spawn(
+        move || {
+            let tell = |what: &str| *st.lock().unwrap_or_else(std::sync::PoisonError::into_inner) = what.to_string();
+            let _ = tx.send(read_throws(&p, &default, &tell));
+        },
+    );
+    match spawned {
+        Ok(_) => {
+            s.throws_loading = Some(crate::screens::ThrowsLoading { path: path.to_string(), stage, cancelled, rx })
         }
-    };
-    let find = |k: &str| crate::catalog::find(k);
-    let default = s.model().source().key();
-    match crate::throws::Loaded::from_text(&text, path, &default, &find) {
-        Ok(l) => {
-            let n = l.report.throws.len();
-            let notes = l.notes.clone();
-            s.throws = Some(std::sync::Arc::new(l));
-            if notes.is_empty() {
-                s.say_done(format!("{n} throws read from {path}"));
-            } else {
-                s.say_done(format!("{n} throws read from {path}; {}", notes.join("; ")));
-            }
-        }
-        Err(e) => s.say_problem(format!("Throws file not read: {e}")),
+        Err(e) => s.say_problem(format!("Throws file not read: cannot start the worker: {e}")),
     }
 }
 

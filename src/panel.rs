@@ -70,7 +70,7 @@ impl Panel {
         }
         if open_throws {
             let path = app.session.throws_path.trim().to_string();
-            headless::open_throws(&mut app.session, &path);
+            headless::open_throws_in_background(&mut app.session, &path);
         }
         if show_throws {
             let screen = javelin::screens::ThrowsScreen::new(&app.session);

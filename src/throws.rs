@@ -228,8 +228,13 @@ impl Reader<'_> {
         ThrowsError(vec![self.bad(line, None, message)])
     }
 
-    /// One line as a CSV record.
+    /// One line as a CSV record. A line without quotes is its fields between delimiters, trimmed (what the
+    /// CSV reader would give, without building one a line: 100 000 throws are read in well under a second);
+    /// a line with quotes goes through the CSV reader.
     fn split(&self, l: &str) -> Result<csv::StringRecord, csv::Error> {
+        if !l.contains('"') {
+            return Ok(l.split(char::from(self.opts.delimiter)).map(str::trim).collect());
+        }
         let mut r = csv::ReaderBuilder::new()
             .delimiter(self.opts.delimiter)
             .trim(csv::Trim::All)
@@ -860,21 +865,28 @@ pub fn analyse(
         })
         .collect();
 
-    // By athlete, in order of first appearance.
-    let mut athletes: Vec<String> = Vec::new();
+    // By athlete, in order of first appearance: grouped in one pass, each athlete's optimum on its own core.
+    let mut place: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
+    let mut athletes: Vec<(&str, Vec<&Throw>)> = Vec::new();
     for (t, _) in &flown {
-        if !athletes.contains(&t.athlete) {
-            athletes.push(t.athlete.clone());
-        }
+        let k = *place.entry(t.athlete.as_str()).or_insert_with(|| {
+            athletes.push((t.athlete.as_str(), Vec::new()));
+            athletes.len() - 1
+        });
+        athletes[k].1.push(*t);
     }
-    let mut athlete_reports = Vec::new();
-    for name in &athletes {
-        progress(&format!("athlete {name}"));
-        let own: Vec<&Throw> = flown.iter().filter(|(t, _)| t.athlete == *name).map(|(t, _)| *t).collect();
-        let (report, used) = athlete_report(name, &own, javelins, default, &env);
-        flights += used;
-        athlete_reports.push(report);
-    }
+    let done: Vec<(AthleteReport, usize)> = {
+        use rayon::prelude::*;
+        athletes
+            .par_iter()
+            .map(|(name, own)| {
+                progress(&format!("athlete {name}"));
+                athlete_report(name, own, javelins, default, &env)
+            })
+            .collect()
+    };
+    flights += done.iter().map(|d| d.1).sum::<usize>();
+    let athlete_reports: Vec<AthleteReport> = done.into_iter().map(|d| d.0).collect();
 
     // By javelin, with the fit.
     let mut model_reports = Vec::new();
@@ -943,6 +955,17 @@ impl Loaded {
         default_model: &str,
         find: &dyn Fn(&str) -> Result<Model, ModelError>,
     ) -> Result<Loaded, ThrowsError> {
+        Loaded::from_text_with(text, file, default_model, find, &|_| {})
+    }
+
+    /// [`Loaded::from_text`], telling `stage` what it is doing (an athlete's optimum, a javelin's fit).
+    pub fn from_text_with(
+        text: &str,
+        file: &str,
+        default_model: &str,
+        find: &dyn Fn(&str) -> Result<Model, ModelError>,
+        stage: &(dyn Fn(&str) + Sync),
+    ) -> Result<Loaded, ThrowsError> {
         let mut opts = ReadOptions { skip_bad: true, ..ReadOptions::default() };
         let mut notes = Vec::new();
         let parsed = match parse(text, file, &opts) {
@@ -960,7 +983,8 @@ impl Loaded {
             return Err(ThrowsError(bad));
         }
         notes.extend(bad.iter().map(|b| format!("skipped {b}")));
-        let report = analyse(&list, &javelins, default_model, file, BadRows::Skip, &|_| {})?;
+        stage(&format!("flying {} throws", list.len()));
+        let report = analyse(&list, &javelins, default_model, file, BadRows::Skip, stage)?;
         notes.extend(report.skipped.iter().map(|b| format!("skipped {b}")));
         Ok(Loaded {
             path: file.to_string(),
@@ -1118,7 +1142,7 @@ fn athlete_report(
 fn simulated(model: &dyn AeroModel, throws: &[&Throw], env: &Environment, p: [f64; 2]) -> Option<Vec<f64>> {
     let scaled = Scaled { inner: model, lift: p[0], drag: p[1] };
     let releases: Vec<Release> = throws.iter().map(|t| t.release).collect();
-    batch::fly_many(&scaled, &releases, env, &Settings::summary_only())
+    batch::fly_many_par(&scaled, &releases, env, &Settings::summary_only())
         .into_iter()
         .zip(throws)
         .map(|(l, t)| l.ok().map(|l| l.range_m - t.behind_line_m))
@@ -1134,16 +1158,33 @@ pub enum FitError {
     LeftFlyableRange,
     /// The throws do not tell lift from drag apart.
     Indistinct,
+    /// The best fit is at the edge of the factors searched: no fit within them (the throws do not fit the
+    /// javelin's tables, or were measured with another javelin).
+    AtLimit {
+        /// Which factor: `"lift"` or `"drag"`.
+        factor: &'static str,
+        /// At the upper limit (else the lower).
+        high: bool,
+    },
 }
 
 impl fmt::Display for FitError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let FitError::AtLimit { factor, high } = self {
+            let [lo, hi] = FIT_LIMITS;
+            return write!(
+                f,
+                "the fit stopped at its limit, {factor} factor {} (factors are searched from {lo} to {hi}): the throws do not fit this javelin's tables",
+                if *high { hi } else { lo }
+            );
+        }
         f.write_str(match self {
             FitError::NotFlyable => "a throw cannot be flown with the model as it is",
             FitError::LeftFlyableRange => "the fit left the range where every throw can be flown",
             FitError::Indistinct => {
                 "the throws do not tell lift from drag (too alike: throw at different angles and attack angles)"
             }
+            FitError::AtLimit { .. } => "",
         })
     }
 }
@@ -1159,37 +1200,94 @@ pub struct FitFailure {
     pub flights: usize,
 }
 
+/// The factors on CL and CD searched by [`fit_lift_drag`].
+pub const FIT_LIMITS: [f64; 2] = [0.05, 20.0];
+
 /// The factors on CL and CD that fit the throws best (least squares on the residuals), by
-/// Levenberg-Marquardt with a central-difference Jacobian, and the standard errors from it. Returns the fit
-/// and the flights used, or why there is none.
+/// Levenberg-Marquardt with a forward-difference Jacobian, and the standard errors from it. Stops when a step
+/// moves the factors by less than 1e-7 (they are reported to 4 decimals). Many throws are first fitted on an
+/// even sample of [`FIT_SAMPLE`] of them, and the search on all of them starts from there: it then takes a
+/// few passes of all the throws instead of some twenty. Returns the fit and the flights used, or why there
+/// is none (a fit at the edge of [`FIT_LIMITS`] is none).
 pub fn fit_lift_drag(model: &dyn AeroModel, throws: &[&Throw], env: &Environment) -> Result<(Fit, usize), FitFailure> {
+    let mut flights = 0;
+    let mut p = [1.0, 1.0];
+    if throws.len() > 2 * FIT_SAMPLE {
+        let stride = throws.len() as f64 / FIT_SAMPLE as f64;
+        let sample: Vec<&Throw> = (0..FIT_SAMPLE).map(|i| throws[(i as f64 * stride) as usize]).collect();
+        let searched = search_factors(model, &sample, env, p, &mut flights)?;
+        p = searched.p;
+    }
+    let Searched { p, r, jac } = search_factors(model, throws, env, p, &mut flights)?;
+    for (k, factor) in ["lift", "drag"].into_iter().enumerate() {
+        if p[k] <= FIT_LIMITS[0] || p[k] >= FIT_LIMITS[1] {
+            return Err(FitFailure { why: FitError::AtLimit { factor, high: p[k] >= FIT_LIMITS[1] }, flights });
+        }
+    }
+    let (a, _) = normal_equations(&jac, &r);
+    let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    let scale = a[0][0] * a[1][1];
+    if !(det.is_finite() && det > 1e-12 * scale && scale > 0.0) {
+        return Err(FitFailure { why: FitError::Indistinct, flights });
+    }
+    let n = throws.len();
+    let ssr = r.iter().map(|x| x * x).sum::<f64>();
+    let sigma2 = ssr / n.saturating_sub(2).max(1) as f64;
+    let (c00, c11) = (a[1][1] / det, a[0][0] / det);
+    let fit = Fit {
+        lift_factor: p[0],
+        drag_factor: p[1],
+        lift_factor_se: (sigma2 * c00).sqrt(),
+        drag_factor_se: (sigma2 * c11).sqrt(),
+        rms_after_m: (ssr / n as f64).sqrt(),
+    };
+    Ok((fit, flights))
+}
+
+/// How many throws the first search of a large fit takes ([`fit_lift_drag`]).
+pub const FIT_SAMPLE: usize = 2000;
+
+/// Where a search of the factors ended: the factors, the residuals there and the last Jacobian.
+struct Searched {
+    p: [f64; 2],
+    r: Vec<f64>,
+    jac: Vec<[f64; 2]>,
+}
+
+/// Levenberg-Marquardt on the factors from `p`, over `throws`; counts its flights into `flights`.
+fn search_factors(
+    model: &dyn AeroModel,
+    throws: &[&Throw],
+    env: &Environment,
+    mut p: [f64; 2],
+    flights: &mut usize,
+) -> Result<Searched, FitFailure> {
     const H: f64 = 1e-4;
-    const LIMITS: [f64; 2] = [0.05, 20.0];
+    const STEP_TOLERANCE: f64 = 1e-7;
+    const LIMITS: [f64; 2] = FIT_LIMITS;
     let n = throws.len();
     let measured: Vec<f64> = throws.iter().map(|t| t.distance_m).collect();
-    let mut flights = 0;
     let residuals = |p: [f64; 2], flights: &mut usize| -> Option<Vec<f64>> {
         *flights += n;
         simulated(model, throws, env, p).map(|s| measured.iter().zip(s).map(|(m, s)| m - s).collect())
     };
     let ssr = |r: &[f64]| r.iter().map(|x| x * x).sum::<f64>();
-    let mut p = [1.0, 1.0];
-    let Some(mut r) = residuals(p, &mut flights) else {
-        return Err(FitFailure { why: FitError::NotFlyable, flights });
+    let Some(mut r) = residuals(p, flights) else {
+        return Err(FitFailure { why: FitError::NotFlyable, flights: *flights });
     };
     let mut lambda = 1e-3;
     let mut jac = vec![[0.0; 2]; n];
     for _ in 0..50 {
-        // Jacobian of the residuals: d(measured - simulated)/dp.
+        // Jacobian of the residuals: d(measured - simulated)/dp, by forward differences (one pass of the
+        // throws a factor; the range is smooth in the factors).
         for k in 0..2 {
-            let (mut up, mut down) = (p, p);
+            let mut up = p;
             up[k] += H;
-            down[k] -= H;
-            let (Some(ru), Some(rd)) = (residuals(up, &mut flights), residuals(down, &mut flights)) else {
-                return Err(FitFailure { why: FitError::LeftFlyableRange, flights });
+            let Some(ru) = residuals(up, flights) else {
+                return Err(FitFailure { why: FitError::LeftFlyableRange, flights: *flights });
             };
             for i in 0..n {
-                jac[i][k] = (ru[i] - rd[i]) / (2.0 * H);
+                jac[i][k] = (ru[i] - r[i]) / H;
             }
         }
         let (a, g) = normal_equations(&jac, &r);
@@ -1197,13 +1295,18 @@ pub fn fit_lift_drag(model: &dyn AeroModel, throws: &[&Throw], env: &Environment
         for _ in 0..20 {
             let damped = [[a[0][0] * (1.0 + lambda), a[0][1]], [a[1][0], a[1][1] * (1.0 + lambda)]];
             let Some(step) = solve2(damped, [-g[0], -g[1]]) else { break };
+            // A step too small to matter ends the search without a pass of the throws to try it (near the
+            // optimum a try is as likely to lose in the last digit as to win, and each try flies them all).
+            if step[0].abs().max(step[1].abs()) <= STEP_TOLERANCE {
+                break;
+            }
             let trial = [(p[0] + step[0]).clamp(LIMITS[0], LIMITS[1]), (p[1] + step[1]).clamp(LIMITS[0], LIMITS[1])];
-            match residuals(trial, &mut flights) {
+            match residuals(trial, flights) {
                 Some(rt) if ssr(&rt) < ssr(&r) => {
                     let moved = (trial[0] - p[0]).abs().max((trial[1] - p[1]).abs());
                     (p, r) = (trial, rt);
                     lambda = (lambda * 0.3).max(1e-9);
-                    improved = moved > 1e-10;
+                    improved = moved > STEP_TOLERANCE;
                     break;
                 }
                 _ => lambda *= 10.0,
@@ -1213,23 +1316,7 @@ pub fn fit_lift_drag(model: &dyn AeroModel, throws: &[&Throw], env: &Environment
             break;
         }
     }
-    let (a, _) = normal_equations(&jac, &r);
-    let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-    let scale = a[0][0] * a[1][1];
-    if !(det.is_finite() && det > 1e-12 * scale && scale > 0.0) {
-        return Err(FitFailure { why: FitError::Indistinct, flights });
-    }
-    let dof = n.saturating_sub(2).max(1) as f64;
-    let sigma2 = ssr(&r) / dof;
-    let (c00, c11) = (a[1][1] / det, a[0][0] / det);
-    let fit = Fit {
-        lift_factor: p[0],
-        drag_factor: p[1],
-        lift_factor_se: (sigma2 * c00).sqrt(),
-        drag_factor_se: (sigma2 * c11).sqrt(),
-        rms_after_m: (ssr(&r) / n as f64).sqrt(),
-    };
-    Ok((fit, flights))
+    Ok(Searched { p, r, jac })
 }
 
 /// JᵀJ and Jᵀr for the two parameters.

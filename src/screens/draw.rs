@@ -412,10 +412,21 @@ pub fn plot(f: &mut Frame, bx: [i32; 4], x_label: &str, y_label: &str, curves: &
             last = Some(p);
         }
     }
-    // The key, top right inside the plot.
-    let mut ky = y0 + 4;
-    let kx = x1 - 8 - curves.iter().map(|c| c.name.len()).max().unwrap_or(0) as i32 * 8 - 24;
-    f.fill_rect(kx - 4, y0 + 1, x1 - 1, y0 + 6 + 11 * curves.len() as i32, c::BLACK);
+    // The key, in the corner inside the plot that hides fewest points of the curves (top right first: a
+    // curve that ends high, like the optimiser's, is not covered by it).
+    let kw = curves.iter().map(|c| c.name.len()).max().unwrap_or(0) as i32 * 8 + 35;
+    let kh = 5 + 11 * curves.len() as i32;
+    let corners = [(x1 - 1 - kw, y0 + 1), (x1 - 1 - kw, y1 - 1 - kh), (x0 + 2, y0 + 1), (x0 + 2, y1 - 1 - kh)];
+    let hidden = |&(bx, by): &(i32, i32)| {
+        let inside = |&&(x, y): &&(f64, f64)| {
+            let (sx, sy) = (px(x), py(y));
+            sx >= f64::from(bx) && sx <= f64::from(bx + kw) && sy >= f64::from(by) && sy <= f64::from(by + kh)
+        };
+        curves.iter().map(|c| c.points.iter().filter(inside).count()).sum::<usize>()
+    };
+    let (bx, by) = corners.iter().copied().min_by_key(hidden).unwrap_or(corners[0]);
+    let (kx, mut ky) = (bx + 4, by + 3);
+    f.fill_rect(bx, by, bx + kw, by + kh, c::BLACK);
     for cv in curves {
         if cv.dashed {
             f.dashed(kx, ky + 3, kx + 16, ky + 3, cv.colour, (3, 3));
@@ -460,6 +471,30 @@ mod tests {
         let mut f = Frame::new();
         message_line(&mut f, m, (c::RED, c::BLACK));
         assert_eq!(wrap("légère", 3), vec!["lég"]);
+    }
+
+    /// The key goes to the corner that hides fewest points: top right, unless a curve ends there (the
+    /// optimiser's range after each stage levels off at the top right).
+    #[test]
+    fn the_key_moves_off_a_curve_that_ends_top_right() {
+        let key_at = |pts: &[(f64, f64)]| {
+            let mut f = Frame::new();
+            plot(
+                &mut f,
+                [60, 62, 300, 186],
+                "stage",
+                "R",
+                &[Curve { name: "best R".into(), colour: c::YELLOW, points: pts, dashed: false }],
+            );
+            let (_, t) = f.texts().find(|(s, _)| *s == "best R").expect("the key");
+            (t.x, t.y)
+        };
+        let falling: Vec<(f64, f64)> = (0..=10).map(|i| (f64::from(i), 10.0 - f64::from(i))).collect();
+        let (x, y) = key_at(&falling);
+        assert!(x > 180 && y < 80, "top right for a falling curve: {x},{y}");
+        let levelling: Vec<(f64, f64)> = (0..=10).map(|i| (f64::from(i), 10.0 - 10.0 / f64::from(i + 1))).collect();
+        let (x, y) = key_at(&levelling);
+        assert!(y > 150, "the key leaves the top for a curve that levels off there: {x},{y}");
     }
 
     #[test]

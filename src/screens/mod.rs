@@ -275,6 +275,8 @@ pub struct Session {
     pub throws_path: String,
     /// The throws file read, flown and summed up.
     pub throws: Option<Arc<crate::throws::Loaded>>,
+    /// A throws file being read and flown on a worker thread (the window), shown with its stage.
+    pub throws_loading: Option<ThrowsLoading>,
     /// The measured throw the last flight is of, marked on the flight and summary screens.
     pub measured: Option<Measured>,
     /// The measured throw the next [`Session::fly`] flies (set by the throws screen).
@@ -284,6 +286,18 @@ pub struct Session {
     pub sd: PerVar,
     /// The last spread, with what it was made for.
     pub spread: Option<(SpreadKey, Arc<crate::spread::Spread>)>,
+}
+
+/// A throws file being read and flown on a worker thread: what the THROWS screen shows meanwhile.
+pub struct ThrowsLoading {
+    /// The file, as typed.
+    pub path: String,
+    /// What the worker is doing now ("fit Apollo ...", "athlete Anna ..."), for the screen.
+    pub stage: Arc<std::sync::Mutex<String>>,
+    /// Set when the user cancels: the worker's result is dropped.
+    pub cancelled: Arc<std::sync::atomic::AtomicBool>,
+    /// The worker's answer.
+    pub rx: mpsc::Receiver<Result<crate::throws::Loaded, String>>,
 }
 
 /// What a spread was made for: javelin, release, air and standard deviations.
@@ -347,6 +361,7 @@ impl Session {
             clock_s: 0.0,
             throws_path: String::new(),
             throws: None,
+            throws_loading: None,
             measured: None,
             measured_next: None,
             sd: default_sd(),
@@ -462,6 +477,45 @@ impl Session {
     /// The flight before it.
     pub fn previous(&self) -> Option<&Flight> {
         self.previous.as_ref()
+    }
+
+    /// Takes a throws file read (by the host) as the session's: its message says how many throws and what was
+    /// left out; a file that was not read leaves the one before and says why.
+    pub fn take_throws(&mut self, path: &str, read: Result<crate::throws::Loaded, String>) {
+        match read {
+            Ok(l) => {
+                let n = l.report.throws.len();
+                let notes = if l.notes.is_empty() { String::new() } else { format!("; {}", l.notes.join("; ")) };
+                self.throws = Some(Arc::new(l));
+                self.say_done(format!("{n} throws read from {path}{notes}"));
+            }
+            Err(e) => self.say_problem(e),
+        }
+    }
+
+    /// Takes the throws being read on a worker thread once they are there.
+    pub fn poll_throws(&mut self) {
+        let Some(loading) = &self.throws_loading else { return };
+        match loading.rx.try_recv() {
+            Ok(read) => {
+                let path = loading.path.clone();
+                self.throws_loading = None;
+                self.take_throws(&path, read);
+            }
+            Err(mpsc::TryRecvError::Empty) => {}
+            Err(mpsc::TryRecvError::Disconnected) => {
+                self.throws_loading = None;
+                self.say_problem("The throws file was not read (the reading stopped)");
+            }
+        }
+    }
+
+    /// Stops reading a throws file (Esc): its result, when it comes, is dropped.
+    pub fn cancel_throws(&mut self) {
+        if let Some(l) = self.throws_loading.take() {
+            l.cancelled.store(true, Ordering::Relaxed);
+            self.say_note(format!("Reading {} cancelled", l.path));
+        }
     }
 
     /// Flies the session's release; on success it becomes the last flight and the old one the previous.
@@ -624,6 +678,7 @@ impl App {
     /// Advances the clock by `dt_s`.
     pub fn advance(&mut self, dt_s: f64) {
         self.session.events += 1;
+        self.session.poll_throws();
         self.session.clock_s += dt_s;
         if let Some(m) = &mut self.session.message {
             m.secs_left -= dt_s;

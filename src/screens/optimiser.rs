@@ -212,7 +212,8 @@ impl Screen for OptimiserScreen {
         let shown = ((self.shown_s / STAGE_S) as usize + 1).min(stages);
         draw_stages(o, shown, f);
         if shown < stages {
-            f.text(12, 230, &format!("Searching... stage {shown} of {stages}"), c::FLASH, 1);
+            // The path holds the input (stage 0) and each stage after it.
+            f.text(12, 230, &format!("Searching... stage {} of {}", shown - 1, stages - 1), c::FLASH, 1);
             footer(f, "Esc back");
             return;
         }

@@ -99,6 +99,13 @@ impl Screen for ThrowsScreen {
     }
 
     fn event(&mut self, s: &mut Session, ev: Event) -> Command {
+        if s.throws_loading.is_some() {
+            // While a file is read on the worker: Esc cancels, every other key waits.
+            if ev == Event::Key(Key::Escape) {
+                s.cancel_throws();
+            }
+            return Command::None;
+        }
         if let Some(t) = &mut self.typing {
             match ev {
                 Event::Char(ch) if !ch.is_control() && t.chars().count() < 200 => t.push(ch),
@@ -176,6 +183,13 @@ impl Screen for ThrowsScreen {
     fn draw(&self, s: &Session, f: &mut Frame) {
         let file = s.throws.as_ref().map_or(String::new(), |l| l.path.clone());
         header(f, "MEASURED THROWS", &short(&file, 44));
+        if let Some(l) = &s.throws_loading {
+            let stage = l.stage.lock().map_or_else(|_| String::new(), |g| g.clone());
+            f.text(16, 40, &format!("Reading {}", short(&l.path, 64)), c::WHITE, 1);
+            f.text(16, 58, &short(&stage, 76), c::FLASH, 1);
+            footer(f, "the throws are read and flown on a worker   Esc cancel");
+            return;
+        }
         if let Some(t) = &self.typing {
             draw_prompt(t, f);
             return;

@@ -583,3 +583,35 @@ fn black_and_white_prints_text_on_bars_on_solid_paper() {
     let bar: Vec<[u8; 3]> = (300..340).map(|x| at(x, 104)).collect();
     assert!(bar.contains(&[0, 0, 0]) && bar.contains(&[255, 255, 255]));
 }
+
+/// In the window (background jobs) a throws file is read and flown on a worker: the screen shows the stage
+/// and keeps answering; Esc cancels; otherwise the session takes the throws when they are there.
+#[test]
+fn the_throws_screen_reads_on_a_worker_and_esc_cancels() {
+    let out = std::env::temp_dir().join(format!("javelin-throws-worker-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let mut session = Session::bundled();
+    session.background = true;
+    let mut app = App::new(session);
+    let run = |app: &mut App, text: &str| headless::run(app, &step_file(text), &out).unwrap();
+    run(&mut app, "type T\ntype examples/throws/workshop.csv\nkey Enter\nwait 0.02");
+    assert!(app.session.throws_loading.is_some() || app.session.throws.is_some());
+    for _ in 0..2000 {
+        if app.session.throws.is_some() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(5));
+        run(&mut app, "wait 0.02");
+    }
+    assert!(app.session.throws.is_some(), "the worker's throws were taken");
+    assert!(app.session.message().unwrap().text.contains("throws read from examples/throws/workshop.csv"));
+    // Once more, cancelled at once: nothing taken, the screen says so.
+    app.session.throws = None;
+    run(&mut app, "key Esc\nkey Esc\ntype T\nkey Enter\nkey Esc\nwait 0.02");
+    assert!(app.session.throws_loading.is_none());
+    assert!(app.session.message().unwrap().text.contains("cancelled"));
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    run(&mut app, "wait 0.1");
+    assert!(app.session.throws.is_none(), "a cancelled read is dropped");
+    std::fs::remove_dir_all(&out).ok();
+}

@@ -350,3 +350,83 @@ fn a_file_of_more_throws_than_can_be_flown_at_once_is_refused() {
     let e = bad(&text);
     assert!(e.contains("at most 100000 are read at once"), "{e}");
 }
+
+/// `n` throws of the eight releases above (cycled, each a little faster than the last time round), flown
+/// with CL x `lift` and CD x `drag`, the tape adding up to `noise_m` of deterministic noise.
+fn many_throws(model: &dyn AeroModel, n: usize, lift: f64, drag: f64, noise_m: f64) -> String {
+    let scaled = Scaled { inner: model, lift, drag };
+    let base = releases();
+    let rel: Vec<Release> = (0..n)
+        .map(|i| {
+            let (_, r) = base[i % base.len()];
+            Release { speed_mps: r.speed_mps + 0.01 * (i / base.len()) as f64 % 1.5, ..r }
+        })
+        .collect();
+    let flown = javelin::batch::fly_many_par(&scaled, &rel, &Environment::default(), &Settings::summary_only());
+    let mut text = format!("{HEADER}\n");
+    for (i, (r, l)) in rel.iter().zip(flown).enumerate() {
+        let d = l.unwrap().range_m - 0.8 + noise_m * (i as f64 * 12.9898).sin();
+        let (v, a, k, q, z, w) = (r.speed_mps, r.angle_deg, r.attack_deg, r.pitch_rate_dps, r.height_m, r.wind_mps);
+        text += &format!("T{},apollo-men-800,{v:?},{a:?},{k:?},{q:?},{z:?},{w:?},0.8,{d:?},\n", i % 7);
+    }
+    text
+}
+
+/// More throws than the fit's first sample: the search on the sample, then on all of them, gives back the
+/// factors the distances were flown with, within two standard errors of the noise.
+#[test]
+fn a_fit_of_many_throws_gives_back_the_factors_within_two_standard_errors() {
+    let model = catalog::find("apollo-men-800").unwrap();
+    let n = 2 * throws::FIT_SAMPLE + 500;
+    let report = analyse(&many_throws(&*model, n, 1.05, 0.93, 0.5));
+    let fit = report.models[0].fit.expect("a fit");
+    assert!((fit.lift_factor - 1.05).abs() < 2.0 * fit.lift_factor_se.max(1e-4), "{fit:?}");
+    assert!((fit.drag_factor - 0.93).abs() < 2.0 * fit.drag_factor_se.max(1e-4), "{fit:?}");
+    assert!((fit.rms_after_m - 0.5 / 2f64.sqrt()).abs() < 0.05, "the noise's RMS is left: {fit:?}");
+    // Fewer than twenty passes of every throw, the sample's search and the athletes' optima included (the
+    // search on all the throws from the start took some forty).
+    assert!(report.flights < 20 * n, "{} flights for {n} throws", report.flights);
+}
+
+/// A fit whose best factors are at the edge of the search is no fit, and says so.
+#[test]
+fn a_fit_stopped_at_its_limit_says_so() {
+    let model = catalog::find("apollo-men-800").unwrap();
+    let text = flown_file(&*model, 1.0, 1.0);
+    // Every distance a tenth of what the release gives: more drag than the search allows.
+    let tripled: String = text
+        .lines()
+        .map(|l| {
+            let mut f: Vec<String> = l.split(',').map(str::to_string).collect();
+            if let Ok(d) = f[9].parse::<f64>() {
+                f[9] = format!("{}", 0.1 * d);
+            }
+            f.join(",") + "\n"
+        })
+        .collect();
+    let report = analyse(&tripled);
+    assert!(report.models[0].fit.is_none(), "{:?}", report.models[0].fit);
+    let note = report.models[0].note.clone().unwrap();
+    assert!(note.contains("stopped at its limit"), "{note}");
+}
+
+/// A line without quotes is split the same as the CSV reader splits it.
+#[test]
+fn lines_with_and_without_quotes_read_the_same() {
+    let model = catalog::find("apollo-men-800").unwrap();
+    let plain = flown_file(&*model, 1.0, 1.0);
+    let quoted: String = plain
+        .lines()
+        .enumerate()
+        .map(
+            |(i, l)| {
+                if i == 0 { format!("{l}\n") } else { format!("\"{}\", {}\n", &l[..1], &l[2..].replace(',', " , ")) }
+            },
+        )
+        .collect();
+    let (a, b) = (analyse(&plain), analyse(&quoted));
+    assert_eq!(a.throws.len(), b.throws.len());
+    for (x, y) in a.throws.iter().zip(&b.throws) {
+        assert_eq!((x.measured_m, x.simulated_m, &x.athlete), (y.measured_m, y.simulated_m, &y.athlete));
+    }
+}
