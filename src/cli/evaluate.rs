@@ -89,8 +89,52 @@ pub fn run(a: EvaluateArgs) -> Result<(), String> {
     }
 }
 
-fn margin(v: Option<f64>) -> String {
-    v.map_or_else(|| "none".into(), |v| format!("{v:.2}"))
+/// The columns of the table of optima, in the text and in the Markdown report.
+const OPTIMUM_HEADS: [&str; 11] = [
+    "VN m/s",
+    "javelin",
+    "psi(0) deg",
+    "alpha_K(0) deg",
+    "q(0) deg/s",
+    "range m",
+    "landing theta deg",
+    "margin down deg",
+    "margin up deg",
+    "score m",
+    "P(valid)",
+];
+
+/// One VN's two lines of the table of optima (the prototype's, the reference's): the one row model the text
+/// and the Markdown report both print.
+fn optimum_rows(r: &evaluate::Row) -> [[String; 11]; 2] {
+    [("prototype", &r.model), ("reference", &r.against)].map(|(label, a)| {
+        [
+            format!("{:.1}", r.speed_mps),
+            label.to_string(),
+            format!("{:.2}", a.angle_deg),
+            format!("{:.2}", a.attack_deg),
+            format!("{:.1}", a.pitch_rate_dps),
+            format!("{:.2}", a.range_m),
+            format!("{:.1}", a.landing_theta_deg),
+            margin(a.attack_deg, -1.0, a.attack_margin_down_deg),
+            margin(a.attack_deg, 1.0, a.attack_margin_up_deg),
+            format!("{:.2}", a.score_m),
+            format!("{:.3}", a.p_valid),
+        ]
+    })
+}
+
+/// An attack margin in words: "never" when the landing stays tip first to the hard limit, and "(at the
+/// limit)" when the first tail-first release is the hard limit itself.
+fn margin(attack_deg: f64, direction: f64, m: Option<f64>) -> String {
+    let [lo, hi] = javelin::inputs::Var::Attack.spec().limits;
+    match m {
+        None => "never".into(),
+        Some(m) if ((attack_deg + direction * m) - if direction > 0.0 { hi } else { lo }).abs() < 0.01 => {
+            format!("{m:.2} (at the limit)")
+        }
+        Some(m) => format!("{m:.2}"),
+    }
 }
 
 /// The readable report.
@@ -102,22 +146,24 @@ pub fn text(e: &Evaluation) -> String {
         e.height_m,
         evaluate::DRAWS
     );
-    t += "  VN  javelin     psi(0) alpha_K(0)   q(0)   range  landing theta  margin down  up    score  P(valid)\n";
+    let widths: Vec<usize> = OPTIMUM_HEADS
+        .iter()
+        .enumerate()
+        .map(|(k, h)| e.rows.iter().flat_map(optimum_rows).map(|c| c[k].len()).chain([h.len()]).max().unwrap_or(0))
+        .collect();
+    let line = |cells: &[String]| -> String {
+        let padded: Vec<String> = cells
+            .iter()
+            .zip(&widths)
+            .enumerate()
+            .map(|(k, (c, w))| if k == 1 { format!("{c:<w$}") } else { format!("{c:>w$}") })
+            .collect();
+        padded.join("  ") + "\n"
+    };
+    t += &line(&OPTIMUM_HEADS.map(String::from));
     for r in &e.rows {
-        for (label, a) in [("prototype", &r.model), ("reference", &r.against)] {
-            t += &format!(
-                "{:>4.1}  {label:<10} {:>6.2} {:>10.2} {:>6.1} {:>7.2} {:>14.1} {:>12} {:>5} {:>7.2} {:>8.3}\n",
-                r.speed_mps,
-                a.angle_deg,
-                a.attack_deg,
-                a.pitch_rate_dps,
-                a.range_m,
-                a.landing_theta_deg,
-                margin(a.attack_margin_down_deg),
-                margin(a.attack_margin_up_deg),
-                a.score_m,
-                a.p_valid
-            );
+        for cells in optimum_rows(r) {
+            t += &line(&cells);
         }
         t += &format!("      gain {:+.2} m\n", r.gain_m);
         for (label, a) in [("prototype", &r.model), ("reference", &r.against)] {
@@ -160,10 +206,6 @@ fn report(e: &Evaluation, regions: &Regions, model: &str, against: &str, dir: &P
     Ok(written)
 }
 
-fn md_margin(v: Option<f64>) -> String {
-    v.map_or_else(|| "never".into(), |v| format!("{v:.2}"))
-}
-
 /// The report as Markdown: readable as it is sent.
 pub fn markdown(e: &Evaluation, regions: &Regions, model: &str, against: &str) -> String {
     let mut t = format!("# {} against {}\n\n", e.model_name, e.against_name);
@@ -183,22 +225,14 @@ pub fn markdown(e: &Evaluation, regions: &Regions, model: &str, against: &str) -
         );
     }
     t += "\n![Optimum range and gain against VN](range.png)\n\n## The optimum of each thrower\n\n";
-    t += "| VN | javelin | psi(0) deg | alpha_K(0) deg | q(0) deg/s | range m | landing theta deg | attack margin down deg | attack margin up deg | score m | P(valid) |\n|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    t += &format!(
+        "| {} |\n|{}\n",
+        OPTIMUM_HEADS.join(" | "),
+        OPTIMUM_HEADS.map(|h| if h == "javelin" { "---|" } else { "---:|" }).concat()
+    );
     for r in &e.rows {
-        for (label, a) in [("prototype", &r.model), ("reference", &r.against)] {
-            t += &format!(
-                "| {:.1} | {label} | {:.2} | {:.2} | {:.1} | {:.2} | {:.1} | {} | {} | {:.2} | {:.3} |\n",
-                r.speed_mps,
-                a.angle_deg,
-                a.attack_deg,
-                a.pitch_rate_dps,
-                a.range_m,
-                a.landing_theta_deg,
-                md_margin(a.attack_margin_down_deg),
-                md_margin(a.attack_margin_up_deg),
-                a.score_m,
-                a.p_valid
-            );
+        for cells in optimum_rows(r) {
+            t += &format!("| {} |\n", cells.join(" | "));
         }
     }
     t += &format!(
