@@ -11,11 +11,36 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 /// The bundled javelins: (short name, TOML text). Shipped in `models/` and compiled into the binary.
-pub const BUNDLED: [(&str, &str); 3] = [
+/// The title screen offers these.
+pub const BUNDLED: [(&str, &str); 4] = [
     ("apollo-men-800", include_str!("../models/apollo-men-800.toml")),
     ("aerodyne-ladies-600", include_str!("../models/aerodyne-ladies-600.toml")),
     ("old-rules-men-800", include_str!("../models/old-rules-men-800.toml")),
+    ("women-600", include_str!("../models/women-600.toml")),
 ];
+
+/// The profiles of the bundled men's tables (SPEC.md section 16): bundled, found by name, not on the title
+/// screen (their tables are there already).
+pub const BUNDLED_PROFILES: [(&str, &str); 2] = [
+    ("apollo-men-800-profile", include_str!("../models/apollo-men-800-profile.toml")),
+    ("old-rules-men-800-profile", include_str!("../models/old-rules-men-800-profile.toml")),
+];
+
+/// The text of a bundled model or profile by its short name.
+pub fn bundled_text(name: &str) -> Option<&'static str> {
+    BUNDLED.iter().chain(&BUNDLED_PROFILES).find(|(n, _)| *n == name).map(|(_, t)| *t)
+}
+
+/// A model from a TOML text, `file` naming it: a profile (a `[profile]` table) gives the table computed from
+/// its outline with the calibrated constants, a model its table.
+pub fn model_from_toml(text: &str, file: &str, source: ModelSource) -> Result<TableModel, DataErrors> {
+    if crate::profile::is_profile(text) {
+        let p = crate::profile::Profile::from_toml(text, file)?;
+        Ok(p.model(&crate::profile::CALIBRATED, source))
+    } else {
+        Ok(TableModel::from_toml(text, file)?.with_source(source))
+    }
+}
 
 /// The default model's short name.
 pub const DEFAULT_MODEL: &str = "apollo-men-800";
@@ -62,10 +87,9 @@ impl std::error::Error for ModelError {}
 
 /// A bundled model by its short name.
 pub fn bundled(name: &str) -> Option<Model> {
-    BUNDLED.iter().find(|(n, _)| *n == name).map(|(n, text)| {
-        let m = TableModel::from_toml(text, &format!("bundled:{n}"))
-            .unwrap_or_else(|e| panic!("bundled model {n} is invalid (a build defect, tested): {e}"))
-            .with_source(ModelSource::Bundled { name: n.to_string() });
+    BUNDLED.iter().chain(&BUNDLED_PROFILES).find(|(n, _)| *n == name).map(|(n, text)| {
+        let m = model_from_toml(text, &format!("bundled:{n}"), ModelSource::Bundled { name: n.to_string() })
+            .unwrap_or_else(|e| panic!("bundled model {n} is invalid (a build defect, tested): {e}"));
         Arc::new(m) as Model
     })
 }
@@ -112,7 +136,9 @@ pub fn load_path(path: &Path) -> Result<Model, ModelError> {
         return plugin::load(path).map(|m| Arc::new(m) as Model).map_err(ModelError::Plugin);
     }
     let text = crate::files::read_text(path).map_err(ModelError::File)?;
-    TableModel::from_toml(&text, &path.display().to_string()).map(|m| Arc::new(m) as Model).map_err(ModelError::Data)
+    model_from_toml(&text, &path.display().to_string(), ModelSource::File { path: path.to_path_buf() })
+        .map(|m| Arc::new(m) as Model)
+        .map_err(ModelError::Data)
 }
 
 /// Finds a model: a file in the model directories named by its stem (`my-prototype`) or its file name
@@ -154,7 +180,7 @@ fn in_folder(dir: &Path, name: &str) -> Option<PathBuf> {
 /// A file in the model directories that goes by a bundled model's name and is not a copy of it: the file a
 /// lookup of that name loads instead of the bundled model (the command line says so).
 pub fn shadowing(name: &str) -> Option<PathBuf> {
-    let (_, text) = BUNDLED.iter().find(|(n, _)| *n == name)?;
+    let text = bundled_text(name)?;
     model_dirs().into_iter().find_map(|dir| {
         let p = dir.join(format!("{name}.toml"));
         let bytes = std::fs::read(&p).ok()?;
@@ -185,6 +211,7 @@ pub struct Entry {
 pub fn list() -> Vec<Entry> {
     let mut out: Vec<Entry> = BUNDLED
         .iter()
+        .chain(&BUNDLED_PROFILES)
         .map(|(n, _)| Entry { key: n.to_string(), source: ModelSource::Bundled { name: n.to_string() } })
         .collect();
     for dir in model_dirs() {
@@ -229,7 +256,7 @@ pub fn provenance(model: &dyn AeroModel) -> Provenance {
     let source = model.source();
     let (path, sha256) = match source {
         ModelSource::Bundled { name } => {
-            let text = BUNDLED.iter().find(|(n, _)| n == name).map(|(_, t)| *t);
+            let text = bundled_text(name);
             (Some(format!("models/{name}.toml")), text.map(|t| crate::sha256::hex(t.as_bytes())))
         }
         ModelSource::File { path } | ModelSource::Plugin { path } => {

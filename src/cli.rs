@@ -9,6 +9,7 @@ use javelin::inputs::{self, GridError, Var};
 use javelin::optimise::{Axis, OptimiseOptions};
 use std::path::PathBuf;
 
+mod design;
 mod evaluate;
 mod flights;
 mod meta;
@@ -60,6 +61,9 @@ pub enum Command {
     /// margins, score and P(valid), and the rules.
     #[command(allow_negative_numbers = true)]
     Evaluate(evaluate::EvaluateArgs),
+    /// A javelin from its profile (outline and mass): mass properties, the table computed from the shape,
+    /// its key numbers, the optima and the rules; --write-table writes the table as a model file.
+    Design(design::DesignArgs),
     /// Range over a grid of two release variables, e.g. `--x angle:20:50:31 --y attack:-10:20:31`.
     #[command(allow_negative_numbers = true)]
     Map(MapArgs),
@@ -560,6 +564,7 @@ pub fn run(command: Command) -> Result<(), String> {
             flights::optimise_cmd(&a.release, &opts, a.format)
         }
         Command::Evaluate(a) => evaluate::run(a),
+        Command::Design(a) => design::run(a),
         Command::Spread(a) => spread::run(a),
         Command::Map(a) => {
             a.release.no_dt("map")?;

@@ -51,6 +51,7 @@ pub mod lanes;
 pub mod optimise;
 pub mod plugin;
 pub mod prefs;
+pub mod profile;
 pub mod progress;
 pub mod rules;
 pub mod screens;

@@ -113,7 +113,7 @@ pub struct TableModel {
     from: ModelSource,
 }
 
-fn line_of(text: &str, offset: usize) -> usize {
+pub(crate) fn line_of(text: &str, offset: usize) -> usize {
     text.as_bytes()[..offset.min(text.len())].iter().filter(|&&b| b == b'\n').count() + 1
 }
 
@@ -192,7 +192,7 @@ fn field_at_line(text: &str, line: usize) -> String {
 }
 
 /// A TOML syntax error as a data error: its line, and the field that line belongs to.
-fn syntax_error(text: &str, file: &str, e: &toml::de::Error) -> DataErrors {
+pub(crate) fn syntax_error(text: &str, file: &str, e: &toml::de::Error) -> DataErrors {
     let line = e.span().map(|s| line_of(text, s.start));
     let field = line.map(|l| field_at_line(text, l)).unwrap_or_else(|| "(file)".into());
     DataErrors(vec![DataError { file: file.into(), line, field, message: e.message().trim().to_string() }])

@@ -865,28 +865,8 @@ pub fn analyse(
         })
         .collect();
 
-    // By athlete, in order of first appearance: grouped in one pass, each athlete's optimum on its own core.
-    let mut place: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
-    let mut athletes: Vec<(&str, Vec<&Throw>)> = Vec::new();
-    for (t, _) in &flown {
-        let k = *place.entry(t.athlete.as_str()).or_insert_with(|| {
-            athletes.push((t.athlete.as_str(), Vec::new()));
-            athletes.len() - 1
-        });
-        athletes[k].1.push(*t);
-    }
-    let done: Vec<(AthleteReport, usize)> = {
-        use rayon::prelude::*;
-        athletes
-            .par_iter()
-            .map(|(name, own)| {
-                progress(&format!("athlete {name}"));
-                athlete_report(name, own, javelins, default, &env)
-            })
-            .collect()
-    };
-    flights += done.iter().map(|d| d.1).sum::<usize>();
-    let athlete_reports: Vec<AthleteReport> = done.into_iter().map(|d| d.0).collect();
+    let (athlete_reports, used) = athlete_reports(&flown, javelins, default, &env, progress);
+    flights += used;
 
     // By javelin, with the fit.
     let mut model_reports = Vec::new();
@@ -927,6 +907,36 @@ pub fn analyse(
         });
     }
     Ok(Report { throws: throw_results, athletes: athlete_reports, models: model_reports, skipped: errors, flights })
+}
+
+/// Each athlete's report, in order of first appearance: grouped in one pass, each athlete's optimum on its
+/// own core; and the flights they took.
+fn athlete_reports(
+    flown: &Flown<'_>,
+    javelins: &Javelins,
+    default: &str,
+    env: &Environment,
+    progress: &(dyn Fn(&str) + Sync),
+) -> (Vec<AthleteReport>, usize) {
+    let mut place: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
+    let mut athletes: Vec<(&str, Vec<&Throw>)> = Vec::new();
+    for (t, _) in flown {
+        let k = *place.entry(t.athlete.as_str()).or_insert_with(|| {
+            athletes.push((t.athlete.as_str(), Vec::new()));
+            athletes.len() - 1
+        });
+        athletes[k].1.push(*t);
+    }
+    use rayon::prelude::*;
+    let done: Vec<(AthleteReport, usize)> = athletes
+        .par_iter()
+        .map(|(name, own)| {
+            progress(&format!("athlete {name}"));
+            athlete_report(name, own, javelins, default, env)
+        })
+        .collect();
+    let flights = done.iter().map(|d| d.1).sum();
+    (done.into_iter().map(|d| d.0).collect(), flights)
 }
 
 /// A throws file read, flown and summed up, for the screens.

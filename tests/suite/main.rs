@@ -12,6 +12,7 @@ mod hardening;
 mod optimiser;
 mod outputs;
 mod plugins;
+mod profiles;
 mod readme;
 mod robustness;
 mod screens;

@@ -96,7 +96,7 @@ fn every_shipped_file_loads_and_is_bundled() {
         assert_eq!(m.javelin(), b.javelin());
         n += 1;
     }
-    assert_eq!(n, catalog::BUNDLED.len());
+    assert_eq!(n, catalog::BUNDLED.len() + catalog::BUNDLED_PROFILES.len());
 }
 
 #[test]

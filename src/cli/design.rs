@@ -1,0 +1,208 @@
+//! `javelin design`: a javelin from its profile (SPEC.md section 16): mass properties, the table's key
+//! numbers, the calibration where the javelin has a bundled table, the optima at the evaluate VNs, the rules.
+
+use super::{ReportFormat, out, write_or_fail};
+use javelin::aero::{AeroModel, ModelSource};
+use javelin::catalog;
+use javelin::flight::Environment;
+use javelin::profile::{self, Profile};
+use serde::Serialize;
+use std::io::Write;
+use std::path::PathBuf;
+
+/// The flags of `javelin design`.
+#[derive(clap::Args, Debug)]
+pub struct DesignArgs {
+    /// The profile: a file, or a bundled profile's name (apollo-men-800-profile, old-rules-men-800-profile,
+    /// women-600).
+    pub profile: String,
+    /// Write the table computed from the profile to this new format-1 model file (TOML).
+    #[arg(long)]
+    pub write_table: Option<PathBuf>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
+    pub format: ReportFormat,
+}
+
+/// The VNs the optima are found at (the evaluate default).
+const SPEEDS: [f64; 5] = [24.0, 26.0, 28.0, 30.0, 32.0];
+
+#[derive(Serialize)]
+struct Key {
+    cl_10deg: f64,
+    cm_10deg: f64,
+    cd_0deg: f64,
+    cp_5deg_from_tip_m: f64,
+    cp_30deg_from_tip_m: f64,
+    static_margin_m: f64,
+}
+
+#[derive(Serialize)]
+struct Calibration {
+    against: String,
+    cl_rms: f64,
+    cd_rms: f64,
+    cm_rms: f64,
+}
+
+#[derive(Serialize)]
+struct Optimum {
+    speed_mps: f64,
+    range_m: f64,
+    first_contact: &'static str,
+}
+
+#[derive(Serialize)]
+struct Report {
+    mass_kg: f64,
+    cg_from_tip_m: f64,
+    pitch_inertia_kgm2: f64,
+    key: Key,
+    calibration: Option<Calibration>,
+    optima: Vec<Optimum>,
+    rules: javelin::rules::RulesReport,
+}
+
+/// Reads the profile: a bundled one by name, else a file (in the model folders by its name, or a path).
+fn read(name: &str) -> Result<(Profile, String, Option<String>), String> {
+    if let Some(text) = catalog::bundled_text(name)
+        && profile::is_profile(text)
+    {
+        let p = Profile::from_toml(text, &format!("bundled:{name}")).map_err(|e| e.to_string())?;
+        return Ok((p, format!("bundled:{name}"), Some(name.to_string())));
+    }
+    let path = catalog::resolve_file(std::path::Path::new(name));
+    let text = javelin::files::read_text(&path).map_err(|e| e.to_string())?;
+    if !profile::is_profile(&text) {
+        return Err(format!("{}: not a profile (a profile has a [profile] table: SPEC.md section 16)", path.display()));
+    }
+    let stem = path.file_stem().and_then(|s| s.to_str()).map(str::to_string);
+    let p = Profile::from_toml(&text, &path.display().to_string()).map_err(|e| e.to_string())?;
+    Ok((p, path.display().to_string(), stem))
+}
+
+/// The centre of pressure at `alpha_deg`, from the tip: where the normal force acts.
+fn centre_of_pressure(m: &dyn AeroModel, alpha_deg: f64) -> f64 {
+    let a = alpha_deg.to_radians();
+    let c = m.coefficients(a, profile::CALIBRATION_SPEED_MPS).map(|l| l.coefficients).unwrap_or_default();
+    let cn = c.cl * a.cos() + c.cd * a.sin();
+    let r = m.reference();
+    r.moment_reference_from_tip_m - c.cm * r.reference_length_m / cn
+}
+
+pub fn run(a: DesignArgs) -> Result<(), String> {
+    if let Some(path) = &a.write_table {
+        javelin::files::check_extension(path, &["toml"], "the table (a format-1 model)")
+            .map_err(|e| format!("--write-table {e}"))?;
+    }
+    let (p, file, stem) = read(&a.profile)?;
+    let source = if file.starts_with("bundled:") {
+        ModelSource::Bundled { name: a.profile.clone() }
+    } else {
+        ModelSource::File { path: PathBuf::from(&file) }
+    };
+    let model = p.model(&profile::CALIBRATED, source);
+    let j = model.javelin().clone();
+    let at = |deg: f64| {
+        model
+            .coefficients(f64::to_radians(deg), profile::CALIBRATION_SPEED_MPS)
+            .map(|l| l.coefficients)
+            .unwrap_or_default()
+    };
+    let cp5 = centre_of_pressure(&model, 5.0);
+    let key = Key {
+        cl_10deg: at(10.0).cl,
+        cm_10deg: at(10.0).cm,
+        cd_0deg: at(0.0).cd,
+        cp_5deg_from_tip_m: cp5,
+        cp_30deg_from_tip_m: centre_of_pressure(&model, 30.0),
+        static_margin_m: cp5 - j.cg_from_tip_m,
+    };
+    // Against the bundled table of the same javelin, where there is one (NAME-profile against NAME).
+    let calibration = stem.as_deref().and_then(|s| s.strip_suffix("-profile")).and_then(catalog::bundled).map(|t| {
+        let [cl_rms, cd_rms, cm_rms] = profile::rms_against(&model, &*t, profile::CALIBRATION_SPEED_MPS);
+        Calibration { against: t.javelin().name.clone(), cl_rms, cd_rms, cm_rms }
+    });
+    let env = Environment::default();
+    let optima = SPEEDS
+        .iter()
+        .map(|&vn| {
+            let start = javelin::evaluate::start(vn, 1.8);
+            match javelin::optimise::optimise(&model, &start, &env, &javelin::optimise::OptimiseOptions::default()) {
+                Ok(o) => Optimum {
+                    speed_mps: vn,
+                    range_m: o.optimum.range_m,
+                    first_contact: o.optimum.first_contact.as_str(),
+                },
+                Err(_) => Optimum { speed_mps: vn, range_m: f64::NAN, first_contact: "none" },
+            }
+        })
+        .collect();
+    let report = Report {
+        mass_kg: j.mass_kg,
+        cg_from_tip_m: j.cg_from_tip_m,
+        pitch_inertia_kgm2: j.pitch_inertia_kgm2,
+        key,
+        calibration,
+        optima,
+        rules: javelin::rules::check(&j),
+    };
+    if let Some(path) = &a.write_table {
+        let text = format!(
+            "# The table of {} computed from its profile ({file}) by `javelin design`.\n{}",
+            j.name,
+            model.to_toml()
+        );
+        javelin::files::write_file(path, text.as_bytes(), javelin::files::Overwrite::Never)
+            .map_err(|e| format!("--write-table {e}"))?;
+        eprintln!("wrote {}", path.display());
+    }
+    let mut o = out();
+    match a.format {
+        ReportFormat::Json => {
+            let meta = super::meta::Meta::new(&model, &env, None)
+                .with("profile", &file)
+                .with("constants", "calibrated on apollo-men-800-profile");
+            write_or_fail(writeln!(o, "{}", meta.json(&report)))
+        }
+        ReportFormat::Text => write_or_fail(o.write_all(text(&j.name, &file, &report).as_bytes())),
+    }
+}
+
+fn text(name: &str, file: &str, r: &Report) -> String {
+    let k = &r.key;
+    let mut t = format!("{name} ({file})\n\n");
+    t += &format!(
+        "mass {:.3} kg, CG {:.3} m from the tip, pitch inertia {:.4} kg m^2\n",
+        r.mass_kg, r.cg_from_tip_m, r.pitch_inertia_kgm2
+    );
+    t += &format!(
+        "CL at 10 deg {:.4}, CM at 10 deg {:.5}, CD at 0 deg {:.4}\ncentre of pressure {:.3} m from the tip at 5 deg, {:.3} m at 30 deg; static margin {:+.3} m ({})\n",
+        k.cl_10deg,
+        k.cm_10deg,
+        k.cd_0deg,
+        k.cp_5deg_from_tip_m,
+        k.cp_30deg_from_tip_m,
+        k.static_margin_m,
+        if k.static_margin_m > 0.0 {
+            "the centre of pressure behind the CG: stable"
+        } else {
+            "ahead of the CG: unstable"
+        }
+    );
+    match &r.calibration {
+        Some(c) => {
+            t += &format!(
+                "against the bundled table of {}: RMS CL {:.4}, CD {:.4}, CM {:.5} over alpha 0 to 40 deg\n",
+                c.against, c.cl_rms, c.cd_rms, c.cm_rms
+            )
+        }
+        None => t += "no bundled table of this javelin to compare with\n",
+    }
+    t += "\noptimum range (DSC from psi(0) 35, alpha_K(0) 0, q(0) 0; z(0) 1.80 m, no wind)\n";
+    for o in &r.optima {
+        t += &format!("  VN {:>4.1} m/s  {:>6.2} m  {}\n", o.speed_mps, o.range_m, o.first_contact);
+    }
+    t += &format!("\nrules: {}\n", r.rules.summary());
+    t
+}

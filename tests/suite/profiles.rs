@@ -1,0 +1,180 @@
+//! Javelins from their profiles (SPEC.md section 16): the file's checks, mass properties and aerodynamics
+//! against known answers, the calibration on the Apollo men's table and the check on the pre-1986 one.
+
+use javelin::aero::ModelSource;
+use javelin::catalog;
+use javelin::profile::{self, Constants, Mass, Profile};
+
+fn bundled_profile(name: &str) -> Profile {
+    let path = format!("{}/models/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+    Profile::from_toml(&std::fs::read_to_string(&path).unwrap(), &path).unwrap()
+}
+
+fn made(p: &Profile, k: &Constants) -> javelin::table::TableModel {
+    p.model(k, ModelSource::Made { origin: "tests".into() })
+}
+
+/// A uniform rod: mass m L, CG at L/2, inertia m L^2 / 12.
+#[test]
+fn a_uniform_rod_has_the_inertia_of_a_rod() {
+    let text = "format = 1\n[javelin]\nname = \"rod\"\n[profile]\nstations = [[0.0, 0.02], [1.0, 0.02], [2.5, 0.02]]\ngrip = { from_tip_m = 1.0, to_tip_m = 1.15, over_shaft_m = 0.0 }\n[profile.parts]\nhead = { length_m = 0.3, mass_kg = 0.096 }\nshaft_kg_per_m = 0.32\ngrip_kg = 0.0\n";
+    let p = Profile::from_toml(text, "rod.toml").unwrap();
+    let (m, cg, i) = p.mass_properties();
+    assert!((m - 0.8).abs() < 1e-9, "{m}");
+    assert!((cg - 1.25).abs() < 1e-6, "{cg}");
+    assert!((i - 0.8 * 2.5 * 2.5 / 12.0).abs() < 1e-6, "{i}");
+    // More mass in the head moves the CG forward.
+    let heavy =
+        Profile { mass: Mass::Parts { head_length_m: 0.3, head_kg: 0.2, shaft_kg_per_m: 0.32, grip_kg: 0.0 }, ..p };
+    assert!(heavy.mass_properties().1 < 1.2);
+}
+
+/// Known answers: Prandtl-Schlichting's flat plate at Re 1e6 (0.00293), Blasius at 1e5, a cylinder's
+/// crossflow drag below the drag crisis (1.2), and a cylinder at 90 deg gives its crossflow drag over its
+/// planform.
+#[test]
+fn friction_and_crossflow_give_the_textbook_numbers() {
+    assert!((profile::skin_friction(1e6, 0.0, 1.0) - 0.002927).abs() < 2e-6);
+    assert!((profile::skin_friction(1e5, 0.0, 1.0) - 1.328 / 1e5f64.sqrt()).abs() < 1e-12);
+    assert!(profile::skin_friction(1e6, 1e-4, 1.0) > profile::skin_friction(1e6, 0.0, 1.0), "roughness adds");
+    assert_eq!(profile::cylinder_crossflow_cd(5e4), 1.2);
+    assert_eq!(profile::cylinder_crossflow_cd(1e6), 0.3);
+    let text = "format = 1\n[javelin]\nname = \"cylinder\"\n[profile]\nstations = [[0.0, 0.025], [1.0, 0.025], [2.0, 0.025]]\ngrip = { from_tip_m = 0.9, to_tip_m = 1.05, over_shaft_m = 0.0 }\n[profile.mass]\nmass_kg = 0.8\ncg_from_tip_m = 1.0\n";
+    let p = Profile::from_toml(text, "c.toml").unwrap();
+    let g = p.geometry();
+    let k = Constants {
+        potential: 0.0,
+        viscous: 0.0,
+        viscous_offset: 0.0,
+        crossflow_efficiency: 1.0,
+        pressure_drag: 0.0,
+        damping: 1.0,
+    };
+    let c = g.coefficients(&k, std::f64::consts::FRAC_PI_2, 20.0, 1.0);
+    // On the reference area L x d, which is the planform here: CD = 1.2, no lift, no moment about the middle.
+    assert!((c.cd - 1.2).abs() < 1e-9 && c.cl.abs() < 1e-9 && c.cm.abs() < 1e-9, "{c:?}");
+}
+
+/// The constants are what the calibration on the Apollo profile gives, and the generated table is close to
+/// the bundled one it was calibrated on.
+#[test]
+fn the_calibration_on_the_apollo_table_gives_the_constants_kept() {
+    let p = bundled_profile("apollo-men-800-profile");
+    let table = catalog::bundled("apollo-men-800").unwrap();
+    let k = profile::calibrate(&p, &*table);
+    println!("calibrated: {k:?}");
+    let c = profile::CALIBRATED;
+    for (a, b) in [
+        (k.potential, c.potential),
+        (k.viscous, c.viscous),
+        (k.viscous_offset, c.viscous_offset),
+        (k.crossflow_efficiency, c.crossflow_efficiency),
+        (k.pressure_drag, c.pressure_drag),
+        (k.damping, c.damping),
+    ] {
+        assert!((a - b).abs() <= 1e-9 * a.abs().max(1.0), "{k:?} against {c:?}");
+    }
+    let m = made(&p, &c);
+    let rms = profile::rms_against(&m, &*table, profile::CALIBRATION_SPEED_MPS);
+    println!("apollo rms cl {:.5} cd {:.5} cm {:.5}", rms[0], rms[1], rms[2]);
+    assert!(rms[0] < 0.02 && rms[1] < 0.02 && rms[2] < 0.005, "{rms:?}");
+    let old = made(&bundled_profile("old-rules-men-800-profile"), &c);
+    let rms =
+        profile::rms_against(&old, &*catalog::bundled("old-rules-men-800").unwrap(), profile::CALIBRATION_SPEED_MPS);
+    println!("old rules rms cl {:.5} cd {:.5} cm {:.5}", rms[0], rms[1], rms[2]);
+}
+
+/// Every problem of a profile file is named by its line and field.
+#[test]
+fn a_bad_profile_is_named_by_line_and_field() {
+    let good =
+        std::fs::read_to_string(format!("{}/models/apollo-men-800-profile.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    for (from, to, field, words) in [
+        ("[2.20, 0.0200]", "[0.20, 0.0200]", "profile.stations[3]", "strictly increasing"),
+        ("[0.0, 0.0], [0.30", "[0.1, 0.0], [0.30", "profile.stations[0]", "the first station is the tip"),
+        ("[0.95, 0.0290]", "[0.95, 0.290]", "profile.stations[2]", "a diameter of 0 to 0.05 m"),
+        ("from_tip_m = 0.92", "from_tip_m = 3.92", "profile.grip", "inside the javelin"),
+        ("cg_from_tip_m = 0.99", "cg_from_tip_m = 2.99", "profile.mass.cg_from_tip_m", "inside the javelin"),
+        ("mass_kg = 0.80", "mass_kg = 80", "profile.mass.mass_kg", "0.1 to 5 kg"),
+    ] {
+        let bad = good.replacen(from, to, 1);
+        let e = Profile::from_toml(&bad, "bad.toml").expect_err(to).0;
+        assert!(e.iter().any(|d| d.field == field && d.message.contains(words) && d.line.is_some()), "{to}: {e:?}");
+    }
+}
+
+/// The best range over the evaluate VNs' starting release, by the optimiser.
+fn optimum(m: &dyn javelin::aero::AeroModel, vn: f64) -> f64 {
+    let start = javelin::evaluate::start(vn, 1.8);
+    javelin::optimise::optimise(m, &start, &javelin::flight::Environment::default(), &Default::default())
+        .unwrap()
+        .optimum
+        .range_m
+}
+
+/// What must come out (SPEC.md section 16): the Apollo profile's optima within 2% of its table's at VN 26
+/// to 32, and the women's 600 g to today's rules shorter than the pre-1999 Aerodyne from the same release by
+/// 3 to 20%. (The pre-1986 profile's figures are reported by `design`, and in the README: not asserted.)
+#[test]
+fn the_profiles_fly_as_their_tables_and_the_rule_changes_show() {
+    let apollo = catalog::bundled("apollo-men-800-profile").unwrap();
+    let table = catalog::bundled("apollo-men-800").unwrap();
+    for vn in [26.0, 28.0, 30.0, 32.0] {
+        let (p, t) = (optimum(&*apollo, vn), optimum(&*table, vn));
+        assert!(((p - t) / t).abs() < 0.02, "VN {vn}: profile {p:.2} m, table {t:.2} m");
+    }
+    let env = javelin::flight::Environment::default();
+    let release = javelin::flight::Release { speed_mps: 25.0, ..Default::default() };
+    let fly = |m: &dyn javelin::aero::AeroModel| {
+        javelin::flight::simulate(m, &release, &env, &javelin::flight::Settings::summary_only())
+            .unwrap()
+            .summary
+            .range_m
+    };
+    let (women, aerodyne) =
+        (fly(&*catalog::bundled("women-600").unwrap()), fly(&*catalog::bundled("aerodyne-ladies-600").unwrap()));
+    let shorter = 1.0 - women / aerodyne;
+    assert!((0.03..=0.20).contains(&shorter), "women-600 {women:.2} m against the Aerodyne {aerodyne:.2} m");
+}
+
+/// `design --format json` gives the keys of SPEC.md section 16; `--write-table` writes a model that loads;
+/// every command takes a profile file where it takes a model.
+#[test]
+fn the_design_command_gives_the_keys_and_writes_a_table_that_loads() {
+    let o = crate::common::run_javelin(&["design", "apollo-men-800-profile", "--format", "json"], 120);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let keys = |v: &serde_json::Value| {
+        let mut k: Vec<String> = v.as_object().unwrap().keys().cloned().collect();
+        k.sort();
+        k
+    };
+    assert_eq!(
+        keys(&v),
+        ["calibration", "cg_from_tip_m", "key", "mass_kg", "meta", "optima", "pitch_inertia_kgm2", "rules"]
+    );
+    assert_eq!(
+        keys(&v["key"]),
+        ["cd_0deg", "cl_10deg", "cm_10deg", "cp_30deg_from_tip_m", "cp_5deg_from_tip_m", "static_margin_m"]
+    );
+    assert!(v["calibration"]["cl_rms"].as_f64().unwrap() < 0.02);
+    assert!(v["key"]["static_margin_m"].as_f64().unwrap() > 0.0, "a javelin's centre of pressure is behind its CG");
+    assert_eq!(v["optima"].as_array().unwrap().len(), 5);
+    let o = crate::common::run_javelin(&["design", "women-600", "--format", "json"], 120);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(v["calibration"].is_null(), "no bundled table of the women's 600 g");
+    assert_eq!(v["rules"]["conforms"], true);
+    let dir = std::env::temp_dir().join(format!("javelin-design-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("women.toml");
+    let o = crate::common::run_javelin(&["design", "women-600", "--write-table", out.to_str().unwrap()], 120);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let written = javelin::table::TableModel::from_toml(&std::fs::read_to_string(&out).unwrap(), "women.toml").unwrap();
+    let bundled = catalog::bundled("women-600").unwrap();
+    assert_eq!(profile::rms_against(&written, &*bundled, 26.0), [0.0; 3], "the table written is the table flown");
+    // A profile file where a model is taken.
+    let path = format!("{}/models/apollo-men-800-profile.toml", env!("CARGO_MANIFEST_DIR"));
+    let o = crate::common::run_javelin(&["fly", "--model", &path, "--format", "json"], 60);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    std::fs::remove_dir_all(&dir).ok();
+}
