@@ -103,9 +103,17 @@ fn evaluation(c: &mut Criterion) {
     });
 }
 
+fn profile_table(c: &mut Criterion) {
+    let text = catalog::bundled_text("apollo-men-800-profile").expect("bundled");
+    let p = javelin::profile::Profile::from_toml(text, "bench").expect("reads");
+    c.bench_function("profile/the table computed from the Apollo profile", |b| {
+        b.iter(|| p.model(&javelin::profile::CALIBRATED, javelin::aero::ModelSource::Made { origin: "bench".into() }))
+    });
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(10).measurement_time(Duration::from_secs(5));
-    targets = throws_fit, spreads, evaluation
+    targets = throws_fit, spreads, evaluation, profile_table
 }
 criterion_main!(benches);

@@ -25,6 +25,33 @@ pub struct RuleSet {
     pub cg_from_tip_m: [f64; 2],
     /// Diameter of the shaft at its thickest point, m.
     pub diameter_m: [f64; 2],
+    /// The rules of shape, checked on a profile (SPEC.md section 16); `None` where the file has none.
+    #[serde(default)]
+    pub shape: Option<ShapeRules>,
+}
+
+/// The rules of shape of a rule set: what a profile (the outline, the grip) must be.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShapeRules {
+    /// Where they come from.
+    pub source: String,
+    /// The width of the grip, m.
+    pub grip_width_m: [f64; 2],
+    /// The most the grip may stand over the shaft, m.
+    pub grip_over_shaft_max_m: f64,
+    /// The metal head's length (checked when the mass is given as parts), m.
+    pub head_length_m: [f64; 2],
+    /// The most the diameter may fall across the grip (front to back), m.
+    pub grip_taper_max_m: f64,
+    /// The diameter 150 mm from the tip, at most this share of the largest.
+    pub tip_150mm_max_share: f64,
+    /// The diameter midway between the tip and the CG, at least this share of the largest.
+    pub midway_min_share: f64,
+    /// The diameter 150 mm from the tail, at least this share of the largest.
+    pub tail_150mm_min_share: f64,
+    /// The diameter at the tail, at least, m.
+    pub tail_min_m: f64,
 }
 
 #[derive(Deserialize)]

@@ -145,7 +145,15 @@ pub fn run(a: DesignArgs) -> Result<(), String> {
         key,
         calibration,
         optima,
-        rules: javelin::rules::check(&j),
+        rules: {
+            // The rule set's fields and its rules of shape, one report.
+            let mut r = javelin::rules::check(&j);
+            r.violations.extend(p.shape_violations());
+            if r.conforms.is_some() {
+                r.conforms = Some(r.violations.is_empty());
+            }
+            r
+        },
     };
     if let Some(path) = &a.write_table {
         let text = format!(

@@ -69,6 +69,10 @@ pub fn models(action: ModelsAction) -> Result<(), String> {
                         // The rules: reported, not an error (a non-conforming prototype still flies).
                         let rules = javelin::rules::check(m.javelin());
                         let _ = writeln!(o, "{}", printable(&format!("{}: rules: {}", f.display(), rules.summary())));
+                        // A profile: its rules of shape too, each violation by station.
+                        for v in shape_violations(&catalog::resolve_file(f)) {
+                            let _ = writeln!(o, "{}", printable(&format!("{}: rules of shape: {v}", f.display())));
+                        }
                         if m.kind() == "plugin" {
                             // The probe is 365 calls; a flight makes about 350. Timed here, in the binary: the
                             // library reads no clock.
@@ -196,4 +200,14 @@ pub fn help(var: Option<Var>) -> Result<(), String> {
         }
     }
     write_or_fail(out().write_all(t.as_bytes()))
+}
+
+/// The rules-of-shape violations of a profile file (none for a model file or one that cannot be read).
+fn shape_violations(path: &std::path::Path) -> Vec<javelin::rules::Violation> {
+    let Ok(text) = javelin::files::read_text(path) else { return Vec::new() };
+    if !javelin::profile::is_profile(&text) {
+        return Vec::new();
+    }
+    javelin::profile::Profile::from_toml(&text, &path.display().to_string())
+        .map_or_else(|_| Vec::new(), |p| p.shape_violations())
 }

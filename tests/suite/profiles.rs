@@ -90,9 +90,9 @@ fn a_bad_profile_is_named_by_line_and_field() {
     let good =
         std::fs::read_to_string(format!("{}/models/apollo-men-800-profile.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
     for (from, to, field, words) in [
-        ("[2.20, 0.0200]", "[0.20, 0.0200]", "profile.stations[3]", "strictly increasing"),
+        ("[1.80, 0.0250]", "[0.20, 0.0250]", "profile.stations[4]", "strictly increasing"),
         ("[0.0, 0.0], [0.30", "[0.1, 0.0], [0.30", "profile.stations[0]", "the first station is the tip"),
-        ("[0.95, 0.0290]", "[0.95, 0.290]", "profile.stations[2]", "a diameter of 0 to 0.05 m"),
+        ("[0.92, 0.0290]", "[0.92, 0.290]", "profile.stations[2]", "a diameter of 0 to 0.05 m"),
         ("from_tip_m = 0.92", "from_tip_m = 3.92", "profile.grip", "inside the javelin"),
         ("cg_from_tip_m = 0.99", "cg_from_tip_m = 2.99", "profile.mass.cg_from_tip_m", "inside the javelin"),
         ("mass_kg = 0.80", "mass_kg = 80", "profile.mass.mass_kg", "0.1 to 5 kg"),
@@ -114,7 +114,7 @@ fn optimum(m: &dyn javelin::aero::AeroModel, vn: f64) -> f64 {
 
 /// What must come out (SPEC.md section 16): the Apollo profile's optima within 2% of its table's at VN 26
 /// to 32, and the women's 600 g to today's rules shorter than the pre-1999 Aerodyne from the same release by
-/// 3 to 20%. (The pre-1986 profile's figures are reported by `design`, and in the README: not asserted.)
+/// 3 to 20%; the pre-1986 profile within 15% of its table and 3 to 20% further than the 1986 one.
 #[test]
 fn the_profiles_fly_as_their_tables_and_the_rule_changes_show() {
     let apollo = catalog::bundled("apollo-men-800-profile").unwrap();
@@ -123,6 +123,16 @@ fn the_profiles_fly_as_their_tables_and_the_rule_changes_show() {
         let (p, t) = (optimum(&*apollo, vn), optimum(&*table, vn));
         assert!(((p - t) / t).abs() < 0.02, "VN {vn}: profile {p:.2} m, table {t:.2} m");
     }
+    // The pre-1986 profile (the check, not tuned): within 15% of its own table's optima, and 3 to 20% further
+    // than the 1986 javelin's profile at VN 30 (the rule change, from the outlines alone).
+    let old = catalog::bundled("old-rules-men-800-profile").unwrap();
+    let old_table = catalog::bundled("old-rules-men-800").unwrap();
+    for vn in [26.0, 30.0, 32.0] {
+        let (p, t) = (optimum(&*old, vn), optimum(&*old_table, vn));
+        assert!(((p - t) / t).abs() < 0.15, "VN {vn}: old profile {p:.2} m, its table {t:.2} m");
+    }
+    let further = optimum(&*old, 30.0) / optimum(&*apollo, 30.0) - 1.0;
+    assert!((0.03..=0.20).contains(&further), "the pre-1986 outline {:.1}% further", 100.0 * further);
     let env = javelin::flight::Environment::default();
     let release = javelin::flight::Release { speed_mps: 25.0, ..Default::default() };
     let fly = |m: &dyn javelin::aero::AeroModel| {
@@ -176,5 +186,43 @@ fn the_design_command_gives_the_keys_and_writes_a_table_that_loads() {
     let path = format!("{}/models/apollo-men-800-profile.toml", env!("CARGO_MANIFEST_DIR"));
     let o = crate::common::run_javelin(&["fly", "--model", &path, "--format", "json"], 60);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The bundled profiles keep their rule set's rules of shape; a profile that breaks them gets each violation
+/// by station and value, and `models check` names them.
+#[test]
+fn the_rules_of_shape_name_each_violation_by_station() {
+    for name in ["apollo-men-800-profile", "women-600"] {
+        let v = bundled_profile(name).shape_violations();
+        assert!(v.is_empty(), "{name}: {v:?}");
+    }
+    let good =
+        std::fs::read_to_string(format!("{}/models/apollo-men-800-profile.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    // The largest diameter behind the grip, a thin tail, a grip too thick and not over the CG.
+    let bad = good
+        .replacen("[1.80, 0.0250]", "[1.80, 0.0296]", 1)
+        .replacen("[2.55, 0.0125]", "[2.55, 0.0060]", 1)
+        .replacen("over_shaft_m = 0.006", "over_shaft_m = 0.009", 1)
+        .replacen("cg_from_tip_m = 0.99", "cg_from_tip_m = 1.10", 1);
+    let p = Profile::from_toml(&bad, "bad.toml").unwrap();
+    let v = p.shape_violations();
+    let fields: Vec<&str> = v.iter().map(|x| x.field.as_str()).collect();
+    for want in [
+        "profile: the diameter immediately in front of the grip (0.92 m from the tip)",
+        "profile: the diameter 150 mm from the tail",
+        "profile.grip.over_shaft_m",
+        "profile.grip: where the CG is",
+        "profile.stations at 1.8 m",
+    ] {
+        assert!(fields.contains(&want), "{want} not in {fields:?}");
+    }
+    let dir = std::env::temp_dir().join(format!("javelin-shape-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("bad-shape.toml");
+    std::fs::write(&path, &bad).unwrap();
+    let o = crate::common::run_javelin(&["models", "check", path.to_str().unwrap()], 60);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.contains("the diameter 150 mm from the tail") && out.contains("at least 0.4 of the largest"), "{out}");
     std::fs::remove_dir_all(&dir).ok();
 }
