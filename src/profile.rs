@@ -781,117 +781,141 @@ fn solve4(mut a: [[f64; 4]; 4], mut b: [f64; 4]) -> Option<[f64; 4]> {
     Some(x)
 }
 
+/// One rule of shape tried: what was measured, its value, what is allowed, and whether it keeps to it.
+type Tried = (String, f64, String, bool);
+
 impl Profile {
     /// The profile against its rule set's rules of shape (SPEC.md section 16): each violation by station
     /// and value against what is allowed. None without a rule set or without rules of shape.
     pub fn shape_violations(&self) -> Vec<crate::rules::Violation> {
         let Some(key) = &self.rule_set else { return Vec::new() };
         let Some(rules) = crate::rules::find(key).and_then(|r| r.shape.as_ref()) else { return Vec::new() };
-        let mut out = Vec::new();
-        let mut say = |field: String, value: f64, allowed: String, ok: bool| {
-            if !ok {
-                out.push(crate::rules::Violation { field, value, allowed, rule_set: key.clone(), unit: "m" });
-            }
-        };
-        let (l, d_max, g) = (self.length_m(), self.max_diameter_m(), self.grip);
+        let mut tried = self.grip_rules(rules);
+        tried.extend(self.diameter_rules(rules));
+        tried
+            .into_iter()
+            .filter(|t| !t.3)
+            .map(|(field, value, allowed, _)| crate::rules::Violation {
+                field,
+                value,
+                allowed,
+                rule_set: key.clone(),
+                unit: "m",
+            })
+            .collect()
+    }
+
+    /// The rules of the grip: the largest diameter in front of it, the fall across it, over the CG, its width
+    /// and thickness, and the head's length.
+    fn grip_rules(&self, rules: &crate::rules::ShapeRules) -> Vec<Tried> {
+        let (d_max, g) = (self.max_diameter_m(), self.grip);
         let cg = self.mass_properties().1;
-        let mm = |v: f64| format!("{:.2} mm", v * 1000.0);
+        let mut out = Vec::new();
         let front = self.diameter_at(g.from_tip_m);
-        say(
+        out.push((
             format!("profile: the diameter immediately in front of the grip ({} m from the tip)", num(g.from_tip_m)),
             front,
             format!("the largest, {} (within {})", mm(d_max), mm(rules.grip_taper_max_m)),
             front >= d_max - rules.grip_taper_max_m - 1e-9,
-        );
+        ));
         let fall = front - self.diameter_at(g.to_tip_m);
-        say(
+        out.push((
             "profile: the fall of the diameter across the grip".into(),
             fall,
             format!("at most {}", mm(rules.grip_taper_max_m)),
             fall <= rules.grip_taper_max_m + 1e-9,
-        );
-        say(
+        ));
+        out.push((
             "profile.grip: where the CG is".into(),
             cg,
             format!("under the grip, {} to {} m", num(g.from_tip_m), num(g.to_tip_m)),
             (g.from_tip_m..=g.to_tip_m).contains(&cg),
-        );
-        let width = g.to_tip_m - g.from_tip_m;
-        let [wl, wh] = rules.grip_width_m;
-        say(
+        ));
+        let (width, [wl, wh]) = (g.to_tip_m - g.from_tip_m, rules.grip_width_m);
+        out.push((
             "profile.grip: its width".into(),
             width,
             format!("{wl:.3} to {wh:.3} m"),
             (wl - 1e-9..=wh + 1e-9).contains(&width),
-        );
-        say(
+        ));
+        out.push((
             "profile.grip.over_shaft_m".into(),
             g.over_shaft_m,
             format!("at most {}", mm(rules.grip_over_shaft_max_m)),
             g.over_shaft_m <= rules.grip_over_shaft_max_m + 1e-9,
-        );
+        ));
         if let Mass::Parts { head_length_m, .. } = self.mass {
             let [hl, hh] = rules.head_length_m;
-            say(
+            out.push((
                 "profile.parts.head.length_m".into(),
                 head_length_m,
                 format!("{hl:.3} to {hh:.3} m"),
                 (hl - 1e-9..=hh + 1e-9).contains(&head_length_m),
-            );
+            ));
         }
+        out
+    }
+
+    /// The rules of the diameters along the javelin and of its taper.
+    fn diameter_rules(&self, rules: &crate::rules::ShapeRules) -> Vec<Tried> {
+        let (l, d_max, g) = (self.length_m(), self.max_diameter_m(), self.grip);
+        let cg = self.mass_properties().1;
+        let share = |what: &str, s: f64| format!("{what} {s} of the largest, {}", mm(s * d_max));
+        let mut out = Vec::new();
         let d = self.diameter_at(0.15);
-        say(
+        out.push((
             "profile: the diameter 150 mm from the tip".into(),
             d,
-            format!("at most {} of the largest, {}", rules.tip_150mm_max_share, mm(rules.tip_150mm_max_share * d_max)),
+            share("at most", rules.tip_150mm_max_share),
             d <= rules.tip_150mm_max_share * d_max + 1e-9,
-        );
+        ));
         let d = self.diameter_at(cg / 2.0);
-        say(
+        out.push((
             format!("profile: the diameter midway between the tip and the CG ({} m)", num(cg / 2.0)),
             d,
-            format!("at least {} of the largest, {}", rules.midway_min_share, mm(rules.midway_min_share * d_max)),
+            share("at least", rules.midway_min_share),
             d >= rules.midway_min_share * d_max - 1e-9,
-        );
+        ));
         let d = self.diameter_at(l - 0.15);
-        say(
+        out.push((
             "profile: the diameter 150 mm from the tail".into(),
             d,
-            format!(
-                "at least {} of the largest, {}",
-                rules.tail_150mm_min_share,
-                mm(rules.tail_150mm_min_share * d_max)
-            ),
+            share("at least", rules.tail_150mm_min_share),
             d >= rules.tail_150mm_min_share * d_max - 1e-9,
-        );
+        ));
         let d = self.stations.last().map_or(0.0, |s| s[1]);
-        say(
+        out.push((
             "profile: the diameter at the tail".into(),
             d,
             format!("at least {}", mm(rules.tail_min_m)),
             d >= rules.tail_min_m - 1e-9,
-        );
+        ));
         // Tapering regularly: no station thicker than the one before it from the grip to the tail, none
         // thinner from the tip to the grip.
         for w in self.stations.windows(2) {
             let ([x0, d0], [x1, d1]) = (w[0], w[1]);
             if x1 <= g.from_tip_m && d1 < d0 {
-                say(
+                out.push((
                     format!("profile.stations at {} m", num(x1)),
                     d1,
                     format!("at least {} (the head and the front of the shaft widen towards the grip)", mm(d0)),
                     false,
-                );
+                ));
             }
             if x0 >= g.to_tip_m && d1 > d0 {
-                say(
+                out.push((
                     format!("profile.stations at {} m", num(x1)),
                     d1,
                     format!("at most {} (the shaft tapers from the grip to the tail)", mm(d0)),
                     false,
-                );
+                ));
             }
         }
         out
     }
+}
+
+/// A length in millimetres, for the rules' words.
+fn mm(v: f64) -> String {
+    format!("{:.2} mm", v * 1000.0)
 }
