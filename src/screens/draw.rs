@@ -12,6 +12,19 @@ pub fn header(f: &mut Frame, title: &str, right: &str) {
     f.text_right(W as i32 - 8, 4, right, c::WHITE);
 }
 
+/// Whether any of the line segments `(x0, y0, x1, y1)` passes through the box `[x0, y0, x1, y1]` (sampled
+/// every pixel along each segment): where a label would sit on a drawn line.
+fn on_lines(lines: &[(f64, f64, f64, f64)], [bx0, by0, bx1, by1]: [i32; 4]) -> bool {
+    lines.iter().any(|&(ax, ay, ex, ey)| {
+        let n = (ex - ax).abs().max((ey - ay).abs()).ceil().max(1.0) as i32;
+        (0..=n).any(|i| {
+            let t = f64::from(i) / f64::from(n);
+            let (x, y) = ((ax + t * (ex - ax)) as i32, (ay + t * (ey - ay)) as i32);
+            (bx0..=bx1).contains(&x) && (by0..=by1).contains(&y)
+        })
+    })
+}
+
 /// The key hints at the bottom of every screen.
 pub fn footer(f: &mut Frame, keys: &str) {
     f.fill_rect(0, H as i32 - 14, W as i32 - 1, H as i32 - 1, c::BLUE);
@@ -136,26 +149,69 @@ pub fn release_diagram(f: &mut Frame, r: &Release, to_tip_m: f64, to_tail_m: f64
     for x in ((x0 + 6)..(x1 - 6)).step_by(12) {
         f.line(x, ground as i32 + 2, x - 6, ground as i32 + 8, c::GREEN);
     }
-    // z(0): dashed drop from the CG to the ground.
-    let zc = el(Var::Height, current, c::WHITE);
-    f.dashed(cx as i32, cy as i32, cx as i32, ground as i32, zc, (3, 3));
-    f.text(cx as i32 - 44, ((cy + ground) / 2.0) as i32 - 4, "z(0)", zc, 1);
-    f.text(cx as i32 - 52, ((cy + ground) / 2.0) as i32 + 6, &format!("{:.2} m", r.height_m), zc, 1);
-    // Horizontal reference.
-    f.dashed(cx as i32, cy as i32, (cx + 2.2 * scale) as i32, cy as i32, c::GREY, (2, 3));
     let psi = r.angle_deg.to_radians();
     let theta = psi + r.attack_deg.to_radians();
+    // The lines a label must not sit on: the javelin (tail and tip) and the velocity arrow.
+    let vlen = 2.4 * scale;
+    let lines = [
+        (cx, cy, cx - to_tail_m * scale * theta.cos(), cy + to_tail_m * scale * theta.sin()),
+        (cx, cy, cx + to_tip_m * scale * theta.cos(), cy - to_tip_m * scale * theta.sin()),
+        (cx, cy, cx + vlen * psi.cos(), cy - vlen * psi.sin()),
+    ];
+    // z(0): dashed drop from the CG to the ground, labelled left of it unless the javelin's tail is there.
+    let zc = el(Var::Height, current, c::WHITE);
+    f.dashed(cx as i32, cy as i32, cx as i32, ground as i32, zc, (3, 3));
+    // Left of the drop half way down, else left just above the ground, else right of it (clear of the wind's
+    // words at the right of the box).
+    let (mid, low) = (((cy + ground) / 2.0) as i32 - 4, ground as i32 - 22);
+    let wind_box = [x1 - 130, (ground - scale) as i32 - 8, x1, (ground - scale) as i32 + 28];
+    let clear = |bx: [i32; 4]| {
+        let apart = bx[2] < wind_box[0] || bx[0] > wind_box[2] || bx[3] < wind_box[1] || bx[1] > wind_box[3];
+        apart && !on_lines(&lines, bx)
+    };
+    let (zx, zy) = [(cx as i32 - 52, mid), (cx as i32 - 52, low), (cx as i32 + 6, mid), (cx as i32 + 6, low)]
+        .into_iter()
+        .find(|&(x, y)| clear([x - 2, y - 3, x + 50, y + 18]))
+        .unwrap_or((cx as i32 - 52, mid));
+    f.text(zx + 8 * i32::from(zx < cx as i32), zy, "z(0)", zc, 1);
+    f.text(zx, zy + 10, &format!("{:.2} m", r.height_m), zc, 1);
+    // Horizontal reference.
+    f.dashed(cx as i32, cy as i32, (cx + 2.2 * scale) as i32, cy as i32, c::GREY, (2, 3));
     // The javelin.
     javelin(f, (cx, cy), theta, (to_tip_m, to_tail_m), scale, c::WHITE);
     // Velocity vector VK at psi(0).
     let vcol = el(Var::Speed, current, c::YELLOW);
-    let vlen = 2.4 * scale;
     let (vx, vy) = (cx + vlen * psi.cos(), cy - vlen * psi.sin());
     arrow(f, cx, cy, vx, vy, vcol);
     let vn = format!("VN {:.1} m/s", r.speed_mps);
-    let lx = (vx as i32 + 8).min(x1 - 4 - 8 * vn.len() as i32);
-    f.text(lx, vy as i32 + 10, "VK(0)", vcol, 1);
-    f.text(lx, vy as i32 + 20, &vn, vcol, 1);
+    // Right of the arrow's head where the box has room; else lower, until it is clear of the lines.
+    let w = 8 * vn.len() as i32;
+    let lx = (vx as i32 + 8).min(x1 - 4 - w);
+    let mut ly = vy as i32 + 10;
+    // psi(0)'s label (drawn below, on its arc) is in the way too.
+    let (rp, mid) = (1.1 * scale, psi / 2.0);
+    let (px, py) = ((cx + (rp + 6.0) * mid.cos()) as i32, (cy - (rp + 6.0) * mid.sin()) as i32 - 4);
+    // And alpha_K(0)'s, above the higher of the two lines.
+    let (ra, up) = (1.7 * scale, psi.max(theta) + 0.3);
+    let (kx, ky) =
+        (((cx + ra * up.cos()) as i32 - 40).clamp(x0 + 4, x1 - 84), ((cy - ra * up.sin()) as i32 - 10).max(y0 + 4));
+    let overlaps = |ly: i32, (bx, by, bw): (i32, i32, i32)| {
+        lx - 3 <= bx + bw && bx <= lx + w + 3 && ly - 4 <= by + 8 && by <= ly + 19
+    };
+    let on_psi = |ly: i32| overlaps(ly, (px, py, 48)) || overlaps(ly, (kx, ky, 80));
+    let blocked = |ly: i32| on_lines(&lines, [lx - 3, ly - 4, lx + w + 3, ly + 19]) || on_psi(ly);
+    while blocked(ly) && !on_psi(ly) && ly < ground as i32 - 40 {
+        ly += 4;
+    }
+    if blocked(ly) {
+        // Below is taken: above the arrow's head instead.
+        ly = vy as i32 - 24;
+        while blocked(ly) && ly > y0 + 4 {
+            ly -= 4;
+        }
+    }
+    f.text(lx, ly, "VK(0)", vcol, 1);
+    f.text(lx, ly + 10, &vn, vcol, 1);
     // psi(0): arc from the horizontal to the velocity.
     let pc = el(Var::Angle, current, c::CYAN);
     let rp = 1.1 * scale;
@@ -164,12 +220,9 @@ pub fn release_diagram(f: &mut Frame, r: &Release, to_tip_m: f64, to_tail_m: f64
     f.text((cx + (rp + 6.0) * mid.cos()) as i32, (cy - (rp + 6.0) * mid.sin()) as i32 - 4, "psi(0)", pc, 1);
     // alpha_K(0): arc from the velocity to the javelin axis.
     let ac = el(Var::Attack, current, c::MAGENTA);
-    let ra = 1.7 * scale;
     f.arc(cx as i32, cy as i32, ra, psi, theta, ac);
     // The label sits above whichever of the two lines is higher, clear of the VK label below the arrow.
-    let up = psi.max(theta) + 0.3;
-    let (ax, ay) = (cx + ra * up.cos(), cy - ra * up.sin());
-    f.text((ax as i32 - 40).clamp(x0 + 4, x1 - 84), (ay as i32 - 10).max(y0 + 4), "alpha_K(0)", ac, 1);
+    f.text(kx, ky, "alpha_K(0)", ac, 1);
     // q(0): a curved arrow round the CG, nose-up anticlockwise.
     let qc = el(Var::PitchRate, current, c::GREEN);
     let rq = 0.45 * scale;
