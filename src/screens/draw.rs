@@ -12,6 +12,49 @@ pub fn header(f: &mut Frame, title: &str, right: &str) {
     f.text_right(W as i32 - 8, 4, right, c::WHITE);
 }
 
+/// Where z(0)'s two lines go: left of the drop from the CG `c` half way down, else left just above the
+/// ground, else right of the drop, the first clear of `lines` and of the wind's words at the right of the box.
+fn z_label_at(lines: &[(f64, f64, f64, f64)], (cx, cy): (f64, f64), ground: f64, scale: f64, x1: i32) -> (i32, i32) {
+    let (mid, low) = (((cy + ground) / 2.0) as i32 - 4, ground as i32 - 22);
+    let wind_box = [x1 - 130, (ground - scale) as i32 - 8, x1, (ground - scale) as i32 + 28];
+    let clear = |bx: [i32; 4]| {
+        let apart = bx[2] < wind_box[0] || bx[0] > wind_box[2] || bx[3] < wind_box[1] || bx[1] > wind_box[3];
+        apart && !on_lines(lines, bx)
+    };
+    [(cx as i32 - 52, mid), (cx as i32 - 52, low), (cx as i32 + 6, mid), (cx as i32 + 6, low)]
+        .into_iter()
+        .find(|&(x, y)| clear([x - 2, y - 3, x + 50, y + 18]))
+        .unwrap_or((cx as i32 - 52, mid))
+}
+
+/// Where the VK(0) label (two lines, `w` wide) goes: right of the arrow's head `v` where the box has room,
+/// else lower until clear of `lines` and of the `others` labels `(x, y, width)`, else above the head.
+/// `[y0, x1, ground]` bound it.
+fn vk_label_at(
+    lines: &[(f64, f64, f64, f64)],
+    others: &[(i32, i32, i32)],
+    (vx, vy): (f64, f64),
+    w: i32,
+    [y0, x1, ground]: [i32; 3],
+) -> (i32, i32) {
+    let lx = (vx as i32 + 8).min(x1 - 4 - w);
+    let on_label = |ly: i32| {
+        others.iter().any(|&(bx, by, bw)| lx - 3 <= bx + bw && bx <= lx + w + 3 && ly - 4 <= by + 8 && by <= ly + 19)
+    };
+    let blocked = |ly: i32| on_lines(lines, [lx - 3, ly - 4, lx + w + 3, ly + 19]) || on_label(ly);
+    let mut ly = vy as i32 + 10;
+    while blocked(ly) && !on_label(ly) && ly < ground - 40 {
+        ly += 4;
+    }
+    if blocked(ly) {
+        ly = vy as i32 - 24;
+        while blocked(ly) && ly > y0 + 4 {
+            ly -= 4;
+        }
+    }
+    (lx, ly)
+}
+
 /// Whether any of the line segments `(x0, y0, x1, y1)` passes through the box `[x0, y0, x1, y1]` (sampled
 /// every pixel along each segment): where a label would sit on a drawn line.
 fn on_lines(lines: &[(f64, f64, f64, f64)], [bx0, by0, bx1, by1]: [i32; 4]) -> bool {
@@ -161,18 +204,7 @@ pub fn release_diagram(f: &mut Frame, r: &Release, to_tip_m: f64, to_tail_m: f64
     // z(0): dashed drop from the CG to the ground, labelled left of it unless the javelin's tail is there.
     let zc = el(Var::Height, current, c::WHITE);
     f.dashed(cx as i32, cy as i32, cx as i32, ground as i32, zc, (3, 3));
-    // Left of the drop half way down, else left just above the ground, else right of it (clear of the wind's
-    // words at the right of the box).
-    let (mid, low) = (((cy + ground) / 2.0) as i32 - 4, ground as i32 - 22);
-    let wind_box = [x1 - 130, (ground - scale) as i32 - 8, x1, (ground - scale) as i32 + 28];
-    let clear = |bx: [i32; 4]| {
-        let apart = bx[2] < wind_box[0] || bx[0] > wind_box[2] || bx[3] < wind_box[1] || bx[1] > wind_box[3];
-        apart && !on_lines(&lines, bx)
-    };
-    let (zx, zy) = [(cx as i32 - 52, mid), (cx as i32 - 52, low), (cx as i32 + 6, mid), (cx as i32 + 6, low)]
-        .into_iter()
-        .find(|&(x, y)| clear([x - 2, y - 3, x + 50, y + 18]))
-        .unwrap_or((cx as i32 - 52, mid));
+    let (zx, zy) = z_label_at(&lines, (cx, cy), ground, scale, x1);
     f.text(zx + 8 * i32::from(zx < cx as i32), zy, "z(0)", zc, 1);
     f.text(zx, zy + 10, &format!("{:.2} m", r.height_m), zc, 1);
     // Horizontal reference.
@@ -184,32 +216,14 @@ pub fn release_diagram(f: &mut Frame, r: &Release, to_tip_m: f64, to_tail_m: f64
     let (vx, vy) = (cx + vlen * psi.cos(), cy - vlen * psi.sin());
     arrow(f, cx, cy, vx, vy, vcol);
     let vn = format!("VN {:.1} m/s", r.speed_mps);
-    // Right of the arrow's head where the box has room; else lower, until it is clear of the lines.
-    let w = 8 * vn.len() as i32;
-    let lx = (vx as i32 + 8).min(x1 - 4 - w);
-    let mut ly = vy as i32 + 10;
-    // psi(0)'s label (drawn below, on its arc) is in the way too.
+    // psi(0)'s label sits on its arc; alpha_K(0)'s above the higher of the two lines.
     let (rp, mid) = (1.1 * scale, psi / 2.0);
     let (px, py) = ((cx + (rp + 6.0) * mid.cos()) as i32, (cy - (rp + 6.0) * mid.sin()) as i32 - 4);
-    // And alpha_K(0)'s, above the higher of the two lines.
     let (ra, up) = (1.7 * scale, psi.max(theta) + 0.3);
     let (kx, ky) =
         (((cx + ra * up.cos()) as i32 - 40).clamp(x0 + 4, x1 - 84), ((cy - ra * up.sin()) as i32 - 10).max(y0 + 4));
-    let overlaps = |ly: i32, (bx, by, bw): (i32, i32, i32)| {
-        lx - 3 <= bx + bw && bx <= lx + w + 3 && ly - 4 <= by + 8 && by <= ly + 19
-    };
-    let on_psi = |ly: i32| overlaps(ly, (px, py, 48)) || overlaps(ly, (kx, ky, 80));
-    let blocked = |ly: i32| on_lines(&lines, [lx - 3, ly - 4, lx + w + 3, ly + 19]) || on_psi(ly);
-    while blocked(ly) && !on_psi(ly) && ly < ground as i32 - 40 {
-        ly += 4;
-    }
-    if blocked(ly) {
-        // Below is taken: above the arrow's head instead.
-        ly = vy as i32 - 24;
-        while blocked(ly) && ly > y0 + 4 {
-            ly -= 4;
-        }
-    }
+    let others = [(px, py, 48), (kx, ky, 80)];
+    let (lx, ly) = vk_label_at(&lines, &others, (vx, vy), 8 * vn.len() as i32, [y0, x1, ground as i32]);
     f.text(lx, ly, "VK(0)", vcol, 1);
     f.text(lx, ly + 10, &vn, vcol, 1);
     // psi(0): arc from the horizontal to the velocity.

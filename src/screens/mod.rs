@@ -425,12 +425,13 @@ impl Session {
         self.say(MessageKind::Problem, text);
     }
 
-    /// Adds a note to the message showing (if any) instead of replacing it: for the notes at start-up.
+    /// Adds a problem to the message showing (if any) instead of replacing it: for the problems found at
+    /// start-up (a settings file corrected, a model that did not load).
     pub fn say_also(&mut self, text: impl Into<String>) {
         let text = text.into();
         match self.message.take() {
-            Some(old) => self.say(old.kind, format!("{} / {text}", old.text)),
-            None => self.say_note(text),
+            Some(old) => self.say(MessageKind::Problem, format!("{} / {text}", old.text)),
+            None => self.say_problem(text),
         }
     }
 

@@ -144,11 +144,14 @@ fn the_window_survives_bad_settings_and_a_broken_non_ascii_model() {
     let (now, problems) = javelin::prefs::Prefs::from_toml_checked(&std::fs::read_to_string(&settings).unwrap());
     assert!(problems.is_empty(), "{problems:?}");
     assert_eq!(now.release, javelin::flight::Release::default());
-    // The first dump is the title screen with the message about both the settings and the broken model.
+    // The first dump is the title screen; a dump holds the screen without the message line (the message about
+    // the settings and the broken model is on the window and, whole, on stderr).
     let title = image::open(&dump).unwrap().to_rgb8();
     assert_eq!((title.width(), title.height()), (640, 512));
     let red = title.pixels().filter(|p| p.0 == [255, 0, 0]).count();
-    assert!(red > 5_000, "the message line (red) is on the title screen: {red} red pixels");
+    assert!(red < 2_000, "a dump holds no message line: {red} red pixels");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("settings.toml") && err.contains("prototype-l"), "the start-up notes on stderr: {err}");
     let _ = std::fs::copy(&dump, std::env::temp_dir().join("javelin-xdotool-title.png"));
     let _ = std::fs::copy(&second, std::env::temp_dir().join("javelin-xdotool-flight.png"));
     std::fs::remove_dir_all(&dir).ok();
