@@ -19,7 +19,7 @@
 //! kept for every profile.
 
 use crate::aero::{AeroReference, Coefficients, Javelin, ModelSource, SpeedTable, Tables};
-use crate::table::{DataError, DataErrors, TableModel, line_of, syntax_error};
+use crate::table::{Checker, DataErrors, TableModel, syntax_error};
 use crate::text::num;
 use serde::Deserialize;
 use toml::Spanned;
@@ -156,22 +156,7 @@ pub fn is_profile(text: &str) -> bool {
     })
 }
 
-struct Checker<'a> {
-    file: &'a str,
-    text: &'a str,
-    errors: Vec<DataError>,
-}
-
 impl Checker<'_> {
-    fn at(&mut self, span: Option<std::ops::Range<usize>>, field: impl Into<String>, message: impl Into<String>) {
-        self.errors.push(DataError {
-            file: self.file.to_string(),
-            line: span.map(|s| line_of(self.text, s.start)),
-            field: field.into(),
-            message: message.into(),
-        });
-    }
-
     /// A number that must lie in `lo..=hi` (and be finite).
     fn within(&mut self, span: &std::ops::Range<usize>, field: &str, v: f64, lo: f64, hi: f64, unit: &str) {
         if !(v.is_finite() && (lo..=hi).contains(&v)) {

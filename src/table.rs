@@ -248,15 +248,21 @@ fn span_of(j: &RawJavelin, a: &RawAero, field: &str) -> Option<std::ops::Range<u
     }
 }
 
-struct Checker<'a> {
-    file: &'a str,
-    text: &'a str,
-    errors: Vec<DataError>,
+/// Collects the problems of a data file (a model, a profile), each with its file, line and field.
+pub(crate) struct Checker<'a> {
+    pub(crate) file: &'a str,
+    pub(crate) text: &'a str,
+    pub(crate) errors: Vec<DataError>,
 }
 
 impl Checker<'_> {
     /// Records a problem; `span` is where it is in the text, when it has a place (a missing field has none).
-    fn at(&mut self, span: Option<std::ops::Range<usize>>, field: impl Into<String>, message: impl Into<String>) {
+    pub(crate) fn at(
+        &mut self,
+        span: Option<std::ops::Range<usize>>,
+        field: impl Into<String>,
+        message: impl Into<String>,
+    ) {
         self.errors.push(DataError {
             file: self.file.to_string(),
             line: span.map(|s| line_of(self.text, s.start)),
