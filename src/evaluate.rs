@@ -268,6 +268,53 @@ pub fn evaluate(
     })
 }
 
+/// The landing angle theta at contact over a grid of psi(0) and alpha_K(0) at one VN (q(0) 0): what the
+/// report's contours show, theta = 0 being the tip-first boundary.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LandingGrid {
+    /// VN, m/s.
+    pub vn: f64,
+    /// psi(0) axis (columns).
+    pub angles: optimise::Axis,
+    /// alpha_K(0) axis (rows).
+    pub attacks: optimise::Axis,
+    /// theta at contact, deg, row-major (alpha outer, psi inner); `None` where the release cannot be thrown
+    /// or its flight failed.
+    pub theta_deg: Vec<Option<f64>>,
+    /// Which end touched first at each point.
+    pub first_contact: Vec<Option<End>>,
+}
+
+/// [`LandingGrid`] of `model` at `vn` on the given axes, every point through the batch path on all cores.
+pub fn landing_grid(
+    model: &dyn AeroModel,
+    vn: f64,
+    height_m: f64,
+    env: &Environment,
+    angles: optimise::Axis,
+    attacks: optimise::Axis,
+) -> LandingGrid {
+    let base = start(vn, height_m);
+    let releases: Vec<Release> = (0..attacks.n)
+        .flat_map(|j| {
+            (0..angles.n).map(move |i| {
+                let mut r = base;
+                angles.var.set(&mut r, angles.value(i));
+                attacks.var.set(&mut r, attacks.value(j));
+                r
+            })
+        })
+        .collect();
+    let outcomes = optimise::landings(model, &releases, env, optimise::Threads::All);
+    LandingGrid {
+        vn,
+        angles,
+        attacks,
+        theta_deg: outcomes.iter().map(|o| o.landing().map(|l| l.landing_theta_deg)).collect(),
+        first_contact: outcomes.iter().map(|o| o.landing().map(|l| l.first_contact)).collect(),
+    }
+}
+
 /// Which end lands first over a grid of psi(0) and alpha_K(0) at one VN (q(0) 0): the tip-first region of a
 /// javelin. Row-major (alpha outer, psi inner); `None` where the release cannot be thrown.
 pub fn tip_first_region(

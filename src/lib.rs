@@ -53,6 +53,7 @@ pub mod plugin;
 pub mod prefs;
 pub mod profile;
 pub mod progress;
+pub mod report;
 pub mod rules;
 pub mod screens;
 pub mod script;

@@ -95,3 +95,14 @@ pub fn fails(args: &[&str], says: &str) {
     assert!(e.contains(says), "{args:?}: stderr {e:?} should contain {says:?}");
     assert!(!e.contains("panicked"), "{args:?} panicked: {e}");
 }
+
+/// The SHA-256 of a file by the system's `sha256sum` (not by the program's own hash).
+pub fn sha256sum(path: &std::path::Path) -> String {
+    let o = std::process::Command::new("sha256sum").arg(path).output().expect("sha256sum runs");
+    String::from_utf8_lossy(&o.stdout).split_whitespace().next().unwrap().to_string()
+}
+
+/// The file of a bundled model in the repository.
+pub fn bundled_file(name: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models").join(format!("{name}.toml"))
+}

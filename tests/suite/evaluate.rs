@@ -154,7 +154,7 @@ fn the_bundled_javelins_name_their_rule_sets() {
 }
 
 #[test]
-fn the_command_gives_the_json_keys_of_the_spec_and_a_report_that_reads() {
+fn the_command_gives_the_json_keys_of_the_spec() {
     let o = run_javelin(
         &[
             "evaluate",
@@ -196,30 +196,6 @@ fn the_command_gives_the_json_keys_of_the_spec_and_a_report_that_reads() {
     );
     assert_eq!(keys(&v["rules"]["model"]), ["conforms", "rule_set", "violations"]);
     assert_eq!(v["rows"][1]["speed_mps"], 30.0);
-    let dir = std::env::temp_dir().join(format!("javelin-evaluate-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let d = dir.to_str().unwrap();
-    let args =
-        ["evaluate", "--model", "aerodyne-ladies-600", "--against", "apollo-men-800", "--format", "md", "--out-dir", d];
-    let o = run_javelin(&args, 60);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
-    for must in [
-        "# Apollo Aerodyne 600 g (ladies) against Apollo 800 g new rules (men)",
-        "](range.png)",
-        "](regions.png)",
-        "| 28.0 |",
-        "## Rules",
-        "women-600",
-    ] {
-        assert!(md.contains(must), "report.md lacks {must}");
-    }
-    for png in ["range.png", "regions.png"] {
-        let img = image::open(dir.join(png)).unwrap();
-        assert_eq!((img.width(), img.height()), (640, 512));
-    }
-    fails(&args, "holds report.md, range.png, regions.png already");
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -244,6 +220,6 @@ fn evaluate_flags_are_checked() {
     );
     fails(
         &["evaluate", "--model", "apollo-men-800", "--against", "apollo-men-800", "--out-dir", "/tmp/x"],
-        "--out-dir applies to --format md",
+        "--out-dir applies to --format html and md",
     );
 }

@@ -452,7 +452,7 @@ fn a_report_folder_is_checked_before_its_first_file_is_written() {
         ],
         "holds report.md already",
     );
-    assert!(!d.join("range.png").exists() && !d.join("regions.png").exists(), "nothing is written");
+    assert!(!d.join("range.png").exists() && !d.join("contours.png").exists(), "nothing is written");
     std::fs::remove_dir_all(&d).ok();
 }
 

@@ -14,6 +14,7 @@ mod outputs;
 mod plugins;
 mod profiles;
 mod readme;
+mod reports;
 mod robustness;
 mod screens;
 mod spread;

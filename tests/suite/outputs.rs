@@ -1,9 +1,9 @@
 //! Outputs a researcher can cite (SPEC.md section 15): `meta` in every JSON output, checked against the
 //! model file's own SHA-256 (computed by `sha256sum`, not by the program), the spread's p10 and raw draws,
 //! and the dictionary of `fly --format csv`'s columns.
-use crate::common::run_javelin;
+use crate::common::{bundled_file, run_javelin, sha256sum};
 use serde_json::Value;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 fn scratch(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("javelin-outputs-{name}-{}", std::process::id()));
@@ -17,16 +17,6 @@ fn json(args: &[&str]) -> Value {
     let o = run_javelin(args, 120);
     assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
     serde_json::from_slice(&o.stdout).unwrap_or_else(|e| panic!("{args:?}: not JSON ({e})"))
-}
-
-/// The SHA-256 of a file by the system's `sha256sum`.
-fn sha256sum(path: &Path) -> String {
-    let o = std::process::Command::new("sha256sum").arg(path).output().expect("sha256sum runs");
-    String::from_utf8_lossy(&o.stdout).split_whitespace().next().unwrap().to_string()
-}
-
-fn bundled_file(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("models").join(format!("{name}.toml"))
 }
 
 /// The common part of every `meta`: the program, its version, the model's identity and the air.

@@ -1,0 +1,204 @@
+//! Reports: documents made to be sent, read on a screen and printed (SPEC.md section 15). A report is one
+//! [`Document`] (headings, paragraphs, tables, figures) written two ways: a self-contained `report.html` with
+//! its figures inline as SVG, printable on A4, and a `report.md` with its figures as PNG files beside it. The
+//! content is built once, so the two can never say different things. Nothing here touches a file: the caller
+//! writes what [`Document::html`] and [`Document::markdown`] return.
+
+pub mod contour;
+pub mod evaluate;
+pub mod figure;
+
+pub use figure::{Figure, FigureError};
+
+/// One part of a document.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Block {
+    /// A section heading (level 2; the document's title is level 1).
+    Heading(String),
+    /// A paragraph of plain text.
+    Para(String),
+    /// A list of plain-text items.
+    List(Vec<String>),
+    /// A table: its head, its rows, and which columns are text (left-aligned; the others are numbers).
+    Table {
+        /// Column heads.
+        head: Vec<String>,
+        /// Rows of cells.
+        rows: Vec<Vec<String>>,
+        /// Left-aligned columns.
+        text_columns: Vec<usize>,
+    },
+    /// A figure, its file name (without extension) and its caption.
+    Figure {
+        /// The file stem: `range` becomes `range.png` beside report.md.
+        name: String,
+        /// The caption under it.
+        caption: String,
+        /// What to draw.
+        figure: Figure,
+    },
+}
+
+/// A report: a title, when and by what it was made, and its blocks.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Document {
+    /// The title.
+    pub title: String,
+    /// The line under the title: the date, the program and its version, the command.
+    pub made: String,
+    /// The body.
+    pub blocks: Vec<Block>,
+}
+
+/// A file of a Markdown report: its name in the report's folder and its bytes.
+pub type ReportFile = (String, Vec<u8>);
+
+/// The page's style: A4 with 15 mm margins, figures and tables kept whole across page breaks.
+const CSS: &str = "@page { size: A4; margin: 14mm 15mm; }
+body { font-family: 'DejaVu Sans', Verdana, sans-serif; font-size: 10pt; line-height: 1.35; color: #111;
+  max-width: 180mm; margin: 1em auto; padding: 0 4mm; }
+h1 { font-size: 16pt; margin: 0 0 2mm 0; } h2 { font-size: 12.5pt; margin: 5mm 0 2mm 0; break-after: avoid; }
+p.made { color: #444; margin-top: 0; }
+table { border-collapse: collapse; margin: 2mm 0 3mm 0; font-size: 8.5pt; break-inside: avoid; }
+th, td { border: 1px solid #999; padding: 1px 5px; } th { background: #eee; } td.long { overflow-wrap: anywhere; }
+td.n { text-align: right; font-variant-numeric: tabular-nums; } td.t { text-align: left; }
+figure { margin: 2mm 0 4mm 0; break-inside: avoid; } figure svg { width: 100%; height: auto; display: block; }
+figcaption { font-size: 9pt; color: #333; } code { font-size: 9pt; }
+";
+
+impl Document {
+    /// The page: self-contained HTML (no script, no external resource), figures inline as SVG.
+    pub fn html(&self) -> Result<String, FigureError> {
+        let mut t = format!(
+            "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n<style>\n{CSS}</style>\n</head>\n<body>\n<h1>{}</h1>\n<p class=\"made\">{}</p>\n",
+            escape(&self.title),
+            escape(&self.title),
+            escape(&self.made)
+        );
+        for b in &self.blocks {
+            t += &match b {
+                Block::Heading(h) => format!("<h2>{}</h2>\n", escape(h)),
+                Block::Para(p) => format!("<p>{}</p>\n", escape(p)),
+                Block::List(items) => {
+                    let li: String = items.iter().map(|i| format!("<li>{}</li>", escape(i))).collect();
+                    format!("<ul>{li}</ul>\n")
+                }
+                Block::Table { head, rows, text_columns } => html_table(head, rows, text_columns),
+                Block::Figure { caption, figure, .. } => {
+                    let svg = figure.svg()?;
+                    let svg = svg.trim_start_matches(|c| c != '<').to_string();
+                    format!("<figure>\n{svg}\n<figcaption>{}</figcaption>\n</figure>\n", escape(caption))
+                }
+            };
+        }
+        Ok(t + "</body>\n</html>\n")
+    }
+
+    /// `report.md` and its figures as PNG files, in the order they appear.
+    pub fn markdown(&self) -> Result<Vec<ReportFile>, FigureError> {
+        let mut t = format!("# {}\n\n{}\n\n", self.title, self.made);
+        let mut files = Vec::new();
+        for b in &self.blocks {
+            t += &match b {
+                Block::Heading(h) => format!("## {h}\n\n"),
+                Block::Para(p) => format!("{p}\n\n"),
+                Block::List(items) => items.iter().map(|i| format!("- {i}\n")).collect::<String>() + "\n",
+                Block::Table { head, rows, text_columns } => md_table(head, rows, text_columns),
+                Block::Figure { name, caption, figure } => {
+                    let file = format!("{name}.png");
+                    files.push((file.clone(), figure.png()?));
+                    format!("![{caption}]({file})\n\n*{caption}*\n\n")
+                }
+            };
+        }
+        files.insert(0, ("report.md".to_string(), t.into_bytes()));
+        Ok(files)
+    }
+
+    /// The names of the files [`Document::markdown`] writes, known before any is drawn (to check the folder).
+    pub fn markdown_names(&self) -> Vec<String> {
+        let figures = self.blocks.iter().filter_map(|b| match b {
+            Block::Figure { name, .. } => Some(format!("{name}.png")),
+            _ => None,
+        });
+        std::iter::once("report.md".to_string()).chain(figures).collect()
+    }
+}
+
+fn html_table(head: &[String], rows: &[Vec<String>], text_columns: &[usize]) -> String {
+    let th: String = head.iter().map(|h| format!("<th>{}</th>", escape(h))).collect();
+    let mut t = format!("<table>\n<tr>{th}</tr>\n");
+    for r in rows {
+        let cells: String = r
+            .iter()
+            .enumerate()
+            .map(|(k, c)| {
+                // A long unbroken cell (a SHA-256) may break anywhere; every other keeps its words whole.
+                let long = if c.len() > 32 && !c.contains(' ') { " long" } else { "" };
+                let align = if text_columns.contains(&k) { "t" } else { "n" };
+                format!("<td class=\"{align}{long}\">{}</td>", escape(c))
+            })
+            .collect();
+        t += &format!("<tr>{cells}</tr>\n");
+    }
+    t + "</table>\n"
+}
+
+fn md_table(head: &[String], rows: &[Vec<String>], text_columns: &[usize]) -> String {
+    let cell = |c: &String| c.replace('|', "\\|");
+    let line = |cells: &[String]| format!("| {} |\n", cells.iter().map(cell).collect::<Vec<_>>().join(" | "));
+    let rule: String = (0..head.len()).map(|k| if text_columns.contains(&k) { "---|" } else { "---:|" }).collect();
+    let mut t = line(head) + "|" + &rule + "\n";
+    for r in rows {
+        t += &line(r);
+    }
+    t + "\n"
+}
+
+/// Text made safe inside HTML.
+pub fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// A moment as `YYYY-MM-DD HH:MM UTC`, from seconds since 1970 (the civil calendar of the proleptic
+/// Gregorian kind, by Howard Hinnant's days-to-civil algorithm).
+pub fn utc(seconds: i64) -> String {
+    let (days, secs) = (seconds.div_euclid(86_400), seconds.rem_euclid(86_400));
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let day = doy - (153 * mp + 2) / 5 + 1;
+    let month = if mp < 10 { mp + 3 } else { mp - 9 };
+    let year = yoe + era * 400 + i64::from(month <= 2);
+    format!("{year:04}-{month:02}-{day:02} {:02}:{:02} UTC", secs / 3600, secs % 3600 / 60)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dates_are_the_calendar_s() {
+        assert_eq!(utc(0), "1970-01-01 00:00 UTC");
+        // 2000-02-29 (a leap day of a century year) 12:34.
+        assert_eq!(utc(951_827_640), "2000-02-29 12:34 UTC");
+        assert_eq!(utc(1_797_465_600), "2026-12-17 00:00 UTC");
+        assert_eq!(utc(-86_400), "1969-12-31 00:00 UTC");
+    }
+
+    #[test]
+    fn html_escapes_and_markdown_keeps_table_cells() {
+        let d = Document {
+            title: "A <b> & c".into(),
+            made: "now".into(),
+            blocks: vec![Block::Table { head: vec!["a|b".into()], rows: vec![vec!["1".into()]], text_columns: vec![] }],
+        };
+        let html = d.html().unwrap();
+        assert!(html.contains("A &lt;b&gt; &amp; c") && !html.contains("<b>"));
+        let md = String::from_utf8(d.markdown().unwrap().remove(0).1).unwrap();
+        assert!(md.contains("| a\\|b |\n|---:|\n| 1 |"), "{md}");
+    }
+}
