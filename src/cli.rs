@@ -348,6 +348,69 @@ pub enum TableFormat {
     Csv,
 }
 
+/// A report's line under its title: when (UTC; `SOURCE_DATE_EPOCH` when set, for a reproducible report),
+/// the program and its version, and the command line that made it (to make it again).
+pub fn made_line() -> String {
+    let now = std::env::var("SOURCE_DATE_EPOCH").ok().and_then(|s| s.trim().parse::<i64>().ok()).unwrap_or_else(|| {
+        std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs() as i64)
+    });
+    let args: Vec<String> = std::env::args_os()
+        .skip(1)
+        .map(|a| {
+            let a = a.to_string_lossy().into_owned();
+            if a.is_empty() || a.contains([' ', '\'', '"']) { format!("'{}'", a.replace('\'', "'\\''")) } else { a }
+        })
+        .collect();
+    format!(
+        "Made {} by javelin {} with: javelin {}",
+        javelin::report::utc(now),
+        env!("CARGO_PKG_VERSION"),
+        args.join(" ")
+    )
+}
+
+/// Which forms of a report to write.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ReportForms {
+    /// `report.html` alone.
+    Html,
+    /// `report.md` and its figures.
+    Markdown,
+    /// Both.
+    Both,
+}
+
+/// Writes `doc` into `dir` in `forms`; returns the files written. The folder is checked for every file
+/// before the first is written (a refused report writes nothing), and nothing is overwritten.
+pub fn write_report(
+    doc: &javelin::report::Document,
+    dir: &std::path::Path,
+    forms: ReportForms,
+) -> Result<Vec<std::path::PathBuf>, String> {
+    let html = matches!(forms, ReportForms::Html | ReportForms::Both);
+    let md = matches!(forms, ReportForms::Markdown | ReportForms::Both);
+    let mut names: Vec<String> = if md { doc.markdown_names() } else { Vec::new() };
+    if html {
+        names.insert(0, "report.html".into());
+    }
+    let names_ref: Vec<&str> = names.iter().map(String::as_str).collect();
+    javelin::files::report_folder(dir, &names_ref).map_err(|e| e.to_string())?;
+    let mut files = Vec::new();
+    if html {
+        files.push(("report.html".to_string(), doc.html().map_err(|e| e.to_string())?.into_bytes()));
+    }
+    if md {
+        files.extend(doc.markdown().map_err(|e| e.to_string())?);
+    }
+    let mut written = Vec::new();
+    for (name, bytes) in files {
+        let path = dir.join(name);
+        javelin::headless::write_new_file(&path, &bytes).map_err(|e| e.to_string())?;
+        written.push(path);
+    }
+    Ok(written)
+}
+
 /// A progress bar on stderr, drawn only when stderr is a terminal.
 pub fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
     let bar = indicatif::ProgressBar::with_draw_target(Some(len), indicatif::ProgressDrawTarget::stderr());

@@ -7,6 +7,7 @@
 pub mod contour;
 pub mod evaluate;
 pub mod figure;
+pub mod throws;
 
 pub use figure::{Figure, FigureError};
 
@@ -28,6 +29,8 @@ pub enum Block {
         /// Left-aligned columns.
         text_columns: Vec<usize>,
     },
+    /// The start of a new printed page (HTML); a rule in Markdown.
+    PageBreak,
     /// A figure, its file name (without extension) and its caption.
     Figure {
         /// The file stem: `range` becomes `range.png` beside report.md.
@@ -37,6 +40,13 @@ pub enum Block {
         /// What to draw.
         figure: Figure,
     },
+}
+
+impl Block {
+    /// A figure block.
+    pub fn figure(name: &str, caption: &str, figure: Figure) -> Block {
+        Block::Figure { name: name.into(), caption: caption.into(), figure }
+    }
 }
 
 /// A report: a title, when and by what it was made, and its blocks.
@@ -64,6 +74,7 @@ th, td { border: 1px solid #999; padding: 1px 5px; } th { background: #eee; } td
 td.n { text-align: right; font-variant-numeric: tabular-nums; } td.t { text-align: left; }
 figure { margin: 2mm 0 4mm 0; break-inside: avoid; } figure svg { width: 100%; height: auto; display: block; }
 figcaption { font-size: 9pt; color: #333; } code { font-size: 9pt; }
+div.page { break-before: page; }
 ";
 
 impl Document {
@@ -78,6 +89,7 @@ impl Document {
         for b in &self.blocks {
             t += &match b {
                 Block::Heading(h) => format!("<h2>{}</h2>\n", escape(h)),
+                Block::PageBreak => "<div class=\"page\"></div>\n".to_string(),
                 Block::Para(p) => format!("<p>{}</p>\n", escape(p)),
                 Block::List(items) => {
                     let li: String = items.iter().map(|i| format!("<li>{}</li>", escape(i))).collect();
@@ -101,6 +113,7 @@ impl Document {
         for b in &self.blocks {
             t += &match b {
                 Block::Heading(h) => format!("## {h}\n\n"),
+                Block::PageBreak => "---\n\n".to_string(),
                 Block::Para(p) => format!("{p}\n\n"),
                 Block::List(items) => items.iter().map(|i| format!("- {i}\n")).collect::<String>() + "\n",
                 Block::Table { head, rows, text_columns } => md_table(head, rows, text_columns),
@@ -176,9 +189,34 @@ pub fn utc(seconds: i64) -> String {
     format!("{year:04}-{month:02}-{day:02} {:02}:{:02} UTC", secs / 3600, secs % 3600 / 60)
 }
 
+/// Days since 1970-01-01 of a `YYYY-MM-DD` date (the inverse of [`utc`]'s calendar), `None` if it is not one.
+pub fn days(date: &str) -> Option<i64> {
+    let mut parts = date.trim().splitn(3, '-').map(|p| p.parse::<i64>().ok());
+    let (y, m, d) = (parts.next()??, parts.next()??, parts.next()??);
+    if !(1..=12).contains(&m) || !(1..=31).contains(&d) {
+        return None;
+    }
+    let y = if m <= 2 { y - 1 } else { y };
+    let era = y.div_euclid(400);
+    let yoe = y.rem_euclid(400);
+    let mp = if m > 2 { m - 3 } else { m + 9 };
+    let doy = (153 * mp + 2) / 5 + d - 1;
+    let doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+    Some(era * 146_097 + doe - 719_468)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn days_invert_the_calendar() {
+        assert_eq!(days("1970-01-01"), Some(0));
+        assert_eq!(days("2000-02-29").map(|d| utc(d * 86_400 + 45_240)), Some("2000-02-29 12:34 UTC".into()));
+        assert_eq!(days("2026-12-17"), Some(1_797_465_600 / 86_400));
+        assert_eq!(days("2026-13-01"), None);
+        assert_eq!(days("yesterday"), None);
+    }
 
     #[test]
     fn dates_are_the_calendar_s() {

@@ -80,7 +80,7 @@ pub fn run(a: EvaluateArgs) -> Result<(), String> {
         EvaluateFormat::Text => write_or_fail(o.write_all(text(&e).as_bytes())),
         EvaluateFormat::Html | EvaluateFormat::Md => {
             let dir = a.out_dir.unwrap_or_default();
-            let made = made_line(&a.model, &a.against, a.height, &speeds);
+            let made = super::made_line();
             let written = report(&e, [&*model, &*against], &env, made, a.format, &dir)?;
             for p in written {
                 let _ = writeln!(o, "{}", p.display());
@@ -88,22 +88,6 @@ pub fn run(a: EvaluateArgs) -> Result<(), String> {
             Ok(())
         }
     }
-}
-
-/// The report's line under its title: when (UTC; `SOURCE_DATE_EPOCH` when set, for a reproducible report),
-/// the program and its version, and the command that makes it again.
-fn made_line(model: &str, against: &str, height: f64, speeds: &Speeds) -> String {
-    let now = std::env::var("SOURCE_DATE_EPOCH").ok().and_then(|s| s.trim().parse::<i64>().ok()).unwrap_or_else(|| {
-        std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs() as i64)
-    });
-    format!(
-        "Made {} by javelin {} with: javelin evaluate --model {model} --against {against} --speeds {}:{}:{} --height {height}",
-        javelin::report::utc(now),
-        env!("CARGO_PKG_VERSION"),
-        speeds.from,
-        speeds.to,
-        speeds.n
-    )
 }
 
 /// Computes the landing-angle grids, then writes `DIR/report.html` or `DIR/report.md` and its figures; returns
@@ -124,23 +108,8 @@ fn report(
     let provenance = models.map(catalog::provenance);
     let [a, b] = [0, 1].map(|k| Entrant { javelin: models[k].javelin(), provenance: &provenance[k], grid: &grids[k] });
     let doc = EvaluateReport { evaluation: e, entrants: [a, b], made }.document();
-    let names = match format {
-        EvaluateFormat::Html => vec!["report.html".to_string()],
-        _ => doc.markdown_names(),
-    };
-    let names_ref: Vec<&str> = names.iter().map(String::as_str).collect();
-    javelin::files::report_folder(dir, &names_ref).map_err(|e| e.to_string())?;
-    let files = match format {
-        EvaluateFormat::Html => vec![("report.html".to_string(), doc.html().map_err(|e| e.to_string())?.into_bytes())],
-        _ => doc.markdown().map_err(|e| e.to_string())?,
-    };
-    let mut written = Vec::new();
-    for (name, bytes) in files {
-        let path = dir.join(name);
-        javelin::headless::write_new_file(&path, &bytes).map_err(|e| e.to_string())?;
-        written.push(path);
-    }
-    Ok(written)
+    let forms = if format == EvaluateFormat::Html { super::ReportForms::Html } else { super::ReportForms::Markdown };
+    super::write_report(&doc, dir, forms)
 }
 
 /// The readable report.

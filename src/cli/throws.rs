@@ -32,6 +32,10 @@ pub struct ThrowsArgs {
     /// Numbers are written with a decimal comma (30,5).
     #[arg(long)]
     pub decimal_comma: bool,
+    /// Write a report for the coach into this folder: report.html (a page per athlete, then the model
+    /// check) and report.md with its figures.
+    #[arg(long)]
+    pub report: Option<PathBuf>,
 }
 
 /// A bad row in the command line's words: the flags that read a file written for another locale.
@@ -113,6 +117,10 @@ pub fn run(a: ThrowsArgs) -> Result<(), String> {
             return Err(format!("--write-corrected {}: is a folder; name the new TOML file to write", path.display()));
         }
     }
+    // A report folder that cannot take the report is refused before the throws are flown.
+    if let Some(dir) = &a.report {
+        javelin::files::report_folder(dir, &["report.html", "report.md"]).map_err(|e| format!("--report {e}"))?;
+    }
     let opts = ReadOptions { delimiter, decimal_comma: a.decimal_comma, skip_bad: a.skip_bad };
     let (list, javelins, mut warnings) = load(&a.file, &a.model, a.athlete.as_deref(), &opts)?;
     let name = a.file.display().to_string();
@@ -163,6 +171,12 @@ pub fn run(a: ThrowsArgs) -> Result<(), String> {
     if let Some(path) = &a.write_corrected {
         let written = write_corrected(&report, &javelins, &a.model, path, &name)?;
         eprintln!("{written}");
+    }
+    if let Some(dir) = &a.report {
+        let doc = javelin::report::throws::document(&report, &list, &name, super::made_line());
+        for p in super::write_report(&doc, dir, super::ReportForms::Both)? {
+            eprintln!("wrote {}", p.display());
+        }
     }
     Ok(())
 }

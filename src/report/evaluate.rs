@@ -238,22 +238,22 @@ impl EvaluateReport<'_> {
         };
         let vn = self.entrants[0].grid.vn;
         vec![
-            figure(
+            Block::figure(
                 "range",
                 "The optimum range of each javelin against the thrower's VN.",
                 chart("optimum range R (m)", per_vn(|a| a.range_m), None),
             ),
-            figure(
+            Block::figure(
                 "gain",
                 "The prototype's gain over the reference at each thrower's optimum (prototype minus reference).",
                 chart("gain (m)", vec![gain], Some(0.0)),
             ),
-            figure(
+            Block::figure(
                 "landing",
                 "The landing angle theta at contact at each javelin's optimum against VN (negative: tip down).",
                 chart("landing angle theta (deg)", per_vn(|a| a.landing_theta_deg), Some(0.0)),
             ),
-            figure(
+            Block::figure(
                 "contours",
                 &format!(
                     "The landing angle theta at contact (deg) over the release angle psi(0) and the angle of attack \
@@ -291,10 +291,6 @@ fn status(r: &RulesReport) -> String {
         Some(true) => "conforms".into(),
         Some(false) => format!("{} violation{}", r.violations.len(), if r.violations.len() == 1 { "" } else { "s" }),
     }
-}
-
-fn figure(name: &str, caption: &str, figure: Figure) -> Block {
-    Block::Figure { name: name.into(), caption: caption.into(), figure }
 }
 
 fn settings(e: &Evaluation) -> Vec<String> {

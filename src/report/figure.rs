@@ -42,13 +42,18 @@ pub enum Look {
     First,
     /// Dashed dark orange, open squares.
     Second,
+    /// Filled dark blue circles, not joined (a scatter of measurements).
+    Points,
+    /// A thin grey line without markers (a reference such as measured = simulated).
+    Reference,
 }
 
 impl Look {
     fn colour(self) -> RGBColor {
         match self {
-            Look::First => RGBColor(0, 70, 160),
+            Look::First | Look::Points => RGBColor(0, 70, 160),
             Look::Second => RGBColor(200, 80, 0),
+            Look::Reference => RGBColor(110, 110, 110),
         }
     }
 }
@@ -283,6 +288,21 @@ where
                         + Circle::new((w / 2, 0), r, colour.filled())
                 },
             );
+        }
+        Look::Points => {
+            chart
+                .draw_series(pts.iter().map(|p| Circle::new(*p, r, colour.filled())))
+                .map_err(failed)?
+                .label(l.name.as_str())
+                .legend(move |(x, y)| Circle::new((x + w / 2, y), r, colour.filled()));
+        }
+        Look::Reference => {
+            let thin = colour.stroke_width(px(1.5, s));
+            chart
+                .draw_series(LineSeries::new(pts, thin))
+                .map_err(failed)?
+                .label(l.name.as_str())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + w, y)], thin));
         }
         Look::Second => {
             let box_style = colour.stroke_width(px(2.0, s));

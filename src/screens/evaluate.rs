@@ -151,11 +151,6 @@ impl Screen for EvaluateScreen {
     }
 }
 
-/// The header bar of a report picture.
-pub fn header_for_report(f: &mut Frame, title: &str) {
-    header(f, title, "javelin evaluate");
-}
-
 fn names(f: &mut Frame, e: &Evaluation) {
     f.fill_rect(12, 26, 24, 29, MODEL_COLOUR);
     f.text(30, 23, &short(&e.model_name, 34), MODEL_COLOUR, 1);

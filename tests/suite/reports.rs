@@ -106,6 +106,51 @@ fn the_html_report_is_one_self_contained_page() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+fn workshop() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/throws/workshop.csv").display().to_string()
+}
+
+#[test]
+fn the_throws_report_has_a_page_per_athlete_and_the_model_check() {
+    let dir = scratch("throws");
+    let file = workshop();
+    let o = run_javelin(&["throws", &file, "--report", dir.to_str().unwrap()], 120);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    for text in [&html, &md] {
+        for must in [
+            "Anna Example: 8 throws",
+            "Ben Sample: 8 throws",
+            "standard deviation",
+            "the best release is psi(0)",
+            "The one change that gains most:",
+            "lift factor is",
+            "days since 2026-06-10",
+            "2026-06-10",
+        ] {
+            assert!(text.contains(must) || must.starts_with("days") && text == &md, "the throws report lacks {must:?}");
+        }
+    }
+    let athletes = html.matches("<h2>").count() - 1;
+    assert_eq!(athletes, 3, "three athletes and the model check");
+    assert_eq!(
+        html.matches("<div class=\"page\">").count(),
+        athletes - 1,
+        "each athlete after the first starts a page"
+    );
+    assert_eq!(html.matches("<svg").count(), 2 * athletes, "VN by date and measured against simulated, inline");
+    for k in 1..=athletes {
+        for figure in [format!("vn-by-date-{k}.png"), format!("measured-{k}.png")] {
+            assert!(md.contains(&format!("]({figure})")), "report.md links {figure}");
+            assert!(image::open(dir.join(&figure)).unwrap().width() >= 1600, "{figure}");
+        }
+    }
+    // A folder holding a report is refused before a throw is flown.
+    fails(&["throws", &file, "--report", dir.to_str().unwrap()], "holds report.html, report.md already");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// The headless browser of this machine, if there is one.
 fn browser() -> Option<&'static str> {
     ["chromium-headless-shell", "chromium", "chromium-browser"]
@@ -154,5 +199,18 @@ fn the_html_report_renders_in_a_real_browser_on_two_to_four_a4_pages() {
     assert!(blue > 500, "the range figure's blue line ({blue} pixels)");
     let pages = pdf_pages(&std::fs::read(&pdf).unwrap());
     assert!((2..=4).contains(&pages), "report.pdf has {pages} pages");
+    // The throws report prints a page per athlete (the model check fits on the last).
+    let throws_dir = scratch("browser-throws");
+    let o = run_javelin(&["throws", &workshop(), "--report", throws_dir.to_str().unwrap()], 120);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let throws_pdf = throws_dir.join("report.pdf");
+    let page = format!("file://{}", throws_dir.join("report.html").display());
+    let print = format!("--print-to-pdf={}", throws_pdf.display());
+    let o =
+        std::process::Command::new(b).args(base).args([print.as_str(), "--no-pdf-header-footer"]).arg(&page).output();
+    assert!(o.is_ok_and(|o| o.status.success()), "{b} prints the throws report");
+    let pages = pdf_pages(&std::fs::read(&throws_pdf).unwrap());
+    assert!((3..=4).contains(&pages), "the throws report of three athletes has {pages} pages");
     let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_dir_all(&throws_dir);
 }
