@@ -38,6 +38,7 @@ macro_rules! fma_dispatch {
 pub mod aero;
 pub mod batch;
 pub mod catalog;
+pub mod design;
 pub mod driver;
 pub mod dsc;
 pub mod evaluate;

@@ -318,6 +318,49 @@ impl Profile {
         }
     }
 
+    /// The profile as a format-1 profile file (what `design --optimise` writes): it reads back as itself.
+    pub fn to_toml(&self) -> String {
+        let q = |s: &str| format!("{s:?}");
+        let stations: Vec<String> =
+            self.stations.iter().map(|[x, d]| format!("[{}, {}]", float(*x), float(*d))).collect();
+        let mut t = format!(
+            "format = 1\n\n[javelin]\nname = {}\nmaker = {}\nrules = {}\n",
+            q(&self.name),
+            q(&self.maker),
+            q(&self.rules)
+        );
+        if let Some(r) = &self.rule_set {
+            t += &format!("rule_set = {}\n", q(r));
+        }
+        let g = &self.grip;
+        t += &format!(
+            "\n[profile]\nstations = [{}]  # [from tip m, diameter m]\ngrip = {{ from_tip_m = {}, to_tip_m = {}, over_shaft_m = {} }}\nsurface_roughness_m = {}\n",
+            stations.join(", "),
+            float(g.from_tip_m),
+            float(g.to_tip_m),
+            float(g.over_shaft_m),
+            float(self.roughness_m)
+        );
+        t + &match self.mass {
+            Mass::Measured { mass_kg, cg_from_tip_m, pitch_inertia_kgm2 } => {
+                let inertia =
+                    pitch_inertia_kgm2.map_or(String::new(), |i| format!("pitch_inertia_kgm2 = {}\n", float(i)));
+                format!(
+                    "\n[profile.mass]\nmass_kg = {}\ncg_from_tip_m = {}\n{inertia}",
+                    float(mass_kg),
+                    float(cg_from_tip_m)
+                )
+            }
+            Mass::Parts { head_length_m, head_kg, shaft_kg_per_m, grip_kg } => format!(
+                "\n[profile.parts]\nhead = {{ length_m = {}, mass_kg = {} }}\nshaft_kg_per_m = {}\ngrip_kg = {}\n",
+                float(head_length_m),
+                float(head_kg),
+                float(shaft_kg_per_m),
+                float(grip_kg)
+            ),
+        }
+    }
+
     /// The javelin's physical numbers.
     pub fn javelin(&self) -> Javelin {
         let (mass_kg, cg_from_tip_m, pitch_inertia_kgm2) = self.mass_properties();
@@ -903,4 +946,10 @@ impl Profile {
 /// A length in millimetres, for the rules' words.
 fn mm(v: f64) -> String {
     format!("{:.2} mm", v * 1000.0)
+}
+
+/// A number for a TOML file: as short as it reads, always with a decimal point (a TOML float).
+fn float(v: f64) -> String {
+    let s = num(v);
+    if s.contains(['.', 'e', 'E']) || !v.is_finite() { s } else { s + ".0" }
 }

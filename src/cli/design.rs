@@ -19,9 +19,64 @@ pub struct DesignArgs {
     /// Write the table computed from the profile to this new format-1 model file (TOML).
     #[arg(long)]
     pub write_table: Option<PathBuf>,
+    /// Search the legal javelin with the best expected score over the evaluate VNs (the CG, the grip's
+    /// place, the tail's diameter), and report it as a profile.
+    #[arg(long)]
+    pub optimise: bool,
+    /// With --optimise: write the best design to this new profile file (TOML).
+    #[arg(long)]
+    pub write_design: Option<PathBuf>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
     pub format: ReportFormat,
+}
+
+/// The most designs `--optimise` scores.
+const MAX_DESIGNS: usize = 300;
+
+/// What `--optimise` found.
+#[derive(Serialize)]
+struct DesignReport {
+    start_score_m: f64,
+    score_m: f64,
+    gain_m: f64,
+    cg_from_tip_m: [f64; 2],
+    grip_shift_m: f64,
+    tail_scale: f64,
+    binding: Vec<String>,
+    designs: usize,
+    draws_per_speed: usize,
+    profile_toml: String,
+}
+
+fn design(p: &Profile) -> Result<DesignReport, String> {
+    let bar = super::progress_bar(MAX_DESIGNS as u64, "design");
+    bar.set_message("designs scored");
+    let progress = |done: usize, _total: usize| bar.set_position(done as u64);
+    let d = javelin::design::optimise_design(p, &profile::CALIBRATED, &SPEEDS, MAX_DESIGNS, &progress)
+        .map_err(|e| format!("--optimise: {e}"))?;
+    bar.finish_and_clear();
+    let mut toml = format!(
+        "# The best design found by `javelin design --optimise` from {}: expected score {:.2} m over VN 24 to 32 m/s\n# ({:+.2} m over the start).\n",
+        p.name,
+        d.score_m,
+        d.score_m - d.start_score_m
+    );
+    let mut designed = d.profile.clone();
+    designed.name = format!("{} (optimised design)", p.name);
+    toml += &designed.to_toml();
+    Ok(DesignReport {
+        start_score_m: d.start_score_m,
+        score_m: d.score_m,
+        gain_m: d.score_m - d.start_score_m,
+        cg_from_tip_m: [d.start_knobs.cg_from_tip_m, d.knobs.cg_from_tip_m],
+        grip_shift_m: d.knobs.grip_shift_m,
+        tail_scale: d.knobs.tail_scale,
+        binding: d.binding,
+        designs: d.designs,
+        draws_per_speed: javelin::design::DESIGN_DRAWS,
+        profile_toml: toml,
+    })
 }
 
 /// The VNs the optima are found at (the evaluate default).
@@ -61,6 +116,8 @@ struct Report {
     calibration: Option<Calibration>,
     optima: Vec<Optimum>,
     rules: javelin::rules::RulesReport,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    design: Option<DesignReport>,
 }
 
 /// Reads the profile: a bundled one by name, else a file (in the model folders by its name, or a path).
@@ -94,6 +151,16 @@ pub fn run(a: DesignArgs) -> Result<(), String> {
     if let Some(path) = &a.write_table {
         javelin::files::check_extension(path, &["toml"], "the table (a format-1 model)")
             .map_err(|e| format!("--write-table {e}"))?;
+    }
+    if let Some(path) = &a.write_design {
+        if !a.optimise {
+            return Err("--write-design writes what --optimise finds: give --optimise".into());
+        }
+        javelin::files::check_extension(path, &["toml"], "the design (a profile)")
+            .map_err(|e| format!("--write-design {e}"))?;
+        if std::fs::symlink_metadata(path).is_ok() {
+            return Err(format!("--write-design {}: exists already; name a new file", path.display()));
+        }
     }
     let (p, file, stem) = read(&a.profile)?;
     let source = if file.starts_with("bundled:") {
@@ -154,6 +221,7 @@ pub fn run(a: DesignArgs) -> Result<(), String> {
             }
             r
         },
+        design: if a.optimise { Some(design(&p)?) } else { None },
     };
     if let Some(path) = &a.write_table {
         let text = format!(
@@ -163,6 +231,11 @@ pub fn run(a: DesignArgs) -> Result<(), String> {
         );
         javelin::files::write_file(path, text.as_bytes(), javelin::files::Overwrite::Never)
             .map_err(|e| format!("--write-table {e}"))?;
+        eprintln!("wrote {}", path.display());
+    }
+    if let (Some(path), Some(d)) = (&a.write_design, &report.design) {
+        javelin::files::write_file(path, d.profile_toml.as_bytes(), javelin::files::Overwrite::Never)
+            .map_err(|e| format!("--write-design {e}"))?;
         eprintln!("wrote {}", path.display());
     }
     let mut o = out();
@@ -212,5 +285,27 @@ fn text(name: &str, file: &str, r: &Report) -> String {
         t += &format!("  VN {:>4.1} m/s  {:>6.2} m  {}\n", o.speed_mps, o.range_m, o.first_contact);
     }
     t += &format!("\nrules: {}\n", r.rules.summary());
+    if let Some(d) = &r.design {
+        t += &format!(
+            "\nthe best legal design ({} designs scored, {} draws a VN, the same for each): expected score {:.2} m, \
+             {:+.2} m over the start's {:.2} m\n  CG {:.3} -> {:.3} m from the tip (mass moved between head and tail); grip \
+             moved {:+.3} m; tail diameter x {:.3} at the tail\n  rules that bind: {}\n\n{}",
+            d.designs,
+            d.draws_per_speed,
+            d.score_m,
+            d.gain_m,
+            d.start_score_m,
+            d.cg_from_tip_m[0],
+            d.cg_from_tip_m[1],
+            d.grip_shift_m,
+            d.tail_scale,
+            if d.binding.is_empty() {
+                "none (the search stopped inside the rules)".into()
+            } else {
+                d.binding.join("; ")
+            },
+            d.profile_toml
+        );
+    }
     t
 }

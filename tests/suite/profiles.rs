@@ -226,3 +226,90 @@ fn the_rules_of_shape_name_each_violation_by_station() {
     assert!(out.contains("the diameter 150 mm from the tail") && out.contains("at least 0.4 of the largest"), "{out}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A profile written as TOML reads back as itself (what `design --optimise` writes is what it found).
+#[test]
+fn a_profile_written_reads_back_as_itself() {
+    for name in ["apollo-men-800-profile", "old-rules-men-800-profile", "women-600"] {
+        let p = bundled_profile(name);
+        assert_eq!(Profile::from_toml(&p.to_toml(), "again.toml").unwrap(), p, "{name}");
+    }
+    let text = "format = 1\n[javelin]\nname = \"parts\"\n[profile]\nstations = [[0.0, 0.0], [0.3, 0.026], [1.0, 0.028], [2.6, 0.005]]\ngrip = { from_tip_m = 0.9, to_tip_m = 1.05, over_shaft_m = 0.004 }\n[profile.parts]\nhead = { length_m = 0.3, mass_kg = 0.1 }\nshaft_kg_per_m = 0.25\ngrip_kg = 0.05\n";
+    let p = Profile::from_toml(text, "parts.toml").unwrap();
+    assert_eq!(Profile::from_toml(&p.to_toml(), "again.toml").unwrap(), p);
+}
+
+/// Moving the CG by the design's knob puts it where asked, the mass kept, for a measured mass and for parts
+/// (whose inertia the outline then gives); a lump moved back raises the measured inertia.
+#[test]
+fn the_cg_knob_moves_mass_between_head_and_tail() {
+    use javelin::design::{Knobs, apply, knobs_of};
+    let p = bundled_profile("apollo-men-800-profile");
+    assert_eq!(apply(&p, &knobs_of(&p)).unwrap(), p, "the start's own knobs change nothing");
+    let back = apply(&p, &Knobs { cg_from_tip_m: 1.05, ..knobs_of(&p) }).unwrap();
+    let (m, cg, i) = back.mass_properties();
+    assert_eq!((m, cg), (0.8, 1.05));
+    // 0.8 * 0.06 / 2.25 kg moved from 0.15 m to 2.40 m: the second moment gains dm (2.40^2 - 0.15^2).
+    let dm = 0.8 * 0.06 / 2.25;
+    let want = 0.42 + 0.8 * 0.99 * 0.99 + dm * (2.40f64.powi(2) - 0.15f64.powi(2)) - 0.8 * 1.05 * 1.05;
+    assert!((i - want).abs() < 1e-12, "{i} {want}");
+    let text = "format = 1\n[javelin]\nname = \"parts\"\n[profile]\nstations = [[0.0, 0.0], [0.3, 0.026], [1.0, 0.028], [2.6, 0.005]]\ngrip = { from_tip_m = 0.9, to_tip_m = 1.05, over_shaft_m = 0.004 }\n[profile.parts]\nhead = { length_m = 0.3, mass_kg = 0.1 }\nshaft_kg_per_m = 0.25\ngrip_kg = 0.05\n";
+    let parts = Profile::from_toml(text, "parts.toml").unwrap();
+    let (m0, c0, _) = parts.mass_properties();
+    let fwd = apply(&parts, &Knobs { cg_from_tip_m: c0 - 0.04, ..knobs_of(&parts) }).unwrap();
+    let (m1, c1, _) = fwd.mass_properties();
+    assert!((m1 - m0).abs() < 1e-4 && (c1 - (c0 - 0.04)).abs() < 1e-5, "{m0} {m1} {c0} {c1}");
+    let Mass::Parts { head_kg, .. } = fwd.mass else { panic!("parts stay parts") };
+    assert!(head_kg > 0.1, "mass went into the head");
+}
+
+/// More mass in the head lands the same release steeper, the more the further forward the CG (50 mm, then
+/// 90 mm, the rules' limit): the nose comes down sooner.
+#[test]
+fn more_mass_in_the_head_steepens_the_landing() {
+    use javelin::design::{Knobs, apply, knobs_of};
+    let p = bundled_profile("apollo-men-800-profile");
+    let forward = |cg: f64| apply(&p, &Knobs { cg_from_tip_m: cg, ..knobs_of(&p) }).unwrap();
+    let env = javelin::flight::Environment::default();
+    let release = javelin::evaluate::start(28.0, 1.8);
+    let theta = |q: &Profile| {
+        let f = javelin::flight::simulate(&made(q, &profile::CALIBRATED), &release, &env, &Default::default()).unwrap();
+        f.summary.landing_theta_deg
+    };
+    let (start, by_50, by_90) = (theta(&p), theta(&forward(0.94)), theta(&forward(0.90)));
+    assert!(by_50 < start - 0.5 && by_90 < by_50 - 0.3, "landing angles {start:.2}, {by_50:.2}, {by_90:.2} deg");
+}
+
+/// The search keeps to the rules and does no worse than its start; a start that breaks its rules is refused
+/// with the rules named; the command writes the design as a profile that loads and keeps the rules.
+#[test]
+fn the_design_search_finds_a_legal_javelin_no_worse_than_its_start() {
+    let p = bundled_profile("apollo-men-800-profile");
+    let d = javelin::design::optimise_design(&p, &profile::CALIBRATED, &[26.0, 30.0], 120, &|_, _| {}).unwrap();
+    assert!(javelin::design::broken_rules(&d.profile).is_empty(), "{:?}", javelin::design::broken_rules(&d.profile));
+    assert!(d.score_m >= d.start_score_m, "{} against {}", d.score_m, d.start_score_m);
+    assert!(!d.binding.is_empty(), "a design better than the start is stopped by a rule");
+    let illegal =
+        Profile { mass: Mass::Measured { mass_kg: 0.8, cg_from_tip_m: 1.2, pitch_inertia_kgm2: Some(0.42) }, ..p };
+    match javelin::design::optimise_design(&illegal, &profile::CALIBRATED, &[28.0], 10, &|_, _| {}) {
+        Err(javelin::design::DesignError::StartIllegal(v)) => {
+            assert!(v.iter().any(|r| r.contains("cg_from_tip_m")), "{v:?}")
+        }
+        other => panic!("{other:?}"),
+    }
+    let dir = std::env::temp_dir().join(format!("javelin-design-opt-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("best.toml");
+    let args =
+        ["design", "apollo-men-800-profile", "--optimise", "--write-design", out.to_str().unwrap(), "--format", "json"];
+    let o = crate::common::run_javelin(&args, 120);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let design = &v["design"];
+    assert!(design["gain_m"].as_f64().unwrap() >= 0.0 && design["binding"].as_array().is_some_and(|b| !b.is_empty()));
+    let written = Profile::from_toml(&std::fs::read_to_string(&out).unwrap(), "best.toml").unwrap();
+    assert!(javelin::design::broken_rules(&written).is_empty());
+    assert_eq!(design["profile_toml"].as_str().unwrap(), std::fs::read_to_string(&out).unwrap());
+    crate::common::fails(&args, "exists already");
+    std::fs::remove_dir_all(&dir).ok();
+}
