@@ -111,9 +111,23 @@ fn profile_table(c: &mut Criterion) {
     });
 }
 
+/// `design --optimise` as the command runs it: the search from the Apollo profile over the five evaluate VNs
+/// (SPEC.md section 16: within a minute on two cores).
+fn design_search(c: &mut Criterion) {
+    let text = catalog::bundled_text("apollo-men-800-profile").expect("bundled");
+    let p = javelin::profile::Profile::from_toml(text, "bench").expect("reads");
+    let speeds = [24.0, 26.0, 28.0, 30.0, 32.0];
+    c.bench_function("design/--optimise from the Apollo profile, 5 VNs", |b| {
+        b.iter(|| {
+            javelin::design::optimise_design(&p, &javelin::profile::CALIBRATED, &speeds, 300, &|_, _| {})
+                .expect("legal")
+        })
+    });
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(10).measurement_time(Duration::from_secs(5));
-    targets = throws_fit, spreads, evaluation, profile_table
+    targets = throws_fit, spreads, evaluation, profile_table, design_search
 }
 criterion_main!(benches);

@@ -186,6 +186,11 @@ pub trait AeroModel: Send + Sync {
     fn source_note(&self) -> Option<&str> {
         None
     }
+    /// The text of the profile file the model was computed from (SPEC.md section 16), when it was: what the
+    /// DESIGN screen edits. `None` for a measured table or a plugin.
+    fn profile_text(&self) -> Option<&str> {
+        None
+    }
     /// The coefficient tables, when the model is made of them (to write a corrected copy); `None` otherwise.
     fn tables(&self) -> Option<&Tables> {
         None

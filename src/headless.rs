@@ -253,7 +253,7 @@ pub fn texts_json(frame: &Frame, phase: usize) -> String {
 }
 
 /// The screens `shot` can render.
-pub const SHOT_SCREENS: [&str; 15] = [
+pub const SHOT_SCREENS: [&str; 16] = [
     "title",
     "input",
     "help",
@@ -269,6 +269,7 @@ pub const SHOT_SCREENS: [&str; 15] = [
     "throws",
     "spread",
     "evaluate",
+    "design",
 ];
 
 /// Options of a shot.
@@ -315,6 +316,12 @@ pub fn shot(mut session: Session, screen: &str, opts: &ShotOptions) -> Result<Ap
         "compare" => Box::new(CompareScreen::new()),
         "spread" => Box::new(crate::screens::SpreadScreen::new()),
         "evaluate" => Box::new(crate::screens::EvaluateScreen::new()),
+        "design" => Box::new(crate::screens::DesignScreen::of(&session).ok_or_else(|| {
+            format!(
+                "the design screen needs a javelin computed from a profile: --model women-600 or apollo-men-800-profile ({} is a table)",
+                session.model().javelin().name
+            )
+        })?),
         "throws" => {
             let Some(path) = &opts.throws else {
                 return Err("the throws screen needs a throws file: --throws FILE".into());

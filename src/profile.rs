@@ -437,7 +437,52 @@ impl Profile {
             env!("CARGO_PKG_VERSION")
         );
         TableModel::from_parts(javelin, reference, Tables::new(true, tables), &note, source)
+            .with_profile_text(self.to_toml())
     }
+}
+
+/// The numbers a designer reads first (SPEC.md section 16), at [`CALIBRATION_SPEED_MPS`].
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct KeyNumbers {
+    /// CL at 10 deg.
+    pub cl_10deg: f64,
+    /// CM at 10 deg (about the model's reference point).
+    pub cm_10deg: f64,
+    /// CD at 0 deg.
+    pub cd_0deg: f64,
+    /// The centre of pressure at 5 deg, m from the tip.
+    pub cp_5deg_from_tip_m: f64,
+    /// The centre of pressure at 30 deg, m from the tip.
+    pub cp_30deg_from_tip_m: f64,
+    /// The centre of pressure at 5 deg behind the CG, m (positive: stable).
+    pub static_margin_m: f64,
+}
+
+impl KeyNumbers {
+    /// The key numbers of `m`.
+    pub fn of(m: &dyn crate::aero::AeroModel) -> KeyNumbers {
+        let at = |deg: f64| {
+            m.coefficients(f64::to_radians(deg), CALIBRATION_SPEED_MPS).map(|l| l.coefficients).unwrap_or_default()
+        };
+        let cp5 = centre_of_pressure(m, 5.0);
+        KeyNumbers {
+            cl_10deg: at(10.0).cl,
+            cm_10deg: at(10.0).cm,
+            cd_0deg: at(0.0).cd,
+            cp_5deg_from_tip_m: cp5,
+            cp_30deg_from_tip_m: centre_of_pressure(m, 30.0),
+            static_margin_m: cp5 - m.javelin().cg_from_tip_m,
+        }
+    }
+}
+
+/// The centre of pressure at `alpha_deg`, m from the tip: where the normal force acts.
+pub fn centre_of_pressure(m: &dyn crate::aero::AeroModel, alpha_deg: f64) -> f64 {
+    let a = alpha_deg.to_radians();
+    let c = m.coefficients(a, CALIBRATION_SPEED_MPS).map(|l| l.coefficients).unwrap_or_default();
+    let cn = c.cl * a.cos() + c.cd * a.sin();
+    let r = m.reference();
+    r.moment_reference_from_tip_m - c.cm * r.reference_length_m / cn
 }
 
 /// Checks the mass, measured or as parts (one of the two); `None` when neither or both are given.

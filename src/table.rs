@@ -111,6 +111,8 @@ pub struct TableModel {
     tables: Tables,
     /// Where the model came from.
     from: ModelSource,
+    /// The profile it was computed from, as a profile file's text.
+    profile_text: Option<String>,
 }
 
 pub(crate) fn line_of(text: &str, offset: usize) -> usize {
@@ -327,6 +329,7 @@ impl TableModel {
             source: a.source.as_ref().map_or_else(String::new, |s| s.get_ref().clone()),
             tables: Tables::new(a.symmetric, tables),
             from: ModelSource::File { path: file.into() },
+            profile_text: None,
         })
     }
 
@@ -377,12 +380,17 @@ impl TableModel {
         source: &str,
         from: ModelSource,
     ) -> Self {
-        TableModel { javelin, reference, source: source.to_string(), tables, from }
+        TableModel { javelin, reference, source: source.to_string(), tables, from, profile_text: None }
     }
 
     /// This model, said to come from `from` (a bundled model is read from its text, then named so).
     pub fn with_source(self, from: ModelSource) -> Self {
         TableModel { from, ..self }
+    }
+
+    /// This model, computed from the profile of this text.
+    pub fn with_profile_text(self, text: String) -> Self {
+        TableModel { profile_text: Some(text), ..self }
     }
 }
 
@@ -612,6 +620,10 @@ impl AeroModel for TableModel {
 
     fn source_note(&self) -> Option<&str> {
         Some(&self.source)
+    }
+
+    fn profile_text(&self) -> Option<&str> {
+        self.profile_text.as_deref()
     }
 
     fn notes(&self) -> Vec<String> {

@@ -83,16 +83,6 @@ fn design(p: &Profile) -> Result<DesignReport, String> {
 const SPEEDS: [f64; 5] = [24.0, 26.0, 28.0, 30.0, 32.0];
 
 #[derive(Serialize)]
-struct Key {
-    cl_10deg: f64,
-    cm_10deg: f64,
-    cd_0deg: f64,
-    cp_5deg_from_tip_m: f64,
-    cp_30deg_from_tip_m: f64,
-    static_margin_m: f64,
-}
-
-#[derive(Serialize)]
 struct Calibration {
     against: String,
     cl_rms: f64,
@@ -112,7 +102,7 @@ struct Report {
     mass_kg: f64,
     cg_from_tip_m: f64,
     pitch_inertia_kgm2: f64,
-    key: Key,
+    key: profile::KeyNumbers,
     calibration: Option<Calibration>,
     optima: Vec<Optimum>,
     rules: javelin::rules::RulesReport,
@@ -138,15 +128,6 @@ fn read(name: &str) -> Result<(Profile, String, Option<String>), String> {
     Ok((p, path.display().to_string(), stem))
 }
 
-/// The centre of pressure at `alpha_deg`, from the tip: where the normal force acts.
-fn centre_of_pressure(m: &dyn AeroModel, alpha_deg: f64) -> f64 {
-    let a = alpha_deg.to_radians();
-    let c = m.coefficients(a, profile::CALIBRATION_SPEED_MPS).map(|l| l.coefficients).unwrap_or_default();
-    let cn = c.cl * a.cos() + c.cd * a.sin();
-    let r = m.reference();
-    r.moment_reference_from_tip_m - c.cm * r.reference_length_m / cn
-}
-
 pub fn run(a: DesignArgs) -> Result<(), String> {
     if let Some(path) = &a.write_table {
         javelin::files::check_extension(path, &["toml"], "the table (a format-1 model)")
@@ -170,21 +151,7 @@ pub fn run(a: DesignArgs) -> Result<(), String> {
     };
     let model = p.model(&profile::CALIBRATED, source);
     let j = model.javelin().clone();
-    let at = |deg: f64| {
-        model
-            .coefficients(f64::to_radians(deg), profile::CALIBRATION_SPEED_MPS)
-            .map(|l| l.coefficients)
-            .unwrap_or_default()
-    };
-    let cp5 = centre_of_pressure(&model, 5.0);
-    let key = Key {
-        cl_10deg: at(10.0).cl,
-        cm_10deg: at(10.0).cm,
-        cd_0deg: at(0.0).cd,
-        cp_5deg_from_tip_m: cp5,
-        cp_30deg_from_tip_m: centre_of_pressure(&model, 30.0),
-        static_margin_m: cp5 - j.cg_from_tip_m,
-    };
+    let key = profile::KeyNumbers::of(&model);
     // Against the bundled table of the same javelin, where there is one (NAME-profile against NAME).
     let calibration = stem.as_deref().and_then(|s| s.strip_suffix("-profile")).and_then(catalog::bundled).map(|t| {
         let [cl_rms, cd_rms, cm_rms] = profile::rms_against(&model, &*t, profile::CALIBRATION_SPEED_MPS);

@@ -8,6 +8,7 @@
 //! are [`Request`]s for whoever drives the app.
 
 mod compare;
+mod design;
 mod draw;
 pub mod evaluate;
 mod flightview;
@@ -22,6 +23,7 @@ mod throws;
 mod title;
 
 pub use compare::CompareScreen;
+pub use design::DesignScreen;
 pub use evaluate::EvaluateScreen;
 pub use flightview::FlightScreen;
 pub use graphs::{GRAPHS, GraphScreen};
@@ -172,6 +174,8 @@ pub enum ScreenId {
     Spread,
     /// A prototype against a reference.
     Evaluate,
+    /// A javelin designed from its profile.
+    Design,
 }
 
 impl ScreenId {
@@ -192,6 +196,7 @@ impl ScreenId {
             ScreenId::Throws => "throws",
             ScreenId::Spread => "spread",
             ScreenId::Evaluate => "evaluate",
+            ScreenId::Design => "design",
         }
     }
 }

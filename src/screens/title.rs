@@ -32,6 +32,13 @@ impl Screen for TitleScreen {
                 }
             }
             Event::Char('t' | 'T') => return Command::Push(Box::new(super::ThrowsScreen::new(s))),
+            Event::Char('d' | 'D') => match super::DesignScreen::of(s) {
+                Some(d) => return Command::Push(Box::new(d)),
+                None => s.say_note(format!(
+                    "D designs a javelin from its profile: {} is a table; choose one made from a profile (women-600, apollo-men-800-profile, ...)",
+                    s.model().javelin().name
+                )),
+            },
             Event::Char('q' | 'Q') | Event::Key(Key::Escape) => return Command::Quit,
             _ => {}
         }
@@ -83,6 +90,6 @@ impl Screen for TitleScreen {
             1,
         );
         f.text_centred(W as i32 / 2, 460, "not the authors' wind-tunnel tables (see README).", c::GREY, 1);
-        footer(f, "Up/Down or 1-9 choose   Enter release data   T measured throws   Q quit");
+        footer(f, "Up/Down or 1-9 choose  Enter release data  D design  T throws  Q quit");
     }
 }

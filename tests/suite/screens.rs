@@ -48,6 +48,10 @@ fn check_golden(name: &str, frame: &Frame, ink: Ink) {
 fn shot(screen: &str, release: Release, opts: ShotOptions) -> App {
     let mut s = Session::bundled();
     s.release = release;
+    if screen == "design" {
+        // The design screen edits a javelin made from its profile: the women's 600 g.
+        assert!(s.select_bundled("women-600"));
+    }
     headless::shot(s, screen, &opts).unwrap()
 }
 
@@ -101,6 +105,7 @@ goldens! {
     golden_spread: "spread", "spread", ShotOptions::default(), colour();
     golden_throws: "throws", "throws",
         ShotOptions { throws: Some("examples/throws/workshop.csv".into()), ..ShotOptions::default() }, colour();
+    golden_design: "design", "design", ShotOptions::default(), colour();
     golden_graph_forces: "graph-forces", "graph", graph("forces"), colour();
     golden_graph_pitch_rate: "graph-pitch-rate", "graph", graph("pitch-rate"), colour();
     golden_graph_speed: "graph-speed", "graph", graph("speed"), colour();
@@ -614,4 +619,42 @@ fn the_throws_screen_reads_on_a_worker_and_esc_cancels() {
     run(&mut app, "wait 0.1");
     assert!(app.session.throws.is_none(), "a cancelled read is dropped");
     std::fs::remove_dir_all(&out).ok();
+}
+
+/// The DESIGN screen as a designer uses it: D on the title opens it for a profile (and says why not for a
+/// table); Up/Down picks a station, a diameter typed in mm and Enter changes the outline, and the key numbers
+/// and the rules follow; a bad number is a message; F flies the design.
+#[test]
+fn the_design_screen_edits_a_station_and_flies_the_design() {
+    use javelin::screens::{Event, Key};
+    let mut app = App::new(Session::bundled());
+    app.event(Event::Char('d'));
+    assert_eq!(app.screen_name(), "title", "the Apollo table has no profile");
+    assert!(app.session.message().unwrap().text.contains("is a table"));
+    assert!(app.session.select_bundled("women-600"));
+    app.event(Event::Char('d'));
+    assert_eq!(app.screen_name(), "design");
+    let texts = |app: &App| app.render_screen().texts().map(|(t, _)| t.to_string()).collect::<Vec<_>>().join("\n");
+    let before = texts(&app);
+    assert!(before.contains("keeps every rule") && before.contains("static margin +0.055 m"), "{before}");
+    // Station 3 of 8 (the largest diameter, in front of the grip) is chosen; one down is the grip's back.
+    // Make it thicker than the front: the largest diameter is no longer in front of the grip.
+    app.event(Event::Key(Key::Down));
+    for ch in "26.5".chars() {
+        app.event(Event::Char(ch));
+    }
+    app.event(Event::Key(Key::Enter));
+    let after = texts(&app);
+    assert!(after.contains("largest diameter 26.5 mm"), "{after}");
+    assert!(after.contains("broken") && after.contains("in front of the grip"), "{after}");
+    assert!(app.session.message().unwrap().text.contains("26.5 mm: computed again"));
+    app.event(Event::Char('7'));
+    app.event(Event::Char('.'));
+    app.event(Event::Char('.'));
+    app.event(Event::Key(Key::Enter));
+    assert!(app.session.message().unwrap().text.contains("is not a diameter"));
+    app.event(Event::Char('f'));
+    assert_eq!(app.screen_name(), "flight");
+    assert!(app.session.model().javelin().name.ends_with("(design)"), "the design is flown");
+    assert_eq!(app.session.model().javelin().diameter_m, 0.0265);
 }
