@@ -93,10 +93,9 @@ impl Screen for DesignScreen {
         match ev {
             Event::Key(Key::Up) => self.station = (self.station + n - 1) % n,
             Event::Key(Key::Down) => self.station = (self.station + 1) % n,
+            Event::Char(ch) if (ch.is_ascii_digit() || ch == '.') && self.typed.len() < 8 => self.typed.push(ch),
             Event::Char(ch) if ch.is_ascii_digit() || ch == '.' => {
-                if self.typed.len() < 8 {
-                    self.typed.push(ch);
-                }
+                s.say_note(format!("'{}' is long enough for a diameter in mm: Enter it, or Backspace", self.typed))
             }
             Event::Key(Key::Backspace) => {
                 self.typed.pop();
