@@ -138,9 +138,9 @@ fn the_library_modules_form_layers_without_cycles() {
 }
 
 /// The core: every module but the edges that read and write files (ARCHITECTURE.md, invariants).
-const CORE: [&str; 16] = [
+const CORE: [&str; 17] = [
     "aero", "kernel", "flight", "table", "dsc", "optimise", "batch", "throws", "spread", "evaluate", "inputs", "fb",
-    "screens", "script", "driver", "report",
+    "screens", "script", "driver", "report", "design",
 ];
 
 #[test]
