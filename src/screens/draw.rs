@@ -83,8 +83,10 @@ pub fn message_line(f: &mut Frame, m: &str, (paper, ink): (Colour, Colour)) {
         lines.truncate(12);
         lines[11] = format!("{} ...", lines[11].chars().take(72).collect::<String>());
     }
-    let top = H as i32 - 16 - 10 * lines.len() as i32 - 4;
-    f.fill_rect(0, top, W as i32 - 1, H as i32 - 15, paper);
+    // Two rows of black between the message and the footer: a note's blue never runs into the footer's.
+    let top = H as i32 - 18 - 10 * lines.len() as i32 - 4;
+    f.fill_rect(0, top, W as i32 - 1, H as i32 - 17, paper);
+    f.fill_rect(0, H as i32 - 16, W as i32 - 1, H as i32 - 15, c::BLACK);
     for (i, l) in lines.iter().enumerate() {
         f.text(12, top + 4 + 10 * i as i32, l, ink, 1);
     }
