@@ -87,8 +87,17 @@ impl Screen for ResultScreen {
         f.dashed(ax as i32, ay as i32, ax as i32, field.ground_y as i32, c::DARK_GREY, (2, 3));
         f.text(ax as i32 + 4, ay as i32 - 10, &format!("apex {:.1} m", sm.apex_m), c::GREY, 1);
 
-        f.text(16, 26, "DISTANCE THROWN", c::WHITE, 1);
-        f.text(16, 40, &format!("{:.2} m", sm.range_m), c::YELLOW, 3);
+        // A measured throw is compared as the tape measures it: the official distance, from the foul line.
+        match &s.measured {
+            Some(m) => {
+                f.text(16, 26, "SIMULATED OFFICIAL DISTANCE", c::WHITE, 1);
+                f.text(16, 40, &format!("{:.2} m", sm.range_m - m.behind_line_m), c::YELLOW, 3);
+            }
+            None => {
+                f.text(16, 26, "DISTANCE THROWN", c::WHITE, 1);
+                f.text(16, 40, &format!("{:.2} m", sm.range_m), c::YELLOW, 3);
+            }
+        }
         let (verdict, col) = match sm.first_contact {
             End::Tip => ("tip first: a valid throw", c::GREEN),
             End::Tail => ("tail first: FLAT LANDING (foul)", c::RED),
@@ -127,8 +136,20 @@ impl Screen for ResultScreen {
         }
         if let Some(m) = &s.measured {
             let official = sm.range_m - m.behind_line_m;
-            f.text(340, 124, &format!("measured   {:.2} m official", m.distance_m), c::GREEN, 1);
-            f.text(340, 135, &format!("simulated  {official:.2} m ({:+.2} m)", m.distance_m - official), c::GREEN, 1);
+            f.text(
+                340,
+                124,
+                &format!("measured {:.2} m official ({:+.2} m)", m.distance_m, m.distance_m - official),
+                c::GREEN,
+                1,
+            );
+            f.text(
+                340,
+                135,
+                &format!("range {:.2} m (release {:.2} m back)", sm.range_m, m.behind_line_m),
+                c::GREY,
+                1,
+            );
         } else if let Some(p) = s.previous() {
             let d = sm.range_m - p.summary.range_m;
             f.text(340, 124, &format!("previous flight {:.2} m ({:+.2} m)", p.summary.range_m, d), c::GREY, 1);

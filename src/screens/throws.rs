@@ -249,8 +249,8 @@ fn summary_lines(l: &Loaded, a: &crate::throws::AthleteReport) -> Vec<(String, C
     match (&a.optimum, a.gain_over_mean_m) {
         (Some(o), Some(g)) => out.push((
             format!(
-                "optimum psi(0) {:.1} aK(0) {:.1} q(0) {:.0}: {:.2} m ({:+.2} m on the mean release)",
-                o.angle_deg, o.attack_deg, o.pitch_rate_dps, o.range_m, g
+                "optimum at mean VN {:.2}: psi(0) {:.1} aK(0) {:.1} q(0) {:.0}: {:.2} m ({:+.2} m)",
+                a.vn_mean_mps, o.angle_deg, o.attack_deg, o.pitch_rate_dps, o.range_m, g
             ),
             c::GREEN,
         )),
