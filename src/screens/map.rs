@@ -158,17 +158,12 @@ impl Screen for MapScreen {
             return;
         };
         let valid: Vec<f64> = map.range_m.iter().flatten().copied().collect();
-        let lo = valid.iter().copied().fold(f64::INFINITY, f64::min);
         let hi = valid.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        // Bands: eight of equal width between nice bounds.
-        let mut width = nice_width((hi - lo) / BANDS.len() as f64);
-        let mut base = (lo / width).floor() * width;
-        // A band boundary below lo can leave the top band short of hi: widen to the next step then.
-        while base + width * BANDS.len() as f64 <= hi {
-            width = nice_width(width * 1.01);
-            base = (lo / width).floor() * width;
-        }
-        let band = |r: f64| (((r - base) / width).floor().max(0.0) as usize).min(BANDS.len() - 1);
+        let lo = valid.iter().copied().fold(f64::INFINITY, f64::min);
+        // Bands read as metres short of the best on the grid (SPEC.md section 14): the top band holds the
+        // best, so it is never empty, and the bands narrow towards it, so the optimum region has its shape.
+        let bounds = shortfalls(hi - lo);
+        let band = |r: f64| shortfall_band(hi - r, &bounds);
         let sp = (xv.spec(), yv.spec());
         // At most 78 characters, to fit the 640-pixel screen from x = 12 with the longest symbols.
         let rest = if self.optimise_q {
@@ -179,18 +174,17 @@ impl Screen for MapScreen {
         f.text(12, 22, &format!("R over {} and {}{rest}", sp.0.symbol, sp.1.symbol), c::WHITE, 1);
         match self.view {
             MapView::Contour => contour(f, s, map, &band),
-            MapView::Isometric => isometric(f, map, &band, base, width),
+            MapView::Isometric => isometric(f, map, &band),
         }
         // The key.
         let kx = 520;
-        f.text(kx, 40, "range (m)", c::WHITE, 1);
+        f.text(kx, 32, "m short of", c::WHITE, 1);
+        f.text(kx, 43, "the best:", c::WHITE, 1);
         for (i, col) in BANDS.iter().enumerate().rev() {
             let y = 56 + 16 * (BANDS.len() - 1 - i) as i32;
             f.fill_rect(kx, y, kx + 20, y + 12, *col);
             f.rect(kx, y, kx + 20, y + 12, c::GREY);
-            let a = base + width * i as f64;
-            let txt = if i == BANDS.len() - 1 { format!("> {}", label(a, width)) } else { label(a, width) };
-            f.text(kx + 26, y + 2, &txt, c::WHITE, 1);
+            f.text(kx + 26, y + 2, &shortfall_label(i, &bounds), c::WHITE, 1);
         }
         let ky = 56 + 16 * BANDS.len() as i32 + 8;
         f.fill_rect(kx, ky, kx + 20, ky + 12, c::BLACK);
@@ -210,16 +204,33 @@ impl Screen for MapScreen {
     }
 }
 
-fn nice_width(raw: f64) -> f64 {
-    if !(raw.is_finite() && raw > 0.0) {
-        return 1.0;
+/// The shortfalls that can bound the bands, m (0.1, 0.25, 0.5, then doubling).
+const SHORTFALL_SERIES_M: [f64; 13] = [0.1, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0, 512.0];
+
+/// The seven bounds of a map's bands, m short of the best: from 0.1 m when the map's range spans at most
+/// 16 m, else slid down the series until the last bound is at least half the span, so that the bottom band
+/// ("more than ...") never holds more than the lower half of the ranges.
+pub fn shortfalls(span_m: f64) -> [f64; 7] {
+    let k = (0..=SHORTFALL_SERIES_M.len() - 7).find(|&k| SHORTFALL_SERIES_M[k + 6] >= span_m / 2.0).unwrap_or(6);
+    std::array::from_fn(|i| SHORTFALL_SERIES_M[k + i])
+}
+
+/// The band of a point `short_m` metres short of the best with these bounds: the top band (the last)
+/// within the first bound.
+pub fn shortfall_band(short_m: f64, bounds: &[f64; 7]) -> usize {
+    let below = bounds.iter().position(|b| short_m < *b).unwrap_or(bounds.len());
+    BANDS.len() - 1 - below
+}
+
+/// The key's words for band `i` (0 the furthest from the best).
+fn shortfall_label(i: usize, bounds: &[f64; 7]) -> String {
+    let below = BANDS.len() - 1 - i;
+    let t = |v: f64| crate::text::num(v);
+    match below {
+        0 => format!("< {}", t(bounds[0])),
+        k if k < bounds.len() => format!("{} - {}", t(bounds[k - 1]), t(bounds[k])),
+        _ => format!("> {}", t(bounds[bounds.len() - 1])),
     }
-    let mag = 10f64.powf(raw.log10().floor());
-    [1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0]
-        .iter()
-        .map(|m| m * mag)
-        .find(|w| *w >= raw)
-        .unwrap_or(10.0 * mag)
 }
 
 fn contour(f: &mut Frame, s: &Session, map: &RangeMap, band: &dyn Fn(f64) -> usize) {
@@ -294,7 +305,7 @@ fn contour(f: &mut Frame, s: &Session, map: &RangeMap, band: &dyn Fn(f64) -> usi
     }
 }
 
-fn isometric(f: &mut Frame, map: &RangeMap, band: &dyn Fn(f64) -> usize, base: f64, width: f64) {
+fn isometric(f: &mut Frame, map: &RangeMap, band: &dyn Fn(f64) -> usize) {
     let (nx, ny) = (map.x.n, map.y.n);
     let valid = map.range_m.iter().flatten();
     let lo = valid.clone().copied().fold(f64::INFINITY, f64::min);
@@ -303,9 +314,18 @@ fn isometric(f: &mut Frame, map: &RangeMap, band: &dyn Fn(f64) -> usize, base: f
     let height_px = 170.0 / (hi - floor).max(1e-9);
     let (ox, oy) = (270.0, 215.0);
     let (cx, cy) = (5.0, 2.6);
-    // Column i runs down-right, row j down-left; the surface rises with the range.
+    // Column i runs down-right, row j down-left; the surface rises with the range. The view is turned so
+    // that the best point is on the far half of each axis: a surface that rose towards the viewer was seen
+    // from below, in stripes. `flip` maps a drawn index to the grid's (its own inverse).
+    let best = map.best();
+    let (fi, fj) = best.map_or((false, false), |(i, j, _)| (2 * i > nx - 1, 2 * j > ny - 1));
+    let flip = |i: usize, j: usize| (if fi { nx - 1 - i } else { i }, if fj { ny - 1 - j } else { j });
     let proj = |i: f64, j: f64, r: f64| (ox + (i - j) * cx, oy + (i + j) * cy - (r - floor) * height_px);
-    let z = |i: usize, j: usize| map.at(i, j).unwrap_or(floor);
+    let at = |i: usize, j: usize| {
+        let (a, b) = flip(i, j);
+        map.at(a, b)
+    };
+    let z = |i: usize, j: usize| at(i, j).unwrap_or(floor);
     // The floor's axes first: the surface hides what is behind it.
     let far = proj(0.0, 0.0, floor);
     let xe = proj((nx - 1) as f64, 0.0, floor);
@@ -316,49 +336,64 @@ fn isometric(f: &mut Frame, map: &RangeMap, band: &dyn Fn(f64) -> usize, base: f
     f.text(
         xe.0 as i32 - 20,
         xe.1 as i32 + 8,
-        &format!("{} {}..{} {}", sx.symbol, map.x.from, map.x.to, sx.unit),
+        &format!("{} {}", sx.symbol, span_words(map.x.from, map.x.to, fi, &sx.unit)),
         c::WHITE,
         1,
     );
     f.text(
         ye.0 as i32 - 60,
         ye.1 as i32 + 8,
-        &format!("{} {}..{} {}", sy.symbol, map.y.from, map.y.to, sy.unit),
+        &format!("{} {}", sy.symbol, span_words(map.y.from, map.y.to, fj, &sy.unit)),
         c::WHITE,
         1,
     );
     let top = proj(0.0, 0.0, hi);
     f.line(far.0 as i32, far.1 as i32, top.0 as i32, top.1 as i32, c::GREY);
-    f.text(12, 440, &format!("height: range R, {} to {:.1} m", label(base, width), hi), c::WHITE, 1);
+    f.text(12, 440, &format!("height: range R, {lo:.1} to {hi:.1} m"), c::WHITE, 1);
     // Painter's algorithm: the far corner (high i + j is nearest the viewer) last, diagonal by diagonal
     // (within one, in rising j), with no list to build or sort.
     let (ci, cj) = (nx - 1, ny - 1);
     let cells = (0..ci + cj - 1).flat_map(|s| (s.saturating_sub(ci - 1)..=s.min(cj - 1)).map(move |j| (s - j, j)));
+    // A cell with a corner that cannot be thrown is drawn on the floor, not pulled down to it at one corner
+    // (that made walls and pieces that seemed to float). The best point is marked when the last cell
+    // that touches it is painted, so that nearer cells hide it as they hide the surface.
+    let best = best.map(|(i, j, r)| {
+        let (a, b) = flip(i, j);
+        (a, b, r)
+    });
+    let mark_after = best.map(|(i, j, _)| (i.min(ci - 1), j.min(cj - 1)));
     for (i, j) in cells {
         let corners = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)];
-        let pts = corners.map(|(a, b)| proj(a as f64, b as f64, z(a, b)));
-        let vals = corners.map(|(a, b)| map.at(a, b));
-        let col = if vals.iter().all(Option::is_some) {
-            let mean = vals.iter().flatten().sum::<f64>() / 4.0;
-            BANDS[band(mean)]
+        let vals = corners.map(|(a, b)| at(a, b));
+        // A cell that cannot be thrown lies on the floor as the key's "no throw" (black, grey edges).
+        let whole = vals.iter().all(Option::is_some);
+        let pts = corners.map(|(a, b)| proj(a as f64, b as f64, if whole { z(a, b) } else { floor }));
+        let (fill, edge) = if whole {
+            (BANDS[band(vals.iter().flatten().sum::<f64>() / 4.0)], c::BLACK)
         } else {
-            c::BLACK
+            (c::BLACK, c::DARK_GREY)
         };
-        f.fill_polygon(&pts, col);
+        f.fill_polygon(&pts, fill);
         for k in 0..4 {
             let (a, b) = (pts[k], pts[(k + 1) % 4]);
-            f.line(a.0 as i32, a.1 as i32, b.0 as i32, b.1 as i32, c::BLACK);
+            f.line(a.0 as i32, a.1 as i32, b.0 as i32, b.1 as i32, edge);
+        }
+        if let (Some((bi, bj, r)), Some(after)) = (best, mark_after)
+            && after == (i, j)
+        {
+            let (px, py) = proj(bi as f64, bj as f64, r);
+            let (px, py) = (px as i32, py as i32);
+            f.thick_line(px - 6, py - 6, px + 6, py + 6, 2, c::BLACK);
+            f.thick_line(px - 6, py + 6, px + 6, py - 6, 2, c::BLACK);
+            f.line(px - 5, py - 5, px + 5, py + 5, c::WHITE);
+            f.line(px - 5, py + 5, px + 5, py - 5, c::WHITE);
         }
     }
-    // The best point on the grid.
-    if let Some((i, j, r)) = map.best() {
-        let (px, py) = proj(i as f64, j as f64, r);
-        let (px, py) = (px as i32, py as i32);
-        f.thick_line(px - 6, py - 6, px + 6, py + 6, 2, c::BLACK);
-        f.thick_line(px - 6, py + 6, px + 6, py - 6, 2, c::BLACK);
-        f.line(px - 5, py - 5, px + 5, py + 5, c::WHITE);
-        f.line(px - 5, py + 5, px + 5, py - 5, c::WHITE);
-    }
+}
+
+/// An axis' span along its drawn direction, far end first: `20..50 deg`, or `50..20 deg` when turned.
+fn span_words(from: f64, to: f64, turned: bool, unit: &str) -> String {
+    if turned { format!("{to}..{from} {unit}") } else { format!("{from}..{to} {unit}") }
 }
 
 /// The contour map's axes in the box (x0, y0, x1, y1): five labelled points each, and their names.

@@ -15,7 +15,7 @@ mod flightview;
 mod graphs;
 mod help;
 mod input;
-mod map;
+pub mod map;
 mod optimiser;
 mod result;
 mod spread;

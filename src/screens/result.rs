@@ -143,13 +143,7 @@ impl Screen for ResultScreen {
                 c::GREEN,
                 1,
             );
-            f.text(
-                340,
-                135,
-                &format!("range {:.2} m (release {:.2} m back)", sm.range_m, m.behind_line_m),
-                c::GREY,
-                1,
-            );
+            f.text(340, 135, &format!("range {:.2} m (release {:.2} m back)", sm.range_m, m.behind_line_m), c::GREY, 1);
         } else if let Some(p) = s.previous() {
             let d = sm.range_m - p.summary.range_m;
             f.text(340, 124, &format!("previous flight {:.2} m ({:+.2} m)", p.summary.range_m, d), c::GREY, 1);

@@ -658,3 +658,21 @@ fn the_design_screen_edits_a_station_and_flies_the_design() {
     assert!(app.session.model().javelin().name.ends_with("(design)"), "the design is flown");
     assert_eq!(app.session.model().javelin().diameter_m, 0.0265);
 }
+
+/// The map's bands are metres short of the best (SPEC.md section 14): from 0.1 m on a map that spans little,
+/// slid down the series on one that spans much, the best always in the top band, no band empty at the top.
+#[test]
+fn map_bands_are_metres_short_of_the_best() {
+    use javelin::screens::map::{shortfall_band, shortfalls};
+    assert_eq!(shortfalls(12.0), [0.1, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0]);
+    let wide = shortfalls(85.0);
+    assert!(wide[6] >= 42.5 && wide[5] < 42.5, "{wide:?}");
+    let b = shortfalls(12.0);
+    assert_eq!(shortfall_band(0.0, &b), 7, "the best is in the top band");
+    assert_eq!(shortfall_band(0.3, &b), 5, "0.3 m short is in 0.25 - 0.5");
+    assert_eq!(shortfall_band(100.0, &b), 0);
+    // The map screen's key says so, and the best on the grid is in the top band's colour.
+    let app = shot("map", Release::default(), ShotOptions::default());
+    let texts: Vec<String> = app.render().texts().map(|(t, _)| t.to_string()).collect();
+    assert!(texts.iter().any(|t| t == "m short of") && texts.iter().any(|t| t.starts_with("< 0.")), "{texts:?}");
+}
