@@ -304,6 +304,13 @@ impl Reader<'_> {
 
     /// One data row: the throw, nothing for a row of empty fields, or its problems.
     fn row(&self, line: usize, l: &str, headers: &csv::StringRecord) -> Result<Option<Throw>, Vec<BadRow>> {
+        // A quote opened and not closed on its line swallows the fields after it: say so, with the column.
+        if l.matches('"').count() % 2 == 1 {
+            let before = l[..l.find('"').unwrap_or(0)].matches(char::from(self.opts.delimiter)).count();
+            let message =
+                "a quote (\") opens this field and is not closed on the line: close it, or remove it".to_string();
+            return Err(vec![self.bad(line, headers.get(before), message)]);
+        }
         let record = self.split(l).map_err(|e| vec![self.bad(line, None, format!("cannot be read as CSV: {e}"))])?;
         if record.iter().all(str::is_empty) {
             return Ok(None);

@@ -123,6 +123,13 @@ pub fn run(a: ThrowsArgs) -> Result<(), String> {
     }
     let opts = ReadOptions { delimiter, decimal_comma: a.decimal_comma, skip_bad: a.skip_bad };
     let (list, javelins, mut warnings) = load(&a.file, &a.model, a.athlete.as_deref(), &opts)?;
+    // --model beside rows that name their javelins: say which is flown.
+    let unnamed = list.iter().filter(|t| t.javelin.is_none()).count();
+    if unnamed == 0 && a.model != catalog::DEFAULT_MODEL {
+        eprintln!("note: every row names its javelin; --model {} is not flown", a.model);
+    } else if unnamed > 0 && unnamed < list.len() {
+        eprintln!("note: {unnamed} of {} rows name no javelin and are flown with {}", list.len(), a.model);
+    }
     let name = a.file.display().to_string();
     let bar = super::progress_bar((javelins.models.len() + list.len()) as u64, "throws");
     let tick = |what: &str| {

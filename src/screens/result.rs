@@ -87,33 +87,7 @@ impl Screen for ResultScreen {
         f.dashed(ax as i32, ay as i32, ax as i32, field.ground_y as i32, c::DARK_GREY, (2, 3));
         f.text(ax as i32 + 4, ay as i32 - 10, &format!("apex {:.1} m", sm.apex_m), c::GREY, 1);
 
-        // A measured throw is compared as the tape measures it: the official distance, from the foul line.
-        match &s.measured {
-            Some(m) => {
-                f.text(16, 26, "SIMULATED OFFICIAL DISTANCE", c::WHITE, 1);
-                f.text(16, 40, &format!("{:.2} m", sm.range_m - m.behind_line_m), c::YELLOW, 3);
-            }
-            None => {
-                f.text(16, 26, "DISTANCE THROWN", c::WHITE, 1);
-                f.text(16, 40, &format!("{:.2} m", sm.range_m), c::YELLOW, 3);
-            }
-        }
-        let (verdict, col) = match sm.first_contact {
-            End::Tip => ("tip first: a valid throw", c::GREEN),
-            End::Tail => ("tail first: FLAT LANDING (foul)", c::RED),
-        };
-        f.text(16, 72, verdict, col, 1);
-        let rows = [
-            ("landing angle theta", format!("{:.1} deg", sm.landing_theta_deg)),
-            ("path angle gamma", format!("{:.1} deg", sm.landing_gamma_deg)),
-            ("angle of attack alpha", format!("{:.1} deg", sm.landing_alpha_deg)),
-            ("flight time", format!("{:.2} s", sm.flight_time_s)),
-            ("apex height", format!("{:.2} m", sm.apex_m)),
-        ];
-        for (i, (k, v)) in rows.iter().enumerate() {
-            f.text(16, 88 + 11 * i as i32, k, c::GREY, 1);
-            f.text_right(300, 88 + 11 * i as i32, v, c::WHITE);
-        }
+        distance_block(f, s, sm);
         let speed = if r.speed_kind == crate::flight::SpeedKind::Nominal {
             format!("VN {:.2} m/s (VK(0) {:.2})", r.speed_mps, sm.release_speed_mps)
         } else {
@@ -159,5 +133,37 @@ impl Screen for ResultScreen {
             f.text(x + 22, y + 4, label, c::WHITE, 1);
         }
         footer(f, "1-9 choose   Q quit   F9 / F10 dump from any screen");
+    }
+}
+
+/// The distance (the simulated official distance for a measured throw), which end landed first, and the
+/// landing's numbers.
+fn distance_block(f: &mut Frame, s: &Session, sm: &crate::flight::Summary) {
+    // A measured throw is compared as the tape measures it: the official distance, from the foul line.
+    match &s.measured {
+        Some(m) => {
+            f.text(16, 26, "SIMULATED OFFICIAL DISTANCE", c::WHITE, 1);
+            f.text(16, 40, &format!("{:.2} m", sm.range_m - m.behind_line_m), c::YELLOW, 3);
+        }
+        None => {
+            f.text(16, 26, "DISTANCE THROWN", c::WHITE, 1);
+            f.text(16, 40, &format!("{:.2} m", sm.range_m), c::YELLOW, 3);
+        }
+    }
+    let (verdict, col) = match sm.first_contact {
+        End::Tip => ("tip first: a valid throw", c::GREEN),
+        End::Tail => ("tail first: FLAT LANDING (foul)", c::RED),
+    };
+    f.text(16, 72, verdict, col, 1);
+    let rows = [
+        ("landing angle theta", format!("{:.1} deg", sm.landing_theta_deg)),
+        ("path angle gamma", format!("{:.1} deg", sm.landing_gamma_deg)),
+        ("angle of attack alpha", format!("{:.1} deg", sm.landing_alpha_deg)),
+        ("flight time", format!("{:.2} s", sm.flight_time_s)),
+        ("apex height", format!("{:.2} m", sm.apex_m)),
+    ];
+    for (i, (k, v)) in rows.iter().enumerate() {
+        f.text(16, 88 + 11 * i as i32, k, c::GREY, 1);
+        f.text_right(300, 88 + 11 * i as i32, v, c::WHITE);
     }
 }

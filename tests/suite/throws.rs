@@ -430,3 +430,27 @@ fn lines_with_and_without_quotes_read_the_same() {
         assert_eq!((x.measured_m, x.simulated_m, &x.athlete), (y.measured_m, y.simulated_m, &y.athlete));
     }
 }
+
+/// A quote opened and not closed is named with its column, not counted as missing fields; `--model` beside
+/// rows that name their javelins says which is flown.
+#[test]
+fn a_half_quoted_field_and_an_unused_model_are_said() {
+    let dir = std::env::temp_dir().join(format!("javelin-halfq-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("half.csv");
+    std::fs::write(
+        &f,
+        "athlete,release_speed_mps,angle_deg,attack_deg,pitch_rate_dps,height_m,distance_m\nA,\"28.0,35,0,0,1.8,80\n",
+    )
+    .unwrap();
+    crate::common::fails(
+        &["throws", f.to_str().unwrap()],
+        "half.csv:2: column release_speed_mps: a quote (\") opens this field",
+    );
+    let workshop = format!("{}/examples/throws/workshop.csv", env!("CARGO_MANIFEST_DIR"));
+    let o = crate::common::run_javelin(&["throws", &workshop, "--model", "aerodyne-ladies-600"], 60);
+    assert!(o.status.success());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("every row names its javelin; --model aerodyne-ladies-600 is not flown"), "{e}");
+    std::fs::remove_dir_all(&dir).ok();
+}
