@@ -256,6 +256,19 @@ fn summary_lines(l: &Loaded, a: &crate::throws::AthleteReport) -> Vec<(String, C
         )),
         _ => out.push((format!("no optimum: {}", a.note.clone().unwrap_or_default()), c::RED)),
     }
+    // The best throw beside the optimum: the optimum is a technique at the mean VN, the best throw may be
+    // a faster one.
+    let own = l.of_athlete(&a.athlete);
+    if let Some((t, _)) = own.iter().max_by(|x, y| x.0.distance_m.total_cmp(&y.0.distance_m)) {
+        let vn = crate::throws::nominal_speed(t.release.speed_mps, t.release.angle_deg);
+        out.push((
+            format!(
+                "best throw {:.2} m at VN {vn:.2} m/s (line {}); the optimum is at the mean VN",
+                t.distance_m, t.line
+            ),
+            c::GREEN,
+        ));
+    }
     match &a.best_single_change {
         Some(ch) => out.push((
             format!(

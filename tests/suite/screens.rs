@@ -676,3 +676,14 @@ fn map_bands_are_metres_short_of_the_best() {
     let texts: Vec<String> = app.render().texts().map(|(t, _)| t.to_string()).collect();
     assert!(texts.iter().any(|t| t == "m short of") && texts.iter().any(|t| t.starts_with("< 0.")), "{texts:?}");
 }
+
+/// The THROWS screen labels the athlete's optimum as at the mean VN and puts the best throw and its VN
+/// beside it (SPEC.md section 14: a coach read 80.42 m below a best throw of 81.97 m without a word).
+#[test]
+fn the_athletes_optimum_is_labelled_at_the_mean_vn_beside_the_best_throw() {
+    let opts = ShotOptions { throws: Some("examples/throws/workshop.csv".into()), ..ShotOptions::default() };
+    let texts: Vec<String> =
+        shot("throws", Release::default(), opts).render().texts().map(|(t, _)| t.to_string()).collect();
+    assert!(texts.iter().any(|t| t.starts_with("optimum at mean VN 23.93:")), "{texts:?}");
+    assert!(texts.iter().any(|t| t.starts_with("best throw 62.89 m at VN 24.65 m/s")), "{texts:?}");
+}
