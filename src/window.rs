@@ -224,31 +224,79 @@ fn read_keys(panel: &mut Panel, fullscreen: &mut bool, events: &mut Vec<Event>) 
     }
 }
 
-/// Presents the frame's texture in the largest 5:4 box the window leaves beside the panel: with nearest
-/// filtering where the box is a whole multiple of 640 x 512, and "sharp bilinear" otherwise, as retro
-/// emulators do: the frame drawn with nearest filtering into a render target at the next whole multiple, and
-/// that drawn with linear filtering into the box, so the 8x8 font stays crisp and even at any size. The render
-/// target is made when the multiple changes, not every frame.
+/// Draws the frame into the largest 5:4 box of the window: nearest at whole multiples; between them "sharp
+/// bilinear" in one pass (a shader that samples as a nearest upscale to the next whole multiple, then a
+/// linear downscale to the box, would: the 8x8 font stays crisp and even). Where the shader cannot be
+/// made, the same picture through a render target at that multiple (two passes).
 struct Presenter {
+    sharp: Option<Material>,
     target: Option<(u32, RenderTarget)>,
 }
 
+/// The one-pass sharp bilinear sampler (after the well-known "sharp-bilinear-simple" shader): each texel is
+/// flat over its middle and blends with its neighbour only over the outer 1/(2k) of its width, as a k-times
+/// nearest upscale filtered linearly down to the box. Needs the texture linearly filtered.
+const SHARP_FRAGMENT: &str = r#"#version 100
+precision highp float;
+varying vec2 uv;
+uniform sampler2D Texture;
+uniform vec2 texture_size;
+uniform float prescale;
+void main() {
+    vec2 texel = uv * texture_size;
+    vec2 floored = floor(texel);
+    vec2 centre = fract(texel) - 0.5;
+    float region = 0.5 - 0.5 / prescale;
+    vec2 f = (centre - clamp(centre, -region, region)) * prescale + 0.5;
+    gl_FragColor = texture2D(Texture, (floored + f) / texture_size);
+}"#;
+
+const SHARP_VERTEX: &str = r#"#version 100
+attribute vec3 position;
+attribute vec2 texcoord;
+varying vec2 uv;
+uniform mat4 Model;
+uniform mat4 Projection;
+void main() {
+    gl_Position = Projection * Model * vec4(position, 1);
+    uv = texcoord;
+}"#;
+
 impl Presenter {
     fn new() -> Presenter {
-        Presenter { target: None }
+        let params = MaterialParams {
+            uniforms: vec![
+                UniformDesc::new("texture_size", UniformType::Float2),
+                UniformDesc::new("prescale", UniformType::Float1),
+            ],
+            ..Default::default()
+        };
+        let sharp = load_material(ShaderSource::Glsl { vertex: SHARP_VERTEX, fragment: SHARP_FRAGMENT }, params).ok();
+        Presenter { sharp, target: None }
     }
 
     fn present(&mut self, texture: &Texture2D, panel_w: f32) {
         clear_background(BLACK);
         let (x, y, w, h, s) = javelin::fb::fit_box(((screen_width() - panel_w).max(1.0), screen_height()));
         let whole = (s - s.round()).abs() < 1e-4 && s >= 1.0;
+        let params = DrawTextureParams { dest_size: Some(vec2(w, h)), ..Default::default() };
         if whole || s < 1.0 {
             // A whole multiple (or a shrink): the texture's own nearest filtering is exact.
-            let params = DrawTextureParams { dest_size: Some(vec2(w, h)), ..Default::default() };
+            texture.set_filter(FilterMode::Nearest);
             draw_texture_ex(texture, x, y, WHITE, params);
             return;
         }
         let k = s.ceil() as u32;
+        if let Some(m) = &self.sharp {
+            texture.set_filter(FilterMode::Linear);
+            m.set_uniform("texture_size", vec2(W as f32, H as f32));
+            m.set_uniform("prescale", k as f32);
+            gl_use_material(m);
+            draw_texture_ex(texture, x, y, WHITE, params);
+            gl_use_default_material();
+            return;
+        }
+        texture.set_filter(FilterMode::Nearest);
         if self.target.as_ref().is_none_or(|(m, _)| *m != k) {
             let rt = render_target(W as u32 * k, H as u32 * k);
             rt.texture.set_filter(FilterMode::Linear);
