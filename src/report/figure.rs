@@ -95,7 +95,7 @@ pub struct ContourPanel {
     pub y_label: String,
     /// y grid values, increasing.
     pub ys: Vec<f64>,
-    /// The value at (xs[i], ys[j]) is `values[j * xs.len() + i]`; `None` where nothing was computed.
+    /// The value at `(xs[i], ys[j])` is `values[j * xs.len() + i]`; `None` where nothing was computed.
     pub values: Vec<Option<f64>>,
     /// The levels drawn thin and labelled.
     pub levels: Vec<f64>,
