@@ -1003,6 +1003,12 @@ impl Loaded {
         stage(&format!("flying {} throws", list.len()));
         let report = analyse(&list, &javelins, default_model, file, BadRows::Skip, stage)?;
         notes.extend(report.skipped.iter().map(|b| format!("skipped {b}")));
+        // The first rows skipped, then how many more: a file of bad rows never floods the screen.
+        if notes.len() > MAX_ROWS_SHOWN {
+            let more = notes.len() - MAX_ROWS_SHOWN;
+            notes.truncate(MAX_ROWS_SHOWN);
+            notes.push(format!("and {more} more (the first {MAX_ROWS_SHOWN} are shown)"));
+        }
         Ok(Loaded {
             path: file.to_string(),
             throws: list,

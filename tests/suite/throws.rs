@@ -454,3 +454,17 @@ fn a_half_quoted_field_and_an_unused_model_are_said() {
     assert!(e.contains("every row names its javelin; --model aerodyne-ladies-600 is not flown"), "{e}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The screens' reading of a throws file names the first 50 rows it skipped, then how many more: 120 bad rows
+/// and one good give 51 notes.
+#[test]
+fn the_screens_notes_of_skipped_rows_are_bounded() {
+    let mut text = String::from("athlete,release_speed_mps,angle_deg,attack_deg,pitch_rate_dps,height_m,distance_m\n");
+    text += "A,28.0,35,0,0,1.8,80\n";
+    for _ in 0..120 {
+        text += "A,fast,35,0,0,1.8,80\n";
+    }
+    let l = javelin::throws::Loaded::from_text(&text, "many.csv", "apollo-men-800", &javelin::catalog::find).unwrap();
+    assert_eq!(l.notes.len(), javelin::throws::MAX_ROWS_SHOWN + 1);
+    assert_eq!(l.notes.last().unwrap(), "and 70 more (the first 50 are shown)");
+}
