@@ -130,18 +130,21 @@ fn move_cg(p: &mut Profile, start: &Profile, cg: f64) {
     }
 }
 
+/// Every rule `p` breaks, of size and of shape.
+fn violations(p: &Profile) -> Vec<crate::rules::Violation> {
+    let mut v = crate::rules::check(&p.javelin()).violations;
+    v.extend(p.shape_violations());
+    v
+}
+
 /// Every rule `p` breaks, of size and of shape, in words.
 pub fn broken_rules(p: &Profile) -> Vec<String> {
-    let mut v: Vec<String> = crate::rules::check(&p.javelin()).violations.iter().map(|v| v.to_string()).collect();
-    v.extend(p.shape_violations().iter().map(|v| v.to_string()));
-    v
+    violations(p).iter().map(|v| v.to_string()).collect()
 }
 
 /// The fields of the rules `p` breaks (a rule's name without its numbers).
 fn broken_fields(p: &Profile) -> Vec<String> {
-    let mut v: Vec<String> = crate::rules::check(&p.javelin()).violations.into_iter().map(|v| v.field).collect();
-    v.extend(p.shape_violations().into_iter().map(|v| v.field));
-    v
+    violations(p).into_iter().map(|v| v.field).collect()
 }
 
 /// A design's merit: the mean over `speeds` of the score at each VN's optimum (m); `None` when a VN has no
@@ -219,7 +222,7 @@ pub fn optimise_design(
         designs += 1;
         progress.done(designs.min(max_designs), max_designs);
         let Some(p) = apply(start, &knobs_at(x, &start_knobs)) else { return 1e9 };
-        if !broken_fields(&p).is_empty() {
+        if !violations(&p).is_empty() {
             return 1e9;
         }
         score(&p).map_or(1e9, |s| -s)

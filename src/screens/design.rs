@@ -30,16 +30,8 @@ impl DesignScreen {
     pub fn new(profile: Profile) -> DesignScreen {
         let station =
             profile.stations.iter().enumerate().max_by(|a, b| a.1[1].total_cmp(&b.1[1])).map_or(0, |(i, _)| i);
-        let model = made(&profile, 0);
-        DesignScreen {
-            key: KeyNumbers::of(&model),
-            broken: crate::design::broken_rules(&profile),
-            model,
-            profile,
-            station,
-            typed: String::new(),
-            edits: 0,
-        }
+        let (model, key, broken) = computed(&profile, 0);
+        DesignScreen { model, key, broken, profile, station, typed: String::new(), edits: 0 }
     }
 
     /// The design screen of the session's javelin, when it was computed from a profile.
@@ -49,9 +41,7 @@ impl DesignScreen {
     }
 
     fn recompute(&mut self) {
-        self.model = made(&self.profile, self.edits);
-        self.key = KeyNumbers::of(&self.model);
-        self.broken = crate::design::broken_rules(&self.profile);
+        (self.model, self.key, self.broken) = computed(&self.profile, self.edits);
     }
 
     /// The diameter typed, in mm, set at the chosen station; a message when it cannot be.
@@ -71,6 +61,13 @@ impl DesignScreen {
         self.recompute();
         s.say_done(format!("the station {x:.3} m from the tip is {mm} mm: computed again"));
     }
+}
+
+/// What the screen shows of `p`: its table, its key numbers and the rules it breaks.
+fn computed(p: &Profile, edits: usize) -> (TableModel, KeyNumbers, Vec<String>) {
+    let model = made(p, edits);
+    let key = KeyNumbers::of(&model);
+    (model, key, crate::design::broken_rules(p))
 }
 
 /// The table of `p`, named as a design when it has been edited.

@@ -210,7 +210,7 @@ impl Screen for ThrowsScreen {
         let ay = draw_bars(&own, y0, f);
         // The athlete's summary and the javelin's model check.
         let sy = (ay + 30).max(340);
-        let lines = summary_lines(l, a);
+        let lines = summary_lines(l, a, &own);
         for (i, (text, col)) in lines.iter().enumerate() {
             f.text(16, sy + 11 * i as i32, text, *col, 1);
         }
@@ -224,7 +224,12 @@ fn short(s: &str, n: usize) -> String {
 }
 
 /// The summary under the table: VN, the mean release and its spread, the optimum, the best change, the fit.
-fn summary_lines(l: &Loaded, a: &crate::throws::AthleteReport) -> Vec<(String, Colour)> {
+/// `own` is the athlete's throws, as the table above has them.
+fn summary_lines(
+    l: &Loaded,
+    a: &crate::throws::AthleteReport,
+    own: &[(&Throw, &ThrowResult)],
+) -> Vec<(String, Colour)> {
     let mut out = vec![
         (
             format!(
@@ -258,7 +263,6 @@ fn summary_lines(l: &Loaded, a: &crate::throws::AthleteReport) -> Vec<(String, C
     }
     // The best throw beside the optimum: the optimum is a technique at the mean VN, the best throw may be
     // a faster one.
-    let own = l.of_athlete(&a.athlete);
     if let Some((t, _)) = own.iter().max_by(|x, y| x.0.distance_m.total_cmp(&y.0.distance_m)) {
         let vn = crate::throws::nominal_speed(t.release.speed_mps, t.release.angle_deg);
         out.push((
