@@ -168,6 +168,34 @@ pub fn find(name: &str) -> Result<Model, ModelError> {
     Err(ModelError::NotFound { name: name.to_string(), searched })
 }
 
+/// Finds a javelin named inside a file (a throws file's `javelin` column): a name with a folder in it
+/// (`sub/proto.toml`, `../proto.so`) is read from `folder`, the file's own folder, not from the working
+/// directory; a bare file name with a model's extension (`proto.toml`) is looked for there first, then as
+/// [`find`] would; a short name (`apollo-men-800`, `proto`) is found as [`find`] finds it. The path of a file
+/// found is made canonical, so that one file named in several ways is one source.
+pub fn find_beside(name: &str, folder: &Path) -> Result<Model, ModelError> {
+    let path = Path::new(name);
+    let has_folder = path.components().count() > 1 || path.is_absolute();
+    let has_extension = name.ends_with(".toml") || is_library(path);
+    if !has_folder && !(has_extension && folder.join(path).exists()) {
+        return find(name).map(canonical_source);
+    }
+    let joined = folder.join(path);
+    let canonical = std::fs::canonicalize(&joined).unwrap_or(joined);
+    load_path(&canonical)
+}
+
+/// The model again with the canonical path of its file (a model found in a user folder by its name).
+fn canonical_source(m: Model) -> Model {
+    match m.source() {
+        ModelSource::File { path } | ModelSource::Plugin { path } => match std::fs::canonicalize(path) {
+            Ok(c) if c != *path => load_path(&c).unwrap_or(m),
+            _ => m,
+        },
+        _ => m,
+    }
+}
+
 /// The model file `name` names in `dir`: `NAME.toml` or `NAME.so` by its stem, or `NAME` itself when it is
 /// a file name with a model's extension (a bare file name, not a path).
 fn in_folder(dir: &Path, name: &str) -> Option<PathBuf> {

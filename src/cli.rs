@@ -500,6 +500,16 @@ fn weather_flag(flag: &str, v: Option<f64>, default: f64, lo: f64, hi: f64, unit
 }
 
 impl ReleaseArgs {
+    /// The flags' values when none is given.
+    pub fn defaults() -> ReleaseArgs {
+        #[derive(Parser)]
+        struct Only {
+            #[command(flatten)]
+            release: ReleaseArgs,
+        }
+        Only::parse_from(["javelin"]).release
+    }
+
     /// The release these flags describe.
     pub fn release(&self) -> Release {
         Release {
@@ -616,7 +626,7 @@ pub fn run(command: Command) -> Result<(), String> {
                 let sd = if a.sd.is_empty() {
                     javelin::spread::DEFAULT_SD
                 } else {
-                    spread::sds(&a.sd, None, None, &a.release.model)?
+                    spread::sds(&a.sd, None, None, &a.release.model)?.0
                 };
                 let objective = match a.objective {
                     ObjectiveArg::Score => javelin::spread::Objective::Score,

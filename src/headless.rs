@@ -159,7 +159,10 @@ pub fn save_png(frame: &Frame, path: &Path, ink: Ink, scale: usize, overwrite: O
 /// `default`; `stage` hears what it is doing.
 pub fn read_throws(path: &str, default: &str, stage: &(dyn Fn(&str) + Sync)) -> Result<crate::throws::Loaded, String> {
     let text = crate::files::read_text(Path::new(path)).map_err(|e| format!("Throws file: {e}"))?;
-    let find = |k: &str| crate::catalog::find(k);
+    // The javelins the rows name are read from the file's own folder; the default is the session's model,
+    // found by its key as the session found it.
+    let folder = Path::new(path).parent().unwrap_or(Path::new("")).to_path_buf();
+    let find = |k: &str| if k == default { crate::catalog::find(k) } else { crate::catalog::find_beside(k, &folder) };
     crate::throws::Loaded::from_text_with(&text, path, default, &find, stage)
         .map_err(|e| format!("Throws file not read: {e}"))
 }

@@ -683,8 +683,23 @@ pub struct Report {
 
 /// The javelins of the throws: each throw's key (its `javelin` column, or the default) to a model.
 pub struct Javelins {
-    /// Key to model, in order of first use.
+    /// Key to model, in order of first use: one entry for each javelin, under the first name it went by.
     pub models: Vec<(String, Model)>,
+    /// The other names of the javelins in `models` (a path and a short name of one file, two spellings of
+    /// one path): each with the index of its javelin. One javelin is flown and fitted as one, however named.
+    pub aliases: Vec<(String, usize)>,
+}
+
+/// True when two models are one javelin: the same source, or the same tables for the same implement (a
+/// bundled model and a copy of its file, one file by two paths).
+pub fn same_javelin(a: &dyn crate::aero::AeroModel, b: &dyn crate::aero::AeroModel) -> bool {
+    if a.source() == b.source() {
+        return true;
+    }
+    match (a.tables(), b.tables()) {
+        (Some(x), Some(y)) => x == y && a.javelin() == b.javelin() && a.reference() == b.reference(),
+        _ => false,
+    }
 }
 
 impl Javelins {
@@ -721,18 +736,22 @@ impl Javelins {
         find: &dyn Fn(&str) -> Result<Model, ModelError>,
     ) -> (Javelins, Vec<BadRow>) {
         let mut models: Vec<(String, Model)> = Vec::new();
+        let mut aliases: Vec<(String, usize)> = Vec::new();
         let mut failed: BTreeMap<String, String> = BTreeMap::new();
         let mut errors = Vec::new();
         for t in throws {
             let key = t.javelin.clone().unwrap_or_else(|| default.to_string());
-            if models.iter().any(|(k, _)| *k == key) {
+            if models.iter().any(|(k, _)| *k == key) || aliases.iter().any(|(k, _)| *k == key) {
                 continue;
             }
             let why = match failed.get(&key) {
                 Some(why) => why.clone(),
                 None => match find(&key) {
                     Ok(m) => {
-                        models.push((key, m));
+                        match models.iter().position(|(_, o)| same_javelin(&**o, &*m)) {
+                            Some(j) => aliases.push((key, j)),
+                            None => models.push((key, m)),
+                        }
                         continue;
                     }
                     Err(e) => {
@@ -750,14 +769,38 @@ impl Javelins {
                 hint: None,
             });
         }
-        (Javelins { models }, errors)
+        (Javelins { models, aliases }, errors)
+    }
+
+    /// The javelin a key names (its first name or another).
+    pub fn by_key(&self, key: &str) -> Option<&Model> {
+        self.index(key).map(|j| &self.models[j].1)
+    }
+
+    /// The index in `models` of the javelin a key names.
+    pub fn index(&self, key: &str) -> Option<usize> {
+        self.models
+            .iter()
+            .position(|(k, _)| k == key)
+            .or_else(|| self.aliases.iter().find(|(k, _)| k == key).map(|&(_, j)| j))
+    }
+
+    /// The names each javelin went by when it had more than one: (its first name, the others).
+    pub fn other_names(&self) -> Vec<(&str, Vec<&str>)> {
+        self.models
+            .iter()
+            .enumerate()
+            .filter_map(|(j, (k, _))| {
+                let others: Vec<&str> = self.aliases.iter().filter(|a| a.1 == j).map(|a| a.0.as_str()).collect();
+                (!others.is_empty()).then_some((k.as_str(), others))
+            })
+            .collect()
     }
 
     /// The index of the javelin `t` is flown with (its own, or `default`); `None` for a throw whose javelin
     /// was not resolved (one left out as a bad row), never silently the first javelin.
     fn of(&self, t: &Throw, default: &str) -> Option<usize> {
-        let key = t.javelin.as_deref().unwrap_or(default);
-        self.models.iter().position(|(k, _)| k == key)
+        self.index(t.javelin.as_deref().unwrap_or(default))
     }
 }
 
@@ -811,9 +854,24 @@ fn flown_throws<'a>(
     Ok((flown, errors))
 }
 
+/// One athlete's release scatter, as `spread --from-throws` takes it: the release it is centred on, the
+/// standard deviations, and the javelin.
+#[derive(Debug, Clone)]
+pub struct Scatter {
+    /// The throws that flew and were counted.
+    pub throws: usize,
+    /// The athlete's mean release (the mean VN with the speed/angle relation on, the mean angles, pitch
+    /// rate and height; no wind): the release the athlete's optimum is searched from, too.
+    pub centre: Release,
+    /// The standard deviations of the throws that fly; the speed's is that of their VN (the centre's speed).
+    pub sd: ReleaseStats,
+    /// The athlete's javelin (the one used most), an index into [`Javelins::models`].
+    pub javelin: usize,
+}
+
 /// One athlete's release scatter, as [`analyse`] reports it (the standard deviations of the throws that
-/// fly), without the optimum and the fit: what `spread --from-throws` needs. The number of those throws, and
-/// their standard deviations; `None` when the athlete has no throw that flies.
+/// fly), without the optimum and the fit: what `spread --from-throws` needs. `None` when the athlete has no
+/// throw that flies.
 pub fn athlete_scatter(
     throws: &[Throw],
     javelins: &Javelins,
@@ -821,7 +879,7 @@ pub fn athlete_scatter(
     file: &str,
     athlete: &str,
     bad: BadRows,
-) -> Result<Option<(usize, ReleaseStats)>, ThrowsError> {
+) -> Result<Option<Scatter>, ThrowsError> {
     let own: Vec<Throw> = throws.iter().filter(|t| t.athlete == athlete).cloned().collect();
     if own.is_empty() {
         return Ok(None);
@@ -833,7 +891,41 @@ pub fn athlete_scatter(
         Err(_) => return Ok(None),
     };
     let flown: Vec<&Throw> = flown.iter().map(|(t, _)| *t).collect();
-    Ok(Some((flown.len(), release_stats(&flown).1)))
+    let (mean, mut sd) = release_stats(&flown);
+    let vns: Vec<f64> = flown.iter().map(|t| nominal_speed(t.release.speed_mps, t.release.angle_deg)).collect();
+    let (vn_mean, vn_sd) = mean_sd(&vns);
+    sd.speed_mps = vn_sd;
+    Ok(Some(Scatter {
+        throws: flown.len(),
+        centre: mean_release(vn_mean, &mean),
+        sd,
+        javelin: athletes_javelin(&flown, javelins, default),
+    }))
+}
+
+/// The release an athlete's numbers are centred on: the mean VN (speed/angle relation on), the mean
+/// angles, pitch rate and height, no wind.
+fn mean_release(vn_mean: f64, mean: &ReleaseStats) -> Release {
+    Release {
+        speed_mps: vn_mean,
+        speed_kind: crate::flight::SpeedKind::Nominal,
+        angle_deg: mean.angle_deg,
+        attack_deg: mean.attack_deg,
+        pitch_rate_dps: mean.pitch_rate_dps,
+        height_m: mean.height_m,
+        wind_mps: 0.0,
+    }
+}
+
+/// The athlete's javelin: the one used most (the first of equals), an index into `javelins.models`.
+fn athletes_javelin(own: &[&Throw], javelins: &Javelins, default: &str) -> usize {
+    let mut counts = vec![0usize; javelins.models.len()];
+    for t in own {
+        if let Some(k) = javelins.of(t, default) {
+            counts[k] += 1;
+        }
+    }
+    (0..counts.len()).max_by_key(|&i| (counts[i], usize::MAX - i)).unwrap_or(0)
 }
 
 /// Flies every throw and sums up. `default` is the javelin for rows without one. Throws whose flight
@@ -1090,24 +1182,9 @@ fn athlete_report(
     let vns: Vec<f64> = own.iter().map(|t| nominal_speed(t.release.speed_mps, t.release.angle_deg)).collect();
     let (mean, sd) = release_stats(own);
     let vn_mean = mean_sd(&vns).0;
-    // The athlete's javelin: the one used most (the first of equals).
-    let mut counts = vec![0usize; javelins.models.len()];
-    for t in own {
-        if let Some(k) = javelins.of(t, default) {
-            counts[k] += 1;
-        }
-    }
-    let j = (0..counts.len()).max_by_key(|&i| (counts[i], usize::MAX - i)).unwrap_or(0);
+    let j = athletes_javelin(own, javelins, default);
     let model = &*javelins.models[j].1;
-    let base = Release {
-        speed_mps: vn_mean,
-        speed_kind: crate::flight::SpeedKind::Nominal,
-        angle_deg: mean.angle_deg,
-        attack_deg: mean.attack_deg,
-        pitch_rate_dps: mean.pitch_rate_dps,
-        height_m: mean.height_m,
-        wind_mps: 0.0,
-    };
+    let base = mean_release(vn_mean, &mean);
     let mut report = AthleteReport {
         athlete: name.to_string(),
         throws: own.len(),

@@ -34,15 +34,27 @@ pub fn worded(e: &spread::SpreadError) -> String {
     }
 }
 
+/// An athlete's measured throws as the centre of a spread: the release, the javelin, and a line saying so.
+pub struct Centre {
+    /// The athlete's mean release.
+    pub release: javelin::flight::Release,
+    /// The athlete's javelin.
+    pub model: javelin::catalog::Model,
+    /// What the spread is centred on, in words.
+    pub words: String,
+}
+
 /// The standard deviations: the athlete's from a throws file (speed, angle, attack, pitch rate, height),
-/// then each `--sd` (which wins for its variable).
+/// then each `--sd` (which wins for its variable); with a throws file, the athlete's mean release and
+/// javelin too, to centre the spread on.
 pub fn sds(
     given: &[(Var, f64)],
     from_throws: Option<&PathBuf>,
     athlete: Option<&str>,
     model: &str,
-) -> Result<PerVar, String> {
+) -> Result<(PerVar, Option<Centre>), String> {
     let mut sd = PerVar::new();
+    let mut centre = None;
     match (from_throws, athlete) {
         (Some(file), Some(a)) => {
             let opts = javelin::throws::ReadOptions { skip_bad: true, ..Default::default() };
@@ -52,16 +64,33 @@ pub fn sds(
             }
             let name = file.display().to_string();
             // Only the scatter: the throws flown (to leave out those that cannot be), not optimised or fitted.
-            let (n, scatter) =
+            let scatter =
                 javelin::throws::athlete_scatter(&list, &javelins, model, &name, a, javelin::throws::BadRows::Skip)
                     .map_err(|e| e.to_string())?
                     .ok_or_else(|| format!("{name}: no throws by '{a}' could be flown"))?;
-            if n < 2 {
-                return Err(format!("{name}: '{a}' has {n} throw; a standard deviation needs 2 or more"));
+            if scatter.throws < 2 {
+                return Err(format!(
+                    "{name}: '{a}' has {} throw; a standard deviation needs 2 or more",
+                    scatter.throws
+                ));
             }
             for v in [Var::Speed, Var::Angle, Var::Attack, Var::PitchRate, Var::Height] {
-                sd.insert(v, scatter.get(v));
+                // To a thousandth, as measured numbers are worth (not 1.2454918707081155).
+                sd.insert(v, (scatter.sd.get(v) * 1000.0).round() / 1000.0);
             }
+            let r = scatter.centre;
+            let m = javelins.models[scatter.javelin].1.clone();
+            let words = format!(
+                "centred on {a}'s mean release over {} throws: VN {:.2} m/s, psi(0) {:.1} deg, alpha_K(0) {:.1} deg, q(0) {:.1} deg/s, z(0) {:.2} m, with {}",
+                scatter.throws,
+                r.speed_mps,
+                r.angle_deg,
+                r.attack_deg,
+                r.pitch_rate_dps,
+                r.height_m,
+                m.javelin().name
+            );
+            centre = Some(Centre { release: r, model: m, words });
         }
         (Some(_), None) => return Err("--from-throws needs --athlete NAME (whose scatter to take)".into()),
         (None, Some(_)) => return Err("--athlete applies with --from-throws FILE".into()),
@@ -81,7 +110,30 @@ pub fn sds(
         );
     }
     spread::check_sd(&sd).map_err(|e| worded(&e))?;
-    Ok(sd)
+    Ok((sd, centre))
+}
+
+/// The release flags that `--from-throws` replaces by the athlete's mean, when one was given a value of
+/// its own (the flags' defaults cannot be told from their absence; a default value is the same release).
+/// `--model` stays: it is the javelin of the rows that name none.
+fn release_flags_given(r: &super::ReleaseArgs) -> Vec<&'static str> {
+    let d = super::ReleaseArgs::defaults();
+    let mut given = Vec::new();
+    for (flag, v, dv) in [
+        ("--speed", r.speed, d.speed),
+        ("--angle", r.angle, d.angle),
+        ("--attack", r.attack, d.attack),
+        ("--pitch-rate", r.pitch_rate, d.pitch_rate),
+        ("--height", r.height, d.height),
+    ] {
+        if v != dv {
+            given.push(flag);
+        }
+    }
+    if r.fixed_speed {
+        given.push("--fixed-speed");
+    }
+    given
 }
 
 /// The flags of `javelin spread`.
@@ -150,8 +202,22 @@ pub fn run(a: SpreadArgs) -> Result<(), String> {
     {
         return Err(format!("--draws {}: the draws are written as FILE.csv", d.display()));
     }
-    let sd = sds(&a.sd, a.from_throws.as_ref(), a.athlete.as_deref(), &a.release.model)?;
-    let (model, release, env) = a.release.resolve()?;
+    let (sd, centre) = sds(&a.sd, a.from_throws.as_ref(), a.athlete.as_deref(), &a.release.model)?;
+    let (model, release, env) = match centre {
+        None => a.release.resolve()?,
+        Some(c) => {
+            let given = release_flags_given(&a.release);
+            if !given.is_empty() {
+                return Err(format!(
+                    "with --from-throws the spread is centred on the athlete's mean release: leave out {} (or use --sd alone)",
+                    given.join(", ")
+                ));
+            }
+            eprintln!("{}", c.words);
+            let release = javelin::flight::Release { wind_mps: a.release.wind, ..c.release };
+            (c.model, release, a.release.environment()?)
+        }
+    };
     let bar = super::progress_bar(a.n as u64, "spread");
     let show = |done: usize, _total: usize| bar.set_position(done as u64);
     let s = spread::spread(&*model, &release, &env, &sd, a.n, a.seed, &show).map_err(|e| worded(&e))?;

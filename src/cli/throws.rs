@@ -11,9 +11,10 @@ use std::path::{Path, PathBuf};
 pub struct ThrowsArgs {
     /// The throws file (CSV with a header row; columns in README "Measured throws").
     pub file: PathBuf,
-    /// The javelin for rows without a `javelin` column value: a name or a path.
-    #[arg(long, default_value = catalog::DEFAULT_MODEL)]
-    pub model: String,
+    /// The javelin for rows without a `javelin` column value: a name or a path [default: apollo-men-800].
+    /// With `--write-corrected`, the fitted javelin to write when several have a fit.
+    #[arg(long)]
+    pub model: Option<String>,
     /// Only this athlete's throws.
     #[arg(long)]
     pub athlete: Option<String>,
@@ -82,7 +83,13 @@ pub fn load(
         }
         list.retain(|t| t.athlete == a);
     }
-    let find = |k: &str| catalog::find(k);
+    // The javelins the rows name are read from the file's own folder; --model from the working directory
+    // (a row that spells it the same way names the file beside the throws, for every row).
+    let folder = file.parent().unwrap_or(Path::new("")).to_path_buf();
+    let model_in_rows = list.iter().any(|t| t.javelin.as_deref() == Some(model));
+    let find = |k: &str| {
+        if k == model && !model_in_rows { catalog::find(k) } else { catalog::find_beside(k, &folder) }
+    };
     let javelins = if opts.skip_bad {
         let (javelins, bad) = Javelins::resolve_skipping(&mut list, model, &name, &find);
         warnings.extend(bad.iter().map(|b| format!("skipped: {b}")));
@@ -95,6 +102,9 @@ pub fn load(
     };
     if !warnings.is_empty() {
         warnings.push(format!("{} bad row(s) skipped", warnings.len()));
+    }
+    for (first, others) in javelins.other_names() {
+        warnings.push(format!("note: {} name the same javelin as {first}: flown and fitted as one", others.join(", ")));
     }
     Ok((list, javelins, warnings))
 }
@@ -122,13 +132,14 @@ pub fn run(a: ThrowsArgs) -> Result<(), String> {
         javelin::files::report_folder(dir, &["report.html", "report.md"]).map_err(|e| format!("--report {e}"))?;
     }
     let opts = ReadOptions { delimiter, decimal_comma: a.decimal_comma, skip_bad: a.skip_bad };
-    let (list, javelins, mut warnings) = load(&a.file, &a.model, a.athlete.as_deref(), &opts)?;
+    let model = a.model.clone().unwrap_or_else(|| catalog::DEFAULT_MODEL.to_string());
+    let (list, javelins, mut warnings) = load(&a.file, &model, a.athlete.as_deref(), &opts)?;
     // --model beside rows that name their javelins: say which is flown.
     let unnamed = list.iter().filter(|t| t.javelin.is_none()).count();
-    if unnamed == 0 && a.model != catalog::DEFAULT_MODEL {
-        eprintln!("note: every row names its javelin; --model {} is not flown", a.model);
+    if unnamed == 0 && a.model.is_some() && a.write_corrected.is_none() {
+        eprintln!("note: every row names its javelin; --model {model} is not flown");
     } else if unnamed > 0 && unnamed < list.len() {
-        eprintln!("note: {unnamed} of {} rows name no javelin and are flown with {}", list.len(), a.model);
+        eprintln!("note: {unnamed} of {} rows name no javelin and are flown with {model}", list.len());
     }
     let name = a.file.display().to_string();
     let bar = super::progress_bar((javelins.models.len() + list.len()) as u64, "throws");
@@ -139,7 +150,7 @@ pub fn run(a: ThrowsArgs) -> Result<(), String> {
     let report = throws::analyse(
         &list,
         &javelins,
-        &a.model,
+        &model,
         &name,
         if a.skip_bad { throws::BadRows::Skip } else { throws::BadRows::Refuse },
         &tick,
@@ -159,9 +170,9 @@ pub fn run(a: ThrowsArgs) -> Result<(), String> {
     match a.format {
         TableFormat::Json => {
             // The default javelin as flown (loaded already when a row used it).
-            let model = match javelins.models.iter().find(|(k, _)| *k == a.model) {
-                Some((_, m)) => m.clone(),
-                None => catalog::find(&a.model).map_err(|e| e.to_string())?,
+            let model = match javelins.by_key(&model) {
+                Some(m) => m.clone(),
+                None => catalog::find(&model).map_err(|e| e.to_string())?,
             };
             let meta = super::meta::Meta::new(&*model, &javelin::flight::Environment::default(), None)
                 .with("file", &name)
@@ -176,7 +187,7 @@ pub fn run(a: ThrowsArgs) -> Result<(), String> {
         TableFormat::Text => write_or_fail(o.write_all(text(&report, &name).as_bytes()))?,
     }
     if let Some(path) = &a.write_corrected {
-        let written = write_corrected(&report, &javelins, &a.model, path, &name)?;
+        let written = write_corrected(&report, &javelins, a.model.as_deref(), path, &name)?;
         eprintln!("{written}");
     }
     if let Some(dir) = &a.report {
@@ -278,7 +289,13 @@ pub fn text(r: &Report, file: &str) -> String {
 }
 
 /// Writes the fitted javelin's tables scaled, checks that the file loads and flies, and says what it did.
-fn write_corrected(r: &Report, javelins: &Javelins, model: &str, path: &Path, file: &str) -> Result<String, String> {
+fn write_corrected(
+    r: &Report,
+    javelins: &Javelins,
+    model: Option<&str>,
+    path: &Path,
+    file: &str,
+) -> Result<String, String> {
     let fitted: Vec<&throws::ModelReport> = r.models.iter().filter(|m| m.fit.is_some()).collect();
     let chosen = match fitted.as_slice() {
         [] => {
@@ -288,15 +305,18 @@ fn write_corrected(r: &Report, javelins: &Javelins, model: &str, path: &Path, fi
             ));
         }
         [one] => *one,
-        many => many.iter().copied().find(|m| m.key == model).ok_or_else(|| {
-            format!(
-                "--write-corrected: several javelins have a fit ({}); name the one to write with --model",
-                many.iter().map(|m| m.key.as_str()).collect::<Vec<_>>().join(", ")
-            )
-        })?,
+        many => {
+            let asked = model.and_then(|k| javelins.index(k));
+            many.iter().copied().find(|m| asked.is_some() && javelins.index(&m.key) == asked).ok_or_else(|| {
+                format!(
+                    "--write-corrected: several javelins have a fit ({}); name the one to write with --model NAME",
+                    many.iter().map(|m| m.key.as_str()).collect::<Vec<_>>().join(", ")
+                )
+            })?
+        }
     };
     let Some(fit) = chosen.fit else { return Err("no fit".into()) };
-    let Some((_, m)) = javelins.models.iter().find(|(k, _)| *k == chosen.key) else {
+    let Some(m) = javelins.by_key(&chosen.key) else {
         return Err(format!("--write-corrected: javelin '{}' is not loaded", chosen.key));
     };
     let tables = m.tables().ok_or_else(|| {

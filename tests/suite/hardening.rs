@@ -536,3 +536,46 @@ fn the_guides_user_model_is_found_by_its_file_name_and_a_bundled_name_is_shadowe
     assert_eq!(v["meta"]["model"]["origin"], "bundled");
     std::fs::remove_dir_all(&d).ok();
 }
+
+#[test]
+fn one_javelin_file_is_one_javelin_however_a_throws_file_names_it() {
+    let d = scratch("one-javelin");
+    std::fs::create_dir_all(d.join("data/sub")).unwrap();
+    std::fs::write(d.join("data/sub/men.toml"), men_toml()).unwrap();
+    let absolute = d.join("data/sub/men.toml").canonicalize().unwrap();
+    let workshop = std::fs::read_to_string("examples/throws/workshop.csv").unwrap();
+    // The men's rows name the one javelin four ways: its bundled name, a path from the throws file's own
+    // folder, the same path with ./ and an absolute path.
+    let names = ["apollo-men-800", "sub/men.toml", "./sub/men.toml", absolute.to_str().unwrap()];
+    let mut k = 0;
+    let text: String = workshop
+        .lines()
+        .map(|l| {
+            if l.contains(",apollo-men-800,") {
+                k += 1;
+                l.replace(",apollo-men-800,", &format!(",{},", names[k % names.len()])) + "\n"
+            } else {
+                format!("{l}\n")
+            }
+        })
+        .collect();
+    std::fs::write(d.join("data/throws.csv"), text).unwrap();
+    // Run from another folder: the paths are read from the throws file's folder.
+    let o = run_in(&d, &["throws", "data/throws.csv"]);
+    let (out, err) = (String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "{err}");
+    assert_eq!(out.matches("\njavelin Apollo 800 g new rules (men) (16 throws)").count(), 1, "{out}");
+    assert!(err.contains("name the same javelin as") && err.contains("flown and fitted as one"), "{err}");
+    // Two javelins fitted and no --model: --write-corrected asks which, and writes the one named.
+    let out_file = d.join("corrected.toml");
+    let o = run_in(&d, &["throws", "data/throws.csv", "--write-corrected", "corrected.toml"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && err.contains("several javelins have a fit") && err.contains("--model"), "{err}");
+    assert!(!out_file.exists());
+    let o =
+        run_in(&d, &["throws", "data/throws.csv", "--write-corrected", "corrected.toml", "--model", "sub/men.toml"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let written = std::fs::read_to_string(&out_file).unwrap();
+    assert!(written.contains("Apollo 800 g new rules (men) (corrected)"), "{written}");
+    std::fs::remove_dir_all(&d).ok();
+}

@@ -370,11 +370,38 @@ fn an_athletes_scatter_comes_from_the_throws_file_and_the_histogram_is_a_png() {
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    // The athlete's standard deviations, as the throws report gives them.
+    // The athlete's standard deviations, as the throws report gives them, to a thousandth.
     let t = run_javelin(&["throws", "examples/throws/workshop.csv", "--athlete", "Ben Sample", "--format", "json"], 60);
     let t: serde_json::Value = serde_json::from_slice(&t.stdout).unwrap();
-    assert_eq!(v["sd"]["angle"], t["athletes"][0]["sd"]["angle_deg"]);
-    assert_eq!(v["sd"]["pitch-rate"], t["athletes"][0]["sd"]["pitch_rate_dps"]);
+    let athlete = &t["athletes"][0];
+    for (sd, theirs) in [("angle", "angle_deg"), ("pitch-rate", "pitch_rate_dps"), ("height", "height_m")] {
+        let (a, b) = (v["sd"][sd].as_f64().unwrap(), athlete["sd"][theirs].as_f64().unwrap());
+        assert!((a - b).abs() <= 0.0005 && a == (a * 1000.0).round() / 1000.0, "{sd}: {a} against {b}");
+    }
+    // Centred on the athlete's mean release (VN, angles, pitch rate, height), not the default release.
+    let release = &v["meta"]["release"];
+    assert_eq!(release["speed_kind"], "nominal");
+    assert!((release["speed_mps"].as_f64().unwrap() - athlete["vn_mean_mps"].as_f64().unwrap()).abs() < 1e-9);
+    for key in ["angle_deg", "attack_deg", "pitch_rate_dps", "height_m"] {
+        assert!((release[key].as_f64().unwrap() - athlete["mean"][key].as_f64().unwrap()).abs() < 1e-9, "{key}");
+    }
+    // So the spread's mean range is about the athlete's mean-release distance (80.42 - 0.60 m for Ben),
+    // never the 90 m of the default release.
+    let mean_release_m =
+        athlete["optimum"]["range_m"].as_f64().unwrap() - athlete["gain_over_mean_m"].as_f64().unwrap();
+    let mean = v["range_m"]["mean"].as_f64().unwrap();
+    assert!((mean - mean_release_m).abs() < 1.5, "{mean} against {mean_release_m}");
+    assert!(String::from_utf8_lossy(&o.stderr).contains("centred on Ben Sample's mean release over 8 throws"));
+    // The ladies' athlete is flown with her own javelin; a release flag beside --from-throws is refused.
+    let o = run_javelin(
+        &["spread", "--from-throws", "examples/throws/workshop.csv", "--athlete", "Anna Example", "--n", "50"],
+        60,
+    );
+    assert!(String::from_utf8_lossy(&o.stdout).contains("javelin Apollo Aerodyne 600 g (ladies)"));
+    fails(
+        &["spread", "--from-throws", "examples/throws/workshop.csv", "--athlete", "Ben Sample", "--angle", "30"],
+        "leave out --angle",
+    );
     let img = image::open(&hist).unwrap();
     assert_eq!((img.width(), img.height()), (640, 512));
     std::fs::remove_dir_all(&dir).unwrap();
