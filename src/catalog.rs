@@ -177,7 +177,8 @@ pub fn find_beside(name: &str, folder: &Path) -> Result<Model, ModelError> {
     let path = Path::new(name);
     let has_folder = path.components().count() > 1 || path.is_absolute();
     let has_extension = name.ends_with(".toml") || is_library(path);
-    if !has_folder && !(has_extension && folder.join(path).exists()) {
+    let beside = has_folder || (has_extension && folder.join(path).exists());
+    if !beside {
         return find(name).map(canonical_source);
     }
     let joined = folder.join(path);
