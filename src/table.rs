@@ -364,7 +364,7 @@ impl TableModel {
             }
             t += "# alpha_deg, cl, cd, cm\npoints = [\n";
             for (a, c) in table.alpha_rad.iter().zip(&table.coefficients) {
-                t += &format!("  [{:?}, {:?}, {:?}, {:?}],\n", a.to_degrees(), c.cl, c.cd, c.cm);
+                t += &format!("  [{:?}, {:?}, {:?}, {:?}],\n", degrees_as_typed(*a), c.cl, c.cd, c.cm);
             }
             t += "]\n";
         }
@@ -392,6 +392,20 @@ impl TableModel {
     pub fn with_profile_text(self, text: String) -> Self {
         TableModel { profile_text: Some(text), ..self }
     }
+}
+
+/// An angle read in degrees and kept in radians, in degrees again as it was typed: the shortest decimal
+/// whose conversion gives these radians back (6.0, not the 6.000000000000001 of a plain conversion), so a
+/// file written from a table reads back to the same table and shows the angles it was made with.
+pub fn degrees_as_typed(rad: f64) -> f64 {
+    let plain = rad.to_degrees();
+    (0..=15)
+        .map(|digits| {
+            let scale = 10f64.powi(digits);
+            (plain * scale).round() / scale
+        })
+        .find(|d| d.to_radians() == rad)
+        .unwrap_or(plain)
 }
 
 /// What is wrong with one row `[alpha_deg, cl, cd, cm]` of a table.

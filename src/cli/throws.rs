@@ -288,6 +288,75 @@ pub fn text(r: &Report, file: &str) -> String {
     t
 }
 
+/// The most characters a model file's texts (`name`, `source`) may have (as `text::text_problem` checks).
+const MAX_TEXT: usize = 200;
+
+/// `text` cut to `most` characters, with "..." at the cut.
+fn cut(text: &str, most: usize) -> String {
+    if text.chars().count() <= most {
+        return text.to_string();
+    }
+    text.chars().take(most.saturating_sub(3)).collect::<String>() + "..."
+}
+
+/// The corrected javelin's `source`: what the fit did (the throws file by its name, the factors, their
+/// standard errors, the RMS), after the model's own note cut to what is left of the 200 characters, so
+/// that the file always loads back, from any throws path and after any number of corrections.
+fn corrected_source(old: &str, file: &str, fit: &throws::Fit, throws: usize) -> String {
+    let name = Path::new(file).file_name().map_or_else(|| file.to_string(), |n| n.to_string_lossy().into_owned());
+    let what = format!(
+        "corrected to the throws of {}: CL x {:.4} (se {:.4}), CD x {:.4} (se {:.4}), RMS {:.2} m over {throws} throws",
+        cut(&javelin::text::printable(&name), 40),
+        fit.lift_factor,
+        fit.lift_factor_se,
+        fit.drag_factor,
+        fit.drag_factor_se,
+        fit.rms_after_m
+    );
+    if old.is_empty() {
+        return cut(&what, MAX_TEXT);
+    }
+    let room = MAX_TEXT.saturating_sub(what.chars().count() + 2);
+    if room < 8 { cut(&what, MAX_TEXT) } else { format!("{}; {what}", cut(old, room)) }
+}
+
+/// The corrected javelin's name: "NAME (corrected)", then "(corrected 2)", "(corrected 3)" for a javelin
+/// corrected again; never past 200 characters.
+fn corrected_name(name: &str) -> String {
+    let (base, n) = match name.strip_suffix(')').and_then(|s| s.rsplit_once(" (corrected")) {
+        Some((base, "")) => (base, 2),
+        Some((base, k)) => match k.trim().parse::<u32>() {
+            Ok(k) => (base, k + 1),
+            Err(_) => (name, 1),
+        },
+        None => (name, 1),
+    };
+    let tail = if n == 1 { " (corrected)".to_string() } else { format!(" (corrected {n})") };
+    cut(base, MAX_TEXT - tail.len()) + &tail
+}
+
+/// The tables with CL and CD to 6 significant digits: the fit's factors are known to about 4, and a file of
+/// 0.003319358785847655 reads worse than one of 0.00331936 for nothing.
+fn rounded(t: &javelin::aero::Tables) -> javelin::aero::Tables {
+    let six = |v: f64| {
+        if v == 0.0 || !v.is_finite() {
+            return v;
+        }
+        let scale = 10f64.powi(5 - v.abs().log10().floor() as i32);
+        (v * scale).round() / scale
+    };
+    let tables = t
+        .tables()
+        .iter()
+        .map(|s| {
+            let c =
+                s.coefficients.iter().map(|c| javelin::aero::Coefficients { cl: six(c.cl), cd: six(c.cd), cm: c.cm });
+            javelin::aero::SpeedTable::new(s.airspeed_mps, s.alpha_rad.clone(), c.collect())
+        })
+        .collect();
+    javelin::aero::Tables::new(t.symmetric, tables)
+}
+
 /// Writes the fitted javelin's tables scaled, checks that the file loads and flies, and says what it did.
 fn write_corrected(
     r: &Report,
@@ -328,29 +397,43 @@ fn write_corrected(
             fit.drag_factor
         )
     })?;
-    let old = match m.source_note() {
-        None | Some("") => String::new(),
-        Some(s) => format!("{s}; "),
-    };
-    let source = format!(
-        "{old}corrected to the throws of {file}: CL x {:.4} (se {:.4}), CD x {:.4} (se {:.4}), RMS {:.2} m after over {} throws",
-        fit.lift_factor, fit.lift_factor_se, fit.drag_factor, fit.drag_factor_se, fit.rms_after_m, chosen.throws
-    );
+    let scaled = rounded(&tables.scaled(fit.lift_factor, fit.drag_factor));
+    // Coefficients no javelin of this size can have are refused with words, before anything is written.
+    let bounds = m.javelin().coefficient_bounds(m.reference());
+    for t in scaled.tables() {
+        for (a, c) in t.alpha_rad.iter().zip(&t.coefficients) {
+            if let Some(p) = c.problem(&bounds) {
+                return Err(format!(
+                    "--write-corrected: lift_factor {:.4} and drag_factor {:.4} give, at alpha {} deg, {p}: the throws do not fit this javelin's tables; nothing written",
+                    fit.lift_factor,
+                    fit.drag_factor,
+                    javelin::text::num(javelin::table::degrees_as_typed(*a))
+                ));
+            }
+        }
+    }
+    let source = corrected_source(m.source_note().unwrap_or(""), file, &fit, chosen.throws);
     let mut javelin_spec = m.javelin().clone();
-    javelin_spec.name = format!("{} (corrected)", javelin_spec.name);
+    javelin_spec.name = corrected_name(&javelin_spec.name);
     let corrected = javelin::table::TableModel::from_parts(
         javelin_spec,
         m.reference().clone(),
-        tables.scaled(fit.lift_factor, fit.drag_factor),
+        scaled,
         &source,
         javelin::aero::ModelSource::Made { origin: format!("{} corrected to {file}", m.javelin().name) },
     );
-    let toml_text = format!(
-        "# {} corrected to measured throws by `javelin throws` (javelin {}).\n{}",
-        m.javelin().name,
+    // The whole story in comments, which have no length limit: the throws file's path as given, and the
+    // note of the javelin corrected in full.
+    let mut toml_text = format!(
+        "# {} corrected to measured throws by `javelin throws` (javelin {}).\n# throws file: {}\n",
+        javelin::text::printable(&m.javelin().name),
         env!("CARGO_PKG_VERSION"),
-        corrected.to_toml()
+        javelin::text::printable(file),
     );
+    if let Some(note) = m.source_note().filter(|n| !n.is_empty()) {
+        toml_text += &format!("# the corrected javelin's source: {}\n", javelin::text::printable(note));
+    }
+    toml_text += &corrected.to_toml();
     javelin::table::TableModel::from_toml(&toml_text, &path.display().to_string())
         .map_err(|e| format!("the corrected table does not load back (a bug): {e}"))?;
     javelin::files::write_file(path, toml_text.as_bytes(), javelin::files::Overwrite::Never).map_err(|e| match e {

@@ -468,3 +468,51 @@ fn the_screens_notes_of_skipped_rows_are_bounded() {
     assert_eq!(l.notes.len(), javelin::throws::MAX_ROWS_SHOWN + 1);
     assert_eq!(l.notes.last().unwrap(), "and 70 more (the first 50 are shown)");
 }
+
+/// Every corrected javelin loads back: from a long throws path, of a javelin corrected already (again and
+/// again), with its alpha values as the table had them; a fit that would give coefficients no javelin of
+/// its size can have is refused with words and writes nothing.
+#[test]
+fn every_corrected_javelin_loads_back_or_is_refused_before_writing() {
+    let dir = std::env::temp_dir().join(format!("javelin-corrected-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let deep = dir.join("d".repeat(200));
+    std::fs::create_dir_all(&deep).unwrap();
+    let model = catalog::find("apollo-men-800").unwrap();
+    let file = deep.join(format!("{}.csv", "x".repeat(200)));
+    std::fs::write(&file, flown_file(&*model, 1.05, 0.95)).unwrap();
+    let mut from = "apollo-men-800".to_string();
+    for round in 1..=3 {
+        let out = dir.join(format!("c{round}.toml"));
+        let text = flown_file(&*model, 1.05, 0.95).replace(",apollo-men-800,", &format!(",{from},"));
+        std::fs::write(&file, text).unwrap();
+        let o = run_javelin(&["throws", file.to_str().unwrap(), "--write-corrected", out.to_str().unwrap()], 60);
+        assert!(o.status.success(), "round {round}: {}", String::from_utf8_lossy(&o.stderr));
+        let back = catalog::load_path(&out).unwrap();
+        let want = if round == 1 { " (corrected)".to_string() } else { format!(" (corrected {round})") };
+        assert_eq!(back.javelin().name, format!("Apollo 800 g new rules (men){want}"));
+        let written = std::fs::read_to_string(&out).unwrap();
+        assert!(written.contains("\n  [6.0, ") && !written.contains("000000000"), "{written}");
+        assert!(written.contains(&format!("# throws file: {}", file.display())));
+        from = out.to_str().unwrap().to_string();
+    }
+    // CD of 4 at 90 deg is possible for this javelin (at most 5), but not 1.5 times that.
+    let men = std::fs::read_to_string("models/apollo-men-800.toml").unwrap();
+    let draggy = men.replace("[ 90.0,  0.00000,  0.65000, -0.07944]", "[ 90.0,  0.00000,  4.00000, -0.07944]");
+    assert_ne!(draggy, men);
+    let draggy_path = dir.join("draggy.toml");
+    std::fs::write(&draggy_path, &draggy).unwrap();
+    let draggy_model = catalog::load_path(&draggy_path).unwrap();
+    let text = flown_file(&*draggy_model, 1.0, 1.5).replace(",apollo-men-800,", ",draggy.toml,");
+    std::fs::write(dir.join("draggy.csv"), text).unwrap();
+    let out = dir.join("refused.toml");
+    let o = run_javelin(
+        &["throws", dir.join("draggy.csv").to_str().unwrap(), "--write-corrected", out.to_str().unwrap()],
+        60,
+    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && err.contains("at alpha 90 deg") && err.contains("nothing written"), "{err}");
+    assert!(!err.contains("a bug"), "{err}");
+    assert!(!out.exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
