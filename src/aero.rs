@@ -323,6 +323,12 @@ impl Javelin {
                 });
             }
         }
+        if self.name.trim().is_empty() {
+            out.push(FieldProblem {
+                field: "javelin.name".into(),
+                message: "is empty; name the javelin as the lists and screens should show it".into(),
+            });
+        }
         for (field, text) in
             [("javelin.name", &self.name), ("javelin.maker", &self.maker), ("javelin.rules", &self.rules)]
         {

@@ -238,6 +238,14 @@ pub struct Entry {
 
 /// Every model that can be found: bundled first, then the files in the model directories.
 pub fn list() -> Vec<Entry> {
+    list_with_problems().0
+}
+
+/// [`list`], and a line for each file in the model directories that looks like a model but cannot be
+/// listed (a file name that is not UTF-8 cannot be typed as a model's name): what `models list` and the
+/// window report instead of leaving it out without a word.
+pub fn list_with_problems() -> (Vec<Entry>, Vec<String>) {
+    let mut problems = Vec::new();
     let mut out: Vec<Entry> = BUNDLED
         .iter()
         .chain(&BUNDLED_PROFILES)
@@ -252,7 +260,10 @@ pub fn list() -> Vec<Entry> {
             if !(is_toml || is_library(&p)) {
                 continue;
             }
-            let Some(stem) = p.file_stem().and_then(|s| s.to_str()) else { continue };
+            let Some(stem) = p.file_stem().and_then(|s| s.to_str()) else {
+                problems.push(format!("{:?}: the file name is not UTF-8; rename it to use the model", p));
+                continue;
+            };
             // A copy of a bundled file in ./models is the bundled model; list it once. A different file of a
             // bundled name is listed too (it is what the name loads: `shadowing`).
             if out.iter().any(|e| e.key == stem) && shadowing(stem).as_deref() != Some(p.as_path()) {
@@ -263,7 +274,7 @@ pub fn list() -> Vec<Entry> {
             out.push(Entry { key: stem.to_string(), source });
         }
     }
-    out
+    (out, problems)
 }
 
 /// What identifies a model's data: its name, where it came from, and the SHA-256 of the bytes it was read

@@ -170,12 +170,7 @@ impl std::error::Error for WriteError {}
 /// clobbered) or renamed over the old file (`Overwrite::Allowed`: readers see the old file or the new one).
 pub fn write_file(path: &Path, bytes: &[u8], overwrite: Overwrite) -> Result<(), WriteError> {
     use std::io::Write;
-    match std::fs::symlink_metadata(path) {
-        Ok(m) if m.file_type().is_symlink() => return Err(WriteError::Symlink(path.to_path_buf())),
-        Ok(m) if !m.is_file() => return Err(WriteError::NotAFile(path.to_path_buf(), kind(&m))),
-        Ok(_) if overwrite == Overwrite::Never => return Err(WriteError::Exists(path.to_path_buf())),
-        _ => {}
-    }
+    check_writable(path, overwrite)?;
     let folder = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => PathBuf::from("."),
@@ -217,6 +212,17 @@ pub fn write_file(path: &Path, bytes: &[u8], overwrite: Overwrite) -> Result<(),
         });
     }
     Ok(())
+}
+
+/// What [`write_file`] would refuse at `path` before writing: a symbolic link, something that is not a
+/// file, an existing file unless `overwrite` allows it. A command checks its outputs so before any work.
+pub fn check_writable(path: &Path, overwrite: Overwrite) -> Result<(), WriteError> {
+    match std::fs::symlink_metadata(path) {
+        Ok(m) if m.file_type().is_symlink() => Err(WriteError::Symlink(path.to_path_buf())),
+        Ok(m) if !m.is_file() => Err(WriteError::NotAFile(path.to_path_buf(), kind(&m))),
+        Ok(_) if overwrite == Overwrite::Never => Err(WriteError::Exists(path.to_path_buf())),
+        _ => Ok(()),
+    }
 }
 
 /// Refuses a path whose extension is not one of `allowed`; `what` names what the program writes there.

@@ -21,9 +21,9 @@ use std::path::{Path, PathBuf};
 /// named in the message line and in the returned note (for stderr: the message line shows at most 12
 /// lines).
 pub fn with_user_models(mut s: Session) -> (Session, Option<String>) {
-    let mut failed = Vec::new();
+    let (entries, mut failed) = crate::catalog::list_with_problems();
     let mut loaded = Vec::new();
-    for e in crate::catalog::list() {
+    for e in entries {
         let Some(path) = e.source.path() else { continue };
         match crate::catalog::load_path(path) {
             Ok(m) => loaded.push(m),

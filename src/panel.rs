@@ -42,6 +42,11 @@ impl Panel {
         wants
     }
 
+    /// Takes the keyboard focus away from the panel's widgets (Esc): the keys are the screens' again.
+    pub fn release_focus(&self) {
+        egui_macroquad::cfg(|ctx| ctx.memory_mut(|m| m.stop_text_input()));
+    }
+
     /// Draws the panel and applies what was changed in it.
     pub fn show(&mut self, app: &mut App) {
         let (mut fly, mut open_throws, mut show_throws) = (false, false, false);

@@ -19,6 +19,12 @@ pub fn text_problem(s: &str) -> Option<String> {
     if let Some(c) = s.chars().find(|c| c.is_control()) {
         return Some(format!("contains the control character U+{:04X}; names are printable text", c as u32));
     }
+    if let Some(c) = s.chars().find(|&c| is_bidi_control(c)) {
+        return Some(format!(
+            "contains the bidirectional control U+{:04X}, which reorders the text around it on a terminal; names are printable text",
+            c as u32
+        ));
+    }
     if s.chars().count() > 200 {
         return Some(format!("is {} characters long; at most 200", s.chars().count()));
     }
@@ -28,22 +34,19 @@ pub fn text_problem(s: &str) -> Option<String> {
 /// Text made safe to print on a terminal or draw: control characters (ESC, newlines inside a name, ...)
 /// become `\u{1b}`-style escapes; everything else is kept.
 pub fn printable(s: &str) -> std::borrow::Cow<'_, str> {
-    if !s.chars().any(|c| c.is_control() && c != '\n' && c != '\t') {
+    let escaped = |c: char| (c.is_control() && c != '\n' && c != '\t') || is_bidi_control(c);
+    if !s.chars().any(escaped) {
         return std::borrow::Cow::Borrowed(s);
     }
     std::borrow::Cow::Owned(
-        s.chars()
-            .map(
-                |c| {
-                    if c.is_control() && c != '\n' && c != '\t' {
-                        c.escape_unicode().to_string()
-                    } else {
-                        c.to_string()
-                    }
-                },
-            )
-            .collect(),
+        s.chars().map(|c| if escaped(c) { c.escape_unicode().to_string() } else { c.to_string() }).collect(),
     )
+}
+
+/// The characters that change the direction of the text around them (Unicode's explicit bidirectional
+/// formatting characters and marks): printed raw, `Apollo U+202E gnp.exe` shows as `Apollo exe.png`.
+pub fn is_bidi_control(c: char) -> bool {
+    matches!(c, '\u{061C}' | '\u{200E}' | '\u{200F}' | '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}')
 }
 
 /// An error as its words in JSON (null when there is none).
@@ -63,5 +66,8 @@ mod tests {
         assert_eq!(printable("Apollo"), "Apollo");
         assert_eq!(printable("a\u{1b}[31mred"), "a\\u{1b}[31mred");
         assert_eq!(printable("légère"), "légère");
+        assert_eq!(printable("Apollo \u{202e}gnp.exe"), "Apollo \\u{202e}gnp.exe");
+        assert!(text_problem("Apollo \u{2067}x").is_some_and(|p| p.contains("bidirectional control U+2067")));
+        assert!(text_problem("Aérodyne 600 g").is_none());
     }
 }

@@ -199,10 +199,13 @@ fn start_session(replaying: bool, replay_threads: bool, prefs: &Prefs, note: Opt
 }
 
 /// The keys and characters of this frame as the app's events; F11 (full screen) and F12 (the panel) are
-/// the window's own, and what the panel's text fields take is not the app's.
+/// the window's own. What the panel's focused widget takes (characters, Enter, arrows, Tab) is not the
+/// app's; the function keys always are, and Esc takes the focus out of the panel and is the app's too, so
+/// one Tab into the panel never leaves F9, F10 or Esc dead.
 fn read_keys(panel: &mut Panel, fullscreen: &mut bool, events: &mut Vec<Event>) {
+    let panel_has_keys = panel.wants_keyboard();
     while let Some(ch) = get_char_pressed() {
-        if !ch.is_control() && !panel.wants_keyboard() {
+        if !ch.is_control() && !panel_has_keys {
             events.push(Event::Char(ch));
         }
     }
@@ -213,13 +216,17 @@ fn read_keys(panel: &mut Panel, fullscreen: &mut bool, events: &mut Vec<Event>) 
                 set_fullscreen(*fullscreen);
             }
             KeyCode::F12 => panel.open = !panel.open,
-            other => {
-                if let Some(key) = key_of(other)
-                    && !panel.wants_keyboard()
-                {
-                    events.push(Event::Key(key));
+            other => match key_of(other) {
+                Some(key @ Key::F(_)) => events.push(Event::Key(key)),
+                Some(Key::Escape) => {
+                    if panel_has_keys {
+                        panel.release_focus();
+                    }
+                    events.push(Event::Key(Key::Escape));
                 }
-            }
+                Some(key) if !panel_has_keys => events.push(Event::Key(key)),
+                _ => {}
+            },
         }
     }
 }

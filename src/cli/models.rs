@@ -20,27 +20,33 @@ pub fn models(action: ModelsAction) -> Result<(), String> {
     let mut o = out();
     match action {
         ModelsAction::List => {
-            let mut t = String::new();
-            for e in catalog::list() {
+            let (entries, problems) = catalog::list_with_problems();
+            for p in problems {
+                eprintln!("javelin: not listed: {}", printable(&p));
+            }
+            // Key, name, where from: the columns as wide as their longest entry.
+            let mut rows: Vec<[String; 3]> = Vec::new();
+            for e in entries {
                 let loaded = match e.source.path() {
                     None => catalog::bundled(&e.key).ok_or_else(|| "not bundled".to_string()),
                     Some(path) => catalog::load_path(path).map_err(|e| e.to_string()),
                 };
                 let shadows = e.source.path().is_some() && catalog::bundled(&e.key).is_some();
-                let origin = match e.source.path() {
+                let mut origin = match e.source.path() {
                     None => "bundled".to_string(),
                     Some(path) => path.display().to_string(),
                 };
-                let note = if shadows {
-                    format!(" (the name {} loads this file, not the bundled one)", e.key)
-                } else {
-                    String::new()
-                };
+                if shadows {
+                    origin += &format!(" (the name {} loads this file, not the bundled one)", e.key);
+                }
                 match loaded {
-                    Ok(m) => t += &format!("{:<24} {:<36} {}{note}\n", e.key, m.javelin().name, origin),
-                    Err(err) => t += &format!("{:<24} {:<36} {} (broken: {})\n", e.key, "?", origin, err),
+                    Ok(m) => rows.push([e.key, m.javelin().name.clone(), origin]),
+                    Err(err) => rows.push([e.key, "?".into(), format!("{origin} (broken: {err})")]),
                 }
             }
+            let width = |k: usize| rows.iter().map(|r| r[k].chars().count()).max().unwrap_or(0);
+            let (wk, wn) = (width(0), width(1));
+            let t: String = rows.iter().map(|[k, n, o]| format!("{k:<wk$}  {n:<wn$}  {o}\n")).collect();
             write_or_fail(o.write_all(printable(&t).as_bytes()))
         }
         ModelsAction::Show { name, format: ReportFormat::Text } => {

@@ -109,6 +109,27 @@ pub fn load(
     Ok((list, javelins, warnings))
 }
 
+/// What is written where is checked before any work: the corrected table is TOML, a new file; the report
+/// folder can take the report.
+fn check_outputs(a: &ThrowsArgs) -> Result<(), String> {
+    if let Some(path) = &a.write_corrected {
+        javelin::files::check_extension(path, &["toml"], "the corrected javelin (a TOML table)")
+            .map_err(|e| format!("--write-corrected {e}"))?;
+        if std::fs::symlink_metadata(path).is_ok_and(|m| m.is_dir()) {
+            return Err(format!("--write-corrected {}: is a folder; name the new TOML file to write", path.display()));
+        }
+        javelin::files::check_writable(path, javelin::files::Overwrite::Never).map_err(|e| match e {
+            javelin::files::WriteError::Exists(_) => format!("--write-corrected {e} (choose a new name)"),
+            other => format!("--write-corrected {other}"),
+        })?;
+    }
+    // A report folder that cannot take the report is refused before the throws are flown.
+    if let Some(dir) = &a.report {
+        javelin::files::report_folder(dir, &["report.html", "report.md"]).map_err(|e| format!("--report {e}"))?;
+    }
+    Ok(())
+}
+
 pub fn run(a: ThrowsArgs) -> Result<(), String> {
     let delimiter = u8::try_from(a.delimiter)
         .ok()
@@ -119,18 +140,7 @@ pub fn run(a: ThrowsArgs) -> Result<(), String> {
                 a.delimiter
             )
         })?;
-    // What is written where is checked before any work: the corrected table is TOML, a new file.
-    if let Some(path) = &a.write_corrected {
-        javelin::files::check_extension(path, &["toml"], "the corrected javelin (a TOML table)")
-            .map_err(|e| format!("--write-corrected {e}"))?;
-        if std::fs::symlink_metadata(path).is_ok_and(|m| m.is_dir()) {
-            return Err(format!("--write-corrected {}: is a folder; name the new TOML file to write", path.display()));
-        }
-    }
-    // A report folder that cannot take the report is refused before the throws are flown.
-    if let Some(dir) = &a.report {
-        javelin::files::report_folder(dir, &["report.html", "report.md"]).map_err(|e| format!("--report {e}"))?;
-    }
+    check_outputs(&a)?;
     let opts = ReadOptions { delimiter, decimal_comma: a.decimal_comma, skip_bad: a.skip_bad };
     let model = a.model.clone().unwrap_or_else(|| catalog::DEFAULT_MODEL.to_string());
     let (list, javelins, mut warnings) = load(&a.file, &model, a.athlete.as_deref(), &opts)?;
@@ -357,6 +367,28 @@ fn rounded(t: &javelin::aero::Tables) -> javelin::aero::Tables {
     javelin::aero::Tables::new(t.symmetric, tables)
 }
 
+/// Coefficients no javelin of this size can have are refused with words, before anything is written.
+fn within_bounds(
+    scaled: &javelin::aero::Tables,
+    m: &dyn javelin::aero::AeroModel,
+    fit: &throws::Fit,
+) -> Result<(), String> {
+    let bounds = m.javelin().coefficient_bounds(m.reference());
+    for t in scaled.tables() {
+        for (a, c) in t.alpha_rad.iter().zip(&t.coefficients) {
+            if let Some(p) = c.problem(&bounds) {
+                return Err(format!(
+                    "--write-corrected: lift_factor {:.4} and drag_factor {:.4} give, at alpha {} deg, {p}: the throws do not fit this javelin's tables; nothing written",
+                    fit.lift_factor,
+                    fit.drag_factor,
+                    javelin::text::num(javelin::table::degrees_as_typed(*a))
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Writes the fitted javelin's tables scaled, checks that the file loads and flies, and says what it did.
 fn write_corrected(
     r: &Report,
@@ -398,20 +430,7 @@ fn write_corrected(
         )
     })?;
     let scaled = rounded(&tables.scaled(fit.lift_factor, fit.drag_factor));
-    // Coefficients no javelin of this size can have are refused with words, before anything is written.
-    let bounds = m.javelin().coefficient_bounds(m.reference());
-    for t in scaled.tables() {
-        for (a, c) in t.alpha_rad.iter().zip(&t.coefficients) {
-            if let Some(p) = c.problem(&bounds) {
-                return Err(format!(
-                    "--write-corrected: lift_factor {:.4} and drag_factor {:.4} give, at alpha {} deg, {p}: the throws do not fit this javelin's tables; nothing written",
-                    fit.lift_factor,
-                    fit.drag_factor,
-                    javelin::text::num(javelin::table::degrees_as_typed(*a))
-                ));
-            }
-        }
-    }
+    within_bounds(&scaled, &**m, &fit)?;
     let source = corrected_source(m.source_note().unwrap_or(""), file, &fit, chosen.throws);
     let mut javelin_spec = m.javelin().clone();
     javelin_spec.name = corrected_name(&javelin_spec.name);

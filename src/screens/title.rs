@@ -54,20 +54,30 @@ impl Screen for TitleScreen {
         javelin(f, (320.0, 150.0), 0.25, (1.0, 1.7), 110.0, c::WHITE);
         f.arc(320, 150, 40.0, 0.25, 0.9, c::GREEN);
         f.text(60, 205, "Choose a javelin:", c::WHITE, 1);
-        for (i, m) in s.models().iter().enumerate().take(18) {
-            let y = 222 + 14 * i as i32;
+        // A window of the list that keeps the selection in view, with how many more lie above and below.
+        let (first, shown) = list_window(s.models().len(), s.model_index());
+        let more = |f: &mut Frame, n: usize, y: i32, arrow: &str| {
+            if n > 0 {
+                f.text_right(W as i32 - 60, y, &format!("{arrow} {n} more"), c::GREY);
+            }
+        };
+        more(f, first, 205, "^");
+        for (row, (i, m)) in s.models().iter().enumerate().skip(first).take(shown).enumerate() {
+            let y = 222 + 14 * row as i32;
             let j = m.javelin();
             let sel = i == s.model_index();
             if sel {
                 f.fill_rect(52, y - 3, W as i32 - 52, y + 9, c::BLUE);
             }
             let col = if sel { c::YELLOW } else { c::WHITE };
-            f.text(60, y, &format!("{}  {}", i + 1, j.name), col, 1);
+            let digit = if i < 9 { format!("{}", i + 1) } else { " ".to_string() };
+            f.text(60, y, &format!("{digit}  {}", j.name), col, 1);
             let kind = format!("{} {:.0} g {:.2} m", m.kind(), j.mass_kg * 1000.0, j.length_m);
             f.text_right(W as i32 - 60, y, &kind, if sel { c::YELLOW } else { c::GREY });
         }
         let m = s.model();
-        let y = 232 + 14 * s.models().len().min(18) as i32;
+        let y = 232 + 14 * shown as i32;
+        more(f, s.models().len() - first - shown, y - 10, "v");
         f.text(60, y, &format!("maker: {}", m.javelin().maker), c::GREY, 1);
         if !m.javelin().rules.is_empty() {
             f.text(60, y + 12, &format!("rules: {}", m.javelin().rules), c::GREY, 1);
@@ -91,5 +101,34 @@ impl Screen for TitleScreen {
         );
         f.text_centred(W as i32 / 2, 460, "not the authors' wind-tunnel tables (see README).", c::GREY, 1);
         footer(f, "Up/Down or 1-9 choose  Enter release data  D design  T throws  Q quit");
+    }
+}
+
+/// The most models the title lists at once: the rows between the heading and the selected javelin's
+/// details, which must end above the notes at the foot.
+pub const LIST_ROWS: usize = 10;
+
+/// The first model shown and how many, for `n` models with `selected` chosen: the selection always in
+/// view, a row of context above it where there is one.
+pub fn list_window(n: usize, selected: usize) -> (usize, usize) {
+    let shown = n.min(LIST_ROWS);
+    let first = selected.saturating_sub(1).min(n - shown);
+    (first, shown)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_list_window_keeps_the_selection_in_view() {
+        assert_eq!(list_window(6, 5), (0, 6));
+        for n in [11, 25, 100] {
+            for sel in 0..n {
+                let (first, shown) = list_window(n, sel);
+                assert_eq!(shown, LIST_ROWS);
+                assert!(first <= sel && sel < first + shown && first + shown <= n, "{n} {sel}");
+            }
+        }
     }
 }

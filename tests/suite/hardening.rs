@@ -381,7 +381,10 @@ fn every_output_file_refuses_an_existing_file_and_a_symbolic_link() {
         ),
         (vec!["spread".into(), "--sd".into(), "angle=2".into(), "--n".into(), "20".into(), "--hist".into()], "png"),
         (vec!["spread".into(), "--sd".into(), "angle=2".into(), "--n".into(), "20".into(), "--draws".into()], "csv"),
-        (vec!["throws".into(), throws.into(), "--write-corrected".into()], "toml"),
+        (
+            vec!["throws".into(), throws.into(), "--model".into(), "apollo-men-800".into(), "--write-corrected".into()],
+            "toml",
+        ),
     ];
     for (i, (args, ext)) in cases.iter().enumerate() {
         let existing = d.join(format!("existing-{i}.{ext}"));
@@ -577,5 +580,25 @@ fn one_javelin_file_is_one_javelin_however_a_throws_file_names_it() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let written = std::fs::read_to_string(&out_file).unwrap();
     assert!(written.contains("Apollo 800 g new rules (men) (corrected)"), "{written}");
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[test]
+fn an_empty_name_a_bidirectional_control_and_a_file_name_not_utf8_are_reported() {
+    use std::os::unix::ffi::OsStrExt;
+    let d = scratch("names");
+    std::fs::create_dir_all(d.join("models")).unwrap();
+    let named =
+        |name: &str| men_toml().replace("name = \"Apollo 800 g new rules (men)\"", &format!("name = \"{name}\""));
+    std::fs::write(d.join("models/empty.toml"), named("")).unwrap();
+    std::fs::write(d.join("models/bidi.toml"), named("Apollo \u{202e}gnp.exe")).unwrap();
+    let not_utf8 = std::ffi::OsStr::from_bytes(b"bad\xff.toml");
+    std::fs::write(d.join("models").join(not_utf8), men_toml()).unwrap();
+    let o = run_in(&d, &["models", "list"]);
+    let (out, err) = (String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+    assert!(out.contains("javelin.name: is empty"), "{out}");
+    assert!(out.contains("bidirectional control U+202E") && !out.contains('\u{202e}'), "{out}");
+    assert!(err.contains("bad\\xFF.toml") && err.contains("not UTF-8"), "{err}");
+    fails(&["models", "check", d.join("models/bidi.toml").to_str().unwrap()], "bidirectional control U+202E");
     std::fs::remove_dir_all(&d).ok();
 }

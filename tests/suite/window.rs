@@ -10,6 +10,35 @@ use std::process::Command;
 /// turns.
 static DISPLAY_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
+/// xdotool is there, or the test says so and passes (unless the window test is required).
+fn xdotool_or_skip() -> bool {
+    if Command::new("xdotool").arg("version").output().is_ok() {
+        return true;
+    }
+    assert!(
+        std::env::var_os("JAVELIN_REQUIRE_WINDOW_TEST").is_none(),
+        "JAVELIN_REQUIRE_WINDOW_TEST is set but xdotool is missing (apt-get install xdotool)"
+    );
+    eprintln!("xdotool test skipped: no xdotool");
+    false
+}
+
+/// One key sent to the focused window, then time for the window to take it.
+fn key(k: &str) {
+    let st = Command::new("xdotool").args(["key", k]).status().unwrap();
+    assert!(st.success(), "xdotool key {k}");
+    std::thread::sleep(std::time::Duration::from_millis(400));
+}
+
+/// True once `p` exists, waiting at most `secs`.
+fn wait_for(p: &Path, secs: u64) -> bool {
+    let until = std::time::Instant::now() + std::time::Duration::from_secs(secs);
+    while !p.exists() && std::time::Instant::now() < until {
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    p.exists()
+}
+
 fn display_or_skip() -> bool {
     if std::env::var_os("DISPLAY").is_some() {
         return true;
@@ -77,12 +106,7 @@ fn the_window_survives_bad_settings_and_a_broken_non_ascii_model() {
     if !display_or_skip() {
         return;
     }
-    if Command::new("xdotool").arg("version").output().is_err() {
-        assert!(
-            std::env::var_os("JAVELIN_REQUIRE_WINDOW_TEST").is_none(),
-            "JAVELIN_REQUIRE_WINDOW_TEST is set but xdotool is missing (apt-get install xdotool)"
-        );
-        eprintln!("xdotool test skipped: no xdotool");
+    if !xdotool_or_skip() {
         return;
     }
     let dir = std::env::temp_dir().join(format!("javelin-xdotool-{}", std::process::id()));
@@ -107,19 +131,7 @@ fn the_window_survives_bad_settings_and_a_broken_non_ascii_model() {
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    let key = |k: &str| {
-        let st = Command::new("xdotool").args(["key", k]).status().unwrap();
-        assert!(st.success(), "xdotool key {k}");
-        std::thread::sleep(std::time::Duration::from_millis(400));
-    };
     let dump = dir.join("dumps").join("javelin-0001.png");
-    let wait_for = |p: &Path, secs: u64| {
-        let until = std::time::Instant::now() + std::time::Duration::from_secs(secs);
-        while !p.exists() && std::time::Instant::now() < until {
-            std::thread::sleep(std::time::Duration::from_millis(100));
-        }
-        p.exists()
-    };
     // The window is up when it answers: F9 on the title screen dumps it.
     std::thread::sleep(std::time::Duration::from_secs(4));
     key("F9");
@@ -154,5 +166,56 @@ fn the_window_survives_bad_settings_and_a_broken_non_ascii_model() {
     assert!(err.contains("settings.toml") && err.contains("prototype-l"), "the start-up notes on stderr: {err}");
     let _ = std::fs::copy(&dump, std::env::temp_dir().join("javelin-xdotool-title.png"));
     let _ = std::fs::copy(&second, std::env::temp_dir().join("javelin-xdotool-flight.png"));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Issue 27: with the F12 panel open and one of its widgets focused (Tab), the program's own keys still
+/// work: F9 and F10 dump, Esc takes the focus out of the panel and goes back a screen.
+#[test]
+fn the_panels_focus_leaves_the_function_keys_and_esc_to_the_program() {
+    let _turn = DISPLAY_LOCK.lock().unwrap_or_else(|p| p.into_inner());
+    if !display_or_skip() || !xdotool_or_skip() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("javelin-panel-keys-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("config")).unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_javelin"))
+        .current_dir(&dir)
+        .env("XDG_CONFIG_HOME", dir.join("config"))
+        .env("XDG_DATA_HOME", dir.join("data"))
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let dump = |n: u32, bw: bool| dir.join("dumps").join(format!("javelin-{n:04}{}.png", if bw { "-bw" } else { "" }));
+    std::thread::sleep(std::time::Duration::from_secs(4));
+    key("F9");
+    let up = wait_for(&dump(1, false), 20);
+    let steps_answered = up && {
+        key("Return");
+        key("F12");
+        std::thread::sleep(std::time::Duration::from_secs(1));
+        key("Tab");
+        key("Tab");
+        key("F9");
+        let f9 = wait_for(&dump(2, false), 10);
+        key("F10");
+        // Black-and-white dumps are numbered on their own.
+        let f10 = wait_for(&dump(1, true), 10);
+        key("Escape");
+        key("F9");
+        f9 && f10 && wait_for(&dump(3, false), 10)
+    };
+    let _ = child.kill();
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(up, "the window never answered F9: {err}");
+    assert!(steps_answered, "a key was swallowed by the panel's focus: {err}");
+    // Esc went back from the release data to the title: the last dump is the first one again.
+    let (first, last) =
+        (image::open(dump(1, false)).unwrap().to_rgb8(), image::open(dump(3, false)).unwrap().to_rgb8());
+    assert!(first == last, "after Esc the screen is not the title");
+    assert!(image::open(dump(2, false)).unwrap().to_rgb8() != first, "F9 in the panel dumped the release data");
     std::fs::remove_dir_all(&dir).ok();
 }
