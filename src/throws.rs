@@ -979,7 +979,13 @@ pub fn analyse(
         if own.is_empty() {
             continue;
         }
-        progress(&format!("fit {}", model.javelin().name));
+        progress(&format!(
+            "javelin {} of {}: the fit of {} to its {} throws",
+            j + 1,
+            javelins.models.len(),
+            model.javelin().name,
+            own.len()
+        ));
         let residuals: Vec<f64> = own.iter().map(|o| o.1).collect();
         let n = residuals.len() as f64;
         let rms = (residuals.iter().map(|r| r * r).sum::<f64>() / n).sqrt();
@@ -1027,10 +1033,13 @@ fn athlete_reports(
         athletes[k].1.push(*t);
     }
     use rayon::prelude::*;
+    let started = std::sync::atomic::AtomicUsize::new(0);
+    let total = athletes.len();
     let done: Vec<(AthleteReport, usize)> = athletes
         .par_iter()
         .map(|(name, own)| {
-            progress(&format!("athlete {name}"));
+            let k = started.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            progress(&format!("athlete {k} of {total}: {name}'s optimum"));
             athlete_report(name, own, javelins, default, env)
         })
         .collect();
