@@ -1386,10 +1386,18 @@ fn search_factors(
     };
     let mut lambda = 1e-3;
     let mut jac = vec![[0.0; 2]; n];
+    // After a step this small the Jacobian is that of the point before to far below the digits the fit
+    // prints (the range is smooth in the factors): the next step is taken with it (two passes of the throws
+    // saved, a third of the last iterations' flights), and the standard errors use it.
+    const JACOBIAN_KEPT_BELOW: f64 = 1e-5;
+    let mut last_move = f64::INFINITY;
     for _ in 0..50 {
         // Jacobian of the residuals: d(measured - simulated)/dp, by forward differences (one pass of the
         // throws a factor; the range is smooth in the factors).
         for k in 0..2 {
+            if last_move < JACOBIAN_KEPT_BELOW {
+                break;
+            }
             let mut up = p;
             up[k] += H;
             let Some(ru) = residuals(up, flights) else {
@@ -1416,6 +1424,7 @@ fn search_factors(
                     (p, r) = (trial, rt);
                     lambda = (lambda * 0.3).max(1e-9);
                     improved = moved > STEP_TOLERANCE;
+                    last_move = moved;
                     break;
                 }
                 _ => lambda *= 10.0,
