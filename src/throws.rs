@@ -124,19 +124,57 @@ impl fmt::Display for BadRow {
     }
 }
 
-/// Why a throws file was refused: every bad row, or one problem with the whole file.
+/// Why a throws file was refused: the bad rows (the first [`MAX_ROWS_SHOWN`] of them, then how many more),
+/// or one problem with the whole file.
 #[derive(Debug, Clone, PartialEq)]
-pub struct ThrowsError(pub Vec<BadRow>);
+pub struct ThrowsError(pub Vec<BadRow>, pub usize);
 
-/// The most bad rows a message names; the rest are counted ("and N more").
+impl ThrowsError {
+    /// The error of these bad rows (at most [`MAX_ROWS_SHOWN`] kept, the rest counted).
+    pub fn of(rows: Vec<BadRow>) -> ThrowsError {
+        let mut list = BadRowList::default();
+        rows.into_iter().for_each(|r| list.push(r));
+        ThrowsError(list.rows, list.more)
+    }
+
+    /// How many bad rows there were, those kept and those counted.
+    pub fn count(&self) -> usize {
+        self.0.len() + self.1
+    }
+}
+
+/// The most bad rows a message names, and the most a file read keeps; the rest are counted ("and N more"),
+/// so a file of a million bad rows costs no more memory than one of fifty.
 pub const MAX_ROWS_SHOWN: usize = 50;
+
+/// Bad rows as they are found: the first [`MAX_ROWS_SHOWN`] kept, the others counted.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct BadRowList {
+    /// The first bad rows.
+    pub rows: Vec<BadRow>,
+    /// How many more there were.
+    pub more: usize,
+}
+
+impl BadRowList {
+    /// Keeps `row`, or counts it when the list is full.
+    pub fn push(&mut self, row: BadRow) {
+        if self.rows.len() < MAX_ROWS_SHOWN { self.rows.push(row) } else { self.more += 1 }
+    }
+
+    /// True when there is no bad row.
+    pub fn is_empty(&self) -> bool {
+        self.rows.is_empty() && self.more == 0
+    }
+}
 
 impl fmt::Display for ThrowsError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let lines: Vec<String> = self.0.iter().take(MAX_ROWS_SHOWN).map(|b| b.to_string()).collect();
         f.write_str(&lines.join("\n"))?;
-        if self.0.len() > MAX_ROWS_SHOWN {
-            write!(f, "\nand {} more problems (the first {MAX_ROWS_SHOWN} are shown)", self.0.len() - MAX_ROWS_SHOWN)?;
+        let more = self.count().saturating_sub(lines.len());
+        if more > 0 {
+            write!(f, "\nand {more} more problems (the first {} are shown)", lines.len())?;
         }
         Ok(())
     }
@@ -149,8 +187,10 @@ impl std::error::Error for ThrowsError {}
 pub struct ThrowsFile {
     /// The throws, in file order.
     pub throws: Vec<Throw>,
-    /// The bad rows skipped (empty unless `skip_bad`).
+    /// The bad rows skipped (empty unless `skip_bad`): the first [`MAX_ROWS_SHOWN`].
     pub skipped: Vec<BadRow>,
+    /// How many more bad rows were skipped and not kept.
+    pub skipped_more: usize,
 }
 
 /// One row as the csv crate and serde give it: every column as text, `None` when absent or empty.
@@ -182,12 +222,12 @@ pub fn parse(text: &str, file: &str, opts: &ReadOptions) -> Result<ThrowsFile, T
     let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
     let (header_line, headers) = rd.header(lines.next())?;
     let mut throws = Vec::new();
-    let mut bad_rows = Vec::new();
+    let mut bad_rows = BadRowList::default();
     for (i, l) in lines {
         match rd.row(i + 1, l, &headers) {
             Ok(Some(t)) => throws.push(t),
             Ok(None) => {}
-            Err(bad) => bad_rows.extend(bad),
+            Err(bad) => bad.into_iter().for_each(|b| bad_rows.push(b)),
         }
     }
     if throws.len() > MAX_THROWS {
@@ -200,15 +240,15 @@ pub fn parse(text: &str, file: &str, opts: &ReadOptions) -> Result<ThrowsFile, T
         ));
     }
     if !bad_rows.is_empty() && !opts.skip_bad {
-        return Err(ThrowsError(bad_rows));
+        return Err(ThrowsError(bad_rows.rows, bad_rows.more));
     }
     if throws.is_empty() {
         let why = if bad_rows.is_empty() { "the file has a header and no throws" } else { "every row is bad" };
-        let mut all = bad_rows;
+        let mut all = bad_rows.rows;
         all.push(rd.bad(header_line, None, format!("{why}: nothing to fly")));
-        return Err(ThrowsError(all));
+        return Err(ThrowsError(all, bad_rows.more));
     }
-    Ok(ThrowsFile { throws, skipped: bad_rows })
+    Ok(ThrowsFile { throws, skipped: bad_rows.rows, skipped_more: bad_rows.more })
 }
 
 /// Reading one throws file: its name for messages and how it is read.
@@ -225,7 +265,7 @@ impl Reader<'_> {
 
     /// The whole file refused for one reason.
     fn whole(&self, line: usize, message: String) -> ThrowsError {
-        ThrowsError(vec![self.bad(line, None, message)])
+        ThrowsError(vec![self.bad(line, None, message)], 0)
     }
 
     /// One line as a CSV record. A line without quotes is its fields between delimiters, trimmed (what the
@@ -267,10 +307,10 @@ impl Reader<'_> {
                 &headers[0]
             );
             let row = BadRow { hint: Some(ReadHint::Semicolons), ..self.bad(line, None, message) };
-            return Err(ThrowsError(vec![row]));
+            return Err(ThrowsError(vec![row], 0));
         }
         let errors = self.header_problems(line, &headers);
-        if errors.is_empty() { Ok((line, headers)) } else { Err(ThrowsError(errors)) }
+        if errors.is_empty() { Ok((line, headers)) } else { Err(ThrowsError::of(errors)) }
     }
 
     /// Unknown, repeated and missing columns of the header.
@@ -712,7 +752,7 @@ impl Javelins {
         find: &dyn Fn(&str) -> Result<Model, ModelError>,
     ) -> Result<Javelins, ThrowsError> {
         let (javelins, bad) = Javelins::resolve_all(throws, default, file, find);
-        if bad.is_empty() { Ok(javelins) } else { Err(ThrowsError(bad)) }
+        if bad.is_empty() { Ok(javelins) } else { Err(ThrowsError::of(bad)) }
     }
 
     /// As [`Javelins::resolve`] with `--skip-bad`: the throws whose javelin cannot be found are taken out of
@@ -845,11 +885,11 @@ fn flown_throws<'a>(
         }
     }
     if !errors.is_empty() && bad == BadRows::Refuse {
-        return Err(ThrowsError(errors));
+        return Err(ThrowsError::of(errors));
     }
     let flown: Flown<'a> = throws.iter().zip(&results).filter_map(|(t, r)| r.map(|r| (t, r))).collect();
     if flown.is_empty() {
-        return Err(ThrowsError(errors));
+        return Err(ThrowsError::of(errors));
     }
     Ok((flown, errors))
 }
@@ -1095,20 +1135,22 @@ impl Loaded {
             other => other,
         }?;
         notes.extend(parsed.skipped.iter().map(|b| format!("skipped {b}")));
+        let not_kept = parsed.skipped_more;
         let mut list = parsed.throws;
         let (javelins, bad) = Javelins::resolve_skipping(&mut list, default_model, file, find);
         if list.is_empty() {
-            return Err(ThrowsError(bad));
+            return Err(ThrowsError::of(bad));
         }
         notes.extend(bad.iter().map(|b| format!("skipped {b}")));
         stage(&format!("flying {} throws", list.len()));
         let report = analyse(&list, &javelins, default_model, file, BadRows::Skip, stage)?;
         notes.extend(report.skipped.iter().map(|b| format!("skipped {b}")));
         // The first rows skipped, then how many more: a file of bad rows never floods the screen.
-        if notes.len() > MAX_ROWS_SHOWN {
-            let more = notes.len() - MAX_ROWS_SHOWN;
-            notes.truncate(MAX_ROWS_SHOWN);
-            notes.push(format!("and {more} more (the first {MAX_ROWS_SHOWN} are shown)"));
+        if notes.len() > MAX_ROWS_SHOWN || not_kept > 0 {
+            let shown = notes.len().min(MAX_ROWS_SHOWN);
+            let more = notes.len() - shown + not_kept;
+            notes.truncate(shown);
+            notes.push(format!("and {more} more (the first {shown} are shown)"));
         }
         Ok(Loaded {
             path: file.to_string(),

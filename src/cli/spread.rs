@@ -59,9 +59,7 @@ pub fn sds(
         (Some(file), Some(a)) => {
             let opts = javelin::throws::ReadOptions { skip_bad: true, ..Default::default() };
             let (list, javelins, warnings) = super::throws::load(file, model, Some(a), &opts)?;
-            for w in warnings {
-                eprintln!("{w}");
-            }
+            warnings.print();
             let name = file.display().to_string();
             // Only the scatter: the throws flown (to leave out those that cannot be), not optimised or fitted.
             let scatter =

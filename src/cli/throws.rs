@@ -49,16 +49,50 @@ pub fn worded(b: &throws::BadRow) -> String {
 }
 
 /// Bad rows in the command line's words, one a line: the first [`throws::MAX_ROWS_SHOWN`], then how many more.
-pub fn worded_rows(rows: &[throws::BadRow]) -> String {
-    let mut text = rows.iter().take(throws::MAX_ROWS_SHOWN).map(worded).collect::<Vec<_>>().join("\n");
-    if rows.len() > throws::MAX_ROWS_SHOWN {
-        text += &format!(
-            "\nand {} more problems (the first {} are shown)",
-            rows.len() - throws::MAX_ROWS_SHOWN,
-            throws::MAX_ROWS_SHOWN
-        );
+pub fn worded_rows(e: &throws::ThrowsError) -> String {
+    let shown: Vec<String> = e.0.iter().take(throws::MAX_ROWS_SHOWN).map(worded).collect();
+    let more = e.count() - shown.len();
+    let mut text = shown.join("\n");
+    if more > 0 {
+        text += &format!("\nand {more} more problems (the first {} are shown)", shown.len());
     }
     text
+}
+
+/// What reading a throws file has to say on stderr: the rows skipped (the first
+/// [`throws::MAX_ROWS_SHOWN`], then how many more), then notes.
+#[derive(Default)]
+pub struct Warnings {
+    /// The first rows skipped, in words.
+    pub skipped: Vec<String>,
+    /// How many more rows were skipped.
+    pub more: usize,
+    /// Notes (javelins named in several ways).
+    pub notes: Vec<String>,
+}
+
+impl Warnings {
+    /// Adds a skipped row (kept in words while there is room, else counted).
+    pub fn skip(&mut self, words: String) {
+        if self.skipped.len() < throws::MAX_ROWS_SHOWN { self.skipped.push(words) } else { self.more += 1 }
+    }
+
+    /// Prints them on stderr: a file of bad rows never floods the terminal.
+    pub fn print(&self) {
+        for w in &self.skipped {
+            eprintln!("{w}");
+        }
+        let total = self.skipped.len() + self.more;
+        if self.more > 0 {
+            eprintln!("and {} more skipped rows (the first {} are shown)", self.more, self.skipped.len());
+        }
+        if total > 0 {
+            eprintln!("{total} bad row(s) skipped");
+        }
+        for n in &self.notes {
+            eprintln!("{n}");
+        }
+    }
 }
 
 /// Reads, checks and resolves a throws file: the throws (only `athlete`'s when given), their javelins, and
@@ -68,11 +102,13 @@ pub fn load(
     model: &str,
     athlete: Option<&str>,
     opts: &ReadOptions,
-) -> Result<(Vec<throws::Throw>, Javelins, Vec<String>), String> {
+) -> Result<(Vec<throws::Throw>, Javelins, Warnings), String> {
     let text = javelin::files::read_text(file).map_err(|e| e.to_string())?;
     let name = file.display().to_string();
-    let parsed = throws::parse(&text, &name, opts).map_err(|e| worded_rows(&e.0))?;
-    let mut warnings: Vec<String> = parsed.skipped.iter().map(|b| format!("skipped: {}", worded(b))).collect();
+    let parsed = throws::parse(&text, &name, opts).map_err(|e| worded_rows(&e))?;
+    let mut warnings = Warnings::default();
+    parsed.skipped.iter().for_each(|b| warnings.skip(format!("skipped: {}", worded(b))));
+    warnings.more += parsed.skipped_more;
     let mut list = parsed.throws;
     if let Some(a) = athlete {
         if !list.iter().any(|t| t.athlete == a) {
@@ -92,7 +128,7 @@ pub fn load(
     };
     let javelins = if opts.skip_bad {
         let (javelins, bad) = Javelins::resolve_skipping(&mut list, model, &name, &find);
-        warnings.extend(bad.iter().map(|b| format!("skipped: {b}")));
+        bad.iter().for_each(|b| warnings.skip(format!("skipped: {b}")));
         if list.is_empty() {
             return Err(format!("{name}: no throw is left to fly"));
         }
@@ -100,11 +136,10 @@ pub fn load(
     } else {
         Javelins::resolve(&list, model, &name, &find).map_err(|e| e.to_string())?
     };
-    if !warnings.is_empty() {
-        warnings.push(format!("{} bad row(s) skipped", warnings.len()));
-    }
     for (first, others) in javelins.other_names() {
-        warnings.push(format!("note: {} name the same javelin as {first}: flown and fitted as one", others.join(", ")));
+        warnings
+            .notes
+            .push(format!("note: {} name the same javelin as {first}: flown and fitted as one", others.join(", ")));
     }
     Ok((list, javelins, warnings))
 }
@@ -167,15 +202,8 @@ pub fn run(a: ThrowsArgs) -> Result<(), String> {
     )
     .map_err(|e| e.to_string())?;
     bar.finish_and_clear();
-    warnings.extend(report.skipped.iter().map(|b| format!("skipped: {b}")));
-    // The first rows skipped, then how many more: a file of bad rows never floods the terminal.
-    let shown = throws::MAX_ROWS_SHOWN;
-    for w in warnings.iter().take(shown) {
-        eprintln!("{w}");
-    }
-    if warnings.len() > shown {
-        eprintln!("and {} more skipped rows (the first {shown} are shown)", warnings.len() - shown);
-    }
+    report.skipped.iter().for_each(|b| warnings.skip(format!("skipped: {b}")));
+    warnings.print();
     let mut o = out();
     match a.format {
         TableFormat::Json => {

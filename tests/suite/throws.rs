@@ -516,3 +516,22 @@ fn every_corrected_javelin_loads_back_or_is_refused_before_writing() {
     assert!(!out.exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A file of many bad rows is read in bounded memory: the first 50 bad rows are kept, the rest counted,
+/// whether the file is refused or its bad rows skipped.
+#[test]
+fn a_file_of_many_bad_rows_keeps_fifty_and_counts_the_rest() {
+    let mut text = format!("{HEADER}\n");
+    text += "Ann,apollo-men-800,28,35,2,0,1.8,0,0.5,80,tip\n";
+    for _ in 0..300_000 {
+        text += "Ann,apollo-men-800,fast,35,2,0,1.8,0,0.5,80,tip\n";
+    }
+    let skip = ReadOptions { skip_bad: true, ..ReadOptions::default() };
+    let read = throws::parse(&text, "many.csv", &skip).unwrap();
+    assert_eq!((read.throws.len(), read.skipped.len(), read.skipped_more), (1, 50, 299_950));
+    let refused = throws::parse(&text, "many.csv", &ReadOptions::default()).err().unwrap();
+    assert_eq!((refused.0.len(), refused.count()), (50, 300_000));
+    let words = refused.to_string();
+    assert_eq!(words.lines().count(), 51, "{}", &words[..200]);
+    assert!(words.ends_with("and 299950 more problems (the first 50 are shown)"), "{}", &words[words.len() - 100..]);
+}
