@@ -4,6 +4,7 @@
 
 use crate::files::WriteError;
 use crate::flight::Release;
+use crate::text::line_of;
 use serde::Serialize;
 
 /// Checks one `[release]` value of a settings file as the input screen checks a typed value (hard limits
@@ -119,24 +120,22 @@ impl std::fmt::Display for PrefsProblem {
 
 impl std::error::Error for PrefsProblem {}
 
-/// The line of `key` in the TOML text, inside `[section]` when given: a scan, good enough for the flat
-/// settings file this program writes.
-fn line_of_key(text: &str, section: Option<&str>, key: &str) -> Option<usize> {
-    let mut current: Option<String> = None;
-    for (i, l) in text.lines().enumerate() {
-        let t = l.trim();
-        if t.starts_with('[') {
-            current = Some(t.trim_matches(|c| c == '[' || c == ']').trim().to_string());
-            continue;
-        }
-        if let Some((k, _)) = t.split_once('=')
-            && k.trim().trim_matches('"') == key
-            && current.as_deref() == section
-        {
-            return Some(i + 1);
+/// The line of every key of a settings file, top-level (`None`) and inside a table (`Some("release")`),
+/// from the spans the TOML parser gives its keys.
+type KeyLines = std::collections::HashMap<(Option<String>, String), usize>;
+
+fn key_lines(text: &str) -> KeyLines {
+    let mut lines = KeyLines::new();
+    let Ok(doc) = toml::de::DeTable::parse(text) else { return lines };
+    for (k, v) in doc.get_ref() {
+        lines.insert((None, k.get_ref().to_string()), line_of(text, k.span().start));
+        if let Some(inner) = v.get_ref().as_table() {
+            for (k2, _) in inner {
+                lines.insert((Some(k.get_ref().to_string()), k2.get_ref().to_string()), line_of(text, k2.span().start));
+            }
         }
     }
-    None
+    lines
 }
 
 impl Prefs {
@@ -149,14 +148,16 @@ impl Prefs {
         let table: toml::Table = match toml::from_str(text) {
             Ok(t) => t,
             Err(e) => {
-                let line = e.span().map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
+                let line = e.span().map(|s| line_of(text, s.start));
                 problems.push(PrefsProblem { line, message: format!("{}; the defaults are used", e.message().trim()) });
                 return (Prefs::default(), problems);
             }
         };
         let mut p = Prefs::default();
+        let lines = key_lines(text);
         let mut say = |section: Option<&str>, key: &str, message: String| {
-            problems.push(PrefsProblem { line: line_of_key(text, section, key), message });
+            let line = lines.get(&(section.map(str::to_string), key.to_string())).copied();
+            problems.push(PrefsProblem { line, message });
         };
         match table.get("format").and_then(toml::Value::as_integer) {
             Some(1) => {}
@@ -307,6 +308,18 @@ mod tests {
         let p = Prefs { window_width: 10, ..Prefs::default() };
         let e = Prefs::from_toml(&p.to_toml()).unwrap_err();
         assert!(e.message.contains("window_width = 10 is outside 320 to 16384"), "{e}");
+    }
+
+    #[test]
+    fn the_line_of_a_bad_value_comes_from_the_parser_in_any_toml_spelling() {
+        // A dotted key, an inline table and a key spelled in quotes: each named at its own line.
+        let text = "format = 1\n\"window_width\" = 10\nrelease.angle_deg = 1000\n\n\nrelease.height_m = -5\n";
+        let (_, problems) = Prefs::from_toml_checked(text);
+        let line = |what: &str| problems.iter().find(|p| p.message.contains(what)).and_then(|p| p.line);
+        assert_eq!((line("window_width"), line("angle_deg"), line("height_m")), (Some(2), Some(3), Some(6)));
+        let (_, problems) =
+            Prefs::from_toml_checked("format = 1\n\nrelease = { speed_mps = 30.0, angle_deg = 1000 }\n");
+        assert_eq!(problems.iter().map(|p| p.line).collect::<Vec<_>>(), [Some(3)], "{problems:?}");
     }
 
     #[test]

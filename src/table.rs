@@ -10,6 +10,7 @@ use crate::aero::{
     AeroError, AeroModel, AeroReference, CoefProblem, Coefficients, FieldProblem, Javelin, Lookup, ModelSource,
     SpeedTable, Tables,
 };
+use crate::text::line_of;
 use serde::Deserialize;
 use std::fmt;
 use toml::Spanned;
@@ -113,10 +114,6 @@ pub struct TableModel {
     from: ModelSource,
     /// The profile it was computed from, as a profile file's text.
     profile_text: Option<String>,
-}
-
-pub(crate) fn line_of(text: &str, offset: usize) -> usize {
-    text.as_bytes()[..offset.min(text.len())].iter().filter(|&&b| b == b'\n').count() + 1
 }
 
 /// The dotted field a line of TOML text belongs to, for messages of the TOML parser that have a place but

@@ -31,6 +31,12 @@ pub fn text_problem(s: &str) -> Option<String> {
     None
 }
 
+/// The 1-based line of a byte offset in a text: the one line locator of every file message (the TOML
+/// parser's spans, a field's `toml::Spanned` span).
+pub fn line_of(text: &str, offset: usize) -> usize {
+    text.as_bytes()[..offset.min(text.len())].iter().filter(|&&b| b == b'\n').count() + 1
+}
+
 /// Text made safe to print on a terminal or draw: control characters (ESC, newlines inside a name, ...)
 /// become `\u{1b}`-style escapes; everything else is kept.
 pub fn printable(s: &str) -> std::borrow::Cow<'_, str> {
