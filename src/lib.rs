@@ -50,6 +50,8 @@ pub mod inputs;
 pub mod kernel;
 pub mod lanes;
 pub mod optimise;
+#[cfg(feature = "gui")]
+pub mod panel;
 pub mod plugin;
 pub mod prefs;
 pub mod profile;

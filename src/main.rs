@@ -3,8 +3,6 @@ use clap::Parser;
 
 mod cli;
 #[cfg(feature = "gui")]
-mod panel;
-#[cfg(feature = "gui")]
 mod window;
 
 fn main() -> std::process::ExitCode {

@@ -1,12 +1,13 @@
 //! The egui workshop panel beside the retro screen (feature `gui`): sliders for every release input with the
 //! range updating live, the javelin picker, the model's coefficient curves, the release scatter with P(valid)
-//! and the score live, and a throws file opened and summed up.
+//! and the score live, and a throws file opened and summed up. In the library (not the binary) so that it
+//! is tested headless: [`Panel::ui`] runs on any egui context, fed raw input without a window.
 
-use javelin::aero::AeroModel;
-use javelin::flight::{Settings, simulate};
-use javelin::headless;
-use javelin::inputs::{self, Var};
-use javelin::screens::{App, Session};
+use crate::aero::AeroModel;
+use crate::flight::{Settings, simulate};
+use crate::headless;
+use crate::inputs::{self, Var};
+use crate::screens::{App, Session};
 
 use egui_macroquad::egui;
 
@@ -19,9 +20,15 @@ pub struct Panel {
     /// Shown.
     pub open: bool,
     /// The last live flight: (model index, release) and its line of text.
-    cache: Option<((usize, javelin::flight::Release), String)>,
+    cache: Option<((usize, crate::flight::Release), String)>,
     /// The last live spread: what it was for, and its line of text.
-    spread_cache: Option<(javelin::screens::SpreadKey, String)>,
+    spread_cache: Option<(crate::screens::SpreadKey, String)>,
+}
+
+impl Default for Panel {
+    fn default() -> Panel {
+        Panel::new()
+    }
 }
 
 /// Draws of the panel's live spread: few enough to follow a slider (about 5 ms on two cores).
@@ -47,10 +54,16 @@ impl Panel {
         egui_macroquad::cfg(|ctx| ctx.memory_mut(|m| m.stop_text_input()));
     }
 
-    /// Draws the panel and applies what was changed in it.
+    /// Draws the panel in the window and applies what was changed in it.
     pub fn show(&mut self, app: &mut App) {
+        egui_macroquad::ui(|ctx| self.ui(ctx, app));
+    }
+
+    /// Lays the panel out on `ctx` (the window's, or a headless one in a test) and applies what was
+    /// changed in it: the session's values at once, a flight or a throws file after the layout.
+    pub fn ui(&mut self, ctx: &egui::Context, app: &mut App) {
         let (mut fly, mut open_throws, mut show_throws) = (false, false, false);
-        egui_macroquad::ui(|ctx| {
+        {
             egui::SidePanel::right("workshop").exact_width(PANEL_W).resizable(false).show(ctx, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     ui.spacing_mut().slider_width = 170.0;
@@ -69,7 +82,7 @@ impl Panel {
                     (open_throws, show_throws) = throws_section(ui, s);
                 });
             });
-        });
+        }
         if fly {
             app.fly();
         }
@@ -78,7 +91,7 @@ impl Panel {
             headless::open_throws_in_background(&mut app.session, &path);
         }
         if show_throws {
-            let screen = javelin::screens::ThrowsScreen::new(&app.session);
+            let screen = crate::screens::ThrowsScreen::new(&app.session);
             app.push(Box::new(screen));
         }
     }
@@ -127,7 +140,7 @@ impl Panel {
             let text = if key.sd.is_empty() {
                 "No scatter: every throw is the release itself.".to_string()
             } else {
-                match javelin::spread::spread(&**s.model(), &s.release, &s.env, &key.sd, PANEL_DRAWS, 1, &|_, _| {}) {
+                match crate::spread::spread(&**s.model(), &s.release, &s.env, &key.sd, PANEL_DRAWS, 1, &|_, _| {}) {
                     Ok(sp) => format!(
                         "P(valid) {:.3}, score {:.2} m, p10 {:.2} m ({PANEL_DRAWS} draws)",
                         sp.p_valid,
@@ -168,10 +181,10 @@ fn release_section(ui: &mut egui::Ui, s: &mut Session) {
             ui.colored_label(egui::Color32::YELLOW, format!("unusual: usually {} to {}", sp.usual[0], sp.usual[1]));
         }
     }
-    let mut nominal = s.release.speed_kind == javelin::flight::SpeedKind::Nominal;
+    let mut nominal = s.release.speed_kind == crate::flight::SpeedKind::Nominal;
     if ui.checkbox(&mut nominal, "speed/angle relation (VN at 35 deg)").changed() {
         s.release.speed_kind =
-            if nominal { javelin::flight::SpeedKind::Nominal } else { javelin::flight::SpeedKind::AtRelease };
+            if nominal { crate::flight::SpeedKind::Nominal } else { crate::flight::SpeedKind::AtRelease };
     }
 }
 
@@ -204,13 +217,13 @@ fn coefficient_plot(ui: &mut egui::Ui, model: &dyn AeroModel) {
     let (rect, _) = ui.allocate_exact_size(egui::vec2(PANEL_W - 24.0, 150.0), egui::Sense::hover());
     let painter = ui.painter_at(rect);
     painter.rect_stroke(rect, 0.0, egui::Stroke::new(1.0, egui::Color32::GRAY), egui::StrokeKind::Inside);
-    type Pick = fn(&javelin::aero::Coefficients) -> f64;
+    type Pick = fn(&crate::aero::Coefficients) -> f64;
     let curves: [(Pick, egui::Color32); 3] = [
         (|c| c.cl, egui::Color32::RED),
         (|c| c.cd, egui::Color32::GREEN),
         (|c| 10.0 * c.cm, egui::Color32::LIGHT_BLUE),
     ];
-    let samples: Vec<(f64, javelin::aero::Coefficients)> = (0..=90)
+    let samples: Vec<(f64, crate::aero::Coefficients)> = (0..=90)
         .filter_map(|a| {
             model.coefficients(f64::from(a).to_radians(), 25.0).ok().map(|l| (f64::from(a), l.coefficients))
         })

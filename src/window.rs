@@ -5,10 +5,10 @@
 //! This is the only module that knows macroquad. It owns the real clock, the keyboard, the dump folder and
 //! the settings file; everything it shows comes from `javelin::screens::App`.
 
-use crate::panel::{PANEL_W, Panel};
 use javelin::driver::{Driver, Tick};
 use javelin::fb::{H, W};
 use javelin::headless;
+use javelin::panel::{PANEL_W, Panel};
 use javelin::prefs::Prefs;
 use javelin::screens::{App, Event, Key, Session};
 use javelin::script::{self, FRAME_S, Script};

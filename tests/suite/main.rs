@@ -11,6 +11,8 @@ mod flight_physics;
 mod hardening;
 mod optimiser;
 mod outputs;
+#[cfg(feature = "gui")]
+mod panel;
 mod plugins;
 mod profiles;
 mod readme;
