@@ -705,8 +705,8 @@ fn shot(a: ShotArgs) -> Result<(), String> {
     let (_, r, env) = release.resolve()?;
     let mut session = user_session();
     javelin::headless::select_model(&mut session, &release.model).map_err(|e| e.to_string())?;
-    session.release = r;
-    session.env = env;
+    session.set_release(r);
+    session.set_env(env);
     let opts = javelin::headless::ShotOptions { time_s: time, graph, var, throws };
     let app = javelin::headless::shot(session, &screen, &opts)?;
     let ink = if bw { javelin::fb::Ink::BlackAndWhite } else { javelin::fb::Ink::Colour { phase: flash_phase.into() } };

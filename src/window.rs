@@ -178,7 +178,7 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
 /// bundled models and the defaults (so that a replay is the same everywhere).
 fn start_session(replaying: bool, replay_threads: bool, prefs: &Prefs, note: Option<String>) -> Session {
     let mut session = Session::bundled();
-    session.background = !replaying || replay_threads;
+    session.set_background(!replaying || replay_threads);
     if !replaying {
         let (s, failed) = headless::with_user_models(session);
         session = s;
@@ -188,8 +188,8 @@ fn start_session(replaying: bool, replay_threads: bool, prefs: &Prefs, note: Opt
         if let Err(e) = headless::select_model(&mut session, &prefs.model) {
             session.say_also(format!("The last javelin '{}' did not load ({e}); using the first", prefs.model));
         }
-        session.release = prefs.release;
-        session.throws_path = prefs.throws_file.clone();
+        session.set_release(prefs.release);
+        session.remember_throws_path(&prefs.throws_file);
     }
     if let Some(n) = note {
         eprintln!("javelin: {}", javelin::text::printable(&n));
@@ -337,8 +337,8 @@ fn panel_scale() -> f32 {
 fn save_prefs(app: &App, prefs: Prefs) {
     let p = Prefs {
         model: app.session.model().source().key(),
-        release: app.session.release,
-        throws_file: app.session.throws_path.clone(),
+        release: app.session.release(),
+        throws_file: app.session.throws_path().to_string(),
         window_width: screen_width().round().max(320.0) as u32,
         window_height: screen_height().round().max(256.0) as u32,
         ..prefs

@@ -245,10 +245,10 @@ pub fn run(a: SpreadArgs) -> Result<(), String> {
     if let Some(h) = &a.hist {
         let mut session = javelin::screens::Session::bundled();
         session.select_loaded(&model);
-        session.release = release;
-        session.env = env;
-        session.sd = Var::ALL.iter().map(|v| (*v, sd.get_or_zero(*v))).collect();
-        session.spread = Some((session.spread_key(), std::sync::Arc::new(s)));
+        session.set_release(release);
+        session.set_env(env);
+        session.set_sd(Var::ALL.iter().map(|v| (*v, sd.get_or_zero(*v))).collect());
+        session.show_spread(s);
         let app = javelin::screens::App::with_screen(session, Box::new(javelin::screens::SpreadScreen::new()));
         let png = app.render().png(javelin::fb::Ink::Colour { phase: 0 }, 1).map_err(|e| e.to_string())?;
         javelin::headless::write_new_file(h, &png).map_err(|e| e.to_string())?;

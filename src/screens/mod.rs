@@ -250,47 +250,49 @@ pub struct Message {
     said_in: u64,
 }
 
-/// Everything the screens share: the javelins, the release and what was computed from it.
+/// Everything the screens share: the javelins, the release and what was computed from it. The screens of
+/// this crate work on its fields; a host (the window, the command line, a test) goes through the methods
+/// below, which say what it means to do.
 pub struct Session {
     /// The javelins to choose from (never empty).
     models: Vec<Model>,
     /// The chosen one: always an index into `models`.
     model_index: usize,
     /// The release being entered.
-    pub release: Release,
+    pub(crate) release: Release,
     /// The air.
-    pub env: Environment,
+    pub(crate) env: Environment,
     /// The last flight.
     flight: Option<Flight>,
     /// The flight before it, for overlays.
     previous: Option<Flight>,
     /// The last optimisation.
-    pub optimum: Option<Optimum>,
+    pub(crate) optimum: Option<Optimum>,
     /// The last range map, with the settings it was made for.
-    pub map: Option<(MapKey, Arc<RangeMap>)>,
+    pub(crate) map: Option<(MapKey, Arc<RangeMap>)>,
     /// A line for the user (a dump's file name, a model that failed to load).
     message: Option<Message>,
     /// Events handled so far (each key and each frame): when a message was said.
     events: u64,
     /// Run long jobs (optimiser, maps) on worker threads instead of inline.
-    pub background: bool,
+    pub(crate) background: bool,
     /// The app's clock, s (drives flashing).
-    pub clock_s: f64,
+    pub(crate) clock_s: f64,
     /// The throws file path as last typed (remembered in the settings).
-    pub throws_path: String,
+    pub(crate) throws_path: String,
     /// The throws file read, flown and summed up.
-    pub throws: Option<Arc<crate::throws::Loaded>>,
+    pub(crate) throws: Option<Arc<crate::throws::Loaded>>,
     /// A throws file being read and flown on a worker thread (the window), shown with its stage.
-    pub throws_loading: Option<ThrowsLoading>,
+    pub(crate) throws_loading: Option<ThrowsLoading>,
     /// The measured throw the last flight is of, marked on the flight and summary screens.
-    pub measured: Option<Measured>,
+    pub(crate) measured: Option<Measured>,
     /// The measured throw the next [`Session::fly`] flies (set by the throws screen).
-    pub measured_next: Option<Measured>,
+    pub(crate) measured_next: Option<Measured>,
     /// The release variability: a standard deviation per variable (0: none), for the SPREAD screen, the
     /// optimiser's robust optimum and the panel.
-    pub sd: PerVar,
+    pub(crate) sd: PerVar,
     /// The last spread, with what it was made for.
-    pub spread: Option<(SpreadKey, Arc<crate::spread::Spread>)>,
+    pub(crate) spread: Option<(SpreadKey, Arc<crate::spread::Spread>)>,
 }
 
 /// A throws file being read and flown on a worker thread: what the THROWS screen shows meanwhile.
@@ -400,6 +402,88 @@ impl Session {
             }
             None => false,
         }
+    }
+
+    /// The release being entered.
+    pub fn release(&self) -> Release {
+        self.release
+    }
+
+    /// Sets the release being entered (saved settings, a command line's flags, the panel).
+    pub fn set_release(&mut self, release: Release) {
+        self.release = release;
+    }
+
+    /// The air.
+    pub fn env(&self) -> &Environment {
+        &self.env
+    }
+
+    /// Sets the air.
+    pub fn set_env(&mut self, env: Environment) {
+        self.env = env;
+    }
+
+    /// The release variability: a standard deviation per variable.
+    pub fn sd(&self) -> &PerVar {
+        &self.sd
+    }
+
+    /// Sets the release variability.
+    pub fn set_sd(&mut self, sd: PerVar) {
+        self.sd = sd;
+    }
+
+    /// Shows this spread, made for the session's javelin, release, air and variability as they are now
+    /// (`spread --hist` draws the SPREAD screen of a spread the command line computed).
+    pub fn show_spread(&mut self, spread: crate::spread::Spread) {
+        self.spread = Some((self.spread_key(), Arc::new(spread)));
+    }
+
+    /// The last spread.
+    pub fn spread(&self) -> Option<&Arc<crate::spread::Spread>> {
+        self.spread.as_ref().map(|(_, s)| s)
+    }
+
+    /// The last optimisation.
+    pub fn optimum(&self) -> Option<&Optimum> {
+        self.optimum.as_ref()
+    }
+
+    /// Long jobs (the optimiser, maps, a throws file) on worker threads (the window) or inline (scripts,
+    /// `shot`, tests: deterministic).
+    pub fn set_background(&mut self, background: bool) {
+        self.background = background;
+    }
+
+    /// The throws file path as last typed (remembered in the settings).
+    pub fn throws_path(&self) -> &str {
+        &self.throws_path
+    }
+
+    /// Remembers a throws file path (from the saved settings), to offer it again.
+    pub fn remember_throws_path(&mut self, path: &str) {
+        self.throws_path = path.to_string();
+    }
+
+    /// The throws file read, flown and summed up.
+    pub fn throws(&self) -> Option<&Arc<crate::throws::Loaded>> {
+        self.throws.as_ref()
+    }
+
+    /// True while a throws file is being read and flown on a worker.
+    pub fn is_reading_throws(&self) -> bool {
+        self.throws_loading.is_some()
+    }
+
+    /// Closes the throws file (the screens no longer show it).
+    pub fn close_throws(&mut self) {
+        self.throws = None;
+    }
+
+    /// The measured throw the last flight is of.
+    pub fn measured(&self) -> Option<Measured> {
+        self.measured
     }
 
     /// The chosen javelin.

@@ -71,7 +71,7 @@ fn the_panel_shows_the_sessions_flight_and_its_fly_button_flies_it() {
     let texts = if texts.is_empty() { h.frame(vec![]) } else { texts };
     find(&texts, "Workshop panel");
     let s = &h.app.session;
-    let f = simulate(&**s.model(), &s.release, &s.env, &Settings::summary_only()).unwrap();
+    let f = simulate(&**s.model(), &s.release(), s.env(), &Settings::summary_only()).unwrap();
     find(&texts, &format!("Range {:.2} m, tip first", f.summary.range_m));
     find(&texts, "P(valid) ");
     assert_eq!(h.app.screen_id(), Some(ScreenId::Title));
@@ -85,21 +85,21 @@ fn a_slider_moved_in_the_panel_is_the_sessions_release_and_the_range_follows() {
     let mut h = Headless::new();
     h.frame(vec![]);
     let texts = h.frame(vec![]);
-    let before = h.app.session.release.speed_mps;
+    let before = h.app.session.release().speed_mps;
     // The VN slider lies left of its label: a click near its right end sets a high VN.
     let label = find(&texts, "VN m/s");
     let texts = h.click(egui::pos2(label.left() - 75.0, label.center().y));
-    let after = h.app.session.release.speed_mps;
+    let after = h.app.session.release().speed_mps;
     assert!(after > before + 5.0, "VN {before} -> {after}");
     let s = &h.app.session;
-    let f = simulate(&**s.model(), &s.release, &s.env, &Settings::summary_only()).unwrap();
+    let f = simulate(&**s.model(), &s.release(), s.env(), &Settings::summary_only()).unwrap();
     find(&texts, &format!("Range {:.2} m", f.summary.range_m));
 }
 
 #[test]
 fn a_throws_path_typed_into_the_panel_is_kept_and_opened() {
     let mut h = Headless::new();
-    h.app.session.throws_path = "e".into();
+    h.app.session.remember_throws_path("e");
     h.frame(vec![]);
     let texts = h.frame(vec![]);
     // Into the field, to its end, and the rest of the path typed.
@@ -113,18 +113,18 @@ fn a_throws_path_typed_into_the_panel_is_kept_and_opened() {
         modifiers: egui::Modifiers::NONE,
     };
     h.frame(vec![end, egui::Event::Text("xamples/throws/workshop.csv".into())]);
-    assert_eq!(h.app.session.throws_path, "examples/throws/workshop.csv");
+    assert_eq!(h.app.session.throws_path(), "examples/throws/workshop.csv");
     let texts = h.frame(vec![]);
     h.click(find(&texts, "Open").center());
     // Opened on a worker: the panel polls nothing itself, the session does.
     for _ in 0..600 {
         h.app.session.poll_throws();
-        if h.app.session.throws.is_some() {
+        if h.app.session.throws().is_some() {
             break;
         }
         std::thread::sleep(std::time::Duration::from_millis(50));
     }
-    assert!(h.app.session.throws.is_some(), "the throws file was not opened");
+    assert!(h.app.session.throws().is_some(), "the throws file was not opened");
     let texts = h.frame(vec![]);
     find(&texts, "Ben Sample: 8 throws");
 }

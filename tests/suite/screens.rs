@@ -47,7 +47,7 @@ fn check_golden(name: &str, frame: &Frame, ink: Ink) {
 
 fn shot(screen: &str, release: Release, opts: ShotOptions) -> App {
     let mut s = Session::bundled();
-    s.release = release;
+    s.set_release(release);
     if screen == "design" {
         // The design screen edits a javelin made from its profile: the women's 600 g.
         assert!(s.select_bundled("women-600"));
@@ -147,16 +147,16 @@ fn a_script_walks_the_whole_program_and_its_dumps_equal_the_goldens() {
     assert_eq!(app.screen_name(), "input");
     // Each value in turn; a non-number is refused and the variable stays.
     run(&mut app, "type 29.5\nkey Enter\ntype 36\nkey Enter\ntype 4\nkey Enter");
-    let r = app.session.release;
+    let r = app.session.release();
     assert_eq!((r.speed_mps, r.angle_deg, r.attack_deg), (29.5, 36.0, 4.0));
     run(&mut app, "type fast\nkey Enter\ndump walk-refused");
-    assert_eq!(app.session.release.pitch_rate_dps, 0.0, "a non-number changes nothing");
+    assert_eq!(app.session.release().pitch_rate_dps, 0.0, "a non-number changes nothing");
     run(&mut app, "type -10\nkey Enter\nkey Enter");
-    assert_eq!(app.session.release.pitch_rate_dps, -10.0);
-    assert_eq!(app.session.release.height_m, 1.8, "Enter alone keeps the value");
+    assert_eq!(app.session.release().pitch_rate_dps, -10.0);
+    assert_eq!(app.session.release().height_m, 1.8, "Enter alone keeps the value");
     // An unusual wind: the caution, kept.
     run(&mut app, "type 9\nkey Enter\ndump walk-caution\ntype K");
-    assert_eq!(app.session.release.wind_mps, 9.0);
+    assert_eq!(app.session.release().wind_mps, 9.0);
     run(&mut app, "dump walk-input-ready\nkey Enter\nwait 1.0\ndump walk-flight");
     assert_eq!(app.screen_name(), "flight");
     run(&mut app, "wait 5");
@@ -188,8 +188,8 @@ fn a_script_walks_the_whole_program_and_its_dumps_equal_the_goldens() {
     // The optimum flies from the optimiser.
     run(&mut app, "type 5\nwait 3\ntype F\nwait 0.5");
     assert_eq!(app.screen_name(), "flight");
-    let o = app.session.optimum.clone().unwrap();
-    assert_eq!(app.session.release.angle_deg, o.optimum.angle_deg);
+    let o = app.session.optimum().cloned().unwrap();
+    assert_eq!(app.session.release().angle_deg, o.optimum.angle_deg);
     run(&mut app, "wait 6\ntype Q");
     for name in [
         "walk-title",
@@ -222,17 +222,17 @@ fn a_script_opens_a_throws_file_and_flies_a_throw_with_its_measured_distance() {
     // A file that is not there: a message, and the prompt stays.
     run(&mut app, "type nowhere.csv\nkey Enter\nwait 0.05");
     assert!(app.session.message().unwrap().text.contains("nowhere.csv"));
-    assert!(app.session.throws.is_none());
+    assert!(app.session.throws().is_none());
     let backspaces = "key Backspace\n".repeat("nowhere.csv".len());
     run(&mut app, &format!("{backspaces}type examples/throws/workshop.csv\nkey Enter\nwait 0.05\nkey Right\nkey Down"));
-    let loaded = app.session.throws.clone().expect("read");
-    assert_eq!(app.session.throws_path, "examples/throws/workshop.csv", "remembered for the settings");
+    let loaded = app.session.throws().cloned().expect("read");
+    assert_eq!(app.session.throws_path(), "examples/throws/workshop.csv", "remembered for the settings");
     let ben = &loaded.report.athletes[1];
     let (throw, result) = loaded.of_athlete(&ben.athlete)[1];
     run(&mut app, "dump walk-throws\nkey Enter\nwait 0.5\ndump walk-throws-flight");
     assert_eq!(app.screen_name(), "flight");
-    assert_eq!(app.session.release, throw.release);
-    let m = app.session.measured.expect("the flight is of a measured throw");
+    assert_eq!(app.session.release(), throw.release);
+    let m = app.session.measured().expect("the flight is of a measured throw");
     assert_eq!(m.distance_m, throw.distance_m);
     let sim = app.session.flight().unwrap().summary.range_m - throw.behind_line_m;
     assert!((sim - result.simulated_m).abs() < 1e-9, "the screen flies what the report flew");
@@ -240,9 +240,9 @@ fn a_script_opens_a_throws_file_and_flies_a_throw_with_its_measured_distance() {
     assert_eq!(app.screen_name(), "throws", "back to the throws after the summary");
     run(&mut app, "type G\ndump walk-throws-graph\nkey Esc\ntype 5\nwait 0.1");
     assert_eq!(app.screen_name(), "flight");
-    assert!(app.session.measured.is_none(), "the optimum is not a measured throw");
+    assert!(app.session.measured().is_none(), "the optimum is not a measured throw");
     let o = ben.optimum.unwrap();
-    assert_eq!((app.session.release.angle_deg, app.session.release.speed_mps), (o.angle_deg, ben.vn_mean_mps));
+    assert_eq!((app.session.release().angle_deg, app.session.release().speed_mps), (o.angle_deg, ben.vn_mean_mps));
     for name in ["walk-throws-prompt", "walk-throws", "walk-throws-flight", "walk-throws-result", "walk-throws-graph"] {
         let img = image::open(out.join(format!("{name}.png"))).unwrap().to_rgb8();
         check_golden(name, &frame_from_rgb(img.as_raw()), colour());
@@ -262,16 +262,16 @@ fn a_script_shows_the_spread_edits_a_standard_deviation_and_finds_the_robust_opt
     assert_eq!(app.screen_name(), "result");
     run(&mut app, "type 9\nwait 0.05\ndump walk-spread");
     assert_eq!(app.screen_name(), "spread");
-    let (_, first) = app.session.spread.clone().expect("flown");
+    let first = app.session.spread().cloned().expect("flown");
     assert!(first.p_valid < 1.0 && first.p_valid > 0.0, "P(valid) {}", first.p_valid);
     // The attack angle's standard deviation (the selected line after Down), typed: 1 deg scatters less.
     run(&mut app, "key Down\ntype 1\nkey Enter\nwait 0.05\ndump walk-spread-sd");
-    assert_eq!(app.session.sd.get(javelin::inputs::Var::Attack), Some(1.0));
-    let (_, second) = app.session.spread.clone().unwrap();
+    assert_eq!(app.session.sd().get(javelin::inputs::Var::Attack), Some(1.0));
+    let second = app.session.spread().cloned().unwrap();
     assert!(second.p_valid > first.p_valid, "{} then {}", first.p_valid, second.p_valid);
     // A bad value is a message and changes nothing.
     run(&mut app, "type 99\nkey Enter\nwait 0.05");
-    assert_eq!(app.session.sd.get(javelin::inputs::Var::Attack), Some(1.0));
+    assert_eq!(app.session.sd().get(javelin::inputs::Var::Attack), Some(1.0));
     assert!(app.session.message().unwrap().text.contains("a standard deviation of 0 to"));
     run(&mut app, "wait 8\nkey Esc\ntype 5\nwait 3\ntype R\nwait 0.1\ndump walk-optimise-robust");
     for name in ["walk-spread", "walk-spread-sd", "walk-optimise-robust"] {
@@ -558,7 +558,7 @@ fn summary_key_4_edits_the_first_value_and_no_typed_character_vanishes() {
     assert_eq!(app.screen_name(), "result");
     run(&mut app, "type 4\nwait 0.05\ntype 25\nkey Enter\nwait 0.05");
     assert_eq!(app.screen_name(), "input");
-    assert_eq!(app.session.release.speed_mps, 25.0, "the digits are the first value");
+    assert_eq!(app.session.release().speed_mps, 25.0, "the digits are the first value");
     run(&mut app, "key Enter\nkey Enter\nkey Enter\nkey Enter\nkey Enter\nwait 0.05");
     run(&mut app, "type 7\nwait 0.05\nexpect all six values are in");
     std::fs::remove_dir_all(&out).ok();
@@ -596,28 +596,28 @@ fn the_throws_screen_reads_on_a_worker_and_esc_cancels() {
     let out = std::env::temp_dir().join(format!("javelin-throws-worker-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     let mut session = Session::bundled();
-    session.background = true;
+    session.set_background(true);
     let mut app = App::new(session);
     let run = |app: &mut App, text: &str| headless::run(app, &step_file(text), &out).unwrap();
     run(&mut app, "type T\ntype examples/throws/workshop.csv\nkey Enter\nwait 0.02");
-    assert!(app.session.throws_loading.is_some() || app.session.throws.is_some());
+    assert!(app.session.is_reading_throws() || app.session.throws().is_some());
     for _ in 0..2000 {
-        if app.session.throws.is_some() {
+        if app.session.throws().is_some() {
             break;
         }
         std::thread::sleep(std::time::Duration::from_millis(5));
         run(&mut app, "wait 0.02");
     }
-    assert!(app.session.throws.is_some(), "the worker's throws were taken");
+    assert!(app.session.throws().is_some(), "the worker's throws were taken");
     assert!(app.session.message().unwrap().text.contains("throws read from examples/throws/workshop.csv"));
     // Once more, cancelled at once: nothing taken, the screen says so.
-    app.session.throws = None;
+    app.session.close_throws();
     run(&mut app, "key Esc\nkey Esc\ntype T\nkey Enter\nkey Esc\nwait 0.02");
-    assert!(app.session.throws_loading.is_none());
+    assert!(!app.session.is_reading_throws());
     assert!(app.session.message().unwrap().text.contains("cancelled"));
     std::thread::sleep(std::time::Duration::from_millis(300));
     run(&mut app, "wait 0.1");
-    assert!(app.session.throws.is_none(), "a cancelled read is dropped");
+    assert!(app.session.throws().is_none(), "a cancelled read is dropped");
     std::fs::remove_dir_all(&out).ok();
 }
 
