@@ -41,6 +41,18 @@ pub struct Cli {
     /// (for frame-time logs; the screens then depend on thread timing).
     #[arg(long, hide = true)]
     pub replay_threads: bool,
+    /// Window only: the replay's window size, WxH (default 1280x1024, twice the frame; other sizes show
+    /// the frame scaled sharp-bilinear, as a window of any size does).
+    #[arg(long, hide = true, value_parser = parse_window_size)]
+    pub replay_size: Option<(u32, u32)>,
+}
+
+/// A window size `WxH`, each 320 to 4096 pixels.
+fn parse_window_size(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("'{s}': expected WIDTHxHEIGHT in pixels, each 320 to 4096 (e.g. 1000x800)");
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let (w, h): (u32, u32) = (w.trim().parse().map_err(|_| bad())?, h.trim().parse().map_err(|_| bad())?);
+    if (320..=4096).contains(&w) && (320..=4096).contains(&h) { Ok((w, h)) } else { Err(bad()) }
 }
 
 /// The subcommands. Each parses into its own raw arguments (`XxxArgs`, typed by clap's value parsers), which

@@ -16,6 +16,7 @@ fn main() -> std::process::ExitCode {
         ("--replay", args.replay.is_some()),
         ("--replay-out", args.replay_out.is_some()),
         ("--replay-threads", args.replay_threads),
+        ("--replay-size", args.replay_size.is_some()),
     ];
     let result = match (args.command.take(), window_only.iter().find(|(_, given)| *given)) {
         // Flags that do not apply to what was asked are refused, not ignored (SPEC.md section 13).
@@ -23,6 +24,9 @@ fn main() -> std::process::ExitCode {
             Err(format!("{flag} applies to the window only (javelin {flag} ...), not to a subcommand"))
         }
         (Some(command), None) => cli::run(command),
+        (None, _) if args.replay_size.is_some() && args.replay.is_none() => {
+            Err("--replay-size applies with --replay SCRIPT (a window opened for use takes its saved size)".into())
+        }
         (None, _) => open_window(&args),
     };
     match result {
@@ -47,5 +51,6 @@ fn open_window(args: &cli::Cli) -> Result<(), String> {
         replay: args.replay.clone(),
         replay_out: args.replay_out.clone(),
         replay_threads: args.replay_threads,
+        replay_size: args.replay_size,
     })
 }

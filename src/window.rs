@@ -26,6 +26,8 @@ pub struct Options {
     pub replay_out: Option<PathBuf>,
     /// Long jobs of a replay on worker threads, as in interactive use.
     pub replay_threads: bool,
+    /// The replay's window size (default twice the frame).
+    pub replay_size: Option<(u32, u32)>,
 }
 
 /// Opens the window and runs until the user quits.
@@ -40,15 +42,13 @@ pub fn run(opts: Options) -> Result<(), String> {
     let (prefs, note) = if replay.is_some() { (Prefs::default(), None) } else { Prefs::load_default() };
     let conf = Conf {
         window_title: "Javelin flight simulation".into(),
-        window_width: if replay.is_some() {
-            2 * W as i32
-        } else {
-            javelin::fb::start_size((prefs.window_width, prefs.window_height)).0
+        window_width: match (&replay, opts.replay_size) {
+            (Some(_), size) => size.map_or(2 * W as i32, |s| s.0 as i32),
+            (None, _) => javelin::fb::start_size((prefs.window_width, prefs.window_height)).0,
         },
-        window_height: if replay.is_some() {
-            2 * H as i32
-        } else {
-            javelin::fb::start_size((prefs.window_width, prefs.window_height)).1
+        window_height: match (&replay, opts.replay_size) {
+            (Some(_), size) => size.map_or(2 * H as i32, |s| s.1 as i32),
+            (None, _) => javelin::fb::start_size((prefs.window_width, prefs.window_height)).1,
         },
         high_dpi: false,
         window_resizable: replay.is_none(),

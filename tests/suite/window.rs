@@ -219,3 +219,70 @@ fn the_panels_focus_leaves_the_function_keys_and_esc_to_the_program() {
     assert!(image::open(dump(2, false)).unwrap().to_rgb8() != first, "F9 in the panel dumped the release data");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The frame as the sharp-bilinear presenter draws it into a `w` x `h` box (SPEC.md section 14): each
+/// frame pixel flat over its middle, blended with its neighbour over the outer 1/(2k) of its width (k the
+/// next whole multiple), the GPU's bilinear lookup written out. The window's read-back must match it.
+fn sharp_bilinear(src: &image::RgbImage, w: u32, h: u32) -> image::RgbImage {
+    let (sw, sh) = (src.width() as f64, src.height() as f64);
+    let k = (f64::from(w) / sw).ceil();
+    let region = 0.5 - 0.5 / k;
+    let sharpen = |t: f64| {
+        let (fl, c) = (t.floor(), t.fract() - 0.5);
+        fl + (c - c.clamp(-region, region)) * k + 0.5 - 0.5
+    };
+    let at = |i: f64, j: f64| src.get_pixel(i.clamp(0.0, sw - 1.0) as u32, j.clamp(0.0, sh - 1.0) as u32).0;
+    image::RgbImage::from_fn(w, h, |x, y| {
+        let cu = sharpen((f64::from(x) + 0.5) / f64::from(w) * sw);
+        let cv = sharpen((f64::from(y) + 0.5) / f64::from(h) * sh);
+        let (i, j, tu, tv) = (cu.floor(), cv.floor(), cu - cu.floor(), cv - cv.floor());
+        let mut out = [0u8; 3];
+        for (c, o) in out.iter_mut().enumerate() {
+            let v = f64::from(at(i, j)[c]) * (1.0 - tu) * (1.0 - tv)
+                + f64::from(at(i + 1.0, j)[c]) * tu * (1.0 - tv)
+                + f64::from(at(i, j + 1.0)[c]) * (1.0 - tu) * tv
+                + f64::from(at(i + 1.0, j + 1.0)[c]) * tu * tv;
+            *o = v.round() as u8;
+        }
+        image::Rgb(out)
+    })
+}
+
+/// Issue 28: a window that is not a whole multiple of the frame (1000 x 800, 1.5625 times) shows every
+/// screen sharp-bilinear: the read-back equals the reference above to within the GPU's rounding, where a
+/// plain nearest upscale would differ on thousands of pixels.
+#[test]
+fn a_window_between_whole_multiples_shows_the_frame_sharp_bilinear() {
+    let _turn = DISPLAY_LOCK.lock().unwrap_or_else(|p| p.into_inner());
+    if !display_or_skip() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("javelin-sharp-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let script_path = Path::new("tests/window/walk.txt");
+    let st = Command::new(env!("CARGO_BIN_EXE_javelin"))
+        .args(["--replay", "tests/window/walk.txt", "--replay-size", "1000x800", "--replay-out"])
+        .arg(dir.join("window"))
+        .status()
+        .unwrap();
+    assert!(st.success(), "the window run failed");
+    let steps = javelin::script::parse(&std::fs::read_to_string(script_path).unwrap()).unwrap();
+    let mut app = javelin::screens::App::new(javelin::screens::Session::bundled());
+    for path in javelin::headless::run(&mut app, &steps, &dir.join("headless")).unwrap() {
+        let name = path.file_name().unwrap();
+        let small = image::open(&path).unwrap().to_rgb8();
+        let shown = image::open(dir.join("window").join(name)).unwrap().to_rgb8();
+        assert_eq!((shown.width(), shown.height()), (1000, 800), "{name:?}");
+        let reference = sharp_bilinear(&small, 1000, 800);
+        let (mut worst, mut nearest_differs) = (0u8, 0usize);
+        for (x, y, p) in shown.enumerate_pixels() {
+            let r = reference.get_pixel(x, y);
+            worst = worst.max((0..3).map(|c| p[c].abs_diff(r[c])).max().unwrap_or(0));
+            let n = small.get_pixel(x * 640 / 1000, y * 512 / 800);
+            nearest_differs += usize::from((0..3).any(|c| p[c].abs_diff(n[c]) > 8));
+        }
+        assert!(worst <= 3, "{name:?}: a pixel differs from sharp bilinear by {worst}");
+        assert!(nearest_differs > 1000, "{name:?}: only {nearest_differs} pixels differ from nearest");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
