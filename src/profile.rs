@@ -203,17 +203,9 @@ impl Profile {
             return Err(DataErrors(ck.errors));
         };
         if let Some(rs) = &raw.javelin.rule_set
-            && crate::rules::find(rs.get_ref()).is_none()
+            && let Some(why) = crate::rules::unknown(rs.get_ref())
         {
-            ck.at(
-                Some(rs.span()),
-                "javelin.rule_set",
-                format!(
-                    "'{}' is not a rule set of help/rules.toml; expected one of {}",
-                    crate::text::printable(rs.get_ref()),
-                    crate::rules::keys()
-                ),
-            );
+            ck.at(Some(rs.span()), "javelin.rule_set", why);
         }
         let name = raw.javelin.name.get_ref().clone();
         if let Some(pr) = crate::text::text_problem(&name) {

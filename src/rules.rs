@@ -81,6 +81,17 @@ pub fn keys() -> String {
     all().iter().map(|r| r.key.as_str()).collect::<Vec<_>>().join(", ")
 }
 
+/// What is wrong with a file's `rule_set` value, when it names no rule set: the words of the message.
+pub fn unknown(rule_set: &str) -> Option<String> {
+    find(rule_set).is_none().then(|| {
+        format!(
+            "'{}' is not a rule set of help/rules.toml; expected one of {}",
+            crate::text::printable(rule_set),
+            keys()
+        )
+    })
+}
+
 /// One field outside its allowed range.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Violation {

@@ -299,17 +299,9 @@ impl TableModel {
             ck.at(span_of(&p.field), p.field, p.message);
         }
         if let Some(rs) = &j.rule_set
-            && crate::rules::find(rs.get_ref()).is_none()
+            && let Some(why) = crate::rules::unknown(rs.get_ref())
         {
-            ck.at(
-                Some(rs.span()),
-                "javelin.rule_set",
-                format!(
-                    "'{}' is not a rule set of help/rules.toml; expected one of {}",
-                    crate::text::printable(rs.get_ref()),
-                    crate::rules::keys()
-                ),
-            );
+            ck.at(Some(rs.span()), "javelin.rule_set", why);
         }
         if let Some(s) = &a.source
             && let Some(p) = crate::text::text_problem(s.get_ref())
