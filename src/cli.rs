@@ -725,7 +725,7 @@ fn shot(a: ShotArgs) -> Result<(), String> {
     let overwrite = if force { javelin::files::Overwrite::Allowed } else { javelin::files::Overwrite::Never };
     let frame = app.render();
     if let Some(t) = &texts {
-        let json = javelin::headless::texts_json(&frame, flash_phase.into());
+        let json = javelin::headless::texts_json(&frame, ink);
         javelin::files::write_file(t, json.as_bytes(), overwrite).map_err(|e| format!("--texts {e}"))?;
     }
     javelin::headless::save_png(&frame, &out, ink, scale.into(), overwrite).map_err(|e| {

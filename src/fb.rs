@@ -466,26 +466,29 @@ impl Frame {
                         }
                     }
                     Ink::BlackAndWhite => {
-                        // Ink density is the colour's brightness: black screen is white paper, white is solid
-                        // ink; the square root darkens the middle so that grey and coloured text stays legible, and blue
-                        // (the bars behind text) stays a light tint.
-                        let [r, g, b] = c.rgb(0);
-                        let lum = (0.30 * r as f64 + 0.59 * g as f64 + 0.11 * b as f64) / 255.0;
-                        let density = if c == colour::BLACK {
-                            0.0
-                        } else if lum < 0.15 {
-                            lum
-                        } else {
-                            lum.sqrt()
-                        };
                         let threshold = (BAYER4[y % 4][x % 4] as f64 + 0.5) / 16.0;
-                        if density > threshold { BLACK } else { WHITE }
+                        if bw_density(c) > threshold { BLACK } else { WHITE }
                     }
                 };
                 out[(y * w + x) * 3..(y * w + x) * 3 + 3].copy_from_slice(&rgb);
             }
         }
         out
+    }
+
+    /// A text's ink and paper as `ink` prints them: the colours of the phase, or in black and white, solid
+    /// black on a white box for text on a coloured bar and, for text on the black screen, the grey its dither
+    /// averages to on white paper (what `shot --texts` reports for contrast checks).
+    pub fn text_inks(t: &DrawnText, ink: Ink) -> ([u8; 3], [u8; 3]) {
+        match ink {
+            Ink::Colour { phase } => (t.ink.rgb(phase), t.paper.rgb(phase)),
+            Ink::BlackAndWhite if t.paper != colour::BLACK => (BLACK, WHITE),
+            Ink::BlackAndWhite => {
+                let inked = BAYER4.iter().flatten().filter(|&&b| bw_density(t.ink) > (b as f64 + 0.5) / 16.0).count();
+                let grey = (255.0 * (1.0 - inked as f64 / 16.0)).round() as u8;
+                ([grey; 3], WHITE)
+            }
+        }
     }
 
     /// RGBA pixels at 1x in one flash phase (for a window texture).
@@ -544,6 +547,21 @@ pub fn fit_box((aw, ah): (f32, f32)) -> (f32, f32, f32, f32, f32) {
     let s = (aw / W as f32).min(ah / H as f32).max(0.05);
     let (w, h) = ((W as f32 * s).floor().max(1.0), (H as f32 * s).floor().max(1.0));
     (((aw - w) / 2.0).floor().max(0.0), ((ah - h) / 2.0).floor().max(0.0), w, h, s)
+}
+
+/// How much ink a colour gets in black and white: its brightness, since the black screen is white paper and
+/// white is solid ink; the square root darkens the middle so that grey and coloured text stays legible,
+/// and blue (the bars behind text) stays a light tint.
+fn bw_density(c: Colour) -> f64 {
+    let [r, g, b] = c.rgb(0);
+    let lum = (0.30 * r as f64 + 0.59 * g as f64 + 0.11 * b as f64) / 255.0;
+    if c == colour::BLACK {
+        0.0
+    } else if lum < 0.15 {
+        lum
+    } else {
+        lum.sqrt()
+    }
 }
 
 /// The window's size at start from the saved one: the saved size when it fits every common projector

@@ -241,14 +241,15 @@ pub fn expect_failed(line: usize, text: &str, present: bool, on_screen: &[String
 }
 
 /// The texts a frame drew, as `shot --texts` writes them: each string, the box it covers in pixels of the
-/// 640 x 512 frame, its ink and the paper under it in RGB, in the colours of `phase`.
-pub fn texts_json(frame: &Frame, phase: usize) -> String {
+/// 640 x 512 frame, its ink and the paper under it in RGB, as `ink` prints them ([`Frame::text_inks`]).
+pub fn texts_json(frame: &Frame, ink: Ink) -> String {
     let texts: Vec<serde_json::Value> = frame
         .texts()
         .map(|(s, t)| {
+            let (ink_rgb, paper_rgb) = Frame::text_inks(t, ink);
             serde_json::json!({
                 "text": s, "x": t.x, "y": t.y, "w": t.w, "h": t.h,
-                "ink_rgb": t.ink.rgb(phase), "paper_rgb": t.paper.rgb(phase),
+                "ink_rgb": ink_rgb, "paper_rgb": paper_rgb,
             })
         })
         .collect();

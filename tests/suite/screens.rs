@@ -360,6 +360,16 @@ fn shot_writes_the_texts_it_drew_with_their_boxes_ink_and_paper() {
             (t["x"].as_i64().unwrap(), t["y"].as_i64().unwrap(), t["w"].as_i64().unwrap(), t["h"].as_i64().unwrap());
         assert!(x >= 0 && x + w <= 640 && y >= 0 && y + h <= 512 && w > 0, "{t}");
     }
+    // In black and white the texts are as printed: the heading black on its white paper box.
+    let (png, json) = (d.join("input-bw.png"), d.join("input-bw.json"));
+    let args = ["shot", "--screen", "input", "--bw", "--out", png.to_str().unwrap(), "--texts", json.to_str().unwrap()];
+    assert!(crate::common::run_javelin(&args, 30).status.success());
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let title = v["texts"].as_array().unwrap().iter().find(|t| t["text"] == "RELEASE DATA").expect("the heading");
+    assert_eq!(
+        (&title["ink_rgb"], &title["paper_rgb"]),
+        (&serde_json::json!([0, 0, 0]), &serde_json::json!([255, 255, 255]))
+    );
     std::fs::remove_dir_all(&d).ok();
 }
 
@@ -455,7 +465,7 @@ fn the_contrast_measure_is_wcags() {
     assert!((contrast([0, 0, 255], [0, 0, 0]) - 2.444).abs() < 1e-3);
 }
 
-/// Every text on every screen `shot` renders, in both flash phases, has a contrast of at least 4.5:1 between
+/// Every text on every screen `shot` renders, in both flash phases and in black and white, has a contrast of at least 4.5:1 between
 /// its ink and the paper under it (SPEC.md section 14). Prints every text that does not, then fails.
 #[test]
 fn every_text_on_every_screen_reads_at_four_and_a_half_to_one() {
@@ -467,15 +477,13 @@ fn every_text_on_every_screen_reads_at_four_and_a_half_to_one() {
             ShotOptions::default()
         };
         let frame = shot(screen, Release::default(), opts).render();
-        for phase in [0, 1] {
+        // Both flash phases, and black and white (solid ink on a paper box, or a dither's grey on white).
+        for ink in [Ink::Colour { phase: 0 }, Ink::Colour { phase: 1 }, Ink::BlackAndWhite] {
             for (text, t) in frame.texts() {
-                let r = contrast(t.ink.rgb(phase), t.paper.rgb(phase));
+                let (i, p) = Frame::text_inks(t, ink);
+                let r = contrast(i, p);
                 if r < 4.5 && !text.trim().is_empty() {
-                    bad.push(format!(
-                        "{screen} phase {phase}: {text:?} ink {:?} on {:?}: {r:.2}",
-                        t.ink.rgb(phase),
-                        t.paper.rgb(phase)
-                    ));
+                    bad.push(format!("{screen} {ink:?}: {text:?} ink {i:?} on {p:?}: {r:.2}"));
                 }
             }
         }
