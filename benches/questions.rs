@@ -72,7 +72,14 @@ fn spreads(c: &mut Criterion) {
         let release = Release { speed_mps: if name.contains("ladies") { 25.0 } else { 30.0 }, ..Release::default() };
         c.bench_function(&format!("spread/{name} 10000 draws, two cores"), |b| {
             b.iter(|| {
-                spread::spread(&*model, &release, &env, &spread::DEFAULT_SD, 10_000, 1, &|_, _| {}).expect("spread")
+                spread::spread(
+                    &*model,
+                    &release,
+                    &env,
+                    spread::Draws { sd: &spread::DEFAULT_SD, n: 10_000, seed: 1 },
+                    &|_, _| {},
+                )
+                .expect("spread")
             })
         });
     }

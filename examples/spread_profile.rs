@@ -27,7 +27,9 @@ fn main() {
     let one = best_ms(|| optimise::landings(&*model, &releases, &env, optimise::Threads::This));
     let all = best_ms(|| optimise::landings(&*model, &releases, &env, optimise::Threads::All));
     let summary = best_ms(|| spread::summarise(flown.clone(), sd, 1));
-    let whole = best_ms(|| spread::spread(&*model, &base, &env, sd, 10_000, 1, &|_, _| {}).expect("spread"));
+    let whole = best_ms(|| {
+        spread::spread(&*model, &base, &env, spread::Draws { sd, n: 10_000, seed: 1 }, &|_, _| {}).expect("spread")
+    });
     println!(
         "{name}: draws {draw:.2} ms, flights {one:.2} ms on one thread, {all:.2} ms on all cores, \
          summary {summary:.2} ms; the whole spread {whole:.2} ms"

@@ -140,7 +140,13 @@ impl Panel {
             let text = if key.sd.is_empty() {
                 "No scatter: every throw is the release itself.".to_string()
             } else {
-                match crate::spread::spread(&**s.model(), &s.release, &s.env, &key.sd, PANEL_DRAWS, 1, &|_, _| {}) {
+                match crate::spread::spread(
+                    &**s.model(),
+                    &s.release,
+                    &s.env,
+                    crate::spread::Draws { sd: &key.sd, n: PANEL_DRAWS, seed: 1 },
+                    &|_, _| {},
+                ) {
                     Ok(sp) => format!(
                         "P(valid) {:.3}, score {:.2} m, p10 {:.2} m ({PANEL_DRAWS} draws)",
                         sp.p_valid,

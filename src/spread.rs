@@ -261,16 +261,27 @@ pub fn fly_draws(
     optimise::outcomes(model, releases, env, optimise::Threads::All)
 }
 
+/// The draws of a spread: the standard deviations, how many, and the seed (the same seed gives the same
+/// draws on any number of threads).
+#[derive(Debug, Clone, Copy)]
+pub struct Draws<'a> {
+    /// A standard deviation per variable.
+    pub sd: &'a PerVar,
+    /// How many draws, 1 to [`MAX_DRAWS`].
+    pub n: usize,
+    /// The seed.
+    pub seed: u64,
+}
+
 /// The spread of range around `base`.
 pub fn spread(
     model: &dyn AeroModel,
     base: &Release,
     env: &Environment,
-    sd: &PerVar,
-    n: usize,
-    seed: u64,
+    d: Draws<'_>,
     progress: &dyn crate::progress::Progress,
 ) -> Result<Spread, SpreadError> {
+    let Draws { sd, n, seed } = d;
     check_sd(sd)?;
     if !(1..=MAX_DRAWS).contains(&n) {
         return Err(SpreadError::BadDraws { n, allowed: [1, MAX_DRAWS] });
@@ -377,7 +388,8 @@ pub struct RobustOptimum {
 /// Judges `release` under `sd` with the draws of `seed` (the same for every release: common random numbers).
 pub fn judge(model: &dyn AeroModel, release: &Release, env: &Environment, sd: &PerVar, n: usize, seed: u64) -> Judged {
     // A release that cannot be thrown scores nothing and is never valid.
-    let s = spread(model, release, env, sd, n, seed, &|_, _| {}).unwrap_or_else(|_| summarise(Vec::new(), sd, seed));
+    let s = spread(model, release, env, Draws { sd, n, seed }, &|_, _| {})
+        .unwrap_or_else(|_| summarise(Vec::new(), sd, seed));
     let range = optimise::range_of(model, release, env).map_or(f64::NAN, |r| r.0);
     Judged {
         angle_deg: release.angle_deg,

@@ -218,7 +218,8 @@ pub fn run(a: SpreadArgs) -> Result<(), String> {
     };
     let bar = super::progress_bar(a.n as u64, "spread");
     let show = |done: usize, _total: usize| bar.set_position(done as u64);
-    let s = spread::spread(&*model, &release, &env, &sd, a.n, a.seed, &show).map_err(|e| worded(&e))?;
+    let s = spread::spread(&*model, &release, &env, spread::Draws { sd: &sd, n: a.n, seed: a.seed }, &show)
+        .map_err(|e| worded(&e))?;
     bar.finish_and_clear();
     if let Some(f) = failures(s.p_failed, s.n, s.first_failure.as_ref()) {
         eprintln!("javelin: {f}");

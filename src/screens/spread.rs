@@ -87,7 +87,13 @@ impl Screen for SpreadScreen {
             let model = s.model().clone();
             let (release, env, sd) = (key.release, key.env, key.sd);
             self.job = Some(Job::start(s.background, SCREEN_DRAWS, move |p| {
-                spread::spread(&*model, &release, &env, &sd, SCREEN_DRAWS, SCREEN_SEED, p)
+                spread::spread(
+                    &*model,
+                    &release,
+                    &env,
+                    spread::Draws { sd: &sd, n: SCREEN_DRAWS, seed: SCREEN_SEED },
+                    p,
+                )
             }));
         }
         if let Some(job) = &mut self.job

@@ -370,7 +370,14 @@ fn maps_and_spreads_stop_when_they_are_no_longer_wanted() {
     }
     let stop = StopAfter(AtomicUsize::new(0), 1);
     let sd = javelin::spread::DEFAULT_SD;
-    let e = javelin::spread::spread(&*m, &Release::default(), &env, &sd, 1_000_000, 1, &stop).unwrap_err();
+    let e = javelin::spread::spread(
+        &*m,
+        &Release::default(),
+        &env,
+        javelin::spread::Draws { sd: &sd, n: 1_000_000, seed: 1 },
+        &stop,
+    )
+    .unwrap_err();
     assert!(e.to_string().contains("cancelled"));
     assert_eq!(stop.0.load(Ordering::Relaxed), javelin::spread::PROGRESS_CHUNK, "one chunk, then it stopped");
     // A screen's job cancels its work when it is dropped: a new map request replaces the old one.

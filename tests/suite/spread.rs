@@ -104,8 +104,14 @@ fn one_standard_deviation_agrees_with_gauss_hermite_quadrature_of_single_flights
         let var_r = m2 - m1 * m1;
         let m4 = expect(|z| (at(z) - m1).powi(4), 24);
         let n = 10_000;
-        let s = spread::spread(&*model, &base, &Environment::default(), &PerVar::from([(var, sd)]), n, 3, &|_, _| {})
-            .unwrap();
+        let s = spread::spread(
+            &*model,
+            &base,
+            &Environment::default(),
+            spread::Draws { sd: &PerVar::from([(var, sd)]), n, seed: 3 },
+            &|_, _| {},
+        )
+        .unwrap();
         let st = s.range_m.unwrap();
         let se_mean = (var_r / n as f64).sqrt();
         let se_sd = ((m4 - var_r * var_r) / n as f64).sqrt() / (2.0 * var_r.sqrt());
@@ -142,9 +148,7 @@ fn near_the_flat_landing_boundary_p_valid_is_the_normal_probability_beyond_it() 
             &*model,
             &at,
             &Environment::default(),
-            &PerVar::from([(Var::Attack, sd)]),
-            n,
-            11,
+            spread::Draws { sd: &PerVar::from([(Var::Attack, sd)]), n, seed: 11 },
             &|_, _| {},
         )
         .unwrap();
@@ -165,9 +169,7 @@ fn a_standard_deviation_of_zero_gives_the_single_flight() {
         &*model,
         &base,
         &Environment::default(),
-        &PerVar::from([(Var::Angle, 0.0), (Var::Attack, 0.0)]),
-        500,
-        1,
+        spread::Draws { sd: &PerVar::from([(Var::Angle, 0.0), (Var::Attack, 0.0)]), n: 500, seed: 1 },
         &|_, _| {},
     )
     .unwrap();
@@ -190,9 +192,7 @@ fn the_same_seed_gives_the_same_numbers_on_one_and_two_threads() {
                 &*model,
                 &Release::default(),
                 &Environment::default(),
-                &spread::DEFAULT_SD,
-                5000,
-                seed,
+                spread::Draws { sd: &spread::DEFAULT_SD, n: 5000, seed },
                 &|_, _| {},
             )
             .unwrap()
@@ -207,7 +207,14 @@ fn the_same_seed_gives_the_same_numbers_on_one_and_two_threads() {
 fn the_quintiles_of_the_tip_first_ranges_split_them_in_fifths() {
     let model = catalog::find("apollo-men-800").unwrap();
     let sd = &spread::DEFAULT_SD;
-    let sp = spread::spread(&*model, &Release::default(), &Environment::default(), sd, 2000, 7, &|_, _| {}).unwrap();
+    let sp = spread::spread(
+        &*model,
+        &Release::default(),
+        &Environment::default(),
+        spread::Draws { sd, n: 2000, seed: 7 },
+        &|_, _| {},
+    )
+    .unwrap();
     let tips: Vec<f64> = sp.draws.iter().filter_map(|d| d.outcome.tip_first_m()).collect();
     assert!(tips.len() > 1000, "{}", tips.len());
     for (k, cut) in sp.valid_quintiles_m.iter().enumerate() {
@@ -232,9 +239,7 @@ fn refused_draws_are_counted_not_flown() {
         &*model,
         &base,
         &Environment::default(),
-        &PerVar::from([(Var::Attack, 6.0)]),
-        2000,
-        1,
+        spread::Draws { sd: &PerVar::from([(Var::Attack, 6.0)]), n: 2000, seed: 1 },
         &|_, _| {},
     )
     .unwrap();
@@ -441,7 +446,9 @@ fn failed_flights_are_counted_apart_from_refused_releases() {
     let model = FailsWhenFast(catalog::find("apollo-men-800").unwrap());
     let base = Release { speed_mps: 30.0, ..Release::default() };
     let sd = PerVar::from([(Var::Speed, 0.5)]);
-    let s = spread::spread(&model, &base, &Environment::default(), &sd, 2000, 1, &|_, _| {}).unwrap();
+    let s =
+        spread::spread(&model, &base, &Environment::default(), spread::Draws { sd: &sd, n: 2000, seed: 1 }, &|_, _| {})
+            .unwrap();
     let fast = s.draws.iter().filter(|d| d.release.speed_mps > 30.3).count();
     assert!(fast > 200 && fast < 1000, "{fast} fast draws");
     assert_eq!(s.p_failed, fast as f64 / 2000.0);
@@ -458,6 +465,13 @@ fn failed_flights_are_counted_apart_from_refused_releases() {
     assert_eq!((judged.p_failed, judged.p_refused), (s.p_failed, 0.0));
     // The bundled table never fails.
     let plain = catalog::find("apollo-men-800").unwrap();
-    let s = spread::spread(&*plain, &base, &Environment::default(), &sd, 2000, 1, &|_, _| {}).unwrap();
+    let s = spread::spread(
+        &*plain,
+        &base,
+        &Environment::default(),
+        spread::Draws { sd: &sd, n: 2000, seed: 1 },
+        &|_, _| {},
+    )
+    .unwrap();
     assert_eq!((s.p_failed, s.first_failure.is_none()), (0.0, true));
 }
