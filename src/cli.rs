@@ -644,7 +644,13 @@ pub fn run(command: Command) -> Result<(), String> {
                     ObjectiveArg::Score => javelin::spread::Objective::Score,
                     ObjectiveArg::P10 => javelin::spread::Objective::P10,
                 };
-                return spread::robust(&a.release, &opts, &sd, a.n, a.seed, objective, a.format);
+                return spread::robust(
+                    &a.release,
+                    &opts,
+                    javelin::spread::Draws { sd: &sd, n: a.n, seed: a.seed },
+                    objective,
+                    a.format,
+                );
             }
             flights::optimise_cmd(&a.release, &opts, a.format)
         }

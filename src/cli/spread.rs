@@ -323,12 +323,11 @@ type Row = (&'static str, fn(&spread::Judged) -> f64, usize);
 pub fn robust(
     args: &ReleaseArgs,
     opts: &OptimiseOptions,
-    sd: &PerVar,
-    n: usize,
-    seed: u64,
+    draws: spread::Draws<'_>,
     objective: Objective,
     format: ReportFormat,
 ) -> Result<(), String> {
+    let spread::Draws { sd, n, seed } = draws;
     let (model, release, env) = args.resolve()?;
     let r: RobustOptimum =
         spread::robust_optimum(&*model, &release, &env, &spread::RobustSearch { sd, n, seed, objective }, opts)
