@@ -146,22 +146,36 @@ pub fn load_path(path: &Path) -> Result<Model, ModelError> {
 /// over the bundled one unless it is a copy of it ([`shadowing`] names it, for a note); a copy of a bundled
 /// file is the bundled model.
 pub fn find(name: &str) -> Result<Model, ModelError> {
+    match locate(name)? {
+        Located::Bundled(m) => Ok(m),
+        Located::File(path) => load_path(&path),
+    }
+}
+
+/// Where a name leads, before any file is read: a bundled model, or the file to load.
+enum Located {
+    Bundled(Model),
+    File(PathBuf),
+}
+
+/// What [`find`] finds, without reading the file it finds.
+fn locate(name: &str) -> Result<Located, ModelError> {
     if let Some(user) = shadowing(name) {
-        return load_path(&user);
+        return Ok(Located::File(user));
     }
     if let Some(m) = bundled(name) {
-        return Ok(m);
+        return Ok(Located::Bundled(m));
     }
     let path = Path::new(name);
     // Anything at that path (a file, a directory, a dangling link) is what the user meant: load it or say
     // what it is, rather than "no model named".
     if std::fs::symlink_metadata(path).is_ok() {
-        return load_path(path);
+        return Ok(Located::File(path.to_path_buf()));
     }
     let mut searched = vec!["bundled".to_string()];
     for dir in model_dirs() {
         if let Some(candidate) = in_folder(&dir, name) {
-            return load_path(&candidate);
+            return Ok(Located::File(candidate));
         }
         searched.push(dir.display().to_string());
     }
@@ -172,29 +186,21 @@ pub fn find(name: &str) -> Result<Model, ModelError> {
 /// (`sub/proto.toml`, `../proto.so`) is read from `folder`, the file's own folder, not from the working
 /// directory; a bare file name with a model's extension (`proto.toml`) is looked for there first, then as
 /// [`find`] would; a short name (`apollo-men-800`, `proto`) is found as [`find`] finds it. The path of a file
-/// found is made canonical, so that one file named in several ways is one source.
+/// found is made canonical before it is read, so that one file named in several ways is one source.
 pub fn find_beside(name: &str, folder: &Path) -> Result<Model, ModelError> {
     let path = Path::new(name);
     let has_folder = path.components().count() > 1 || path.is_absolute();
     let has_extension = name.ends_with(".toml") || is_library(path);
-    let beside = has_folder || (has_extension && folder.join(path).exists());
-    if !beside {
-        return find(name).map(canonical_source);
-    }
-    let joined = folder.join(path);
-    let canonical = std::fs::canonicalize(&joined).unwrap_or(joined);
+    let file = if has_folder || (has_extension && folder.join(path).exists()) {
+        folder.join(path)
+    } else {
+        match locate(name)? {
+            Located::Bundled(m) => return Ok(m),
+            Located::File(file) => file,
+        }
+    };
+    let canonical = std::fs::canonicalize(&file).unwrap_or(file);
     load_path(&canonical)
-}
-
-/// The model again with the canonical path of its file (a model found in a user folder by its name).
-fn canonical_source(m: Model) -> Model {
-    match m.source() {
-        ModelSource::File { path } | ModelSource::Plugin { path } => match std::fs::canonicalize(path) {
-            Ok(c) if c != *path => load_path(&c).unwrap_or(m),
-            _ => m,
-        },
-        _ => m,
-    }
 }
 
 /// The model file `name` names in `dir`: `NAME.toml` or `NAME.so` by its stem, or `NAME` itself when it is

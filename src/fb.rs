@@ -484,7 +484,8 @@ impl Frame {
             Ink::Colour { phase } => (t.ink.rgb(phase), t.paper.rgb(phase)),
             Ink::BlackAndWhite if t.paper != colour::BLACK => (BLACK, WHITE),
             Ink::BlackAndWhite => {
-                let inked = BAYER4.iter().flatten().filter(|&&b| bw_density(t.ink) > (b as f64 + 0.5) / 16.0).count();
+                let density = bw_density(t.ink);
+                let inked = BAYER4.iter().flatten().filter(|&&b| density > (b as f64 + 0.5) / 16.0).count();
                 let grey = (255.0 * (1.0 - inked as f64 / 16.0)).round() as u8;
                 ([grey; 3], WHITE)
             }

@@ -63,26 +63,24 @@ impl Panel {
     /// changed in it: the session's values at once, a flight or a throws file after the layout.
     pub fn ui(&mut self, ctx: &egui::Context, app: &mut App) {
         let (mut fly, mut open_throws, mut show_throws) = (false, false, false);
-        {
-            egui::SidePanel::right("workshop").exact_width(PANEL_W).resizable(false).show(ctx, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    ui.spacing_mut().slider_width = 170.0;
-                    ui.heading("Workshop panel");
-                    ui.label("F12 hides it. The values are the retro screen's.");
-                    let s = &mut app.session;
-                    release_section(ui, s);
-                    ui.separator();
-                    fly = self.flight_section(ui, s);
-                    ui.separator();
-                    ui.label("CL (red), CD (green), CM x10 (cyan) against alpha, 0 to 90 deg, at 25 m/s");
-                    coefficient_plot(ui, &**s.model());
-                    ui.separator();
-                    self.scatter_section(ui, s);
-                    ui.separator();
-                    (open_throws, show_throws) = throws_section(ui, s);
-                });
+        egui::SidePanel::right("workshop").exact_width(PANEL_W).resizable(false).show(ctx, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                ui.spacing_mut().slider_width = 170.0;
+                ui.heading("Workshop panel");
+                ui.label("F12 hides it. The values are the retro screen's.");
+                let s = &mut app.session;
+                release_section(ui, s);
+                ui.separator();
+                fly = self.flight_section(ui, s);
+                ui.separator();
+                ui.label("CL (red), CD (green), CM x10 (cyan) against alpha, 0 to 90 deg, at 25 m/s");
+                coefficient_plot(ui, &**s.model());
+                ui.separator();
+                self.scatter_section(ui, s);
+                ui.separator();
+                (open_throws, show_throws) = throws_section(ui, s);
             });
-        }
+        });
         if fly {
             app.fly();
         }

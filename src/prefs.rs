@@ -154,8 +154,10 @@ impl Prefs {
             }
         };
         let mut p = Prefs::default();
-        let lines = key_lines(text);
+        // The keys' lines only when there is a problem to place (a second parse, with spans).
+        let lines = std::cell::OnceCell::new();
         let mut say = |section: Option<&str>, key: &str, message: String| {
+            let lines = lines.get_or_init(|| key_lines(text));
             let line = lines.get(&(section.map(str::to_string), key.to_string())).copied();
             problems.push(PrefsProblem { line, message });
         };

@@ -13,6 +13,9 @@ pub fn num(v: f64) -> String {
     }
 }
 
+/// The most characters a text from a file or a plugin (a name, a maker, a source note) may have.
+pub const MAX_TEXT_CHARS: usize = 200;
+
 /// What is wrong with a text from a file or a plugin (a name, a maker): control characters, which would be
 /// printed raw to a terminal, or a length no screen can show.
 pub fn text_problem(s: &str) -> Option<String> {
@@ -25,8 +28,8 @@ pub fn text_problem(s: &str) -> Option<String> {
             c as u32
         ));
     }
-    if s.chars().count() > 200 {
-        return Some(format!("is {} characters long; at most 200", s.chars().count()));
+    if s.chars().count() > MAX_TEXT_CHARS {
+        return Some(format!("is {} characters long; at most {MAX_TEXT_CHARS}", s.chars().count()));
     }
     None
 }

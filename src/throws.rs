@@ -147,24 +147,35 @@ impl ThrowsError {
 /// so a file of a million bad rows costs no more memory than one of fifty.
 pub const MAX_ROWS_SHOWN: usize = 50;
 
-/// Bad rows as they are found: the first [`MAX_ROWS_SHOWN`] kept, the others counted.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct BadRowList {
-    /// The first bad rows.
-    pub rows: Vec<BadRow>,
+/// Bad rows (or their words) as they are found: the first [`MAX_ROWS_SHOWN`] kept, the others counted.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BadRowList<T = BadRow> {
+    /// The first ones.
+    pub rows: Vec<T>,
     /// How many more there were.
     pub more: usize,
 }
 
-impl BadRowList {
+impl<T> Default for BadRowList<T> {
+    fn default() -> Self {
+        BadRowList { rows: Vec::new(), more: 0 }
+    }
+}
+
+impl<T> BadRowList<T> {
     /// Keeps `row`, or counts it when the list is full.
-    pub fn push(&mut self, row: BadRow) {
+    pub fn push(&mut self, row: T) {
         if self.rows.len() < MAX_ROWS_SHOWN { self.rows.push(row) } else { self.more += 1 }
     }
 
-    /// True when there is no bad row.
+    /// True when there is none.
     pub fn is_empty(&self) -> bool {
         self.rows.is_empty() && self.more == 0
+    }
+
+    /// How many there were, those kept and those counted.
+    pub fn count(&self) -> usize {
+        self.rows.len() + self.more
     }
 }
 
@@ -1125,7 +1136,7 @@ impl Loaded {
         stage: &(dyn Fn(&str) + Sync),
     ) -> Result<Loaded, ThrowsError> {
         let mut opts = ReadOptions { skip_bad: true, ..ReadOptions::default() };
-        let mut notes = Vec::new();
+        let mut notes: BadRowList<String> = BadRowList::default();
         let parsed = match parse(text, file, &opts) {
             Err(e) if e.0.len() == 1 && e.0[0].hint == Some(ReadHint::Semicolons) => {
                 opts = ReadOptions { delimiter: b';', decimal_comma: true, skip_bad: true };
@@ -1134,23 +1145,21 @@ impl Loaded {
             }
             other => other,
         }?;
-        notes.extend(parsed.skipped.iter().map(|b| format!("skipped {b}")));
-        let not_kept = parsed.skipped_more;
+        parsed.skipped.iter().for_each(|b| notes.push(format!("skipped {b}")));
+        notes.more += parsed.skipped_more;
         let mut list = parsed.throws;
         let (javelins, bad) = Javelins::resolve_skipping(&mut list, default_model, file, find);
         if list.is_empty() {
             return Err(ThrowsError::of(bad));
         }
-        notes.extend(bad.iter().map(|b| format!("skipped {b}")));
+        bad.iter().for_each(|b| notes.push(format!("skipped {b}")));
         stage(&format!("flying {} throws", list.len()));
         let report = analyse(&list, &javelins, default_model, file, BadRows::Skip, stage)?;
-        notes.extend(report.skipped.iter().map(|b| format!("skipped {b}")));
+        report.skipped.iter().for_each(|b| notes.push(format!("skipped {b}")));
         // The first rows skipped, then how many more: a file of bad rows never floods the screen.
-        if notes.len() > MAX_ROWS_SHOWN || not_kept > 0 {
-            let shown = notes.len().min(MAX_ROWS_SHOWN);
-            let more = notes.len() - shown + not_kept;
-            notes.truncate(shown);
-            notes.push(format!("and {more} more (the first {shown} are shown)"));
+        let BadRowList { rows: mut notes, more } = notes;
+        if more > 0 {
+            notes.push(format!("and {more} more (the first {} are shown)", notes.len()));
         }
         Ok(Loaded {
             path: file.to_string(),

@@ -40,16 +40,16 @@ pub fn run(opts: Options) -> Result<(), String> {
         None => None,
     };
     let (prefs, note) = if replay.is_some() { (Prefs::default(), None) } else { Prefs::load_default() };
+    // A replay opens at twice the frame (or its --replay-size); a window for use at its saved size, bounded.
+    let (window_width, window_height) = match (&replay, opts.replay_size) {
+        (Some(_), Some((w, h))) => (w as i32, h as i32),
+        (Some(_), None) => (2 * W as i32, 2 * H as i32),
+        (None, _) => javelin::fb::start_size((prefs.window_width, prefs.window_height)),
+    };
     let conf = Conf {
         window_title: "Javelin flight simulation".into(),
-        window_width: match (&replay, opts.replay_size) {
-            (Some(_), size) => size.map_or(2 * W as i32, |s| s.0 as i32),
-            (None, _) => javelin::fb::start_size((prefs.window_width, prefs.window_height)).0,
-        },
-        window_height: match (&replay, opts.replay_size) {
-            (Some(_), size) => size.map_or(2 * H as i32, |s| s.1 as i32),
-            (None, _) => javelin::fb::start_size((prefs.window_width, prefs.window_height)).1,
-        },
+        window_width,
+        window_height,
         high_dpi: false,
         window_resizable: replay.is_none(),
         ..Default::default()

@@ -2,7 +2,7 @@
 
 use super::{TableFormat, out, write_or_fail};
 use javelin::catalog;
-use javelin::throws::{self, Javelins, ReadOptions, Report};
+use javelin::throws::{self, BadRowList, Javelins, ReadOptions, Report};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -63,31 +63,24 @@ pub fn worded_rows(e: &throws::ThrowsError) -> String {
 /// [`throws::MAX_ROWS_SHOWN`], then how many more), then notes.
 #[derive(Default)]
 pub struct Warnings {
-    /// The first rows skipped, in words.
-    pub skipped: Vec<String>,
-    /// How many more rows were skipped.
-    pub more: usize,
+    /// The rows skipped, in words.
+    pub skipped: throws::BadRowList<String>,
     /// Notes (javelins named in several ways).
     pub notes: Vec<String>,
 }
 
 impl Warnings {
-    /// Adds a skipped row (kept in words while there is room, else counted).
-    pub fn skip(&mut self, words: String) {
-        if self.skipped.len() < throws::MAX_ROWS_SHOWN { self.skipped.push(words) } else { self.more += 1 }
-    }
-
     /// Prints them on stderr: a file of bad rows never floods the terminal.
     pub fn print(&self) {
-        for w in &self.skipped {
+        let BadRowList { rows, more } = &self.skipped;
+        for w in rows {
             eprintln!("{w}");
         }
-        let total = self.skipped.len() + self.more;
-        if self.more > 0 {
-            eprintln!("and {} more skipped rows (the first {} are shown)", self.more, self.skipped.len());
+        if *more > 0 {
+            eprintln!("and {more} more skipped rows (the first {} are shown)", rows.len());
         }
-        if total > 0 {
-            eprintln!("{total} bad row(s) skipped");
+        if !self.skipped.is_empty() {
+            eprintln!("{} bad row(s) skipped", self.skipped.count());
         }
         for n in &self.notes {
             eprintln!("{n}");
@@ -107,8 +100,8 @@ pub fn load(
     let name = file.display().to_string();
     let parsed = throws::parse(&text, &name, opts).map_err(|e| worded_rows(&e))?;
     let mut warnings = Warnings::default();
-    parsed.skipped.iter().for_each(|b| warnings.skip(format!("skipped: {}", worded(b))));
-    warnings.more += parsed.skipped_more;
+    parsed.skipped.iter().for_each(|b| warnings.skipped.push(format!("skipped: {}", worded(b))));
+    warnings.skipped.more += parsed.skipped_more;
     let mut list = parsed.throws;
     if let Some(a) = athlete {
         if !list.iter().any(|t| t.athlete == a) {
@@ -128,7 +121,7 @@ pub fn load(
     };
     let javelins = if opts.skip_bad {
         let (javelins, bad) = Javelins::resolve_skipping(&mut list, model, &name, &find);
-        bad.iter().for_each(|b| warnings.skip(format!("skipped: {b}")));
+        bad.iter().for_each(|b| warnings.skipped.push(format!("skipped: {b}")));
         if list.is_empty() {
             return Err(format!("{name}: no throw is left to fly"));
         }
@@ -153,10 +146,7 @@ fn check_outputs(a: &ThrowsArgs) -> Result<(), String> {
         if std::fs::symlink_metadata(path).is_ok_and(|m| m.is_dir()) {
             return Err(format!("--write-corrected {}: is a folder; name the new TOML file to write", path.display()));
         }
-        javelin::files::check_writable(path, javelin::files::Overwrite::Never).map_err(|e| match e {
-            javelin::files::WriteError::Exists(_) => format!("--write-corrected {e} (choose a new name)"),
-            other => format!("--write-corrected {other}"),
-        })?;
+        javelin::files::check_writable(path, javelin::files::Overwrite::Never).map_err(corrected_write_error)?;
     }
     // A report folder that cannot take the report is refused before the throws are flown.
     if let Some(dir) = &a.report {
@@ -202,7 +192,7 @@ pub fn run(a: ThrowsArgs) -> Result<(), String> {
     )
     .map_err(|e| e.to_string())?;
     bar.finish_and_clear();
-    report.skipped.iter().for_each(|b| warnings.skip(format!("skipped: {b}")));
+    report.skipped.iter().for_each(|b| warnings.skipped.push(format!("skipped: {b}")));
     warnings.print();
     let mut o = out();
     match a.format {
@@ -326,8 +316,16 @@ pub fn text(r: &Report, file: &str) -> String {
     t
 }
 
-/// The most characters a model file's texts (`name`, `source`) may have (as `text::text_problem` checks).
-const MAX_TEXT: usize = 200;
+/// The most characters a model file's texts (`name`, `source`) may have.
+const MAX_TEXT: usize = javelin::text::MAX_TEXT_CHARS;
+
+/// Why the corrected javelin's file cannot be written, in the flag's words.
+fn corrected_write_error(e: javelin::files::WriteError) -> String {
+    match e {
+        javelin::files::WriteError::Exists(_) => format!("--write-corrected {e} (choose a new name)"),
+        other => format!("--write-corrected {other}"),
+    }
+}
 
 /// `text` cut to `most` characters, with "..." at the cut.
 fn cut(text: &str, most: usize) -> String {
@@ -483,10 +481,8 @@ fn write_corrected(
     toml_text += &corrected.to_toml();
     javelin::table::TableModel::from_toml(&toml_text, &path.display().to_string())
         .map_err(|e| format!("the corrected table does not load back (a bug): {e}"))?;
-    javelin::files::write_file(path, toml_text.as_bytes(), javelin::files::Overwrite::Never).map_err(|e| match e {
-        javelin::files::WriteError::Exists(_) => format!("--write-corrected {e} (choose a new name)"),
-        other => format!("--write-corrected {other}"),
-    })?;
+    javelin::files::write_file(path, toml_text.as_bytes(), javelin::files::Overwrite::Never)
+        .map_err(corrected_write_error)?;
     let back = catalog::load_path(path).map_err(|e| e.to_string())?;
     javelin::flight::simulate(
         &*back,

@@ -39,6 +39,26 @@ fn wait_for(p: &Path, secs: u64) -> bool {
     p.exists()
 }
 
+/// Replays the walk of every screen (`tests/window/walk.txt`) in the window with `extra` flags, its dumps
+/// read back into `dir/window`, and runs it headless into `dir/headless`: the headless dumps (each has its
+/// window twin of the same name).
+fn walk_in_window_and_headless(dir: &Path, extra: &[&std::ffi::OsStr]) -> Vec<std::path::PathBuf> {
+    let _ = std::fs::remove_dir_all(dir);
+    let script_path = Path::new("tests/window/walk.txt");
+    let st = Command::new(env!("CARGO_BIN_EXE_javelin"))
+        .arg("--replay")
+        .arg(script_path)
+        .arg("--replay-out")
+        .arg(dir.join("window"))
+        .args(extra)
+        .status()
+        .unwrap();
+    assert!(st.success(), "the window run failed");
+    let steps = javelin::script::parse(&std::fs::read_to_string(script_path).unwrap()).unwrap();
+    let mut app = javelin::screens::App::new(javelin::screens::Session::bundled());
+    javelin::headless::run(&mut app, &steps, &dir.join("headless")).unwrap()
+}
+
 fn display_or_skip() -> bool {
     if std::env::var_os("DISPLAY").is_some() {
         return true;
@@ -58,23 +78,8 @@ fn the_window_shows_exactly_the_headless_screens() {
         return;
     }
     let dir = std::env::temp_dir().join(format!("javelin-window-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let script_path = Path::new("tests/window/walk.txt");
     let frames = dir.join("frames.csv");
-    let st = Command::new(env!("CARGO_BIN_EXE_javelin"))
-        .arg("--replay")
-        .arg(script_path)
-        .arg("--replay-out")
-        .arg(dir.join("window"))
-        .arg("--frame-log")
-        .arg(&frames)
-        .status()
-        .unwrap();
-    assert!(st.success(), "the window run failed");
-    // The same script headless.
-    let steps = javelin::script::parse(&std::fs::read_to_string(script_path).unwrap()).unwrap();
-    let mut app = javelin::screens::App::new(javelin::screens::Session::bundled());
-    let written = javelin::headless::run(&mut app, &steps, &dir.join("headless")).unwrap();
+    let written = walk_in_window_and_headless(&dir, &["--frame-log".as_ref(), frames.as_os_str()]);
     assert_eq!(written.len(), 8);
     for path in written {
         let name = path.file_name().unwrap();
@@ -258,17 +263,7 @@ fn a_window_between_whole_multiples_shows_the_frame_sharp_bilinear() {
         return;
     }
     let dir = std::env::temp_dir().join(format!("javelin-sharp-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let script_path = Path::new("tests/window/walk.txt");
-    let st = Command::new(env!("CARGO_BIN_EXE_javelin"))
-        .args(["--replay", "tests/window/walk.txt", "--replay-size", "1000x800", "--replay-out"])
-        .arg(dir.join("window"))
-        .status()
-        .unwrap();
-    assert!(st.success(), "the window run failed");
-    let steps = javelin::script::parse(&std::fs::read_to_string(script_path).unwrap()).unwrap();
-    let mut app = javelin::screens::App::new(javelin::screens::Session::bundled());
-    for path in javelin::headless::run(&mut app, &steps, &dir.join("headless")).unwrap() {
+    for path in walk_in_window_and_headless(&dir, &["--replay-size".as_ref(), "1000x800".as_ref()]) {
         let name = path.file_name().unwrap();
         let small = image::open(&path).unwrap().to_rgb8();
         let shown = image::open(dir.join("window").join(name)).unwrap().to_rgb8();
