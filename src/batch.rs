@@ -390,7 +390,7 @@ fn fly_many_generic<V: Wide>(
         // refilled into y1, the next step's state).
         if suspect | down != 0 || late {
             for i in 0..LANES {
-                b.settle::<V>(i, y, y1, (suspect >> i) & 1 != 0, (down >> i) & 1 != 0);
+                b.settle::<V>(i, y, y1, Signs { suspect: (suspect >> i) & 1 != 0, down: (down >> i) & 1 != 0 });
             }
         }
         std::mem::swap(&mut y, &mut y1);
@@ -465,7 +465,7 @@ impl Batch<'_> {
     /// out of time: its error, or its contact search queued (and run with fifteen others' when the queue is
     /// full), and the lane refilled in `y1`.
     #[inline(always)]
-    fn settle<V: Wide>(&mut self, i: usize, y: &Soa, y1: &mut Soa, suspect: bool, down: bool) {
+    fn settle<V: Wide>(&mut self, i: usize, y: &Soa, y1: &mut Soa, Signs { suspect, down }: Signs) {
         let Some(index) = self.slots.index[i] else { return };
         let steps = self.slots.steps[i];
         if !(suspect | down | (steps >= self.max_steps)) {
@@ -495,6 +495,15 @@ impl Batch<'_> {
             self.fill(i, y1);
         }
     }
+}
+
+/// What the group's step checks saw of one lane's step.
+#[derive(Clone, Copy)]
+struct Signs {
+    /// A state that may not be physical (not finite, or out of bounds): checked one by one.
+    suspect: bool,
+    /// The tip or the tail at or below the ground.
+    down: bool,
 }
 
 /// A flight that has come down in its last step, waiting for its contact search: the searches are done

@@ -40,7 +40,7 @@ pub enum DesignError {
     /// The rule set is not in help/rules.toml.
     UnknownRuleSet(String),
     /// The starting profile breaks its rules: the search starts from a legal javelin.
-    StartIllegal(Vec<String>),
+    StartIllegal(Vec<crate::rules::Violation>),
     /// The starting javelin has no score (it cannot be thrown at the VNs).
     StartCannotFly,
 }
@@ -53,7 +53,8 @@ impl fmt::Display for DesignError {
             }
             DesignError::UnknownRuleSet(k) => write!(f, "rule set {k:?} is not in help/rules.toml"),
             DesignError::StartIllegal(v) => {
-                write!(f, "the starting profile breaks its rules ({}); start from a legal javelin", v.join("; "))
+                let rules: Vec<String> = v.iter().map(|r| r.to_string()).collect();
+                write!(f, "the starting profile breaks its rules ({}); start from a legal javelin", rules.join("; "))
             }
             DesignError::StartCannotFly => write!(f, "the starting javelin cannot be thrown at the evaluate VNs"),
         }
@@ -131,7 +132,7 @@ fn move_cg(p: &mut Profile, start: &Profile, cg: f64) {
 }
 
 /// Every rule `p` breaks, of size and of shape.
-fn violations(p: &Profile) -> Vec<crate::rules::Violation> {
+pub fn violations(p: &Profile) -> Vec<crate::rules::Violation> {
     let mut v = crate::rules::check(&p.javelin()).violations;
     v.extend(p.shape_violations());
     v
@@ -206,7 +207,7 @@ pub fn optimise_design(
 ) -> Result<Designed, DesignError> {
     let key = start.rule_set.clone().ok_or(DesignError::NoRuleSet)?;
     crate::rules::find(&key).ok_or_else(|| DesignError::UnknownRuleSet(key.clone()))?;
-    let broken = broken_rules(start);
+    let broken = violations(start);
     if !broken.is_empty() {
         return Err(DesignError::StartIllegal(broken));
     }

@@ -12,7 +12,7 @@
 
 use crate::fb::Frame;
 use crate::screens::{App, Event, Key, Request};
-use crate::script::{DumpInk, FRAME_S, Script, Step};
+use crate::script::{DumpInk, FRAME_S, Presence, Script, Step};
 
 /// What a frame came to.
 #[derive(Debug, Clone, PartialEq)]
@@ -45,8 +45,8 @@ pub enum Tick {
         line: usize,
         /// What was looked for.
         text: String,
-        /// True for `expect`, false for `expect-not`.
-        present: bool,
+        /// Whether it was to be shown (`expect`) or not (`expect-not`).
+        want: Presence,
         /// The texts drawn in that frame.
         on_screen: Vec<String>,
     },
@@ -153,12 +153,12 @@ impl<'a> Driver<'a> {
                     }
                 }
                 Step::Dump { name, ink } => return Tick::Dump { name, ink },
-                Step::Expect { text, present } => {
+                Step::Expect { text, want } => {
                     let line = cursor.script.lines.get(cursor.next - 1).copied().unwrap_or(0);
                     self.app.draw(&mut self.frame);
-                    if self.frame.shows(&text) != present {
+                    if self.frame.shows(&text) != (want == Presence::Shown) {
                         let on_screen = self.frame.texts().map(|(s, _)| s.to_string()).collect();
-                        return Tick::ExpectFailed { line, text, present, on_screen };
+                        return Tick::ExpectFailed { line, text, want, on_screen };
                     }
                 }
             }

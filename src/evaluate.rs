@@ -101,6 +101,25 @@ pub struct Row {
     pub gain_m: f64,
 }
 
+/// One of the two javelins an evaluation compares.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Side {
+    /// The javelin evaluated.
+    Prototype,
+    /// The javelin it is compared with.
+    Reference,
+}
+
+impl Row {
+    /// The figures of one side at this VN.
+    pub fn at(&self, side: Side) -> &AtSpeed {
+        match side {
+            Side::Prototype => &self.model,
+            Side::Reference => &self.against,
+        }
+    }
+}
+
 /// Both javelins' rules.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Rules {

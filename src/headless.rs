@@ -14,7 +14,7 @@ use crate::screens::{
     App, CompareScreen, FlightScreen, GraphScreen, HelpScreen, InputScreen, Key, MapScreen, MapView, OptimiserScreen,
     PresetScreen, Request, ResultScreen, Screen, Session, TitleScreen,
 };
-use crate::script::{FRAME_S, Script};
+use crate::script::{FRAME_S, Presence, Script};
 use std::path::{Path, PathBuf};
 
 /// The bundled javelins plus every model in the model folders that loads; the models that do not load are
@@ -140,7 +140,9 @@ pub fn serve_requests(app: &mut App, requests: Vec<Request>, dump_dir: &Path) ->
                 }
             }
             Request::Quit => quit = true,
-            Request::OpenThrows(path) if app.session.background => open_throws_in_background(&mut app.session, &path),
+            Request::OpenThrows(path) if app.session.compute() == crate::screens::Compute::Background => {
+                open_throws_in_background(&mut app.session, &path)
+            }
             Request::OpenThrows(path) => open_throws(&mut app.session, &path),
         }
     }
@@ -157,14 +159,17 @@ pub fn save_png(frame: &Frame, path: &Path, ink: Ink, scale: usize, overwrite: O
 
 /// Reads a throws file for the screens (the driver's IO) and flies it, the throws of rows that name none with
 /// `default`; `stage` hears what it is doing.
-pub fn read_throws(path: &str, default: &str, stage: &(dyn Fn(&str) + Sync)) -> Result<crate::throws::Loaded, String> {
-    let text = crate::files::read_text(Path::new(path)).map_err(|e| format!("Throws file: {e}"))?;
+pub fn read_throws(
+    path: &str,
+    default: &str,
+    stage: &(dyn Fn(&str) + Sync),
+) -> Result<crate::throws::Loaded, crate::throws::LoadError> {
+    let text = crate::files::read_text(Path::new(path)).map_err(crate::throws::LoadError::File)?;
     // The javelins the rows name are read from the file's own folder; the default is the session's model,
     // found by its key as the session found it.
     let folder = Path::new(path).parent().unwrap_or(Path::new("")).to_path_buf();
     let find = |k: &str| if k == default { crate::catalog::find(k) } else { crate::catalog::find_beside(k, &folder) };
-    crate::throws::Loaded::from_text_with(&text, path, default, &find, stage)
-        .map_err(|e| format!("Throws file not read: {e}"))
+    crate::throws::Loaded::from_text_with(&text, path, default, &find, stage).map_err(crate::throws::LoadError::Rows)
 }
 
 /// Reads a throws file for the screens, here and now (scripts and tests: deterministic): on success the
@@ -220,8 +225,8 @@ pub fn run(app: &mut App, script: &Script, out_dir: &Path) -> Result<Vec<PathBuf
                 save_png(driver.screen(), &path, ink, 1, Overwrite::Never).map_err(|e| e.to_string())?;
                 written.push(path);
             }
-            Tick::ExpectFailed { line, text, present, on_screen } => {
-                return Err(expect_failed(line, &text, present, &on_screen));
+            Tick::ExpectFailed { line, text, want, on_screen } => {
+                return Err(expect_failed(line, &text, want, &on_screen));
             }
             Tick::Quit { line, steps_left } if steps_left > 0 => {
                 return Err(format!(
@@ -234,8 +239,11 @@ pub fn run(app: &mut App, script: &Script, out_dir: &Path) -> Result<Vec<PathBuf
 }
 
 /// The message of a failed `expect` step: its line, what it looked for, and the texts on screen.
-pub fn expect_failed(line: usize, text: &str, present: bool, on_screen: &[String]) -> String {
-    let what = if present { "no text on the screen contains" } else { "a text on the screen contains" };
+pub fn expect_failed(line: usize, text: &str, want: Presence, on_screen: &[String]) -> String {
+    let what = match want {
+        Presence::Shown => "no text on the screen contains",
+        Presence::Absent => "a text on the screen contains",
+    };
     let shown: Vec<String> = on_screen.iter().map(|t| format!("{:?}", crate::text::printable(t))).collect();
     format!("script line {line}: {what} {text:?}; the texts on screen: {}", shown.join(", "))
 }

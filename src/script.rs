@@ -17,6 +17,15 @@ use crate::screens::Key;
 /// The frame period of the virtual clock, s (the window's 60 frames a second).
 pub const FRAME_S: f64 = 1.0 / 60.0;
 
+/// What an `expect` step wants of a text.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Presence {
+    /// Some text on screen contains it (`expect`).
+    Shown,
+    /// No text on screen contains it (`expect-not`).
+    Absent,
+}
+
 /// One step of a script.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Step {
@@ -26,12 +35,12 @@ pub enum Step {
     Type(String),
     /// Time passing, s.
     Wait(f64),
-    /// A check of the texts on screen: some text contains `text` (`present`), or none does.
+    /// A check of the texts on screen: some text contains `text` (`expect`), or none does (`expect-not`).
     Expect {
         /// What a text must (or must not) contain.
         text: String,
-        /// True for `expect`, false for `expect-not`.
-        present: bool,
+        /// Which of the two.
+        want: Presence,
     },
     /// A screen dump.
     Dump {
@@ -142,8 +151,8 @@ pub fn parse(text: &str) -> Result<Script, ScriptError> {
             "key" => Step::Key(Key::parse(rest.trim()).ok_or_else(|| err(ScriptProblem::UnknownKey))?),
             "type" => Step::Type(rest.to_string()),
             "expect" | "expect-not" if rest.trim().is_empty() => return Err(err(ScriptProblem::ExpectNeedsText)),
-            "expect" => Step::Expect { text: rest.trim().to_string(), present: true },
-            "expect-not" => Step::Expect { text: rest.trim().to_string(), present: false },
+            "expect" => Step::Expect { text: rest.trim().to_string(), want: Presence::Shown },
+            "expect-not" => Step::Expect { text: rest.trim().to_string(), want: Presence::Absent },
             "wait" => {
                 let s: f64 = rest.trim().parse().map_err(|_| err(ScriptProblem::WaitNeedsSeconds))?;
                 if !(s.is_finite() && (0.0..=600.0).contains(&s)) {

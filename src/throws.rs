@@ -143,6 +143,27 @@ impl ThrowsError {
     }
 }
 
+/// Why a throws file was not read for the screens: the file itself could not be read, or what is in it was
+/// refused. The screens word it; the command line has its own words for the same two cases.
+#[derive(Debug, Clone, PartialEq)]
+pub enum LoadError {
+    /// Missing, not a regular file, too large or not text.
+    File(crate::files::FileError),
+    /// Its rows (or its columns) were refused.
+    Rows(ThrowsError),
+}
+
+impl fmt::Display for LoadError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            LoadError::File(e) => write!(f, "Throws file: {e}"),
+            LoadError::Rows(e) => write!(f, "Throws file not read: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for LoadError {}
+
 /// The most bad rows a message names, and the most a file read keeps; the rest are counted ("and N more"),
 /// so a file of a million bad rows costs no more memory than one of fifty.
 pub const MAX_ROWS_SHOWN: usize = 50;

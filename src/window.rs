@@ -10,7 +10,7 @@ use javelin::fb::{H, W};
 use javelin::headless;
 use javelin::panel::{PANEL_W, Panel};
 use javelin::prefs::Prefs;
-use javelin::screens::{App, Event, Key, Session};
+use javelin::screens::{App, Compute, Event, Key, Session};
 use javelin::script::{self, FRAME_S, Script};
 use macroquad::prelude::*;
 use std::path::{Path, PathBuf};
@@ -103,7 +103,12 @@ fn key_of(k: KeyCode) -> Option<Key> {
 async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Option<String>) -> Result<(), String> {
     prevent_quit();
     let replaying = replay.is_some();
-    let mut app = App::new(start_session(replaying, opts.replay_threads, &prefs, note));
+    let start = match (replaying, opts.replay_threads) {
+        (false, _) => Start::User,
+        (true, true) => Start::Replay(Compute::Background),
+        (true, false) => Start::Replay(Compute::Inline),
+    };
+    let mut app = App::new(start_session(start, &prefs, note));
     let out = opts.replay_out.clone().unwrap_or_else(|| PathBuf::from("replay"));
     if replaying {
         javelin::files::make_folder(&out).map_err(|e| format!("--replay-out: {e}"))?;
@@ -130,8 +135,8 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
             panel.open = !panel.open;
         }
         let dump = match tick {
-            Tick::ExpectFailed { line, text, present, on_screen } => {
-                return Err(headless::expect_failed(line, &text, present, &on_screen));
+            Tick::ExpectFailed { line, text, want, on_screen } => {
+                return Err(headless::expect_failed(line, &text, want, &on_screen));
             }
             Tick::Quit { line, steps_left } if steps_left > 0 => {
                 return Err(format!(
@@ -174,12 +179,24 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
     Ok(())
 }
 
+/// How the window starts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Start {
+    /// For a person: the user's models, the last settings, long jobs on workers.
+    User,
+    /// For a replay: the bundled models and the defaults, long jobs where the replay asks.
+    Replay(Compute),
+}
+
 /// The session the window starts with: with the user's models and the last settings, or for a replay the
 /// bundled models and the defaults (so that a replay is the same everywhere).
-fn start_session(replaying: bool, replay_threads: bool, prefs: &Prefs, note: Option<String>) -> Session {
+fn start_session(start: Start, prefs: &Prefs, note: Option<String>) -> Session {
     let mut session = Session::bundled();
-    session.set_background(!replaying || replay_threads);
-    if !replaying {
+    session.set_compute(match start {
+        Start::User => Compute::Background,
+        Start::Replay(jobs) => jobs,
+    });
+    if start == Start::User {
         let (s, failed) = headless::with_user_models(session);
         session = s;
         if let Some(m) = failed {

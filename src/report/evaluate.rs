@@ -6,7 +6,7 @@ use super::figure::{ContourPanel, Figure, LineChart, Look, Plot, Series};
 use super::{Block, Document};
 use crate::aero::Javelin;
 use crate::catalog::Provenance;
-use crate::evaluate::{self, AtSpeed, Evaluation, LandingGrid, Row};
+use crate::evaluate::{self, AtSpeed, Evaluation, LandingGrid, Row, Side};
 use crate::inputs::Var;
 use crate::rules::RulesReport;
 
@@ -262,7 +262,11 @@ impl EvaluateReport<'_> {
                 ),
                 Figure {
                     plot: Plot::Contours(
-                        self.entrants.iter().enumerate().map(|(k, en)| contour_panel(en, e, k == 0)).collect(),
+                        self.entrants
+                            .iter()
+                            .zip([Side::Prototype, Side::Reference])
+                            .map(|(en, side)| contour_panel(en, e, side))
+                            .collect(),
                     ),
                     aspect: 0.5,
                 },
@@ -316,7 +320,7 @@ fn settings(e: &Evaluation) -> Vec<String> {
 }
 
 /// One javelin's contour panel: levels every 10 deg over the grid's range, theta = 0 heavy.
-fn contour_panel(en: &Entrant<'_>, e: &Evaluation, prototype: bool) -> ContourPanel {
+fn contour_panel(en: &Entrant<'_>, e: &Evaluation, side: Side) -> ContourPanel {
     let g = en.grid;
     let (lo, hi) =
         g.theta_deg.iter().flatten().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| (l.min(*v), h.max(*v)));
@@ -330,7 +334,7 @@ fn contour_panel(en: &Entrant<'_>, e: &Evaluation, prototype: bool) -> ContourPa
     };
     let row = e.rows.iter().min_by(|a, b| (a.speed_mps - g.vn).abs().total_cmp(&(b.speed_mps - g.vn).abs()));
     let mark = row.map(|r| {
-        let a = if prototype { &r.model } else { &r.against };
+        let a = r.at(side);
         (a.angle_deg, a.attack_deg)
     });
     ContourPanel {

@@ -1,6 +1,6 @@
 //! One release, several javelins: trajectories overlaid and ranges side by side.
 
-use super::draw::{Field, footer, header};
+use super::draw::{Field, Stroke, footer, header};
 use super::{Command, Event, Key, Screen, Session};
 use crate::fb::{Colour, Frame, colour as c};
 use crate::flight::{Flight, Release, Settings, simulate};
@@ -96,7 +96,7 @@ impl Screen for CompareScreen {
                         col,
                         1,
                     );
-                    field.trace(f, fl, sm.flight_time_s, col, false);
+                    field.trace(f, fl, sm.flight_time_s, col, Stroke::Solid);
                     let (lx, ly) = field.at(sm.range_m, 0.0);
                     f.line(lx as i32, ly as i32 - 6, lx as i32, ly as i32 + 4, col);
                 }

@@ -319,12 +319,12 @@ impl Field {
     }
 
     /// The CG trace of a flight up to time `t_s`, in `col`.
-    pub fn trace(&self, f: &mut Frame, flight: &Flight, t_s: f64, col: Colour, dashed: bool) {
+    pub fn trace(&self, f: &mut Frame, flight: &Flight, t_s: f64, col: Colour, stroke: Stroke) {
         let mut last: Option<(f64, f64)> = None;
         for s in flight.samples.iter().take_while(|s| s.t_s <= t_s) {
             let p = self.at(s.x_m, s.z_m);
             if let Some(l) = last {
-                if dashed {
+                if stroke == Stroke::Dashed {
                     f.dashed(l.0 as i32, l.1 as i32, p.0 as i32, p.1 as i32, col, (2, 2));
                 } else {
                     f.line(l.0 as i32, l.1 as i32, p.0 as i32, p.1 as i32, col);
@@ -406,6 +406,15 @@ pub fn label(v: f64, step: f64) -> String {
     if s == "-0" { "0".into() } else { s }
 }
 
+/// How a curve or a trace is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stroke {
+    /// A full line (the flight of now).
+    Solid,
+    /// Dashes (the previous flight).
+    Dashed,
+}
+
 /// One curve of a plot.
 pub struct Curve<'a> {
     /// Name in the key.
@@ -414,8 +423,8 @@ pub struct Curve<'a> {
     pub colour: Colour,
     /// Points.
     pub points: &'a [(f64, f64)],
-    /// Dashed (the previous flight).
-    pub dashed: bool,
+    /// Solid, or dashed for the previous flight.
+    pub stroke: Stroke,
 }
 
 /// A 5-point, colour-coded plot: each axis divided at five labelled points, curves in their colours,
@@ -472,7 +481,7 @@ pub fn plot(f: &mut Frame, bx: [i32; 4], x_label: &str, y_label: &str, curves: &
             }
             let p = (px(x) as i32, py(y) as i32);
             if let Some(l) = last {
-                if cv.dashed {
+                if cv.stroke == Stroke::Dashed {
                     f.dashed(l.0, l.1, p.0, p.1, cv.colour, (3, 3));
                 } else {
                     f.thick_line(l.0, l.1, p.0, p.1, width, cv.colour);
@@ -497,7 +506,7 @@ pub fn plot(f: &mut Frame, bx: [i32; 4], x_label: &str, y_label: &str, curves: &
     let (kx, mut ky) = (bx + 4, by + 3);
     f.fill_rect(bx, by, bx + kw, by + kh, c::BLACK);
     for cv in curves {
-        if cv.dashed {
+        if cv.stroke == Stroke::Dashed {
             f.dashed(kx, ky + 3, kx + 16, ky + 3, cv.colour, (3, 3));
         } else {
             f.thick_line(kx, ky + 3, kx + 16, ky + 3, 2, cv.colour);
@@ -553,7 +562,7 @@ mod tests {
                 [60, 62, 300, 186],
                 "stage",
                 "R",
-                &[Curve { name: "best R".into(), colour: c::YELLOW, points: pts, dashed: false }],
+                &[Curve { name: "best R".into(), colour: c::YELLOW, points: pts, stroke: Stroke::Solid }],
             );
             let (_, t) = f.texts().find(|(s, _)| *s == "best R").expect("the key");
             (t.x, t.y)

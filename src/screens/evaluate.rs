@@ -3,7 +3,7 @@
 //! Key T shows the tip-first regions of both on the psi(0)/alpha_K(0) plane instead. The same drawings make
 //! the PNG plots of `evaluate --format md`.
 
-use super::draw::{Curve, footer, header, plot};
+use super::draw::{Curve, Stroke, footer, header, plot};
 use super::{Command, Event, Job, Key, Screen, Session};
 use crate::catalog::Model;
 use crate::evaluate::{self, Evaluation, Speeds};
@@ -69,7 +69,7 @@ impl EvaluateScreen {
         let model: Model = s.model().clone();
         let other: Model = s.models()[against].clone();
         let height = s.release.height_m;
-        self.job = Some(Job::start(s.background, 1, move |_| {
+        self.job = Some(Job::start(s.compute, 1, move |_| {
             let env = crate::flight::Environment::default();
             let e = evaluate::evaluate(&*model, &*other, &Speeds::default(), height, &env)?;
             let mid = e.rows.get(e.rows.len() / 2).map_or(28.0, |r| r.speed_mps);
@@ -173,8 +173,8 @@ pub fn draw_evaluation(f: &mut Frame, e: &Evaluation) {
         "VN (m/s)",
         "optimum range (m)",
         &[
-            Curve { name: "prototype".into(), colour: MODEL_COLOUR, points: &model, dashed: false },
-            Curve { name: "reference".into(), colour: AGAINST_COLOUR, points: &against, dashed: false },
+            Curve { name: "prototype".into(), colour: MODEL_COLOUR, points: &model, stroke: Stroke::Solid },
+            Curve { name: "reference".into(), colour: AGAINST_COLOUR, points: &against, stroke: Stroke::Solid },
         ],
     );
     // The gain as bars about a zero line.

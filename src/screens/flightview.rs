@@ -1,7 +1,7 @@
 //! The flight in real time: the field with distance marks, the CG trace, the javelin at its true
 //! inclination, and a zoom window that follows it with theta, the direction of VK and alpha.
 
-use super::draw::{Field, arrow, footer, header, javelin, sample_at};
+use super::draw::{Field, Stroke, arrow, footer, header, javelin, sample_at};
 use super::{Command, Event, Key, Measured, ResultScreen, Screen, Session};
 use crate::fb::{Frame, colour as c};
 use crate::flight::{End, Flight};
@@ -113,9 +113,9 @@ impl Screen for FlightScreen {
             mark_measured(f, &field, m);
         }
         if let Some(prev) = s.previous() {
-            field.trace(f, prev, prev.summary.flight_time_s, c::DARK_GREY, true);
+            field.trace(f, prev, prev.summary.flight_time_s, c::DARK_GREY, Stroke::Dashed);
         }
-        field.trace(f, flight, t, c::YELLOW, false);
+        field.trace(f, flight, t, c::YELLOW, Stroke::Solid);
         let (px, py) = field.at(now.x_m, now.z_m);
         javelin(f, (px, py), now.theta_deg.to_radians(), (m.cg_to_tip_m(), m.cg_to_tail_m()), field.scale, c::WHITE);
         // The readouts.

@@ -1,7 +1,7 @@
 //! The graphs: the paper's "5-point, colour coded" plots of the last flight, with the previous flight
 //! overlaid (dashed) when there is one.
 
-use super::draw::{Curve, footer, header, plot};
+use super::draw::{Curve, Stroke, footer, header, plot};
 use super::{Command, Event, Key, Screen, Session};
 use crate::fb::{Colour, Frame, colour as c};
 use crate::flight::{Col, Flight, SAMPLE_COLUMNS};
@@ -140,7 +140,7 @@ impl GraphScreen {
                 name: name.clone(),
                 colour: OVERLAY_COLOURS[i],
                 points: pts,
-                dashed: false,
+                stroke: Stroke::Solid,
             })
             .collect();
         let x_label = if x == Col::T { "time t (s)" } else { "distance x (m)" };
@@ -205,14 +205,14 @@ impl Screen for GraphScreen {
         for (i, (y, pts)) in ys.iter().zip(&data).enumerate() {
             let (n, unit) = (y.name(), y.unit());
             let name = if unit.is_empty() { n.to_string() } else { format!("{n} ({unit})") };
-            curves.push(Curve { name, colour: COLOURS[i % 5], points: pts, dashed: false });
+            curves.push(Curve { name, colour: COLOURS[i % 5], points: pts, stroke: Stroke::Solid });
         }
         for (i, (y, pts)) in ys.iter().zip(&prev).enumerate() {
             curves.push(Curve {
                 name: format!("{} previous", y.name()),
                 colour: COLOURS[i % 5],
                 points: pts,
-                dashed: true,
+                stroke: Stroke::Dashed,
             });
         }
         let x_label = if x == Col::T { "time t (s)" } else { "distance x (m)" };

@@ -118,7 +118,7 @@ impl Screen for MapScreen {
             let xa = Axis { var: xv, from: x.0, to: x.1, n: GRID_N };
             let ya = Axis { var: yv, from: y.0, to: y.1, n: GRID_N };
             let (model, release, env, opt_q) = (s.model().clone(), s.release, s.env, self.optimise_q);
-            let job = Job::start(s.background, GRID_N, move |progress| {
+            let job = Job::start(s.compute, GRID_N, move |progress| {
                 let q = if opt_q { MapPitchRate::Optimised } else { MapPitchRate::AsGiven };
                 range_map(&*model, &env, &MapGrid { base: release, x: xa, y: ya }, q, progress)
             });
@@ -333,20 +333,11 @@ fn isometric(f: &mut Frame, map: &RangeMap, band: &dyn Fn(f64) -> usize) {
     f.line(far.0 as i32, far.1 as i32, xe.0 as i32, xe.1 as i32, c::GREY);
     f.line(far.0 as i32, far.1 as i32, ye.0 as i32, ye.1 as i32, c::GREY);
     let (sx, sy) = (map.x.var.spec(), map.y.var.spec());
-    f.text(
-        xe.0 as i32 - 20,
-        xe.1 as i32 + 8,
-        &format!("{} {}", sx.symbol, span_words(map.x.from, map.x.to, fi, &sx.unit)),
-        c::WHITE,
-        1,
-    );
-    f.text(
-        ye.0 as i32 - 60,
-        ye.1 as i32 + 8,
-        &format!("{} {}", sy.symbol, span_words(map.y.from, map.y.to, fj, &sy.unit)),
-        c::WHITE,
-        1,
-    );
+    let ends = |from: f64, to: f64, turned: bool| if turned { (to, from) } else { (from, to) };
+    let x_words = format!("{} {}", sx.symbol, span_words(ends(map.x.from, map.x.to, fi), &sx.unit));
+    let y_words = format!("{} {}", sy.symbol, span_words(ends(map.y.from, map.y.to, fj), &sy.unit));
+    f.text(xe.0 as i32 - 20, xe.1 as i32 + 8, &x_words, c::WHITE, 1);
+    f.text(ye.0 as i32 - 60, ye.1 as i32 + 8, &y_words, c::WHITE, 1);
     let top = proj(0.0, 0.0, hi);
     f.line(far.0 as i32, far.1 as i32, top.0 as i32, top.1 as i32, c::GREY);
     f.text(12, 440, &format!("height: range R, {lo:.1} to {hi:.1} m"), c::WHITE, 1);
@@ -392,8 +383,8 @@ fn isometric(f: &mut Frame, map: &RangeMap, band: &dyn Fn(f64) -> usize) {
 }
 
 /// An axis' span along its drawn direction, far end first: `20..50 deg`, or `50..20 deg` when turned.
-fn span_words(from: f64, to: f64, turned: bool, unit: &str) -> String {
-    if turned { format!("{to}..{from} {unit}") } else { format!("{from}..{to} {unit}") }
+fn span_words((far, near): (f64, f64), unit: &str) -> String {
+    format!("{far}..{near} {unit}")
 }
 
 /// The contour map's axes in the box (x0, y0, x1, y1): five labelled points each, and their names.

@@ -274,8 +274,8 @@ pub struct Session {
     message: Option<Message>,
     /// Events handled so far (each key and each frame): when a message was said.
     events: u64,
-    /// Run long jobs (optimiser, maps) on worker threads instead of inline.
-    pub(crate) background: bool,
+    /// Where long jobs (optimiser, maps, spreads, a throws file) run.
+    pub(crate) compute: Compute,
     /// The app's clock, s (drives flashing).
     pub(crate) clock_s: f64,
     /// The throws file path as last typed (remembered in the settings).
@@ -304,7 +304,7 @@ pub struct ThrowsLoading {
     /// Set when the user cancels: the worker's result is dropped.
     pub cancelled: Arc<std::sync::atomic::AtomicBool>,
     /// The worker's answer.
-    pub rx: mpsc::Receiver<Result<crate::throws::Loaded, String>>,
+    pub rx: mpsc::Receiver<Result<crate::throws::Loaded, crate::throws::LoadError>>,
 }
 
 /// What a spread was made for: javelin, release, air and standard deviations.
@@ -364,7 +364,7 @@ impl Session {
             map: None,
             message: None,
             events: 0,
-            background: false,
+            compute: Compute::Inline,
             clock_s: 0.0,
             throws_path: String::new(),
             throws: None,
@@ -452,8 +452,13 @@ impl Session {
 
     /// Long jobs (the optimiser, maps, a throws file) on worker threads (the window) or inline (scripts,
     /// `shot`, tests: deterministic).
-    pub fn set_background(&mut self, background: bool) {
-        self.background = background;
+    pub fn set_compute(&mut self, compute: Compute) {
+        self.compute = compute;
+    }
+
+    /// Where long jobs run.
+    pub fn compute(&self) -> Compute {
+        self.compute
     }
 
     /// The throws file path as last typed (remembered in the settings).
@@ -571,7 +576,7 @@ impl Session {
 
     /// Takes a throws file read (by the host) as the session's: its message says how many throws and what was
     /// left out; a file that was not read leaves the one before and says why.
-    pub fn take_throws(&mut self, path: &str, read: Result<crate::throws::Loaded, String>) {
+    pub fn take_throws(&mut self, path: &str, read: Result<crate::throws::Loaded, crate::throws::LoadError>) {
         match read {
             Ok(l) => {
                 let n = l.report.throws.len();
@@ -579,7 +584,7 @@ impl Session {
                 self.throws = Some(Arc::new(l));
                 self.say_done(format!("{n} throws read from {path}{notes}"));
             }
-            Err(e) => self.say_problem(e),
+            Err(e) => self.say_problem(e.to_string()),
         }
     }
 
@@ -658,6 +663,15 @@ impl crate::progress::Progress for JobProgress {
     }
 }
 
+/// Where a long job runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Compute {
+    /// Here and now, before the call returns (scripts, `shot`, tests: deterministic).
+    Inline,
+    /// On a worker thread, the screen drawing its progress meanwhile (the window).
+    Background,
+}
+
 impl<T> Drop for Job<T> {
     /// A job nobody waits for any more (a new request replaced it) asks its work to stop.
     fn drop(&mut self) {
@@ -668,9 +682,9 @@ impl<T> Drop for Job<T> {
 impl<T: Send + 'static> Job<T> {
     /// Starts `work(progress)`: the work reports finished units out of `total` and may look whether it was
     /// cancelled (maps and spreads do, between rows and chunks).
-    pub fn start(background: bool, total: usize, work: impl FnOnce(&JobProgress) -> T + Send + 'static) -> Job<T> {
+    pub fn start(compute: Compute, total: usize, work: impl FnOnce(&JobProgress) -> T + Send + 'static) -> Job<T> {
         let progress = Arc::new(JobProgress::default());
-        if background {
+        if compute == Compute::Background {
             let p = progress.clone();
             let (tx, rx) = mpsc::channel();
             // A large stack (reserved, not touched): an unoptimised build keeps every temporary of the

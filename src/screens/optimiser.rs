@@ -1,7 +1,7 @@
 //! The optimum release for this thrower: the DSC search's progress stage by stage, then the optimum beside
 //! the input, the range gained, and the sensitivities; the optimum can be flown.
 
-use super::draw::{Curve, footer, header, plot};
+use super::draw::{Curve, Stroke, footer, header, plot};
 use super::{Command, Event, Job, Key, Screen, Session};
 use crate::fb::{Frame, W, colour as c};
 use crate::inputs::Var;
@@ -97,7 +97,7 @@ impl OptimiserScreen {
     fn start(&mut self, s: &Session) {
         let model = s.model().clone();
         let (release, env, opts) = (s.release, s.env, self.opts.clone());
-        self.job = Some(Job::start(s.background, 1, move |_| optimise(&*model, &release, &env, &opts)));
+        self.job = Some(Job::start(s.compute, 1, move |_| optimise(&*model, &release, &env, &opts)));
     }
 
     fn result(&self) -> Option<&Result<Optimum, crate::optimise::OptimiseError>> {
@@ -138,7 +138,7 @@ impl Screen for OptimiserScreen {
                 }
                 let model = s.model().clone();
                 let (release, env, opts) = (s.release, s.env, self.opts.clone());
-                self.robust = Some(Job::start(s.background, 1, move |_| {
+                self.robust = Some(Job::start(s.compute, 1, move |_| {
                     spread::robust_optimum(
                         &*model,
                         &release,
@@ -233,7 +233,7 @@ fn draw_stages(o: &Optimum, shown: usize, f: &mut Frame) {
         [60, 62, 300, 186],
         "stage",
         "range (m)",
-        &[Curve { name: "best R".into(), colour: c::YELLOW, points: &pts, dashed: false }],
+        &[Curve { name: "best R".into(), colour: c::YELLOW, points: &pts, stroke: Stroke::Solid }],
     );
     f.text(330, 56, "stage  psi(0)  alpha_K  q(0)    R (m)", c::YELLOW, 1);
     let first = shown.saturating_sub(12);

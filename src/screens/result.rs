@@ -1,6 +1,6 @@
 //! The post-flight summary (the paper's Figure 2) and the options that follow a flight.
 
-use super::draw::{footer, header, javelin};
+use super::draw::{Stroke, footer, header, javelin};
 use super::flightview::field_for;
 use super::{
     Command, CompareScreen, Event, FlightScreen, GraphScreen, Key, MapScreen, OptimiserScreen, Screen, Session,
@@ -69,7 +69,7 @@ impl Screen for ResultScreen {
         if let Some(m) = &s.measured {
             super::flightview::mark_measured(f, &field, m);
         }
-        field.trace(f, flight, sm.flight_time_s, c::YELLOW, false);
+        field.trace(f, flight, sm.flight_time_s, c::YELLOW, Stroke::Solid);
         if let Some(last) = flight.samples.last() {
             let (px, py) = field.at(last.x_m, last.z_m);
             javelin(

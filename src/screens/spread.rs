@@ -61,13 +61,13 @@ impl Screen for SpreadScreen {
             }
             Event::Key(Key::Enter) if !self.typed.is_empty() => {
                 let var = Var::ALL[self.selected % Var::ALL.len()];
-                let candidate = match self.typed.parse::<f64>() {
-                    Ok(v) => spread::check_sd(&PerVar::new().with(var, v)).map(|_| v).map_err(|e| e.to_string()),
-                    Err(_) => Err(format!("'{}' is not a number", self.typed)),
-                };
-                match candidate {
-                    Ok(v) => _ = s.sd.insert(var, v),
-                    Err(e) => s.say_problem(format!("Standard deviation of {}: {e}", var.spec().name.to_lowercase())),
+                let what = var.spec().name.to_lowercase();
+                match self.typed.parse::<f64>() {
+                    Ok(v) => match spread::check_sd(&PerVar::new().with(var, v)) {
+                        Ok(_) => _ = s.sd.insert(var, v),
+                        Err(e) => s.say_problem(format!("Standard deviation of {what}: {e}")),
+                    },
+                    Err(_) => s.say_problem(format!("Standard deviation of {what}: '{}' is not a number", self.typed)),
                 }
                 self.typed.clear();
             }
@@ -86,7 +86,7 @@ impl Screen for SpreadScreen {
         if self.job.is_none() {
             let model = s.model().clone();
             let (release, env, sd) = (key.release, key.env, key.sd);
-            self.job = Some(Job::start(s.background, SCREEN_DRAWS, move |p| {
+            self.job = Some(Job::start(s.compute, SCREEN_DRAWS, move |p| {
                 spread::spread(
                     &*model,
                     &release,

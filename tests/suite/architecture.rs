@@ -1,5 +1,5 @@
 //! The architecture invariants of ARCHITECTURE.md that a reading of the source can check: layers without
-//! cycles, no IO in the core, no flag names in the core's messages, functions that do one job.
+//! cycles, no IO in the core, errors as types, no flag names in the core's messages, functions that do one job.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -150,6 +150,34 @@ fn the_core_does_no_io() {
         let code = code(&mods[m]);
         for io in ["std::fs", "println!", "eprintln!", "print!(", "File::", "read_dir", "catalog::find"] {
             assert!(!code.contains(io), "the core module {m} does IO: it has {io}");
+        }
+    }
+}
+
+#[test]
+fn core_errors_are_types_not_strings() {
+    let mods = modules();
+    for m in CORE {
+        // Whitespace aside, so that a signature rustfmt breaks over lines is read as one.
+        let code: String = code(&mods[m]).chars().filter(|c| !c.is_whitespace()).collect();
+        for (i, _) in code.match_indices("Result<") {
+            let mut depth = 0;
+            let end = code[i..]
+                .char_indices()
+                .find(|&(_, c)| {
+                    depth += match c {
+                        '<' => 1,
+                        '>' => -1,
+                        _ => 0,
+                    };
+                    depth == 0
+                })
+                .map_or(code.len(), |(k, _)| i + k);
+            let ty = &code[i..=end.min(code.len() - 1)];
+            assert!(!ty.ends_with(",String>"), "the core module {m} has a String error: {ty}");
+        }
+        for s in ["Err(format!", "Err(String", "Err((String"] {
+            assert!(!code.contains(s), "the core module {m} has a String error: {s}");
         }
     }
 }

@@ -293,7 +293,7 @@ fn the_design_search_finds_a_legal_javelin_no_worse_than_its_start() {
         Profile { mass: Mass::Measured { mass_kg: 0.8, cg_from_tip_m: 1.2, pitch_inertia_kgm2: Some(0.42) }, ..p };
     match javelin::design::optimise_design(&illegal, &profile::CALIBRATED, &[28.0], 10, &|_, _| {}) {
         Err(javelin::design::DesignError::StartIllegal(v)) => {
-            assert!(v.iter().any(|r| r.contains("cg_from_tip_m")), "{v:?}")
+            assert!(v.iter().any(|r| r.field == "cg_from_tip_m"), "{v:?}")
         }
         other => panic!("{other:?}"),
     }

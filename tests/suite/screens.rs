@@ -604,7 +604,7 @@ fn the_throws_screen_reads_on_a_worker_and_esc_cancels() {
     let out = std::env::temp_dir().join(format!("javelin-throws-worker-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     let mut session = Session::bundled();
-    session.set_background(true);
+    session.set_compute(javelin::screens::Compute::Background);
     let mut app = App::new(session);
     let run = |app: &mut App, text: &str| headless::run(app, &step_file(text), &out).unwrap();
     run(&mut app, "type T\ntype examples/throws/workshop.csv\nkey Enter\nwait 0.02");
