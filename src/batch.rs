@@ -262,35 +262,84 @@ use lanes::avx::Avx as Fast;
 /// Flies every release on this thread, [`LANES`] at a time; one result per release, in order, each the
 /// single flight's range and first contact or its error. The lanes are `lanes::avx512::Avx512` (two
 /// AVX-512 registers) where the CPU has AVX-512 F and DQ, `lanes::avx::Avx` (four AVX2 registers) where it
-/// has AVX2 and FMA, the portable [`Lanes`] elsewhere: the same bits on each (unit tests).
+/// has AVX2 and FMA, the portable [`Lanes`] elsewhere: the same bits on each (tests: [`fly_many_on`]).
 pub fn fly_many(
     model: &dyn AeroModel,
     releases: &[Release],
     env: &Environment,
     settings: &Settings,
 ) -> Vec<Result<Landing, FlightError>> {
-    #[cfg(target_arch = "x86_64")]
-    {
-        #[target_feature(enable = "avx512f,avx512dq,avx2,fma")]
-        fn wide(
-            model: &dyn AeroModel,
-            releases: &[Release],
-            env: &Environment,
-            settings: &Settings,
-        ) -> Vec<Result<Landing, FlightError>> {
-            fly_many_checked::<lanes::avx512::Avx512>(model, releases, env, settings)
-        }
-        if lanes::avx512::available() {
-            // SAFETY: the CPU has every feature `wide` is compiled for (`available` checks that list).
-            return unsafe { wide(model, releases, env, settings) };
+    let widest = [LanePath::Avx512, LanePath::Avx2].into_iter().find(|p| p.available());
+    fly_many_on(widest.unwrap_or(LanePath::Portable), model, releases, env, settings)
+        .unwrap_or_else(|| fly_many_portable(model, releases, env, settings))
+}
+
+/// The lane types a batch can fly on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LanePath {
+    /// Plain arrays of `f64`: every CPU.
+    Portable,
+    /// Four AVX2 registers, with FMA.
+    Avx2,
+    /// Two AVX-512 registers (F and DQ).
+    Avx512,
+}
+
+impl LanePath {
+    /// Every path, narrowest first.
+    pub const ALL: [LanePath; 3] = [LanePath::Portable, LanePath::Avx2, LanePath::Avx512];
+
+    /// Whether this CPU has the path's instructions.
+    pub fn available(self) -> bool {
+        match self {
+            LanePath::Portable => true,
+            #[cfg(target_arch = "x86_64")]
+            LanePath::Avx2 => <lanes::avx::Avx as Wide>::available(),
+            #[cfg(target_arch = "x86_64")]
+            LanePath::Avx512 => lanes::avx512::available(),
+            #[cfg(not(target_arch = "x86_64"))]
+            LanePath::Avx2 | LanePath::Avx512 => false,
         }
     }
-    fly_many_avx2(model, releases, env, settings)
+}
+
+/// [`fly_many`] on one lane path, to compare the paths (they give the same bits); `None` for a path this
+/// CPU does not have.
+pub fn fly_many_on(
+    path: LanePath,
+    model: &dyn AeroModel,
+    releases: &[Release],
+    env: &Environment,
+    settings: &Settings,
+) -> Option<Vec<Result<Landing, FlightError>>> {
+    if !path.available() {
+        return None;
+    }
+    Some(match path {
+        LanePath::Portable => fly_many_portable(model, releases, env, settings),
+        LanePath::Avx2 => fly_many_avx2(model, releases, env, settings),
+        #[cfg(target_arch = "x86_64")]
+        LanePath::Avx512 => {
+            #[target_feature(enable = "avx512f,avx512dq,avx2,fma")]
+            fn wide(
+                model: &dyn AeroModel,
+                releases: &[Release],
+                env: &Environment,
+                settings: &Settings,
+            ) -> Vec<Result<Landing, FlightError>> {
+                fly_many_checked::<lanes::avx512::Avx512>(model, releases, env, settings)
+            }
+            // SAFETY: the CPU has every feature `wide` is compiled for (`available` checks that list).
+            unsafe { wide(model, releases, env, settings) }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        LanePath::Avx512 => return None,
+    })
 }
 
 fma_dispatch! {
     /// [`fly_many`] without AVX-512: `lanes::avx::Avx` where the CPU has AVX2 and FMA, the portable
-    /// [`Lanes`] elsewhere (and what the unit tests compare the AVX-512 lanes with).
+    /// [`Lanes`] elsewhere.
     fn fly_many_avx2(
         model: &dyn AeroModel,
         releases: &[Release],
@@ -300,7 +349,7 @@ fma_dispatch! {
 }
 
 /// `fly_many` on the portable [`Lanes`], whatever the CPU: its build for CPUs without AVX2, and what the
-/// unit tests compare the AVX lanes with. One function, so that the crate compiles the flight's few
+/// tests compare the AVX lanes with. One function, so that the crate compiles the flight's few
 /// thousand inlined lane operations once for these lanes.
 fn fly_many_portable(
     model: &dyn AeroModel,
@@ -638,162 +687,4 @@ pub fn fly_many_par(
         return fly_many(model, releases, env, settings);
     }
     releases.par_chunks(chunk).flat_map_iter(|c| fly_many(model, c, env, settings)).collect()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::flight::WindProfile;
-
-    /// A model that hides its tables (the batch asks it through `coefficients_lanes`) and refuses air speeds
-    /// above `refuse_above_mps`.
-    struct Opaque<'a> {
-        inner: &'a dyn AeroModel,
-        refuse_above_mps: f64,
-    }
-
-    impl AeroModel for Opaque<'_> {
-        fn javelin(&self) -> &crate::aero::Javelin {
-            self.inner.javelin()
-        }
-        fn reference(&self) -> &crate::aero::AeroReference {
-            self.inner.reference()
-        }
-        fn coefficients(
-            &self,
-            alpha_rad: f64,
-            airspeed_mps: f64,
-        ) -> Result<crate::aero::Lookup, crate::aero::AeroError> {
-            if airspeed_mps > self.refuse_above_mps {
-                return Err(crate::aero::AeroError {
-                    model: "opaque".into(),
-                    alpha_deg: alpha_rad.to_degrees(),
-                    airspeed_mps,
-                    message: "too fast".into(),
-                });
-            }
-            self.inner.coefficients(alpha_rad, airspeed_mps)
-        }
-        fn source(&self) -> &crate::aero::ModelSource {
-            static MADE: std::sync::LazyLock<crate::aero::ModelSource> =
-                std::sync::LazyLock::new(|| crate::aero::ModelSource::Made { origin: "test".into() });
-            &MADE
-        }
-        fn kind(&self) -> &'static str {
-            "opaque"
-        }
-    }
-
-    /// The same landing, or the same error.
-    fn same_landing(a: &Result<Landing, FlightError>, b: &Result<Landing, FlightError>, what: &str) {
-        match (a, b) {
-            (Ok(a), Ok(b)) => assert_eq!(a, b, "{what}"),
-            (Err(a), Err(b)) => assert_eq!(a.to_string(), b.to_string(), "{what}"),
-            _ => panic!("{what}: {a:?} vs {b:?}"),
-        }
-    }
-
-    /// The portable lanes (CPUs without AVX2), the AVX2 lanes and the AVX-512 ones fly the same flights to
-    /// the same bits: the suite tests the batch against the single flight on this machine's widest path,
-    /// this the others.
-    #[test]
-    #[cfg(target_arch = "x86_64")]
-    fn the_portable_and_the_avx_lanes_give_the_same_landings() {
-        if !(std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")) {
-            return;
-        }
-        let values = crate::lanes::tests::values(5 * 600, 1.0);
-        let releases: Vec<Release> = values
-            .chunks_exact(5)
-            .map(|v| Release {
-                speed_mps: 26.0 + 6.0 * v[0],
-                angle_deg: 35.0 + 25.0 * v[1],
-                attack_deg: 15.0 * v[2],
-                pitch_rate_dps: 40.0 * v[3],
-                wind_mps: 5.0 * v[4],
-                ..Release::default()
-            })
-            .collect();
-        let calm = Environment::default();
-        let gusty = Environment { wind_profile: WindProfile::PowerLaw { exponent: 0.15 }, ..calm };
-        let fine = Settings { dt_s: 0.01, ..Settings::summary_only() };
-        for (name, _) in crate::catalog::BUNDLED {
-            let model = crate::catalog::bundled(name).expect("bundled");
-            let scaled = crate::aero::Scaled { inner: &*model, lift: 0.8, drag: 1.3 };
-            let opaque = Opaque { inner: &*model, refuse_above_mps: f64::INFINITY };
-            for (m, env, settings) in [
-                (&*model, &calm, &Settings::summary_only()),
-                (&scaled as &dyn AeroModel, &gusty, &fine),
-                (&opaque as &dyn AeroModel, &calm, &Settings::summary_only()),
-            ] {
-                // `fly_many_avx2` flies the AVX2 lanes on this CPU (checked above), `fly_many` the
-                // AVX-512 ones where the CPU has them (else the AVX2 ones again).
-                let portable = fly_many_portable(m, &releases, env, settings);
-                let avx = fly_many_avx2(m, &releases, env, settings);
-                let widest = fly_many(m, &releases, env, settings);
-                assert_eq!(portable.len(), avx.len());
-                assert_eq!(portable.len(), widest.len());
-                for (i, ((p, a), w)) in portable.iter().zip(&avx).zip(&widest).enumerate() {
-                    same_landing(p, a, &format!("{name}, release {i}, AVX2"));
-                    same_landing(a, w, &format!("{name}, release {i}, AVX-512"));
-                }
-            }
-        }
-    }
-
-    /// Sixteen flights 0.2 m up and falling, lane i at 5 + i m/s (above about 15 m/s, a model that refuses
-    /// 25 m/s refuses them), each with its step of 0.05 s to below the ground.
-    fn coming_down(model: &dyn AeroModel, lanes: std::ops::Range<usize>) -> Vec<Down> {
-        let j = model.javelin();
-        let rhs = Rhs { d: Dynamics::new(model, 0.0, &Environment::default()), wind: [0.0; LANES] };
-        let mut start: Soa = [[0.0; LANES]; 6];
-        for i in 0..LANES {
-            set_lane(&mut start, i, &[0.0, 0.2, 0.0, 20.0, -5.0 - i as f64, 0.0]);
-        }
-        let mut end = start;
-        rhs.rk4::<Lanes, f64>(&start, 0.05, &mut end).expect("the plain model flies them");
-        lanes
-            .map(|i| {
-                let (y0, y1) = (lane(&start, i), lane(&end, i));
-                let search = ContactSearch::new(&y0, &y1, 0.05, j.cg_to_tip_m(), j.cg_to_tail_m());
-                Down { index: i, start: y0, t: 1.0, wind: 0.0, search, steps: 20, clamped_steps: 0 }
-            })
-            .collect()
-    }
-
-    /// Lanes whose contact search fails get their own error; the others land as they would alone.
-    #[test]
-    fn a_failing_contact_search_fails_only_its_own_flight() {
-        let model = crate::catalog::bundled("apollo-men-800").expect("bundled");
-        let fussy = Opaque { inner: &*model, refuse_above_mps: 25.0 };
-        let j = model.javelin();
-        let (to_tip, to_tail) = (j.cg_to_tip_m(), j.cg_to_tail_m());
-        let d = Dynamics::new(&fussy, 0.0, &Environment::default());
-        let land_lanes = |lanes: std::ops::Range<usize>| {
-            let mut results = vec![None; LANES];
-            let mut down = coming_down(&*model, lanes);
-            land::<Lanes>(&d, &mut down, to_tip, to_tail, &mut results);
-            assert!(down.is_empty());
-            results
-        };
-        let all = land_lanes(0..LANES);
-        let (mut landed, mut refused) = (0, 0);
-        for i in 0..LANES {
-            let alone = land_lanes(i..i + 1).swap_remove(i);
-            assert_eq!(all[i], alone, "lane {i}");
-            match &all[i] {
-                Some(Ok(l)) => {
-                    assert!(l.flight_time_s > 1.0 && l.flight_time_s < 1.05 && l.range_m > 0.0, "{l:?}");
-                    landed += 1;
-                }
-                Some(Err(FlightError::Aero(e))) => {
-                    assert!(e.airspeed_mps > 25.0, "lane {i}: {e:?}");
-                    refused += 1;
-                }
-                other => panic!("lane {i}: {other:?}"),
-            }
-        }
-        // The slowest ten land, the fastest five are refused from their first stage.
-        assert!(landed >= 10 && refused >= 5, "{landed} landed, {refused} refused");
-    }
 }

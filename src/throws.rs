@@ -1531,25 +1531,3 @@ fn solve2(a: [[f64; 2]; 2], b: [f64; 2]) -> Option<[f64; 2]> {
     }
     Some([(b[0] * a[1][1] - a[0][1] * b[1]) / det, (a[0][0] * b[1] - a[1][0] * b[0]) / det])
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn nominal_speed_inverts_the_relation() {
-        for psi in [-10.0, 20.0, 35.0, 47.5, 80.0] {
-            for vk in [5.0, 22.3, 31.0] {
-                let vn = nominal_speed(vk, psi);
-                assert!((crate::flight::speed_angle_relation(vn, psi) - vk).abs() < 1e-12);
-            }
-        }
-    }
-
-    #[test]
-    fn dates() {
-        assert!(is_date("2026-07-01"));
-        assert!(!is_date("2026-13-01"));
-        assert!(!is_date("01/07/2026"));
-    }
-}

@@ -406,27 +406,3 @@ impl WideMask for AvxMask {
         m[0] | m[1] << 4 | m[2] << 8 | m[3] << 12
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::super::tests::{every_operation, gathers_and_interpolation};
-    use super::*;
-
-    fn avx() -> bool {
-        std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")
-    }
-
-    #[test]
-    fn avx_lanes_give_the_portable_lanes_bits_in_every_operation() {
-        if avx() {
-            every_operation::<Avx>();
-        }
-    }
-
-    #[test]
-    fn the_avx_gather_and_interpolation_take_each_lanes_row_and_clamp_like_the_portable_ones() {
-        if avx() {
-            gathers_and_interpolation::<Avx>();
-        }
-    }
-}

@@ -237,23 +237,3 @@ impl WideMask for Avx512Mask {
         u32::from(self.0[0]) | u32::from(self.0[1]) << 8
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::super::tests::{every_operation, gathers_and_interpolation};
-    use super::*;
-
-    #[test]
-    fn avx512_lanes_give_the_portable_lanes_bits_in_every_operation() {
-        if available() {
-            every_operation::<Avx512>();
-        }
-    }
-
-    #[test]
-    fn the_avx512_gather_and_interpolation_take_each_lanes_row_and_clamp_like_the_portable_ones() {
-        if available() {
-            gathers_and_interpolation::<Avx512>();
-        }
-    }
-}

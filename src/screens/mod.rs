@@ -9,7 +9,7 @@
 
 mod compare;
 mod design;
-mod draw;
+pub mod draw;
 pub mod evaluate;
 mod flightview;
 mod graphs;
@@ -20,7 +20,7 @@ mod optimiser;
 mod result;
 mod spread;
 mod throws;
-mod title;
+pub mod title;
 
 pub use compare::CompareScreen;
 pub use design::DesignScreen;

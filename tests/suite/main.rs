@@ -9,6 +9,7 @@ mod common;
 mod evaluate;
 mod flight_physics;
 mod hardening;
+mod modules;
 mod optimiser;
 mod outputs;
 #[cfg(feature = "gui")]

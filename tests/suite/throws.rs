@@ -189,6 +189,11 @@ fn each_class_of_bad_row_is_named_with_line_and_column() {
                 .to_string(),
             "t.csv:2: column date:",
         ),
+        (
+            "athlete,date,release_speed_mps,angle_deg,attack_deg,height_m,distance_m\nA,2026-13-01,28,35,0,1.8,80\n"
+                .to_string(),
+            "t.csv:2: column date:",
+        ),
         ("athlete;release_speed_mps;angle_deg\nA;28;35\n".to_string(), "separated by semicolons"),
         (String::new(), "t.csv:1: the file is empty"),
         (format!("{HEADER}\n"), "the file has a header and no throws"),
