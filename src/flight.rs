@@ -1227,7 +1227,7 @@ impl ContactSearch {
             side: 0,
             // The root of the cubic Hermite through the lower end's height and its rate at both ends of the
             // step: within the step's own error of the contact, so regula falsi starts close.
-            first: hermite_root(y, y_end, start, end, dt, to_tip, to_tail),
+            first: hermite_root(y, y_end, start, end, dt, (to_tip, to_tail)),
             trials_left: 100,
         }
     }
@@ -1296,8 +1296,7 @@ fn hermite_root(
     start: ((f64, f64), f64),
     end: ((f64, f64), f64),
     dt: f64,
-    to_tip: f64,
-    to_tail: f64,
+    (to_tip, to_tail): (f64, f64),
 ) -> Option<f64> {
     let (((tip0, tail0), cos0), ((tip1, tail1), cos1)) = (start, end);
     // That end's height, and its rate w + d cos(theta) q (d = to_tip for the tip, -to_tail for the tail).

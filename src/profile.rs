@@ -158,7 +158,7 @@ pub fn is_profile(text: &str) -> bool {
 
 impl Checker<'_> {
     /// A number that must lie in `lo..=hi` (and be finite).
-    fn within(&mut self, span: &std::ops::Range<usize>, field: &str, v: f64, lo: f64, hi: f64, unit: &str) {
+    fn within(&mut self, span: &std::ops::Range<usize>, field: &str, v: f64, (lo, hi): (f64, f64), unit: &str) {
         if !(v.is_finite() && (lo..=hi).contains(&v)) {
             self.at(Some(span.clone()), field, format!("must be {} to {} {unit}, found {}", num(lo), num(hi), num(v)));
         }
@@ -194,10 +194,10 @@ impl Profile {
         {
             ck.at(Some(gs.clone()), "profile.grip", format!("the grip must lie inside the javelin, front before back: from_tip_m {} to to_tip_m {} on a javelin of {} m", num(grip.from_tip_m), num(grip.to_tip_m), num(length)));
         }
-        ck.within(&gs, "profile.grip.over_shaft_m", grip.over_shaft_m, 0.0, 0.02, "m");
+        ck.within(&gs, "profile.grip.over_shaft_m", grip.over_shaft_m, (0.0, 0.02), "m");
         let roughness_m = p.surface_roughness_m.as_ref().map_or(0.0, |r| *r.get_ref());
         if let Some(r) = &p.surface_roughness_m {
-            ck.within(&r.span(), "profile.surface_roughness_m", roughness_m, 0.0, 0.001, "m");
+            ck.within(&r.span(), "profile.surface_roughness_m", roughness_m, (0.0, 0.001), "m");
         }
         let Some(mass) = check_mass(&mut ck, p, length) else {
             return Err(DataErrors(ck.errors));
@@ -482,7 +482,7 @@ fn check_mass(ck: &mut Checker<'_>, p: &RawProfile, length: f64) -> Option<Mass>
     Some(match (&p.mass, &p.parts) {
         (Some(m), None) => {
             let (s, v) = (m.span(), m.get_ref());
-            ck.within(&s, "profile.mass.mass_kg", v.mass_kg, 0.1, 5.0, "kg");
+            ck.within(&s, "profile.mass.mass_kg", v.mass_kg, (0.1, 5.0), "kg");
             if !(v.cg_from_tip_m.is_finite() && v.cg_from_tip_m > 0.0 && (length.is_nan() || v.cg_from_tip_m < length))
             {
                 ck.at(
@@ -496,7 +496,7 @@ fn check_mass(ck: &mut Checker<'_>, p: &RawProfile, length: f64) -> Option<Mass>
                 );
             }
             if let Some(i) = v.pitch_inertia_kgm2 {
-                ck.within(&s, "profile.mass.pitch_inertia_kgm2", i, 0.001, 10.0, "kg m^2");
+                ck.within(&s, "profile.mass.pitch_inertia_kgm2", i, (0.001, 10.0), "kg m^2");
             }
             Mass::Measured {
                 mass_kg: v.mass_kg,
@@ -510,13 +510,12 @@ fn check_mass(ck: &mut Checker<'_>, p: &RawProfile, length: f64) -> Option<Mass>
                 &s,
                 "profile.parts.head.length_m",
                 v.head.length_m,
-                0.01,
-                if length.is_nan() { 5.0 } else { length },
+                (0.01, if length.is_nan() { 5.0 } else { length }),
                 "m",
             );
-            ck.within(&s, "profile.parts.head.mass_kg", v.head.mass_kg, 0.0, 5.0, "kg");
-            ck.within(&s, "profile.parts.shaft_kg_per_m", v.shaft_kg_per_m, 0.0, 5.0, "kg/m");
-            ck.within(&s, "profile.parts.grip_kg", v.grip_kg, 0.0, 1.0, "kg");
+            ck.within(&s, "profile.parts.head.mass_kg", v.head.mass_kg, (0.0, 5.0), "kg");
+            ck.within(&s, "profile.parts.shaft_kg_per_m", v.shaft_kg_per_m, (0.0, 5.0), "kg/m");
+            ck.within(&s, "profile.parts.grip_kg", v.grip_kg, (0.0, 1.0), "kg");
             Mass::Parts {
                 head_length_m: v.head.length_m,
                 head_kg: v.head.mass_kg,
