@@ -676,7 +676,7 @@ pub fn run(command: Command) -> Result<(), String> {
                 javelin::headless::select_model(&mut session, &m).map_err(|e| e.to_string())?;
             }
             let mut app = javelin::screens::App::new(session);
-            let written = javelin::headless::run(&mut app, &steps, &a.out_dir)?;
+            let written = javelin::headless::run(&mut app, &steps, &a.out_dir).map_err(|e| e.to_string())?;
             for p in written {
                 println!("{}", p.display());
             }
@@ -726,7 +726,11 @@ fn shot(a: ShotArgs) -> Result<(), String> {
     session.set_release(r);
     session.set_env(env);
     let opts = javelin::headless::ShotOptions { time_s: time, graph, var, throws };
-    let app = javelin::headless::shot(session, &screen, &opts)?;
+    let app = javelin::headless::shot(session, &screen, &opts).map_err(|e| match e {
+        javelin::headless::ShotError::DesignNeedsProfile(_) => format!("{e}: --model NAME"),
+        javelin::headless::ShotError::ThrowsNeedsFile => format!("{e}: --throws FILE"),
+        other => other.to_string(),
+    })?;
     let ink = if bw { javelin::fb::Ink::BlackAndWhite } else { javelin::fb::Ink::Colour { phase: flash_phase.into() } };
     let overwrite = if force { javelin::files::Overwrite::Allowed } else { javelin::files::Overwrite::Never };
     let frame = app.render();

@@ -204,12 +204,61 @@ pub fn open_throws_in_background(s: &mut crate::screens::Session, path: &str) {
     }
 }
 
+/// Why a script run stopped before its end.
+#[derive(Debug)]
+pub enum ScriptError {
+    /// The output folder could not be made.
+    Folder(WriteError),
+    /// A `dump` step's file could not be written.
+    Dump(SaveError),
+    /// An `expect` (or `expect-not`) step failed: its line, the text, which it wanted, and the texts drawn.
+    Expect {
+        /// The script line.
+        line: usize,
+        /// What was looked for.
+        text: String,
+        /// Shown (`expect`) or not (`expect-not`).
+        want: Presence,
+        /// The texts on screen in that frame.
+        on_screen: Vec<String>,
+    },
+    /// The program quit at `line` with steps left: they would silently not run.
+    QuitEarly {
+        /// The script line.
+        line: usize,
+        /// The steps after it.
+        steps_left: usize,
+    },
+}
+
+impl std::fmt::Display for ScriptError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ScriptError::Folder(e) => write!(f, "the script's output folder: {e}"),
+            ScriptError::Dump(e) => write!(f, "{e}"),
+            ScriptError::Expect { line, text, want, on_screen } => {
+                let what = match want {
+                    Presence::Shown => "no text on the screen contains",
+                    Presence::Absent => "a text on the screen contains",
+                };
+                let shown: Vec<String> = on_screen.iter().map(|t| format!("{:?}", crate::text::printable(t))).collect();
+                write!(f, "script line {line}: {what} {text:?}; the texts on screen: {}", shown.join(", "))
+            }
+            ScriptError::QuitEarly { line, steps_left } => {
+                write!(f, "script line {line}: the program quit here; the {steps_left} steps after it were not run")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ScriptError {}
+
 /// Runs a script on `app`; its `dump NAME` steps write `out_dir/NAME.png` (never over an existing file), and
 /// the program's own dumps (option 1 and 2, F9, F10) go to `out_dir/dumps`. Returns the files written. A
 /// program that quits before the script's last step is an error naming the line: the steps after it would
 /// silently not run.
-pub fn run(app: &mut App, script: &Script, out_dir: &Path) -> Result<Vec<PathBuf>, String> {
-    crate::files::make_folder(out_dir).map_err(|e| format!("the script's output folder: {e}"))?;
+pub fn run(app: &mut App, script: &Script, out_dir: &Path) -> Result<Vec<PathBuf>, ScriptError> {
+    crate::files::make_folder(out_dir).map_err(ScriptError::Folder)?;
     let mut written = Vec::new();
     let dump_dir = out_dir.join("dumps");
     let mut driver = Driver::new(app, Some(script.clone()));
@@ -222,30 +271,18 @@ pub fn run(app: &mut App, script: &Script, out_dir: &Path) -> Result<Vec<PathBuf
             Tick::Dump { name, ink } => {
                 let ink = ink.ink(driver.app().session.phase());
                 let path = out_dir.join(format!("{name}.png"));
-                save_png(driver.screen(), &path, ink, 1, Overwrite::Never).map_err(|e| e.to_string())?;
+                save_png(driver.screen(), &path, ink, 1, Overwrite::Never).map_err(ScriptError::Dump)?;
                 written.push(path);
             }
             Tick::ExpectFailed { line, text, want, on_screen } => {
-                return Err(expect_failed(line, &text, want, &on_screen));
+                return Err(ScriptError::Expect { line, text, want, on_screen });
             }
             Tick::Quit { line, steps_left } if steps_left > 0 => {
-                return Err(format!(
-                    "script line {line}: the program quit here; the {steps_left} steps after it were not run"
-                ));
+                return Err(ScriptError::QuitEarly { line, steps_left });
             }
             Tick::Quit { .. } | Tick::Done => return Ok(written),
         }
     }
-}
-
-/// The message of a failed `expect` step: its line, what it looked for, and the texts on screen.
-pub fn expect_failed(line: usize, text: &str, want: Presence, on_screen: &[String]) -> String {
-    let what = match want {
-        Presence::Shown => "no text on the screen contains",
-        Presence::Absent => "a text on the screen contains",
-    };
-    let shown: Vec<String> = on_screen.iter().map(|t| format!("{:?}", crate::text::printable(t))).collect();
-    format!("script line {line}: {what} {text:?}; the texts on screen: {}", shown.join(", "))
 }
 
 /// The texts a frame drew, as `shot --texts` writes them: each string, the box it covers in pixels of the
@@ -297,11 +334,52 @@ pub struct ShotOptions {
     pub throws: Option<String>,
 }
 
+/// Why a screen could not be set up for a shot.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ShotError {
+    /// The screen shows a flight, and the release does not fly.
+    Flight(crate::flight::FlightError),
+    /// No screen of that name.
+    UnknownScreen(String),
+    /// No graph of that key.
+    UnknownGraph(String),
+    /// The design screen, with a javelin that is a table (its name), not computed from a profile.
+    DesignNeedsProfile(String),
+    /// The throws screen, with no throws file named.
+    ThrowsNeedsFile,
+    /// The throws screen's file was not read.
+    Throws(crate::throws::LoadError),
+}
+
+impl std::fmt::Display for ShotError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ShotError::Flight(e) => write!(f, "{e}"),
+            ShotError::UnknownScreen(s) => {
+                write!(f, "unknown screen '{s}': expected one of {}", SHOT_SCREENS.join(", "))
+            }
+            ShotError::UnknownGraph(key) => {
+                let names: Vec<&str> = crate::screens::GRAPHS.iter().map(|g| g.key).collect();
+                write!(f, "unknown graph '{key}': expected one of {}, or any:COLUMN[:x]", names.join(", "))
+            }
+            ShotError::DesignNeedsProfile(name) => write!(
+                f,
+                "the design screen needs a javelin computed from a profile, such as women-600 or \
+                 apollo-men-800-profile ({name} is a table)"
+            ),
+            ShotError::ThrowsNeedsFile => write!(f, "the throws screen needs a throws file"),
+            ShotError::Throws(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for ShotError {}
+
 /// Sets up the app at a screen, with the session's release flown where the screen needs a flight.
-pub fn shot(mut session: Session, screen: &str, opts: &ShotOptions) -> Result<App, String> {
+pub fn shot(mut session: Session, screen: &str, opts: &ShotOptions) -> Result<App, ShotError> {
     let needs_flight = matches!(screen, "flight" | "result" | "graph" | "optimise");
     if needs_flight {
-        session.fly().map_err(|e| e.to_string())?;
+        session.fly().map_err(ShotError::Flight)?;
     }
     let var = opts.var.unwrap_or(Var::Angle);
     let s: Box<dyn Screen> = match screen {
@@ -318,34 +396,26 @@ pub fn shot(mut session: Session, screen: &str, opts: &ShotOptions) -> Result<Ap
         "optimise" => Box::new(OptimiserScreen::finished()),
         "graph" => {
             let key = opts.graph.as_deref().unwrap_or("forces");
-            Box::new(GraphScreen::by_key(key).ok_or_else(|| {
-                let names: Vec<&str> = crate::screens::GRAPHS.iter().map(|g| g.key).collect();
-                format!("unknown graph '{key}': expected one of {}, or any:COLUMN[:x]", names.join(", "))
-            })?)
+            Box::new(GraphScreen::by_key(key).ok_or_else(|| ShotError::UnknownGraph(key.to_string()))?)
         }
         "map" => Box::new(MapScreen::with_view(MapView::Contour)),
         "isometric" => Box::new(MapScreen::with_view(MapView::Isometric)),
         "compare" => Box::new(CompareScreen::new()),
         "spread" => Box::new(crate::screens::SpreadScreen::new()),
         "evaluate" => Box::new(crate::screens::EvaluateScreen::new()),
-        "design" => Box::new(crate::screens::DesignScreen::of(&session).ok_or_else(|| {
-            format!(
-                "the design screen needs a javelin computed from a profile: --model women-600 or apollo-men-800-profile ({} is a table)",
-                session.model().javelin().name
-            )
-        })?),
+        "design" => Box::new(
+            crate::screens::DesignScreen::of(&session)
+                .ok_or_else(|| ShotError::DesignNeedsProfile(session.model().javelin().name.clone()))?,
+        ),
         "throws" => {
-            let Some(path) = &opts.throws else {
-                return Err("the throws screen needs a throws file: --throws FILE".into());
-            };
-            open_throws(&mut session, path);
-            if session.throws.is_none() {
-                return Err(session.take_message().map_or_else(|| "the throws file was not read".into(), |m| m.text));
-            }
+            let path = opts.throws.as_deref().ok_or(ShotError::ThrowsNeedsFile)?;
+            let read = read_throws(path, &session.model().source().key(), &|_| {}).map_err(ShotError::Throws)?;
+            session.remember_throws_path(path);
+            session.take_throws(path, Ok(read));
             session.take_message();
             Box::new(crate::screens::ThrowsScreen::new(&session))
         }
-        other => return Err(format!("unknown screen '{other}': expected one of {}", SHOT_SCREENS.join(", "))),
+        other => return Err(ShotError::UnknownScreen(other.to_string())),
     };
     let mut app = App::with_screen(session, s);
     if screen == "caution" {

@@ -136,7 +136,7 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
         }
         let dump = match tick {
             Tick::ExpectFailed { line, text, want, on_screen } => {
-                return Err(headless::expect_failed(line, &text, want, &on_screen));
+                return Err(headless::ScriptError::Expect { line, text, want, on_screen }.to_string());
             }
             Tick::Quit { line, steps_left } if steps_left > 0 => {
                 return Err(format!(

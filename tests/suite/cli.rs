@@ -113,6 +113,27 @@ fn bad_input_is_a_message_not_a_panic() {
     fails(&["help", "colour"], "unknown variable 'colour'");
 }
 
+/// `shot`'s refusals: the screen's words from the library, the flag to use from the command line.
+#[test]
+fn shot_says_what_a_screen_needs_and_which_flag_gives_it() {
+    let out = std::env::temp_dir().join(format!("javelin-shot-needs-{}.png", std::process::id()));
+    let out = out.to_str().unwrap();
+    fails(
+        &["shot", "--screen", "design", "--out", out],
+        "the design screen needs a javelin computed from a profile, such as women-600 or apollo-men-800-profile \
+         (Apollo",
+    );
+    fails(&["shot", "--screen", "design", "--out", out], "is a table): --model NAME");
+    fails(&["shot", "--screen", "throws", "--out", out], "the throws screen needs a throws file: --throws FILE");
+    fails(
+        &["shot", "--screen", "throws", "--throws", "/nonexistent/t.csv", "--out", out],
+        "Throws file: /nonexistent/t.csv",
+    );
+    fails(&["shot", "--screen", "nosuch", "--out", out], "invalid value 'nosuch' for '--screen <SCREEN>'");
+    fails(&["shot", "--screen", "graph", "--graph", "nosuch", "--out", out], "unknown graph 'nosuch'");
+    assert!(!std::path::Path::new(out).exists(), "nothing written");
+}
+
 #[test]
 fn cautions_are_printed_and_the_flight_still_flies() {
     let o = javelin(&["fly", "--wind", "9"]);

@@ -380,11 +380,12 @@ fn a_scripts_expect_steps_check_the_texts_on_screen_and_name_the_line() {
     let mut app = App::new(Session::bundled());
     headless::run(&mut app, &step_file("key Enter\nwait 0.1\nexpect RELEASE DATA\nexpect-not Zebra\n"), &out).unwrap();
     let mut app = App::new(Session::bundled());
-    let e = headless::run(&mut app, &step_file("key Enter\n# a comment\nexpect Zebra\n"), &out).unwrap_err();
+    let e =
+        headless::run(&mut app, &step_file("key Enter\n# a comment\nexpect Zebra\n"), &out).unwrap_err().to_string();
     assert!(e.starts_with("script line 3: no text on the screen contains \"Zebra\""), "{e}");
     assert!(e.contains("\"RELEASE DATA\""), "the texts on screen are listed: {e}");
     let mut app = App::new(Session::bundled());
-    let e = headless::run(&mut app, &step_file("key Enter\nexpect-not RELEASE\n"), &out).unwrap_err();
+    let e = headless::run(&mut app, &step_file("key Enter\nexpect-not RELEASE\n"), &out).unwrap_err().to_string();
     assert!(e.starts_with("script line 2: a text on the screen contains \"RELEASE\""), "{e}");
     assert!(script::parse("expect\n").unwrap_err().to_string().contains("expect needs the text"));
     std::fs::remove_dir_all(&out).ok();
