@@ -315,7 +315,8 @@ impl Javelin {
                 out.push(FieldProblem {
                     field: "javelin.pitch_inertia_kgm2".into(),
                     message: format!(
-                        "{} kg m^2 is more than a javelin of {} kg can have about its CG (at most mass x (distance to the farther end)^2 = {} kg m^2)",
+                        "{} kg m^2 is more than a javelin of {} kg can have about its CG (at most mass x (distance to \
+                            the farther end)^2 = {} kg m^2)",
                         num(self.pitch_inertia_kgm2),
                         num(self.mass_kg),
                         num(most)
@@ -410,7 +411,8 @@ impl fmt::Display for CoefProblem {
             CoefProblem::NotFinite { what, value } => write!(f, "{what} is not a finite number ({value})"),
             CoefProblem::TooLarge { what, value, limit } => write!(
                 f,
-                "{what} {} is larger than a body in air can have: |{what}| at most {} for this javelin's reference values",
+                "{what} {} is larger than a body in air can have: |{what}| at most {} for this javelin's reference \
+                    values",
                 num(value),
                 num(limit)
             ),

@@ -147,7 +147,8 @@ impl Rhs<'_> {
     }
 
     /// [`Dynamics::stage_air_u`] of every lane at the stage `s` = y + h k, from `ua`, y's air-relative u,
-    /// `du`, the rate of u in k, and the lanes' `wind`. (A method, not a closure: a closure is compiled without the batch's target
+    /// `du`, the rate of u in k, and the lanes' `wind`. (A method, not a closure: a closure is compiled without the
+    /// batch's target
     /// features, and its fused multiply-adds were calls, 30% slower.)
     #[inline(always)]
     fn stage_air_u<V: Wide, H: Steps>(&self, ua: V, s: &Soa, h: H, du: &L, wind: V) -> V {

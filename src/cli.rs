@@ -556,7 +556,8 @@ impl ReleaseArgs {
                 let rho = flight::air_density(t, p, a);
                 if !(rho.is_finite() && (lo..=hi).contains(&rho)) {
                     return Err(format!(
-                        "--temperature {t}, --pressure {p} and --altitude {a} give an air density of {rho:.3} kg/m^3, outside {lo} to {hi}"
+                        "--temperature {t}, --pressure {p} and --altitude {a} give an air density of {rho:.3} kg/m^3, \
+                            outside {lo} to {hi}"
                     ));
                 }
                 rho

@@ -318,7 +318,8 @@ pub const COLUMN_HELP: [(&str, &str, &str); 19] = [
     (
         "M",
         "body",
-        "pitching moment about the CG, nose-up positive: the coefficient's moment, the normal force's about the CG, and the pitch damping (Cmq)",
+        "pitching moment about the CG, nose-up positive: the coefficient's moment, the normal force's about the CG, \
+            and the pitch damping (Cmq)",
     ),
     ("CL", "air", "lift coefficient, L / (rho V^2 S / 2)"),
     ("CD", "air", "drag coefficient, D / (rho V^2 S / 2)"),
@@ -518,13 +519,15 @@ impl fmt::Display for FlightError {
                 };
                 write!(
                     f,
-                    "the flight became unphysical at t = {t_s:.3} s: the {what} reached {} {unit} (at most {most}) (the model's numbers are probably wrong)",
+                    "the flight became unphysical at t = {t_s:.3} s: the {what} reached {} {unit} (at most {most}) \
+                        (the model's numbers are probably wrong)",
                     crate::text::num(*value)
                 )
             }
             FlightError::BelowGround { end, height_m } => write!(
                 f,
-                "cannot be thrown: the {} is at {height_m:.3} m, at or below the ground at release (raise z(0) or reduce the inclination)",
+                "cannot be thrown: the {} is at {height_m:.3} m, at or below the ground at release (raise z(0) or \
+                    reduce the inclination)",
                 end.as_str()
             ),
             FlightError::NotFinite { t_s } => {
@@ -533,7 +536,8 @@ impl fmt::Display for FlightError {
             FlightError::NoLanding { max_time_s } => write!(f, "the javelin had not landed after {max_time_s} s"),
             FlightError::LandedBehind { end, range_m } => write!(
                 f,
-                "the {} came down {} m behind the release point: no distance (a faster or flatter release carries it forward)",
+                "the {} came down {} m behind the release point: no distance (a faster or flatter release carries it \
+                    forward)",
                 end.as_str(),
                 crate::text::num(-range_m)
             ),
@@ -569,7 +573,8 @@ impl fmt::Display for BadRelease {
             BadRelease::NotFinite { what, value } => write!(f, "the {what} is not a finite number ({value})"),
             BadRelease::NoSpeed { vk_mps } => write!(
                 f,
-                "the release speed VK(0) is {vk_mps:.3} m/s; it must be above 0 (the speed/angle relation lowers VN at steep angles)"
+                "the release speed VK(0) is {vk_mps:.3} m/s; it must be above 0 (the speed/angle relation lowers VN at \
+                    steep angles)"
             ),
             BadRelease::NotFlown => f.write_str("not flown"),
         }

@@ -105,7 +105,8 @@ impl std::fmt::Display for OptimiseError {
             OptimiseError::BadBudget(n) => write!(f, "a flight budget of {n} is not usable (1 to 1000000)"),
             OptimiseError::NoValidLanding { flights } => write!(
                 f,
-                "no tip-first (valid) landing was found for this thrower in {flights} flights: every release tried lands tail first (try a lower attack angle, or let tail-first landings count)"
+                "no tip-first (valid) landing was found for this thrower in {flights} flights: every release tried \
+                    lands tail first (try a lower attack angle, or let tail-first landings count)"
             ),
         }
     }

@@ -187,7 +187,8 @@ impl fmt::Display for DescriptorProblem {
             DescriptorProblem::NullDescriptor => write!(f, "`{SYMBOL}()` returned a null pointer"),
             DescriptorProblem::Version(v) => write!(
                 f,
-                "plugin ABI version {v}, but this program speaks version {ABI_VERSION}; rebuild the plugin against javelin_model.h version {ABI_VERSION}"
+                "plugin ABI version {v}, but this program speaks version {ABI_VERSION}; rebuild the plugin against \
+                    javelin_model.h version {ABI_VERSION}"
             ),
             DescriptorProblem::NullString(field) => write!(f, "the descriptor's `{field}` is a null pointer"),
             DescriptorProblem::NotUtf8(field) => write!(f, "the descriptor's `{field}` is not valid UTF-8"),
@@ -215,7 +216,8 @@ impl fmt::Display for PluginError {
             PluginError::Open { path, message } => write!(f, "{}: cannot load the library: {message}", path.display()),
             PluginError::MissingSymbol { path } => write!(
                 f,
-                "{}: not a javelin plugin: it does not export the symbol `{SYMBOL}` (see examples/c_plugin/javelin_model.h)",
+                "{}: not a javelin plugin: it does not export the symbol `{SYMBOL}` (see \
+                    examples/c_plugin/javelin_model.h)",
                 path.display()
             ),
             PluginError::Descriptor { path, problem } => write!(f, "{}: {problem}", path.display()),

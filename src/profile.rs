@@ -192,7 +192,18 @@ impl Profile {
             && grip.to_tip_m > grip.from_tip_m
             && (length.is_nan() || grip.to_tip_m < length))
         {
-            ck.at(Some(gs.clone()), "profile.grip", format!("the grip must lie inside the javelin, front before back: from_tip_m {} to to_tip_m {} on a javelin of {} m", num(grip.from_tip_m), num(grip.to_tip_m), num(length)));
+            ck.at(
+                Some(gs.clone()),
+                "profile.grip",
+                format!(
+                    "the grip must lie inside the javelin, front before back: \
+                from_tip_m {} to to_tip_m {} on a javelin of {} \
+                    m",
+                    num(grip.from_tip_m),
+                    num(grip.to_tip_m),
+                    num(length)
+                ),
+            );
         }
         ck.within(&gs, "profile.grip.over_shaft_m", grip.over_shaft_m, (0.0, 0.02), "m");
         let roughness_m = p.surface_roughness_m.as_ref().map_or(0.0, |r| *r.get_ref());
@@ -326,7 +337,8 @@ impl Profile {
         }
         let g = &self.grip;
         t += &format!(
-            "\n[profile]\nstations = [{}]  # [from tip m, diameter m]\ngrip = {{ from_tip_m = {}, to_tip_m = {}, over_shaft_m = {} }}\nsurface_roughness_m = {}\n",
+            "\n[profile]\nstations = [{}]  # [from tip m, diameter m]\ngrip = {{ from_tip_m = {}, to_tip_m = {}, \
+                over_shaft_m = {} }}\nsurface_roughness_m = {}\n",
             stations.join(", "),
             float(g.from_tip_m),
             float(g.to_tip_m),

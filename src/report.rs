@@ -81,7 +81,9 @@ impl Document {
     /// The page: self-contained HTML (no script, no external resource), figures inline as SVG.
     pub fn html(&self) -> Result<String, FigureError> {
         let mut t = format!(
-            "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n<style>\n{CSS}</style>\n</head>\n<body>\n<h1>{}</h1>\n<p class=\"made\">{}</p>\n",
+            "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta \
+                charset=\"utf-8\">\n<title>{}</title>\n<style>\n{CSS}</style>\n</head>\n<body>\n<h1>{}</h1>\n<p \
+                    class=\"made\">{}</p>\n",
             escape(&self.title),
             escape(&self.title),
             escape(&self.made)

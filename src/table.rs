@@ -341,7 +341,8 @@ impl TableModel {
         );
         t += "[aero]\n";
         t += &format!(
-            "reference_area_m2 = {:?}\nreference_length_m = {:?}\nmoment_reference_from_tip_m = {:?}\npitch_damping_cmq = {:?}\n",
+            "reference_area_m2 = {:?}\nreference_length_m = {:?}\nmoment_reference_from_tip_m = \
+                {:?}\npitch_damping_cmq = {:?}\n",
             r.reference_area_m2, r.reference_length_m, r.moment_reference_from_tip_m, r.pitch_damping_cmq
         );
         t += &format!("symmetric = {}\nsource = {}\n", self.tables.symmetric, q(&self.source));

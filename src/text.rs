@@ -24,7 +24,8 @@ pub fn text_problem(s: &str) -> Option<String> {
     }
     if let Some(c) = s.chars().find(|&c| is_bidi_control(c)) {
         return Some(format!(
-            "contains the bidirectional control U+{:04X}, which reorders the text around it on a terminal; names are printable text",
+            "contains the bidirectional control U+{:04X}, which reorders the text around it on a terminal; names are \
+                printable text",
             c as u32
         ));
     }

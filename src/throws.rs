@@ -335,7 +335,9 @@ impl Reader<'_> {
         }
         if self.opts.delimiter == b',' && headers.len() == 1 && headers[0].contains(';') {
             let message = format!(
-                "the header is separated by semicolons ('{}'), as spreadsheets write CSV in many locales: {EXPORT_HINT}, or read it as separated by semicolons (with decimal commas if numbers are written 30,5)",
+                "the header is separated by semicolons ('{}'), as spreadsheets write CSV in many locales: \
+                    {EXPORT_HINT}, or read it as separated by semicolons (with decimal commas if numbers are written \
+                        30,5)",
                 &headers[0]
             );
             let row = BadRow { hint: Some(ReadHint::Semicolons), ..self.bad(line, None, message) };
@@ -393,7 +395,8 @@ impl Reader<'_> {
             let split = decimal_commas && record.len() > headers.len();
             let hint = if split {
                 format!(
-                    " (numbers with decimal commas, like 30,5, split a field in two: {EXPORT_HINT}, or read it as separated by semicolons with decimal commas)"
+                    " (numbers with decimal commas, like 30,5, split a field in two: {EXPORT_HINT}, or read it as \
+                        separated by semicolons with decimal commas)"
                 )
             } else {
                 String::new()
@@ -527,7 +530,8 @@ fn attack_of(
         (Some(k), Some(th), Some(psi)) if (th - psi - k).abs() > ATTACK_ATTITUDE_TOLERANCE_DEG => Err((
             "attitude_deg",
             format!(
-                "attitude {} deg minus angle {} deg is {} deg, but attack_deg says {} deg (they may differ by {ATTACK_ATTITUDE_TOLERANCE_DEG} deg at most)",
+                "attitude {} deg minus angle {} deg is {} deg, but attack_deg says {} deg (they may differ by \
+                    {ATTACK_ATTITUDE_TOLERANCE_DEG} deg at most)",
                 crate::text::num(th),
                 crate::text::num(psi),
                 crate::text::num(th - psi),
@@ -1355,7 +1359,8 @@ impl fmt::Display for FitError {
             let [lo, hi] = FIT_LIMITS;
             return write!(
                 f,
-                "the fit stopped at its limit, {factor} factor {} (factors are searched from {lo} to {hi}): the throws do not fit this javelin's tables",
+                "the fit stopped at its limit, {factor} factor {} (factors are searched from {lo} to {hi}): the throws \
+                    do not fit this javelin's tables",
                 if *high { hi } else { lo }
             );
         }

@@ -57,7 +57,8 @@ fn design(p: &Profile) -> Result<DesignReport, String> {
         .map_err(|e| format!("--optimise: {e}"))?;
     bar.finish_and_clear();
     let mut toml = format!(
-        "# The best design found by `javelin design --optimise` from {}: expected score {:.2} m over VN 24 to 32 m/s\n# ({:+.2} m over the start).\n",
+        "# The best design found by `javelin design --optimise` from {}: expected score {:.2} m over VN 24 to 32 \
+            m/s\n# ({:+.2} m over the start).\n",
         p.name,
         d.score_m,
         d.score_m - d.start_score_m
@@ -225,7 +226,8 @@ fn text(name: &str, file: &str, r: &Report) -> String {
         r.mass_kg, r.cg_from_tip_m, r.pitch_inertia_kgm2
     );
     t += &format!(
-        "CL at 10 deg {:.4}, CM at 10 deg {:.5}, CD at 0 deg {:.4}\ncentre of pressure {:.3} m from the tip at 5 deg, {:.3} m at 30 deg; static margin {:+.3} m ({})\n",
+        "CL at 10 deg {:.4}, CM at 10 deg {:.5}, CD at 0 deg {:.4}\ncentre of pressure {:.3} m from the tip at 5 deg, \
+            {:.3} m at 30 deg; static margin {:+.3} m ({})\n",
         k.cl_10deg,
         k.cm_10deg,
         k.cd_0deg,
@@ -255,7 +257,8 @@ fn text(name: &str, file: &str, r: &Report) -> String {
     if let Some(d) = &r.design {
         t += &format!(
             "\nthe best legal design ({} designs scored, {} draws a VN, the same for each): expected score {:.2} m, \
-             {:+.2} m over the start's {:.2} m\n  CG {:.3} -> {:.3} m from the tip (mass moved between head and tail); grip \
+             {:+.2} m over the start's {:.2} m\n  CG {:.3} -> {:.3} m from the tip (mass moved between head and tail); \
+                 grip \
              moved {:+.3} m; tail diameter x {:.3} at the tail\n  rules that bind: {}\n\n{}",
             d.designs,
             d.draws_per_speed,

@@ -86,7 +86,8 @@ pub fn models(action: ModelsAction) -> Result<(), String> {
                             let _ = writeln!(o, "{}: probe: {per_call_us:.2} us a call", f.display());
                             if per_call_us > SLOW_PLUGIN_US {
                                 eprintln!(
-                                    "warning: {}: the plugin takes {per_call_us:.1} us a call: a flight would take about {:.1} ms and a map minutes (a table lookup takes under 0.1 us)",
+                                    "warning: {}: the plugin takes {per_call_us:.1} us a call: a flight would take \
+                                        about {:.1} ms and a map minutes (a table lookup takes under 0.1 us)",
                                     f.display(),
                                     per_call_us * 350.0 / 1000.0
                                 );
@@ -164,7 +165,8 @@ pub fn columns() -> Result<(), String> {
         let unit = if unit.is_empty() { "-" } else { unit };
         t += &format!("{:<14} {:<6} {:<6} {meaning}\n", super::flights::column_name(name, unit), unit, frame);
     }
-    t += "\nFrames: earth = axes fixed to the ground (x forward, z up, from the release point); air = relative to the\nmoving air, wind included; body = about the javelin's own axis and its CG.\n";
+    t += "\nFrames: earth = axes fixed to the ground (x forward, z up, from the release point); air = relative to \
+        the\nmoving air, wind included; body = about the javelin's own axis and its CG.\n";
     write_or_fail(out().write_all(t.as_bytes()))
 }
 

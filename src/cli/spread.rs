@@ -79,7 +79,8 @@ pub fn sds(
             let r = scatter.centre;
             let m = javelins.models[scatter.javelin].1.clone();
             let words = format!(
-                "centred on {a}'s mean release over {} throws: VN {:.2} m/s, psi(0) {:.1} deg, alpha_K(0) {:.1} deg, q(0) {:.1} deg/s, z(0) {:.2} m, with {}",
+                "centred on {a}'s mean release over {} throws: VN {:.2} m/s, psi(0) {:.1} deg, alpha_K(0) {:.1} deg, \
+                    q(0) {:.1} deg/s, z(0) {:.2} m, with {}",
                 scatter.throws,
                 r.speed_mps,
                 r.angle_deg,
@@ -207,7 +208,8 @@ pub fn run(a: SpreadArgs) -> Result<(), String> {
             let given = release_flags_given(&a.release);
             if !given.is_empty() {
                 return Err(format!(
-                    "with --from-throws the spread is centred on the athlete's mean release: leave out {} (or use --sd alone)",
+                    "with --from-throws the spread is centred on the athlete's mean release: leave out {} (or use --sd \
+                        alone)",
                     given.join(", ")
                 ));
             }
@@ -276,7 +278,8 @@ pub fn failures(p_failed: f64, n: usize, first: Option<&javelin::flight::FlightE
     let count = (p_failed * n as f64).round() as usize;
     let why = first.map_or_else(String::new, |e| format!("; the first: {e}"));
     Some(format!(
-        "FAILED: {count} of {n} draws ({:.1}%) were thrown but their flight failed (the model's error, not a refused release){why}",
+        "FAILED: {count} of {n} draws ({:.1}%) were thrown but their flight failed (the model's error, not a refused \
+            release){why}",
         100.0 * p_failed
     ))
 }
@@ -390,7 +393,8 @@ pub fn robust(
                 Objective::P10 => "10th percentile of the score",
             };
             t += &format!(
-                "\nthe robust release maximises the {what}: {:+.2} m of score for {:+.2} m of nominal range ({} candidates x {n} draws)\n",
+                "\nthe robust release maximises the {what}: {:+.2} m of score for {:+.2} m of nominal range ({} \
+                    candidates x {n} draws)\n",
                 r.robust.score_m - r.nominal.score_m,
                 r.robust.range_m - r.nominal.range_m,
                 r.candidates

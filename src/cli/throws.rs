@@ -244,7 +244,8 @@ fn opt(v: Option<f64>, digits: usize) -> String {
 /// The readable report: throws, athletes, javelins.
 pub fn text(r: &Report, file: &str) -> String {
     let mut t = format!("throws of {file}\n\n");
-    t += "line  athlete          javelin                         measured  simulated  residual  landing (sim/recorded)\n";
+    t += "line  athlete          javelin                         measured  simulated  residual  landing \
+        (sim/recorded)\n";
     for x in &r.throws {
         t += &format!(
             "{:>4}  {:<16} {:<30} {:>8.2}  {:>9.2}  {:>+8.2}  {}/{}\n",
@@ -273,7 +274,8 @@ pub fn text(r: &Report, file: &str) -> String {
         match (&a.optimum, &a.note) {
             (Some(o), _) => {
                 t += &format!(
-                    "  optimum      psi(0) {:.1} deg, alpha_K(0) {:.1} deg, q(0) {:.1} deg/s: {:.2} m, {} over the mean release\n",
+                    "  optimum      psi(0) {:.1} deg, alpha_K(0) {:.1} deg, q(0) {:.1} deg/s: {:.2} m, {} over the \
+                        mean release\n",
                     o.angle_deg,
                     o.attack_deg,
                     o.pitch_rate_dps,
@@ -305,7 +307,8 @@ pub fn text(r: &Report, file: &str) -> String {
         match (&m.fit, &m.note) {
             (Some(f), _) => {
                 t += &format!(
-                    "  model check  lift_factor {:.4} +- {:.4}, drag_factor {:.4} +- {:.4}: RMS {:.2} m after the fit\n",
+                    "  model check  lift_factor {:.4} +- {:.4}, drag_factor {:.4} +- {:.4}: RMS {:.2} m after the \
+                        fit\n",
                     f.lift_factor, f.lift_factor_se, f.drag_factor, f.drag_factor_se, f.rms_after_m
                 );
             }
@@ -404,7 +407,8 @@ fn within_bounds(
         for (a, c) in t.alpha_rad.iter().zip(&t.coefficients) {
             if let Some(p) = c.problem(&bounds) {
                 return Err(format!(
-                    "--write-corrected: lift_factor {:.4} and drag_factor {:.4} give, at alpha {} deg, {p}: the throws do not fit this javelin's tables; nothing written",
+                    "--write-corrected: lift_factor {:.4} and drag_factor {:.4} give, at alpha {} deg, {p}: the throws \
+                        do not fit this javelin's tables; nothing written",
                     fit.lift_factor,
                     fit.drag_factor,
                     javelin::text::num(javelin::table::degrees_as_typed(*a))
@@ -448,7 +452,8 @@ fn write_corrected(
     };
     let tables = m.tables().ok_or_else(|| {
         format!(
-            "--write-corrected: '{}' is a {} model; only a table model can be written with its tables scaled (apply lift_factor {:.4} and drag_factor {:.4} in the plugin)",
+            "--write-corrected: '{}' is a {} model; only a table model can be written with its tables scaled (apply \
+                lift_factor {:.4} and drag_factor {:.4} in the plugin)",
             chosen.javelin,
             m.kind(),
             fit.lift_factor,

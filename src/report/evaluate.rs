@@ -258,7 +258,8 @@ impl EvaluateReport<'_> {
                 &format!(
                     "The landing angle theta at contact (deg) over the release angle psi(0) and the angle of attack \
                      alpha_K(0) at VN {vn:.1} m/s, q(0) 0: the heavy line is theta = 0, the tip-first boundary; on the \
-                     shaded side (theta above 0) the javelin lands tail first; the red cross is the javelin's optimum at this VN (its own q(0))."
+                     shaded side (theta above 0) the javelin lands tail first; the red cross is the javelin's optimum \
+                         at this VN (its own q(0))."
                 ),
                 Figure {
                     plot: Plot::Contours(
@@ -304,7 +305,8 @@ fn settings(e: &Evaluation) -> Vec<String> {
         format!("throwers' VN: {} m/s", speeds.join(", ")),
         format!("release height z(0): {:.2} m; air density 1.20 kg/m^3; no wind", e.height_m),
         format!(
-            "variability of the release (standard deviations): speed {} m/s, angle {} deg, attack {} deg, pitch rate {} deg/s",
+            "variability of the release (standard deviations): speed {} m/s, angle {} deg, attack {} deg, pitch rate \
+                {} deg/s",
             sd.get_or_zero(Var::Speed),
             sd.get_or_zero(Var::Angle),
             sd.get_or_zero(Var::Attack),

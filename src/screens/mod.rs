@@ -299,7 +299,8 @@ pub struct Session {
 pub struct ThrowsLoading {
     /// The file, as typed.
     pub path: String,
-    /// What the worker is doing now ("athlete 3 of 8: Anna's optimum", "javelin 1 of 2: the fit of ..."), for the screen.
+    /// What the worker is doing now ("athlete 3 of 8: Anna's optimum", "javelin 1 of 2: the fit of ..."), for the
+    /// screen.
     pub stage: Arc<std::sync::Mutex<String>>,
     /// Set when the user cancels: the worker's result is dropped.
     pub cancelled: Arc<std::sync::atomic::AtomicBool>,

@@ -35,7 +35,8 @@ impl Screen for TitleScreen {
             Event::Char('d' | 'D') => match super::DesignScreen::of(s) {
                 Some(d) => return Command::Push(Box::new(d)),
                 None => s.say_note(format!(
-                    "D designs a javelin from its profile: {} is a table; choose one made from a profile (women-600, apollo-men-800-profile, ...)",
+                    "D designs a javelin from its profile: {} is a table; choose one made from a profile (women-600, \
+                        apollo-men-800-profile, ...)",
                     s.model().javelin().name
                 )),
             },

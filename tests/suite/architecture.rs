@@ -221,6 +221,32 @@ fn no_function_is_longer_than_90_lines() {
     assert!(long.is_empty(), "functions over 90 lines:\n{}", long.join("\n"));
 }
 
+/// rustfmt leaves a statement it cannot fit in `max_width` as it was written, silently: no line of the
+/// code (comments and string literals included; a long literal is split with `\` at the line's end) is
+/// longer than rustfmt.toml's 120 characters, so that rustfmt formats every function.
+#[test]
+fn rustfmt_can_format_every_line() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut long = Vec::new();
+    let mut stack: Vec<PathBuf> = ["src", "tests", "benches", "examples"].iter().map(|d| root.join(d)).collect();
+    while let Some(dir) = stack.pop() {
+        for e in std::fs::read_dir(&dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if p.extension().and_then(|x| x.to_str()) == Some("rs") {
+                let text = std::fs::read_to_string(&p).unwrap();
+                for (i, l) in text.lines().enumerate() {
+                    if l.chars().count() > 120 {
+                        long.push(format!("{}:{}: {} characters", p.display(), i + 1, l.chars().count()));
+                    }
+                }
+            }
+        }
+    }
+    assert!(long.is_empty(), "lines longer than rustfmt's max_width:\n{}", long.join("\n"));
+}
+
 #[test]
 fn architecture_md_is_a_map_of_at_most_250_lines() {
     let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("ARCHITECTURE.md")).unwrap();

@@ -93,7 +93,10 @@ fn models_that_would_hang_a_flight_are_refused_and_flights_end() {
 #[test]
 fn a_message_with_non_ascii_letters_is_drawn_not_a_panic() {
     let mut s = javelin::screens::Session::bundled();
-    s.say_problem("Some models did not load: prototype-légère: models/prototype-légère.toml:12: javelin.mass_kg: -8 kg is not plausible for a javelin: expected 0.1 to 5 kg ✓ 日本");
+    s.say_problem(
+        "Some models did not load: prototype-légère: models/prototype-légère.toml:12: javelin.mass_kg: -8 kg \
+        is not plausible for a javelin: expected 0.1 to 5 kg ✓ 日本",
+    );
     let app = javelin::screens::App::new(s);
     let f = app.render();
     // The characters the font lacks are boxes (drawn, so the row has ink), not a panic or nothing.
@@ -150,7 +153,9 @@ fn a_truncated_or_foreign_library_is_refused_before_the_loader() {
 fn the_order_error_names_the_right_table() {
     let text = men_toml().replace(
         "[[aero.table]]\n",
-        "[[aero.table]]\nairspeed_mps = 10.0\npoints = [[0.0, 0.0, 0.02, 0.0]]\n\n[[aero.table]]\nairspeed_mps = 30.0\npoints = [[0.0, 0.0, 0.02, 0.0], [10.0, 0.03, 0.03, -0.002]]\n\n[[aero.table]]\nairspeed_mps = 20.0\n",
+        "[[aero.table]]\nairspeed_mps = 10.0\npoints = [[0.0, 0.0, 0.02, 0.0]]\n\n[[aero.table]]\nairspeed_mps = \
+            30.0\npoints = [[0.0, 0.0, 0.02, 0.0], [10.0, 0.03, 0.03, -0.002]]\n\n[[aero.table]]\nairspeed_mps = \
+                20.0\n",
     );
     let errs = TableModel::from_toml(&text, "t.toml").unwrap_err().0;
     let fields: Vec<&str> = errs.iter().map(|e| e.field.as_str()).collect();

@@ -163,11 +163,13 @@ fn a_script_walks_the_whole_program_and_its_dumps_equal_the_goldens() {
     assert_eq!(app.screen_name(), "result", "the summary follows the landing");
     run(
         &mut app,
-        "dump walk-result\ntype 6\ndump walk-graph\nkey Right\nkey Right\nkey Right\nkey Right\ndump walk-graph-height\nkey Esc",
+        "dump walk-result\ntype 6\ndump walk-graph\nkey Right\nkey Right\nkey Right\nkey Right\ndump \
+            walk-graph-height\nkey Esc",
     );
     run(
         &mut app,
-        "type 5\nwait 3\ndump walk-optimise\nkey Esc\ntype 7\nwait 0.1\ndump walk-map\ntype i\ndump walk-isometric\ntype i\ntype q\nwait 3\ndump walk-map-q\nkey Esc",
+        "type 5\nwait 3\ndump walk-optimise\nkey Esc\ntype 7\nwait 0.1\ndump walk-map\ntype i\ndump \
+            walk-isometric\ntype i\ntype q\nwait 3\ndump walk-map-q\nkey Esc",
     );
     // With q(0) optimised the map's subtitle says so and still fits: nothing drawn in its row near the right edge.
     let q = image::open(out.join("walk-map-q.png")).unwrap().to_rgb8();
@@ -466,7 +468,8 @@ fn the_contrast_measure_is_wcags() {
     assert!((contrast([0, 0, 255], [0, 0, 0]) - 2.444).abs() < 1e-3);
 }
 
-/// Every text on every screen `shot` renders, in both flash phases and in black and white, has a contrast of at least 4.5:1 between
+/// Every text on every screen `shot` renders, in both flash phases and in black and white, has a contrast of at least
+/// 4.5:1 between
 /// its ink and the paper under it (SPEC.md section 14). Prints every text that does not, then fails.
 #[test]
 fn every_text_on_every_screen_reads_at_four_and_a_half_to_one() {

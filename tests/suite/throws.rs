@@ -7,7 +7,8 @@ use javelin::catalog::{self, Model};
 use javelin::flight::{Environment, Release, Settings, simulate};
 use javelin::throws::{self, Javelins, ReadOptions};
 
-const HEADER: &str = "athlete,javelin,release_speed_mps,angle_deg,attack_deg,pitch_rate_dps,height_m,wind_mps,behind_line_m,distance_m,landing";
+const HEADER: &str = "athlete,javelin,release_speed_mps,angle_deg,attack_deg,pitch_rate_dps,height_m,wind_mps,\
+    behind_line_m,distance_m,landing";
 
 /// Releases of three made-up throwers, varied in angle and attack so that lift and drag act differently.
 fn releases() -> Vec<(&'static str, Release)> {
@@ -208,7 +209,8 @@ fn each_class_of_bad_row_is_named_with_line_and_column() {
 #[test]
 fn every_bad_row_is_reported_at_once_and_skip_bad_keeps_the_good_ones() {
     let text = format!(
-        "{HEADER}\n{GOOD}\nA,apollo-men-800,x,35,0,0,1.8,0,0.5,80,tip\n{GOOD}\nA,apollo-men-800,28,35,0,0,1.8,0,0.5,80,bad\n"
+        "{HEADER}\n{GOOD}\nA,apollo-men-800,x,35,0,0,1.8,0,0.5,80,tip\n{GOOD}\n\
+            A,apollo-men-800,28,35,0,0,1.8,0,0.5,80,bad\n"
     );
     let e = bad(&text);
     assert!(e.contains("t.csv:3: column release_speed_mps") && e.contains("t.csv:5: column landing"), "{e}");
@@ -223,7 +225,8 @@ fn bom_crlf_attitude_semicolons_and_decimal_commas_are_read() {
     let plain = throws::parse(&row(GOOD), "t.csv", &ReadOptions::default()).unwrap().throws;
     let bom_crlf = format!("\u{feff}{HEADER}\r\n{GOOD}\r\n");
     assert_eq!(throws::parse(&bom_crlf, "t.csv", &ReadOptions::default()).unwrap().throws, plain);
-    let attitude = "athlete,javelin,release_speed_mps,angle_deg,attitude_deg,pitch_rate_dps,height_m,wind_mps,behind_line_m,distance_m,landing\nA,apollo-men-800,28,35,35,0,1.8,0,0.5,80,tip\n";
+    let attitude = "athlete,javelin,release_speed_mps,angle_deg,attitude_deg,pitch_rate_dps,height_m,wind_mps,\
+        behind_line_m,distance_m,landing\nA,apollo-men-800,28,35,35,0,1.8,0,0.5,80,tip\n";
     assert_eq!(throws::parse(attitude, "t.csv", &ReadOptions::default()).unwrap().throws, plain);
     let semi = format!("{}\n{}\n", HEADER.replace(',', ";"), "A;apollo-men-800;28,0;35;0;0;1,8;0;0,5;80;tip");
     let opts = ReadOptions { delimiter: b';', decimal_comma: true, skip_bad: false };

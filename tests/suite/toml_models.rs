@@ -74,7 +74,8 @@ fn bad_files_name_line_and_field() {
     );
     check(
         "[[aero.table]]\npoints",
-        "[[aero.table]]\nairspeed_mps = 20.0\npoints = [[0.0, 0.0, 0.02, 0.0], [5.0, 0.0, 0.02, 0.0]]\n\n[[aero.table]]\npoints",
+        "[[aero.table]]\nairspeed_mps = 20.0\npoints = [[0.0, 0.0, 0.02, 0.0], [5.0, 0.0, 0.02, \
+            0.0]]\n\n[[aero.table]]\npoints",
         23,
         "aero.table[1].airspeed_mps",
         "missing",
