@@ -6,7 +6,12 @@ use std::path::{Path, PathBuf};
 
 /// Every Rust source file under `src/`, with its path relative to `src/`.
 fn source_files() -> Vec<(PathBuf, String)> {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    rust_files("src")
+}
+
+/// Every Rust file under the folder `dir` of the repository, with its path relative to that folder.
+fn rust_files(dir: &str) -> Vec<(PathBuf, String)> {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
     let mut out = Vec::new();
     let mut stack = vec![src.clone()];
     while let Some(dir) = stack.pop() {
@@ -226,20 +231,12 @@ fn no_function_is_longer_than_90_lines() {
 /// longer than rustfmt.toml's 120 characters, so that rustfmt formats every function.
 #[test]
 fn rustfmt_can_format_every_line() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut long = Vec::new();
-    let mut stack: Vec<PathBuf> = ["src", "tests", "benches", "examples"].iter().map(|d| root.join(d)).collect();
-    while let Some(dir) = stack.pop() {
-        for e in std::fs::read_dir(&dir).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if p.extension().and_then(|x| x.to_str()) == Some("rs") {
-                let text = std::fs::read_to_string(&p).unwrap();
-                for (i, l) in text.lines().enumerate() {
-                    if l.chars().count() > 120 {
-                        long.push(format!("{}:{}: {} characters", p.display(), i + 1, l.chars().count()));
-                    }
+    for dir in ["src", "tests", "benches", "examples"] {
+        for (p, text) in rust_files(dir) {
+            for (i, l) in text.lines().enumerate() {
+                if l.chars().count() > 120 {
+                    long.push(format!("{dir}/{}:{}: {} characters", p.display(), i + 1, l.chars().count()));
                 }
             }
         }
