@@ -169,7 +169,7 @@ fn locate(name: &str) -> Result<Located, ModelError> {
     let path = Path::new(name);
     // Anything at that path (a file, a directory, a dangling link) is what the user meant: load it or say
     // what it is, rather than "no model named".
-    if std::fs::symlink_metadata(path).is_ok() {
+    if crate::files::is_there(path) {
         return Ok(Located::File(path.to_path_buf()));
     }
     let mut searched = vec!["bundled".to_string()];
@@ -199,8 +199,7 @@ pub fn find_beside(name: &str, folder: &Path) -> Result<Model, ModelError> {
             Located::File(file) => file,
         }
     };
-    let canonical = std::fs::canonicalize(&file).unwrap_or(file);
-    load_path(&canonical)
+    load_path(&crate::files::canonical(file))
 }
 
 /// The model file `name` names in `dir`: `NAME.toml` or `NAME.so` by its stem, or `NAME` itself when it is
@@ -218,7 +217,7 @@ pub fn shadowing(name: &str) -> Option<PathBuf> {
     let text = bundled_text(name)?;
     model_dirs().into_iter().find_map(|dir| {
         let p = dir.join(format!("{name}.toml"));
-        let bytes = std::fs::read(&p).ok()?;
+        let bytes = crate::files::read_bytes(&p).ok()?;
         (bytes != text.as_bytes()).then_some(p)
     })
 }
@@ -226,7 +225,7 @@ pub fn shadowing(name: &str) -> Option<PathBuf> {
 /// A model file named on the command line (`models check FILE`): the path itself, or, when nothing is
 /// there and it is a bare file name, the file of that name in the model directories.
 pub fn resolve_file(path: &Path) -> PathBuf {
-    if std::fs::symlink_metadata(path).is_ok() || path.components().count() != 1 {
+    if crate::files::is_there(path) || path.components().count() != 1 {
         return path.to_path_buf();
     }
     let name = path.to_string_lossy();
@@ -258,10 +257,7 @@ pub fn list_with_problems() -> (Vec<Entry>, Vec<String>) {
         .map(|(n, _)| Entry { key: n.to_string(), source: ModelSource::Bundled { name: n.to_string() } })
         .collect();
     for dir in model_dirs() {
-        let Ok(rd) = std::fs::read_dir(&dir) else { continue };
-        let mut files: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).collect();
-        files.sort();
-        for p in files {
+        for p in crate::files::entries(&dir) {
             let is_toml = p.extension().and_then(|e| e.to_str()) == Some("toml");
             if !(is_toml || is_library(&p)) {
                 continue;
@@ -306,7 +302,7 @@ pub fn provenance(model: &dyn AeroModel) -> Provenance {
             (Some(format!("models/{name}.toml")), text.map(|t| crate::sha256::hex(t.as_bytes())))
         }
         ModelSource::File { path } | ModelSource::Plugin { path } => {
-            (Some(path.display().to_string()), std::fs::read(path).ok().map(|b| crate::sha256::hex(&b)))
+            (Some(path.display().to_string()), crate::files::read_bytes(path).ok().map(|b| crate::sha256::hex(&b)))
         }
         ModelSource::Made { .. } => (None, None),
     };

@@ -234,6 +234,50 @@ pub fn check_extension(path: &Path, allowed: &'static [&'static str], what: &'st
     Err(WriteError::Extension { path: path.to_path_buf(), what, allowed })
 }
 
+/// Whether anything is at `path`: a file, a folder, or a link, even one that leads nowhere (the link itself
+/// is not followed).
+pub fn is_there(path: &Path) -> bool {
+    std::fs::symlink_metadata(path).is_ok()
+}
+
+/// `path` with every link resolved and made absolute, or `path` as given when that cannot be done.
+pub fn canonical(path: PathBuf) -> PathBuf {
+    std::fs::canonicalize(&path).unwrap_or(path)
+}
+
+/// The whole of the file at `path`, as bytes (a model file to hash, a settings file to keep).
+pub fn read_bytes(path: &Path) -> std::io::Result<Vec<u8>> {
+    std::fs::read(path)
+}
+
+/// The size of the file at `path`, bytes.
+pub fn size(path: &Path) -> std::io::Result<u64> {
+    std::fs::metadata(path).map(|m| m.len())
+}
+
+/// The first `max` bytes of the file at `path` (a library's header).
+pub fn read_head(path: &Path, max: u64) -> std::io::Result<Vec<u8>> {
+    use std::io::Read;
+    let mut head = Vec::new();
+    std::fs::File::open(path)?.take(max).read_to_end(&mut head)?;
+    Ok(head)
+}
+
+/// Makes the folder `dir` and any folder above it that is missing (the settings' folder), following links
+/// as the system does.
+pub fn create_folders(dir: &Path) -> Result<(), WriteError> {
+    std::fs::create_dir_all(dir).map_err(|e| WriteError::Io(dir.to_path_buf(), e))
+}
+
+/// The entries of the folder `dir`, sorted; none when it cannot be read (a missing model folder is no
+/// error).
+pub fn entries(dir: &Path) -> Vec<PathBuf> {
+    let Ok(rd) = std::fs::read_dir(dir) else { return Vec::new() };
+    let mut out: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).collect();
+    out.sort();
+    out
+}
+
 /// Makes the folder `dir` when missing, or takes the folder that is there: refused when it is a symbolic
 /// link (it would send the files out of their folder) or not a folder. Dumps and reports are written there.
 pub fn make_folder(dir: &Path) -> Result<(), WriteError> {

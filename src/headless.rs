@@ -99,11 +99,10 @@ pub fn dump_to_dir(frame: &Frame, dir: &Path, ink: Ink) -> Result<PathBuf, SaveE
     let mut next = NEXT.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
     let slot = next.get_or_insert_with(HashMap::new).entry((dir.to_path_buf(), bw)).or_insert_with(|| {
         // The highest number of this kind already in the folder.
-        std::fs::read_dir(dir)
+        crate::files::entries(dir)
             .into_iter()
-            .flatten()
-            .filter_map(|e| {
-                let name = e.ok()?.file_name().into_string().ok()?;
+            .filter_map(|p| {
+                let name = p.file_name()?.to_str()?.to_string();
                 let n = name.strip_prefix("javelin-")?.strip_suffix(suffix)?;
                 n.chars().all(|c| c.is_ascii_digit()).then(|| n.parse::<u32>().ok()).flatten()
             })

@@ -288,18 +288,14 @@ pub fn check_library_file(path: &Path) -> Result<(), LibraryProblem> {
     if let Some(why) = crate::files::not_a_regular_file(path) {
         return Err(LibraryProblem::NotAFile(why));
     }
-    let meta = std::fs::metadata(path).map_err(|e| LibraryProblem::Unreadable(e.to_string()))?;
-    if meta.len() > MAX_LIBRARY_BYTES {
-        return Err(LibraryProblem::TooLarge(meta.len()));
+    let len = crate::files::size(path).map_err(|e| LibraryProblem::Unreadable(e.to_string()))?;
+    if len > MAX_LIBRARY_BYTES {
+        return Err(LibraryProblem::TooLarge(len));
     }
     #[cfg(all(unix, not(target_vendor = "apple"), target_pointer_width = "64"))]
     {
-        use std::io::Read;
-        let mut head = Vec::new();
-        std::fs::File::open(path)
-            .and_then(|f| f.take(64 * 1024).read_to_end(&mut head))
-            .map_err(|e| LibraryProblem::Unreadable(e.to_string()))?;
-        check_elf(&head, meta.len())?;
+        let head = crate::files::read_head(path, 64 * 1024).map_err(|e| LibraryProblem::Unreadable(e.to_string()))?;
+        check_elf(&head, len)?;
     }
     Ok(())
 }

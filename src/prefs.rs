@@ -54,7 +54,7 @@ fn check_release_value(r: &mut Release, key: &str, v: &toml::Value, say: &mut dy
 
 /// Copies a bad settings file to the first free `NAME.bad`, `NAME.bad.2`, ... beside it (never overwriting).
 fn keep_bad_copy(path: &std::path::Path) -> Result<std::path::PathBuf, WriteError> {
-    let bytes = std::fs::read(path).map_err(|e| WriteError::Io(path.to_path_buf(), e))?;
+    let bytes = crate::files::read_bytes(path).map_err(|e| WriteError::Io(path.to_path_buf(), e))?;
     let name = path.file_name().map_or_else(|| "settings.toml".into(), |n| n.to_string_lossy().into_owned());
     let names = (1..1000).map(|n| {
         let suffix = if n == 1 { ".bad".to_string() } else { format!(".bad.{n}") };
@@ -235,7 +235,7 @@ impl Prefs {
     /// values and the defaults for the bad ones; it is kept beside as `settings.toml.bad` (the first free of
     /// `.bad`, `.bad.2`, ...), replaced by the corrected settings, and the message says all of it.
     pub fn load(path: &std::path::Path) -> (Prefs, Option<String>) {
-        if std::fs::symlink_metadata(path).is_err() {
+        if !crate::files::is_there(path) {
             return (Prefs::default(), None);
         }
         let (prefs, problems) = match crate::files::read_text(path) {
@@ -275,7 +275,7 @@ impl Prefs {
     /// Saves the settings, creating the folder.
     pub fn save(&self, path: &std::path::Path) -> Result<(), WriteError> {
         if let Some(dir) = path.parent() {
-            std::fs::create_dir_all(dir).map_err(|e| WriteError::Io(dir.to_path_buf(), e))?;
+            crate::files::create_folders(dir)?;
         }
         crate::files::write_file(path, self.to_toml().as_bytes(), crate::files::Overwrite::Allowed)
     }

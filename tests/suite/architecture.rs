@@ -159,6 +159,22 @@ fn the_core_does_no_io() {
     }
 }
 
+/// Every module of the library reaches the file system through `files` alone, where the rules for user
+/// files are (regular files, bounded sizes, no writing through links); the binary's command line and
+/// window are the edge outside the library.
+#[test]
+fn the_library_reaches_the_file_system_only_through_files() {
+    for (m, text) in modules() {
+        if m == "files" {
+            continue;
+        }
+        let code = code(&text);
+        for io in ["std::fs", "File::open", "read_dir", "create_dir"] {
+            assert!(!code.contains(io), "the module {m} reaches the file system itself: it has {io}");
+        }
+    }
+}
+
 #[test]
 fn core_errors_are_types_not_strings() {
     let mods = modules();
