@@ -175,12 +175,13 @@ fn the_library_reaches_the_file_system_only_through_files() {
     }
 }
 
+/// Errors are types with their data in every module of the library, the core and the host alike; only the
+/// binary's command line and window word them as strings for the terminal.
 #[test]
-fn core_errors_are_types_not_strings() {
-    let mods = modules();
-    for m in CORE {
+fn library_errors_are_types_not_strings() {
+    for (m, text) in modules() {
         // Whitespace aside, so that a signature rustfmt breaks over lines is read as one.
-        let code: String = code(&mods[m]).chars().filter(|c| !c.is_whitespace()).collect();
+        let code: String = code(&text).chars().filter(|c| !c.is_whitespace()).collect();
         for (i, _) in code.match_indices("Result<") {
             let mut depth = 0;
             let end = code[i..]
@@ -195,10 +196,10 @@ fn core_errors_are_types_not_strings() {
                 })
                 .map_or(code.len(), |(k, _)| i + k);
             let ty = &code[i..=end.min(code.len() - 1)];
-            assert!(!ty.ends_with(",String>"), "the core module {m} has a String error: {ty}");
+            assert!(!ty.ends_with(",String>"), "the module {m} has a String error: {ty}");
         }
         for s in ["Err(format!", "Err(String", "Err((String"] {
-            assert!(!code.contains(s), "the core module {m} has a String error: {s}");
+            assert!(!code.contains(s), "the module {m} has a String error: {s}");
         }
     }
 }
