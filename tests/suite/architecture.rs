@@ -204,15 +204,16 @@ fn library_errors_are_types_not_strings() {
     }
 }
 
+/// Only the command line names its flags: no message of the library (the host's `shot` and `script` too)
+/// does.
 #[test]
-fn no_core_message_names_a_command_line_flag() {
-    let mods = modules();
-    for m in CORE {
-        for s in literals(&mods[m]) {
+fn no_library_message_names_a_command_line_flag() {
+    for (m, text) in modules() {
+        for s in literals(&text) {
             let flag = s.match_indices("--").any(|(i, _)| {
                 s[i + 2..].chars().next().is_some_and(|c| c.is_ascii_lowercase()) && (i == 0 || !s[..i].ends_with('-'))
             });
-            assert!(!flag, "the core module {m} words a message with a flag: {s:?}");
+            assert!(!flag, "the module {m} words a message with a flag: {s:?}");
         }
     }
 }
