@@ -217,6 +217,13 @@ pub fn shadowing(name: &str) -> Option<PathBuf> {
     let text = bundled_text(name)?;
     model_dirs().into_iter().find_map(|dir| {
         let p = dir.join(format!("{name}.toml"));
+        if !p.is_file() {
+            return None;
+        }
+        // A file of another size differs without being read (however large it is).
+        if crate::files::size(&p).ok()? != text.len() as u64 {
+            return Some(p);
+        }
         let bytes = crate::files::read_bytes(&p).ok()?;
         (bytes != text.as_bytes()).then_some(p)
     })
