@@ -127,19 +127,19 @@ impl fmt::Display for BadRow {
 /// Why a throws file was refused: the bad rows (the first [`MAX_ROWS_SHOWN`] of them, then how many more),
 /// or one problem with the whole file.
 #[derive(Debug, Clone, PartialEq)]
-pub struct ThrowsError(pub Vec<BadRow>, pub usize);
+pub struct ThrowsError(pub BadRowList);
 
 impl ThrowsError {
     /// The error of these bad rows (at most [`MAX_ROWS_SHOWN`] kept, the rest counted).
     pub fn of(rows: Vec<BadRow>) -> ThrowsError {
         let mut list = BadRowList::default();
         rows.into_iter().for_each(|r| list.push(r));
-        ThrowsError(list.rows, list.more)
+        ThrowsError(list)
     }
 
-    /// How many bad rows there were, those kept and those counted.
-    pub fn count(&self) -> usize {
-        self.0.len() + self.1
+    /// The error of one bad row.
+    fn one(row: BadRow) -> ThrowsError {
+        ThrowsError(BadRowList { rows: vec![row], more: 0 })
     }
 }
 
@@ -202,9 +202,9 @@ impl<T> BadRowList<T> {
 
 impl fmt::Display for ThrowsError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let lines: Vec<String> = self.0.iter().take(MAX_ROWS_SHOWN).map(|b| b.to_string()).collect();
+        let lines: Vec<String> = self.0.rows.iter().take(MAX_ROWS_SHOWN).map(|b| b.to_string()).collect();
         f.write_str(&lines.join("\n"))?;
-        let more = self.count().saturating_sub(lines.len());
+        let more = self.0.count().saturating_sub(lines.len());
         if more > 0 {
             write!(f, "\nand {more} more problems (the first {} are shown)", lines.len())?;
         }
@@ -219,10 +219,8 @@ impl std::error::Error for ThrowsError {}
 pub struct ThrowsFile {
     /// The throws, in file order.
     pub throws: Vec<Throw>,
-    /// The bad rows skipped (empty unless `skip_bad`): the first [`MAX_ROWS_SHOWN`].
-    pub skipped: Vec<BadRow>,
-    /// How many more bad rows were skipped and not kept.
-    pub skipped_more: usize,
+    /// The bad rows skipped (none unless `skip_bad`): the first [`MAX_ROWS_SHOWN`], and how many more.
+    pub skipped: BadRowList,
 }
 
 /// One row as the csv crate and serde give it: every column as text, `None` when absent or empty.
@@ -272,15 +270,16 @@ pub fn parse(text: &str, file: &str, opts: &ReadOptions) -> Result<ThrowsFile, T
         ));
     }
     if !bad_rows.is_empty() && !opts.skip_bad {
-        return Err(ThrowsError(bad_rows.rows, bad_rows.more));
+        return Err(ThrowsError(bad_rows));
     }
     if throws.is_empty() {
         let why = if bad_rows.is_empty() { "the file has a header and no throws" } else { "every row is bad" };
-        let mut all = bad_rows.rows;
-        all.push(rd.bad(header_line, None, format!("{why}: nothing to fly")));
-        return Err(ThrowsError(all, bad_rows.more));
+        let mut all = bad_rows;
+        // The whole file's word is said even when the list is full.
+        all.rows.push(rd.bad(header_line, None, format!("{why}: nothing to fly")));
+        return Err(ThrowsError(all));
     }
-    Ok(ThrowsFile { throws, skipped: bad_rows.rows, skipped_more: bad_rows.more })
+    Ok(ThrowsFile { throws, skipped: bad_rows })
 }
 
 /// Reading one throws file: its name for messages and how it is read.
@@ -297,7 +296,7 @@ impl Reader<'_> {
 
     /// The whole file refused for one reason.
     fn whole(&self, line: usize, message: String) -> ThrowsError {
-        ThrowsError(vec![self.bad(line, None, message)], 0)
+        ThrowsError::one(self.bad(line, None, message))
     }
 
     /// One line as a CSV record. A line without quotes is its fields between delimiters, trimmed (what the
@@ -341,7 +340,7 @@ impl Reader<'_> {
                 &headers[0]
             );
             let row = BadRow { hint: Some(ReadHint::Semicolons), ..self.bad(line, None, message) };
-            return Err(ThrowsError(vec![row], 0));
+            return Err(ThrowsError::one(row));
         }
         let errors = self.header_problems(line, &headers);
         if errors.is_empty() { Ok((line, headers)) } else { Err(ThrowsError::of(errors)) }
@@ -1163,15 +1162,15 @@ impl Loaded {
         let mut opts = ReadOptions { skip_bad: true, ..ReadOptions::default() };
         let mut notes: BadRowList<String> = BadRowList::default();
         let parsed = match parse(text, file, &opts) {
-            Err(e) if e.0.len() == 1 && e.0[0].hint == Some(ReadHint::Semicolons) => {
+            Err(e) if e.0.rows.len() == 1 && e.0.rows[0].hint == Some(ReadHint::Semicolons) => {
                 opts = ReadOptions { delimiter: b';', decimal_comma: true, skip_bad: true };
                 notes.push("read as separated by semicolons with decimal commas".to_string());
                 parse(text, file, &opts)
             }
             other => other,
         }?;
-        parsed.skipped.iter().for_each(|b| notes.push(format!("skipped {b}")));
-        notes.more += parsed.skipped_more;
+        parsed.skipped.rows.iter().for_each(|b| notes.push(format!("skipped {b}")));
+        notes.more += parsed.skipped.more;
         let mut list = parsed.throws;
         let (javelins, bad) = Javelins::resolve_skipping(&mut list, default_model, file, find);
         if list.is_empty() {

@@ -50,8 +50,8 @@ pub fn worded(b: &throws::BadRow) -> String {
 
 /// Bad rows in the command line's words, one a line: the first [`throws::MAX_ROWS_SHOWN`], then how many more.
 pub fn worded_rows(e: &throws::ThrowsError) -> String {
-    let shown: Vec<String> = e.0.iter().take(throws::MAX_ROWS_SHOWN).map(worded).collect();
-    let more = e.count() - shown.len();
+    let shown: Vec<String> = e.0.rows.iter().take(throws::MAX_ROWS_SHOWN).map(worded).collect();
+    let more = e.0.count() - shown.len();
     let mut text = shown.join("\n");
     if more > 0 {
         text += &format!("\nand {more} more problems (the first {} are shown)", shown.len());
@@ -100,8 +100,8 @@ pub fn load(
     let name = file.display().to_string();
     let parsed = throws::parse(&text, &name, opts).map_err(|e| worded_rows(&e))?;
     let mut warnings = Warnings::default();
-    parsed.skipped.iter().for_each(|b| warnings.skipped.push(format!("skipped: {}", worded(b))));
-    warnings.skipped.more += parsed.skipped_more;
+    parsed.skipped.rows.iter().for_each(|b| warnings.skipped.push(format!("skipped: {}", worded(b))));
+    warnings.skipped.more += parsed.skipped.more;
     let mut list = parsed.throws;
     if let Some(a) = athlete {
         if !list.iter().any(|t| t.athlete == a) {

@@ -217,7 +217,7 @@ fn every_bad_row_is_reported_at_once_and_skip_bad_keeps_the_good_ones() {
     let opts = ReadOptions { skip_bad: true, ..ReadOptions::default() };
     let t = throws::parse(&text, "t.csv", &opts).unwrap();
     assert_eq!(t.throws.iter().map(|t| t.line).collect::<Vec<_>>(), vec![2, 4]);
-    assert_eq!(t.skipped.iter().map(|b| b.line).collect::<Vec<_>>(), vec![3, 5]);
+    assert_eq!(t.skipped.rows.iter().map(|b| b.line).collect::<Vec<_>>(), vec![3, 5]);
 }
 
 #[test]
@@ -536,9 +536,9 @@ fn a_file_of_many_bad_rows_keeps_fifty_and_counts_the_rest() {
     }
     let skip = ReadOptions { skip_bad: true, ..ReadOptions::default() };
     let read = throws::parse(&text, "many.csv", &skip).unwrap();
-    assert_eq!((read.throws.len(), read.skipped.len(), read.skipped_more), (1, 50, 299_950));
+    assert_eq!((read.throws.len(), read.skipped.rows.len(), read.skipped.more), (1, 50, 299_950));
     let refused = throws::parse(&text, "many.csv", &ReadOptions::default()).err().unwrap();
-    assert_eq!((refused.0.len(), refused.count()), (50, 300_000));
+    assert_eq!((refused.0.rows.len(), refused.0.count()), (50, 300_000));
     let words = refused.to_string();
     assert_eq!(words.lines().count(), 51, "{}", &words[..200]);
     assert!(words.ends_with("and 299950 more problems (the first 50 are shown)"), "{}", &words[words.len() - 100..]);
