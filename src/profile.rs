@@ -198,7 +198,7 @@ impl Profile {
                 format!(
                     "the grip must lie inside the javelin, front before back: \
                 from_tip_m {} to to_tip_m {} on a javelin of {} \
-                    m",
+                m",
                     num(grip.from_tip_m),
                     num(grip.to_tip_m),
                     num(length)

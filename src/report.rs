@@ -83,7 +83,7 @@ impl Document {
         let mut t = format!(
             "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta \
                 charset=\"utf-8\">\n<title>{}</title>\n<style>\n{CSS}</style>\n</head>\n<body>\n<h1>{}</h1>\n<p \
-                    class=\"made\">{}</p>\n",
+                class=\"made\">{}</p>\n",
             escape(&self.title),
             escape(&self.title),
             escape(&self.made)

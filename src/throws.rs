@@ -336,7 +336,7 @@ impl Reader<'_> {
             let message = format!(
                 "the header is separated by semicolons ('{}'), as spreadsheets write CSV in many locales: \
                     {EXPORT_HINT}, or read it as separated by semicolons (with decimal commas if numbers are written \
-                        30,5)",
+                    30,5)",
                 &headers[0]
             );
             let row = BadRow { hint: Some(ReadHint::Semicolons), ..self.bad(line, None, message) };

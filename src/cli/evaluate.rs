@@ -117,7 +117,7 @@ pub fn text(e: &Evaluation) -> String {
     let mut t = format!(
         "prototype {}\nreference {}\nrelease height {:.2} m, no wind; each optimum by DSC from psi(0) 35, alpha_K(0) \
             0, q(0) 0;\nscore and P(valid) under sd speed 0.3 m/s, angle 2 deg, attack 3 deg, pitch rate 5 deg/s ({} \
-                draws)\n\n",
+            draws)\n\n",
         e.model_name,
         e.against_name,
         e.height_m,

@@ -259,7 +259,7 @@ impl EvaluateReport<'_> {
                     "The landing angle theta at contact (deg) over the release angle psi(0) and the angle of attack \
                      alpha_K(0) at VN {vn:.1} m/s, q(0) 0: the heavy line is theta = 0, the tip-first boundary; on the \
                      shaded side (theta above 0) the javelin lands tail first; the red cross is the javelin's optimum \
-                         at this VN (its own q(0))."
+                     at this VN (its own q(0))."
                 ),
                 Figure {
                     plot: Plot::Contours(

@@ -185,7 +185,7 @@ fn model_check(m: &ModelReport) -> Vec<Block> {
         (Some(f), _) => format!(
             "Fitted to the throws, the lift factor is {:.3} +- {:.3} and the drag factor {:.3} +- {:.3} (one standard \
              error), leaving an RMS residual of {:.2} m. Factors near 1 mean the model's table agrees with these \
-                 throws.",
+             throws.",
             f.lift_factor, f.lift_factor_se, f.drag_factor, f.drag_factor_se, f.rms_after_m
         ),
         (None, Some(n)) => format!("No fit: {n}."),

@@ -155,7 +155,7 @@ fn the_order_error_names_the_right_table() {
         "[[aero.table]]\n",
         "[[aero.table]]\nairspeed_mps = 10.0\npoints = [[0.0, 0.0, 0.02, 0.0]]\n\n[[aero.table]]\nairspeed_mps = \
             30.0\npoints = [[0.0, 0.0, 0.02, 0.0], [10.0, 0.03, 0.03, -0.002]]\n\n[[aero.table]]\nairspeed_mps = \
-                20.0\n",
+            20.0\n",
     );
     let errs = TableModel::from_toml(&text, "t.toml").unwrap_err().0;
     let fields: Vec<&str> = errs.iter().map(|e| e.field.as_str()).collect();

@@ -19,7 +19,7 @@ fn made(p: &Profile, k: &Constants) -> javelin::table::TableModel {
 fn a_uniform_rod_has_the_inertia_of_a_rod() {
     let text = "format = 1\n[javelin]\nname = \"rod\"\n[profile]\nstations = [[0.0, 0.02], [1.0, 0.02], [2.5, \
         0.02]]\ngrip = { from_tip_m = 1.0, to_tip_m = 1.15, over_shaft_m = 0.0 }\n[profile.parts]\nhead = { length_m = \
-            0.3, mass_kg = 0.096 }\nshaft_kg_per_m = 0.32\ngrip_kg = 0.0\n";
+        0.3, mass_kg = 0.096 }\nshaft_kg_per_m = 0.32\ngrip_kg = 0.0\n";
     let p = Profile::from_toml(text, "rod.toml").unwrap();
     let (m, cg, i) = p.mass_properties();
     assert!((m - 0.8).abs() < 1e-9, "{m}");
@@ -43,7 +43,7 @@ fn friction_and_crossflow_give_the_textbook_numbers() {
     assert_eq!(profile::cylinder_crossflow_cd(1e6), 0.3);
     let text = "format = 1\n[javelin]\nname = \"cylinder\"\n[profile]\nstations = [[0.0, 0.025], [1.0, 0.025], [2.0, \
         0.025]]\ngrip = { from_tip_m = 0.9, to_tip_m = 1.05, over_shaft_m = 0.0 }\n[profile.mass]\nmass_kg = \
-            0.8\ncg_from_tip_m = 1.0\n";
+        0.8\ncg_from_tip_m = 1.0\n";
     let p = Profile::from_toml(text, "c.toml").unwrap();
     let g = p.geometry();
     let k = Constants {
@@ -240,7 +240,7 @@ fn a_profile_written_reads_back_as_itself() {
     }
     let text = "format = 1\n[javelin]\nname = \"parts\"\n[profile]\nstations = [[0.0, 0.0], [0.3, 0.026], [1.0, \
         0.028], [2.6, 0.005]]\ngrip = { from_tip_m = 0.9, to_tip_m = 1.05, over_shaft_m = 0.004 \
-            }\n[profile.parts]\nhead = { length_m = 0.3, mass_kg = 0.1 }\nshaft_kg_per_m = 0.25\ngrip_kg = 0.05\n";
+        }\n[profile.parts]\nhead = { length_m = 0.3, mass_kg = 0.1 }\nshaft_kg_per_m = 0.25\ngrip_kg = 0.05\n";
     let p = Profile::from_toml(text, "parts.toml").unwrap();
     assert_eq!(Profile::from_toml(&p.to_toml(), "again.toml").unwrap(), p);
 }
@@ -261,7 +261,7 @@ fn the_cg_knob_moves_mass_between_head_and_tail() {
     assert!((i - want).abs() < 1e-12, "{i} {want}");
     let text = "format = 1\n[javelin]\nname = \"parts\"\n[profile]\nstations = [[0.0, 0.0], [0.3, 0.026], [1.0, \
         0.028], [2.6, 0.005]]\ngrip = { from_tip_m = 0.9, to_tip_m = 1.05, over_shaft_m = 0.004 \
-            }\n[profile.parts]\nhead = { length_m = 0.3, mass_kg = 0.1 }\nshaft_kg_per_m = 0.25\ngrip_kg = 0.05\n";
+        }\n[profile.parts]\nhead = { length_m = 0.3, mass_kg = 0.1 }\nshaft_kg_per_m = 0.25\ngrip_kg = 0.05\n";
     let parts = Profile::from_toml(text, "parts.toml").unwrap();
     let (m0, c0, _) = parts.mass_properties();
     let fwd = apply(&parts, &Knobs { cg_from_tip_m: c0 - 0.04, ..knobs_of(&parts) }).unwrap();
