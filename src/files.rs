@@ -199,7 +199,7 @@ pub fn write_file(path: &Path, bytes: &[u8], overwrite: Overwrite) -> Result<(),
         Overwrite::Never => match std::fs::hard_link(&tmp, path) {
             Ok(()) => std::fs::remove_file(&tmp),
             Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => Err(e),
-            Err(_) if std::fs::symlink_metadata(path).is_err() => std::fs::rename(&tmp, path),
+            Err(_) if !is_there(path) => std::fs::rename(&tmp, path),
             Err(e) => Err(e),
         },
     });
@@ -294,8 +294,7 @@ pub fn make_folder(dir: &Path) -> Result<(), WriteError> {
 /// nothing).
 pub fn report_folder(dir: &Path, files: &[&str]) -> Result<(), WriteError> {
     make_folder(dir)?;
-    let there: Vec<String> =
-        files.iter().filter(|f| std::fs::symlink_metadata(dir.join(f)).is_ok()).map(|f| f.to_string()).collect();
+    let there: Vec<String> = files.iter().filter(|f| is_there(&dir.join(f))).map(|f| f.to_string()).collect();
     if there.is_empty() { Ok(()) } else { Err(WriteError::Holds(dir.to_path_buf(), there)) }
 }
 
