@@ -147,9 +147,8 @@ impl Rhs<'_> {
     }
 
     /// [`Dynamics::stage_air_u`] of every lane at the stage `s` = y + h k, from `ua`, y's air-relative u,
-    /// `du`, the rate of u in k, and the lanes' `wind`. (A method, not a closure: a closure is compiled without the
-    /// batch's target
-    /// features, and its fused multiply-adds were calls, 30% slower.)
+    /// `du`, the rate of u in k, and the lanes' `wind`. (A method, not a closure: a closure is compiled without
+    /// the batch's target features, and its fused multiply-adds were calls, 30% slower.)
     #[inline(always)]
     fn stage_air_u<V: Wide, H: Steps>(&self, ua: V, s: &Soa, h: H, du: &L, wind: V) -> V {
         self.d.stage_air_u(ua, h.wide(), V::load(du), (V::load(&s[3]), V::load(&s[1]), wind))

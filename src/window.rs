@@ -1,7 +1,6 @@
 //! The window: a macroquad loop that presents the framebuffer in the largest 5:4 box that fits (nearest
-//! filtering at whole multiples, sharp bilinear between them), turns real keys and typed characters into the app's
-//! events, advances
-//! it by real elapsed time, and draws the egui workshop panel beside it.
+//! filtering at whole multiples, sharp bilinear between them), turns real keys and typed characters into the
+//! app's events, advances it by real elapsed time, and draws the egui workshop panel beside it.
 //!
 //! This is the only module that knows macroquad. It owns the real clock, the keyboard, the dump folder and
 //! the settings file; everything it shows comes from `javelin::screens::App`.

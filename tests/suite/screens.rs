@@ -468,9 +468,9 @@ fn the_contrast_measure_is_wcags() {
     assert!((contrast([0, 0, 255], [0, 0, 0]) - 2.444).abs() < 1e-3);
 }
 
-/// Every text on every screen `shot` renders, in both flash phases and in black and white, has a contrast of at least
-/// 4.5:1 between
-/// its ink and the paper under it (SPEC.md section 14). Prints every text that does not, then fails.
+/// Every text on every screen `shot` renders, in both flash phases and in black and white, has a contrast of at
+/// least 4.5:1 between its ink and the paper under it (SPEC.md section 14). Prints every text that does not,
+/// then fails.
 #[test]
 fn every_text_on_every_screen_reads_at_four_and_a_half_to_one() {
     let mut bad = Vec::new();
