@@ -40,6 +40,9 @@ pub enum Block {
         /// What to draw.
         figure: Figure,
     },
+    /// Figures side by side on the printed page, each half as wide (and drawn for that width, so that their
+    /// text prints at the size of a full-width figure's); one after another in Markdown.
+    Row(Vec<Block>),
 }
 
 impl Block {
@@ -78,6 +81,8 @@ h1, h2, p, li, figcaption { overflow-wrap: anywhere; }
 figure { margin: 2mm 0 3mm 0; max-width: 150mm; break-inside: avoid; }
 figure svg { width: 100%; height: auto; display: block; }
 figcaption { font-size: 8.5pt; color: #333; } code { font-size: 9pt; }
+div.row { display: flex; gap: 5mm; break-inside: avoid; } div.row figure { flex: 1 1 0; min-width: 0; }
+h1, h2 { break-inside: avoid; } h1.long { font-size: 12pt; }
 div.page { break-before: page; }
 ";
 
@@ -86,9 +91,11 @@ impl Document {
     pub fn html(&self) -> Result<String, FigureError> {
         let mut t = format!(
             "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta \
-                charset=\"utf-8\">\n<title>{}</title>\n<style>\n{CSS}</style>\n</head>\n<body>\n<h1>{}</h1>\n<p \
+                charset=\"utf-8\">\n<title>{}</title>\n<style>\n{CSS}</style>\n</head>\n<body>\n<h1{}>{}</h1>\n<p \
                 class=\"made\">{}</p>\n",
             escape(&self.title),
+            // A title of long names (two of 200 characters) in a smaller size, to keep the pages' count.
+            if self.title.chars().count() > 160 { " class=\"long\"" } else { "" },
             escape(&self.title),
             escape(&self.made)
         );
@@ -102,10 +109,16 @@ impl Document {
                     format!("<ul>{li}</ul>\n")
                 }
                 Block::Table { head, rows, text_columns } => html_table(head, rows, text_columns),
-                Block::Figure { caption, figure, .. } => {
-                    let svg = figure.svg()?;
-                    let svg = svg.trim_start_matches(|c| c != '<').to_string();
-                    format!("<figure>\n{svg}\n<figcaption>{}</figcaption>\n</figure>\n", escape(caption))
+                Block::Figure { caption, figure, .. } => html_figure(caption, figure, figure::SVG_WIDTH)?,
+                Block::Row(items) => {
+                    let figures: Result<String, FigureError> = items
+                        .iter()
+                        .map(|b| match b {
+                            Block::Figure { caption, figure, .. } => html_figure(caption, figure, figure::SVG_HALF),
+                            _ => Ok(String::new()),
+                        })
+                        .collect();
+                    format!("<div class=\"row\">\n{}</div>\n", figures?)
                 }
             };
         }
@@ -117,7 +130,7 @@ impl Document {
     pub fn markdown(&self) -> Result<Vec<ReportFile>, FigureError> {
         let mut t = format!("# {}\n\n{}\n\n", md_escape(&self.title), md_escape(&self.made));
         let mut files = Vec::new();
-        for b in &self.blocks {
+        for b in self.flat() {
             t += &match b {
                 Block::Heading(h) => format!("## {}\n\n", md_escape(h)),
                 Block::PageBreak => "---\n\n".to_string(),
@@ -130,6 +143,7 @@ impl Document {
                     let caption = md_escape(caption);
                     format!("![{caption}]({file})\n\n*{caption}*\n\n")
                 }
+                Block::Row(_) => String::new(),
             };
         }
         files.insert(0, ("report.md".to_string(), t.into_bytes()));
@@ -138,12 +152,27 @@ impl Document {
 
     /// The names of the files [`Document::markdown`] writes, known before any is drawn (to check the folder).
     pub fn markdown_names(&self) -> Vec<String> {
-        let figures = self.blocks.iter().filter_map(|b| match b {
+        let figures = self.flat().filter_map(|b| match b {
             Block::Figure { name, .. } => Some(format!("{name}.png")),
             _ => None,
         });
         std::iter::once("report.md".to_string()).chain(figures).collect()
     }
+
+    /// The blocks in order with each row's figures in its place (Markdown has no rows).
+    fn flat(&self) -> impl Iterator<Item = &Block> {
+        self.blocks.iter().flat_map(|b| match b {
+            Block::Row(items) => items.iter().collect::<Vec<_>>(),
+            b => vec![b],
+        })
+    }
+}
+
+/// A figure as HTML: its SVG drawn `width` units wide, inline, and its caption.
+fn html_figure(caption: &str, figure: &Figure, width: u32) -> Result<String, FigureError> {
+    let svg = figure.svg_width(width)?;
+    let svg = svg.trim_start_matches(|c| c != '<');
+    Ok(format!("<figure>\n{svg}\n<figcaption>{}</figcaption>\n</figure>\n", escape(caption)))
 }
 
 fn html_table(head: &[String], rows: &[Vec<String>], text_columns: &[usize]) -> String {

@@ -8,7 +8,7 @@ use crate::aero::{AeroModel, Javelin};
 use crate::catalog::Provenance;
 use crate::evaluate::{self, AtSpeed, Evaluation, LandingGrid, Row, Side};
 use crate::inputs::Var;
-use crate::profile::Profile;
+use crate::profile::{Profile, ShapeCheck};
 use crate::rules::RulesReport;
 
 /// The columns of the table of optima.
@@ -116,25 +116,90 @@ impl Entrant<'_> {
             _ => format!("made in the program ({}), with no file behind it.{note}", self.model.source()),
         }
     }
+
+    /// A second javelin computed from its profile, its model and calibration those said for the first.
+    fn same_model_as_first(&self) -> String {
+        let p = self.provenance;
+        let sha = p.sha256.as_deref().map_or_else(String::new, |h| format!(", SHA-256 {h}"));
+        format!(
+            "computed from its profile ({}{sha}) by the same model and calibration as the prototype.",
+            p.path.as_deref().unwrap_or("no file")
+        )
+    }
 }
 
 /// The rules of shape of a profile as rows: the rule and its place in the rules, the javelin's value, the
 /// limit, kept or broken.
 fn shape_rows(p: &Profile) -> Vec<Vec<String>> {
-    p.shape_checks()
-        .iter()
-        .map(|c| {
-            let value = match c.unit {
-                "mm" | "deg" => format!("{:.1} {}", c.value, c.unit),
-                unit => format!("{:.3} {unit}", c.value),
+    p.shape_checks().iter().map(|c| vec![rule_cell(c), value_cell(c), c.limit.clone(), kept_word(c).into()]).collect()
+}
+
+/// The rules of shape of two profiles as one table's rows: the rule, its limit (each javelin's where they
+/// differ), and each javelin's value with kept or broken ("-" where the rule is not one of its rules).
+fn shape_rows_of_two(a: &Profile, b: &Profile) -> Vec<Vec<String>> {
+    let (ca, cb) = (a.shape_checks(), b.shape_checks());
+    let mut rules: Vec<String> = ca.iter().map(|c| rule_key(&c.rule)).collect();
+    rules.extend(cb.iter().map(|c| rule_key(&c.rule)).filter(|r| !ca.iter().any(|c| rule_key(&c.rule) == *r)));
+    rules
+        .into_iter()
+        .map(|rule| {
+            let [x, y] = [&ca, &cb].map(|cs| cs.iter().find(|c| rule_key(&c.rule) == rule));
+            let limit = match (x, y) {
+                (Some(x), Some(y)) if x.limit != y.limit => {
+                    format!("prototype: {}; reference: {}", x.limit, y.limit)
+                }
+                (Some(c), _) | (_, Some(c)) => c.limit.clone(),
+                (None, None) => String::new(),
             };
-            let rule = match short_citation(&c.citation) {
-                Some(cite) => format!("{} [{cite}]", c.rule),
-                None => c.rule.clone(),
+            let cell = |c: Option<&ShapeCheck>| {
+                c.map_or_else(|| "-".into(), |c| format!("{}, {}", value_cell(c), kept_word(c)))
             };
-            vec![rule, value, c.limit.clone(), if c.kept { "kept".into() } else { "BROKEN".into() }]
+            // Where the rule names each javelin's own place (its grip's front), the rule without it.
+            let first = match (x, y) {
+                (Some(x), Some(y)) if x.rule != y.rule => rule_cell(&ShapeCheck { rule: rule.clone(), ..x.clone() }),
+                _ => x.or(y).map_or_else(|| rule.clone(), rule_cell),
+            };
+            vec![first, limit, cell(x), cell(y)]
         })
         .collect()
+}
+
+/// A rule of shape without the places in it that are one javelin's own ("(0.920 m from the tip)"): what
+/// matches the same rule of two javelins.
+fn rule_key(rule: &str) -> String {
+    let mut out = String::new();
+    let mut rest = rule;
+    while let Some(open) = rest.find('(') {
+        let Some(close) = rest[open..].find(')').map(|c| open + c) else { break };
+        let inner = &rest[open + 1..close];
+        out += &rest[..open];
+        if !inner.chars().any(|c| c.is_ascii_digit()) {
+            out += &rest[open..=close];
+        }
+        rest = &rest[close + 1..];
+    }
+    out += rest;
+    out.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+/// A rule of shape with its place in the rules.
+fn rule_cell(c: &ShapeCheck) -> String {
+    match short_citation(&c.citation) {
+        Some(cite) => format!("{} [{cite}]", c.rule),
+        None => c.rule.clone(),
+    }
+}
+
+/// A javelin's value for a rule of shape, with its unit.
+fn value_cell(c: &ShapeCheck) -> String {
+    match c.unit {
+        "mm" | "deg" => format!("{:.1} {}", c.value, c.unit),
+        unit => format!("{:.3} {unit}", c.value),
+    }
+}
+
+fn kept_word(c: &ShapeCheck) -> &'static str {
+    if c.kept { "kept" } else { "BROKEN" }
 }
 
 /// A rule's place in the rules for a table's cell: the paragraph (what comes before the citation's quotation
@@ -197,11 +262,17 @@ impl EvaluateReport<'_> {
         blocks.push(Block::Heading("The javelins".into()));
         blocks.extend(self.specification());
         blocks.push(Block::Para("Where each javelin's aerodynamics come from:".into()));
+        let both = self.entrants.iter().all(|en| en.model.profile_text().is_some());
         blocks.push(Block::List(
             self.entrants
                 .iter()
                 .zip(ROLES)
-                .map(|(en, role)| format!("{role}, {}: {}", en.javelin().name, en.aerodynamics()))
+                .enumerate()
+                .map(|(k, (en, role))| {
+                    // Two profiles: the model and its calibration are said once, for the prototype.
+                    let words = if both && k == 1 { en.same_model_as_first() } else { en.aerodynamics() };
+                    format!("{role}: {words}")
+                })
                 .collect(),
         ));
         blocks.push(Block::Heading("Settings".into()));
@@ -225,64 +296,56 @@ impl EvaluateReport<'_> {
         Document { title: format!("{} against {}", e.model_name, e.against_name), made: self.made.clone(), blocks }
     }
 
-    /// For each javelin made from its profile: its outline to scale and its rules of shape.
+    /// For each javelin made from its profile: its outline to scale and its rules of shape (two profiles'
+    /// rules in one table, a column each).
     fn profiles(&self) -> Vec<Block> {
-        let mut out = Vec::new();
-        for (k, (en, role)) in self.entrants.iter().zip(ROLES).enumerate() {
-            let Some(p) = en.profile() else { continue };
-            let name = &en.javelin().name;
-            out.push(Block::Heading(format!("The {role} made from its profile: {name}")));
-            let cps: Vec<(String, f64)> = [5.0, 30.0]
-                .iter()
-                .map(|a| (format!("{a:.0} deg"), crate::profile::centre_of_pressure(en.model, *a)))
-                .collect();
-            let cg = en.javelin().cg_from_tip_m;
-            out.push(Block::figure(
-                &format!("outline-{}", k + 1),
-                &format!(
-                    "The outline of the {role}, {name}, from its profile: to scale along its length, its diameters \
-                     magnified (the factor is written on the figure); the grip dark, the CG a red dot ({cg:.3} m \
-                     from the tip), the centres of pressure at 5 and 30 deg open blue triangles ({:.3} and {:.3} m \
-                     from the tip).",
-                    cps[0].1, cps[1].1
-                ),
-                Figure {
-                    plot: Plot::Outline(Outline {
-                        stations: p.stations.iter().map(|s| (s[0], s[1])).collect(),
-                        grip: (p.grip.from_tip_m, p.grip.to_tip_m, p.grip.over_shaft_m),
-                        cg_m: cg,
-                        pressure: cps,
-                    }),
-                    aspect: 0.17,
-                },
-            ));
-            let rows = shape_rows(&p);
-            let broken = rows.iter().filter(|r| r[3] != "kept").count();
-            let set = p.rule_set.as_deref().map_or_else(
-                || "the rules of construction every javelin keeps (its profile names no rule set)".to_string(),
-                |r| format!("the rules of construction and the table of dimensions of {r}"),
-            );
-            out.push(Block::Para(if rows.is_empty() {
-                "No rule of shape could be tried (the rules file could not be read).".into()
+        let made: Vec<(usize, &Entrant, &str, Profile)> = self
+            .entrants
+            .iter()
+            .zip(ROLES)
+            .enumerate()
+            .filter_map(|(k, (en, role))| en.profile().map(|p| (k, en, role, p)))
+            .collect();
+        let mut out = match made.as_slice() {
+            [] => return Vec::new(),
+            [(_, _, role, _)] => vec![Block::Heading(format!("The {role} made from its profile"))],
+            _ => vec![Block::Heading("The javelins made from their profiles".into())],
+        };
+        // Two outlines side by side, each drawn for half the width.
+        let aspect = if made.len() == 1 { 0.17 } else { 0.3 };
+        let outlines: Vec<Block> =
+            made.iter().map(|(k, en, role, p)| outline_figure(*k, en, role, p, aspect)).collect();
+        if outlines.len() == 1 {
+            out.extend(outlines)
+        } else {
+            out.push(Block::Row(outlines))
+        }
+        let said: Vec<String> = made.iter().map(|(_, _, role, p)| rules_said(role, p)).collect();
+        let rows = match made.as_slice() {
+            [(_, _, _, p)] => shape_rows(p),
+            [(_, _, _, a), (_, _, _, b), ..] => shape_rows_of_two(a, b),
+            [] => Vec::new(),
+        };
+        out.push(Block::Para(if rows.is_empty() {
+            "No rule of shape could be tried (the rules file could not be read).".into()
+        } else {
+            format!(
+                "The rules of shape, each with its paragraph of the World Athletics Technical Rules (TR 38, the \
+                 javelin; TR 38.10, its table of dimensions; \"wording checked\" where the rule's text was read), \
+                 the limit, the javelin's value and whether it keeps it: {}. {}.",
+                said.join("; "),
+                capitalised(crate::profile::NOT_CHECKED)
+            )
+        }));
+        if !rows.is_empty() {
+            let head: &[&str] = if made.len() == 1 {
+                &["rule of shape", "value", "limit", "kept"]
             } else {
-                format!(
-                    "Its rules of shape, under {set}: each rule with its paragraph of the World Athletics \
-                     Technical Rules (TR 38, the javelin; TR 38.10, its table of dimensions; \"wording checked\" \
-                     where the rule's text was read), the javelin's value, the limit, and whether the javelin keeps \
-                     it ({} of {} kept{}). {}.",
-                    rows.len() - broken,
-                    rows.len(),
-                    if broken == 0 { String::new() } else { format!(", {broken} broken") },
-                    capitalised(crate::profile::NOT_CHECKED)
-                )
-            }));
-            if !rows.is_empty() {
-                out.push(Block::Table {
-                    head: ["rule of shape", "value", "limit", "kept"].map(String::from).to_vec(),
-                    rows,
-                    text_columns: vec![0, 2, 3],
-                });
-            }
+                &["rule of shape", "limit", "prototype", "reference"]
+            };
+            // Two javelins' values each on one line ("0.990 m, kept"), the rule and the limit wrapped.
+            let text_columns = if made.len() == 1 { vec![0, 2, 3] } else { vec![0, 1] };
+            out.push(Block::Table { head: head.iter().map(|h| h.to_string()).collect(), rows, text_columns });
         }
         out
     }
@@ -296,18 +359,10 @@ impl EvaluateReport<'_> {
         let best = e.rows.iter().max_by(|a, b| a.gain_m.total_cmp(&b.gain_m)).unwrap_or(first);
         let worst = e.rows.iter().min_by(|a, b| a.gain_m.total_cmp(&b.gain_m)).unwrap_or(first);
         format!(
-            "The prototype, {}, against the reference, {}, for throwers of VN {:.1} to {:.1} m/s released at {:.2} m \
-             with no wind: at each thrower's own optimum the prototype flies {:+.2} m at VN {:.1} m/s (its best \
-             gain) and {:+.2} m at VN {:.1} m/s (its worst).",
-            e.model_name,
-            e.against_name,
-            first.speed_mps,
-            last.speed_mps,
-            e.height_m,
-            best.gain_m,
-            best.speed_mps,
-            worst.gain_m,
-            worst.speed_mps
+            "The prototype against the reference (the title names them, in that order), for throwers of VN {:.1} to \
+             {:.1} m/s released at {:.2} m with no wind: at each thrower's own optimum the prototype flies {:+.2} m at \
+             VN {:.1} m/s (its best gain) and {:+.2} m at VN {:.1} m/s (its worst).",
+            first.speed_mps, last.speed_mps, e.height_m, best.gain_m, best.speed_mps, worst.gain_m, worst.speed_mps
         )
     }
 
@@ -359,11 +414,8 @@ impl EvaluateReport<'_> {
              aerodynamics differ."
                 .into()
         } else {
-            "What differs (prototype against reference, and the difference):".into()
+            format!("What differs (prototype against reference, and the difference): {}.", differs.join("; "))
         }));
-        if !differs.is_empty() {
-            out.push(Block::List(differs));
-        }
         out
     }
 
@@ -371,8 +423,10 @@ impl EvaluateReport<'_> {
         let e = self.evaluation;
         // A javelin made from its profile brings its outline and its rules of shape: the figures are made
         // lower to keep the report on two or three pages; without one they take the room the pages have.
+        // With a profile, the range and the gain are printed side by side.
         let with_profile = self.entrants.iter().any(|en| en.profile().is_some());
-        let (chart_aspect, contour_aspect) = if with_profile { (0.28, 0.38) } else { (0.32, 0.42) };
+        let (chart_aspect, contour_aspect) = if with_profile { (0.23, 0.30) } else { (0.32, 0.46) };
+        let half_aspect = 0.62;
         let names = [&e.model_name, &e.against_name];
         let per_vn = |get: fn(&AtSpeed) -> f64| -> Vec<Series> {
             [(|r: &Row| &r.model) as fn(&Row) -> &AtSpeed, |r: &Row| &r.against]
@@ -386,31 +440,35 @@ impl EvaluateReport<'_> {
                 })
                 .collect()
         };
-        let chart = |y_label: &str, series, reference_y| Figure {
+        let chart = |y_label: &str, series, reference_y, aspect| Figure {
             plot: Plot::Lines(LineChart { x_label: "VN (m/s)".into(), y_label: y_label.into(), series, reference_y }),
-            aspect: chart_aspect,
+            aspect,
         };
+        let paired = if with_profile { half_aspect } else { chart_aspect };
         let gain = Series {
-            name: format!("gain of {}", e.model_name),
+            name: "gain of the prototype over the reference".into(),
             points: e.rows.iter().map(|r| (r.speed_mps, r.gain_m)).collect(),
             look: Look::First,
         };
         let vn = self.entrants[0].grid.vn;
-        vec![
+        let range_and_gain = vec![
             Block::figure(
                 "range",
                 "The optimum range of each javelin against the thrower's VN.",
-                chart("optimum range R (m)", per_vn(|a| a.range_m), None),
+                chart("optimum range R (m)", per_vn(|a| a.range_m), None, paired),
             ),
             Block::figure(
                 "gain",
                 "The prototype's gain over the reference at each thrower's optimum (prototype minus reference).",
-                chart("gain (m)", vec![gain], Some(0.0)),
+                chart("gain (m)", vec![gain], Some(0.0), paired),
             ),
+        ];
+        let mut out = if with_profile { vec![Block::Row(range_and_gain)] } else { range_and_gain };
+        out.extend([
             Block::figure(
                 "landing",
                 "The landing angle theta at contact at each javelin's optimum against VN (negative: tip down).",
-                chart("landing angle theta (deg)", per_vn(|a| a.landing_theta_deg), Some(0.0)),
+                chart("landing angle theta (deg)", per_vn(|a| a.landing_theta_deg), Some(0.0), chart_aspect),
             ),
             Block::figure(
                 "contours",
@@ -426,7 +484,8 @@ impl EvaluateReport<'_> {
                     aspect: contour_aspect,
                 },
             ),
-        ]
+        ]);
+        out
     }
 
     /// The contour figure's caption, saying what the figure shows for these two javelins: where the
@@ -435,19 +494,19 @@ impl EvaluateReport<'_> {
         let panels: Vec<String> = self
             .entrants
             .iter()
-            .map(|en| {
+            .zip(ROLES)
+            .map(|(en, role)| {
                 let g = en.grid;
                 let xs: Vec<f64> = (0..g.angles.n).map(|i| g.angles.value(i)).collect();
                 let ys: Vec<f64> = (0..g.attacks.n).map(|j| g.attacks.value(j)).collect();
                 let boundary = super::contour::segments(&xs, &ys, &g.theta_deg, 0.0);
                 let share = tail_first_share(g);
-                let name = &en.javelin().name;
                 if boundary.is_empty() && share == 0.0 {
-                    format!("{name} lands tip first over the whole plane shown (no heavy line, no grey)")
+                    format!("the {role} lands tip first over the whole plane shown (no heavy line, no grey)")
                 } else if share == 0.0 {
-                    format!("for {name} theta = 0 is only touched, nowhere crossed")
+                    format!("for the {role} theta = 0 is only touched, nowhere crossed")
                 } else {
-                    format!("for {name} the grey side covers {} of the plane shown", percent(share))
+                    format!("for the {role} the grey side covers {} of the plane shown", percent(share))
                 }
             })
             .collect();
@@ -457,10 +516,51 @@ impl EvaluateReport<'_> {
             "The landing angle theta at contact (deg; thin lines every 10 deg) over the release angle psi(0), {a0:.0} \
              to {a1:.0} deg, and the angle of attack alpha_K(0), {b0:.0} to {b1:.0} deg, at VN {vn:.1} m/s with q(0) \
              0. The heavy black line is theta = 0, the tip-first boundary; on its grey side (theta above 0) the \
-             javelin lands tail first, a foul: {}. The red cross is each javelin's optimum at this VN (its own q(0)).",
+             javelin lands tail first, a foul: {}. The panels are the prototype's (left) and the reference's (right), each titled with its name; the red cross is each javelin's optimum at this VN (its own q(0)).",
             panels.join("; ")
         )
     }
+}
+
+/// A javelin's outline to scale, its diameters magnified, the grip, the CG and the centres of pressure.
+fn outline_figure(k: usize, en: &Entrant<'_>, role: &str, p: &Profile, aspect: f64) -> Block {
+    let cps: Vec<(String, f64)> =
+        [5.0, 30.0].iter().map(|a| (format!("{a:.0} deg"), crate::profile::centre_of_pressure(en.model, *a))).collect();
+    let cg = en.javelin().cg_from_tip_m;
+    Block::figure(
+        &format!("outline-{}", k + 1),
+        &format!(
+            "The outline of the {role} from its profile: to scale along its length, its diameters magnified (the \
+             factor is written on the figure); the grip dark, the CG a red dot ({cg:.3} m from the tip), the centres \
+             of pressure at 5 and 30 deg open blue triangles ({:.3} and {:.3} m from the tip).",
+            cps[0].1, cps[1].1
+        ),
+        Figure {
+            plot: Plot::Outline(Outline {
+                stations: p.stations.iter().map(|s| (s[0], s[1])).collect(),
+                grip: (p.grip.from_tip_m, p.grip.to_tip_m, p.grip.over_shaft_m),
+                cg_m: cg,
+                pressure: cps,
+            }),
+            aspect,
+        },
+    )
+}
+
+/// Under which rules a profile's rules of shape were tried, and how many it keeps.
+fn rules_said(role: &str, p: &Profile) -> String {
+    let checks = p.shape_checks();
+    let broken = checks.iter().filter(|c| !c.kept).count();
+    let set = p.rule_set.as_deref().map_or_else(
+        || "the rules of construction every javelin keeps (its profile names no rule set)".to_string(),
+        |r| format!("the rules of construction and the table of dimensions of {r}"),
+    );
+    let broken = if broken == 0 { String::new() } else { format!(", {broken} broken") };
+    format!(
+        "the {role} under {set}, {} of {} kept{broken}",
+        checks.len() - checks.iter().filter(|c| !c.kept).count(),
+        checks.len()
+    )
 }
 
 /// The rows of the specification: name, unit, value, decimals.

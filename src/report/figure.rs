@@ -11,7 +11,11 @@ use std::fmt;
 pub const PNG_WIDTH: u32 = 1600;
 
 /// The width of an SVG figure in its own units (the page scales it to the column).
-const SVG_WIDTH: u32 = 640;
+pub const SVG_WIDTH: u32 = 640;
+
+/// The width of an SVG figure printed at half the column's width beside another: its text in the same units
+/// prints a little smaller than a full figure's, and as clear.
+pub const SVG_HALF: u32 = 400;
 
 /// The font every figure's text is drawn in (DejaVu Sans, Bitstream Vera licence: fonts/DejaVu-LICENSE).
 static FONT: &[u8] = include_bytes!("fonts/DejaVuSans.ttf");
@@ -154,10 +158,15 @@ pub struct Figure {
 impl Figure {
     /// The figure as an SVG document (its text in the page's sans-serif).
     pub fn svg(&self) -> Result<String, FigureError> {
+        self.svg_width(SVG_WIDTH)
+    }
+
+    /// The figure as an SVG document `width` units wide (its text the same size in units whatever the width).
+    pub fn svg_width(&self, width: u32) -> Result<String, FigureError> {
         register_font();
         let mut out = String::new();
         {
-            let size = (SVG_WIDTH, self.height(SVG_WIDTH));
+            let size = (width, self.height(width, 1.0)?);
             let root = SVGBackend::with_string(&mut out, size).into_drawing_area();
             self.draw(&root, 1.0)?;
             root.present().map_err(failed)?;
@@ -168,11 +177,12 @@ impl Figure {
     /// The figure as PNG bytes, [`PNG_WIDTH`] px wide.
     pub fn png(&self) -> Result<Vec<u8>, FigureError> {
         register_font();
-        let (w, h) = (PNG_WIDTH, self.height(PNG_WIDTH));
+        let scale = f64::from(PNG_WIDTH) / f64::from(SVG_WIDTH);
+        let (w, h) = (PNG_WIDTH, self.height(PNG_WIDTH, scale)?);
         let mut rgb = vec![255u8; (w * h * 3) as usize];
         {
             let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
-            self.draw(&root, f64::from(PNG_WIDTH) / f64::from(SVG_WIDTH))?;
+            self.draw(&root, scale)?;
             root.present().map_err(failed)?;
         }
         let mut png = Vec::new();
@@ -187,8 +197,28 @@ impl Figure {
         Ok(png)
     }
 
-    fn height(&self, width: u32) -> u32 {
-        (f64::from(width) * self.aspect).round() as u32
+    /// The height at `width` px drawn at `scale`: the aspect's, and the room long names wrapped take beyond
+    /// one line each (a legend's names, a contour panel's title), so that the data keep their room.
+    fn height(&self, width: u32, scale: f64) -> Result<u32, FigureError> {
+        let base = (f64::from(width) * self.aspect).round() as u32;
+        // Each name's lines beyond its first.
+        let more = |names: Vec<&String>, style: &TextStyle, most: u32| -> Result<Vec<u32>, FigureError> {
+            names.into_iter().map(|n| wrap(n, style, most).map(|l| l.len().saturating_sub(1) as u32)).collect()
+        };
+        let extra = match &self.plot {
+            Plot::Lines(c) => {
+                let names = c.series.iter().map(|l| &l.name).collect();
+                let lines = more(names, &Legend::style(scale), Legend::most(width, scale))?;
+                lines.iter().sum::<u32>() * Legend::line_height(scale)
+            }
+            Plot::Contours(panels) => {
+                let most = (width / panels.len().max(1) as u32).saturating_sub(px(20.0, scale));
+                let lines = more(panels.iter().map(|p| &p.title).collect(), &title_style(scale), most)?;
+                lines.iter().max().copied().unwrap_or(0) * px(19.0, scale)
+            }
+            Plot::Outline(_) => 0,
+        };
+        Ok(base + extra)
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, scale: f64) -> Result<(), FigureError>
@@ -239,6 +269,59 @@ fn padded(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
     (lo - pad)..(hi + pad)
 }
 
+/// The chart type of every figure: two axes of numbers.
+type Chart<'a, DB> =
+    ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
+
+/// A figure's frame: its margin, the room for its axes' labels, the axes' descriptions with their units, the
+/// text sizes (tick labels, descriptions), the grid's colour (none: no grid) and how many y labels.
+struct Axes<'t> {
+    margin: f64,
+    areas: (f64, f64),
+    descs: (&'t str, &'t str),
+    sizes: (f64, f64),
+    grid: Option<RGBColor>,
+    y_labels: Option<usize>,
+}
+
+impl Axes<'_> {
+    /// The chart over `xs` and `ys` on `root`, its axes drawn.
+    fn build<'a, DB: DrawingBackend>(
+        &self,
+        root: &'a DrawingArea<DB, Shift>,
+        xs: std::ops::Range<f64>,
+        ys: std::ops::Range<f64>,
+        s: f64,
+    ) -> Result<Chart<'a, DB>, FigureError>
+    where
+        DB::ErrorType: 'static,
+    {
+        let mut chart = ChartBuilder::on(root)
+            .margin(px(self.margin, s))
+            .x_label_area_size(px(self.areas.0, s))
+            .y_label_area_size(px(self.areas.1, s))
+            .build_cartesian_2d(xs, ys)
+            .map_err(failed)?;
+        let mut mesh = chart.configure_mesh();
+        mesh.x_desc(self.descs.0)
+            .y_desc(self.descs.1)
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
+            .label_style((FAMILY, px(self.sizes.0, s)))
+            .axis_desc_style((FAMILY, px(self.sizes.1, s)))
+            .axis_style(BLACK.stroke_width(px(1.0, s)));
+        match self.grid {
+            Some(grid) => mesh.bold_line_style(grid.stroke_width(px(1.0, s))).light_line_style(WHITE),
+            None => mesh.disable_mesh(),
+        };
+        if let Some(n) = self.y_labels {
+            mesh.y_labels(n);
+        }
+        mesh.draw().map_err(failed)?;
+        Ok(chart)
+    }
+}
+
 fn draw_lines<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &LineChart, s: f64) -> Result<(), FigureError>
 where
     DB::ErrorType: 'static,
@@ -252,25 +335,15 @@ where
     let plot_h = (f64::from(h) - f64::from(px(44.0 + 24.0, s))).max(1.0);
     let share = ((f64::from(legend.height) + f64::from(px(10.0, s))) / plot_h).min(0.7);
     let ys = ys.start..ys.start + (ys.end - ys.start) / (1.0 - share);
-    let mut chart = ChartBuilder::on(root)
-        .margin(px(12.0, s))
-        .x_label_area_size(px(44.0, s))
-        .y_label_area_size(px(64.0, s))
-        .build_cartesian_2d(xs, ys)
-        .map_err(failed)?;
-    chart
-        .configure_mesh()
-        .x_desc(c.x_label.as_str())
-        .y_desc(c.y_label.as_str())
-        .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
-        .label_style((FAMILY, px(14.0, s)))
-        .axis_desc_style((FAMILY, px(15.0, s)))
-        .bold_line_style(RGBColor(225, 225, 225).stroke_width(px(1.0, s)))
-        .light_line_style(WHITE)
-        .axis_style(BLACK.stroke_width(px(1.0, s)))
-        .draw()
-        .map_err(failed)?;
+    let frame = Axes {
+        margin: 12.0,
+        areas: (44.0, 64.0),
+        descs: (&c.x_label, &c.y_label),
+        sizes: (14.0, 15.0),
+        grid: Some(RGBColor(225, 225, 225)),
+        y_labels: None,
+    };
+    let mut chart = frame.build(root, xs, ys, s)?;
     if let Some(y) = c.reference_y {
         let (x0, x1) = (chart.x_range().start, chart.x_range().end);
         let grey = RGBColor(120, 120, 120).stroke_width(px(1.0, s));
@@ -284,16 +357,8 @@ where
 
 /// A text's lines no wider than `width` px in `style`: broken between words, and a word wider than the
 /// line broken between its characters (a 200-character name of one word still fits).
-fn wrap<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    text: &str,
-    style: &TextStyle,
-    width: u32,
-) -> Result<Vec<String>, FigureError>
-where
-    DB::ErrorType: 'static,
-{
-    let fits = |t: &str| area.estimate_text_size(t, style).map(|(w, _)| w <= width).map_err(failed);
+fn wrap(text: &str, style: &TextStyle, width: u32) -> Result<Vec<String>, FigureError> {
+    let fits = |t: &str| style.font.box_size(t).map(|(w, _)| w <= width).map_err(|e| FigureError(e.to_string()));
     let mut lines: Vec<String> = Vec::new();
     let mut line = String::new();
     for word in text.split_whitespace() {
@@ -342,14 +407,20 @@ impl Legend {
         px(18.0, s)
     }
 
+    /// How wide a name's lines may be in a figure `w` px wide: half of it; in a figure drawn half as wide
+    /// (beside another), five eighths of it (the box then ends inside the plot).
+    fn most(w: u32, s: f64) -> u32 {
+        if f64::from(w) / s < 500.0 { w * 5 / 8 } else { w / 2 }
+    }
+
     fn new<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &LineChart, s: f64) -> Result<Legend, FigureError>
     where
         DB::ErrorType: 'static,
     {
         let style = Legend::style(s);
         let (w, _) = root.dim_in_pixel();
-        let most = w / 2;
-        let names = c.series.iter().map(|l| wrap(root, &l.name, &style, most)).collect::<Result<Vec<_>, _>>()?;
+        let most = Legend::most(w, s);
+        let names = c.series.iter().map(|l| wrap(&l.name, &style, most)).collect::<Result<Vec<_>, _>>()?;
         let widest = names
             .iter()
             .flatten()
@@ -429,15 +500,7 @@ where
 }
 
 /// One series: its line and its markers (its legend entry is [`Legend`]'s).
-fn draw_series<'a, DB: DrawingBackend + 'a>(
-    chart: &mut ChartContext<
-        'a,
-        DB,
-        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
-    >,
-    l: &Series,
-    s: f64,
-) -> Result<(), FigureError>
+fn draw_series<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, l: &Series, s: f64) -> Result<(), FigureError>
 where
     DB::ErrorType: 'static,
 {
@@ -466,6 +529,11 @@ where
     Ok(())
 }
 
+/// A contour panel's title.
+fn title_style(s: f64) -> TextStyle<'static> {
+    TextStyle::from((FAMILY, px(15.0, s)).into_font()).color(&BLACK)
+}
+
 fn draw_contours<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, p: &ContourPanel, s: f64) -> Result<(), FigureError>
 where
     DB::ErrorType: 'static,
@@ -475,9 +543,9 @@ where
         return Err(FigureError(format!("a contour grid of {nx} x {ny} with {} values", p.values.len())));
     }
     // The title (the javelin's name) wrapped to the panel's width, centred above it.
-    let title_style = TextStyle::from((FAMILY, px(15.0, s)).into_font()).color(&BLACK);
+    let title_style = title_style(s);
     let (w, _) = root.dim_in_pixel();
-    let lines = wrap(root, &p.title, &title_style, w.saturating_sub(px(20.0, s)))?;
+    let lines = wrap(&p.title, &title_style, w.saturating_sub(px(20.0, s)))?;
     let lh = px(19.0, s);
     let (top, root) = root.split_vertically(lh * lines.len() as u32 + px(8.0, s));
     let centred = title_style.pos(plotters::style::text_anchor::Pos::new(
@@ -488,24 +556,15 @@ where
         let at = ((w / 2) as i32, (px(6.0, s) + lh * k as u32) as i32);
         top.draw(&Text::new(t.clone(), at, centred.clone())).map_err(failed)?;
     }
-    let mut chart = ChartBuilder::on(&root)
-        .margin(px(10.0, s))
-        .x_label_area_size(px(42.0, s))
-        .y_label_area_size(px(52.0, s))
-        .build_cartesian_2d(p.xs[0]..p.xs[nx - 1], p.ys[0]..p.ys[ny - 1])
-        .map_err(failed)?;
-    chart
-        .configure_mesh()
-        .x_desc(p.x_label.as_str())
-        .y_desc(p.y_label.as_str())
-        .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
-        .label_style((FAMILY, px(13.0, s)))
-        .axis_desc_style((FAMILY, px(14.0, s)))
-        .disable_mesh()
-        .axis_style(BLACK.stroke_width(px(1.0, s)))
-        .draw()
-        .map_err(failed)?;
+    let frame = Axes {
+        margin: 10.0,
+        areas: (42.0, 52.0),
+        descs: (&p.x_label, &p.y_label),
+        sizes: (13.0, 14.0),
+        grid: None,
+        y_labels: None,
+    };
+    let mut chart = frame.build(&root, p.xs[0]..p.xs[nx - 1], p.ys[0]..p.ys[ny - 1], s)?;
     let at = |i: usize, j: usize| p.values[j * nx + i];
     // The shaded side of the boundary, cell by cell (a light grey that prints).
     let shade = RGBColor(215, 215, 215).filled();
@@ -556,26 +615,15 @@ where
     let r_mm = 1000.0 * d_max / 2.0;
     let rows = o.pressure.len().max(1) as f64;
     let (y0, y1) = (-r_mm * (1.6 + 1.1 * rows), r_mm * 2.7);
-    let mut chart = ChartBuilder::on(root)
-        .margin(px(10.0, s))
-        .x_label_area_size(px(40.0, s))
-        .y_label_area_size(px(52.0, s))
-        .build_cartesian_2d(-0.02 * length..1.02 * length, y0..y1)
-        .map_err(failed)?;
-    chart
-        .configure_mesh()
-        .x_desc("from the tip (m)")
-        .y_desc("across (mm)")
-        .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
-        .y_labels(5)
-        .label_style((FAMILY, px(13.0, s)))
-        .axis_desc_style((FAMILY, px(14.0, s)))
-        .bold_line_style(RGBColor(235, 235, 235).stroke_width(px(1.0, s)))
-        .light_line_style(WHITE)
-        .axis_style(BLACK.stroke_width(px(1.0, s)))
-        .draw()
-        .map_err(failed)?;
+    let frame = Axes {
+        margin: 10.0,
+        areas: (40.0, 52.0),
+        descs: ("from the tip (m)", "across (mm)"),
+        sizes: (13.0, 14.0),
+        grid: Some(RGBColor(235, 235, 235)),
+        y_labels: Some(5),
+    };
+    let mut chart = frame.build(root, -0.02 * length..1.02 * length, y0..y1, s)?;
     let mm = |d: f64| 1000.0 * d / 2.0;
     // The body: the outline above and below the axis, filled.
     let mut body: Vec<(f64, f64)> = o.stations.iter().map(|&(x, d)| (x, mm(d))).collect();
@@ -629,7 +677,10 @@ where
     let along = f64::from(w_px) / (1.04 * length);
     let across = f64::from(h_px) / ((y1 - y0) / 1000.0);
     let words = format!("diameters magnified {:.0} times", across / along);
-    let style = TextStyle::from((FAMILY, px(12.5, s)).into_font()).color(&RGBColor(60, 60, 60));
-    chart.draw_series([Text::new(words, (0.0, y1 * 0.9), style)]).map_err(failed)?;
+    // At the top right, over the thin tail, clear of the CG's name.
+    let style = TextStyle::from((FAMILY, px(12.5, s)).into_font())
+        .color(&RGBColor(60, 60, 60))
+        .pos(Pos::new(HPos::Right, VPos::Top));
+    chart.draw_series([Text::new(words, (1.01 * length, y1 * 0.95), style)]).map_err(failed)?;
     Ok(())
 }

@@ -242,20 +242,16 @@ fn draw_numbers(t: &Shown, f: &mut Frame, y: i32) {
         ),
         c::WHITE,
     );
-    line(
-        f,
-        2,
-        &short(
-            &format!(
-                "release at {:.4} s ({}), {} samples in the fit",
-                t.fitted.release_s,
-                t.fitted.release_from.as_str(),
-                t.fitted.samples
-            ),
-            76,
-        ),
-        c::GREY,
-    );
+    // The screen's short words for where the release came from (the command line's are longer): the line
+    // fits the 76 columns inside the frame's margins with any release time and sample count.
+    let from = match t.fitted.release_from {
+        crate::track::ReleaseFrom::Given => "given",
+        crate::track::ReleaseFrom::File => "from the file",
+        crate::track::ReleaseFrom::Hand => "hand leaves grip",
+        crate::track::ReleaseFrom::FirstSample => "first sample",
+    };
+    let when = format!("release at {:.4} s ({from}), fit over {} samples", t.fitted.release_s, t.fitted.samples);
+    line(f, 2, &short(&when, 76), c::GREY);
     let mut row = 3;
     for n in &t.fitted.notes {
         for l in super::draw::wrap(&n.to_string(), 76) {

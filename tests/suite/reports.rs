@@ -383,13 +383,24 @@ fn the_reports_print_on_a4_in_a_real_browser_without_a_nearly_empty_page() {
         return;
     };
     let tmp = Path::new(env!("CARGO_TARGET_TMPDIR"));
-    // Two tables, and a profile against a table: two or three pages. Two profiles carry two outlines and two
-    // tables of the rules of shape: at most four, the last not nearly empty.
-    for (model, against, stem, most) in [
-        ("apollo-men-800", "old-rules-men-800", "tables", 3),
-        ("women-600", "aerodyne-ladies-600", "profile", 3),
-        ("apollo-men-800-profile", "old-rules-men-800-profile", "profiles", 4),
+    // Two tables, a profile against a table, two profiles (their outlines side by side, their rules of shape
+    // in one table), and a profile of a 200-character name: two or three pages each, the last not nearly
+    // empty.
+    let long = scratch("long-name-model");
+    std::fs::create_dir_all(&long).unwrap();
+    let profile = std::fs::read_to_string(bundled_file("apollo-men-800-profile")).unwrap();
+    let name_line = profile.lines().find(|l| l.starts_with("name")).unwrap();
+    let name = ("Prototype Long Name Javelin ".repeat(8) + &"X".repeat(200))[..200].to_string();
+    let long_file = long.join("long.toml");
+    std::fs::write(&long_file, profile.replace(name_line, &format!("name = {name:?}"))).unwrap();
+    for (model, against, stem) in [
+        ("apollo-men-800", "old-rules-men-800", "tables"),
+        ("women-600", "aerodyne-ladies-600", "profile"),
+        ("apollo-men-800-profile", "old-rules-men-800-profile", "profiles"),
+        ("apollo-men-800-profile", "aerodyne-ladies-600-profile", "profiles-men-ladies"),
+        (long_file.to_str().unwrap(), "apollo-men-800", "long-name"),
     ] {
+        let most = 3;
         let dir = scratch(&format!("pdf-{stem}"));
         evaluate_default(model, against, &dir, "pdf");
         let pdf = dir.join("report.pdf");
@@ -411,6 +422,7 @@ fn the_reports_print_on_a4_in_a_real_browser_without_a_nearly_empty_page() {
         assert!(pdf_page_text(&pdf, 1).contains("against"), "{stem}: the title on page 1");
         let _ = std::fs::remove_dir_all(&dir);
     }
+    let _ = std::fs::remove_dir_all(&long);
     // The page in the browser as a screen shows it (kept under the tests' folder to be looked at).
     let dir = scratch("browser");
     evaluate_into(&dir, "html");
@@ -476,4 +488,40 @@ fn a_pdf_without_a_browser_names_the_package_and_writes_nothing() {
     assert!(e.contains("chromium-headless-shell") && e.contains("nothing written"), "{e}");
     assert!(!dir.exists(), "nothing written, not even the folder");
     let _ = std::fs::remove_dir_all(&empty);
+}
+
+/// Two javelins made from their profiles: one section, their outlines side by side on the page, their rules
+/// of shape in one table (a limit each where they differ, "-" where a rule is not one of a javelin's), the
+/// model from the outline said once.
+#[test]
+fn two_profiles_share_one_table_of_the_rules_of_shape() {
+    let dir = scratch("two-profiles");
+    let args = ["evaluate", "--model", "apollo-men-800-profile", "--against", "aerodyne-ladies-600-profile"];
+    for format in ["md", "html"] {
+        let out = dir.join(format);
+        let o = run_javelin(
+            &[&args[..], &["--speeds", "24:26:2", "--format", format, "--out-dir", out.to_str().unwrap()]].concat(),
+            180,
+        );
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let md = std::fs::read_to_string(dir.join("md/report.md")).unwrap();
+    assert!(md.contains("## The javelins made from their profiles"), "{md}");
+    assert_eq!(md.matches("| rule of shape |").count(), 1, "one table of the rules of shape");
+    assert!(md.contains("| rule of shape | limit | prototype | reference |"), "{md}");
+    let tail = md.lines().find(|l| l.starts_with('|') && l.contains("150 mm from the tail")).unwrap();
+    // (Markdown escapes the point and the dash.)
+    let men_only = tail.contains(" mm, kept |") && tail.ends_with("| \\- |");
+    assert!(men_only, "the men's rule, not the ladies' set's: {tail}");
+    let grip = md.lines().find(|l| l.starts_with("| the CG under the grip")).unwrap();
+    assert!(grip.contains("prototype: from") && grip.contains("; reference: from"), "each one's limit: {grip}");
+    assert_eq!(md.matches("by the same model and calibration as the prototype").count(), 1, "{md}");
+    assert_eq!(md.matches("calibration constants").count(), 1, "the model said once");
+    for figure in ["outline-1.png", "outline-2.png"] {
+        assert!(md.contains(&format!("]({figure})")), "report.md links {figure}");
+    }
+    let html = std::fs::read_to_string(dir.join("html/report.html")).unwrap();
+    assert_eq!(html.matches("<div class=\"row\">").count(), 2, "range and gain, and the two outlines, side by side");
+    assert_eq!(html.matches("<svg").count(), 6);
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -822,3 +822,19 @@ fn the_athletes_optimum_is_labelled_at_the_mean_vn_beside_the_best_throw() {
     assert!(texts.iter().any(|t| t.starts_with("optimum at mean VN 23.93:")), "{texts:?}");
     assert!(texts.iter().any(|t| t.starts_with("best throw 62.89 m at VN 24.65 m/s")), "{texts:?}");
 }
+
+/// The compare screen shows all seven bundled javelins (the golden), and of more the chosen one and the
+/// next, saying how many of how many and where to choose.
+#[test]
+fn the_compare_screen_says_how_many_javelins_it_shows_of_how_many() {
+    let mut s = Session::bundled();
+    assert_eq!(s.models().len(), 7);
+    s.add_models(["apollo-men-800", "women-600"].map(|n| javelin::catalog::bundled(n).unwrap()));
+    assert!(s.choose_model(8));
+    let app = headless::shot(s, "compare", &ShotOptions::default()).unwrap();
+    let texts: Vec<String> = app.render().texts().map(|(t, _)| t.to_string()).collect();
+    let note = texts.iter().find(|t| t.contains("7 of 9 shown")).unwrap_or_else(|| panic!("{texts:?}"));
+    assert!(note.contains("the chosen javelin and the next 6") && note.contains("title screen"), "{note}");
+    // The chosen (the ninth, the women's 600 g again) is among the rows: twice the women's name.
+    assert_eq!(texts.iter().filter(|t| t.starts_with("Women's 600 g")).count(), 2, "{texts:?}");
+}
