@@ -423,7 +423,7 @@ impl EvaluateReport<'_> {
         let e = self.evaluation;
         // A javelin made from its profile brings its outline and its rules of shape: the figures are made
         // lower to keep the report on two or three pages; without one they take the room the pages have.
-        // With a profile, the range and the gain are printed side by side.
+        // With a profile, the range and the landing angle are printed side by side.
         let with_profile = self.entrants.iter().any(|en| en.profile().is_some());
         let (chart_aspect, contour_aspect) = if with_profile { (0.23, 0.30) } else { (0.32, 0.46) };
         let half_aspect = 0.62;
@@ -451,40 +451,44 @@ impl EvaluateReport<'_> {
             look: Look::First,
         };
         let vn = self.entrants[0].grid.vn;
-        let range_and_gain = vec![
-            Block::figure(
-                "range",
-                "The optimum range of each javelin against the thrower's VN.",
-                chart("optimum range R (m)", per_vn(|a| a.range_m), None, paired),
-            ),
-            Block::figure(
-                "gain",
-                "The prototype's gain over the reference at each thrower's optimum (prototype minus reference).",
-                chart("gain (m)", vec![gain], Some(0.0), paired),
-            ),
-        ];
-        let mut out = if with_profile { vec![Block::Row(range_and_gain)] } else { range_and_gain };
-        out.extend([
+        let range = Block::figure(
+            "range",
+            "The optimum range of each javelin against the thrower's VN.",
+            chart("optimum range R (m)", per_vn(|a| a.range_m), None, paired),
+        );
+        let gain = Block::figure(
+            "gain",
+            "The prototype's gain over the reference at each thrower's optimum (prototype minus reference).",
+            chart("gain (m)", vec![gain], Some(0.0), chart_aspect),
+        );
+        let landing = |aspect| {
             Block::figure(
                 "landing",
                 "The landing angle theta at contact at each javelin's optimum against VN (negative: tip down).",
-                chart("landing angle theta (deg)", per_vn(|a| a.landing_theta_deg), Some(0.0), chart_aspect),
-            ),
-            Block::figure(
-                "contours",
-                &self.contour_caption(vn),
-                Figure {
-                    plot: Plot::Contours(
-                        self.entrants
-                            .iter()
-                            .zip([Side::Prototype, Side::Reference])
-                            .map(|(en, side)| contour_panel(en, e, side))
-                            .collect(),
-                    ),
-                    aspect: contour_aspect,
-                },
-            ),
-        ]);
+                chart("landing angle theta (deg)", per_vn(|a| a.landing_theta_deg), Some(0.0), aspect),
+            )
+        };
+        // With a profile the two figures of both javelins side by side (their legends have the room of a
+        // taller figure), the gain's low one under them.
+        let mut out = if with_profile {
+            vec![Block::Row(vec![range, landing(paired)]), gain]
+        } else {
+            vec![range, gain, landing(chart_aspect)]
+        };
+        out.extend([Block::figure(
+            "contours",
+            &self.contour_caption(vn),
+            Figure {
+                plot: Plot::Contours(
+                    self.entrants
+                        .iter()
+                        .zip([Side::Prototype, Side::Reference])
+                        .map(|(en, side)| contour_panel(en, e, side))
+                        .collect(),
+                ),
+                aspect: contour_aspect,
+            },
+        )]);
         out
     }
 
@@ -516,7 +520,8 @@ impl EvaluateReport<'_> {
             "The landing angle theta at contact (deg; thin lines every 10 deg) over the release angle psi(0), {a0:.0} \
              to {a1:.0} deg, and the angle of attack alpha_K(0), {b0:.0} to {b1:.0} deg, at VN {vn:.1} m/s with q(0) \
              0. The heavy black line is theta = 0, the tip-first boundary; on its grey side (theta above 0) the \
-             javelin lands tail first, a foul: {}. The panels are the prototype's (left) and the reference's (right), each titled with its name; the red cross is each javelin's optimum at this VN (its own q(0)).",
+             javelin lands tail first, a foul: {}. The panels are the prototype's (left) and the reference's (right), \
+             each titled with its name; the red cross is each javelin's optimum at this VN (its own q(0)).",
             panels.join("; ")
         )
     }

@@ -521,7 +521,7 @@ fn two_profiles_share_one_table_of_the_rules_of_shape() {
         assert!(md.contains(&format!("]({figure})")), "report.md links {figure}");
     }
     let html = std::fs::read_to_string(dir.join("html/report.html")).unwrap();
-    assert_eq!(html.matches("<div class=\"row\">").count(), 2, "range and gain, and the two outlines, side by side");
+    assert_eq!(html.matches("<div class=\"row\">").count(), 2, "range and landing, and the two outlines, side by side");
     assert_eq!(html.matches("<svg").count(), 6);
     let _ = std::fs::remove_dir_all(&dir);
 }
