@@ -85,7 +85,41 @@ pub struct AeroError {
     /// Air speed asked for, in m/s.
     pub airspeed_mps: f64,
     /// What went wrong.
-    pub message: String,
+    pub kind: AeroKind,
+}
+
+/// The kinds of [`AeroError`]: what went wrong, its details as data (the words are made by `Display`).
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum AeroKind {
+    /// A plugin returned an error code instead of coefficients.
+    PluginCode {
+        /// The plugin, as its source names it.
+        plugin: String,
+        /// The code it returned (not 0).
+        code: i32,
+    },
+    /// A plugin answered with coefficients no javelin can have.
+    PluginAnswer {
+        /// The plugin, as its source names it.
+        plugin: String,
+        /// What is wrong with the answer.
+        problem: CoefProblem,
+    },
+    /// A model outside the crate refused, in its own words (a test model, a library user's model).
+    Refused(String),
+}
+
+impl fmt::Display for AeroKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            AeroKind::PluginCode { plugin, code } => write!(f, "the plugin {plugin} returned error code {code}"),
+            AeroKind::PluginAnswer { plugin, problem } => {
+                write!(f, "the plugin {plugin} returned a bad answer: {problem}")
+            }
+            AeroKind::Refused(why) => f.write_str(why),
+        }
+    }
 }
 
 impl fmt::Display for AeroError {
@@ -93,7 +127,7 @@ impl fmt::Display for AeroError {
         write!(
             f,
             "model '{}' failed at alpha {:.3} deg, air speed {:.3} m/s: {}",
-            self.model, self.alpha_deg, self.airspeed_mps, self.message
+            self.model, self.alpha_deg, self.airspeed_mps, self.kind
         )
     }
 }
@@ -239,8 +273,105 @@ pub struct LaneCoefficients {
 pub struct FieldProblem {
     /// Dotted name of the field, e.g. `javelin.mass_kg`.
     pub field: String,
-    /// What is wrong and what was expected.
-    pub message: String,
+    /// What is wrong, its details as data (the words are made by `Display`).
+    pub kind: FieldKind,
+}
+
+/// The kinds of [`FieldProblem`].
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum FieldKind {
+    /// NaN or infinite where a number of `lo` to `hi` is expected.
+    NotFinite {
+        /// The value.
+        value: f64,
+        /// The plausible range, lowest.
+        lo: f64,
+        /// The plausible range, highest.
+        hi: f64,
+        /// Its unit (empty for a pure number).
+        unit: &'static str,
+    },
+    /// A finite number outside the range a javelin's can have.
+    Implausible {
+        /// The value.
+        value: f64,
+        /// The plausible range, lowest.
+        lo: f64,
+        /// The plausible range, highest.
+        hi: f64,
+        /// Its unit (empty for a pure number).
+        unit: &'static str,
+    },
+    /// The CG is not inside the javelin.
+    CgOutside {
+        /// The CG from the tip, m.
+        cg_m: f64,
+        /// The javelin's length, m.
+        length_m: f64,
+    },
+    /// More pitch inertia than a body of this mass and length can have.
+    InertiaTooLarge {
+        /// The inertia given, kg m^2.
+        inertia_kgm2: f64,
+        /// The javelin's mass, kg.
+        mass_kg: f64,
+        /// The most it can have, kg m^2.
+        most_kgm2: f64,
+    },
+    /// The name is empty.
+    EmptyName,
+    /// A text a screen or a terminal cannot show as it is (`text::text_problem`'s words).
+    Text(String),
+}
+
+impl fmt::Display for FieldKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let spaced = |unit: &str| if unit.is_empty() { String::new() } else { format!(" {unit}") };
+        match self {
+            FieldKind::NotFinite { value, lo, hi, unit } => {
+                write!(
+                    f,
+                    "must be a finite number, found {value}; expected {} to {}{}",
+                    num(*lo),
+                    num(*hi),
+                    spaced(unit)
+                )
+            }
+            FieldKind::Implausible { value, lo, hi, unit } => {
+                let unit = spaced(unit);
+                write!(
+                    f,
+                    "{}{unit} is not plausible for a javelin: expected {} to {}{unit}",
+                    num(*value),
+                    num(*lo),
+                    num(*hi)
+                )
+            }
+            FieldKind::CgOutside { cg_m, length_m } => write!(
+                f,
+                "the CG must lie inside the javelin (above 0 and below length_m = {} m), found {} m",
+                num(*length_m),
+                num(*cg_m)
+            ),
+            FieldKind::InertiaTooLarge { inertia_kgm2, mass_kg, most_kgm2 } => write!(
+                f,
+                "{} kg m^2 is more than a javelin of {} kg can have about its CG (at most mass x (distance to the \
+                    farther end)^2 = {} kg m^2)",
+                num(*inertia_kgm2),
+                num(*mass_kg),
+                num(*most_kgm2)
+            ),
+            FieldKind::EmptyName => f.write_str("is empty; name the javelin as the lists and screens should show it"),
+            FieldKind::Text(why) => f.write_str(why),
+        }
+    }
+}
+
+impl fmt::Display for FieldProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.field, self.kind)
+    }
 }
 
 /// The plausible range of each physical number of a javelin and its reference values (docs/bad-input.md):
@@ -262,26 +393,21 @@ pub const PLAUSIBLE: [(&str, f64, f64, &str); 7] = [
 /// has force coefficients of a few units on its planform; the bundled javelins stay below 1.5.
 pub const MAX_PLANFORM_COEFFICIENT: f64 = 5.0;
 
-fn range_problem(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Option<FieldProblem> {
-    if v.is_finite() && v >= lo && v <= hi {
+fn range_problem(field: &str, value: f64, lo: f64, hi: f64, unit: &'static str) -> Option<FieldProblem> {
+    if value.is_finite() && value >= lo && value <= hi {
         return None;
     }
-    let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
-    if !v.is_finite() {
-        return Some(FieldProblem {
-            field: field.into(),
-            message: format!("must be a finite number, found {v}; expected {} to {}{unit}", num(lo), num(hi)),
-        });
-    }
-    Some(FieldProblem {
-        field: field.into(),
-        message: format!("{}{unit} is not plausible for a javelin: expected {} to {}{unit}", num(v), num(lo), num(hi)),
-    })
+    let kind = if value.is_finite() {
+        FieldKind::Implausible { value, lo, hi, unit }
+    } else {
+        FieldKind::NotFinite { value, lo, hi, unit }
+    };
+    Some(FieldProblem { field: field.into(), kind })
 }
 
 fn plausible(field: &str, v: f64) -> Option<FieldProblem> {
     let (_, lo, hi, unit) = PLAUSIBLE.iter().find(|p| p.0 == field)?;
-    range_problem(field, v, *lo, *hi, unit)
+    range_problem(field, v, *lo, *hi, *unit)
 }
 
 impl Javelin {
@@ -301,11 +427,7 @@ impl Javelin {
         if !cg.is_finite() || cg <= 0.0 || (self.length_m.is_finite() && cg >= self.length_m) {
             out.push(FieldProblem {
                 field: "javelin.cg_from_tip_m".into(),
-                message: format!(
-                    "the CG must lie inside the javelin (above 0 and below length_m = {} m), found {} m",
-                    num(self.length_m),
-                    num(cg)
-                ),
+                kind: FieldKind::CgOutside { cg_m: cg, length_m: self.length_m },
             });
         } else if out.is_empty() {
             // No mass distribution along the javelin has more inertia than all of it at the farther end.
@@ -314,27 +436,22 @@ impl Javelin {
             if self.pitch_inertia_kgm2 > most {
                 out.push(FieldProblem {
                     field: "javelin.pitch_inertia_kgm2".into(),
-                    message: format!(
-                        "{} kg m^2 is more than a javelin of {} kg can have about its CG (at most mass x (distance to \
-                            the farther end)^2 = {} kg m^2)",
-                        num(self.pitch_inertia_kgm2),
-                        num(self.mass_kg),
-                        num(most)
-                    ),
+                    kind: FieldKind::InertiaTooLarge {
+                        inertia_kgm2: self.pitch_inertia_kgm2,
+                        mass_kg: self.mass_kg,
+                        most_kgm2: most,
+                    },
                 });
             }
         }
         if self.name.trim().is_empty() {
-            out.push(FieldProblem {
-                field: "javelin.name".into(),
-                message: "is empty; name the javelin as the lists and screens should show it".into(),
-            });
+            out.push(FieldProblem { field: "javelin.name".into(), kind: FieldKind::EmptyName });
         }
         for (field, text) in
             [("javelin.name", &self.name), ("javelin.maker", &self.maker), ("javelin.rules", &self.rules)]
         {
             if let Some(p) = text_problem(text) {
-                out.push(FieldProblem { field: field.into(), message: p });
+                out.push(FieldProblem { field: field.into(), kind: FieldKind::Text(p) });
             }
         }
         out

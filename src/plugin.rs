@@ -11,7 +11,9 @@
 //! unmapped code: libloading issue 41); loading the same path again reuses it. Plugins are trusted code,
 //! loaded only from paths the user gave or from the model directories.
 
-use crate::aero::{AeroError, AeroModel, AeroReference, Coefficients, FieldProblem, Javelin, Lookup, ModelSource};
+use crate::aero::{
+    AeroError, AeroKind, AeroModel, AeroReference, Coefficients, FieldProblem, Javelin, Lookup, ModelSource,
+};
 use std::collections::HashMap;
 use std::ffi::{CStr, c_char};
 use std::fmt;
@@ -198,7 +200,7 @@ impl fmt::Display for DescriptorProblem {
             DescriptorProblem::Fields(problems) => {
                 let list: Vec<String> = problems
                     .iter()
-                    .map(|p| format!("{}: {}", p.field.rsplit('.').next().unwrap_or(&p.field), p.message))
+                    .map(|p| format!("{}: {}", p.field.rsplit('.').next().unwrap_or(&p.field), p.kind))
                     .collect();
                 write!(f, "bad descriptor: {}", list.join("; "))
             }
@@ -451,18 +453,18 @@ impl AeroModel for PluginModel {
         // SAFETY: `func` came from a version-1 descriptor of a library that is never unloaded; the ABI
         // requires it to be thread-safe and to write only `*out`, which is a valid, exclusive pointer.
         let rc = unsafe { (self.func)(alpha_rad, airspeed_mps, &mut out) };
-        let fail = |message: String| AeroError {
+        let fail = |kind: AeroKind| AeroError {
             model: self.javelin.name.clone(),
             alpha_deg: alpha_rad.to_degrees(),
             airspeed_mps,
-            message,
+            kind,
         };
         if rc != 0 {
-            return Err(fail(format!("the plugin {} returned error code {rc}", self.from)));
+            return Err(fail(AeroKind::PluginCode { plugin: self.from.to_string(), code: rc }));
         }
         let c = Coefficients { cl: out.cl, cd: out.cd, cm: out.cm };
-        if let Some(p) = c.problem(&self.bounds) {
-            return Err(fail(format!("the plugin {} returned a bad answer: {p}", self.from)));
+        if let Some(problem) = c.problem(&self.bounds) {
+            return Err(fail(AeroKind::PluginAnswer { plugin: self.from.to_string(), problem }));
         }
         Ok(Lookup { coefficients: c, clamped_alpha: false })
     }

@@ -7,8 +7,8 @@
 //! *Architecture invariant*: this module reads no files itself; callers hand it the text and a name for it.
 
 use crate::aero::{
-    AeroError, AeroModel, AeroReference, CoefProblem, Coefficients, FieldProblem, Javelin, Lookup, ModelSource,
-    SpeedTable, Tables,
+    AeroError, AeroModel, AeroReference, CoefProblem, Coefficients, FieldKind, FieldProblem, Javelin, Lookup,
+    ModelSource, SpeedTable, Tables,
 };
 use crate::text::line_of;
 use serde::Deserialize;
@@ -27,15 +27,149 @@ pub struct DataError {
     pub line: Option<usize>,
     /// The field, e.g. `aero.table[0].points[3]`.
     pub field: String,
-    /// What is wrong and what was expected.
-    pub message: String,
+    /// What is wrong, its details as data (the words, with what was expected, are made by `Display`).
+    pub kind: DataKind,
+}
+
+/// The kinds of [`DataError`], in a model file or a profile file (docs/bad-input.md).
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum DataKind {
+    /// The text is not TOML of the expected shape (the reader's words, the program's type names replaced).
+    Syntax(String),
+    /// Another format number than this program's [`FORMAT`].
+    Format {
+        /// The number the file gives.
+        found: i64,
+    },
+    /// A javelin's or its reference's number or text (the checks of a model: [`FieldKind`]).
+    Field(FieldKind),
+    /// A rule set that `help/rules.toml` does not have (its words, with the ones it has).
+    RuleSet(String),
+    /// A text a screen or a terminal cannot show as it is (`text::text_problem`'s words).
+    Text(String),
+    /// A row of a coefficient table.
+    Row(RowProblem),
+    /// A number outside its range (or not finite).
+    OutOfRange {
+        /// The value.
+        value: f64,
+        /// The lowest allowed.
+        lo: f64,
+        /// The highest allowed.
+        hi: f64,
+        /// Its unit.
+        unit: &'static str,
+    },
+    /// Several tables, and this one without its air speed.
+    AirspeedMissing,
+    /// Tables not in increasing air speed.
+    AirspeedOrder,
+    /// No `[[aero.table]]`.
+    NoTable,
+    /// A table of fewer than two points.
+    TooFewPoints {
+        /// How many it has.
+        found: usize,
+    },
+    /// A profile's grip not inside the javelin, front before back.
+    GripOutside {
+        /// Its front, m from the tip.
+        from_tip_m: f64,
+        /// Its back, m from the tip.
+        to_tip_m: f64,
+        /// The javelin's length (NaN when the stations do not give one), m.
+        length_m: f64,
+    },
+    /// A profile's measured CG not inside the javelin.
+    CgOutside {
+        /// The CG, m from the tip.
+        cg_m: f64,
+        /// The javelin's length, m.
+        length_m: f64,
+    },
+    /// A profile with both `[profile.mass]` and `[profile.parts]`.
+    MassTwice,
+    /// A profile with neither `[profile.mass]` nor `[profile.parts]`.
+    MassMissing,
+    /// A profile with too few or too many stations.
+    StationCount {
+        /// How many it has.
+        found: usize,
+        /// The most a profile may have.
+        most: usize,
+    },
+    /// A station that is not two finite numbers (as written, shortened).
+    StationNotPair(String),
+    /// The first station not at the tip.
+    TipNotAtZero(f64),
+    /// A station not behind the one before.
+    StationOrder {
+        /// This station, m from the tip.
+        at_m: f64,
+        /// The one before, m from the tip.
+        before_m: f64,
+    },
+    /// A station's diameter not of a javelin's size, m.
+    Diameter(f64),
+    /// A station farther than a javelin is long, m from the tip.
+    StationPlace(f64),
+}
+
+impl fmt::Display for DataKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use crate::text::num;
+        match self {
+            DataKind::Syntax(words) | DataKind::RuleSet(words) | DataKind::Text(words) => f.write_str(words),
+            DataKind::Format { found } => write!(f, "this program reads format {FORMAT}, the file says {found}"),
+            DataKind::Field(k) => k.fmt(f),
+            DataKind::Row(p) => p.fmt(f),
+            DataKind::OutOfRange { value, lo, hi, unit } => {
+                write!(f, "must be {} to {} {unit}, found {}", num(*lo), num(*hi), num(*value))
+            }
+            DataKind::AirspeedMissing => {
+                f.write_str("missing: every table needs airspeed_mps when there are several tables")
+            }
+            DataKind::AirspeedOrder => f.write_str("tables must be given in strictly increasing airspeed_mps"),
+            DataKind::NoTable => f.write_str("at least one [[aero.table]] is needed"),
+            DataKind::TooFewPoints { found } => write!(f, "needs at least two points, found {found}"),
+            DataKind::GripOutside { from_tip_m, to_tip_m, length_m } => write!(
+                f,
+                "the grip must lie inside the javelin, front before back: from_tip_m {} to to_tip_m {} on a javelin \
+                    of {} m",
+                num(*from_tip_m),
+                num(*to_tip_m),
+                num(*length_m)
+            ),
+            DataKind::CgOutside { cg_m, length_m } => {
+                write!(f, "the CG must lie inside the javelin (0 to {} m), found {}", num(*length_m), num(*cg_m))
+            }
+            DataKind::MassTwice => f.write_str("give [profile.mass] (measured) or [profile.parts], not both"),
+            DataKind::MassMissing => f.write_str("missing: [profile.mass] (measured) or [profile.parts]"),
+            DataKind::StationCount { found, most } => {
+                write!(f, "needs three to {most} stations (tip, largest diameter, tail, ...), found {found}")
+            }
+            DataKind::StationNotPair(shown) => {
+                write!(f, "expected two finite numbers [from tip m, diameter m], found {shown}")
+            }
+            DataKind::TipNotAtZero(x) => write!(f, "the first station is the tip, at 0 m; found {}", num(*x)),
+            DataKind::StationOrder { at_m, before_m } => write!(
+                f,
+                "{} m comes after {} m: stations must be strictly increasing from the tip",
+                num(*at_m),
+                num(*before_m)
+            ),
+            DataKind::Diameter(d) => write!(f, "a diameter of 0 to 0.05 m is expected, found {}", num(*d)),
+            DataKind::StationPlace(x) => write!(f, "a station 0 to 4 m from the tip is expected, found {}", num(*x)),
+        }
+    }
 }
 
 impl fmt::Display for DataError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self.line {
-            Some(line) => write!(f, "{}:{}: {}: {}", self.file, line, self.field, self.message),
-            None => write!(f, "{}: {}: {}", self.file, self.field, self.message),
+            Some(line) => write!(f, "{}:{}: {}: {}", self.file, line, self.field, self.kind),
+            None => write!(f, "{}: {}: {}", self.file, self.field, self.kind),
         }
     }
 }
@@ -194,7 +328,12 @@ fn field_at_line(text: &str, line: usize) -> String {
 pub(crate) fn syntax_error(text: &str, file: &str, e: &toml::de::Error) -> DataErrors {
     let line = e.span().map(|s| line_of(text, s.start));
     let field = line.map(|l| field_at_line(text, l)).unwrap_or_else(|| "(file)".into());
-    DataErrors(vec![DataError { file: file.into(), line, field, message: plain_words(e.message().trim()) }])
+    DataErrors(vec![DataError {
+        file: file.into(),
+        line,
+        field,
+        kind: DataKind::Syntax(plain_words(e.message().trim())),
+    }])
 }
 
 /// A parser's message without the program's own type names: serde says "expected struct RawJavelin" or
@@ -288,17 +427,12 @@ pub(crate) struct Checker<'a> {
 
 impl Checker<'_> {
     /// Records a problem; `span` is where it is in the text, when it has a place (a missing field has none).
-    pub(crate) fn at(
-        &mut self,
-        span: Option<std::ops::Range<usize>>,
-        field: impl Into<String>,
-        message: impl Into<String>,
-    ) {
+    pub(crate) fn at(&mut self, span: Option<std::ops::Range<usize>>, field: impl Into<String>, kind: DataKind) {
         self.errors.push(DataError {
             file: self.file.to_string(),
             line: span.map(|s| line_of(self.text, s.start)),
             field: field.into(),
-            message: message.into(),
+            kind,
         });
     }
 }
@@ -309,11 +443,7 @@ impl TableModel {
         let raw: RawFile = toml::from_str(text).map_err(|e| syntax_error(text, file, &e))?;
         let mut ck = Checker { file, text, errors: Vec::new() };
         if *raw.format.get_ref() != FORMAT {
-            ck.at(
-                Some(raw.format.span()),
-                "format",
-                format!("this program reads format {FORMAT}, the file says {}", raw.format.get_ref()),
-            );
+            ck.at(Some(raw.format.span()), "format", DataKind::Format { found: *raw.format.get_ref() });
             return Err(DataErrors(ck.errors));
         }
         let (j, a) = (&raw.javelin, &raw.aero);
@@ -328,17 +458,17 @@ impl TableModel {
             Coefficients { cl: f64::MAX, cd: f64::MAX, cm: f64::MAX }
         };
         for p in problems {
-            ck.at(span_of(&p.field), p.field, p.message);
+            ck.at(span_of(&p.field), p.field, DataKind::Field(p.kind));
         }
         if let Some(rs) = &j.rule_set
             && let Some(why) = crate::rules::unknown(rs.get_ref())
         {
-            ck.at(Some(rs.span()), "javelin.rule_set", why);
+            ck.at(Some(rs.span()), "javelin.rule_set", DataKind::RuleSet(why));
         }
         if let Some(s) = &a.source
             && let Some(p) = crate::text::text_problem(s.get_ref())
         {
-            ck.at(Some(s.span()), "aero.source", p);
+            ck.at(Some(s.span()), "aero.source", DataKind::Text(p));
         }
         let tables = check_tables(&mut ck, a, &bounds);
         if !ck.errors.is_empty() {
@@ -545,7 +675,7 @@ fn check_row(
 fn check_tables(ck: &mut Checker<'_>, a: &RawAero, bounds: &Coefficients) -> Vec<SpeedTable> {
     let raw_tables = a.table.get_ref();
     if raw_tables.is_empty() {
-        ck.at(Some(a.table.span()), "aero.table", "at least one [[aero.table]] is needed");
+        ck.at(Some(a.table.span()), "aero.table", DataKind::NoTable);
         return Vec::new();
     }
     let several = raw_tables.len() > 1;
@@ -557,32 +687,21 @@ fn check_tables(ck: &mut Checker<'_>, a: &RawAero, bounds: &Coefficients) -> Vec
             Some(s) => {
                 let v = *s.get_ref();
                 if !(v.is_finite() && (0.0..=200.0).contains(&v)) {
-                    ck.at(
-                        Some(s.span()),
-                        format!("{tname}.airspeed_mps"),
-                        format!("must be 0 to 200 m/s, found {}", crate::text::num(v)),
-                    );
+                    let kind = DataKind::OutOfRange { value: v, lo: 0.0, hi: 200.0, unit: "m/s" };
+                    ck.at(Some(s.span()), format!("{tname}.airspeed_mps"), kind);
                 }
                 v
             }
             None => {
                 if several {
-                    ck.at(
-                        Some(t.points.span()),
-                        format!("{tname}.airspeed_mps"),
-                        "missing: every table needs airspeed_mps when there are several tables",
-                    );
+                    ck.at(Some(t.points.span()), format!("{tname}.airspeed_mps"), DataKind::AirspeedMissing);
                 }
                 0.0
             }
         };
         let rows = t.points.get_ref();
         if rows.len() < 2 {
-            ck.at(
-                Some(t.points.span()),
-                format!("{tname}.points"),
-                format!("needs at least two points, found {}", rows.len()),
-            );
+            ck.at(Some(t.points.span()), format!("{tname}.points"), DataKind::TooFewPoints { found: rows.len() });
             continue;
         }
         let mut alpha_rad = Vec::with_capacity(rows.len());
@@ -595,7 +714,7 @@ fn check_tables(ck: &mut Checker<'_>, a: &RawAero, bounds: &Coefficients) -> Vec
                     alpha_rad.push(alpha);
                     coefficients.push(c);
                 }
-                Err(m) => ck.at(Some(row.span()), format!("{tname}.points[{ri}]"), m.to_string()),
+                Err(m) => ck.at(Some(row.span()), format!("{tname}.points[{ri}]"), DataKind::Row(m)),
             }
             // The next row is checked against the alpha this row gives, good or bad, when that alpha is
             // itself usable (else against the last one that was): one bad row is one error, not a cascade
@@ -615,11 +734,7 @@ fn check_tables(ck: &mut Checker<'_>, a: &RawAero, bounds: &Coefficients) -> Vec
             let ((_, lo), (ti, hi)) = (&w[0], &w[1]);
             if hi.airspeed_mps <= lo.airspeed_mps {
                 let span = raw_tables[*ti].airspeed_mps.as_ref().map(|s| s.span());
-                ck.at(
-                    span,
-                    format!("aero.table[{ti}].airspeed_mps"),
-                    "tables must be given in strictly increasing airspeed_mps",
-                );
+                ck.at(span, format!("aero.table[{ti}].airspeed_mps"), DataKind::AirspeedOrder);
             }
         }
     }

@@ -1,8 +1,7 @@
 //! Reading a profile file: the TOML as written, checked field by field, every problem named by line and field.
 
 use super::{Grip, MAX_STATIONS, Mass, Profile};
-use crate::table::{Checker, DataErrors, syntax_error};
-use crate::text::num;
+use crate::table::{Checker, DataErrors, DataKind, syntax_error};
 use serde::Deserialize;
 use toml::Spanned;
 
@@ -67,9 +66,16 @@ struct RawParts {
 
 impl Checker<'_> {
     /// A number that must lie in `lo..=hi` (and be finite).
-    fn within(&mut self, span: &std::ops::Range<usize>, field: &str, v: f64, (lo, hi): (f64, f64), unit: &str) {
-        if !(v.is_finite() && (lo..=hi).contains(&v)) {
-            self.at(Some(span.clone()), field, format!("must be {} to {} {unit}, found {}", num(lo), num(hi), num(v)));
+    fn within(
+        &mut self,
+        span: &std::ops::Range<usize>,
+        field: &str,
+        value: f64,
+        (lo, hi): (f64, f64),
+        unit: &'static str,
+    ) {
+        if !(value.is_finite() && (lo..=hi).contains(&value)) {
+            self.at(Some(span.clone()), field, DataKind::OutOfRange { value, lo, hi, unit });
         }
     }
 }
@@ -81,12 +87,7 @@ impl Profile {
         let raw: RawFile = toml::from_str(text).map_err(|e| read_error(text, file, &e))?;
         let mut ck = Checker { file, text, errors: Vec::new() };
         if *raw.format.get_ref() != crate::table::FORMAT {
-            let f = crate::table::FORMAT;
-            ck.at(
-                Some(raw.format.span()),
-                "format",
-                format!("this program reads format {f}, the file says {}", raw.format.get_ref()),
-            );
+            ck.at(Some(raw.format.span()), "format", DataKind::Format { found: *raw.format.get_ref() });
             return Err(DataErrors(ck.errors));
         }
         let p = &raw.profile;
@@ -101,18 +102,8 @@ impl Profile {
             && grip.to_tip_m > grip.from_tip_m
             && (length.is_nan() || grip.to_tip_m < length))
         {
-            ck.at(
-                Some(gs.clone()),
-                "profile.grip",
-                format!(
-                    "the grip must lie inside the javelin, front before back: \
-                from_tip_m {} to to_tip_m {} on a javelin of {} \
-                m",
-                    num(grip.from_tip_m),
-                    num(grip.to_tip_m),
-                    num(length)
-                ),
-            );
+            let kind = DataKind::GripOutside { from_tip_m: grip.from_tip_m, to_tip_m: grip.to_tip_m, length_m: length };
+            ck.at(Some(gs.clone()), "profile.grip", kind);
         }
         ck.within(&gs, "profile.grip.over_shaft_m", grip.over_shaft_m, (0.0, 0.02), "m");
         let roughness_m = p.surface_roughness_m.as_ref().map_or(0.0, |r| *r.get_ref());
@@ -125,11 +116,11 @@ impl Profile {
         if let Some(rs) = &raw.javelin.rule_set
             && let Some(why) = crate::rules::unknown(rs.get_ref())
         {
-            ck.at(Some(rs.span()), "javelin.rule_set", why);
+            ck.at(Some(rs.span()), "javelin.rule_set", DataKind::RuleSet(why));
         }
         let name = raw.javelin.name.get_ref().clone();
         if let Some(pr) = crate::text::text_problem(&name) {
-            ck.at(Some(raw.javelin.name.span()), "javelin.name", pr);
+            ck.at(Some(raw.javelin.name.span()), "javelin.name", DataKind::Text(pr));
         }
         if !ck.errors.is_empty() {
             return Err(DataErrors(ck.errors));
@@ -160,7 +151,7 @@ impl Profile {
                 } else {
                     p.field.replace("javelin.", "profile (computed) ")
                 };
-                ck.at(Some(span), field, p.message);
+                ck.at(Some(span), field, DataKind::Field(p.kind));
             }
             return Err(DataErrors(ck.errors));
         }
@@ -176,15 +167,8 @@ fn check_mass(ck: &mut Checker<'_>, p: &RawProfile, length: f64) -> Option<Mass>
             ck.within(&s, "profile.mass.mass_kg", v.mass_kg, (0.1, 5.0), "kg");
             if !(v.cg_from_tip_m.is_finite() && v.cg_from_tip_m > 0.0 && (length.is_nan() || v.cg_from_tip_m < length))
             {
-                ck.at(
-                    Some(s.clone()),
-                    "profile.mass.cg_from_tip_m",
-                    format!(
-                        "the CG must lie inside the javelin (0 to {} m), found {}",
-                        num(length),
-                        num(v.cg_from_tip_m)
-                    ),
-                );
+                let kind = DataKind::CgOutside { cg_m: v.cg_from_tip_m, length_m: length };
+                ck.at(Some(s.clone()), "profile.mass.cg_from_tip_m", kind);
             }
             if let Some(i) = v.pitch_inertia_kgm2 {
                 ck.within(&s, "profile.mass.pitch_inertia_kgm2", i, (0.001, 10.0), "kg m^2");
@@ -215,11 +199,11 @@ fn check_mass(ck: &mut Checker<'_>, p: &RawProfile, length: f64) -> Option<Mass>
             }
         }
         (Some(m), Some(_)) => {
-            ck.at(Some(m.span()), "profile.mass", "give [profile.mass] (measured) or [profile.parts], not both");
+            ck.at(Some(m.span()), "profile.mass", DataKind::MassTwice);
             return None;
         }
         (None, None) => {
-            ck.at(Some(p.grip.span()), "profile.mass", "missing: [profile.mass] (measured) or [profile.parts]");
+            ck.at(Some(p.grip.span()), "profile.mass", DataKind::MassMissing);
             return None;
         }
     })
@@ -230,45 +214,30 @@ fn check_mass(ck: &mut Checker<'_>, p: &RawProfile, length: f64) -> Option<Mass>
 fn check_stations(ck: &mut Checker<'_>, raw: &Spanned<Vec<Spanned<toml::Value>>>) -> Vec<[f64; 2]> {
     let rows = raw.get_ref();
     if rows.len() < 3 || rows.len() > MAX_STATIONS {
-        ck.at(
-            Some(raw.span()),
-            "profile.stations",
-            format!("needs three to {MAX_STATIONS} stations (tip, largest diameter, tail, ...), found {}", rows.len()),
-        );
+        let kind = DataKind::StationCount { found: rows.len(), most: MAX_STATIONS };
+        ck.at(Some(raw.span()), "profile.stations", kind);
         return Vec::new();
     }
     let mut out: Vec<[f64; 2]> = Vec::with_capacity(rows.len());
     for (i, r) in rows.iter().enumerate() {
         let field = format!("profile.stations[{i}]");
         let Some([x, d]) = pair(r.get_ref()) else {
-            ck.at(
-                Some(r.span()),
-                field,
-                format!("expected two finite numbers [from tip m, diameter m], found {}", shown(r.get_ref())),
-            );
+            ck.at(Some(r.span()), field, DataKind::StationNotPair(shown(r.get_ref())));
             continue;
         };
         if i == 0 && x != 0.0 {
-            ck.at(Some(r.span()), &field, format!("the first station is the tip, at 0 m; found {}", num(x)));
+            ck.at(Some(r.span()), &field, DataKind::TipNotAtZero(x));
         }
         if let Some(prev) = out.last()
             && x <= prev[0]
         {
-            ck.at(
-                Some(r.span()),
-                &field,
-                format!(
-                    "{} m comes after {} m: stations must be strictly increasing from the tip",
-                    num(x),
-                    num(prev[0])
-                ),
-            );
+            ck.at(Some(r.span()), &field, DataKind::StationOrder { at_m: x, before_m: prev[0] });
         }
         if !(0.0..=0.05).contains(&d) {
-            ck.at(Some(r.span()), &field, format!("a diameter of 0 to 0.05 m is expected, found {}", num(d)));
+            ck.at(Some(r.span()), &field, DataKind::Diameter(d));
         }
         if !(0.0..=4.0).contains(&x) {
-            ck.at(Some(r.span()), &field, format!("a station 0 to 4 m from the tip is expected, found {}", num(x)));
+            ck.at(Some(r.span()), &field, DataKind::StationPlace(x));
         }
         out.push([x, d]);
     }
@@ -306,7 +275,8 @@ fn read_error(text: &str, file: &str, e: &toml::de::Error) -> DataErrors {
         {
             err.field = format!("the table header {}", crate::text::printable(t));
         }
-        err.message = plain_words(&err.message);
+        let DataKind::Syntax(message) = &mut err.kind else { continue };
+        *message = plain_words(message);
         // A table where something else was written: say which keys it holds.
         let keys = match err.field.as_str() {
             "profile.parts.head" => Some("{ length_m, mass_kg }"),
@@ -316,9 +286,9 @@ fn read_error(text: &str, file: &str, e: &toml::de::Error) -> DataErrors {
             _ => None,
         };
         if let Some(keys) = keys
-            && err.message.ends_with("expected a table")
+            && message.ends_with("expected a table")
         {
-            err.message = format!("{} {keys}", err.message);
+            *message = format!("{message} {keys}");
         }
     }
     errors

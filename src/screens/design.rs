@@ -191,7 +191,7 @@ fn diameter_mm(typed: &str) -> Result<f64, Entry> {
 
 /// The first problem of a profile's checks, without the file and line (the screen has no file).
 fn first_problem(e: &crate::table::DataErrors) -> String {
-    e.0.first().map_or_else(|| e.to_string(), |p| format!("{}: {}", p.field, p.message))
+    e.0.first().map_or_else(|| e.to_string(), |p| format!("{}: {}", p.field, p.kind))
 }
 
 /// What the screen shows of `p`: its table (the model F flies), its key numbers and the rules it breaks.

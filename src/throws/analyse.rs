@@ -45,7 +45,7 @@ pub(super) fn flown_throws<'a>(
                     file: file.into(),
                     line: throws[i].line,
                     column: matches!(e, FlightError::BelowGround { .. }).then(|| "height_m".into()),
-                    message: e.to_string(),
+                    kind: super::BadRowKind::Flight(e),
                     hint: None,
                 }),
             }

@@ -89,7 +89,7 @@ impl Javelins {
                 file: file.into(),
                 line: t.line,
                 column: t.javelin.is_some().then(|| "javelin".into()),
-                message: if t.javelin.is_some() { why } else { format!("the javelin of rows that name none: {why}") },
+                kind: super::BadRowKind::Javelin { why, named: t.javelin.is_some() },
                 hint: None,
             });
         }

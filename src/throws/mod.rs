@@ -27,7 +27,8 @@ pub use javelins::{Javelins, same_javelin};
 pub use loaded::Loaded;
 pub use read::{ReadOptions, Throw, ThrowsFile, parse};
 pub use report::{AthleteOptimum, AthleteReport, Fit, ModelReport, ReleaseStats, Report, SingleChange, ThrowResult};
-pub use rows::{BadRow, BadRowList, LoadError, MAX_ROWS_SHOWN, ReadHint, ThrowsError};
+pub use row::DateProblem;
+pub use rows::{BadRow, BadRowKind, BadRowList, LoadError, MAX_ROWS_SHOWN, ReadHint, ThrowsError};
 
 /// Every column a throws file may have, in the order of docs/throws.md.
 pub const COLUMNS: [&str; 13] = [

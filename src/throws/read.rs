@@ -1,8 +1,8 @@
 //! The reader: a throws file's text to its throws, row by row, every bad row named with its line and column
 //! (the checks of one row are in `row`).
 
-use super::row::{EXPORT_HINT, RawRow, check_row, has_decimal_comma};
-use super::rows::{BadRow, BadRowList, ReadHint, ThrowsError};
+use super::row::{RawRow, check_row, has_decimal_comma};
+use super::rows::{BadRow, BadRowKind, BadRowList, ReadHint, ThrowsError};
 use super::{COLUMNS, MAX_THROWS, REQUIRED};
 use crate::flight::{End, Release};
 use serde::Serialize;
@@ -73,22 +73,16 @@ pub fn parse(text: &str, file: &str, opts: &ReadOptions) -> Result<ThrowsFile, T
         }
     }
     if throws.len() > MAX_THROWS {
-        return Err(rd.whole(
-            header_line,
-            format!(
-                "{} throws: at most {MAX_THROWS} are read at once (split the file by athlete or season)",
-                throws.len()
-            ),
-        ));
+        return Err(rd.whole(header_line, BadRowKind::TooManyThrows(throws.len())));
     }
     if !bad_rows.is_empty() && !opts.skip_bad {
         return Err(ThrowsError(bad_rows));
     }
     if throws.is_empty() {
-        let why = if bad_rows.is_empty() { "the file has a header and no throws" } else { "every row is bad" };
+        let kind = BadRowKind::NothingToFly { every_row_bad: !bad_rows.is_empty() };
         let mut all = bad_rows;
         // The whole file's word is said even when the list is full.
-        all.rows.push(rd.bad(header_line, None, format!("{why}: nothing to fly")));
+        all.rows.push(rd.bad(header_line, None, kind));
         return Err(ThrowsError(all));
     }
     Ok(ThrowsFile { throws, skipped: bad_rows })
@@ -102,13 +96,13 @@ struct Reader<'a> {
 
 impl Reader<'_> {
     /// A bad row at `line`.
-    fn bad(&self, line: usize, column: Option<&str>, message: String) -> BadRow {
-        BadRow { file: self.file.to_string(), line, column: column.map(str::to_string), message, hint: None }
+    fn bad(&self, line: usize, column: Option<&str>, kind: BadRowKind) -> BadRow {
+        BadRow { file: self.file.to_string(), line, column: column.map(str::to_string), kind, hint: None }
     }
 
     /// The whole file refused for one reason.
-    fn whole(&self, line: usize, message: String) -> ThrowsError {
-        ThrowsError::one(self.bad(line, None, message))
+    fn whole(&self, line: usize, kind: BadRowKind) -> ThrowsError {
+        ThrowsError::one(self.bad(line, None, kind))
     }
 
     /// One line as a CSV record. A line without quotes is its fields between delimiters, trimmed (what the
@@ -135,23 +129,15 @@ impl Reader<'_> {
             None => (1, csv::StringRecord::new()),
             Some((i, l)) => match self.split(l) {
                 Ok(h) => (i + 1, h),
-                Err(e) => return Err(self.whole(i + 1, format!("the header row cannot be read: {e}"))),
+                Err(e) => return Err(self.whole(i + 1, BadRowKind::HeaderUnreadable(e.to_string()))),
             },
         };
         if headers.is_empty() || headers.iter().all(str::is_empty) {
-            return Err(self.whole(
-                1,
-                format!("the file is empty: expected a header row naming the columns ({})", REQUIRED.join(", ")),
-            ));
+            return Err(self.whole(1, BadRowKind::Empty));
         }
         if self.opts.delimiter == b',' && headers.len() == 1 && headers[0].contains(';') {
-            let message = format!(
-                "the header is separated by semicolons ('{}'), as spreadsheets write CSV in many locales: \
-                    {EXPORT_HINT}, or read it as separated by semicolons (with decimal commas if numbers are written \
-                    30,5)",
-                &headers[0]
-            );
-            let row = BadRow { hint: Some(ReadHint::Semicolons), ..self.bad(line, None, message) };
+            let kind = BadRowKind::HeaderSemicolons(headers[0].to_string());
+            let row = BadRow { hint: Some(ReadHint::Semicolons), ..self.bad(line, None, kind) };
             return Err(ThrowsError::one(row));
         }
         let errors = self.header_problems(line, &headers);
@@ -163,26 +149,18 @@ impl Reader<'_> {
         let mut errors = Vec::new();
         for (i, h) in headers.iter().enumerate() {
             if !COLUMNS.contains(&h) {
-                errors.push(self.bad(
-                    line,
-                    Some(h),
-                    format!("unknown column '{}'; the columns are {}", crate::text::printable(h), COLUMNS.join(", ")),
-                ));
+                errors.push(self.bad(line, Some(h), BadRowKind::UnknownColumn(h.to_string())));
             } else if headers.iter().take(i).any(|g| g == h) {
-                errors.push(self.bad(line, Some(h), "the column is named twice".into()));
+                errors.push(self.bad(line, Some(h), BadRowKind::ColumnTwice));
             }
         }
         for r in REQUIRED {
             if !headers.iter().any(|h| h == r) {
-                errors.push(self.bad(line, Some(r), "this column is needed and the header does not have it".into()));
+                errors.push(self.bad(line, Some(r), BadRowKind::ColumnMissing));
             }
         }
         if !headers.iter().any(|h| h == "attack_deg" || h == "attitude_deg") {
-            errors.push(self.bad(
-                line,
-                Some("attack_deg"),
-                "one of attack_deg (alpha_K(0)) or attitude_deg (theta(0)) is needed".into(),
-            ));
+            errors.push(self.bad(line, Some("attack_deg"), BadRowKind::NoAttackColumn));
         }
         errors
     }
@@ -192,11 +170,9 @@ impl Reader<'_> {
         // A quote opened and not closed on its line swallows the fields after it: say so, with the column.
         if l.matches('"').count() % 2 == 1 {
             let before = l[..l.find('"').unwrap_or(0)].matches(char::from(self.opts.delimiter)).count();
-            let message =
-                "a quote (\") opens this field and is not closed on the line: close it, or remove it".to_string();
-            return Err(vec![self.bad(line, headers.get(before), message)]);
+            return Err(vec![self.bad(line, headers.get(before), BadRowKind::UnclosedQuote)]);
         }
-        let record = self.split(l).map_err(|e| vec![self.bad(line, None, format!("cannot be read as CSV: {e}"))])?;
+        let record = self.split(l).map_err(|e| vec![self.bad(line, None, BadRowKind::NotCsv(e.to_string()))])?;
         if record.iter().all(str::is_empty) {
             return Ok(None);
         }
@@ -204,21 +180,13 @@ impl Reader<'_> {
             let sep = char::from(self.opts.delimiter);
             let decimal_commas = sep == ',' && record.iter().any(|f| f.chars().all(|c| c.is_ascii_digit() || c == '-'));
             let split = decimal_commas && record.len() > headers.len();
-            let hint = if split {
-                format!(
-                    " (numbers with decimal commas, like 30,5, split a field in two: {EXPORT_HINT}, or read it as \
-                        separated by semicolons with decimal commas)"
-                )
-            } else {
-                String::new()
-            };
-            let row =
-                self.bad(line, None, format!("{} fields where the header has {}{hint}", record.len(), headers.len()));
+            let kind = BadRowKind::FieldCount { found: record.len(), expected: headers.len(), decimal_commas: split };
+            let row = self.bad(line, None, kind);
             return Err(vec![BadRow { hint: split.then_some(ReadHint::Semicolons), ..row }]);
         }
         let raw: RawRow = record
             .deserialize(Some(headers))
-            .map_err(|e| vec![self.bad(line, None, format!("cannot be read: {e}"))])?;
+            .map_err(|e| vec![self.bad(line, None, BadRowKind::Unreadable(e.to_string()))])?;
         check_row(&raw, line, self.opts).map(Some).map_err(|problems| {
             let commas = !self.opts.decimal_comma && record.iter().any(has_decimal_comma);
             let hint = commas.then_some(ReadHint::DecimalComma);

@@ -2,6 +2,7 @@
 //! attitude, the date on the calendar, the landing and the names; every problem as (column, message).
 
 use super::read::{ReadOptions, Throw};
+use super::rows::BadRowKind;
 use super::{ATTACK_ATTITUDE_TOLERANCE_DEG, BEHIND_LINE_LIMITS_M, DISTANCE_LIMITS_M};
 use crate::flight::{End, Release};
 use crate::inputs::{self, Var, Verdict};
@@ -33,65 +34,55 @@ pub(super) struct RawRow {
 
 pub(super) const EXPORT_HINT: &str = "export the sheet as comma-separated CSV with decimal points";
 
+/// A problem of one row: its column and what is wrong.
+type Problem = (&'static str, BadRowKind);
+
 /// A number from one column: finite, with the decimal point (or comma, when asked for).
-fn number(column: &'static str, text: &str, opts: &ReadOptions) -> Result<f64, (&'static str, String)> {
-    let shown = crate::text::printable(text);
+fn number(column: &'static str, text: &str, opts: &ReadOptions) -> Result<f64, Problem> {
     let t = if opts.decimal_comma { text.replace(',', ".") } else { text.to_string() };
     match t.parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
-        Ok(_) => Err((column, format!("'{shown}' is not a finite number"))),
+        Ok(_) => Err((column, BadRowKind::NotFinite(text.into()))),
         Err(_) if !opts.decimal_comma && has_decimal_comma(text) => {
-            Err((column, format!("'{shown}' has a decimal comma: {EXPORT_HINT}, or read it with decimal commas")))
+            Err((column, BadRowKind::DecimalComma(text.into())))
         }
-        Err(_) => Err((column, format!("'{shown}' is not a number"))),
+        Err(_) => Err((column, BadRowKind::NotANumber(text.into()))),
     }
 }
 
 /// Checks a value of a release variable against its hard limits (docs/inputs.md).
-fn limited(column: &'static str, var: Var, v: f64) -> Result<f64, (&'static str, String)> {
+fn limited(column: &'static str, var: Var, v: f64) -> Result<f64, Problem> {
     match inputs::check(var, v) {
-        Verdict::Refused(m) if var == Var::Speed => Err((column, release_speed_refused(&m))),
-        Verdict::Refused(m) => Err((column, m.to_string())),
+        // A measured speed is called what it is: the release speed VK(0) itself, not the nominal speed VN
+        // the limits are written for (the same limits hold for both).
+        Verdict::Refused(m) if var == Var::Speed => Err((column, BadRowKind::SpeedRefused(m))),
+        Verdict::Refused(m) => Err((column, BadRowKind::Refused(m))),
         _ => Ok(v),
     }
 }
 
-/// A measured release speed outside the speed's hard limits, called what it is: the release speed VK(0)
-/// itself, not the nominal speed VN the limits are written for (the same limits hold for both).
-fn release_speed_refused(p: &inputs::InputProblem) -> String {
-    let s = p.var.spec();
-    let [lo, hi] = p.range();
-    let low = if s.lower_exclusive { format!("above {lo}") } else { format!("at least {lo}") };
-    format!(
-        "the release speed VK(0) = {} {} is outside the limits: it must be {low} and at most {hi} {}",
-        crate::text::num(p.value),
-        s.unit,
-        s.unit
-    )
-}
-
-/// `v` inside `[lo, hi]` (with `lower_exclusive`, above `lo`); `what` says the range in words.
+/// `v` inside `[lo, hi]` (with `lower_exclusive`, above `lo`); `range` says the range in words.
 fn within(
     column: &'static str,
     v: f64,
     [lo, hi]: [f64; 2],
     lower_exclusive: bool,
-    what: &str,
-) -> Result<f64, (&'static str, String)> {
+    range: &'static str,
+) -> Result<f64, Problem> {
     if (lo..=hi).contains(&v) && !(lower_exclusive && v <= lo) {
         Ok(v)
     } else {
-        Err((column, format!("{} m is outside {what}", crate::text::num(v))))
+        Err((column, BadRowKind::Outside { value_m: v, range }))
     }
 }
 
 /// The throw a row describes, or every problem with it as (column, message).
-pub(super) fn check_row(raw: &RawRow, line: usize, opts: &ReadOptions) -> Result<Throw, Vec<(&'static str, String)>> {
+pub(super) fn check_row(raw: &RawRow, line: usize, opts: &ReadOptions) -> Result<Throw, Vec<Problem>> {
     let mut problems = Vec::new();
     let mut need = |column: &'static str, v: &Option<String>| -> Option<f64> {
         match v.as_deref() {
             None => {
-                problems.push((column, "is empty; a number is needed".to_string()));
+                problems.push((column, BadRowKind::NumberMissing));
                 None
             }
             Some(t) => number(column, t, opts).map_err(|e| problems.push(e)).ok(),
@@ -109,7 +100,7 @@ pub(super) fn check_row(raw: &RawRow, line: usize, opts: &ReadOptions) -> Result
     let pitch = opt("pitch_rate_dps", &raw.pitch_rate_dps).unwrap_or(0.0);
     let wind = opt("wind_mps", &raw.wind_mps).unwrap_or(0.0);
     let behind = opt("behind_line_m", &raw.behind_line_m).unwrap_or(0.0);
-    let mut checked = |r: Result<f64, (&'static str, String)>| r.map_err(|e| problems.push(e)).ok();
+    let mut checked = |r: Result<f64, Problem>| r.map_err(|e| problems.push(e)).ok();
     let speed = speed.and_then(|v| checked(limited("release_speed_mps", Var::Speed, v)));
     let angle = angle.and_then(|v| checked(limited("angle_deg", Var::Angle, v)));
     let height = height.and_then(|v| checked(limited("height_m", Var::Height, v)));
@@ -153,51 +144,38 @@ pub(super) fn check_row(raw: &RawRow, line: usize, opts: &ReadOptions) -> Result
 
 /// alpha_K(0) from the row's attack angle, or from its attitude and release angle; an error where they
 /// disagree or neither is given (`None`: it cannot be had, and another column says why).
-fn attack_of(
-    attack: Option<f64>,
-    attitude: Option<f64>,
-    angle: Option<f64>,
-) -> Result<Option<f64>, (&'static str, String)> {
+fn attack_of(attack: Option<f64>, attitude: Option<f64>, angle: Option<f64>) -> Result<Option<f64>, Problem> {
     match (attack, attitude, angle) {
-        (Some(k), Some(th), Some(psi)) if (th - psi - k).abs() > ATTACK_ATTITUDE_TOLERANCE_DEG => Err((
-            "attitude_deg",
-            format!(
-                "attitude {} deg minus angle {} deg is {} deg, but attack_deg says {} deg (they may differ by \
-                    {ATTACK_ATTITUDE_TOLERANCE_DEG} deg at most)",
-                crate::text::num(th),
-                crate::text::num(psi),
-                crate::text::num(th - psi),
-                crate::text::num(k)
-            ),
-        )),
+        (Some(k), Some(th), Some(psi)) if (th - psi - k).abs() > ATTACK_ATTITUDE_TOLERANCE_DEG => {
+            Err(("attitude_deg", BadRowKind::AttackDisagrees { attitude_deg: th, angle_deg: psi, attack_deg: k }))
+        }
         (Some(k), _, _) => limited("attack_deg", Var::Attack, k).map(Some),
         (None, Some(th), Some(psi)) => limited("attitude_deg", Var::Attack, th - psi).map(Some),
-        (None, None, _) => Err(("attack_deg", "is empty, and so is attitude_deg: one of them is needed".into())),
+        (None, None, _) => Err(("attack_deg", BadRowKind::AttackMissing)),
         (None, Some(_), None) => Ok(None),
     }
 }
 
 /// The row's text columns checked (date, landing, names): the landing recorded, or the problems.
-fn text_fields(raw: &RawRow) -> Result<Option<End>, Vec<(&'static str, String)>> {
+fn text_fields(raw: &RawRow) -> Result<Option<End>, Vec<Problem>> {
     let mut problems = Vec::new();
     if let Some(d) = &raw.date
         && let Err(why) = date_problem(d)
     {
-        problems.push(("date", format!("'{}' is not a date: {why}", crate::text::printable(d))));
+        problems.push(("date", BadRowKind::NotADate { text: d.clone(), why }));
     }
     let landing = match raw.landing.as_deref().map(str::to_ascii_lowercase).as_deref() {
         None => None,
         Some("tip") => Some(End::Tip),
         Some("tail") => Some(End::Tail),
         Some(_) => {
-            let shown = crate::text::printable(raw.landing.as_deref().unwrap_or_default());
-            problems.push(("landing", format!("'{shown}' is not a landing: expected tip, tail or blank")));
+            problems.push(("landing", BadRowKind::NotALanding(raw.landing.clone().unwrap_or_default())));
             None
         }
     };
     for (column, text) in [("athlete", &raw.athlete), ("javelin", &raw.javelin)] {
         if let Some(p) = text.as_deref().and_then(crate::text::text_problem) {
-            problems.push((column, p));
+            problems.push((column, BadRowKind::Text(p)));
         }
     }
     if problems.is_empty() { Ok(landing) } else { Err(problems) }
@@ -205,7 +183,7 @@ fn text_fields(raw: &RawRow) -> Result<Option<End>, Vec<(&'static str, String)>>
 
 /// Why a text is not a date of the calendar written YYYY-MM-DD.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum DateProblem {
+pub enum DateProblem {
     /// Not written YYYY-MM-DD.
     Shape,
     /// A month outside 1 to 12.

@@ -5,6 +5,7 @@
 use javelin::aero::{AeroModel, ModelSource};
 use javelin::catalog;
 use javelin::profile::{self, CALIBRATED, Constants, KeyNumbers, Profile, Stability};
+use javelin::table::DataKind;
 
 fn bundled_profile(name: &str) -> Profile {
     Profile::from_toml(catalog::bundled_text(name).unwrap(), name).unwrap()
@@ -286,7 +287,11 @@ fn a_profile_files_mistakes_are_named_where_they_are() {
     let err = |text: &str| Profile::from_toml(text, "bad.toml").expect_err("refused").0;
     let bad = good.replacen("[1.80, 0.0250]", "[1.80, \"x\"]", 1);
     let e = err(&bad);
-    assert!(e.iter().any(|d| d.field == "profile.stations[4]" && d.message.contains("two finite numbers")), "{e:?}");
+    assert!(
+        e.iter().any(|d| d.field == "profile.stations[4]"
+            && matches!(&d.kind, DataKind::StationNotPair(s) if s == "[1.8, \"x\"]")),
+        "{e:?}"
+    );
     let bad = good.replacen("[profile]", "[profile", 1);
     let e = err(&bad);
     assert!(e[0].field.contains("[profile") && e[0].line == Some(line_of(&bad, "[profile")), "{e:?}");
@@ -308,5 +313,10 @@ fn a_profile_files_mistakes_are_named_where_they_are() {
         1,
     );
     let e = err(&bad);
-    assert!(e.iter().any(|d| d.field == "profile.stations" && d.message.contains("2000")), "{e:?}");
+    assert!(
+        e.iter()
+            .any(|d| d.field == "profile.stations"
+                && matches!(d.kind, DataKind::StationCount { found: 2001, most: 2000 })),
+        "{e:?}"
+    );
 }

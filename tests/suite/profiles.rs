@@ -4,6 +4,7 @@
 use javelin::aero::ModelSource;
 use javelin::catalog;
 use javelin::profile::{self, Constants, Mass, Profile};
+use javelin::table::DataKind;
 
 fn bundled_profile(name: &str) -> Profile {
     let path = format!("{}/models/{name}.toml", env!("CARGO_MANIFEST_DIR"));
@@ -36,17 +37,26 @@ fn a_uniform_rod_has_the_inertia_of_a_rod() {
 fn a_bad_profile_is_named_by_line_and_field() {
     let good =
         std::fs::read_to_string(format!("{}/models/apollo-men-800-profile.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
-    for (from, to, field, words) in [
-        ("[1.80, 0.0250]", "[0.20, 0.0250]", "profile.stations[4]", "strictly increasing"),
-        ("[0.0, 0.0], [0.30", "[0.1, 0.0], [0.30", "profile.stations[0]", "the first station is the tip"),
-        ("[0.92, 0.0290]", "[0.92, 0.290]", "profile.stations[2]", "a diameter of 0 to 0.05 m"),
-        ("from_tip_m = 0.92", "from_tip_m = 3.92", "profile.grip", "inside the javelin"),
-        ("cg_from_tip_m = 0.99", "cg_from_tip_m = 2.99", "profile.mass.cg_from_tip_m", "inside the javelin"),
-        ("mass_kg = 0.80", "mass_kg = 80", "profile.mass.mass_kg", "0.1 to 5 kg"),
-    ] {
+    let cases: [(&str, &str, &str, fn(&DataKind) -> bool); 6] = [
+        ("[1.80, 0.0250]", "[0.20, 0.0250]", "profile.stations[4]", |k| {
+            matches!(k, DataKind::StationOrder { at_m: 0.2, .. })
+        }),
+        ("[0.0, 0.0], [0.30", "[0.1, 0.0], [0.30", "profile.stations[0]", |k| matches!(k, DataKind::TipNotAtZero(0.1))),
+        ("[0.92, 0.0290]", "[0.92, 0.290]", "profile.stations[2]", |k| matches!(k, DataKind::Diameter(0.29))),
+        ("from_tip_m = 0.92", "from_tip_m = 3.92", "profile.grip", |k| {
+            matches!(k, DataKind::GripOutside { from_tip_m: 3.92, .. })
+        }),
+        ("cg_from_tip_m = 0.99", "cg_from_tip_m = 2.99", "profile.mass.cg_from_tip_m", |k| {
+            matches!(k, DataKind::CgOutside { cg_m: 2.99, .. })
+        }),
+        ("mass_kg = 0.80", "mass_kg = 80", "profile.mass.mass_kg", |k| {
+            matches!(k, DataKind::OutOfRange { value: 80.0, lo: 0.1, hi: 5.0, unit: "kg" })
+        }),
+    ];
+    for (from, to, field, kind) in cases {
         let bad = good.replacen(from, to, 1);
         let e = Profile::from_toml(&bad, "bad.toml").expect_err(to).0;
-        assert!(e.iter().any(|d| d.field == field && d.message.contains(words) && d.line.is_some()), "{to}: {e:?}");
+        assert!(e.iter().any(|d| d.field == field && kind(&d.kind) && d.line.is_some()), "{to}: {e:?}");
     }
 }
 

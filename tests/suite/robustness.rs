@@ -114,7 +114,7 @@ fn mutated_model_files_are_errors_not_panics() {
         match TableModel::from_toml(&mutated, "mutated.toml") {
             Err(e) => {
                 for d in &e.0 {
-                    assert!(!d.message.is_empty() && !d.field.is_empty(), "{d:?}");
+                    assert!(!d.kind.to_string().is_empty() && !d.field.is_empty(), "{d:?}");
                 }
             }
             // A mutated file that loads is a javelin: it flies a typical release and random ones, or says why.

@@ -1,8 +1,9 @@
 //! TOML format 1: every shipped file loads, and every class of bad input gets a message naming the file,
 //! the line and the field.
 use javelin::aero::AeroModel;
+use javelin::aero::{CoefProblem, FieldKind};
 use javelin::catalog;
-use javelin::table::TableModel;
+use javelin::table::{DataKind, RowProblem, TableModel};
 
 const GOOD: &str = r#"format = 1
 
@@ -30,15 +31,15 @@ points = [
 "#;
 
 /// Replaces `from` (which must occur) by `to` in the good file, and asserts the one error names `line`
-/// and a field containing `field`, and that its message contains `says`.
-fn check(from: &str, to: &str, line: usize, field: &str, says: &str) {
+/// and a field containing `field`, and that its kind is `kind` (a reader's words contain `says`).
+fn check(from: &str, to: &str, line: usize, field: &str, kind: fn(&DataKind) -> bool) {
     assert!(GOOD.contains(from), "case text {from:?} not in the good file");
     let text = GOOD.replacen(from, to, 1);
     let errs = TableModel::from_toml(&text, "case.toml").expect_err(&format!("{from} -> {to} should fail")).0;
     let e = errs.iter().find(|e| e.field.contains(field)).unwrap_or_else(|| panic!("no error on {field}: {errs:?}"));
     assert_eq!(e.line, Some(line), "{e}");
     assert_eq!(e.file, "case.toml");
-    assert!(e.message.contains(says), "message {:?} should say {says:?}", e.message);
+    assert!(kind(&e.kind), "{from} -> {to}: {:?}", e.kind);
     assert!(e.to_string().starts_with(&format!("case.toml:{line}: ")), "{e}");
 }
 
@@ -51,26 +52,64 @@ fn the_good_file_loads() {
 
 #[test]
 fn bad_files_name_line_and_field() {
-    check("maker = \"tests\"", "maker = \"tests\"\ncolour = \"red\"", 6, "colour", "unknown field");
-    check("mass_kg = 0.8", "mass_kg = \"heavy\"", 6, "mass_kg", "invalid type");
-    check("mass_kg = 0.8", "mass_kg = -0.8", 6, "javelin.mass_kg", "expected 0.1 to 5 kg");
-    check("length_m = 2.7", "length_m = nan", 7, "javelin.length_m", "finite");
-    check("cg_from_tip_m = 0.99", "cg_from_tip_m = 2.9", 9, "javelin.cg_from_tip_m", "inside the javelin");
-    check("pitch_inertia_kgm2 = 0.42", "pitch_inertia_kgm2 = inf", 10, "pitch_inertia_kgm2", "finite");
-    check("reference_area_m2 = 0.0783", "reference_area_m2 = 0", 13, "aero.reference_area_m2", "not plausible");
-    check("format = 1", "format = 2", 1, "format", "reads format 1");
-    check("[10.0, 0.03, 0.025, -0.002]", "[0.0, 0.03, 0.025, -0.002]", 21, "points[1]", "appears twice");
-    check("[20.0, 0.09, 0.05, -0.007]", "[5.0, 0.09, 0.05, -0.007]", 22, "points[2]", "strictly increasing");
-    check("[10.0, 0.03, 0.025, -0.002]", "[10.0, 0.03, nan, -0.002]", 21, "points[1]", "cd is not a finite number");
-    check("[10.0, 0.03, 0.025, -0.002]", "[10.0, 0.03, -0.025, -0.002]", 21, "points[1]", "cd must not be negative");
-    check("[10.0, 0.03, 0.025, -0.002]", "[10.0, 0.03, 0.025]", 21, "points[1]", "expected 4 numbers");
-    check("[0.0, 0.0, 0.02, 0.0],", "[-5.0, 0.0, 0.02, 0.0],", 20, "points[0]", "alpha >= 0");
+    check(
+        "maker = \"tests\"",
+        "maker = \"tests\"\ncolour = \"red\"",
+        6,
+        "colour",
+        |k| matches!(k, DataKind::Syntax(w) if w.contains("unknown field")),
+    );
+    check(
+        "mass_kg = 0.8",
+        "mass_kg = \"heavy\"",
+        6,
+        "mass_kg",
+        |k| matches!(k, DataKind::Syntax(w) if w.contains("invalid type")),
+    );
+    check("mass_kg = 0.8", "mass_kg = -0.8", 6, "javelin.mass_kg", |k| {
+        matches!(k, DataKind::Field(FieldKind::Implausible { value: -0.8, lo: 0.1, hi: 5.0, unit: "kg" }))
+    });
+    check(
+        "length_m = 2.7",
+        "length_m = nan",
+        7,
+        "javelin.length_m",
+        |k| matches!(k, DataKind::Field(FieldKind::NotFinite { value, .. }) if value.is_nan()),
+    );
+    check("cg_from_tip_m = 0.99", "cg_from_tip_m = 2.9", 9, "javelin.cg_from_tip_m", |k| {
+        matches!(k, DataKind::Field(FieldKind::CgOutside { cg_m: 2.9, length_m: 2.7 }))
+    });
+    check("pitch_inertia_kgm2 = 0.42", "pitch_inertia_kgm2 = inf", 10, "pitch_inertia_kgm2", |k| {
+        matches!(k, DataKind::Field(FieldKind::NotFinite { value: f64::INFINITY, .. }))
+    });
+    check("reference_area_m2 = 0.0783", "reference_area_m2 = 0", 13, "aero.reference_area_m2", |k| {
+        matches!(k, DataKind::Field(FieldKind::Implausible { value: 0.0, unit: "m^2", .. }))
+    });
+    check("format = 1", "format = 2", 1, "format", |k| matches!(k, DataKind::Format { found: 2 }));
+    check("[10.0, 0.03, 0.025, -0.002]", "[0.0, 0.03, 0.025, -0.002]", 21, "points[1]", |k| {
+        matches!(k, DataKind::Row(RowProblem::AlphaTwice(0.0)))
+    });
+    check("[20.0, 0.09, 0.05, -0.007]", "[5.0, 0.09, 0.05, -0.007]", 22, "points[2]", |k| {
+        matches!(k, DataKind::Row(RowProblem::AlphaDecreasing { alpha: 5.0, before: 10.0 }))
+    });
+    check("[10.0, 0.03, 0.025, -0.002]", "[10.0, 0.03, nan, -0.002]", 21, "points[1]", |k| {
+        matches!(k, DataKind::Row(RowProblem::NotFinite { column: "cd", .. }))
+    });
+    check("[10.0, 0.03, 0.025, -0.002]", "[10.0, 0.03, -0.025, -0.002]", 21, "points[1]", |k| {
+        matches!(k, DataKind::Row(RowProblem::Coefficients(CoefProblem::NegativeDrag(-0.025))))
+    });
+    check("[10.0, 0.03, 0.025, -0.002]", "[10.0, 0.03, 0.025]", 21, "points[1]", |k| {
+        matches!(k, DataKind::Row(RowProblem::Length(3)))
+    });
+    check("[0.0, 0.0, 0.02, 0.0],", "[-5.0, 0.0, 0.02, 0.0],", 20, "points[0]", |k| {
+        matches!(k, DataKind::Row(RowProblem::NegativeInSymmetric(-5.0)))
+    });
     check(
         "points = [\n  [0.0, 0.0, 0.02, 0.0],\n  [10.0, 0.03, 0.025, -0.002],\n  [20.0, 0.09, 0.05, -0.007],\n]",
         "points = [[0.0, 0.0, 0.02, 0.0]]",
         19,
         "points",
-        "at least two points",
+        |k| matches!(k, DataKind::TooFewPoints { found: 1 }),
     );
     check(
         "[[aero.table]]\npoints",
@@ -78,9 +117,15 @@ fn bad_files_name_line_and_field() {
             0.0]]\n\n[[aero.table]]\npoints",
         23,
         "aero.table[1].airspeed_mps",
-        "missing",
+        |k| matches!(k, DataKind::AirspeedMissing),
     );
-    check("name = \"Test\"\n", "", 3, "javelin", "missing field `name`");
+    check(
+        "name = \"Test\"\n",
+        "",
+        3,
+        "javelin",
+        |k| matches!(k, DataKind::Syntax(w) if w.contains("missing field `name`")),
+    );
 }
 
 #[test]
@@ -138,5 +183,11 @@ fn unknown_models_and_unreadable_files_are_clear_errors() {
 #[test]
 fn regression_a_syntax_error_inside_an_array_names_the_array() {
     // Found by tests/robustness.rs: a line of "= 3" inside `points` gave an empty field name.
-    check("[10.0, 0.03, 0.025, -0.002],", "= 3,", 21, "aero.table[0].points[1]", "in array");
+    check(
+        "[10.0, 0.03, 0.025, -0.002],",
+        "= 3,",
+        21,
+        "aero.table[0].points[1]",
+        |k| matches!(k, DataKind::Syntax(w) if w.contains("in array")),
+    );
 }
