@@ -84,8 +84,8 @@ pub struct AeroError {
     pub alpha_deg: f64,
     /// Air speed asked for, in m/s.
     pub airspeed_mps: f64,
-    /// What went wrong.
-    pub kind: AeroKind,
+    /// What went wrong (boxed: an error of a flight stays as small as the words it replaced).
+    pub kind: Box<AeroKind>,
 }
 
 /// The kinds of [`AeroError`]: what went wrong, its details as data (the words are made by `Display`).
@@ -407,7 +407,7 @@ fn range_problem(field: &str, value: f64, lo: f64, hi: f64, unit: &'static str) 
 
 fn plausible(field: &str, v: f64) -> Option<FieldProblem> {
     let (_, lo, hi, unit) = PLAUSIBLE.iter().find(|p| p.0 == field)?;
-    range_problem(field, v, *lo, *hi, *unit)
+    range_problem(field, v, *lo, *hi, unit)
 }
 
 impl Javelin {

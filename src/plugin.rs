@@ -457,7 +457,7 @@ impl AeroModel for PluginModel {
             model: self.javelin.name.clone(),
             alpha_deg: alpha_rad.to_degrees(),
             airspeed_mps,
-            kind,
+            kind: Box::new(kind),
         };
         if rc != 0 {
             return Err(fail(AeroKind::PluginCode { plugin: self.from.to_string(), code: rc }));

@@ -210,7 +210,7 @@ fn rules_of(j: &javelin::aero::Javelin, p: &Profile) -> javelin::rules::RulesRep
     r
 }
 
-pub fn run(a: DesignArgs) -> Result<(), String> {
+pub fn run(a: DesignArgs) -> Result<(), super::CliError> {
     // Every output is checked before the first is written: a refused --write-design leaves no table behind.
     if a.write_design.is_some() && !a.optimise {
         return Err("--write-design writes what --optimise finds: give --optimise".into());
@@ -266,7 +266,7 @@ pub fn run(a: DesignArgs) -> Result<(), String> {
                 let _ = std::fs::remove_file(w);
             }
             let taken_back = if written.is_empty() { "" } else { " (nothing written)" };
-            return Err(format!("{flag} {e}{taken_back}"));
+            return Err(format!("{flag} {e}{taken_back}").into());
         }
         written.push(path);
     }

@@ -31,6 +31,31 @@ pub enum CliError {
         /// What the writer refused.
         error: WriteError,
     },
+    /// An output file that is there already (exit 1): the flag that named it, and the flag that would
+    /// overwrite it (`None`: name a new file).
+    Exists {
+        /// The flag that named the file.
+        flag: &'static str,
+        /// What the writer said.
+        error: WriteError,
+        /// The flag that overwrites it, when one does.
+        force: Option<&'static str>,
+    },
+    /// Two outputs of one command that name one file (exit 1).
+    SameFile {
+        /// The flag that named it first.
+        first: &'static str,
+        /// The flag that named it again.
+        second: &'static str,
+        /// The file.
+        path: std::path::PathBuf,
+    },
+    /// A flag's value outside its range, or flags whose values do not go together (exit 1).
+    Flag(super::release::FlagProblem),
+    /// A report's figure that could not be drawn (exit 1).
+    Figure(javelin::report::FigureError),
+    /// The standard output could not be written (exit 1).
+    Output(std::io::Error),
     /// Bad input, worded by the command that found it: a value outside its range, a file's problem (exit 1).
     Input(String),
 }
@@ -40,7 +65,15 @@ impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::Usage(_) => EXIT_USAGE,
-            CliError::Model(_) | CliError::File(_) | CliError::Write { .. } | CliError::Input(_) => EXIT_INPUT,
+            CliError::Model(_)
+            | CliError::File(_)
+            | CliError::Write { .. }
+            | CliError::Exists { .. }
+            | CliError::SameFile { .. }
+            | CliError::Flag(_)
+            | CliError::Figure(_)
+            | CliError::Output(_)
+            | CliError::Input(_) => EXIT_INPUT,
         }
     }
 
@@ -64,6 +97,14 @@ impl fmt::Display for CliError {
             CliError::Write { flag: Some(flag), error: e @ WriteError::Exists(_) } => write!(f, "{flag} {e}"),
             CliError::Write { flag: Some(flag), error } => write!(f, "{flag} {error}"),
             CliError::Write { flag: None, error } => error.fmt(f),
+            CliError::Exists { flag, error, force: Some(force) } => write!(f, "{flag} {error} ({force} overwrites it)"),
+            CliError::Exists { flag, error, force: None } => write!(f, "{flag} {error} (name a new file)"),
+            CliError::SameFile { first, second, path } => {
+                write!(f, "{first} and {second} both name {}: give each its own file", path.display())
+            }
+            CliError::Flag(p) => p.fmt(f),
+            CliError::Figure(e) => e.fmt(f),
+            CliError::Output(e) => write!(f, "cannot write the output: {e}"),
         }
     }
 }
@@ -97,5 +138,11 @@ impl From<FileError> for CliError {
 impl From<WriteError> for CliError {
     fn from(error: WriteError) -> CliError {
         CliError::Write { flag: None, error }
+    }
+}
+
+impl From<super::release::FlagProblem> for CliError {
+    fn from(p: super::release::FlagProblem) -> CliError {
+        CliError::Flag(p)
     }
 }

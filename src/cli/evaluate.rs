@@ -134,8 +134,10 @@ fn report(
             javelin::headless::write_new_file(&path, &bytes).map_err(|e| e.to_string())?;
             Ok(vec![path])
         }
-        (EvaluateFormat::Html, _) => super::write_report(&doc, dir, super::ReportForms::Html),
-        _ => super::write_report(&doc, dir, super::ReportForms::Markdown),
+        (EvaluateFormat::Html, _) => {
+            super::write_report(&doc, dir, super::ReportForms::Html).map_err(|e| e.to_string())
+        }
+        _ => super::write_report(&doc, dir, super::ReportForms::Markdown).map_err(|e| e.to_string()),
     }
 }
 

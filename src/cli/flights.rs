@@ -39,7 +39,7 @@ pub fn column_name(name: &str, unit: &str) -> String {
     if unit.is_empty() || unit == "-" { name.to_string() } else { format!("{name}_{}", unit_key(unit)) }
 }
 
-pub fn fly(args: &ReleaseArgs, format: Format) -> Result<(), String> {
+pub fn fly(args: &ReleaseArgs, format: Format) -> Result<(), super::CliError> {
     let (model, release, env) = args.resolve()?;
     let settings = args.settings()?;
     let f = flight::simulate(&*model, &release, &env, &settings).map_err(|e| e.to_string())?;
@@ -136,7 +136,7 @@ pub fn held_var(h: Held) -> Var {
     }
 }
 
-pub fn optimise_cmd(args: &ReleaseArgs, opts: &OptimiseOptions, format: ReportFormat) -> Result<(), String> {
+pub fn optimise_cmd(args: &ReleaseArgs, opts: &OptimiseOptions, format: ReportFormat) -> Result<(), super::CliError> {
     let (model, release, env) = args.resolve()?;
     let valid_only = opts.valid_only;
     let o = optimise::optimise(&*model, &release, &env, opts).map_err(|e| match e {
@@ -202,7 +202,7 @@ pub fn map_cmd(
     args: &ReleaseArgs,
     opt_q: bool,
     out: Option<(PathBuf, javelin::files::Overwrite)>,
-) -> Result<(), String> {
+) -> Result<(), super::CliError> {
     let out_path = out.as_ref().map(|(p, _)| p.clone());
     let json = match out_path.as_ref().map(|p| p.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase)) {
         None => false,
@@ -212,7 +212,8 @@ pub fn map_cmd(
             return Err(format!(
                 "--out {}: the map is written as FILE.csv or FILE.json (pictures: `javelin shot --screen map`)",
                 out_path.as_ref().map_or_else(String::new, |p| p.display().to_string())
-            ));
+            )
+            .into());
         }
     };
     if let Some((path, overwrite)) = &out {

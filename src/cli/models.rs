@@ -16,7 +16,7 @@ struct ModelShow<'a> {
     rules: String,
 }
 
-pub fn models(action: ModelsAction) -> Result<(), String> {
+pub fn models(action: ModelsAction) -> Result<(), super::CliError> {
     let mut o = out();
     match action {
         ModelsAction::List => {
@@ -82,7 +82,7 @@ pub fn models(action: ModelsAction) -> Result<(), String> {
                     }
                 }
             }
-            if failed > 0 { Err(format!("{failed} of {} model files are invalid", files.len())) } else { Ok(()) }
+            if failed > 0 { Err(format!("{failed} of {} model files are invalid", files.len()).into()) } else { Ok(()) }
         }
     }
 }
@@ -181,7 +181,7 @@ fn describe(m: &Model) -> String {
 }
 
 /// `javelin help columns`: every column of `fly --format csv` with its unit, frame and meaning.
-pub fn columns() -> Result<(), String> {
+pub fn columns() -> Result<(), super::CliError> {
     let mut t =
         String::from("The columns of `javelin fly --format csv` (one row per RK4 step, the last at contact):\n\n");
     t += &format!("{:<14} {:<6} {:<6} meaning\n", "column", "unit", "frame");
@@ -196,7 +196,7 @@ pub fn columns() -> Result<(), String> {
     write_or_fail(out().write_all(t.as_bytes()))
 }
 
-pub fn help(var: Option<Var>) -> Result<(), String> {
+pub fn help(var: Option<Var>) -> Result<(), super::CliError> {
     let vars: Vec<Var> = match var {
         Some(v) => vec![v],
         None => Var::ALL.to_vec(),

@@ -360,7 +360,7 @@ pub fn robust(
     draws: spread::Draws<'_>,
     objective: Objective,
     format: ReportFormat,
-) -> Result<(), String> {
+) -> Result<(), super::CliError> {
     let spread::Draws { sd, n, seed } = draws;
     let (model, release, env) = args.resolve()?;
     let r: RobustOptimum =

@@ -139,12 +139,14 @@ pub fn load(
 
 /// What is written where is checked before any work: the corrected table is TOML, a new file; the report
 /// folder can take the report.
-fn check_outputs(a: &ThrowsArgs) -> Result<(), String> {
+fn check_outputs(a: &ThrowsArgs) -> Result<(), super::CliError> {
     if let Some(path) = &a.write_corrected {
         javelin::files::check_extension(path, &["toml"], "the corrected javelin (a TOML table)")
             .map_err(|e| format!("--write-corrected {e}"))?;
         if std::fs::symlink_metadata(path).is_ok_and(|m| m.is_dir()) {
-            return Err(format!("--write-corrected {}: is a folder; name the new TOML file to write", path.display()));
+            return Err(
+                format!("--write-corrected {}: is a folder; name the new TOML file to write", path.display()).into()
+            );
         }
         javelin::files::check_writable(path, javelin::files::Overwrite::Never).map_err(corrected_write_error)?;
     }
@@ -155,7 +157,7 @@ fn check_outputs(a: &ThrowsArgs) -> Result<(), String> {
     Ok(())
 }
 
-pub fn run(a: ThrowsArgs) -> Result<(), String> {
+pub fn run(a: ThrowsArgs) -> Result<(), super::CliError> {
     let delimiter = u8::try_from(a.delimiter)
         .ok()
         .filter(|d| (d.is_ascii_punctuation() && *d != b'#') || *d == b'\t')

@@ -133,7 +133,7 @@ pub fn read(path: &Path, opts: &ReadOptions) -> Result<(Track, Vec<u8>), String>
 }
 
 /// `javelin track`.
-pub fn run(a: TrackArgs) -> Result<(), String> {
+pub fn run(a: TrackArgs) -> Result<(), super::CliError> {
     if a.throws_row && a.format == ReportFormat::Json {
         return Err("--throws-row prints a throws file (CSV): it does not go with --format json".into());
     }

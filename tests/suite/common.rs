@@ -94,13 +94,29 @@ pub fn run_javelin(args: &[&str], secs: u64) -> std::process::Output {
     }
 }
 
-/// The binary must fail, within 30 s, with `says` on stderr and no panic.
+/// The exit code of bad input or a file (docs/command-line.md).
+pub const EXIT_INPUT: i32 = 1;
+/// The exit code of a command line that cannot be used as given.
+pub const EXIT_USAGE: i32 = 2;
+
+/// The binary must fail as bad input (exit 1), within 30 s, with `says` on stderr and no panic.
 pub fn fails(args: &[&str], says: &str) {
+    fails_with(EXIT_INPUT, args, says);
+}
+
+/// The binary must refuse its command line (exit 2), within 30 s, with `says` on stderr and no panic.
+pub fn fails_usage(args: &[&str], says: &str) {
+    fails_with(EXIT_USAGE, args, says);
+}
+
+/// The binary must fail with exit code `code`, within 30 s, with `says` on stderr and no panic.
+pub fn fails_with(code: i32, args: &[&str], says: &str) {
     let o = run_javelin(args, 30);
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success(), "{args:?} should fail; stdout {}", String::from_utf8_lossy(&o.stdout));
     assert!(e.contains(says), "{args:?}: stderr {e:?} should contain {says:?}");
     assert!(!e.contains("panicked"), "{args:?} panicked: {e}");
+    assert_eq!(o.status.code(), Some(code), "{args:?}: the exit code (stderr {e:?})");
 }
 
 /// The SHA-256 of a file by the system's `sha256sum` (not by the program's own hash).

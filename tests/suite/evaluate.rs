@@ -132,10 +132,12 @@ fn every_rule_field_violated_one_at_a_time_is_named() {
     assert_eq!(fields, ["length_m", "cg_from_tip_m", "diameter_m"]);
     // A rule set that does not exist is an error at load, naming the field and the known sets.
     let text = bundled_text("apollo-men-800").replacen("rule_set = \"men-800\"", "rule_set = \"men-900\"", 1);
-    let e = TableModel::from_toml(&text, "x.toml").unwrap_err().to_string();
+    let e = TableModel::from_toml(&text, "x.toml").unwrap_err().0;
     assert!(
-        e.contains("javelin.rule_set") && e.contains("'men-900' is not a rule set") && e.contains("women-600"),
-        "{e}"
+        matches!(&e[..], [d] if d.field == "javelin.rule_set"
+            && matches!(&d.kind, javelin::table::DataKind::RuleSet(w) if w.contains("'men-900' is not a rule set")
+                && w.contains("women-600"))),
+        "{e:?}"
     );
     // No rule set: nothing to conform to, and the flight does not care.
     let none = edited("apollo-men-800", "rule_set = \"men-800\"\n", "");

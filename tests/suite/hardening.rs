@@ -311,7 +311,7 @@ fn values_once_accepted_silently_are_refused_with_words() {
     let esc = model_with(&d, "esc.toml", "name = \"Apollo 800 g new rules (men)\"", "name = \"Apollo\\u001b[31m red\"");
     let o = run_javelin(&["models", "check", &esc], 30);
     let e = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success() && e.contains("javelin.name: contains the control character U+001B"), "{e}");
+    assert!(o.status.code() == Some(1) && e.contains("javelin.name: contains the control character U+001B"), "{e}");
     assert!(!e.contains('\u{1b}'), "no raw escape on the terminal");
     fails(&["shot", "--screen", "flight", "--time", "nan", "--out", NEVER_WRITTEN_PNG], "--time NaN");
     fails(
@@ -405,7 +405,7 @@ fn every_output_file_refuses_an_existing_file_and_a_symbolic_link() {
             a.push(path.to_str().unwrap());
             let o = run_javelin(&a, 120);
             let e = String::from_utf8_lossy(&o.stderr);
-            assert!(!o.status.success() && e.contains(says), "{a:?}: {e}");
+            assert!(o.status.code() == Some(1) && e.contains(says), "{a:?}: {e}");
         }
         assert_eq!(std::fs::read_to_string(&existing).unwrap(), "old", "{args:?} wrote over a file");
         assert_eq!(std::fs::read_to_string(&target).unwrap(), "keep me", "{args:?} wrote through a link");
@@ -511,7 +511,7 @@ fn a_throws_file_of_many_bad_rows_names_the_first_fifty_and_counts_the_rest() {
     std::fs::write(&file, format!("{header}{rows}")).unwrap();
     let o = run_javelin(&["throws", file.to_str().unwrap()], 60);
     let e = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success());
+    assert_eq!(o.status.code(), Some(1), "{e}");
     assert_eq!(e.lines().filter(|l| l.contains("bad.csv:")).count(), 50, "{e}");
     assert!(e.contains("and 450 more problems"), "{e}");
     std::fs::remove_dir_all(&d).ok();
@@ -582,7 +582,10 @@ fn one_javelin_file_is_one_javelin_however_a_throws_file_names_it() {
     let out_file = d.join("corrected.toml");
     let o = run_in(&d, &["throws", "data/throws.csv", "--write-corrected", "corrected.toml"]);
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success() && err.contains("several javelins have a fit") && err.contains("--model"), "{err}");
+    assert!(
+        o.status.code() == Some(2) && err.contains("several javelins have a fit") && err.contains("--model"),
+        "{err}"
+    );
     assert!(!out_file.exists());
     let o =
         run_in(&d, &["throws", "data/throws.csv", "--write-corrected", "corrected.toml", "--model", "sub/men.toml"]);

@@ -231,7 +231,7 @@ fn a_chosen_models_folder_that_is_not_one_is_said() {
             .output()
             .unwrap();
         let e = String::from_utf8_lossy(&o.stderr);
-        assert!(!o.status.success() && e.contains("JAVELIN_MODELS_DIR") && e.contains(says), "{e}");
+        assert!(o.status.code() == Some(1) && e.contains("JAVELIN_MODELS_DIR") && e.contains(says), "{e}");
     }
     // Given before the subcommand, as `javelin --help` lists it, it works there too.
     let mine = d.join("mine");

@@ -325,7 +325,7 @@ fn map_axes_parse_and_refuse_nonsense() {
         ("angle:20:20:5", "FROM and TO must be different"),
     ] {
         let o = crate::common::run_javelin(&["map", "--x", bad, "--y", "attack:0:5:2"], 30);
-        assert!(!o.status.success(), "{bad}");
+        assert_eq!(o.status.code(), Some(2), "{bad}: a value of the wrong form is a usage error");
         let e = String::from_utf8_lossy(&o.stderr);
         assert!(e.contains(says), "{bad}: {e}");
     }

@@ -173,7 +173,7 @@ fn the_spread_gives_its_p10_and_writes_every_draw() {
     }
     // Never over an existing file; only .csv.
     let o = run_javelin(&["spread", "--sd", "angle=3", "--n", "10", "--draws", csv.to_str().unwrap()], 60);
-    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("exists already"));
+    assert!(o.status.code() == Some(1) && String::from_utf8_lossy(&o.stderr).contains("exists already"));
     crate::common::fails(&["spread", "--sd", "angle=3", "--draws", "d.txt"], "FILE.csv");
     std::fs::remove_dir_all(&d).ok();
 }

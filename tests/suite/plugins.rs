@@ -49,9 +49,9 @@ fn c_plugin(source: &Path, flags: &[&str], out_name: &str) -> PathBuf {
     out
 }
 
-fn broken(flag: &str) -> Result<Model, String> {
+fn broken(flag: &str) -> Result<Model, catalog::ModelError> {
     let lib = c_plugin(Path::new("tests/plugins/broken.c"), &[&format!("-D{flag}")], &flag.to_lowercase());
-    catalog::load_path(&lib).map_err(|e| e.to_string())
+    catalog::load_path(&lib)
 }
 
 #[test]
@@ -87,37 +87,64 @@ fn the_c_and_rust_example_plugins_load_and_fly() {
 
 #[test]
 fn each_broken_plugin_gets_its_own_clear_error() {
-    let cases = [
-        ("WRONG_VERSION", "plugin ABI version 2, but this program speaks version 1"),
-        ("NO_SYMBOL", "does not export the symbol `javelin_model_v1`"),
-        ("ERROR_RETURN", "returned error code 7"),
-        ("NAN_ALPHA", "cd is not a finite number"),
-        ("NULL_NAME", "`name` is a null pointer"),
-        ("NULL_FN", "`coefficients` is a null function pointer"),
-        ("BAD_CG", "cg_from_tip_m: the CG must lie inside the javelin"),
-        ("NULL_DESC", "returned a null pointer"),
+    use javelin::aero::{AeroKind, CoefProblem, FieldKind, FieldProblem};
+    use javelin::plugin::{DescriptorProblem as D, PluginError};
+    let answer = |p: &D, f: fn(&CoefProblem) -> bool| matches!(p, D::Probe(e) if matches!(&*e.kind, AeroKind::PluginAnswer { problem, .. } if f(problem)));
+    let field = |p: &D, name: &str, f: fn(&FieldKind) -> bool| matches!(p, D::Fields(v) if v.iter().any(|FieldProblem { field, kind }| field == name && f(kind)));
+    type Kind<'a> = &'a dyn Fn(&D) -> bool;
+    let cases: [(&str, Kind); 12] = [
+        ("WRONG_VERSION", &|p| matches!(p, D::Version(2))),
+        ("ERROR_RETURN", &|p| matches!(p, D::Probe(e) if matches!(*e.kind, AeroKind::PluginCode { code: 7, .. }))),
+        ("NAN_ALPHA", &|p| answer(p, |c| matches!(c, CoefProblem::NotFinite { what: "cd", .. }))),
+        ("NULL_NAME", &|p| matches!(p, D::NullString("name"))),
+        ("NULL_FN", &|p| matches!(p, D::NullFunction)),
+        ("BAD_CG", &|p| field(p, "javelin.cg_from_tip_m", |k| matches!(k, FieldKind::CgOutside { .. }))),
+        ("NULL_DESC", &|p| matches!(p, D::NullDescriptor)),
         // Issue 10: answers and numbers no body in air has, and a name that would be printed raw.
-        ("HUGE_CM", "cm 1e300 is larger than a body in air can have"),
-        ("NEG_CD", "cd must not be negative, found -0.5"),
-        ("ESC_NAME", "name: contains the control character U+001B"),
-        ("HUGE_DIAMETER", "diameter_m: 100 m is not plausible for a javelin: expected 0.005 to 0.1 m"),
+        ("HUGE_CM", &|p| answer(p, |c| matches!(c, CoefProblem::TooLarge { what: "cm", value: 1e300, .. }))),
+        ("NEG_CD", &|p| answer(p, |c| matches!(c, CoefProblem::NegativeDrag(-0.5)))),
+        ("ESC_NAME", &|p| field(p, "javelin.name", |k| matches!(k, FieldKind::Text(w) if w.contains("U+001B")))),
+        ("HUGE_DIAMETER", &|p| {
+            field(p, "javelin.diameter_m", |k| matches!(k, FieldKind::Implausible { value: 100.0, lo: 0.005, .. }))
+        }),
+        ("NO_SYMBOL", &|_| false),
     ];
-    for (flag, says) in cases {
+    for (flag, kind) in cases {
         let e = broken(flag).err().unwrap_or_else(|| panic!("{flag} should be refused"));
-        assert!(e.contains(says), "{flag}: {e}");
-        assert!(e.contains(&format!("lib{}.", flag.to_lowercase())), "{flag}: the message names the library: {e}");
+        match &e {
+            catalog::ModelError::Plugin(PluginError::MissingSymbol { .. }) => assert_eq!(flag, "NO_SYMBOL"),
+            catalog::ModelError::Plugin(PluginError::Descriptor { problem, .. }) => {
+                assert!(kind(problem), "{flag}: {problem:?}")
+            }
+            other => panic!("{flag}: {other:?}"),
+        }
+        let words = e.to_string();
+        assert!(words.contains(&format!("lib{}.", flag.to_lowercase())), "{flag}: the message names the library: {e}");
     }
+    // The words of docs/models.md: what did not match, and what to do.
+    let e = broken("WRONG_VERSION").err().unwrap().to_string();
+    assert!(e.contains("plugin ABI version 2, but this program speaks version 1"), "{e}");
     // Probe failures name alpha and speed.
-    let e = broken("ERROR_RETURN").err().unwrap();
-    assert!(e.contains("alpha") && e.contains("air speed"), "{e}");
-    let e = catalog::load_path(Path::new("/nonexistent/libnothing.so")).err().unwrap().to_string();
-    assert!(e.contains("libnothing.so: no such file"), "{e}");
+    let e = broken("ERROR_RETURN").err().unwrap().to_string();
+    assert!(e.contains("alpha") && e.contains("air speed") && e.contains("returned error code 7"), "{e}");
+    let e = catalog::load_path(Path::new("/nonexistent/libnothing.so")).err().unwrap();
+    assert!(matches!(&e, catalog::ModelError::File(f) if f.kind == javelin::files::FileProblem::Missing), "{e:?}");
+    assert!(e.to_string().contains("libnothing.so: no such file"), "{e}");
 }
 
 #[test]
 fn a_rust_panic_in_a_plugin_is_an_error_not_an_unwind() {
-    let e = catalog::load_path(&rust_plugin("panicking_plugin")).err().unwrap().to_string();
-    assert!(e.contains("returned error code -99"), "{e}");
+    let e = catalog::load_path(&rust_plugin("panicking_plugin")).err().unwrap();
+    use javelin::aero::AeroKind;
+    use javelin::plugin::{DescriptorProblem, PluginError};
+    assert!(
+        matches!(
+            &e,
+            catalog::ModelError::Plugin(PluginError::Descriptor { problem: DescriptorProblem::Probe(p), .. })
+                if matches!(*p.kind, AeroKind::PluginCode { code: -99, .. })
+        ),
+        "{e:?}"
+    );
 }
 
 #[test]
@@ -127,6 +154,7 @@ fn an_error_during_a_flight_ends_that_flight_and_names_plugin_alpha_and_speed() 
     let r = Release { speed_mps: 35.0, ..Release::default() };
     match simulate(&*m, &r, &Environment::default(), &Settings::default()) {
         Err(FlightError::Aero(e)) => {
+            assert!(matches!(*e.kind, javelin::aero::AeroKind::PluginCode { code: 3, .. }), "{e:?}");
             let t = e.to_string();
             assert!(t.contains("Broken") && t.contains("error code 3") && t.contains("air speed 28."), "{t}");
         }

@@ -37,7 +37,8 @@ fn a_uniform_rod_has_the_inertia_of_a_rod() {
 fn a_bad_profile_is_named_by_line_and_field() {
     let good =
         std::fs::read_to_string(format!("{}/models/apollo-men-800-profile.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
-    let cases: [(&str, &str, &str, fn(&DataKind) -> bool); 6] = [
+    type Kind = fn(&DataKind) -> bool;
+    let cases: [(&str, &str, &str, Kind); 6] = [
         ("[1.80, 0.0250]", "[0.20, 0.0250]", "profile.stations[4]", |k| {
             matches!(k, DataKind::StationOrder { at_m: 0.2, .. })
         }),

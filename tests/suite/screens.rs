@@ -566,7 +566,7 @@ fn models_dir_gives_shot_and_script_the_same_title_screen_as_the_window() {
         ],
         30,
     );
-    assert!(!o.status.success());
+    assert_eq!(o.status.code(), Some(1));
     std::fs::remove_dir_all(&d).ok();
 }
 

@@ -431,7 +431,7 @@ fn failed_flights_are_counted_apart_from_refused_releases() {
                     model: "fails when fast".into(),
                     alpha_deg: alpha_rad.to_degrees(),
                     airspeed_mps,
-                    kind: javelin::aero::AeroKind::Refused("no data above 30.3 m/s".into()),
+                    kind: Box::new(javelin::aero::AeroKind::Refused("no data above 30.3 m/s".into())),
                 });
             }
             self.0.coefficients(alpha_rad, airspeed_mps)

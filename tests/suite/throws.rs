@@ -5,7 +5,7 @@ use crate::common::{fails, run_javelin};
 use javelin::aero::{AeroModel, Scaled};
 use javelin::catalog::{self, Model};
 use javelin::flight::{Environment, Release, Settings, simulate};
-use javelin::throws::{self, Javelins, ReadOptions};
+use javelin::throws::{self, BadRow, BadRowKind, DateProblem, Javelins, ReadOptions};
 
 const HEADER: &str = "athlete,javelin,release_speed_mps,angle_deg,attack_deg,pitch_rate_dps,height_m,wind_mps,\
     behind_line_m,distance_m,landing";
@@ -144,66 +144,128 @@ fn row(fields: &str) -> String {
 
 const GOOD: &str = "A,apollo-men-800,28,35,0,0,1.8,0,0.5,80,tip";
 
+/// The bad rows of a refused file.
+fn bad_rows(text: &str) -> Vec<BadRow> {
+    throws::parse(text, "t.csv", &ReadOptions::default()).unwrap_err().0.rows
+}
+
+/// One class of bad row: the file `text` is refused with a row at `line`, blamed on `column`, of the kind
+/// `kind` matches.
+fn check_bad(text: &str, line: usize, column: Option<&str>, kind: fn(&BadRowKind) -> bool) {
+    let rows = bad_rows(text);
+    assert!(
+        rows.iter().any(|b| b.line == line && b.column.as_deref() == column && kind(&b.kind) && b.file == "t.csv"),
+        "{text:?}\n gave: {rows:#?}\n expected line {line}, column {column:?}"
+    );
+}
+
 #[test]
 fn each_class_of_bad_row_is_named_with_line_and_column() {
-    let cases = [
-        (
-            row("A,apollo-men-800,abc,35,0,0,1.8,0,0.5,80,tip"),
-            "t.csv:2: column release_speed_mps: 'abc' is not a number",
-        ),
-        (row("A,apollo-men-800,28,35,0,0,,0,0.5,80,tip"), "t.csv:2: column height_m: is empty"),
-        (row("A,apollo-men-800,28,95,0,0,1.8,0,0.5,80,tip"), "t.csv:2: column angle_deg: "),
-        (row("A,apollo-men-800,60,35,0,0,1.8,0,0.5,80,tip"), "t.csv:2: column release_speed_mps: "),
-        (row("A,apollo-men-800,28,35,0,2000,1.8,0,0.5,80,tip"), "t.csv:2: column pitch_rate_dps: "),
-        (row("A,apollo-men-800,28,35,0,0,1.8,45,0.5,80,tip"), "t.csv:2: column wind_mps: "),
-        (row("A,apollo-men-800,28,35,0,0,1.8,0,-1,80,tip"), "t.csv:2: column behind_line_m: "),
-        (row("A,apollo-men-800,28,35,0,0,1.8,0,0.5,0,tip"), "t.csv:2: column distance_m: "),
-        (row("A,apollo-men-800,28,35,0,0,1.8,0,0.5,80,flat"), "t.csv:2: column landing: 'flat' is not a landing"),
-        (row("A,apollo-men-800,28,35,0,0,1.8,0,0.5,NaN,tip"), "t.csv:2: column distance_m: 'NaN' is not a finite"),
-        (
-            row("A,apollo-men-800,28,35,0,0,1.8,0,0.5,\"80,5\",tip"),
-            "t.csv:2: column distance_m: '80,5' has a decimal comma",
-        ),
-        (
-            row("A,apollo-men-800,28,35,0,0,1.8,0,0.5,80,5,tip"),
-            "t.csv:2: 12 fields where the header has 11 (numbers with decimal commas",
-        ),
-        (
-            format!("{HEADER}\n{GOOD}\n\n# a note\nB,apollo-men-800,28,35,0,0,x,0,0.5,80,tip\n"),
-            "t.csv:5: column height_m",
-        ),
-        (format!("{HEADER},colour\n{GOOD},red\n"), "t.csv:1: column colour: unknown column 'colour'"),
-        (
-            "athlete,release_speed_mps,angle_deg,height_m\nA,28,35,1.8\n".to_string(),
-            "t.csv:1: column distance_m: this column is needed",
-        ),
-        (
-            "release_speed_mps,angle_deg,height_m,distance_m\n28,35,1.8,80\n".to_string(),
-            "one of attack_deg (alpha_K(0)) or attitude_deg",
-        ),
-        (
-            "release_speed_mps,angle_deg,attack_deg,attitude_deg,height_m,distance_m\n28,35,2,38,1.8,80\n".to_string(),
-            "t.csv:2: column attitude_deg: attitude 38 deg minus angle 35 deg is 3 deg, but attack_deg says 2 deg",
-        ),
-        (
-            "athlete,date,release_speed_mps,angle_deg,attack_deg,height_m,distance_m\nA,14/12/2026,28,35,0,1.8,80\n"
-                .to_string(),
-            "t.csv:2: column date:",
-        ),
-        (
-            "athlete,date,release_speed_mps,angle_deg,attack_deg,height_m,distance_m\nA,2026-13-01,28,35,0,1.8,80\n"
-                .to_string(),
-            "t.csv:2: column date:",
-        ),
-        ("athlete;release_speed_mps;angle_deg\nA;28;35\n".to_string(), "separated by semicolons"),
-        (String::new(), "t.csv:1: the file is empty"),
-        (format!("{HEADER}\n"), "the file has a header and no throws"),
-        (format!("{HEADER}\n# only a comment\n\n"), "the file has a header and no throws"),
-    ];
-    for (text, says) in cases {
-        let e = bad(&text);
-        assert!(e.contains(says), "{text:?}\n gave: {e}\n expected: {says}");
-    }
+    use BadRowKind as K;
+    use javelin::inputs::Var;
+    check_bad(
+        &row("A,apollo-men-800,abc,35,0,0,1.8,0,0.5,80,tip"),
+        2,
+        Some("release_speed_mps"),
+        |k| matches!(k, K::NotANumber(t) if t == "abc"),
+    );
+    check_bad(&row("A,apollo-men-800,28,35,0,0,,0,0.5,80,tip"), 2, Some("height_m"), |k| matches!(k, K::NumberMissing));
+    check_bad(
+        &row("A,apollo-men-800,28,95,0,0,1.8,0,0.5,80,tip"),
+        2,
+        Some("angle_deg"),
+        |k| matches!(k, K::Refused(p) if p.var == Var::Angle && p.value == 95.0),
+    );
+    check_bad(
+        &row("A,apollo-men-800,60,35,0,0,1.8,0,0.5,80,tip"),
+        2,
+        Some("release_speed_mps"),
+        |k| matches!(k, K::SpeedRefused(p) if p.value == 60.0),
+    );
+    check_bad(
+        &row("A,apollo-men-800,28,35,0,2000,1.8,0,0.5,80,tip"),
+        2,
+        Some("pitch_rate_dps"),
+        |k| matches!(k, K::Refused(p) if p.var == Var::PitchRate),
+    );
+    check_bad(
+        &row("A,apollo-men-800,28,35,0,0,1.8,45,0.5,80,tip"),
+        2,
+        Some("wind_mps"),
+        |k| matches!(k, K::Refused(p) if p.var == Var::Wind),
+    );
+    check_bad(&row("A,apollo-men-800,28,35,0,0,1.8,0,-1,80,tip"), 2, Some("behind_line_m"), |k| {
+        matches!(k, K::Outside { value_m: -1.0, range: "0 to 10 m" })
+    });
+    check_bad(&row("A,apollo-men-800,28,35,0,0,1.8,0,0.5,0,tip"), 2, Some("distance_m"), |k| {
+        matches!(k, K::Outside { value_m: 0.0, .. })
+    });
+    check_bad(
+        &row("A,apollo-men-800,28,35,0,0,1.8,0,0.5,80,flat"),
+        2,
+        Some("landing"),
+        |k| matches!(k, K::NotALanding(t) if t == "flat"),
+    );
+    check_bad(
+        &row("A,apollo-men-800,28,35,0,0,1.8,0,0.5,NaN,tip"),
+        2,
+        Some("distance_m"),
+        |k| matches!(k, K::NotFinite(t) if t == "NaN"),
+    );
+    check_bad(
+        &row("A,apollo-men-800,28,35,0,0,1.8,0,0.5,\"80,5\",tip"),
+        2,
+        Some("distance_m"),
+        |k| matches!(k, K::DecimalComma(t) if t == "80,5"),
+    );
+    check_bad(&row("A,apollo-men-800,28,35,0,0,1.8,0,0.5,80,5,tip"), 2, None, |k| {
+        matches!(k, K::FieldCount { found: 12, expected: 11, decimal_commas: true })
+    });
+    check_bad(
+        &format!("{HEADER}\n{GOOD}\n\n# a note\nB,apollo-men-800,28,35,0,0,x,0,0.5,80,tip\n"),
+        5,
+        Some("height_m"),
+        |k| matches!(k, K::NotANumber(_)),
+    );
+    check_bad(
+        &format!("{HEADER},colour\n{GOOD},red\n"),
+        1,
+        Some("colour"),
+        |k| matches!(k, K::UnknownColumn(c) if c == "colour"),
+    );
+    check_bad("athlete,release_speed_mps,angle_deg,height_m\nA,28,35,1.8\n", 1, Some("distance_m"), |k| {
+        matches!(k, K::ColumnMissing)
+    });
+    check_bad("release_speed_mps,angle_deg,height_m,distance_m\n28,35,1.8,80\n", 1, Some("attack_deg"), |k| {
+        matches!(k, K::NoAttackColumn)
+    });
+    check_bad(
+        "release_speed_mps,angle_deg,attack_deg,attitude_deg,height_m,distance_m\n28,35,2,38,1.8,80\n",
+        2,
+        Some("attitude_deg"),
+        |k| matches!(k, K::AttackDisagrees { attitude_deg: 38.0, angle_deg: 35.0, attack_deg: 2.0 }),
+    );
+    check_bad(
+        "athlete,date,release_speed_mps,angle_deg,attack_deg,height_m,distance_m\nA,14/12/2026,28,35,0,1.8,80\n",
+        2,
+        Some("date"),
+        |k| matches!(k, K::NotADate { why: DateProblem::Shape, .. }),
+    );
+    check_bad(
+        "athlete,date,release_speed_mps,angle_deg,attack_deg,height_m,distance_m\nA,2026-13-01,28,35,0,1.8,80\n",
+        2,
+        Some("date"),
+        |k| matches!(k, K::NotADate { why: DateProblem::Month(13), .. }),
+    );
+    check_bad("athlete;release_speed_mps;angle_deg\nA;28;35\n", 1, None, |k| matches!(k, K::HeaderSemicolons(_)));
+    check_bad("", 1, None, |k| matches!(k, K::Empty));
+    check_bad(&format!("{HEADER}\n"), 1, None, |k| matches!(k, K::NothingToFly { every_row_bad: false }));
+    check_bad(&format!("{HEADER}\n# only a comment\n\n"), 1, None, |k| {
+        matches!(k, K::NothingToFly { every_row_bad: false })
+    });
+    // The words of one, as docs/throws.md shows them.
+    let e = bad(&row("A,apollo-men-800,abc,35,0,0,1.8,0,0.5,80,tip"));
+    assert_eq!(e, "t.csv:2: column release_speed_mps: 'abc' is not a number");
 }
 
 /// A measured release speed out of range is called the release speed VK(0), which the column holds, never
@@ -238,24 +300,32 @@ fn a_date_not_on_the_calendar_is_refused_with_its_line() {
         assert!(read.is_ok(), "{good} was refused: {}", read.unwrap_err());
         assert_eq!(read.unwrap().throws[1].date.as_deref(), Some(good));
     }
-    for (date, says) in [
-        ("2026-02-31", "t.csv:3: column date: '2026-02-31' is not a date: February 2026 has days 01 to 28"),
-        ("2026-02-29", "t.csv:3: column date: '2026-02-29' is not a date: February 2026 has days 01 to 28"),
-        ("1900-02-29", "'1900-02-29' is not a date: February 1900 has days 01 to 28"),
-        ("2024-02-30", "'2024-02-30' is not a date: February 2024 has days 01 to 29"),
-        ("2026-04-31", "'2026-04-31' is not a date: April 2026 has days 01 to 30"),
-        ("2026-09-31", "September 2026 has days 01 to 30"),
-        ("2026-01-32", "January 2026 has days 01 to 31"),
-        ("2026-01-00", "January 2026 has days 01 to 31"),
-        ("2026-00-10", "'2026-00-10' is not a date: there is no month 0 (expected 01 to 12)"),
-        ("2026-13-01", "there is no month 13"),
-        ("2026-2-3", "'2026-2-3' is not a date: expected one written YYYY-MM-DD"),
-        ("31.01.2026", "expected one written YYYY-MM-DD"),
+    let day = |year, month, days| DateProblem::Day { year, month, days };
+    for (date, why) in [
+        ("2026-02-31", day(2026, 2, 28)),
+        ("2026-02-29", day(2026, 2, 28)),
+        ("1900-02-29", day(1900, 2, 28)),
+        ("2024-02-30", day(2024, 2, 29)),
+        ("2026-04-31", day(2026, 4, 30)),
+        ("2026-09-31", day(2026, 9, 30)),
+        ("2026-01-32", day(2026, 1, 31)),
+        ("2026-01-00", day(2026, 1, 31)),
+        ("2026-00-10", DateProblem::Month(0)),
+        ("2026-13-01", DateProblem::Month(13)),
+        ("2026-2-3", DateProblem::Shape),
+        ("31.01.2026", DateProblem::Shape),
     ] {
-        let e = bad(&file(date));
-        assert!(e.contains(says), "{date} gave: {e}\n expected: {says}");
-        assert!(!e.contains("t.csv:2"), "{date}: the good row was blamed: {e}");
+        let rows = bad_rows(&file(date));
+        assert_eq!(rows.len(), 1, "{date}: only the bad row is blamed: {rows:?}");
+        let b = &rows[0];
+        assert!((b.line, b.column.as_deref()) == (3, Some("date")), "{date}: {b}");
+        assert!(matches!(&b.kind, BadRowKind::NotADate { text, why: w } if text == date && *w == why), "{date}: {b:?}");
     }
+    // The words, which name the month and its days.
+    let e = bad(&file("2026-02-31"));
+    assert_eq!(e, "t.csv:3: column date: '2026-02-31' is not a date: February 2026 has days 01 to 28");
+    assert!(bad(&file("2026-00-10")).ends_with("there is no month 0 (expected 01 to 12)"));
+    assert!(bad(&file("31.01.2026")).ends_with("expected one written YYYY-MM-DD"));
 }
 
 #[test]
@@ -264,8 +334,9 @@ fn every_bad_row_is_reported_at_once_and_skip_bad_keeps_the_good_ones() {
         "{HEADER}\n{GOOD}\nA,apollo-men-800,x,35,0,0,1.8,0,0.5,80,tip\n{GOOD}\n\
             A,apollo-men-800,28,35,0,0,1.8,0,0.5,80,bad\n"
     );
-    let e = bad(&text);
-    assert!(e.contains("t.csv:3: column release_speed_mps") && e.contains("t.csv:5: column landing"), "{e}");
+    let e = bad_rows(&text);
+    let places: Vec<_> = e.iter().map(|b| (b.line, b.column.as_deref())).collect();
+    assert_eq!(places, [(3, Some("release_speed_mps")), (5, Some("landing"))], "{e:?}");
     let opts = ReadOptions { skip_bad: true, ..ReadOptions::default() };
     let t = throws::parse(&text, "t.csv", &opts).unwrap();
     assert_eq!(t.throws.iter().map(|t| t.line).collect::<Vec<_>>(), vec![2, 4]);
@@ -289,8 +360,10 @@ fn bom_crlf_attitude_semicolons_and_decimal_commas_are_read() {
 fn a_javelin_that_does_not_exist_is_named_at_its_line() {
     let text = format!("{HEADER}\n{GOOD}\nA,no-such-javelin,28,35,0,0,1.8,0,0.5,80,tip\n");
     let t = throws::parse(&text, "t.csv", &ReadOptions::default()).unwrap();
-    let e = Javelins::resolve(&t.throws, "apollo-men-800", "t.csv", &find).err().unwrap().to_string();
-    assert!(e.starts_with("t.csv:3: column javelin: ") && e.contains("no-such-javelin"), "{e}");
+    let e = Javelins::resolve(&t.throws, "apollo-men-800", "t.csv", &find).err().unwrap();
+    let b = &e.0.rows[0];
+    assert!((b.line, b.column.as_deref()) == (3, Some("javelin")), "{b:?}");
+    assert!(matches!(&b.kind, BadRowKind::Javelin { why, named: true } if why.contains("no-such-javelin")), "{b:?}");
 }
 
 #[test]
@@ -407,8 +480,8 @@ fn a_file_of_more_throws_than_can_be_flown_at_once_is_refused() {
     for _ in 0..=throws::MAX_THROWS {
         text += "28,35,0,1.8,80\n";
     }
-    let e = bad(&text);
-    assert!(e.contains("at most 100000 are read at once"), "{e}");
+    let e = bad_rows(&text);
+    assert!(matches!(e[..], [BadRow { line: 1, kind: BadRowKind::TooManyThrows(100_001), .. }]), "{e:?}");
 }
 
 /// `n` throws of the eight releases above (cycled, each a little faster than the last time round), flown
@@ -571,7 +644,7 @@ fn every_corrected_javelin_loads_back_or_is_refused_before_writing() {
         60,
     );
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success() && err.contains("at alpha 90 deg") && err.contains("nothing written"), "{err}");
+    assert!(o.status.code() == Some(1) && err.contains("at alpha 90 deg") && err.contains("nothing written"), "{err}");
     assert!(!err.contains("a bug"), "{err}");
     assert!(!out.exists());
     std::fs::remove_dir_all(&dir).unwrap();

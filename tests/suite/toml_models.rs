@@ -176,7 +176,9 @@ fn speed_tables_interpolate_linearly_and_clamp_outside() {
 fn unknown_models_and_unreadable_files_are_clear_errors() {
     let e = catalog::find("no-such-javelin").err().unwrap().to_string();
     assert!(e.contains("no-such-javelin") && e.contains("models list"), "{e}");
-    let e = catalog::load_path(std::path::Path::new("/nonexistent/x.toml")).err().unwrap().to_string();
+    let e = catalog::load_path(std::path::Path::new("/nonexistent/x.toml")).err().unwrap();
+    assert!(matches!(&e, catalog::ModelError::File(f) if f.kind == javelin::files::FileProblem::Missing), "{e:?}");
+    let e = e.to_string();
     assert!(e.contains("/nonexistent/x.toml") && e.contains("no such file"), "{e}");
 }
 

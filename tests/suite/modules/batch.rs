@@ -29,7 +29,7 @@ impl AeroModel for Opaque<'_> {
                 model: "opaque".into(),
                 alpha_deg: alpha_rad.to_degrees(),
                 airspeed_mps,
-                kind: javelin::aero::AeroKind::Refused("too fast".into()),
+                kind: Box::new(javelin::aero::AeroKind::Refused("too fast".into())),
             });
         }
         self.inner.coefficients(alpha_rad, airspeed_mps)

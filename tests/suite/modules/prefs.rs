@@ -11,7 +11,9 @@ fn the_speed_kind_is_read_and_so_is_the_older_flag() {
     assert_eq!(read("speed_kind = \"at_release\""), Ok(SpeedKind::AtRelease));
     assert_eq!(read("speed_kind = \"nominal\""), Ok(SpeedKind::Nominal));
     assert_eq!(read("speed_is_nominal = false"), Ok(SpeedKind::AtRelease));
-    assert!(read("speed_kind = \"fast\"").unwrap_err().message.contains("\"nominal\" or \"at_release\""));
+    let e = read("speed_kind = \"fast\"").unwrap_err();
+    assert_eq!((&e.kind, e.line), (&PrefsKind::Setting("release.speed_kind".into()), Some(3)), "{e}");
+    assert!(e.message.contains("\"nominal\" or \"at_release\""), "{e}");
     let p = Prefs { release: Release { speed_kind: SpeedKind::AtRelease, ..Release::default() }, ..Prefs::default() };
     assert_eq!(Prefs::from_toml(&p.to_toml()), Ok(p));
 }
@@ -25,6 +27,7 @@ fn settings_round_trip_and_corrupt_files_are_errors() {
     }
     let p = Prefs { window_width: 10, ..Prefs::default() };
     let e = Prefs::from_toml(&p.to_toml()).unwrap_err();
+    assert_eq!(e.kind, PrefsKind::Setting("window_width".into()), "{e}");
     assert!(e.message.contains("window_width = 10 is outside 320 to 16384"), "{e}");
 }
 
@@ -33,8 +36,11 @@ fn the_line_of_a_bad_value_comes_from_the_parser_in_any_toml_spelling() {
     // A dotted key, an inline table and a key spelled in quotes: each named at its own line.
     let text = "format = 1\n\"window_width\" = 10\nrelease.angle_deg = 1000\n\n\nrelease.height_m = -5\n";
     let (_, problems) = Prefs::from_toml_checked(text);
-    let line = |what: &str| problems.iter().find(|p| p.message.contains(what)).and_then(|p| p.line);
-    assert_eq!((line("window_width"), line("angle_deg"), line("height_m")), (Some(2), Some(3), Some(6)));
+    let line = |key: &str| problems.iter().find(|p| p.kind == PrefsKind::Setting(key.into())).and_then(|p| p.line);
+    assert_eq!(
+        (line("window_width"), line("release.angle_deg"), line("release.height_m")),
+        (Some(2), Some(3), Some(6))
+    );
     let (_, problems) = Prefs::from_toml_checked("format = 1\n\nrelease = { speed_mps = 30.0, angle_deg = 1000 }\n");
     assert_eq!(problems.iter().map(|p| p.line).collect::<Vec<_>>(), [Some(3)], "{problems:?}");
 }
@@ -53,7 +59,7 @@ fn bad_release_values_are_named_by_line_and_replaced_by_the_defaults() {
     assert_eq!(p.release, Release::default(), "each bad value is the default");
     assert_eq!(problems.len(), 4, "{problems:?}");
     for key in ["speed_mps", "angle_deg", "attack_deg", "height_m"] {
-        let p = problems.iter().find(|p| p.message.starts_with(&format!("release.{key}"))).unwrap();
+        let p = problems.iter().find(|p| p.kind == PrefsKind::Setting(format!("release.{key}"))).unwrap();
         let want = text.lines().position(|l| l.starts_with(key)).unwrap() + 1;
         assert_eq!(p.line, Some(want), "{p:?}");
         assert!(

@@ -1,0 +1,105 @@
+//! `javelin shot` and `javelin script`: a screen set up directly and written as a PNG, and a keystroke script
+//! run headless, both on the session the window would have.
+
+use super::CliError;
+use super::args::{ScriptArgs, ShotArgs};
+use super::out::{OutFile, check_out_files};
+
+/// The session of `shot` and `script`: the bundled and user models, as the window has them. Models that do not
+/// load are said on stderr, and kept off the screen's message line (a shot is of the screen, not of the folder).
+fn user_session() -> javelin::screens::Session {
+    let (mut session, failed) = javelin::headless::with_user_models(javelin::screens::Session::bundled());
+    if let Some(m) = failed {
+        eprintln!("javelin: {}", javelin::text::printable(&m));
+    }
+    session.take_message();
+    session
+}
+
+/// `javelin shot`: checks which flags apply to the screen, sets it up and writes the PNG.
+pub fn shot(a: ShotArgs) -> Result<(), CliError> {
+    let ShotArgs { screen, release, time, graph, var, throws, bw, flash_phase, scale, out, force, texts } = a;
+    release.no_dt("shot")?;
+    let overwrite = if force { javelin::files::Overwrite::Allowed } else { javelin::files::Overwrite::Never };
+    let mut outputs = vec![OutFile {
+        flag: "--out",
+        path: &out,
+        what: "a screen",
+        extensions: &["png"],
+        overwrite,
+        force: Some("--force"),
+    }];
+    if let Some(t) = &texts {
+        outputs.push(OutFile {
+            flag: "--texts",
+            path: t,
+            what: "the texts",
+            extensions: &["json"],
+            overwrite,
+            force: Some("--force"),
+        });
+    }
+    let uses = |flag: &str, given: bool, screens: &[&str]| {
+        if given && !screens.contains(&screen.as_str()) {
+            Err(CliError::usage(format!("--{flag} applies to the {} screen(s), not to '{screen}'", screens.join(", "))))
+        } else {
+            Ok(())
+        }
+    };
+    uses("time", time.is_some(), &["flight"])?;
+    uses("graph", graph.is_some(), &["graph"])?;
+    uses("var", var.is_some(), &["input", "help", "caution"])?;
+    uses("throws", throws.is_some(), &["throws"])?;
+    if let Some(t) = time
+        && !(t.is_finite() && t >= 0.0)
+    {
+        return Err(
+            format!("--time {t}: expected a time of 0 s or more (a time past the landing shows the landing)").into()
+        );
+    }
+    check_out_files(&outputs)?;
+    let (_, r, env) = release.resolve()?;
+    let mut session = user_session();
+    javelin::headless::select_model(&mut session, &release.model)?;
+    session.set_release(r);
+    session.set_env(env);
+    let opts = javelin::headless::ShotOptions { time_s: time, graph, var, throws };
+    let app = javelin::headless::shot(session, &screen, &opts).map_err(|e| match e {
+        javelin::headless::ShotError::DesignNeedsProfile(_) => format!("{e}: --model NAME"),
+        javelin::headless::ShotError::ThrowsNeedsFile => format!("{e}: --throws FILE"),
+        other => other.to_string(),
+    })?;
+    let ink = if bw { javelin::fb::Ink::BlackAndWhite } else { javelin::fb::Ink::Colour { phase: flash_phase.into() } };
+    let frame = app.render();
+    if let Some(t) = &texts {
+        let json = javelin::headless::texts_json(&frame, ink);
+        javelin::files::write_file(t, json.as_bytes(), overwrite).map_err(|e| CliError::write("--texts", e))?;
+    }
+    javelin::headless::save_png(&frame, &out, ink, scale.into(), overwrite).map_err(|e| match e {
+        javelin::headless::SaveError::Write(javelin::files::WriteError::Exists(_)) if !force => {
+            CliError::Input(format!("--out {e} (--force overwrites it)"))
+        }
+        javelin::headless::SaveError::Write(e) => CliError::write("--out", e),
+        e => CliError::Input(format!("--out {e}")),
+    })
+}
+
+/// `javelin script`: runs a keystroke script headless and prints the files it wrote.
+pub fn script(a: ScriptArgs) -> Result<(), CliError> {
+    let text = javelin::files::read_text(&a.file)?;
+    let steps = javelin::script::parse(&text).map_err(|e| format!("{}: {e}", a.file.display()))?;
+    let mut session = user_session();
+    if let Some(m) = a.model {
+        javelin::headless::select_model(&mut session, &m)?;
+    }
+    let mut app = javelin::screens::App::new(session);
+    let written = javelin::headless::run(&mut app, &steps, &a.out_dir).map_err(|e| match e {
+        javelin::headless::ScriptError::Folder(e) => CliError::write("--out-dir", e),
+        // The script's own words name its line; the file is named here.
+        e => CliError::Input(format!("{}: {e}", a.file.display())),
+    })?;
+    for p in written {
+        println!("{}", p.display());
+    }
+    Ok(())
+}
