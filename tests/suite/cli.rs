@@ -1,5 +1,5 @@
 //! The `javelin` command line as a script would use it.
-use crate::common::fails;
+use crate::common::{fails, fails_usage};
 use std::process::{Command, Output};
 
 fn javelin(args: &[&str]) -> Output {
@@ -105,12 +105,12 @@ fn text_summary_reads_well() {
 #[test]
 fn bad_input_is_a_message_not_a_panic() {
     fails(&["fly", "--speed", "60"], "outside the limits");
-    fails(&["fly", "--speed", "fast"], "invalid value 'fast'");
+    fails_usage(&["fly", "--speed", "fast"], "invalid value 'fast'");
     fails(&["fly", "--height", "0.3", "--angle", "60"], "at or below the ground");
     fails(&["fly", "--model", "nope"], "no javelin model named 'nope'");
     fails(&["fly", "--rho", "-1"], "--rho -1 kg/m^3 is outside 0.5 to 1.6");
-    fails(&["map", "--x", "angle:20:50", "--y", "attack:0:10:3"], "expected VAR:FROM:TO:N");
-    fails(&["help", "colour"], "unknown variable 'colour'");
+    fails_usage(&["map", "--x", "angle:20:50", "--y", "attack:0:10:3"], "expected VAR:FROM:TO:N");
+    fails_usage(&["help", "colour"], "unknown variable 'colour'");
 }
 
 /// `shot`'s refusals: the screen's words from the library, the flag to use from the command line.
@@ -129,7 +129,7 @@ fn shot_says_what_a_screen_needs_and_which_flag_gives_it() {
         &["shot", "--screen", "throws", "--throws", "/nonexistent/t.csv", "--out", out],
         "Throws file: /nonexistent/t.csv",
     );
-    fails(&["shot", "--screen", "nosuch", "--out", out], "invalid value 'nosuch' for '--screen <SCREEN>'");
+    fails_usage(&["shot", "--screen", "nosuch", "--out", out], "invalid value 'nosuch' for '--screen <SCREEN>'");
     fails(&["shot", "--screen", "graph", "--graph", "nosuch", "--out", out], "unknown graph 'nosuch'");
     assert!(!std::path::Path::new(out).exists(), "nothing written");
 }

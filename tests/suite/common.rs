@@ -100,23 +100,27 @@ pub const EXIT_INPUT: i32 = 1;
 pub const EXIT_USAGE: i32 = 2;
 
 /// The binary must fail as bad input (exit 1), within 30 s, with `says` on stderr and no panic.
+#[track_caller]
 pub fn fails(args: &[&str], says: &str) {
     fails_with(EXIT_INPUT, args, says);
 }
 
 /// The binary must refuse its command line (exit 2), within 30 s, with `says` on stderr and no panic.
+#[track_caller]
 pub fn fails_usage(args: &[&str], says: &str) {
     fails_with(EXIT_USAGE, args, says);
 }
 
 /// The binary must fail with exit code `code`, within 30 s, with `says` on stderr and no panic.
+#[track_caller]
 pub fn fails_with(code: i32, args: &[&str], says: &str) {
+    let here = std::panic::Location::caller();
     let o = run_javelin(args, 30);
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success(), "{args:?} should fail; stdout {}", String::from_utf8_lossy(&o.stdout));
     assert!(e.contains(says), "{args:?}: stderr {e:?} should contain {says:?}");
     assert!(!e.contains("panicked"), "{args:?} panicked: {e}");
-    assert_eq!(o.status.code(), Some(code), "{args:?}: the exit code (stderr {e:?})");
+    assert_eq!(o.status.code(), Some(code), "{here}: {args:?}: the exit code (stderr {e:?})");
 }
 
 /// The SHA-256 of a file by the system's `sha256sum` (not by the program's own hash).
@@ -128,4 +132,21 @@ pub fn sha256sum(path: &std::path::Path) -> String {
 /// The file of a bundled model in the repository.
 pub fn bundled_file(name: &str) -> std::path::PathBuf {
     std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models").join(format!("{name}.toml"))
+}
+
+/// The command-line words `words` as owned strings (for a command built up before it is run).
+pub fn strings(words: &[&str]) -> Vec<String> {
+    words.iter().map(|w| w.to_string()).collect()
+}
+
+/// The commands that write one named file, each ending with the flag of its output (the path goes last), and
+/// the extension that output takes: what the bad-input tests refuse to write over, through a link or into a
+/// folder reached through one.
+pub fn file_outputs() -> Vec<(Vec<String>, &'static str)> {
+    vec![
+        (strings(&["shot", "--screen", "title", "--out"]), "png"),
+        (strings(&["map", "--x", "angle:30:40:2", "--y", "attack:0:2:2", "--out"]), "csv"),
+        (strings(&["spread", "--sd", "angle=2", "--n", "20", "--hist"]), "png"),
+        (strings(&["spread", "--sd", "angle=2", "--n", "20", "--draws"]), "csv"),
+    ]
 }

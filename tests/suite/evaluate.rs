@@ -1,7 +1,7 @@
 //! The manufacturer's bench (docs/bench.md): a javelin against itself, a CG moved forward, the rules
 //! field by field, agreement with `optimise`, and the report.
 
-use crate::common::{fails, run_javelin};
+use crate::common::{fails, fails_usage, run_javelin};
 use javelin::aero::AeroModel;
 use javelin::catalog;
 use javelin::evaluate::{self, Speeds};
@@ -203,24 +203,24 @@ fn the_command_gives_the_json_keys_of_the_spec() {
 #[test]
 fn evaluate_flags_are_checked() {
     fails(&["evaluate", "--model", "apollo-men-800", "--against", "nothing-here"], "nothing-here");
-    fails(
+    fails_usage(
         &["evaluate", "--model", "apollo-men-800", "--against", "apollo-men-800", "--speeds", "24:32"],
         "expected FROM:TO:N",
     );
-    fails(
+    fails_usage(
         &["evaluate", "--model", "apollo-men-800", "--against", "apollo-men-800", "--speeds", "24:60:3"],
         "outside the limits",
     );
-    fails(
+    fails_usage(
         &["evaluate", "--model", "apollo-men-800", "--against", "apollo-men-800", "--speeds", "30:24:3"],
         "FROM must be below TO",
     );
     fails(&["evaluate", "--model", "apollo-men-800", "--against", "apollo-men-800", "--height", "9"], "--height");
-    fails(
+    fails_usage(
         &["evaluate", "--model", "apollo-men-800", "--against", "apollo-men-800", "--format", "md"],
         "give --out-dir DIR",
     );
-    fails(
+    fails_usage(
         &[
             "evaluate",
             "--model",

@@ -1,7 +1,7 @@
 //! Bad input from every source (docs/bad-input.md, issue 10): each case is one of the inputs an outside test
 //! found mishandled, and each names its source and the allowed range. The binary runs under a deadline, so a
 //! hang is a failure with a message rather than a stuck test run (a guard, not a timing assertion).
-use crate::common::{analytic, fails, run_javelin};
+use crate::common::{analytic, fails, fails_usage, run_javelin};
 use javelin::aero::{AeroError, AeroModel, AeroReference, Coefficients, Javelin, Lookup};
 use javelin::flight::{Environment, FlightError, Release, Settings, propagate, simulate};
 use javelin::table::TableModel;
@@ -54,7 +54,7 @@ fn the_step_is_bounded_and_refused_where_it_does_not_apply() {
     ] {
         let mut args = cmd.to_vec();
         args.extend(["--dt", "0.01"]);
-        fails(&args, "--dt applies to `fly` only");
+        fails_usage(&args, "--dt applies to `fly` only");
     }
     // The core says so too, with its own variant (it was BadRelease), and propagate no longer loops on 0.
     let m = javelin::catalog::bundled("apollo-men-800").unwrap();
@@ -173,8 +173,8 @@ fn the_order_error_names_the_right_table() {
 #[test]
 fn optimise_refuses_what_it_cannot_do() {
     fails(&["optimise", "--hold", "angle", "--hold", "attack", "--hold", "pitch-rate"], "nothing to optimise");
-    fails(&["optimise", "--format", "csv"], "invalid value 'csv'");
-    fails(&["optimise", "--max-flights", "0"], "0 is not in 10..=100000");
+    fails_usage(&["optimise", "--format", "csv"], "invalid value 'csv'");
+    fails_usage(&["optimise", "--max-flights", "0"], "0 is not in 10..=100000");
     // No tip-first landing for this thrower anywhere: a clear refusal, not a tail-first "optimum".
     fails(&["optimise", "--valid-only", "--speed", "5"], "no tip-first (valid) landing was found");
     // A tail-first input still finds a valid optimum when one exists.
@@ -185,11 +185,11 @@ fn optimise_refuses_what_it_cannot_do() {
 
 #[test]
 fn map_axes_are_checked_and_printed_as_typed() {
-    fails(
+    fails_usage(
         &["map", "--x", "speed:1e308:-1e308:3", "--y", "angle:30:40:2"],
         "'--x <X>': 'speed:1e308:-1e308:3': 1e308 is outside the limits",
     );
-    fails(
+    fails_usage(
         &["map", "--x", "angle:-20:50:3", "--y", "attack:0:5:2"],
         "-20 is outside the limits of release angle (-10 to 80 deg)",
     );
@@ -218,12 +218,12 @@ fn negative_values_parse_and_odd_paths_get_clear_messages() {
         &["shot", "--screen", "flight", "--time", "-5", "--out", NEVER_WRITTEN_PNG],
         "--time -5: expected a time of 0 s or more",
     );
-    fails(&["optimise", "--max-flights", "-1"], "-1 is not in 10..=100000");
+    fails_usage(&["optimise", "--max-flights", "-1"], "-1 is not in 10..=100000");
     // Every numeric flag takes a negative number as its value and says what is wrong with it.
-    fails(&["spread", "--sd", "angle=2", "--seed", "-3"], "-3 is negative: expected a whole number of 0 or more");
-    fails(&["spread", "--sd", "angle=2", "--n", "-1"], "-1 is negative");
-    fails(&["optimise", "--robust", "--n", "-1"], "-1 is negative");
-    fails(
+    fails_usage(&["spread", "--sd", "angle=2", "--seed", "-3"], "-3 is negative: expected a whole number of 0 or more");
+    fails_usage(&["spread", "--sd", "angle=2", "--n", "-1"], "-1 is negative");
+    fails_usage(&["optimise", "--robust", "--n", "-1"], "-1 is negative");
+    fails_usage(
         &["evaluate", "--model", "apollo-men-800", "--against", "apollo-men-800", "--speeds", "-2:30:3"],
         "Nominal speed VN = -2 m/s is outside the limits",
     );
@@ -314,16 +314,16 @@ fn values_once_accepted_silently_are_refused_with_words() {
     assert!(o.status.code() == Some(1) && e.contains("javelin.name: contains the control character U+001B"), "{e}");
     assert!(!e.contains('\u{1b}'), "no raw escape on the terminal");
     fails(&["shot", "--screen", "flight", "--time", "nan", "--out", NEVER_WRITTEN_PNG], "--time NaN");
-    fails(
+    fails_usage(
         &["shot", "--screen", "input", "--graph", "forces", "--out", NEVER_WRITTEN_PNG],
         "--graph applies to the graph screen(s), not to 'input'",
     );
-    fails(
+    fails_usage(
         &["shot", "--screen", "result", "--time", "1", "--out", NEVER_WRITTEN_PNG],
         "--time applies to the flight screen(s)",
     );
-    fails(&["shot", "--screen", "map", "--var", "angle", "--out", NEVER_WRITTEN_PNG], "--var applies to");
-    fails(&["shot", "--screen", "title", "--scale", "5", "--out", NEVER_WRITTEN_PNG], "5 is not in 1..=4");
+    fails_usage(&["shot", "--screen", "map", "--var", "angle", "--out", NEVER_WRITTEN_PNG], "--var applies to");
+    fails_usage(&["shot", "--screen", "title", "--scale", "5", "--out", NEVER_WRITTEN_PNG], "5 is not in 1..=4");
     let script = d.join("quit.txt");
     std::fs::write(&script, "key Enter\nkey F5\nwait 6\nkey Enter\n# comment\ntype q\ntype q\nwait 0.1\ndump never\n")
         .unwrap();
@@ -375,26 +375,8 @@ fn every_output_file_refuses_an_existing_file_and_a_symbolic_link() {
     std::fs::write(&target, "keep me").unwrap();
     let throws = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/throws/workshop.csv");
     // Each output flag, with the file it writes.
-    let cases: Vec<(Vec<String>, &str)> = vec![
-        (vec!["shot".into(), "--screen".into(), "title".into(), "--out".into()], "png"),
-        (
-            vec![
-                "map".into(),
-                "--x".into(),
-                "angle:30:40:2".into(),
-                "--y".into(),
-                "attack:0:2:2".into(),
-                "--out".into(),
-            ],
-            "csv",
-        ),
-        (vec!["spread".into(), "--sd".into(), "angle=2".into(), "--n".into(), "20".into(), "--hist".into()], "png"),
-        (vec!["spread".into(), "--sd".into(), "angle=2".into(), "--n".into(), "20".into(), "--draws".into()], "csv"),
-        (
-            vec!["throws".into(), throws.into(), "--model".into(), "apollo-men-800".into(), "--write-corrected".into()],
-            "toml",
-        ),
-    ];
+    let mut cases = crate::common::file_outputs();
+    cases.push((crate::common::strings(&["throws", throws, "--model", "apollo-men-800", "--write-corrected"]), "toml"));
     for (i, (args, ext)) in cases.iter().enumerate() {
         let existing = d.join(format!("existing-{i}.{ext}"));
         std::fs::write(&existing, "old").unwrap();
@@ -499,7 +481,7 @@ fn a_release_too_slow_to_carry_the_javelin_forward_has_no_distance_not_a_negativ
 
 #[test]
 fn window_only_flags_on_a_subcommand_are_refused() {
-    fails(&["fly", "--frame-log", "x.csv"], "--frame-log applies to the window only");
+    fails_usage(&["fly", "--frame-log", "x.csv"], "--frame-log applies to the window only");
 }
 
 #[test]
@@ -583,7 +565,7 @@ fn one_javelin_file_is_one_javelin_however_a_throws_file_names_it() {
     let o = run_in(&d, &["throws", "data/throws.csv", "--write-corrected", "corrected.toml"]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(
-        o.status.code() == Some(2) && err.contains("several javelins have a fit") && err.contains("--model"),
+        o.status.code() == Some(1) && err.contains("several javelins have a fit") && err.contains("--model"),
         "{err}"
     );
     assert!(!out_file.exists());

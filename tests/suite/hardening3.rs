@@ -1,6 +1,6 @@
 //! Bad input, third round (issue 38): each class of problem held everywhere it applies, not only at the
 //! example an outside test found. The binary runs under a deadline (a guard, not a timing assertion).
-use crate::common::{fails, run_javelin};
+use crate::common::{fails, run_javelin, strings};
 use javelin::table::TableModel;
 use std::path::{Path, PathBuf};
 
@@ -93,44 +93,25 @@ fn no_output_of_any_command_goes_through_a_link_however_the_path_is_spelt() {
     let s = script.to_str().unwrap();
     for spelt in [format!("{l}/"), format!("{l}/sub"), format!("{l}/sub/"), format!("{l}/./sub"), l.clone()] {
         let file = |name: &str| format!("{}/{name}", spelt.trim_end_matches('/'));
-        let cases: Vec<Vec<String>> = vec![
-            vec!["script".into(), s.into(), "--out-dir".into(), spelt.clone()],
-            vec![
-                "evaluate".into(),
-                "--model".into(),
-                "women-600".into(),
-                "--against".into(),
-                "aerodyne-ladies-600".into(),
-                "--speeds".into(),
-                "24:26:2".into(),
-                "--format".into(),
-                "html".into(),
-                "--out-dir".into(),
-                spelt.clone(),
-            ],
-            vec!["shot".into(), "--screen".into(), "title".into(), "--out".into(), file("t.png")],
-            vec![
-                "shot".into(),
-                "--screen".into(),
-                "title".into(),
-                "--out".into(),
-                d.join("t.png").display().to_string(),
-                "--texts".into(),
-                file("t.json"),
-            ],
-            vec![
-                "map".into(),
-                "--x".into(),
-                "angle:30:40:2".into(),
-                "--y".into(),
-                "attack:0:2:2".into(),
-                "--out".into(),
-                file("m.csv"),
-            ],
-            vec!["spread".into(), "--n".into(), "10".into(), "--draws".into(), file("d.csv")],
-            vec!["spread".into(), "--n".into(), "10".into(), "--hist".into(), file("h.png")],
-            vec!["design".into(), "women-600".into(), "--write-table".into(), file("t.toml")],
+        let evaluate = ["evaluate", "--model", "women-600", "--against", "aerodyne-ladies-600", "--speeds", "24:26:2"];
+        let mut cases: Vec<Vec<String>> = vec![
+            strings(&["script", s, "--out-dir", &spelt]),
+            strings(&[&evaluate[..], &["--format", "html", "--out-dir", &spelt]].concat()),
+            strings(&[
+                "shot",
+                "--screen",
+                "title",
+                "--out",
+                &d.join("t.png").display().to_string(),
+                "--texts",
+                &file("t.json"),
+            ]),
+            strings(&["design", "women-600", "--write-table", &file("t.toml")]),
         ];
+        for (mut args, ext) in crate::common::file_outputs() {
+            args.push(file(&format!("out.{ext}")));
+            cases.push(args);
+        }
         for args in cases {
             let args: Vec<&str> = args.iter().map(String::as_str).collect();
             fails(&args, "is a symbolic link");

@@ -89,8 +89,16 @@ fn the_c_and_rust_example_plugins_load_and_fly() {
 fn each_broken_plugin_gets_its_own_clear_error() {
     use javelin::aero::{AeroKind, CoefProblem, FieldKind, FieldProblem};
     use javelin::plugin::{DescriptorProblem as D, PluginError};
-    let answer = |p: &D, f: fn(&CoefProblem) -> bool| matches!(p, D::Probe(e) if matches!(&*e.kind, AeroKind::PluginAnswer { problem, .. } if f(problem)));
-    let field = |p: &D, name: &str, f: fn(&FieldKind) -> bool| matches!(p, D::Fields(v) if v.iter().any(|FieldProblem { field, kind }| field == name && f(kind)));
+    // A probe's answer refused for a reason `f` matches.
+    fn answer(p: &D, f: fn(&CoefProblem) -> bool) -> bool {
+        let D::Probe(e) = p else { return false };
+        matches!(&*e.kind, AeroKind::PluginAnswer { problem, .. } if f(problem))
+    }
+    // A field of the descriptor refused for a reason `f` matches.
+    fn field(p: &D, name: &str, f: fn(&FieldKind) -> bool) -> bool {
+        let D::Fields(v) = p else { return false };
+        v.iter().any(|FieldProblem { field, kind }| field == name && f(kind))
+    }
     type Kind<'a> = &'a dyn Fn(&D) -> bool;
     let cases: [(&str, Kind); 12] = [
         ("WRONG_VERSION", &|p| matches!(p, D::Version(2))),

@@ -2,7 +2,7 @@
 //! flights, the normal probability beyond a flat-landing boundary found by bisection, the single flight for
 //! a standard deviation of 0, the same numbers on 1 and 2 threads, and the robust optimum's score.
 
-use crate::common::{fails, run_javelin};
+use crate::common::{fails, fails_usage, run_javelin};
 use javelin::batch::Outcome;
 use javelin::catalog;
 use javelin::flight::{End, Environment, Release, Settings, simulate};
@@ -338,8 +338,8 @@ fn the_spread_command_gives_the_json_keys_of_the_spec() {
 #[test]
 fn spread_flags_are_checked() {
     fails(&["spread"], "no variability given");
-    fails(&["spread", "--sd", "angle"], "expected VAR=SD");
-    fails(&["spread", "--sd", "colour=2"], "unknown variable 'colour'");
+    fails_usage(&["spread", "--sd", "angle"], "expected VAR=SD");
+    fails_usage(&["spread", "--sd", "colour=2"], "unknown variable 'colour'");
     fails(&["spread", "--sd", "angle=-1"], "a standard deviation of 0 to");
     fails(&["spread", "--sd", "angle=2", "--sd", "angle=3"], "given twice");
     fails(&["spread", "--sd", "angle=2", "--n", "0"], "--n 0: expected 1 to");
@@ -348,7 +348,7 @@ fn spread_flags_are_checked() {
     fails(&["spread", "--sd", "angle=2", "--hist", "h.jpg"], "FILE.png");
     fails(&["spread", "--sd", "angle=2", "--athlete", "Ben"], "--athlete applies with --from-throws");
     fails(&["spread", "--from-throws", "examples/throws/workshop.csv"], "--from-throws needs --athlete");
-    fails(&["spread", "--sd", "angle=2", "--dt", "0.01"], "--dt applies to `fly` only");
+    fails_usage(&["spread", "--sd", "angle=2", "--dt", "0.01"], "--dt applies to `fly` only");
 }
 
 #[test]
@@ -403,7 +403,7 @@ fn an_athletes_scatter_comes_from_the_throws_file_and_the_histogram_is_a_png() {
         60,
     );
     assert!(String::from_utf8_lossy(&o.stdout).contains("javelin Apollo Aerodyne 600 g (ladies)"));
-    fails(
+    fails_usage(
         &["spread", "--from-throws", "examples/throws/workshop.csv", "--athlete", "Ben Sample", "--angle", "30"],
         "leave out --angle",
     );

@@ -3,7 +3,7 @@
 //! 250 Hz motion-capture system with 3 mm of Gaussian noise, written as CSV and as C3D, and the release
 //! recovered; then every bad track refused with its line or marker.
 
-use crate::common::{fails, run_javelin};
+use crate::common::{fails, fails_usage, run_javelin};
 use javelin::aero::AeroModel;
 use javelin::catalog;
 use javelin::flight::{Environment, Release, Settings, SpeedKind, simulate};
@@ -364,7 +364,7 @@ fn a_throws_row_from_a_track_is_read_back_by_javelin_throws() {
     assert!((speed - r.speed_mps).abs() < 0.1, "the speed is the measured VK(0): {speed}");
     // The row with --format json is refused, and --athlete needs --throws-row.
     fails(&[&args[..], &["--distance", "71.5", "--format", "json"]].concat(), "does not go with --format json");
-    fails(&["track", path.to_str().unwrap(), "--athlete", "Ann"], "--throws-row");
+    fails_usage(&["track", path.to_str().unwrap(), "--athlete", "Ann"], "--throws-row");
 }
 
 /// A bad track file: refused with `says`, nothing on stdout.
