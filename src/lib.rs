@@ -40,6 +40,11 @@ pub mod batch;
 pub mod catalog;
 pub mod design;
 pub mod driver;
+// Internals: public only to the tests, through `testing` (below).
+#[cfg(not(feature = "testing"))]
+mod dsc;
+#[cfg(feature = "testing")]
+#[doc(hidden)]
 pub mod dsc;
 pub mod evaluate;
 pub mod fb;
@@ -47,12 +52,20 @@ pub mod files;
 pub mod flight;
 pub mod headless;
 pub mod inputs;
+// Some of its functions only the tests call (`row_of`).
+#[cfg(not(feature = "testing"))]
+#[allow(dead_code)]
+mod kernel;
+#[cfg(feature = "testing")]
+#[doc(hidden)]
 pub mod kernel;
 pub mod lanes;
 pub mod optimise;
 #[cfg(feature = "gui")]
+#[doc(hidden)]
 pub mod panel;
 pub mod plugin;
+#[doc(hidden)]
 pub mod prefs;
 pub mod profile;
 pub mod progress;
@@ -60,9 +73,20 @@ pub mod report;
 pub mod rules;
 pub mod screens;
 pub mod script;
+#[doc(hidden)]
 pub mod sha256;
 pub mod spread;
 pub mod table;
+#[doc(hidden)]
 pub mod text;
 pub mod throws;
 pub mod track;
+
+/// Internals only the tests reach (feature `testing`, which `cargo test` turns on through the crate's
+/// dev-dependency on itself): the direct search and the inline table lookup, which a library user meets only
+/// through `optimise`, `design` and `flight`. Not part of the library's interface.
+#[cfg(feature = "testing")]
+#[doc(hidden)]
+pub mod testing {
+    pub use crate::{dsc, kernel};
+}

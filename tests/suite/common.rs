@@ -150,3 +150,23 @@ pub fn file_outputs() -> Vec<(Vec<String>, &'static str)> {
         (strings(&["spread", "--sd", "angle=2", "--n", "20", "--draws"]), "csv"),
     ]
 }
+
+/// A fresh path for one test's files under [`tmp`]: `javelin-GROUP-NAME-PID`, with nothing there (for a
+/// command that makes its own folder).
+pub fn fresh(group: &str, name: &str) -> std::path::PathBuf {
+    let d = tmp().join(format!("javelin-{group}-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+/// A fresh, empty folder for one test's files (see [`fresh`]).
+pub fn scratch(group: &str, name: &str) -> std::path::PathBuf {
+    let d = fresh(group, name);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// The text of the bundled men's javelin, the file the bad-input tests edit.
+pub fn men_toml() -> String {
+    std::fs::read_to_string(bundled_file("apollo-men-800")).unwrap()
+}

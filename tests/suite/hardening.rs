@@ -1,7 +1,7 @@
 //! Bad input from every source (docs/bad-input.md, issue 10): each case is one of the inputs an outside test
 //! found mishandled, and each names its source and the allowed range. The binary runs under a deadline, so a
 //! hang is a failure with a message rather than a stuck test run (a guard, not a timing assertion).
-use crate::common::{analytic, fails, fails_usage, run_javelin};
+use crate::common::{analytic, fails, fails_usage, men_toml, run_javelin};
 use javelin::aero::{AeroError, AeroModel, AeroReference, Coefficients, Javelin, Lookup};
 use javelin::flight::{Environment, FlightError, Release, Settings, propagate, simulate};
 use javelin::table::TableModel;
@@ -21,14 +21,7 @@ fn succeeds(args: &[&str]) -> String {
 
 /// A fresh folder for one test.
 fn scratch(name: &str) -> PathBuf {
-    let d = crate::common::tmp().join(format!("javelin-hard-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn men_toml() -> String {
-    std::fs::read_to_string("models/apollo-men-800.toml").unwrap()
+    crate::common::scratch("hard", name)
 }
 
 /// Writes the men's model with one replacement into `dir/name` and returns the path as a string.

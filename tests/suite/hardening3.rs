@@ -1,19 +1,12 @@
 //! Bad input, third round (issue 38): each class of problem held everywhere it applies, not only at the
 //! example an outside test found. The binary runs under a deadline (a guard, not a timing assertion).
-use crate::common::{fails, run_javelin, strings};
+use crate::common::{fails, men_toml, run_javelin, strings};
 use javelin::table::TableModel;
 use std::path::{Path, PathBuf};
 
 /// A fresh folder for one test, under the tests' own temporary folder.
 fn scratch(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("hard3-{name}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn men_toml() -> String {
-    std::fs::read_to_string(crate::common::bundled_file("apollo-men-800")).unwrap()
+    crate::common::scratch("hard3", name)
 }
 
 /// The errors of the men's table with one row replaced.

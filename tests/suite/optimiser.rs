@@ -1,10 +1,10 @@
 //! The DSC search on textbook functions, cross-checked against Nelder-Mead, and the best release of a
 //! thrower against an exhaustive grid refined locally.
 use javelin::catalog;
-use javelin::dsc::{DscOptions, minimise};
 use javelin::flight::{End, Environment, Release};
 use javelin::inputs::Var;
 use javelin::optimise::{self, Axis, OptimiseOptions, range_of};
+use javelin::testing::dsc::{DscOptions, minimise};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 fn rosenbrock(x: &[f64]) -> f64 {
@@ -119,7 +119,7 @@ fn dsc_stops_at_its_budget_and_treats_failures_as_worse() {
     let opts = DscOptions { max_evaluations: 25, step_tolerance: 1e-12, ..DscOptions::default() };
     let r = minimise(rosenbrock, &[-1.2, 1.0], &opts);
     assert!(r.evaluations <= 25 + 1);
-    assert_eq!(r.stop, javelin::dsc::Stop::Budget);
+    assert_eq!(r.stop, javelin::testing::dsc::Stop::Budget);
     // Infeasible beyond x > 0.5: the search stays in the feasible part.
     let walled = |x: &[f64]| if x[0] > 0.5 { f64::NAN } else { (x[0] - 2.0).powi(2) };
     let r = minimise(walled, &[0.0], &DscOptions::default());

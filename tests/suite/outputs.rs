@@ -6,10 +6,7 @@ use serde_json::Value;
 use std::path::PathBuf;
 
 fn scratch(name: &str) -> PathBuf {
-    let d = crate::common::tmp().join(format!("javelin-outputs-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    crate::common::scratch("outputs", name)
 }
 
 /// The JSON a command prints, which must succeed.

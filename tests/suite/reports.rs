@@ -6,9 +6,7 @@ use crate::common::{bundled_file, fails, run_javelin, sha256sum};
 use std::path::{Path, PathBuf};
 
 fn scratch(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("javelin-reports-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
+    crate::common::fresh("reports", name)
 }
 
 /// Runs `evaluate` of the Apollo against the pre-1986 javelin into `dir` in `format`, which must succeed.

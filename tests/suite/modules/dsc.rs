@@ -1,6 +1,6 @@
 //! `dsc`'s own tests.
 
-use javelin::dsc::*;
+use javelin::testing::dsc::*;
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()

@@ -1,7 +1,7 @@
 //! `kernel`'s own tests.
 
 use javelin::aero::{Coefficients, Tables};
-use javelin::kernel::*;
+use javelin::testing::kernel::*;
 use std::cell::Cell;
 
 /// A bundled model's tables.
