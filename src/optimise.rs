@@ -1,6 +1,6 @@
 //! The best release for a thrower, the sensitivity of the range to each input, and range maps
 //! (docs/optimiser.md). The thrower's VN, z(0) and wind are fixed; psi(0), alpha_K(0) and q(0) are free,
-//! unless held. The search is [`crate::dsc`] on the simulator's range.
+//! unless held. The search is the crate's `dsc` (Davies-Swann-Campey) on the simulator's range.
 
 use crate::aero::AeroModel;
 use crate::batch::Outcome;
