@@ -30,3 +30,5 @@ mod toml_models;
 mod track;
 #[cfg(feature = "gui")]
 mod window;
+#[cfg(unix)]
+mod yardstick;
