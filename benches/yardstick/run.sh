@@ -4,6 +4,7 @@
 # prints the program's time as a fraction of C's.
 #
 #   benches/yardstick/run.sh [RUNS]      (RUNS of each command, taking turns; default 7)
+#   YARD_SKIP_BUILD=1 benches/yardstick/run.sh   (times target/release/javelin as it is, without cargo)
 #
 # Needs cc, cargo and python3 (3.11 or later: tomllib). Writes only under target/yardstick (or
 # $CARGO_TARGET_DIR/yardstick). Timing on a loaded machine measures the load: say the load with the figures.
@@ -22,7 +23,13 @@ echo "load before: $(uptime | sed 's/.*load average: //')"
 
 echo "== build"
 cc -O2 -march=native -o "$OUT/javelin-yard" "$YARD/javelin.c" -lm
-cargo build --release --quiet
+if [ -n "${YARD_SKIP_BUILD:-}" ] && [ -x "$TARGET/release/javelin" ]; then
+    # The build script builds the crate again whenever the commit moves (build.rs, meta.commit): to time the
+    # release binary already built, without that, set YARD_SKIP_BUILD=1.
+    echo "YARD_SKIP_BUILD: the release binary as built ($(date -u -r "$TARGET/release/javelin" '+%F %H:%M UTC'))"
+else
+    cargo build --release --quiet
+fi
 BIN=$TARGET/release/javelin
 C=$OUT/javelin-yard
 for m in apollo-men-800 aerodyne-ladies-600 old-rules-men-800; do
@@ -71,6 +78,6 @@ echo "$results" | awk '
         ratio("map-ladies-all", "c-map-ladies", "map, ladies (aerodyne-ladies-600), all threads")
         ratio("spread-1", "c-flights", "spread 100 000 / C 100 489 flights, one thread")
         ratio("spread-all", "c-flights", "spread 100 000 / C 100 489 flights, all threads")
-        printf "  C: %.1f us a flight on the men'"'"'s map, %.1f on the ladies'"'"', %.1f in the spread (medians)\n",
-            med["c-map-men"] / 10201 * 1e6, med["c-map-ladies"] / 10201 * 1e6, med["c-flights"] / 100489 * 1e6
+        printf "  C, CPU a flight: %.1f us on the men'"'"'s map, %.1f on the ladies'"'"', %.1f in the spread (medians)\n",
+            cpu["c-map-men"] / 10201 * 1e6, cpu["c-map-ladies"] / 10201 * 1e6, cpu["c-flights"] / 100489 * 1e6
     }'
