@@ -69,8 +69,12 @@ fn flat_model(dir: &Path, name: &str) -> PathBuf {
     let out = run(Command::new("python3")
         .arg(repo().join("benches/yardstick/flatten.py"))
         .arg(repo().join(format!("models/{name}.toml"))));
+    // Tests run side by side and may flatten the same model: each writes its own file, then renames it into
+    // place (the contents are the same), so that none reads a file half written.
     let path = dir.join(format!("{name}.flat"));
-    std::fs::write(&path, out.stdout).unwrap();
+    let own = dir.join(format!("{name}.{:?}.flat", std::thread::current().id()).replace(['(', ')'], ""));
+    std::fs::write(&own, out.stdout).unwrap();
+    std::fs::rename(&own, &path).unwrap();
     path
 }
 
