@@ -1,7 +1,7 @@
 //! The manufacturer's bench (docs/bench.md): a javelin against itself, a CG moved forward, the rules
 //! field by field, agreement with `optimise`, and the report.
 
-use crate::common::{fails, run_javelin};
+use crate::common::{fails, fails_usage, run_javelin};
 use javelin::aero::AeroModel;
 use javelin::catalog;
 use javelin::evaluate::{self, Speeds};
@@ -132,10 +132,12 @@ fn every_rule_field_violated_one_at_a_time_is_named() {
     assert_eq!(fields, ["length_m", "cg_from_tip_m", "diameter_m"]);
     // A rule set that does not exist is an error at load, naming the field and the known sets.
     let text = bundled_text("apollo-men-800").replacen("rule_set = \"men-800\"", "rule_set = \"men-900\"", 1);
-    let e = TableModel::from_toml(&text, "x.toml").unwrap_err().to_string();
+    let e = TableModel::from_toml(&text, "x.toml").unwrap_err().0;
     assert!(
-        e.contains("javelin.rule_set") && e.contains("'men-900' is not a rule set") && e.contains("women-600"),
-        "{e}"
+        matches!(&e[..], [d] if d.field == "javelin.rule_set"
+            && matches!(&d.kind, javelin::table::DataKind::RuleSet(w) if w.contains("'men-900' is not a rule set")
+                && w.contains("women-600"))),
+        "{e:?}"
     );
     // No rule set: nothing to conform to, and the flight does not care.
     let none = edited("apollo-men-800", "rule_set = \"men-800\"\n", "");
@@ -201,24 +203,24 @@ fn the_command_gives_the_json_keys_of_the_spec() {
 #[test]
 fn evaluate_flags_are_checked() {
     fails(&["evaluate", "--model", "apollo-men-800", "--against", "nothing-here"], "nothing-here");
-    fails(
+    fails_usage(
         &["evaluate", "--model", "apollo-men-800", "--against", "apollo-men-800", "--speeds", "24:32"],
         "expected FROM:TO:N",
     );
-    fails(
+    fails_usage(
         &["evaluate", "--model", "apollo-men-800", "--against", "apollo-men-800", "--speeds", "24:60:3"],
         "outside the limits",
     );
-    fails(
+    fails_usage(
         &["evaluate", "--model", "apollo-men-800", "--against", "apollo-men-800", "--speeds", "30:24:3"],
         "FROM must be below TO",
     );
     fails(&["evaluate", "--model", "apollo-men-800", "--against", "apollo-men-800", "--height", "9"], "--height");
-    fails(
+    fails_usage(
         &["evaluate", "--model", "apollo-men-800", "--against", "apollo-men-800", "--format", "md"],
         "give --out-dir DIR",
     );
-    fails(
+    fails_usage(
         &[
             "evaluate",
             "--model",
