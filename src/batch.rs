@@ -26,7 +26,7 @@ use crate::flight::{
     self, Air, ContactSearch, Dynamics, End, Environment, FlightError, Release, Settings, State, StepError, Wrap,
     rk4_update,
 };
-use crate::lanes::{self, L, LANES, Lanes, Wide, WideMask};
+use crate::lanes::{self, L, LANES, Lanes, Parts, Real, Splat, Split, Whole, Wide, WideMask};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -99,82 +99,129 @@ type Soa = [L; 6];
 
 /// The constant part of the right-hand side, the wind of each lane, and the token of the lane type `V` (proof
 /// that this CPU has its instructions: what every lane value is made with).
-struct Rhs<'a, V: Wide> {
+struct Rhs<'a, V: Split> {
     d: Dynamics<'a>,
     /// Wind at 1 m, lane by lane (its profile is `d`'s).
     wind: L,
     tk: V::Token,
 }
 
-impl<V: Wide> Rhs<'_, V> {
-    /// The rates of u, w and q of every lane (the rates of x, z and theta are u, w and q themselves), and
-    /// where alpha was clamped (a mask: the step makes bits of the four stages' masks once, 0.85% of a
-    /// flight's instructions against bits a stage).
+impl<V: Split> Rhs<'_, V> {
+    /// The rates of u, w and q of part `p`'s lanes (`lanes::Parts`; the rates of x, z and theta are u, w and
+    /// q themselves) into those lanes of `out`, and where alpha was clamped (a mask: the step makes bits of
+    /// the four stages' masks once, 0.85% of a flight's instructions against bits a stage).
     ///
     /// This is the single flight's right-hand side ([`Air::new`], the model, [`Dynamics::rates`]) on the
-    /// lane type `V` instead of `f64`: the same code, each operation vector instructions over all the lanes
-    /// (all sixteen at once: the more independent work each operation has, the less the chains wait;
-    /// `docs/performance-log.md` has the measurement).
+    /// part's lane type instead of `f64`: the same code, each operation vector instructions over the part's
+    /// lanes (`docs/performance-log.md` has the measurements of the lane groups).
     #[inline(always)]
-    fn eval(&self, y: &Soa, ua: V) -> Result<([L; 3], V::Mask), (usize, StepError)> {
-        let (d, tk) = (&self.d, self.tk);
-        let [theta, w, q] = [V::load(tk, &y[2]), V::load(tk, &y[4]), V::load(tk, &y[5])];
+    fn eval<S: Parts>(
+        &self,
+        s: S,
+        y: &Soa,
+        ua: S::P,
+        p: usize,
+        out: &mut [L; 3],
+    ) -> Result<Clamped<S>, (usize, StepError)> {
+        let d = &self.d;
+        let [theta, w, q] = [s.load(&y[2], p), s.load(&y[4], p), s.load(&y[5], p)];
         // |theta| <= 2 pi and psi_a in (-pi, pi]: theta - psi_a is within a turn of the range, one add wraps it.
-        let near = theta.abs().le(V::splat(tk, 2.0 * PI)).all();
+        let near = <S::P as Real>::all(theta.abs().le(Splat::like(theta).of(2.0 * PI)));
         let air = Air::new(ua, w, theta, if near { Wrap::Near } else { Wrap::Any });
         let bad = !lanes::all_finite(&[air.v, theta]);
-        if bad.any() {
+        if s.any(bad) {
             // The model is never asked about a non-finite state.
-            let i = bad.bits().trailing_zeros() as usize;
-            return Err((i, StepError::NotFinite));
+            return Err((s.bits(bad, p).trailing_zeros() as usize, StepError::NotFinite));
         }
         let (c, look_clamped) = match &d.table {
             Some(t) => t.lookup(air.alpha, air.v),
             None => {
-                // Any other model answers all lanes at once.
+                // Any other model answers all lanes at once; the lanes of other parts (none when the lanes are
+                // taken whole, as `rk4` takes them for such a model) ask what the part's first lane asks, and
+                // their answers are ignored.
+                let n = LANES / S::N;
+                let (mut alpha, mut v) = ([0.0; LANES], [0.0; LANES]);
+                s.store(air.alpha, &mut alpha, p);
+                s.store(air.v, &mut v, p);
+                for i in 0..LANES {
+                    if i / n != p {
+                        (alpha[i], v[i]) = (alpha[p * n], v[p * n]);
+                    }
+                }
                 let mut c = LaneCoefficients::default();
                 let mut look_clamped = [false; LANES];
                 d.model
-                    .coefficients_lanes(&air.alpha.store(), &air.v.store(), &mut c, &mut look_clamped)
-                    .map_err(|(i, e)| (i, StepError::Aero(e)))?;
+                    .coefficients_lanes(&alpha, &v, &mut c, &mut look_clamped)
+                    .map_err(|(i, e)| (if i / n == p { i } else { p * n }, StepError::Aero(e)))?;
                 (
-                    Coefficients { cl: V::load(tk, &c.cl), cd: V::load(tk, &c.cd), cm: V::load(tk, &c.cm) },
-                    V::from_bools(tk, &look_clamped),
+                    Coefficients { cl: s.load(&c.cl, p), cd: s.load(&c.cd, p), cm: s.load(&c.cm, p) },
+                    s.from_bools(&look_clamped, p),
                 )
             }
         };
         let r = d.rates(&air, w, q, c);
-        let clamped = look_clamped & !air.slow();
-        Ok(([r.du.store(), r.dw.store(), r.dq.store()], clamped))
+        s.store(r.du, &mut out[0], p);
+        s.store(r.dw, &mut out[1], p);
+        s.store(r.dq, &mut out[2], p);
+        Ok(look_clamped & !air.slow())
     }
 
-    /// [`Dynamics::stage_air_u`] of every lane at the stage `s` = y + h k, from `ua`, y's air-relative u,
-    /// `du`, the rate of u in k, and the lanes' `wind`. (A method, not a closure: a closure is compiled without
-    /// the batch's target features, and its fused multiply-adds were calls, 30% slower.)
+    /// [`Dynamics::stage_air_u`] of part `p`'s lanes at the stage `st` = y + h k, from `ua`, y's air-relative
+    /// u, `du`, the rate of u in k, and the lanes' wind. (A method, not a closure: a closure is compiled
+    /// without the batch's target features, and its fused multiply-adds were calls, 30% slower.)
     #[inline(always)]
-    fn stage_air_u<H: Steps>(&self, ua: V, s: &Soa, h: H, du: &L, wind: V) -> V {
-        let tk = self.tk;
-        self.d.stage_air_u(ua, h.wide(tk), V::load(tk, du), (V::load(tk, &s[3]), V::load(tk, &s[1]), wind))
+    fn stage_air_u<S: Parts, H: Steps>(&self, s: S, ua: &L, st: &Soa, h: H, du: &L, p: usize) -> S::P {
+        let wind = s.load(&self.wind, p);
+        self.d.stage_air_u(s.load(ua, p), h.part(s, p), s.load(du, p), (s.load(&st[3], p), s.load(&st[1], p), wind))
     }
 
     /// One RK4 step for every lane, of size `h[i]` in lane i, as [`flight`] takes it, into `out`; and where
     /// any stage clamped alpha (lane i at bit i). (`out` is written in place: a step returned by value was two
-    /// copies of the state.)
+    /// copies of the state.) A table model's right-hand side runs on the lane type's parts (`lanes::Split`:
+    /// two of eight lanes for AVX2), any other model's on all the lanes at once (it answers them in one call).
     #[inline(always)]
-    fn rk4<H: Steps>(&self, y: &Soa, h: H, out: &mut Soa) -> Result<u32, (usize, StepError)> {
+    fn rk4<H: Steps>(&self, y: &Soa, h: H, out: &mut Soa, w: &mut Work) -> Result<u32, (usize, StepError)> {
+        match self.d.table {
+            Some(_) => self.rk4_by(V::parts(self.tk), y, h, out, w),
+            None => self.rk4_by(Whole::<V>(self.tk), y, h, out, w),
+        }
+    }
+
+    /// [`Rhs::rk4`] with the right-hand side on the parts `s`, and `w` for the stages.
+    #[inline(always)]
+    fn rk4_by<S: Parts, H: Steps>(
+        &self,
+        s: S,
+        y: &Soa,
+        h: H,
+        out: &mut Soa,
+        w: &mut Work,
+    ) -> Result<u32, (usize, StepError)> {
         let half = h.half();
+        let Work { ua, a: [a1, a2, a3, a4], s: [s2, s3, s4] } = w;
         // Stage i's derivative is (u, w, q of its state, a_i): the state's own velocities are not copied.
         // Each stage's air-relative u as the single flight's (`Dynamics::stage_air_u`).
-        let tk = self.tk;
-        let wind = V::load(tk, &self.wind);
-        let ua = self.d.air_u(V::load(tk, &y[3]), V::load(tk, &y[1]), wind);
-        let (a1, c1) = self.eval(y, ua)?;
-        let s2 = stage(y, half, y, &a1);
-        let (a2, c2) = self.eval(&s2, self.stage_air_u(ua, &s2, half, &a1[0], wind))?;
-        let s3 = stage(y, half, &s2, &a2);
-        let (a3, c3) = self.eval(&s3, self.stage_air_u(ua, &s3, half, &a2[0], wind))?;
-        let s4 = stage(y, h, &s3, &a3);
-        let (a4, c4) = self.eval(&s4, self.stage_air_u(ua, &s4, h, &a3[0], wind))?;
+        // Each part's clamping masks or-ed as registers, and made bits once a step.
+        const { assert!(S::N <= 2, "at most two parts") };
+        let none = s.from_bools(&[false; LANES], 0);
+        let mut clamped = [none; 2];
+        for p in 0..S::N {
+            let u = self.d.air_u(s.load(&y[3], p), s.load(&y[1], p), s.load(&self.wind, p));
+            s.store(u, ua, p);
+            clamped[p] = self.eval(s, y, u, p, a1)?;
+        }
+        stage(y, half, y, a1, s2);
+        for p in 0..S::N {
+            clamped[p] = clamped[p] | self.eval(s, s2, self.stage_air_u(s, ua, s2, half, &a1[0], p), p, a2)?;
+        }
+        stage(y, half, s2, a2, s3);
+        for p in 0..S::N {
+            clamped[p] = clamped[p] | self.eval(s, s3, self.stage_air_u(s, ua, s3, half, &a2[0], p), p, a3)?;
+        }
+        stage(y, h, s3, a3, s4);
+        for p in 0..S::N {
+            clamped[p] = clamped[p] | self.eval(s, s4, self.stage_air_u(s, ua, s4, h, &a3[0], p), p, a4)?;
+        }
         for s in 0..3 {
             for i in 0..LANES {
                 let h6 = h.at(i) / 6.0;
@@ -182,23 +229,45 @@ impl<V: Wide> Rhs<'_, V> {
                 out[s + 3][i] = rk4_update(y[s + 3][i], h6, a1[s][i], a2[s][i], a3[s][i], a4[s][i]);
             }
         }
-        // The masks are or-ed as registers and made bits once a step.
-        Ok((c1 | c2 | c3 | c4).bits())
+        let mut bits = 0;
+        for p in 0..S::N {
+            bits |= s.bits(clamped[p], p);
+        }
+        Ok(bits)
     }
 }
 
-/// The state y + h k of a stage (h[i] in lane i), where k is (u, w, q of `from`, the rates `a`); one
-/// rounding a component, as the single flight's stages.
+/// A part's mask of where alpha was clamped.
+type Clamped<S> = <<S as Parts>::P as Real>::Mask;
+
+/// The scratch of an RK4 step: y's air-relative u, the four stages' rates and the states of stages 2 to 4.
+/// Kept from step to step, so that no step zeroes or copies arrays (a stage's state returned by value was a
+/// call to `memcpy` a stage).
+struct Work {
+    ua: L,
+    a: [[L; 3]; 4],
+    s: [Soa; 3],
+}
+
+impl Work {
+    fn new() -> Work {
+        Work { ua: [0.0; LANES], a: [[[0.0; LANES]; 3]; 4], s: [[[0.0; LANES]; 6]; 3] }
+    }
+}
+
+/// The state y + h k of a stage (h[i] in lane i) into `out`, where k is (u, w, q of `from`, the rates `a`);
+/// one rounding a component, as the single flight's stages. Its x is not written: no stage reads it (the
+/// right-hand side does not depend on x, and the step's update takes the stages' velocities).
 #[inline(always)]
-fn stage<H: Steps>(y: &Soa, h: H, from: &Soa, a: &[L; 3]) -> Soa {
-    let mut o = *y;
-    for s in 0..3 {
-        for i in 0..LANES {
-            o[s][i] = h.at(i).mul_add(from[s + 3][i], y[s][i]);
-            o[s + 3][i] = h.at(i).mul_add(a[s][i], y[s + 3][i]);
+fn stage<H: Steps>(y: &Soa, h: H, from: &Soa, a: &[L; 3], out: &mut Soa) {
+    for i in 0..LANES {
+        for s in 1..3 {
+            out[s][i] = h.at(i).mul_add(from[s + 3][i], y[s][i]);
+        }
+        for s in 0..3 {
+            out[s + 3][i] = h.at(i).mul_add(a[s][i], y[s + 3][i]);
         }
     }
-    o
 }
 
 /// The step sizes of an RK4 step of all the lanes: one for all (`f64`, the flights' steps) or one a lane
@@ -207,8 +276,8 @@ fn stage<H: Steps>(y: &Soa, h: H, from: &Soa, a: &[L; 3]) -> Soa {
 trait Steps: Copy {
     fn half(self) -> Self;
     fn at(&self, i: usize) -> f64;
-    /// The steps as the lane type (made with its token).
-    fn wide<V: Wide>(self, tk: V::Token) -> V;
+    /// Part `p`'s steps as the part's lane type (made with its token).
+    fn part<S: Parts>(self, s: S, p: usize) -> S::P;
 }
 
 impl Steps for f64 {
@@ -217,8 +286,8 @@ impl Steps for f64 {
         0.5 * self
     }
     #[inline(always)]
-    fn wide<V: Wide>(self, tk: V::Token) -> V {
-        V::splat(tk, self)
+    fn part<S: Parts>(self, s: S, _: usize) -> S::P {
+        <S::P as Real>::splat(s.token(), self)
     }
     #[inline(always)]
     fn at(&self, _: usize) -> f64 {
@@ -232,8 +301,8 @@ impl Steps for L {
         self.map(|h| 0.5 * h)
     }
     #[inline(always)]
-    fn wide<V: Wide>(self, tk: V::Token) -> V {
-        V::load(tk, &self)
+    fn part<S: Parts>(self, s: S, p: usize) -> S::P {
+        s.load(&self, p)
     }
     #[inline(always)]
     fn at(&self, i: usize) -> f64 {
@@ -365,7 +434,7 @@ fn fly_many_portable(
 }
 
 #[inline(always)]
-fn fly_many_checked<V: Wide>(
+fn fly_many_checked<V: Split>(
     model: &dyn AeroModel,
     releases: &[Release],
     env: &Environment,
@@ -382,7 +451,7 @@ fn fly_many_checked<V: Wide>(
 }
 
 #[inline(always)]
-fn fly_many_generic<V: Wide>(
+fn fly_many_generic<V: Split>(
     tk: V::Token,
     model: &dyn AeroModel,
     releases: &[Release],
@@ -399,6 +468,7 @@ fn fly_many_generic<V: Wide>(
         rhs: Rhs::<V> { d: Dynamics::new(model, 0.0, env), wind: [0.0; LANES], tk },
         slots: Slots { index: [None; LANES], steps: [0; LANES], clamped_steps: [0; LANES] },
         coming_down: Vec::with_capacity(LANES),
+        work: Work::new(),
         dt,
         max_steps: (settings.max_time_s / dt).ceil() as usize,
         max_time_s: settings.max_time_s,
@@ -422,7 +492,7 @@ fn fly_many_generic<V: Wide>(
                 b.slots.steps[i] = 0;
             }
         }
-        let clamped = match b.rhs.rk4::<f64>(y, dt, y1) {
+        let clamped = match b.rhs.rk4::<f64>(y, dt, y1, &mut b.work) {
             Ok(c) => c,
             Err((i, e)) => {
                 let i = if b.slots.index[i].is_some() { i } else { src };
@@ -450,7 +520,7 @@ fn fly_many_generic<V: Wide>(
         std::mem::swap(&mut y, &mut y1);
     }
     if !b.coming_down.is_empty() {
-        land::<V>(tk, &b.rhs.d, &mut b.coming_down, b.to_tip, b.to_tail, &mut b.results);
+        land::<V>(tk, &b.rhs.d, &mut b.coming_down, b.to_tip, b.to_tail, &mut b.results, &mut b.work);
     }
     b.results.into_iter().map(|r| r.unwrap_or(Err(FlightError::BadRelease(flight::BadRelease::NotFlown)))).collect()
 }
@@ -479,7 +549,7 @@ fn step_checks<V: Wide>(tk: V::Token, y1: &Soa, to_tip: f64, to_tail: f64) -> (u
 
 /// A batch being flown: the releases and the next to start, the results so far, the lanes' right-hand side
 /// and slots, the flights waiting for their contact search, and the settings.
-struct Batch<'a, V: Wide> {
+struct Batch<'a, V: Split> {
     model: &'a dyn AeroModel,
     releases: &'a [Release],
     next: usize,
@@ -487,6 +557,8 @@ struct Batch<'a, V: Wide> {
     rhs: Rhs<'a, V>,
     slots: Slots,
     coming_down: Vec<Down>,
+    /// The RK4 steps' scratch, the flights' and the contact searches'.
+    work: Work,
     dt: f64,
     max_steps: usize,
     max_time_s: f64,
@@ -494,7 +566,7 @@ struct Batch<'a, V: Wide> {
     to_tail: f64,
 }
 
-impl<V: Wide> Batch<'_, V> {
+impl<V: Split> Batch<'_, V> {
     /// Puts the next flyable release into lane i of `y` (releases that cannot be thrown get their error at
     /// once); the lane is idle when none is left.
     #[inline(always)]
@@ -547,6 +619,7 @@ impl<V: Wide> Batch<'_, V> {
                     self.to_tip,
                     self.to_tail,
                     &mut self.results,
+                    &mut self.work,
                 );
             }
             return;
@@ -586,13 +659,14 @@ struct Down {
 /// long as the slowest of the searches. (Measured over 200 releases: 1.44 trial steps a search, most searches
 /// done by the Hermite's root, the first trial.)
 #[inline(always)]
-fn land<V: Wide>(
+fn land<V: Split>(
     tk: V::Token,
     d: &Dynamics<'_>,
     down: &mut Vec<Down>,
     to_tip: f64,
     to_tail: f64,
     results: &mut [Option<Result<Landing, FlightError>>],
+    work: &mut Work,
 ) {
     let n = down.len();
     if n == 0 {
@@ -634,7 +708,7 @@ fn land<V: Wide>(
                 set_lane(&mut start, i, &down[source[i]].start);
                 (rhs.wind[i], h[i]) = (down[source[i]].wind, trial[source[i]]);
             }
-            match rhs.rk4::<L>(&start, h, &mut end) {
+            match rhs.rk4::<L>(&start, h, &mut end, work) {
                 Ok(_) => break,
                 Err((i, e)) => {
                     (open[source[i]], failed[source[i]]) = (false, Some(e));

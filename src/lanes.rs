@@ -227,6 +227,77 @@ pub unsafe trait Wide: Real<Mask: WideMask, Row = Self> {
     fn from_bools(token: Self::Token, b: &[bool; LANES]) -> Self::Mask;
 }
 
+/// How the batch's right-hand side takes a [`Wide`] type's lanes: all at once ([`Whole`]) or in equal parts
+/// one after the other (AVX2: two parts of eight, whose values are two registers each instead of four, so
+/// that fewer spill; `docs/performance-log.md`). Each part's lanes are `N` consecutive lanes of an [`L`].
+pub(crate) trait Parts: Copy {
+    /// The number type of one part.
+    type P: Real;
+    /// How many parts (of `LANES / N` lanes each).
+    const N: usize;
+    /// The token the part's values are made with.
+    fn token(self) -> <Self::P as Real>::Token;
+    /// Part `p`'s lanes of `a`.
+    fn load(self, a: &L, p: usize) -> Self::P;
+    /// Writes `x` into part `p`'s lanes of `a`.
+    fn store(self, x: Self::P, a: &mut L, p: usize);
+    /// Where `m` holds, lane i of the whole at bit i (lanes outside part `p` clear).
+    fn bits(self, m: <Self::P as Real>::Mask, p: usize) -> u32;
+    /// Whether `m` holds in any lane.
+    fn any(self, m: <Self::P as Real>::Mask) -> bool;
+    /// The mask of part `p`'s lanes of `b`.
+    fn from_bools(self, b: &[bool; LANES], p: usize) -> <Self::P as Real>::Mask;
+}
+
+/// A [`Wide`] type's lanes taken all at once: one part.
+#[derive(Clone, Copy)]
+pub(crate) struct Whole<V: Wide>(pub(crate) V::Token);
+
+impl<V: Wide> Parts for Whole<V> {
+    type P = V;
+    const N: usize = 1;
+    #[inline(always)]
+    fn token(self) -> V::Token {
+        self.0
+    }
+    #[inline(always)]
+    fn load(self, a: &L, _: usize) -> V {
+        V::load(self.0, a)
+    }
+    #[inline(always)]
+    fn store(self, x: V, a: &mut L, _: usize) {
+        *a = x.store();
+    }
+    #[inline(always)]
+    fn bits(self, m: V::Mask, _: usize) -> u32 {
+        m.bits()
+    }
+    #[inline(always)]
+    fn any(self, m: V::Mask) -> bool {
+        m.any()
+    }
+    #[inline(always)]
+    fn from_bools(self, b: &[bool; LANES], _: usize) -> V::Mask {
+        V::from_bools(self.0, b)
+    }
+}
+
+/// The parts a [`Wide`] type's right-hand side runs in (crate-private: the part types are).
+pub(crate) trait Split: Wide {
+    /// The parts.
+    type Parts: Parts;
+    /// The parts, from the type's token.
+    fn parts(token: Self::Token) -> Self::Parts;
+}
+
+impl Split for Lanes {
+    type Parts = Whole<Lanes>;
+    #[inline(always)]
+    fn parts((): ()) -> Whole<Lanes> {
+        Whole(())
+    }
+}
+
 /// Code generic over the lane type, to run with each [`Wide`] type this CPU has ([`for_each_wide`]).
 pub trait EachWide {
     /// Runs with the lane type `V` and its token (this CPU has its instructions); `name` says which

@@ -219,6 +219,14 @@ impl Real for Avx512 {
 
 // SAFETY: `available` makes the token only where the CPU has every feature the operations use, and nothing
 // else makes one.
+impl super::Split for Avx512 {
+    type Parts = super::Whole<Avx512>;
+    #[inline(always)]
+    fn parts(token: Avx512Token) -> super::Whole<Avx512> {
+        super::Whole(token)
+    }
+}
+
 unsafe impl Wide for Avx512 {
     #[inline(always)]
     fn available() -> Option<Avx512Token> {
