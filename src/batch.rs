@@ -155,7 +155,7 @@ impl<V: Split> Rhs<'_, V> {
                     .map_err(|(i, e)| (if i / n == p { i } else { p * n }, StepError::Aero(e)))?;
                 (
                     Coefficients { cl: s.load(&c.cl, p), cd: s.load(&c.cd, p), cm: s.load(&c.cm, p) },
-                    s.from_bools(&look_clamped, p),
+                    s.mask_of(&look_clamped, p),
                 )
             }
         };
@@ -203,7 +203,7 @@ impl<V: Split> Rhs<'_, V> {
         // Each stage's air-relative u as the single flight's (`Dynamics::stage_air_u`).
         // Each part's clamping masks or-ed as registers, and made bits once a step.
         const { assert!(S::N <= 2, "at most two parts") };
-        let none = s.from_bools(&[false; LANES], 0);
+        let none = s.mask_of(&[false; LANES], 0);
         let mut clamped = [none; 2];
         for p in 0..S::N {
             let u = self.d.air_u(s.load(&y[3], p), s.load(&y[1], p), s.load(&self.wind, p));

@@ -30,7 +30,9 @@ pub(crate) mod avx512;
 
 /// Flights flown side by side in one lane group: four AVX2 registers of doubles. A step is a chain of
 /// dependent operations (square root, division, atan2, sine): four independent registers in flight hide its
-/// latency where two could not (eight lanes were slower and 32 no better: `docs/performance-log.md`).
+/// latency where two could not (eight lanes were slower and 32 no better: `docs/performance-log.md`). The AVX2
+/// build takes a step's right-hand sides in two halves of eight one after the other ([`Parts`]), so that a
+/// value is two of the sixteen registers, and the out-of-order core overlaps the halves.
 pub const LANES: usize = 16;
 
 /// One value per lane, as plain arrays (the batch path's state, the models' lane interface).
@@ -246,7 +248,7 @@ pub(crate) trait Parts: Copy {
     /// Whether `m` holds in any lane.
     fn any(self, m: <Self::P as Real>::Mask) -> bool;
     /// The mask of part `p`'s lanes of `b`.
-    fn from_bools(self, b: &[bool; LANES], p: usize) -> <Self::P as Real>::Mask;
+    fn mask_of(self, b: &[bool; LANES], p: usize) -> <Self::P as Real>::Mask;
 }
 
 /// A [`Wide`] type's lanes taken all at once: one part.
@@ -277,7 +279,7 @@ impl<V: Wide> Parts for Whole<V> {
         m.any()
     }
     #[inline(always)]
-    fn from_bools(self, b: &[bool; LANES], _: usize) -> V::Mask {
+    fn mask_of(self, b: &[bool; LANES], _: usize) -> V::Mask {
         V::from_bools(self.0, b)
     }
 }

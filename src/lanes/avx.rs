@@ -235,7 +235,8 @@ $(#[$doc])*
         }
         #[inline(always)]
         fn round_ties_even(self) -> $name {
-            $name(each!([$($idx),*], k => _mm256_round_pd::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(self.0[k])))
+            const NEAREST: i32 = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+            $name(each!([$($idx),*], k => _mm256_round_pd::<NEAREST>(self.0[k])))
         }
         #[inline(always)]
         fn lt(self, o: $name) -> $mask {
@@ -515,7 +516,7 @@ impl super::Parts for Halves {
         m.any_lane()
     }
     #[inline(always)]
-    fn from_bools(self, b: &[bool; LANES], p: usize) -> Avx8Mask {
+    fn mask_of(self, b: &[bool; LANES], p: usize) -> Avx8Mask {
         let mut m = [0i64; 8];
         for i in 0..8 {
             m[i] = -i64::from(b[8 * p + i]);
