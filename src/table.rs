@@ -18,45 +18,9 @@ use toml::Spanned;
 /// The table format this code reads.
 pub const FORMAT: i64 = 1;
 
-/// One problem in a model file: where it is and what is wrong.
-#[derive(Debug, Clone, PartialEq)]
-pub struct DataError {
-    /// The file (or a name for the text, such as `bundled:apollo-men-800`).
-    pub file: String,
-    /// 1-based line, when the problem has a place in the text.
-    pub line: Option<usize>,
-    /// The field, e.g. `aero.table[0].points[3]`.
-    pub field: String,
-    /// What is wrong and what was expected.
-    pub message: String,
-}
+mod error;
 
-impl fmt::Display for DataError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.line {
-            Some(line) => write!(f, "{}:{}: {}: {}", self.file, line, self.field, self.message),
-            None => write!(f, "{}: {}: {}", self.file, self.field, self.message),
-        }
-    }
-}
-
-/// All the problems found in one file (never empty).
-#[derive(Debug, Clone, PartialEq)]
-pub struct DataErrors(pub Vec<DataError>);
-
-impl fmt::Display for DataErrors {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        for (i, e) in self.0.iter().enumerate() {
-            if i > 0 {
-                writeln!(f)?;
-            }
-            write!(f, "{e}")?;
-        }
-        Ok(())
-    }
-}
-
-impl std::error::Error for DataErrors {}
+pub use error::{DataError, DataErrors, DataKind};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -194,7 +158,12 @@ fn field_at_line(text: &str, line: usize) -> String {
 pub(crate) fn syntax_error(text: &str, file: &str, e: &toml::de::Error) -> DataErrors {
     let line = e.span().map(|s| line_of(text, s.start));
     let field = line.map(|l| field_at_line(text, l)).unwrap_or_else(|| "(file)".into());
-    DataErrors(vec![DataError { file: file.into(), line, field, message: plain_words(e.message().trim()) }])
+    DataErrors(vec![DataError {
+        file: file.into(),
+        line,
+        field,
+        kind: DataKind::Syntax(plain_words(e.message().trim())),
+    }])
 }
 
 /// A parser's message without the program's own type names: serde says "expected struct RawJavelin" or
@@ -288,17 +257,12 @@ pub(crate) struct Checker<'a> {
 
 impl Checker<'_> {
     /// Records a problem; `span` is where it is in the text, when it has a place (a missing field has none).
-    pub(crate) fn at(
-        &mut self,
-        span: Option<std::ops::Range<usize>>,
-        field: impl Into<String>,
-        message: impl Into<String>,
-    ) {
+    pub(crate) fn at(&mut self, span: Option<std::ops::Range<usize>>, field: impl Into<String>, kind: DataKind) {
         self.errors.push(DataError {
             file: self.file.to_string(),
             line: span.map(|s| line_of(self.text, s.start)),
             field: field.into(),
-            message: message.into(),
+            kind,
         });
     }
 }
@@ -309,11 +273,7 @@ impl TableModel {
         let raw: RawFile = toml::from_str(text).map_err(|e| syntax_error(text, file, &e))?;
         let mut ck = Checker { file, text, errors: Vec::new() };
         if *raw.format.get_ref() != FORMAT {
-            ck.at(
-                Some(raw.format.span()),
-                "format",
-                format!("this program reads format {FORMAT}, the file says {}", raw.format.get_ref()),
-            );
+            ck.at(Some(raw.format.span()), "format", DataKind::Format { found: *raw.format.get_ref() });
             return Err(DataErrors(ck.errors));
         }
         let (j, a) = (&raw.javelin, &raw.aero);
@@ -328,17 +288,17 @@ impl TableModel {
             Coefficients { cl: f64::MAX, cd: f64::MAX, cm: f64::MAX }
         };
         for p in problems {
-            ck.at(span_of(&p.field), p.field, p.message);
+            ck.at(span_of(&p.field), p.field, DataKind::Field(p.kind));
         }
         if let Some(rs) = &j.rule_set
             && let Some(why) = crate::rules::unknown(rs.get_ref())
         {
-            ck.at(Some(rs.span()), "javelin.rule_set", why);
+            ck.at(Some(rs.span()), "javelin.rule_set", DataKind::RuleSet(why));
         }
         if let Some(s) = &a.source
             && let Some(p) = crate::text::text_problem(s.get_ref())
         {
-            ck.at(Some(s.span()), "aero.source", p);
+            ck.at(Some(s.span()), "aero.source", DataKind::Text(p));
         }
         let tables = check_tables(&mut ck, a, &bounds);
         if !ck.errors.is_empty() {
@@ -545,7 +505,7 @@ fn check_row(
 fn check_tables(ck: &mut Checker<'_>, a: &RawAero, bounds: &Coefficients) -> Vec<SpeedTable> {
     let raw_tables = a.table.get_ref();
     if raw_tables.is_empty() {
-        ck.at(Some(a.table.span()), "aero.table", "at least one [[aero.table]] is needed");
+        ck.at(Some(a.table.span()), "aero.table", DataKind::NoTable);
         return Vec::new();
     }
     let several = raw_tables.len() > 1;
@@ -557,32 +517,21 @@ fn check_tables(ck: &mut Checker<'_>, a: &RawAero, bounds: &Coefficients) -> Vec
             Some(s) => {
                 let v = *s.get_ref();
                 if !(v.is_finite() && (0.0..=200.0).contains(&v)) {
-                    ck.at(
-                        Some(s.span()),
-                        format!("{tname}.airspeed_mps"),
-                        format!("must be 0 to 200 m/s, found {}", crate::text::num(v)),
-                    );
+                    let kind = DataKind::OutOfRange { value: v, lo: 0.0, hi: 200.0, unit: "m/s" };
+                    ck.at(Some(s.span()), format!("{tname}.airspeed_mps"), kind);
                 }
                 v
             }
             None => {
                 if several {
-                    ck.at(
-                        Some(t.points.span()),
-                        format!("{tname}.airspeed_mps"),
-                        "missing: every table needs airspeed_mps when there are several tables",
-                    );
+                    ck.at(Some(t.points.span()), format!("{tname}.airspeed_mps"), DataKind::AirspeedMissing);
                 }
                 0.0
             }
         };
         let rows = t.points.get_ref();
         if rows.len() < 2 {
-            ck.at(
-                Some(t.points.span()),
-                format!("{tname}.points"),
-                format!("needs at least two points, found {}", rows.len()),
-            );
+            ck.at(Some(t.points.span()), format!("{tname}.points"), DataKind::TooFewPoints { found: rows.len() });
             continue;
         }
         let mut alpha_rad = Vec::with_capacity(rows.len());
@@ -595,7 +544,7 @@ fn check_tables(ck: &mut Checker<'_>, a: &RawAero, bounds: &Coefficients) -> Vec
                     alpha_rad.push(alpha);
                     coefficients.push(c);
                 }
-                Err(m) => ck.at(Some(row.span()), format!("{tname}.points[{ri}]"), m.to_string()),
+                Err(m) => ck.at(Some(row.span()), format!("{tname}.points[{ri}]"), DataKind::Row(m)),
             }
             // The next row is checked against the alpha this row gives, good or bad, when that alpha is
             // itself usable (else against the last one that was): one bad row is one error, not a cascade
@@ -615,11 +564,7 @@ fn check_tables(ck: &mut Checker<'_>, a: &RawAero, bounds: &Coefficients) -> Vec
             let ((_, lo), (ti, hi)) = (&w[0], &w[1]);
             if hi.airspeed_mps <= lo.airspeed_mps {
                 let span = raw_tables[*ti].airspeed_mps.as_ref().map(|s| s.span());
-                ck.at(
-                    span,
-                    format!("aero.table[{ti}].airspeed_mps"),
-                    "tables must be given in strictly increasing airspeed_mps",
-                );
+                ck.at(span, format!("aero.table[{ti}].airspeed_mps"), DataKind::AirspeedOrder);
             }
         }
     }

@@ -6,10 +6,7 @@ use serde_json::Value;
 use std::path::PathBuf;
 
 fn scratch(name: &str) -> PathBuf {
-    let d = crate::common::tmp().join(format!("javelin-outputs-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    crate::common::scratch("outputs", name)
 }
 
 /// The JSON a command prints, which must succeed.
@@ -173,7 +170,7 @@ fn the_spread_gives_its_p10_and_writes_every_draw() {
     }
     // Never over an existing file; only .csv.
     let o = run_javelin(&["spread", "--sd", "angle=3", "--n", "10", "--draws", csv.to_str().unwrap()], 60);
-    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("exists already"));
+    assert!(o.status.code() == Some(1) && String::from_utf8_lossy(&o.stderr).contains("exists already"));
     crate::common::fails(&["spread", "--sd", "angle=3", "--draws", "d.txt"], "FILE.csv");
     std::fs::remove_dir_all(&d).ok();
 }
