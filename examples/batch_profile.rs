@@ -34,5 +34,5 @@ fn main() {
         }
         best = best.min(t.elapsed().as_secs_f64() * 1e6 / (20.0 * releases.len() as f64));
     }
-    println!("{name}: {best:.2} us a flight (best of 10 rounds; checksum {sum:.3})");
+    println!("{name}: {best:.2} us a flight (best of {rounds} rounds; checksum {sum:.3})");
 }

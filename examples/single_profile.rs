@@ -19,5 +19,5 @@ fn main() {
         }
         best = best.min(t.elapsed().as_secs_f64() * 1e6 / f64::from(n));
     }
-    println!("{best:.2} us a flight (best of 10 rounds), {steps} steps (checksum {sum:.3})");
+    println!("{best:.2} us a flight (best of {rounds} rounds), {steps} steps (checksum {sum:.3})");
 }
