@@ -218,12 +218,15 @@ impl fmt::Display for NoScore {
 /// A design's merit: the mean over `speeds` of the score at each VN's optimum (m); the first VN without an
 /// optimum, and why, when there is one.
 pub fn expected_score(model: &dyn AeroModel, speeds: &[f64], env: &Environment) -> Result<f64, NoScore> {
+    // The optima of every VN searched together through the batch, then each VN's draws.
+    let starts: Vec<_> = speeds.iter().map(|&vn| crate::evaluate::start(vn, HEIGHT_M)).collect();
+    let optima = crate::optimise::optimise_many(model, &starts, env, &crate::optimise::OptimiseOptions::default());
     let scores: Vec<Result<f64, NoScore>> = speeds
         .par_iter()
-        .map(|&vn| {
-            let start = crate::evaluate::start(vn, HEIGHT_M);
-            let o = crate::optimise::optimise(model, &start, env, &crate::optimise::OptimiseOptions::default())
-                .map_err(|why| NoScore { speed_mps: vn, why })?;
+        .zip(starts)
+        .zip(optima)
+        .map(|((&vn, start), o)| {
+            let o = o.map_err(|why| NoScore { speed_mps: vn, why })?;
             let best = start.with_technique(o.optimum.technique());
             let sd = &crate::spread::DEFAULT_SD;
             Ok(crate::spread::judge(model, &best, env, sd, DESIGN_DRAWS, DESIGN_SEED).score_m)

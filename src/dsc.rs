@@ -57,13 +57,14 @@ pub struct DscResult {
     pub stop: Stop,
 }
 
-struct Counted<F> {
+struct Counted<'h, F> {
     f: F,
     evaluations: usize,
     budget: usize,
+    hint: &'h mut dyn FnMut(&[Vec<f64>]),
 }
 
-impl<F: FnMut(&[f64]) -> f64> Counted<F> {
+impl<F: FnMut(&[f64]) -> f64> Counted<'_, F> {
     fn eval(&mut self, x: &[f64]) -> f64 {
         self.evaluations += 1;
         let v = (self.f)(x);
@@ -71,6 +72,10 @@ impl<F: FnMut(&[f64]) -> f64> Counted<F> {
     }
     fn exhausted(&self) -> bool {
         self.evaluations >= self.budget
+    }
+    /// Tells the objective the points the search asks for next and those it may ask for after them.
+    fn hint(&mut self, points: &[Vec<f64>]) {
+        (self.hint)(points);
     }
 }
 
@@ -80,9 +85,11 @@ fn along(x: &[f64], d: &[f64], t: f64) -> Vec<f64> {
 
 /// Line search from `x` (value `fx`) along unit direction `d` with step `s`: returns the distance moved
 /// and the value there.
-fn line_search<F: FnMut(&[f64]) -> f64>(c: &mut Counted<F>, x: &[f64], fx: f64, d: &[f64], s: f64) -> (f64, f64) {
+fn line_search<F: FnMut(&[f64]) -> f64>(c: &mut Counted<'_, F>, x: &[f64], fx: f64, d: &[f64], s: f64) -> (f64, f64) {
     // Find the downhill sense.
     let mut h = s;
+    // Next: +h; then -h (if +h is worse) or +3h (the first doubling, computed as the loop below does).
+    c.hint(&[along(x, d, h), along(x, d, -h), along(x, d, h + h * 2.0)]);
     let mut f1 = c.eval(&along(x, d, h));
     if f1 >= fx {
         if c.exhausted() {
@@ -106,6 +113,8 @@ fn line_search<F: FnMut(&[f64]) -> f64>(c: &mut Counted<F>, x: &[f64], fx: f64, 
         }
         step *= 2.0;
         let p_next = p_cur + step;
+        // Next: p_next; then the midpoint (if it is worse) or the next doubling.
+        c.hint(&[along(x, d, p_next), along(x, d, p_cur + step / 2.0), along(x, d, p_next + step * 2.0)]);
         let f_next = c.eval(&along(x, d, p_next));
         if f_next >= f_cur {
             // Points p_prev, p_cur, p_next have spacings step/2 and step. The midpoint of the last pair makes
@@ -129,7 +138,7 @@ fn line_search<F: FnMut(&[f64]) -> f64>(c: &mut Counted<F>, x: &[f64], fx: f64, 
 /// Quadratic through three equally spaced points whose middle one is best; evaluates the vertex and
 /// returns it if better than the middle point, else the middle point.
 fn fit_and_pick<F: FnMut(&[f64]) -> f64>(
-    c: &mut Counted<F>,
+    c: &mut Counted<'_, F>,
     x: &[f64],
     d: &[f64],
     p: [f64; 3],
@@ -142,6 +151,7 @@ fn fit_and_pick<F: FnMut(&[f64]) -> f64>(
         return (best_p, best_f);
     }
     let vertex = p[1] + h * (f[0] - f[2]) / (2.0 * curvature);
+    c.hint(&[along(x, d, vertex)]);
     let fv = c.eval(&along(x, d, vertex));
     if fv < best_f { (vertex, fv) } else { (best_p, best_f) }
 }
@@ -179,9 +189,23 @@ pub fn palmer(d: &[Vec<f64>], a: &[f64]) -> Vec<Vec<f64>> {
 
 /// Minimises `f` from `x0`.
 pub fn minimise<F: FnMut(&[f64]) -> f64>(f: F, x0: &[f64], opts: &DscOptions) -> DscResult {
+    minimise_hinted(f, &mut |_| {}, x0, opts)
+}
+
+/// [`minimise`], telling `hint` before each evaluation the point it is about to ask `f` for, first, and the
+/// points it may ask for after it (the other sense of a line, the next doubling, the midpoint), so that an
+/// objective that evaluates many points at once can evaluate them together. The search is the same: it asks
+/// for the same points in the same order and counts only those as evaluations.
+pub fn minimise_hinted<F: FnMut(&[f64]) -> f64>(
+    f: F,
+    hint: &mut dyn FnMut(&[Vec<f64>]),
+    x0: &[f64],
+    opts: &DscOptions,
+) -> DscResult {
     let n = x0.len();
-    let mut c = Counted { f, evaluations: 0, budget: opts.max_evaluations.max(1) };
+    let mut c = Counted { f, evaluations: 0, budget: opts.max_evaluations.max(1), hint };
     let mut x = x0.to_vec();
+    c.hint(std::slice::from_ref(&x));
     let mut fx = c.eval(&x);
     let mut dirs: Vec<Vec<f64>> = (0..n).map(|i| (0..n).map(|j| if i == j { 1.0 } else { 0.0 }).collect()).collect();
     let mut step = opts.initial_step;

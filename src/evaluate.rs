@@ -152,43 +152,87 @@ pub fn start(vn: f64, height_m: f64) -> Release {
     Release { speed_mps: vn, height_m, ..Release::default() }
 }
 
-/// First contact of a release (`None`: it cannot be thrown or flown).
-fn end_of(model: &dyn AeroModel, r: &Release, env: &Environment) -> Option<End> {
-    optimise::range_of(model, r, env).map(|x| x.1)
-}
-
 /// How far alpha_K(0) can move from `r` in `direction` (+1 up, -1 down) before the landing is tail first:
 /// a batch of 0.5 deg steps to the hard limit, then bisection to [`MARGIN_TOLERANCE_DEG`]. `None` when it
 /// stays tip first (or cannot be thrown) all the way to the limit.
 pub fn attack_margin(model: &dyn AeroModel, r: &Release, env: &Environment, direction: f64) -> Option<f64> {
+    attack_margins(model, &[(*r, direction)], env).pop().flatten()
+}
+
+/// [`attack_margin`] of every `(release, direction)`, found together: the releases' own landings are one
+/// batch, every search's 0.5 deg steps one batch, and each round of the bisections one batch (a round of
+/// fewer than eight flies one by one). The same margins as [`attack_margin`] on each.
+pub fn attack_margins(model: &dyn AeroModel, tasks: &[(Release, f64)], env: &Environment) -> Vec<Option<f64>> {
     const STEP: f64 = 0.5;
-    if end_of(model, r, env) == Some(End::Tail) {
-        return Some(0.0);
-    }
+    let own: Vec<Release> = tasks.iter().map(|t| t.0).collect();
+    let own_ends = optimise::ranges_and_ends(model, &own, env);
     let [lo, hi] = Var::Attack.spec().limits;
-    let room = if direction > 0.0 { hi - r.attack_deg } else { r.attack_deg - lo };
-    let steps = (room / STEP).floor().max(0.0) as usize;
-    let tried: Vec<Release> = (1..=steps)
-        .map(|k| Release { attack_deg: r.attack_deg + direction * STEP * k as f64, ..*r })
-        .chain((room > steps as f64 * STEP).then_some(Release { attack_deg: r.attack_deg + direction * room, ..*r }))
+    // The steps of each search, one batch for all.
+    let steps: Vec<Vec<Release>> = tasks
+        .iter()
+        .map(|&(r, direction)| {
+            let room = if direction > 0.0 { hi - r.attack_deg } else { r.attack_deg - lo };
+            let steps = (room / STEP).floor().max(0.0) as usize;
+            (1..=steps)
+                .map(|k| Release { attack_deg: r.attack_deg + direction * STEP * k as f64, ..r })
+                .chain(
+                    (room > steps as f64 * STEP)
+                        .then_some(Release { attack_deg: r.attack_deg + direction * room, ..r }),
+                )
+                .collect()
+        })
         .collect();
-    let flown = optimise::landings(model, &tried, env, optimise::Threads::This);
-    let first_tail = flown.iter().position(|l| l.landing().is_some_and(|l| l.first_contact == End::Tail))?;
-    // Stop at a release that cannot be thrown before any tail-first one: the margin is not reached.
-    if flown[..first_tail].iter().any(|l| l.landing().is_none()) {
-        return None;
+    let needs_steps: Vec<bool> = own_ends.iter().map(|e| e.is_none_or(|e| e.1 != End::Tail)).collect();
+    let all: Vec<Release> =
+        steps.iter().zip(&needs_steps).filter(|(_, n)| **n).flat_map(|(s, _)| s.iter().copied()).collect();
+    let mut flown_all = optimise::landings(model, &all, env, optimise::Threads::This).into_iter();
+    // Each search's bracket (inside, outside), or its answer.
+    let mut answer: Vec<Option<Option<f64>>> = vec![None; tasks.len()];
+    let mut bracket: Vec<(f64, f64)> = vec![(0.0, 0.0); tasks.len()];
+    for (i, tried) in steps.iter().enumerate() {
+        if !needs_steps[i] {
+            answer[i] = Some(Some(0.0));
+            continue;
+        }
+        let flown: Vec<_> = flown_all.by_ref().take(tried.len()).collect();
+        let Some(first_tail) = flown.iter().position(|l| l.landing().is_some_and(|l| l.first_contact == End::Tail))
+        else {
+            answer[i] = Some(None);
+            continue;
+        };
+        // Stop at a release that cannot be thrown before any tail-first one: the margin is not reached.
+        if flown[..first_tail].iter().any(|l| l.landing().is_none()) {
+            answer[i] = Some(None);
+            continue;
+        }
+        let inside = if first_tail == 0 { 0.0 } else { STEP * first_tail as f64 };
+        bracket[i] = (inside, (tried[first_tail].attack_deg - tasks[i].0.attack_deg).abs());
     }
-    let at = |d: f64| Release { attack_deg: r.attack_deg + direction * d, ..*r };
-    let mut inside = if first_tail == 0 { 0.0 } else { STEP * first_tail as f64 };
-    let mut outside = (tried[first_tail].attack_deg - r.attack_deg).abs();
-    while outside - inside > MARGIN_TOLERANCE_DEG / 2.0 {
-        let mid = 0.5 * (inside + outside);
-        match end_of(model, &at(mid), env) {
-            Some(End::Tail) => outside = mid,
-            _ => inside = mid,
+    // The bisections, a round of all of them at a time.
+    loop {
+        let open: Vec<usize> = (0..tasks.len())
+            .filter(|&i| answer[i].is_none() && bracket[i].1 - bracket[i].0 > MARGIN_TOLERANCE_DEG / 2.0)
+            .collect();
+        if open.is_empty() {
+            break;
+        }
+        let mids: Vec<f64> = open.iter().map(|&i| 0.5 * (bracket[i].0 + bracket[i].1)).collect();
+        let at: Vec<Release> = open
+            .iter()
+            .zip(&mids)
+            .map(|(&i, mid)| {
+                let (r, direction) = tasks[i];
+                Release { attack_deg: r.attack_deg + direction * mid, ..r }
+            })
+            .collect();
+        for ((&i, mid), end) in open.iter().zip(mids).zip(optimise::ranges_and_ends(model, &at, env)) {
+            match end.map(|e| e.1) {
+                Some(End::Tail) => bracket[i].1 = mid,
+                _ => bracket[i].0 = mid,
+            }
         }
     }
-    Some(outside)
+    answer.into_iter().zip(bracket).map(|(a, b)| a.unwrap_or(Some(b.1))).collect()
 }
 
 /// Why an evaluation could not be made.
@@ -230,12 +274,61 @@ impl std::error::Error for EvaluateError {}
 
 /// One javelin at one VN: its optimum (as `optimise` finds it from [`start`]) and what follows from it.
 pub fn at_speed(model: &dyn AeroModel, vn: f64, height_m: f64, env: &Environment) -> Result<AtSpeed, EvaluateError> {
-    let javelin = || model.javelin().name.clone();
     let o = optimise::optimise(model, &start(vn, height_m), env, &OptimiseOptions::default())
-        .map_err(|error| EvaluateError::Optimise { javelin: javelin(), vn_mps: vn, error })?;
+        .map_err(|error| EvaluateError::Optimise { javelin: model.javelin().name.clone(), vn_mps: vn, error })?;
     let best = start(vn, height_m).with_technique(o.optimum.technique());
+    let margins = attack_margins(model, &[(best, -1.0), (best, 1.0)], env);
+    let (down, up) = (margins.first().copied().flatten(), margins.get(1).copied().flatten());
+    row_at(model, vn, (best, o.optimum.range_m), (down, up), env)
+}
+
+/// [`at_speed`] of one javelin at every VN of `vns`, together: the optima searched together through the
+/// batch ([`optimise::optimise_many`]), the attack margins found together ([`attack_margins`]), the
+/// spreads on all cores. The same rows as [`at_speed`] at each VN.
+pub fn at_speeds(
+    model: &dyn AeroModel,
+    vns: &[f64],
+    height_m: f64,
+    env: &Environment,
+) -> Vec<Result<AtSpeed, EvaluateError>> {
+    let javelin = || model.javelin().name.clone();
+    let starts: Vec<Release> = vns.iter().map(|&vn| start(vn, height_m)).collect();
+    let optima = optimise::optimise_many(model, &starts, env, &OptimiseOptions::default());
+    let best: Vec<Result<(Release, f64), EvaluateError>> = vns
+        .iter()
+        .zip(optima)
+        .map(|(vn, o)| match o {
+            Ok(o) => Ok((start(*vn, height_m).with_technique(o.optimum.technique()), o.optimum.range_m)),
+            Err(error) => Err(EvaluateError::Optimise { javelin: javelin(), vn_mps: *vn, error }),
+        })
+        .collect();
+    let tasks: Vec<(Release, f64)> =
+        best.iter().filter_map(|b| b.as_ref().ok()).flat_map(|b| [(b.0, -1.0), (b.0, 1.0)]).collect();
+    let mut margins = attack_margins(model, &tasks, env).into_iter();
+    let rows: Vec<(f64, Result<((Release, f64), (Option<f64>, Option<f64>)), EvaluateError>)> = vns
+        .iter()
+        .zip(best)
+        .map(|(vn, b)| (*vn, b.map(|b| (b, (margins.next().flatten(), margins.next().flatten())))))
+        .collect();
+    rows.into_par_iter()
+        .map(|(vn, row)| {
+            let (best, margins) = row?;
+            row_at(model, vn, best, margins, env)
+        })
+        .collect()
+}
+
+/// The row of one javelin at VN `vn` from its optimum (the release and its range) and its attack margins
+/// (down, up): the landing, and the score and P(valid).
+fn row_at(
+    model: &dyn AeroModel,
+    vn: f64,
+    (best, range_m): (Release, f64),
+    (down, up): (Option<f64>, Option<f64>),
+    env: &Environment,
+) -> Result<AtSpeed, EvaluateError> {
     let f = simulate(model, &best, env, &Settings::summary_only()).map_err(|error| EvaluateError::Flight {
-        javelin: javelin(),
+        javelin: model.javelin().name.clone(),
         vn_mps: vn,
         error,
     })?;
@@ -244,10 +337,10 @@ pub fn at_speed(model: &dyn AeroModel, vn: f64, height_m: f64, env: &Environment
         angle_deg: best.angle_deg,
         attack_deg: best.attack_deg,
         pitch_rate_dps: best.pitch_rate_dps,
-        range_m: o.optimum.range_m,
+        range_m,
         landing_theta_deg: f.summary.landing_theta_deg,
-        attack_margin_down_deg: attack_margin(model, &best, env, -1.0),
-        attack_margin_up_deg: attack_margin(model, &best, env, 1.0),
+        attack_margin_down_deg: down,
+        attack_margin_up_deg: up,
         score_m: judged.score_m,
         p_valid: judged.p_valid,
         p_failed: judged.p_failed,
@@ -266,24 +359,21 @@ pub fn evaluate(
     if let inputs::Verdict::Refused(m) = inputs::check(Var::Height, height_m) {
         return Err(EvaluateError::Height(m));
     }
-    let jobs: Vec<(usize, f64, bool)> =
-        speeds.values().into_iter().enumerate().flat_map(|(i, v)| [(i, v, true), (i, v, false)]).collect();
-    let done: Vec<Result<AtSpeed, EvaluateError>> = jobs
-        .par_iter()
-        .map(|(_, vn, proto)| at_speed(if *proto { model } else { against }, *vn, height_m, env))
-        .collect();
+    let vns = speeds.values();
+    // Each javelin's VNs together (a batch takes one model), the two javelins on two threads.
+    let (done_model, done_against) =
+        rayon::join(|| at_speeds(model, &vns, height_m, env), || at_speeds(against, &vns, height_m, env));
     let mut rows = Vec::new();
-    for pair in jobs.chunks(2).zip(done.chunks(2)) {
-        let ((_, vn, _), [m, a]) = (&pair.0[0], pair.1) else { continue };
-        let (m, a) = (m.clone()?, a.clone()?);
+    for ((vn, m), a) in vns.iter().zip(done_model).zip(done_against) {
+        let (m, a) = (m?, a?);
         rows.push(Row { speed_mps: *vn, gain_m: m.range_m - a.range_m, model: m, against: a });
     }
     Ok(Evaluation {
-        rows,
         rules: Rules { model: rules::check(model.javelin()), against: rules::check(against.javelin()) },
         model_name: model.javelin().name.clone(),
         against_name: against.javelin().name.clone(),
         height_m,
+        rows,
     })
 }
 

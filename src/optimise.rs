@@ -9,7 +9,10 @@ use crate::flight::{End, Environment, FlightError, Release, Settings, Technique,
 use crate::inputs::{self, Var};
 use rayon::prelude::*;
 use serde::Serialize;
+use std::cell::RefCell;
+use std::collections::HashMap;
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Condvar, Mutex};
 
 /// The variables the optimiser may move.
 pub const FREE: [Var; 3] = [Var::Angle, Var::Attack, Var::PitchRate];
@@ -205,6 +208,16 @@ fn landings_of(model: &dyn AeroModel, releases: &[Release], env: &Environment) -
     landings(model, releases, env, Threads::This)
 }
 
+/// The range and first contact of each release (`None`: it cannot be thrown or flown), on this thread: as
+/// one batch when there are [`LOCKSTEP_BATCH_MIN`] or more, else one by one (a batch of a few costs as much
+/// as one of sixteen). The same answers either way, where the batch and the single flight agree.
+pub fn ranges_and_ends(model: &dyn AeroModel, releases: &[Release], env: &Environment) -> Vec<Option<(f64, End)>> {
+    if releases.len() < LOCKSTEP_BATCH_MIN {
+        return releases.iter().map(|r| range_of(model, r, env)).collect();
+    }
+    landings_of(model, releases, env).iter().map(|o| o.landing().map(|l| (l.range_m, l.first_contact))).collect()
+}
+
 /// Where a batch of flights runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Threads {
@@ -232,13 +245,20 @@ pub fn outcomes(
     threads: Threads,
 ) -> (Vec<Outcome>, Option<FlightError>) {
     let ok: Vec<bool> = releases.iter().map(|r| inputs::check_release(r).is_ok()).collect();
-    let flyable: Vec<Release> = releases.iter().zip(&ok).filter(|(_, ok)| **ok).map(|(r, _)| *r).collect();
+    // Usually every release can be thrown: then the releases fly as they are, without a copy of them all.
+    let all_ok = ok.iter().all(|ok| *ok);
+    let flyable: Vec<Release> =
+        if all_ok { Vec::new() } else { releases.iter().zip(&ok).filter(|(_, ok)| **ok).map(|(r, _)| *r).collect() };
+    let to_fly = if all_ok { releases } else { &flyable };
     let settings = Settings::summary_only();
     let flown = match threads {
-        Threads::All => crate::batch::fly_many_par(model, &flyable, env, &settings),
-        Threads::This => crate::batch::fly_many(model, &flyable, env, &settings),
+        Threads::All => crate::batch::fly_many_par(model, to_fly, env, &settings),
+        Threads::This => crate::batch::fly_many(model, to_fly, env, &settings),
     };
     let first_failure = flown.iter().find_map(|r| r.as_ref().err().filter(|e| !e.is_refusal()).cloned());
+    if all_ok {
+        return (flown.iter().map(Outcome::of).collect(), first_failure);
+    }
     let mut flown = flown.iter();
     let each =
         ok.iter().map(|ok| if *ok { flown.next().map_or(Outcome::Failed, Outcome::of) } else { Outcome::Refused });
@@ -286,13 +306,28 @@ pub fn search(
         }
         r
     };
-    let objective = |y: &[f64]| match range_of(model, &to_release(y), env) {
+    let objective = |y: &[f64]| objective_value(range_of(model, &to_release(y), env), accept);
+    let y0: Vec<f64> = free.iter().map(|v| v.get(release) / scale_of(*v)).collect();
+    let res = dsc::minimise(objective, &y0, &search_options(max_flights));
+    searched(&res, &to_release)
+}
+
+/// The settings of the release search: unit first step, 0.02 of a unit's tolerance.
+fn search_options(max_flights: usize) -> DscOptions {
+    DscOptions { initial_step: 1.0, step_tolerance: 0.02, max_evaluations: max_flights, shrink: 0.1 }
+}
+
+/// What the search minimises: minus the range, or infinity where the release cannot be thrown or lands as
+/// `accept` does not accept.
+fn objective_value(range: Option<(f64, End)>, accept: Accept) -> f64 {
+    match range {
         Some((range, end)) if accept == Accept::Any || end == End::Tip => -range,
         _ => f64::INFINITY,
-    };
-    let y0: Vec<f64> = free.iter().map(|v| v.get(release) / scale_of(*v)).collect();
-    let opts = DscOptions { initial_step: 1.0, step_tolerance: 0.02, max_evaluations: max_flights, shrink: 0.1 };
-    let res = dsc::minimise(objective, &y0, &opts);
+    }
+}
+
+/// The best release of a finished search, its evaluations and its path as [`search`] gives them.
+fn searched(res: &dsc::DscResult, to_release: &dyn Fn(&[f64]) -> Release) -> (Release, usize, Vec<[f64; 4]>) {
     let path = res
         .path
         .iter()
@@ -304,6 +339,187 @@ pub fn search(
     (to_release(&res.x), res.evaluations, path)
 }
 
+/// A round of searches stepped together flies as one batch when it has at least this many flights; a
+/// smaller round flies only the points asked for, one by one (a batch flies its sixteen lanes whether they
+/// are full or not: a few flights in it cost as much as sixteen, about five single flights).
+const LOCKSTEP_BATCH_MIN: usize = 8;
+
+/// [`search`] from each `(start, flight budget)`, the searches stepped together: each round, every search
+/// that has not finished asks for its next point, and the points of all of them, with the points each
+/// search may ask for next ([`dsc::minimise_hinted`]), fly as one batch on this thread (a small round flies
+/// only the points asked for, one by one). Each search asks for the same points as [`search`] alone (the
+/// speculative points are flown, not counted), so it gives the same release, count and path where the
+/// batch and the single flight agree (to the bit: `tests/suite/batch.rs`). One start is [`search`] itself.
+pub fn search_many(
+    model: &dyn AeroModel,
+    starts: &[(Release, usize)],
+    env: &Environment,
+    free: &[Var],
+    accept: Accept,
+) -> Vec<(Release, usize, Vec<[f64; 4]>)> {
+    if let [(start, budget)] = starts {
+        return vec![search(model, start, env, free, accept, *budget)];
+    }
+    let hub = Hub::new(starts.len());
+    std::thread::scope(|scope| {
+        let searches: Vec<_> = starts
+            .iter()
+            .enumerate()
+            .map(|(i, &(start, budget))| {
+                let hub = &hub;
+                scope.spawn(move || {
+                    let _leaving = Leaving(hub);
+                    hub.search(i, &start, free, accept, budget)
+                })
+            })
+            .collect();
+        hub.serve(model, env);
+        searches
+            .into_iter()
+            .zip(starts)
+            .map(|(s, (start, budget))| {
+                // A search that panicked (it never should: the search and the objective are plain arithmetic)
+                // is searched again alone.
+                s.join().unwrap_or_else(|_| search(model, start, env, free, accept, *budget))
+            })
+            .collect()
+    })
+}
+
+/// Where the searches of [`search_many`] ask for their points and the caller's thread flies them.
+struct Hub {
+    state: Mutex<HubState>,
+    /// A search asked, or finished.
+    asked: Condvar,
+    /// The points asked for were flown.
+    answered: Condvar,
+}
+
+/// The searches still running, what each asked for, and what was flown for it (the index of each point
+/// flown among those it asked for, and its range).
+struct HubState {
+    live: usize,
+    asks: Vec<Option<Vec<Release>>>,
+    answers: Vec<Option<Vec<(usize, Option<(f64, End)>)>>>,
+}
+
+/// Tells the hub that a search has finished, however it ends.
+struct Leaving<'a>(&'a Hub);
+
+impl Drop for Leaving<'_> {
+    fn drop(&mut self) {
+        let mut s = self.0.lock();
+        s.live -= 1;
+        self.0.asked.notify_one();
+    }
+}
+
+impl Hub {
+    fn new(n: usize) -> Hub {
+        Hub {
+            state: Mutex::new(HubState { live: n, asks: vec![None; n], answers: vec![None; n] }),
+            asked: Condvar::new(),
+            answered: Condvar::new(),
+        }
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, HubState> {
+        self.state.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+
+    /// Search `i` asks for its releases (the one it needs first) and waits until they were flown.
+    fn ask(&self, i: usize, releases: Vec<Release>) -> Vec<(usize, Option<(f64, End)>)> {
+        let mut s = self.lock();
+        s.asks[i] = Some(releases);
+        self.asked.notify_one();
+        loop {
+            if let Some(a) = s.answers[i].take() {
+                return a;
+            }
+            s = self.answered.wait(s).unwrap_or_else(std::sync::PoisonError::into_inner);
+        }
+    }
+
+    /// Flies the rounds until every search has finished.
+    fn serve(&self, model: &dyn AeroModel, env: &Environment) {
+        loop {
+            let asks: Vec<(usize, Vec<Release>)> = {
+                let mut s = self.lock();
+                loop {
+                    let pending = s.asks.iter().filter(|a| a.is_some()).count();
+                    if s.live == 0 || (pending > 0 && pending == s.live) {
+                        break;
+                    }
+                    s = self.asked.wait(s).unwrap_or_else(std::sync::PoisonError::into_inner);
+                }
+                if s.live == 0 {
+                    return;
+                }
+                s.asks.iter_mut().enumerate().filter_map(|(i, a)| a.take().map(|a| (i, a))).collect()
+            };
+            let total: usize = asks.iter().map(|a| a.1.len()).sum();
+            let answers: Vec<Vec<(usize, Option<(f64, End)>)>> = if total >= LOCKSTEP_BATCH_MIN {
+                let all: Vec<Release> = asks.iter().flat_map(|a| a.1.iter().copied()).collect();
+                let mut flown = landings_of(model, &all, env)
+                    .into_iter()
+                    .map(|o| o.landing().map(|l| (l.range_m, l.first_contact)));
+                asks.iter().map(|a| (0..a.1.len()).map(|k| (k, flown.next().flatten())).collect()).collect()
+            } else {
+                asks.iter().map(|a| vec![(0, range_of(model, &a.1[0], env))]).collect()
+            };
+            let mut s = self.lock();
+            for ((i, _), a) in asks.iter().zip(answers) {
+                s.answers[*i] = Some(a);
+            }
+            self.answered.notify_all();
+        }
+    }
+
+    /// Search `i`: [`search`], its points asked of the hub, with the points it may ask for next; every value
+    /// flown is kept, so a point flown ahead is not asked for again.
+    fn search(
+        &self,
+        i: usize,
+        start: &Release,
+        free: &[Var],
+        accept: Accept,
+        budget: usize,
+    ) -> (Release, usize, Vec<[f64; 4]>) {
+        let to_release = |y: &[f64]| {
+            let mut r = *start;
+            for (v, yi) in free.iter().zip(y) {
+                v.set(&mut r, yi * scale_of(*v));
+            }
+            r
+        };
+        let key = |y: &[f64]| y.iter().map(|v| v.to_bits()).collect::<Vec<u64>>();
+        let known: RefCell<HashMap<Vec<u64>, f64>> = RefCell::new(HashMap::new());
+        let hinted: RefCell<Vec<Vec<f64>>> = RefCell::new(Vec::new());
+        let objective = |y: &[f64]| {
+            if let Some(v) = known.borrow().get(&key(y)) {
+                return *v;
+            }
+            let mut points = vec![y.to_vec()];
+            for h in hinted.borrow().iter() {
+                if !known.borrow().contains_key(&key(h)) && !points.iter().any(|p| key(p) == key(h)) {
+                    points.push(h.clone());
+                }
+            }
+            let answers = self.ask(i, points.iter().map(|p| to_release(p)).collect());
+            let mut known = known.borrow_mut();
+            for (k, range) in answers {
+                known.insert(key(&points[k]), objective_value(range, accept));
+            }
+            // The first point is always flown.
+            known.get(&key(y)).copied().unwrap_or(f64::INFINITY)
+        };
+        let mut hint = |points: &[Vec<f64>]| *hinted.borrow_mut() = points.to_vec();
+        let y0: Vec<f64> = free.iter().map(|v| v.get(start) / scale_of(*v)).collect();
+        let res = dsc::minimise_hinted(objective, &mut hint, &y0, &search_options(budget));
+        searched(&res, &to_release)
+    }
+}
+
 /// Finds the release that throws furthest for this thrower, starting from `release`.
 pub fn optimise(
     model: &dyn AeroModel,
@@ -311,6 +527,62 @@ pub fn optimise(
     env: &Environment,
     opts: &OptimiseOptions,
 ) -> Result<Optimum, OptimiseError> {
+    let (start, scanned, input_range) = prepare(model, release, env, opts)?;
+    let accept = if opts.valid_only { Accept::TipFirst } else { Accept::Any };
+    let searched = search(model, &start, env, &free_of(opts), accept, budget_after(opts, scanned));
+    finish(model, release, env, opts, (scanned, input_range), searched)
+}
+
+/// [`optimise`] from each of `releases` (throwers of one javelin), the searches stepped together through the
+/// batch ([`search_many`]): the same optima, counts and paths as [`optimise`] on each, where the batch and
+/// the single flight agree (to the bit: `tests/suite/batch.rs`). Run it on one thread: each round's
+/// flights are a batch of this thread.
+pub fn optimise_many(
+    model: &dyn AeroModel,
+    releases: &[Release],
+    env: &Environment,
+    opts: &OptimiseOptions,
+) -> Vec<Result<Optimum, OptimiseError>> {
+    let prepared: Vec<_> = releases.iter().map(|r| prepare(model, r, env, opts)).collect();
+    let starts: Vec<(Release, usize)> = prepared
+        .iter()
+        .filter_map(|p| p.as_ref().ok())
+        .map(|(start, scanned, _)| (*start, budget_after(opts, *scanned)))
+        .collect();
+    let accept = if opts.valid_only { Accept::TipFirst } else { Accept::Any };
+    let mut searched = search_many(model, &starts, env, &free_of(opts), accept).into_iter();
+    releases
+        .iter()
+        .zip(prepared)
+        .map(|(release, p)| {
+            let (_, scanned, input_range) = p?;
+            let Some(found) = searched.next() else {
+                // (Not reached: a search for every start.)
+                return Err(OptimiseError::BadBudget(opts.max_flights));
+            };
+            finish(model, release, env, opts, (scanned, input_range), found)
+        })
+        .collect()
+}
+
+/// The variables an optimisation moves.
+fn free_of(opts: &OptimiseOptions) -> Vec<Var> {
+    FREE.into_iter().filter(|v| !opts.hold.contains(v)).collect()
+}
+
+/// The search's flight budget after `scanned` flights of a valid start.
+fn budget_after(opts: &OptimiseOptions, scanned: usize) -> usize {
+    opts.max_flights.saturating_sub(scanned).max(1)
+}
+
+/// An optimisation's start: the release the search starts from, the flights used to find it, and the input's
+/// range and first contact; or why there is none.
+fn prepare(
+    model: &dyn AeroModel,
+    release: &Release,
+    env: &Environment,
+    opts: &OptimiseOptions,
+) -> Result<(Release, usize, (f64, End)), OptimiseError> {
     let input_range = range_of(model, release, env).ok_or_else(|| {
         // Only on failure, the reason in words: the refusals, or the flight's own error.
         match inputs::check_release(release) {
@@ -322,7 +594,7 @@ pub fn optimise(
             },
         }
     })?;
-    let free: Vec<Var> = FREE.into_iter().filter(|v| !opts.hold.contains(v)).collect();
+    let free = free_of(opts);
     if free.is_empty() {
         return Err(OptimiseError::NothingFree);
     }
@@ -336,9 +608,19 @@ pub fn optimise(
     } else {
         (*release, 0)
     };
-    let budget = opts.max_flights.saturating_sub(scanned).max(1);
-    let accept = if opts.valid_only { Accept::TipFirst } else { Accept::Any };
-    let (best, used, path) = search(model, &start, env, &free, accept, budget);
+    Ok((start, scanned, input_range))
+}
+
+/// The optimum from a finished search (its best release, flights and path), with the sensitivities at the
+/// input and at the optimum.
+fn finish(
+    model: &dyn AeroModel,
+    release: &Release,
+    env: &Environment,
+    opts: &OptimiseOptions,
+    (scanned, input_range): (usize, (f64, End)),
+    (best, used, path): (Release, usize, Vec<[f64; 4]>),
+) -> Result<Optimum, OptimiseError> {
     let evaluations = used + scanned;
     let best_range = range_of(model, &best, env).unwrap_or(input_range);
     if opts.valid_only && best_range.1 != End::Tip {

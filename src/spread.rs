@@ -110,6 +110,20 @@ pub fn quantile(sorted: &[f64], q: f64) -> f64 {
     sorted[lo] + (h - lo as f64) * (sorted[hi] - sorted[lo])
 }
 
+/// [`quantile`] of values in any order (reordered): the same number, from the two order statistics it
+/// needs found by selection instead of a sort of them all.
+pub fn quantile_unsorted(values: &mut [f64], q: f64) -> f64 {
+    if values.is_empty() {
+        return f64::NAN;
+    }
+    let h = (values.len() - 1) as f64 * q.clamp(0.0, 1.0);
+    let (lo, hi) = (h.floor() as usize, h.ceil() as usize);
+    let (_, &mut at_lo, above) = values.select_nth_unstable_by(lo, f64::total_cmp);
+    // The next order statistic is the least of those above (when hi is lo + 1).
+    let at_hi = if hi == lo { at_lo } else { above.iter().copied().min_by(f64::total_cmp).unwrap_or(at_lo) };
+    at_lo + (h - lo as f64) * (at_hi - at_lo)
+}
+
 impl Stats {
     /// The statistics of `values`; `None` when there are none. The mean is taken about the first value, so
     /// that equal values give exactly that value and a standard deviation of exactly 0.
@@ -181,9 +195,7 @@ pub struct Spread {
 impl Spread {
     /// The 10th percentile of the score (range when tip first, else 0) over all n draws, m.
     pub fn p10_m(&self) -> f64 {
-        let mut s = scores(&self.draws);
-        s.sort_unstable_by(f64::total_cmp);
-        quantile(&s, 0.1)
+        quantile_unsorted(&mut scores(&self.draws), 0.1)
     }
 }
 
@@ -322,7 +334,8 @@ pub fn summarise(draws: Vec<Draw>, sd: &PerVar, seed: u64) -> Spread {
         n,
         seed,
         sd: sd.iter().map(|(v, s)| (v.key().to_string(), s)).collect(),
-        range_m: Stats::of(&all),
+        // Every landed draw tip first (the usual case): the two samples are the same, sorted once.
+        range_m: if all.len() == valid.len() { Stats::of_sorted(&all, &sorted) } else { Stats::of(&all) },
         valid_range_m: Stats::of_sorted(&valid, &sorted),
         p_valid: valid.len() as f64 / n.max(1) as f64,
         p_refused: refused as f64 / n.max(1) as f64,
@@ -455,10 +468,7 @@ pub fn robust_optimum(
         let mut s: Vec<f64> = landings.iter().map(Outcome::score_m).collect();
         match objective {
             Objective::Score => s.iter().sum::<f64>() / n as f64,
-            Objective::P10 => {
-                s.sort_unstable_by(f64::total_cmp);
-                quantile(&s, 0.1)
-            }
+            Objective::P10 => quantile_unsorted(&mut s, 0.1),
         }
     };
     let y0: Vec<f64> = free.iter().map(|v| v.get(&start) / scale(*v)).collect();

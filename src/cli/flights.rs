@@ -269,26 +269,55 @@ fn map_csv(map: &optimise::RangeMap, x: Axis, y: Axis, opt_q: bool) -> Result<St
         header.push("pitch_rate_dps".into());
     }
     // Each axis value written once, not once a cell: its shortest form costs a formatting and a parse
-    // (docs/performance-log.md has what that was of a map's time).
+    // (docs/performance-log.md has what that was of a map's time). The cells are numbers and `tip`/`tail`,
+    // which the CSV writer would leave as they are (no quoting, nothing for `csv_inert` to do), so the rows are
+    // written straight into one string (the same bytes, without a string a cell).
     let (xs, ys): (Vec<String>, Vec<String>) =
         ((0..x.n).map(|i| num_plain(x.value(i))).collect(), (0..y.n).map(|j| num_plain(y.value(j))).collect());
-    let mut rows = Vec::with_capacity(x.n * y.n);
+    let mut text = csv_table(&header, &[])?;
+    text.reserve(x.n * y.n * 32);
     for (j, y_text) in ys.iter().enumerate() {
         for (i, x_text) in xs.iter().enumerate() {
             let k = j * x.n + i;
-            let mut row = vec![
-                x_text.clone(),
-                y_text.clone(),
-                map.range_m[k].map_or(String::new(), |v| format!("{v:.4}")),
-                map.first_contact[k].map_or("", |e| e.as_str()).to_string(),
-            ];
-            if let Some(q) = &map.pitch_rate_dps {
-                row.push(format!("{:.3}", q[k]));
+            for (cell, sep) in [(x_text.as_str(), ','), (y_text.as_str(), ',')] {
+                text.push_str(cell);
+                text.push(sep);
             }
-            rows.push(row);
+            if let Some(v) = map.range_m[k] {
+                push_fixed(&mut text, v, 4);
+            }
+            text.push(',');
+            text.push_str(map.first_contact[k].map_or("", |e| e.as_str()));
+            if let Some(q) = &map.pitch_rate_dps {
+                text.push(',');
+                push_fixed(&mut text, q[k], 3);
+            }
+            text.push('\n');
         }
     }
-    csv_table(&header, &rows)
+    Ok(text)
+}
+
+/// `v` with `decimals` decimals, as `format!("{v:.decimals$}")` writes it, appended to `text`. Most values
+/// are written from the integer nearest to v x 10^decimals: exact when that product is not within a
+/// millionth of a half (its rounding error is far smaller), which is when `format!`'s correctly rounded
+/// decimal is the same digits; the rest (ties, negative, huge or not finite) through `format!` itself.
+fn push_fixed(text: &mut String, v: f64, decimals: usize) {
+    use std::fmt::Write;
+    let scale = [1.0, 10.0, 100.0, 1e3, 1e4, 1e5, 1e6][decimals.min(6)];
+    let scaled = v * scale;
+    let nearest = scaled.round();
+    let fast = decimals <= 6 && v > 0.0 && scaled < 1e9 && ((scaled - scaled.trunc()) - 0.5).abs() > 1e-6;
+    if !fast {
+        let _ = write!(text, "{v:.decimals$}");
+        return;
+    }
+    let n = nearest as u64;
+    let unit = 10u64.pow(decimals as u32);
+    let _ = write!(text, "{}", n / unit);
+    if decimals > 0 {
+        let _ = write!(text, ".{:0decimals$}", n % unit);
+    }
 }
 
 /// `map --out FILE.json` (docs/json.md): each axis with its unit and values, and the grid as rows of y, each a
