@@ -8,6 +8,11 @@
 //!
 //! It minimises; maximise by negating. Points where the function cannot be evaluated return
 //! `f64::INFINITY` and are simply worse. This module knows nothing of javelins.
+//!
+//! The search is a value ([`Search`]) that asks for one point at a time and is told its value, so that
+//! many searches can be stepped together and their points evaluated at once (a batch of flights), each
+//! search asking for the same points in the same order as [`minimise`]; with each point it names the points
+//! it may ask for after it ([`Search::likely`]), which such an objective may evaluate ahead.
 
 use serde::Serialize;
 
@@ -57,103 +62,270 @@ pub struct DscResult {
     pub stop: Stop,
 }
 
-struct Counted<'h, F> {
-    f: F,
-    evaluations: usize,
-    budget: usize,
-    hint: &'h mut dyn FnMut(&[Vec<f64>]),
-}
-
-impl<F: FnMut(&[f64]) -> f64> Counted<'_, F> {
-    fn eval(&mut self, x: &[f64]) -> f64 {
-        self.evaluations += 1;
-        let v = (self.f)(x);
-        if v.is_nan() { f64::INFINITY } else { v }
-    }
-    fn exhausted(&self) -> bool {
-        self.evaluations >= self.budget
-    }
-    /// Tells the objective the points the search asks for next and those it may ask for after them.
-    fn hint(&mut self, points: &[Vec<f64>]) {
-        (self.hint)(points);
-    }
-}
-
 fn along(x: &[f64], d: &[f64], t: f64) -> Vec<f64> {
     x.iter().zip(d).map(|(a, b)| a + t * b).collect()
 }
 
-/// Line search from `x` (value `fx`) along unit direction `d` with step `s`: returns the distance moved
-/// and the value there.
-fn line_search<F: FnMut(&[f64]) -> f64>(c: &mut Counted<'_, F>, x: &[f64], fx: f64, d: &[f64], s: f64) -> (f64, f64) {
-    // Find the downhill sense.
-    let mut h = s;
-    // Next: +h; then -h (if +h is worse) or +3h (the first doubling, computed as the loop below does).
-    c.hint(&[along(x, d, h), along(x, d, -h), along(x, d, h + h * 2.0)]);
-    let mut f1 = c.eval(&along(x, d, h));
-    if f1 >= fx {
-        if c.exhausted() {
-            return (0.0, fx);
-        }
-        let fm = c.eval(&along(x, d, -h));
-        if fm >= fx {
-            // x is best of three equally spaced points: fit through (-h, fm), (0, fx), (h, f1).
-            return fit_and_pick(c, x, d, [-h, 0.0, h], [fm, fx, f1]);
-        }
-        h = -h;
-        f1 = fm;
-    }
-    // Now f(h) < f(0): double until worse. Positions p0 = 0, p1 = h, p2 = 3h, p3 = 7h, ...
-    let (mut p_prev, mut f_prev) = (0.0, fx);
-    let (mut p_cur, mut f_cur) = (h, f1);
-    let mut step = h;
-    loop {
-        if c.exhausted() {
-            return (p_cur, f_cur);
-        }
-        step *= 2.0;
-        let p_next = p_cur + step;
-        // Next: p_next; then the midpoint (if it is worse) or the next doubling.
-        c.hint(&[along(x, d, p_next), along(x, d, p_cur + step / 2.0), along(x, d, p_next + step * 2.0)]);
-        let f_next = c.eval(&along(x, d, p_next));
-        if f_next >= f_cur {
-            // Points p_prev, p_cur, p_next have spacings step/2 and step. The midpoint of the last pair makes
-            // four equally spaced points; keep the three centred on the better of p_cur and the midpoint.
-            if c.exhausted() {
-                return (p_cur, f_cur);
-            }
-            let p_mid = p_cur + step / 2.0;
-            let f_mid = c.eval(&along(x, d, p_mid));
-            return if f_mid < f_cur {
-                fit_and_pick(c, x, d, [p_cur, p_mid, p_next], [f_cur, f_mid, f_next])
-            } else {
-                fit_and_pick(c, x, d, [p_prev, p_cur, p_mid], [f_prev, f_cur, f_mid])
-            };
-        }
-        (p_prev, f_prev) = (p_cur, f_cur);
-        (p_cur, f_cur) = (p_next, f_next);
-    }
+/// A point and its value, as distances along a line search's direction.
+type At = (f64, f64);
+
+/// What the point asked for is, within the search: the step through which the search goes on when told
+/// its value.
+#[derive(Debug, Clone, Copy)]
+enum Asked {
+    /// The start point.
+    Start,
+    /// A line search's first point, `h` along the direction.
+    First { h: f64 },
+    /// Its other sense, `-h` (the first point was no better).
+    Back { h: f64, f1: f64 },
+    /// A doubled step from `cur` (after `prev`), `step` long, to `next`.
+    Double { prev: At, cur: At, step: f64, next: f64 },
+    /// The midpoint of the last doubled step (the doubling got worse at `next`).
+    Mid { prev: At, cur: At, next: At, mid: f64 },
+    /// The vertex of the parabola through three points whose best is `best`.
+    Vertex { best: At, vertex: f64 },
+    /// Nothing: the search has stopped.
+    Nothing,
 }
 
-/// Quadratic through three equally spaced points whose middle one is best; evaluates the vertex and
-/// returns it if better than the middle point, else the middle point.
-fn fit_and_pick<F: FnMut(&[f64]) -> f64>(
-    c: &mut Counted<'_, F>,
-    x: &[f64],
-    d: &[f64],
-    p: [f64; 3],
-    f: [f64; 3],
-) -> (f64, f64) {
-    let h = p[1] - p[0];
-    let curvature = f[0] - 2.0 * f[1] + f[2];
-    let (best_p, best_f) = (p[1], f[1]);
-    if !(curvature.is_finite() && curvature > 0.0) || c.exhausted() {
-        return (best_p, best_f);
+/// A search in progress: the point it asks for next ([`Search::point`]), told its value with
+/// [`Search::tell`], until it stops ([`Search::result`]).
+#[derive(Debug, Clone)]
+pub struct Search {
+    opts: DscOptions,
+    budget: usize,
+    evaluations: usize,
+    x: Vec<f64>,
+    fx: f64,
+    dirs: Vec<Vec<f64>>,
+    step: f64,
+    path: Vec<(Vec<f64>, f64)>,
+    stages: usize,
+    /// The stage's start point, the distances moved along each direction, and the direction searched.
+    start: Vec<f64>,
+    moves: Vec<f64>,
+    i: usize,
+    /// The point asked for, what it is, and the points likely after it.
+    point: Vec<f64>,
+    asked: Asked,
+    likely: Vec<Vec<f64>>,
+    stop: Option<Stop>,
+}
+
+impl Search {
+    /// A search from `x0`; it asks for `x0` first.
+    pub fn new(x0: &[f64], opts: &DscOptions) -> Search {
+        let n = x0.len();
+        let mut s = Search {
+            opts: opts.clone(),
+            budget: opts.max_evaluations.max(1),
+            evaluations: 0,
+            x: x0.to_vec(),
+            fx: f64::INFINITY,
+            dirs: (0..n).map(|i| (0..n).map(|j| if i == j { 1.0 } else { 0.0 }).collect()).collect(),
+            step: opts.initial_step,
+            path: Vec::new(),
+            stages: 0,
+            start: x0.to_vec(),
+            moves: vec![0.0; n],
+            i: 0,
+            point: Vec::new(),
+            asked: Asked::Nothing,
+            likely: Vec::new(),
+            stop: None,
+        };
+        s.ask(x0.to_vec(), Asked::Start, Vec::new());
+        s
     }
-    let vertex = p[1] + h * (f[0] - f[2]) / (2.0 * curvature);
-    c.hint(&[along(x, d, vertex)]);
-    let fv = c.eval(&along(x, d, vertex));
-    if fv < best_f { (vertex, fv) } else { (best_p, best_f) }
+
+    /// The point whose value the search needs next; `None` once it has stopped.
+    pub fn point(&self) -> Option<&[f64]> {
+        self.stop.is_none().then_some(&self.point[..])
+    }
+
+    /// The points the search may ask for after [`Search::point`] (the other sense of a line, the next
+    /// doubling, the midpoint), the likeliest first: an objective that evaluates many points at once may
+    /// evaluate them with it. They are a guess, never counted as evaluations.
+    pub fn likely(&self) -> &[Vec<f64>] {
+        if self.stop.is_none() { &self.likely } else { &[] }
+    }
+
+    /// Tells the search the value at [`Search::point`] (NaN counts as infinity); it goes on to its next
+    /// point or stops.
+    pub fn tell(&mut self, value: f64) {
+        if self.stop.is_some() {
+            return;
+        }
+        let v = if value.is_nan() { f64::INFINITY } else { value };
+        match std::mem::replace(&mut self.asked, Asked::Nothing) {
+            Asked::Start => {
+                self.fx = v;
+                self.path.push((self.x.clone(), v));
+                self.begin_stage();
+            }
+            Asked::First { h } => {
+                if v < self.fx {
+                    // Downhill: double until worse. Positions 0, h, 3h, 7h, ...
+                    self.double((0.0, self.fx), (h, v), h);
+                } else if self.exhausted() {
+                    self.line_done(0.0, self.fx);
+                } else {
+                    // Next: -h; then the first doubling that way (computed as `double` does).
+                    let likely = vec![self.along(-h + -h * 2.0)];
+                    let p = self.along(-h);
+                    self.ask(p, Asked::Back { h, f1: v }, likely);
+                }
+            }
+            Asked::Back { h, f1 } => {
+                if v >= self.fx {
+                    // The start is best of three equally spaced points: fit through them.
+                    self.fit([-h, 0.0, h], [v, self.fx, f1]);
+                } else {
+                    self.double((0.0, self.fx), (-h, v), -h);
+                }
+            }
+            Asked::Double { prev, cur, step, next } => {
+                if v < cur.1 {
+                    self.double(cur, (next, v), step);
+                } else if self.exhausted() {
+                    self.line_done(cur.0, cur.1);
+                } else {
+                    // Points prev, cur, next have spacings step/2 and step. The midpoint of the last pair makes
+                    // four equally spaced points; keep the three centred on the better of cur and the midpoint.
+                    let mid = cur.0 + step / 2.0;
+                    let p = self.along(mid);
+                    self.ask(p, Asked::Mid { prev, cur, next: (next, v), mid }, Vec::new());
+                }
+            }
+            Asked::Mid { prev, cur, next, mid } => {
+                if v < cur.1 {
+                    self.fit([cur.0, mid, next.0], [cur.1, v, next.1]);
+                } else {
+                    self.fit([prev.0, cur.0, mid], [prev.1, cur.1, v]);
+                }
+            }
+            Asked::Vertex { best, vertex } => {
+                if v < best.1 {
+                    self.line_done(vertex, v);
+                } else {
+                    self.line_done(best.0, best.1);
+                }
+            }
+            Asked::Nothing => {}
+        }
+    }
+
+    /// The outcome (the search so far, if it has not stopped: then its stop is the budget's).
+    pub fn result(self) -> DscResult {
+        DscResult {
+            x: self.x,
+            value: self.fx,
+            evaluations: self.evaluations,
+            stages: self.stages,
+            path: self.path,
+            stop: self.stop.unwrap_or(Stop::Budget),
+        }
+    }
+
+    fn exhausted(&self) -> bool {
+        self.evaluations >= self.budget
+    }
+
+    fn ask(&mut self, point: Vec<f64>, asked: Asked, likely: Vec<Vec<f64>>) {
+        self.evaluations += 1;
+        self.point = point;
+        self.asked = asked;
+        self.likely = likely;
+    }
+
+    /// The point `t` along the current direction from the current point.
+    fn along(&self, t: f64) -> Vec<f64> {
+        along(&self.x, &self.dirs[self.i], t)
+    }
+
+    /// A new stage, or the stop.
+    fn begin_stage(&mut self) {
+        if self.step < self.opts.step_tolerance {
+            self.stop = Some(Stop::StepTolerance);
+        } else if self.exhausted() {
+            self.stop = Some(Stop::Budget);
+        } else {
+            self.start = self.x.clone();
+            self.moves = vec![0.0; self.x.len()];
+            self.i = 0;
+            self.begin_line();
+        }
+    }
+
+    /// The line search along direction `i`, or the stage's end.
+    fn begin_line(&mut self) {
+        if self.i < self.x.len() && !self.exhausted() {
+            let h = self.step;
+            // Next: +h; then -h (if +h is worse) or +3h (the first doubling, computed as `double` does).
+            let likely = vec![self.along(-h), self.along(h + h * 2.0)];
+            let p = self.along(h);
+            self.ask(p, Asked::First { h }, likely);
+            return;
+        }
+        self.stages += 1;
+        self.path.push((self.x.clone(), self.fx));
+        let moved: f64 = self.x.iter().zip(&self.start).map(|(a, b)| (a - b) * (a - b)).sum::<f64>().sqrt();
+        if moved < self.step {
+            self.step *= self.opts.shrink;
+        }
+        if moved > 0.0 {
+            self.dirs = palmer(&self.dirs, &self.moves);
+        }
+        self.begin_stage();
+    }
+
+    /// The next doubled step from `cur` (after `prev`; the last step `step` long).
+    fn double(&mut self, prev: At, cur: At, step: f64) {
+        if self.exhausted() {
+            return self.line_done(cur.0, cur.1);
+        }
+        let step = step * 2.0;
+        let next = cur.0 + step;
+        // Next: the doubled point; then the midpoint (if it is worse) or the next doubling.
+        let likely = vec![self.along(cur.0 + step / 2.0), self.along(next + step * 2.0)];
+        let p = self.along(next);
+        self.ask(p, Asked::Double { prev, cur, step, next }, likely);
+    }
+
+    /// Quadratic through three equally spaced points whose middle one is best: asks for the vertex, or ends
+    /// the line at the middle point.
+    fn fit(&mut self, p: [f64; 3], f: [f64; 3]) {
+        let h = p[1] - p[0];
+        let curvature = f[0] - 2.0 * f[1] + f[2];
+        if !(curvature.is_finite() && curvature > 0.0) || self.exhausted() {
+            return self.line_done(p[1], f[1]);
+        }
+        let vertex = p[1] + h * (f[0] - f[2]) / (2.0 * curvature);
+        let point = self.along(vertex);
+        // Next: the vertex; then the next line's first points (+h and -h along the next direction, as
+        // `begin_line` computes them) from the vertex, if it is better, and from the line's best point.
+        let mut likely = Vec::new();
+        if let Some(next) = self.dirs.get(self.i + 1) {
+            let kept = if f[1] < self.fx { self.along(p[1]) } else { self.x.clone() };
+            for from in [point.clone(), kept] {
+                likely.push(along(&from, next, self.step));
+                likely.push(along(&from, next, -self.step));
+            }
+        }
+        self.ask(point, Asked::Vertex { best: (p[1], f[1]), vertex }, likely);
+    }
+
+    /// The line search moved `t` to a value `ft`: keep it if better, then the next direction.
+    fn line_done(&mut self, t: f64, ft: f64) {
+        if ft < self.fx {
+            self.x = self.along(t);
+            self.fx = ft;
+            self.moves[self.i] = t;
+        }
+        self.i += 1;
+        self.begin_line();
+    }
 }
 
 /// New orthonormal directions from the old ones `d` and the distances `a` moved along them, by Palmer's
@@ -188,58 +360,11 @@ pub fn palmer(d: &[Vec<f64>], a: &[f64]) -> Vec<Vec<f64>> {
 }
 
 /// Minimises `f` from `x0`.
-pub fn minimise<F: FnMut(&[f64]) -> f64>(f: F, x0: &[f64], opts: &DscOptions) -> DscResult {
-    minimise_hinted(f, &mut |_| {}, x0, opts)
-}
-
-/// [`minimise`], telling `hint` before each evaluation the point it is about to ask `f` for, first, and the
-/// points it may ask for after it (the other sense of a line, the next doubling, the midpoint), so that an
-/// objective that evaluates many points at once can evaluate them together. The search is the same: it asks
-/// for the same points in the same order and counts only those as evaluations.
-pub fn minimise_hinted<F: FnMut(&[f64]) -> f64>(
-    f: F,
-    hint: &mut dyn FnMut(&[Vec<f64>]),
-    x0: &[f64],
-    opts: &DscOptions,
-) -> DscResult {
-    let n = x0.len();
-    let mut c = Counted { f, evaluations: 0, budget: opts.max_evaluations.max(1), hint };
-    let mut x = x0.to_vec();
-    c.hint(std::slice::from_ref(&x));
-    let mut fx = c.eval(&x);
-    let mut dirs: Vec<Vec<f64>> = (0..n).map(|i| (0..n).map(|j| if i == j { 1.0 } else { 0.0 }).collect()).collect();
-    let mut step = opts.initial_step;
-    let mut path = vec![(x.clone(), fx)];
-    let mut stages = 0;
-    let stop = loop {
-        if step < opts.step_tolerance {
-            break Stop::StepTolerance;
-        }
-        if c.exhausted() {
-            break Stop::Budget;
-        }
-        let start = x.clone();
-        let mut moves = vec![0.0; n];
-        for i in 0..n {
-            if c.exhausted() {
-                break;
-            }
-            let (t, ft) = line_search(&mut c, &x, fx, &dirs[i], step);
-            if ft < fx {
-                x = along(&x, &dirs[i], t);
-                fx = ft;
-                moves[i] = t;
-            }
-        }
-        stages += 1;
-        path.push((x.clone(), fx));
-        let moved: f64 = x.iter().zip(&start).map(|(a, b)| (a - b) * (a - b)).sum::<f64>().sqrt();
-        if moved < step {
-            step *= opts.shrink;
-        }
-        if moved > 0.0 {
-            dirs = palmer(&dirs, &moves);
-        }
-    };
-    DscResult { x, value: fx, evaluations: c.evaluations, stages, path, stop }
+pub fn minimise<F: FnMut(&[f64]) -> f64>(mut f: F, x0: &[f64], opts: &DscOptions) -> DscResult {
+    let mut s = Search::new(x0, opts);
+    while let Some(p) = s.point() {
+        let v = f(p);
+        s.tell(v);
+    }
+    s.result()
 }

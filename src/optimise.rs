@@ -9,10 +9,8 @@ use crate::flight::{End, Environment, FlightError, Release, Settings, Technique,
 use crate::inputs::{self, Var};
 use rayon::prelude::*;
 use serde::Serialize;
-use std::cell::RefCell;
 use std::collections::HashMap;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::{Condvar, Mutex};
 
 /// The variables the optimiser may move.
 pub const FREE: [Var; 3] = [Var::Angle, Var::Attack, Var::PitchRate];
@@ -339,17 +337,24 @@ fn searched(res: &dsc::DscResult, to_release: &dyn Fn(&[f64]) -> Release) -> (Re
     (to_release(&res.x), res.evaluations, path)
 }
 
-/// A round of searches stepped together flies as one batch when it has at least this many flights; a
-/// smaller round flies only the points asked for, one by one (a batch flies its sixteen lanes whether they
-/// are full or not: a few flights in it cost as much as sixteen, about five single flights).
+/// The fewest flights [`ranges_and_ends`] flies as a batch: fewer fly one by one (a batch flies its sixteen
+/// lanes whether they are full or not: a few flights in it cost as much as sixteen, about five single
+/// flights).
 const LOCKSTEP_BATCH_MIN: usize = 8;
 
+/// A round of searches stepped together flies as one batch, with the points each search may ask for next,
+/// when at least this many searches ask for a point; fewer fly only the points asked for, one by one (a
+/// batch of sixteen lanes costs about five single flights however few of its lanes are busy, and a round
+/// brings each search about three of the points it goes on to ask for).
+const LOCKSTEP_SEARCHES_MIN: usize = 3;
+
 /// [`search`] from each `(start, flight budget)`, the searches stepped together: each round, every search
-/// that has not finished asks for its next point, and the points of all of them, with the points each
-/// search may ask for next ([`dsc::minimise_hinted`]), fly as one batch on this thread (a small round flies
-/// only the points asked for, one by one). Each search asks for the same points as [`search`] alone (the
-/// speculative points are flown, not counted), so it gives the same release, count and path where the
-/// batch and the single flight agree (to the bit: `tests/suite/batch.rs`). One start is [`search`] itself.
+/// that has not finished asks for its next point ([`dsc::Search`]), and the points of all of them, with the
+/// points each may ask for after it ([`dsc::Search::likely`]), fly as one batch on this thread (a round of
+/// fewer than [`LOCKSTEP_SEARCHES_MIN`] searches flies only the points asked for, one by one). Each search asks
+/// for the same points as [`search`] alone (a point flown ahead is kept for when it is asked for, and is not
+/// counted), so it gives the same release, count and path where the batch and the single flight agree (to
+/// the bit: `tests/suite/batch.rs`).
 pub fn search_many(
     model: &dyn AeroModel,
     starts: &[(Release, usize)],
@@ -357,167 +362,69 @@ pub fn search_many(
     free: &[Var],
     accept: Accept,
 ) -> Vec<(Release, usize, Vec<[f64; 4]>)> {
-    if let [(start, budget)] = starts {
-        return vec![search(model, start, env, free, accept, *budget)];
-    }
-    let hub = Hub::new(starts.len());
-    std::thread::scope(|scope| {
-        let searches: Vec<_> = starts
-            .iter()
-            .enumerate()
-            .map(|(i, &(start, budget))| {
-                let hub = &hub;
-                scope.spawn(move || {
-                    let _leaving = Leaving(hub);
-                    hub.search(i, &start, free, accept, budget)
+    let to_release = |start: &Release, y: &[f64]| {
+        let mut r = *start;
+        for (v, yi) in free.iter().zip(y) {
+            v.set(&mut r, yi * scale_of(*v));
+        }
+        r
+    };
+    let key = |y: &[f64]| y.iter().map(|v| v.to_bits()).collect::<Vec<u64>>();
+    let mut searches: Vec<(dsc::Search, HashMap<Vec<u64>, f64>)> = starts
+        .iter()
+        .map(|(start, budget)| {
+            let y0: Vec<f64> = free.iter().map(|v| v.get(start) / scale_of(*v)).collect();
+            (dsc::Search::new(&y0, &search_options(*budget)), HashMap::new())
+        })
+        .collect();
+    loop {
+        // Each search told the values it already has, until it asks for one it has not (or stops); then
+        // the points of this round, (search, point), each search's point asked for first.
+        let mut round: Vec<(usize, Vec<f64>)> = Vec::new();
+        let mut asked = 0;
+        for (i, (search, known)) in searches.iter_mut().enumerate() {
+            while let Some(v) = search.point().and_then(|p| known.get(&key(p)).copied()) {
+                search.tell(v);
+            }
+            let Some(p) = search.point() else { continue };
+            asked += 1;
+            round.push((i, p.to_vec()));
+            for l in search.likely() {
+                if !known.contains_key(&key(l)) && key(l) != key(p) {
+                    round.push((i, l.clone()));
+                }
+            }
+        }
+        if asked == 0 {
+            break;
+        }
+        let flown: Vec<(usize, Vec<f64>, Option<(f64, End)>)> = if asked >= LOCKSTEP_SEARCHES_MIN {
+            let releases: Vec<Release> = round.iter().map(|(i, y)| to_release(&starts[*i].0, y)).collect();
+            let ranges = landings_of(model, &releases, env)
+                .into_iter()
+                .map(|o| o.landing().map(|l| (l.range_m, l.first_contact)));
+            round.into_iter().zip(ranges).map(|((i, y), r)| (i, y, r)).collect()
+        } else {
+            // Only the points asked for (each search's first).
+            let mut firsts = round;
+            firsts.dedup_by_key(|(i, _)| *i);
+            firsts
+                .into_iter()
+                .map(|(i, y)| {
+                    let r = range_of(model, &to_release(&starts[i].0, &y), env);
+                    (i, y, r)
                 })
-            })
-            .collect();
-        hub.serve(model, env);
-        searches
-            .into_iter()
-            .zip(starts)
-            .map(|(s, (start, budget))| {
-                // A search that panicked (it never should: the search and the objective are plain arithmetic)
-                // is searched again alone.
-                s.join().unwrap_or_else(|_| search(model, start, env, free, accept, *budget))
-            })
-            .collect()
-    })
-}
-
-/// Where the searches of [`search_many`] ask for their points and the caller's thread flies them.
-struct Hub {
-    state: Mutex<HubState>,
-    /// A search asked, or finished.
-    asked: Condvar,
-    /// The points asked for were flown.
-    answered: Condvar,
-}
-
-/// The searches still running, what each asked for, and what was flown for it (the index of each point
-/// flown among those it asked for, and its range).
-struct HubState {
-    live: usize,
-    asks: Vec<Option<Vec<Release>>>,
-    answers: Vec<Option<Vec<(usize, Option<(f64, End)>)>>>,
-}
-
-/// Tells the hub that a search has finished, however it ends.
-struct Leaving<'a>(&'a Hub);
-
-impl Drop for Leaving<'_> {
-    fn drop(&mut self) {
-        let mut s = self.0.lock();
-        s.live -= 1;
-        self.0.asked.notify_one();
-    }
-}
-
-impl Hub {
-    fn new(n: usize) -> Hub {
-        Hub {
-            state: Mutex::new(HubState { live: n, asks: vec![None; n], answers: vec![None; n] }),
-            asked: Condvar::new(),
-            answered: Condvar::new(),
-        }
-    }
-
-    fn lock(&self) -> std::sync::MutexGuard<'_, HubState> {
-        self.state.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
-    }
-
-    /// Search `i` asks for its releases (the one it needs first) and waits until they were flown.
-    fn ask(&self, i: usize, releases: Vec<Release>) -> Vec<(usize, Option<(f64, End)>)> {
-        let mut s = self.lock();
-        s.asks[i] = Some(releases);
-        self.asked.notify_one();
-        loop {
-            if let Some(a) = s.answers[i].take() {
-                return a;
-            }
-            s = self.answered.wait(s).unwrap_or_else(std::sync::PoisonError::into_inner);
-        }
-    }
-
-    /// Flies the rounds until every search has finished.
-    fn serve(&self, model: &dyn AeroModel, env: &Environment) {
-        loop {
-            let asks: Vec<(usize, Vec<Release>)> = {
-                let mut s = self.lock();
-                loop {
-                    let pending = s.asks.iter().filter(|a| a.is_some()).count();
-                    if s.live == 0 || (pending > 0 && pending == s.live) {
-                        break;
-                    }
-                    s = self.asked.wait(s).unwrap_or_else(std::sync::PoisonError::into_inner);
-                }
-                if s.live == 0 {
-                    return;
-                }
-                s.asks.iter_mut().enumerate().filter_map(|(i, a)| a.take().map(|a| (i, a))).collect()
-            };
-            let total: usize = asks.iter().map(|a| a.1.len()).sum();
-            let answers: Vec<Vec<(usize, Option<(f64, End)>)>> = if total >= LOCKSTEP_BATCH_MIN {
-                let all: Vec<Release> = asks.iter().flat_map(|a| a.1.iter().copied()).collect();
-                let mut flown = landings_of(model, &all, env)
-                    .into_iter()
-                    .map(|o| o.landing().map(|l| (l.range_m, l.first_contact)));
-                asks.iter().map(|a| (0..a.1.len()).map(|k| (k, flown.next().flatten())).collect()).collect()
-            } else {
-                asks.iter().map(|a| vec![(0, range_of(model, &a.1[0], env))]).collect()
-            };
-            let mut s = self.lock();
-            for ((i, _), a) in asks.iter().zip(answers) {
-                s.answers[*i] = Some(a);
-            }
-            self.answered.notify_all();
-        }
-    }
-
-    /// Search `i`: [`search`], its points asked of the hub, with the points it may ask for next; every value
-    /// flown is kept, so a point flown ahead is not asked for again.
-    fn search(
-        &self,
-        i: usize,
-        start: &Release,
-        free: &[Var],
-        accept: Accept,
-        budget: usize,
-    ) -> (Release, usize, Vec<[f64; 4]>) {
-        let to_release = |y: &[f64]| {
-            let mut r = *start;
-            for (v, yi) in free.iter().zip(y) {
-                v.set(&mut r, yi * scale_of(*v));
-            }
-            r
+                .collect()
         };
-        let key = |y: &[f64]| y.iter().map(|v| v.to_bits()).collect::<Vec<u64>>();
-        let known: RefCell<HashMap<Vec<u64>, f64>> = RefCell::new(HashMap::new());
-        let hinted: RefCell<Vec<Vec<f64>>> = RefCell::new(Vec::new());
-        let objective = |y: &[f64]| {
-            if let Some(v) = known.borrow().get(&key(y)) {
-                return *v;
-            }
-            let mut points = vec![y.to_vec()];
-            for h in hinted.borrow().iter() {
-                if !known.borrow().contains_key(&key(h)) && !points.iter().any(|p| key(p) == key(h)) {
-                    points.push(h.clone());
-                }
-            }
-            let answers = self.ask(i, points.iter().map(|p| to_release(p)).collect());
-            let mut known = known.borrow_mut();
-            for (k, range) in answers {
-                known.insert(key(&points[k]), objective_value(range, accept));
-            }
-            // The first point is always flown.
-            known.get(&key(y)).copied().unwrap_or(f64::INFINITY)
-        };
-        let mut hint = |points: &[Vec<f64>]| *hinted.borrow_mut() = points.to_vec();
-        let y0: Vec<f64> = free.iter().map(|v| v.get(start) / scale_of(*v)).collect();
-        let res = dsc::minimise_hinted(objective, &mut hint, &y0, &search_options(budget));
-        searched(&res, &to_release)
+        for (i, y, range) in flown {
+            searches[i].1.insert(key(&y), objective_value(range, accept));
+        }
     }
+    searches
+        .into_iter()
+        .zip(starts)
+        .map(|((search, _), (start, _))| searched(&search.result(), &|y| to_release(start, y)))
+        .collect()
 }
 
 /// Finds the release that throws furthest for this thrower, starting from `release`.

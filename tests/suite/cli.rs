@@ -203,3 +203,42 @@ fn help_prints_every_input_and_the_presets() {
     let t = stdout(&javelin(&["help", "pitch-rate"]));
     assert!(t.contains("limits -1000 to 1000 deg/s"));
 }
+
+/// The map's CSV writes each range as `{:.4}` would, each q(0) as `{:.3}`, and the axes' values as the JSON
+/// gives them: the same map as CSV and JSON, cell by cell (the CSV's cells are written without the CSV
+/// writer, for speed).
+#[test]
+fn the_maps_csv_cells_are_its_json_numbers_as_written_with_four_decimals() {
+    let dir = std::env::temp_dir().join(format!("javelin-map-csv-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let json = dir.join("map.json");
+    for (args, q) in [
+        (vec!["--x", "angle:-10:80:12", "--y", "speed:5:40:9", "--wind", "-12"], false),
+        (vec!["--x", "angle:20:50:7", "--y", "attack:-10:20:4", "--optimise-pitch-rate"], true),
+    ] {
+        let csv = javelin(&[&["map"][..], &args].concat());
+        assert!(csv.status.success(), "{}", stderr(&csv));
+        std::fs::remove_file(&json).ok();
+        let o = javelin(&[&["map"][..], &args, &["--out", json.to_str().unwrap()]].concat());
+        assert!(o.status.success(), "{}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+        let (xs, ys) = (v["x"]["values"].as_array().unwrap(), v["y"]["values"].as_array().unwrap());
+        let text = stdout(&csv);
+        let mut lines = text.lines().skip(1);
+        for (j, y) in ys.iter().enumerate() {
+            for (i, x) in xs.iter().enumerate() {
+                let cells: Vec<&str> = lines.next().unwrap().split(',').collect();
+                assert_eq!(cells[0].parse::<f64>().unwrap(), x.as_f64().unwrap());
+                assert_eq!(cells[1].parse::<f64>().unwrap(), y.as_f64().unwrap());
+                let range = &v["range_m"][j][i];
+                assert_eq!(cells[2], range.as_f64().map_or(String::new(), |r| format!("{r:.4}")), "({i}, {j})");
+                assert_eq!(cells[3], v["first_contact"][j][i].as_str().unwrap_or(""));
+                if q {
+                    assert_eq!(cells[4], format!("{:.3}", v["pitch_rate_dps"][j][i].as_f64().unwrap()));
+                }
+            }
+        }
+        assert!(lines.next().is_none());
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -231,3 +231,60 @@ fn evaluate_flags_are_checked() {
         "--out-dir applies to --format html, md and pdf",
     );
 }
+
+/// Every VN's row found together (the optima stepped together, the attack margins' bisections a batch a
+/// round) is the row [`evaluate::at_speed`] finds alone.
+#[test]
+fn the_rows_found_together_are_the_rows_found_one_by_one() {
+    let env = Environment::default();
+    for name in ["old-rules-men-800", "women-600"] {
+        let m = catalog::find(name).unwrap();
+        let vns = [18.0, 24.0, 28.0, 32.0];
+        let together = evaluate::at_speeds(&*m, &vns, 1.8, &env);
+        for (vn, t) in vns.iter().zip(together) {
+            let (a, t) = (evaluate::at_speed(&*m, *vn, 1.8, &env).unwrap(), t.unwrap());
+            assert!((a.range_m - t.range_m).abs() < 1e-6, "{name} at {vn}");
+            assert!((a.angle_deg - t.angle_deg).abs() < 1e-3 && (a.attack_deg - t.attack_deg).abs() < 1e-3);
+            for (x, y) in
+                [(a.attack_margin_down_deg, t.attack_margin_down_deg), (a.attack_margin_up_deg, t.attack_margin_up_deg)]
+            {
+                match (x, y) {
+                    (Some(x), Some(y)) => assert!((x - y).abs() <= evaluate::MARGIN_TOLERANCE_DEG, "{name} at {vn}"),
+                    (x, y) => assert_eq!(x, y, "{name} at {vn}"),
+                }
+            }
+            assert!((a.score_m - t.score_m).abs() < 1e-3 && (a.p_valid - t.p_valid).abs() < 1e-3, "{name} at {vn}");
+        }
+    }
+}
+
+/// The attack margins found together are each margin found alone, one direction or both, from releases
+/// that land tail first already (margin 0), that stay tip first to the limit (none) and in between.
+#[test]
+fn attack_margins_found_together_are_each_found_alone() {
+    let env = Environment::default();
+    let m = catalog::find("old-rules-men-800").unwrap();
+    // Thrown steeply at 20 m/s with 15 deg of attack it lands tail first already.
+    let flat = javelin::flight::Release { speed_mps: 20.0, angle_deg: 60.0, attack_deg: 15.0, ..Default::default() };
+    let mut tasks = vec![(flat, -1.0), (flat, 1.0)];
+    for attack in [-20.0, -6.0, 0.0, 4.0, 12.0, 30.0] {
+        for vn in [20.0, 28.0] {
+            for direction in [-1.0, 1.0] {
+                let r = javelin::flight::Release { speed_mps: vn, attack_deg: attack, ..Default::default() };
+                tasks.push((r, direction));
+            }
+        }
+    }
+    let together = evaluate::attack_margins(&*m, &tasks, &env);
+    let alone: Vec<Option<f64>> = tasks.iter().map(|(r, d)| evaluate::attack_margin(&*m, r, &env, *d)).collect();
+    assert_eq!(together, alone);
+    // Each margin found is a tail-first landing.
+    for ((r, d), margin) in tasks.iter().zip(&together) {
+        if let Some(margin) = margin {
+            let at = javelin::flight::Release { attack_deg: r.attack_deg + d * margin, ..*r };
+            assert_eq!(optimise::range_of(&*m, &at, &env).map(|x| x.1), Some(javelin::flight::End::Tail), "{r:?} {d}");
+        }
+    }
+    assert!(together.contains(&Some(0.0)) && together.contains(&None), "{together:?}");
+    assert!(together.iter().any(|m| m.is_some_and(|m| m > 0.0)), "{together:?}");
+}

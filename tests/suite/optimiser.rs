@@ -400,3 +400,70 @@ fn maps_and_spreads_stop_when_they_are_no_longer_wanted() {
     }
     assert_eq!(*done.lock().unwrap(), Some(true), "the dropped job's map stopped with Cancelled");
 }
+
+/// The optima of many throwers searched together through the batch are the optima searched one by one: the
+/// same release to a micrometre in range and a thousandth of a degree (the same points are flown; the batch
+/// and the single flight agree to rounding), with held variables, valid-only searches and a start that
+/// cannot be thrown among them.
+#[test]
+fn optima_searched_together_are_the_optima_searched_one_by_one() {
+    let env = Environment::default();
+    for (name, opts) in [
+        ("apollo-men-800", OptimiseOptions::default()),
+        ("aerodyne-ladies-600", OptimiseOptions::default()),
+        ("old-rules-men-800", OptimiseOptions { valid_only: true, ..OptimiseOptions::default() }),
+        (
+            "apollo-men-800",
+            OptimiseOptions { hold: vec![Var::PitchRate], max_flights: 40, ..OptimiseOptions::default() },
+        ),
+    ] {
+        let m = catalog::bundled(name).unwrap();
+        let mut starts: Vec<Release> =
+            [20.0, 24.0, 26.0, 28.0, 30.0, 32.0].map(|vn| Release { speed_mps: vn, ..Release::default() }).to_vec();
+        starts.insert(2, Release { height_m: 0.3, angle_deg: 45.0, ..Release::default() });
+        starts.push(Release { attack_deg: 25.0, pitch_rate_dps: -20.0, ..Release::default() });
+        let together = optimise::optimise_many(&*m, &starts, &env, &opts);
+        assert_eq!(together.len(), starts.len());
+        for (start, t) in starts.iter().zip(&together) {
+            let alone = optimise::optimise(&*m, start, &env, &opts);
+            match (alone, t) {
+                (Ok(a), Ok(t)) => {
+                    assert!((a.optimum.range_m - t.optimum.range_m).abs() < 1e-6, "{name} {start:?}");
+                    for (x, y) in [
+                        (a.optimum.angle_deg, t.optimum.angle_deg),
+                        (a.optimum.attack_deg, t.optimum.attack_deg),
+                        (a.optimum.pitch_rate_dps, t.optimum.pitch_rate_dps),
+                    ] {
+                        assert!((x - y).abs() < 1e-3, "{name} {start:?}: {x} against {y}");
+                    }
+                    assert_eq!(a.evaluations, t.evaluations, "{name} {start:?}: the same points asked for");
+                    assert!(t.evaluations <= opts.max_flights);
+                }
+                (Err(a), Err(t)) => assert_eq!(&a, t),
+                (a, t) => panic!("{name} {start:?}: alone {a:?}, together {t:?}"),
+            }
+        }
+    }
+}
+
+/// A search stepped with others through the batch asks for what it asks for alone: the searches' own
+/// counts and paths, and, where every flight lands (no refusals near the start), the same bits as
+/// [`optimise::search`] when the batch gives the single flight's bits (`tests/suite/batch.rs`).
+#[test]
+fn searches_stepped_together_keep_their_own_counts_and_paths() {
+    let env = Environment::default();
+    let m = catalog::bundled("apollo-men-800").unwrap();
+    let free = optimise::FREE;
+    let starts: Vec<(Release, usize)> =
+        [22.0, 27.0, 31.0].map(|vn| (Release { speed_mps: vn, ..Release::default() }, 300)).to_vec();
+    let together = optimise::search_many(&*m, &starts, &env, &free, optimise::Accept::Any);
+    for ((start, budget), (best, used, path)) in starts.iter().zip(&together) {
+        let (b, u, p) = optimise::search(&*m, start, &env, &free, optimise::Accept::Any, *budget);
+        assert_eq!(*used, u);
+        assert_eq!(path.len(), p.len());
+        for (x, y) in path.iter().zip(&p) {
+            assert!(x.iter().zip(y).all(|(a, b)| (a - b).abs() < 1e-6), "{x:?} against {y:?}");
+        }
+        assert!((best.angle_deg - b.angle_deg).abs() < 1e-3 && (best.attack_deg - b.attack_deg).abs() < 1e-3);
+    }
+}

@@ -41,3 +41,25 @@ fn quantiles_interpolate() {
     let s = Stats::of(&[2.5; 7]).unwrap();
     assert_eq!((s.mean, s.sd, s.p05, s.p95), (2.5, 0.0, 2.5, 2.5));
 }
+
+/// A quantile by selection is the quantile of the sorted values, to the bit: ties, zeros of both signs,
+/// one value, two, and every q from 0 to 1.
+#[test]
+fn a_quantile_by_selection_is_the_quantile_of_the_sorted_values() {
+    let mut samples: Vec<Vec<f64>> = vec![vec![3.5], vec![2.0, -1.0], vec![0.0, -0.0, 0.0, 5.0, -0.0]];
+    for n in [3, 10, 101, 1000] {
+        // A deterministic jumble with many ties.
+        samples.push((0..n).map(|i| ((i * 7919 % 97) as f64 / 4.0).floor() - 5.0).collect());
+        samples.push((0..n).map(|i| normal(3, i as u64, 0) * 10.0).collect());
+    }
+    for values in samples {
+        let mut sorted = values.clone();
+        sorted.sort_unstable_by(f64::total_cmp);
+        for k in 0..=40 {
+            let q = f64::from(k) / 40.0;
+            let mut v = values.clone();
+            assert_eq!(quantile_unsorted(&mut v, q).to_bits(), quantile(&sorted, q).to_bits(), "{values:?} at {q}");
+        }
+    }
+    assert!(quantile_unsorted(&mut [], 0.5).is_nan());
+}
