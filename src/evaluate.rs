@@ -294,7 +294,7 @@ pub fn at_speeds(
     let javelin = || model.javelin().name.clone();
     let starts: Vec<Release> = vns.iter().map(|&vn| start(vn, height_m)).collect();
     let optima = optimise::optimise_many(model, &starts, env, &OptimiseOptions::default());
-    let best: Vec<Result<(Release, f64), EvaluateError>> = vns
+    let best: Vec<Result<Optimal, EvaluateError>> = vns
         .iter()
         .zip(optima)
         .map(|(vn, o)| match o {
@@ -305,7 +305,7 @@ pub fn at_speeds(
     let tasks: Vec<(Release, f64)> =
         best.iter().filter_map(|b| b.as_ref().ok()).flat_map(|b| [(b.0, -1.0), (b.0, 1.0)]).collect();
     let mut margins = attack_margins(model, &tasks, env).into_iter();
-    let rows: Vec<(f64, Result<((Release, f64), (Option<f64>, Option<f64>)), EvaluateError>)> = vns
+    let rows: Vec<_> = vns
         .iter()
         .zip(best)
         .map(|(vn, b)| (*vn, b.map(|b| (b, (margins.next().flatten(), margins.next().flatten())))))
@@ -318,13 +318,18 @@ pub fn at_speeds(
         .collect()
 }
 
+/// An optimum release and its range, m.
+type Optimal = (Release, f64);
+/// The attack margins down and up, deg (`None`: none within the hard limits).
+type Margins = (Option<f64>, Option<f64>);
+
 /// The row of one javelin at VN `vn` from its optimum (the release and its range) and its attack margins
 /// (down, up): the landing, and the score and P(valid).
 fn row_at(
     model: &dyn AeroModel,
     vn: f64,
-    (best, range_m): (Release, f64),
-    (down, up): (Option<f64>, Option<f64>),
+    (best, range_m): Optimal,
+    (down, up): Margins,
     env: &Environment,
 ) -> Result<AtSpeed, EvaluateError> {
     let f = simulate(model, &best, env, &Settings::summary_only()).map_err(|error| EvaluateError::Flight {

@@ -342,6 +342,9 @@ fn searched(res: &dsc::DscResult, to_release: &dyn Fn(&[f64]) -> Release) -> (Re
 /// flights).
 const LOCKSTEP_BATCH_MIN: usize = 8;
 
+/// A range and first contact (`None`: the release cannot be thrown or flown).
+type RangeEnd = Option<(f64, End)>;
+
 /// A round of searches stepped together flies as one batch, with the points each search may ask for next,
 /// when at least this many searches ask for a point; fewer fly only the points asked for, one by one (a
 /// batch of sixteen lanes costs about five single flights however few of its lanes are busy, and a round
@@ -398,7 +401,8 @@ pub fn search_many(
         if asked == 0 {
             break;
         }
-        let flown: Vec<(usize, Vec<f64>, Option<(f64, End)>)> = if asked >= LOCKSTEP_SEARCHES_MIN {
+        // (search, point, its range and first contact)
+        let flown: Vec<(usize, Vec<f64>, RangeEnd)> = if asked >= LOCKSTEP_SEARCHES_MIN {
             let releases: Vec<Release> = round.iter().map(|(i, y)| to_release(&starts[*i].0, y)).collect();
             let ranges = landings_of(model, &releases, env)
                 .into_iter()
