@@ -23,10 +23,10 @@ fn optima(c: &mut Criterion) {
         let model = catalog::bundled(name).expect("bundled");
         let starts = starts();
         c.bench_function(&format!("jobs/{name} optima of 5 VNs, one by one, one thread"), |b| {
-            b.iter(|| starts.iter().map(|r| optimise::optimise(&*model, r, &env, &opts).expect("optimum")).count())
+            b.iter(|| starts.iter().map(|r| optimise::optimise(&*model, r, &env, &opts)).collect::<Vec<_>>())
         });
         c.bench_function(&format!("jobs/{name} optima of 5 VNs, together, one thread"), |b| {
-            b.iter(|| optimise::optimise_many(&*model, &starts, &env, &opts).len())
+            b.iter(|| optimise::optimise_many(&*model, &starts, &env, &opts))
         });
     }
 }
@@ -44,10 +44,10 @@ fn margins(c: &mut Criterion) {
         })
         .collect();
     c.bench_function("jobs/attack margins of 5 VNs, one by one, one thread", |b| {
-        b.iter(|| tasks.iter().map(|(r, d)| evaluate::attack_margin(&*model, r, &env, *d)).count())
+        b.iter(|| tasks.iter().map(|(r, d)| evaluate::attack_margin(&*model, r, &env, *d)).collect::<Vec<_>>())
     });
     c.bench_function("jobs/attack margins of 5 VNs, together, one thread", |b| {
-        b.iter(|| evaluate::attack_margins(&*model, &tasks, &env).len())
+        b.iter(|| evaluate::attack_margins(&*model, &tasks, &env))
     });
 }
 
