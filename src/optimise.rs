@@ -352,8 +352,8 @@ type RangeEnd = Option<(f64, End)>;
 const LOCKSTEP_SEARCHES_MIN: usize = 3;
 
 /// [`search`] from each `(start, flight budget)`, the searches stepped together: each round, every search
-/// that has not finished asks for its next point ([`dsc::Search`]), and the points of all of them, with the
-/// points each may ask for after it ([`dsc::Search::likely`]), fly as one batch on this thread (a round of
+/// that has not finished asks for its next point (the DSC search as a resumable value), and the points of all
+/// of them, with the points each may ask for after it, fly as one batch on this thread (a round of
 /// fewer than [`LOCKSTEP_SEARCHES_MIN`] searches flies only the points asked for, one by one). Each search asks
 /// for the same points as [`search`] alone (a point flown ahead is kept for when it is asked for, and is not
 /// counted), so it gives the same release, count and path where the batch and the single flight agree (to

@@ -36,7 +36,7 @@ fn the_first_stage_on_a_parabola_lands_on_the_vertex() {
 // The search as first written: the resumable [`Search`] must ask for the same points in the same order and
 // end at the same bits (the same evaluations, stages, path and stop), whatever the function and budget.
 mod reference {
-    use javelin::dsc::{DscOptions, DscResult, Stop, palmer};
+    use javelin::testing::dsc::{DscOptions, DscResult, Stop, palmer};
 
     struct Counted<F> {
         f: F,
