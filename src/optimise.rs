@@ -9,6 +9,7 @@ use crate::flight::{End, Environment, FlightError, Release, Settings, Technique,
 use crate::inputs::{self, Var};
 use rayon::prelude::*;
 use serde::Serialize;
+use std::collections::HashMap;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The variables the optimiser may move.
@@ -205,6 +206,16 @@ fn landings_of(model: &dyn AeroModel, releases: &[Release], env: &Environment) -
     landings(model, releases, env, Threads::This)
 }
 
+/// The range and first contact of each release (`None`: it cannot be thrown or flown), on this thread: as
+/// one batch when there are [`LOCKSTEP_BATCH_MIN`] or more, else one by one (a batch of a few costs as much
+/// as one of sixteen). The same answers either way, where the batch and the single flight agree.
+pub fn ranges_and_ends(model: &dyn AeroModel, releases: &[Release], env: &Environment) -> Vec<Option<(f64, End)>> {
+    if releases.len() < LOCKSTEP_BATCH_MIN {
+        return releases.iter().map(|r| range_of(model, r, env)).collect();
+    }
+    landings_of(model, releases, env).iter().map(|o| o.landing().map(|l| (l.range_m, l.first_contact))).collect()
+}
+
 /// Where a batch of flights runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Threads {
@@ -232,13 +243,20 @@ pub fn outcomes(
     threads: Threads,
 ) -> (Vec<Outcome>, Option<FlightError>) {
     let ok: Vec<bool> = releases.iter().map(|r| inputs::check_release(r).is_ok()).collect();
-    let flyable: Vec<Release> = releases.iter().zip(&ok).filter(|(_, ok)| **ok).map(|(r, _)| *r).collect();
+    // Usually every release can be thrown: then the releases fly as they are, without a copy of them all.
+    let all_ok = ok.iter().all(|ok| *ok);
+    let flyable: Vec<Release> =
+        if all_ok { Vec::new() } else { releases.iter().zip(&ok).filter(|(_, ok)| **ok).map(|(r, _)| *r).collect() };
+    let to_fly = if all_ok { releases } else { &flyable };
     let settings = Settings::summary_only();
     let flown = match threads {
-        Threads::All => crate::batch::fly_many_par(model, &flyable, env, &settings),
-        Threads::This => crate::batch::fly_many(model, &flyable, env, &settings),
+        Threads::All => crate::batch::fly_many_par(model, to_fly, env, &settings),
+        Threads::This => crate::batch::fly_many(model, to_fly, env, &settings),
     };
     let first_failure = flown.iter().find_map(|r| r.as_ref().err().filter(|e| !e.is_refusal()).cloned());
+    if all_ok {
+        return (flown.iter().map(Outcome::of).collect(), first_failure);
+    }
     let mut flown = flown.iter();
     let each =
         ok.iter().map(|ok| if *ok { flown.next().map_or(Outcome::Failed, Outcome::of) } else { Outcome::Refused });
@@ -286,13 +304,28 @@ pub fn search(
         }
         r
     };
-    let objective = |y: &[f64]| match range_of(model, &to_release(y), env) {
+    let objective = |y: &[f64]| objective_value(range_of(model, &to_release(y), env), accept);
+    let y0: Vec<f64> = free.iter().map(|v| v.get(release) / scale_of(*v)).collect();
+    let res = dsc::minimise(objective, &y0, &search_options(max_flights));
+    searched(&res, &to_release)
+}
+
+/// The settings of the release search: unit first step, 0.02 of a unit's tolerance.
+fn search_options(max_flights: usize) -> DscOptions {
+    DscOptions { initial_step: 1.0, step_tolerance: 0.02, max_evaluations: max_flights, shrink: 0.1 }
+}
+
+/// What the search minimises: minus the range, or infinity where the release cannot be thrown or lands as
+/// `accept` does not accept.
+fn objective_value(range: Option<(f64, End)>, accept: Accept) -> f64 {
+    match range {
         Some((range, end)) if accept == Accept::Any || end == End::Tip => -range,
         _ => f64::INFINITY,
-    };
-    let y0: Vec<f64> = free.iter().map(|v| v.get(release) / scale_of(*v)).collect();
-    let opts = DscOptions { initial_step: 1.0, step_tolerance: 0.02, max_evaluations: max_flights, shrink: 0.1 };
-    let res = dsc::minimise(objective, &y0, &opts);
+    }
+}
+
+/// The best release of a finished search, its evaluations and its path as [`search`] gives them.
+fn searched(res: &dsc::DscResult, to_release: &dyn Fn(&[f64]) -> Release) -> (Release, usize, Vec<[f64; 4]>) {
     let path = res
         .path
         .iter()
@@ -304,6 +337,100 @@ pub fn search(
     (to_release(&res.x), res.evaluations, path)
 }
 
+/// The fewest flights [`ranges_and_ends`] flies as a batch: fewer fly one by one (a batch flies its sixteen
+/// lanes whether they are full or not: a few flights in it cost as much as sixteen, about five single
+/// flights).
+const LOCKSTEP_BATCH_MIN: usize = 8;
+
+/// A range and first contact (`None`: the release cannot be thrown or flown).
+type RangeEnd = Option<(f64, End)>;
+
+/// A round of searches stepped together flies as one batch, with the points each search may ask for next,
+/// when at least this many searches ask for a point; fewer fly only the points asked for, one by one (a
+/// batch of sixteen lanes costs about five single flights however few of its lanes are busy, and a round
+/// brings each search about three of the points it goes on to ask for).
+const LOCKSTEP_SEARCHES_MIN: usize = 3;
+
+/// [`search`] from each `(start, flight budget)`, the searches stepped together: each round, every search
+/// that has not finished asks for its next point (the DSC search as a resumable value), and the points of all
+/// of them, with the points each may ask for after it, fly as one batch on this thread (a round of
+/// fewer than [`LOCKSTEP_SEARCHES_MIN`] searches flies only the points asked for, one by one). Each search asks
+/// for the same points as [`search`] alone (a point flown ahead is kept for when it is asked for, and is not
+/// counted), so it gives the same release, count and path where the batch and the single flight agree (to
+/// the bit: `tests/suite/batch.rs`).
+pub fn search_many(
+    model: &dyn AeroModel,
+    starts: &[(Release, usize)],
+    env: &Environment,
+    free: &[Var],
+    accept: Accept,
+) -> Vec<(Release, usize, Vec<[f64; 4]>)> {
+    let to_release = |start: &Release, y: &[f64]| {
+        let mut r = *start;
+        for (v, yi) in free.iter().zip(y) {
+            v.set(&mut r, yi * scale_of(*v));
+        }
+        r
+    };
+    let key = |y: &[f64]| y.iter().map(|v| v.to_bits()).collect::<Vec<u64>>();
+    let mut searches: Vec<(dsc::Search, HashMap<Vec<u64>, f64>)> = starts
+        .iter()
+        .map(|(start, budget)| {
+            let y0: Vec<f64> = free.iter().map(|v| v.get(start) / scale_of(*v)).collect();
+            (dsc::Search::new(&y0, &search_options(*budget)), HashMap::new())
+        })
+        .collect();
+    loop {
+        // Each search told the values it already has, until it asks for one it has not (or stops); then
+        // the points of this round, (search, point), each search's point asked for first.
+        let mut round: Vec<(usize, Vec<f64>)> = Vec::new();
+        let mut asked = 0;
+        for (i, (search, known)) in searches.iter_mut().enumerate() {
+            while let Some(v) = search.point().and_then(|p| known.get(&key(p)).copied()) {
+                search.tell(v);
+            }
+            let Some(p) = search.point() else { continue };
+            asked += 1;
+            round.push((i, p.to_vec()));
+            for l in search.likely() {
+                if !known.contains_key(&key(l)) && key(l) != key(p) {
+                    round.push((i, l.clone()));
+                }
+            }
+        }
+        if asked == 0 {
+            break;
+        }
+        // (search, point, its range and first contact)
+        let flown: Vec<(usize, Vec<f64>, RangeEnd)> = if asked >= LOCKSTEP_SEARCHES_MIN {
+            let releases: Vec<Release> = round.iter().map(|(i, y)| to_release(&starts[*i].0, y)).collect();
+            let ranges = landings_of(model, &releases, env)
+                .into_iter()
+                .map(|o| o.landing().map(|l| (l.range_m, l.first_contact)));
+            round.into_iter().zip(ranges).map(|((i, y), r)| (i, y, r)).collect()
+        } else {
+            // Only the points asked for (each search's first).
+            let mut firsts = round;
+            firsts.dedup_by_key(|(i, _)| *i);
+            firsts
+                .into_iter()
+                .map(|(i, y)| {
+                    let r = range_of(model, &to_release(&starts[i].0, &y), env);
+                    (i, y, r)
+                })
+                .collect()
+        };
+        for (i, y, range) in flown {
+            searches[i].1.insert(key(&y), objective_value(range, accept));
+        }
+    }
+    searches
+        .into_iter()
+        .zip(starts)
+        .map(|((search, _), (start, _))| searched(&search.result(), &|y| to_release(start, y)))
+        .collect()
+}
+
 /// Finds the release that throws furthest for this thrower, starting from `release`.
 pub fn optimise(
     model: &dyn AeroModel,
@@ -311,6 +438,62 @@ pub fn optimise(
     env: &Environment,
     opts: &OptimiseOptions,
 ) -> Result<Optimum, OptimiseError> {
+    let (start, scanned, input_range) = prepare(model, release, env, opts)?;
+    let accept = if opts.valid_only { Accept::TipFirst } else { Accept::Any };
+    let searched = search(model, &start, env, &free_of(opts), accept, budget_after(opts, scanned));
+    finish(model, release, env, opts, (scanned, input_range), searched)
+}
+
+/// [`optimise`] from each of `releases` (throwers of one javelin), the searches stepped together through the
+/// batch ([`search_many`]): the same optima, counts and paths as [`optimise`] on each, where the batch and
+/// the single flight agree (to the bit: `tests/suite/batch.rs`). Run it on one thread: each round's
+/// flights are a batch of this thread.
+pub fn optimise_many(
+    model: &dyn AeroModel,
+    releases: &[Release],
+    env: &Environment,
+    opts: &OptimiseOptions,
+) -> Vec<Result<Optimum, OptimiseError>> {
+    let prepared: Vec<_> = releases.iter().map(|r| prepare(model, r, env, opts)).collect();
+    let starts: Vec<(Release, usize)> = prepared
+        .iter()
+        .filter_map(|p| p.as_ref().ok())
+        .map(|(start, scanned, _)| (*start, budget_after(opts, *scanned)))
+        .collect();
+    let accept = if opts.valid_only { Accept::TipFirst } else { Accept::Any };
+    let mut searched = search_many(model, &starts, env, &free_of(opts), accept).into_iter();
+    releases
+        .iter()
+        .zip(prepared)
+        .map(|(release, p)| {
+            let (_, scanned, input_range) = p?;
+            let Some(found) = searched.next() else {
+                // (Not reached: a search for every start.)
+                return Err(OptimiseError::BadBudget(opts.max_flights));
+            };
+            finish(model, release, env, opts, (scanned, input_range), found)
+        })
+        .collect()
+}
+
+/// The variables an optimisation moves.
+fn free_of(opts: &OptimiseOptions) -> Vec<Var> {
+    FREE.into_iter().filter(|v| !opts.hold.contains(v)).collect()
+}
+
+/// The search's flight budget after `scanned` flights of a valid start.
+fn budget_after(opts: &OptimiseOptions, scanned: usize) -> usize {
+    opts.max_flights.saturating_sub(scanned).max(1)
+}
+
+/// An optimisation's start: the release the search starts from, the flights used to find it, and the input's
+/// range and first contact; or why there is none.
+fn prepare(
+    model: &dyn AeroModel,
+    release: &Release,
+    env: &Environment,
+    opts: &OptimiseOptions,
+) -> Result<(Release, usize, (f64, End)), OptimiseError> {
     let input_range = range_of(model, release, env).ok_or_else(|| {
         // Only on failure, the reason in words: the refusals, or the flight's own error.
         match inputs::check_release(release) {
@@ -322,7 +505,7 @@ pub fn optimise(
             },
         }
     })?;
-    let free: Vec<Var> = FREE.into_iter().filter(|v| !opts.hold.contains(v)).collect();
+    let free = free_of(opts);
     if free.is_empty() {
         return Err(OptimiseError::NothingFree);
     }
@@ -336,9 +519,19 @@ pub fn optimise(
     } else {
         (*release, 0)
     };
-    let budget = opts.max_flights.saturating_sub(scanned).max(1);
-    let accept = if opts.valid_only { Accept::TipFirst } else { Accept::Any };
-    let (best, used, path) = search(model, &start, env, &free, accept, budget);
+    Ok((start, scanned, input_range))
+}
+
+/// The optimum from a finished search (its best release, flights and path), with the sensitivities at the
+/// input and at the optimum.
+fn finish(
+    model: &dyn AeroModel,
+    release: &Release,
+    env: &Environment,
+    opts: &OptimiseOptions,
+    (scanned, input_range): (usize, (f64, End)),
+    (best, used, path): (Release, usize, Vec<[f64; 4]>),
+) -> Result<Optimum, OptimiseError> {
     let evaluations = used + scanned;
     let best_range = range_of(model, &best, env).unwrap_or(input_range);
     if opts.valid_only && best_range.1 != End::Tip {
