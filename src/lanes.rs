@@ -31,7 +31,7 @@ pub(crate) mod avx512;
 /// Flights flown side by side in one lane group: four AVX2 registers of doubles. A step is a chain of
 /// dependent operations (square root, division, atan2, sine): four independent registers in flight hide its
 /// latency where two could not (eight lanes were slower and 32 no better: `docs/performance-log.md`). The AVX2
-/// build takes a step's right-hand sides in two halves of eight one after the other ([`Parts`]), so that a
+/// build takes a step's right-hand sides in two halves of eight one after the other (`Parts`), so that a
 /// value is two of the sixteen registers, and the out-of-order core overlaps the halves.
 pub const LANES: usize = 16;
 

@@ -207,7 +207,7 @@ fn landings_of(model: &dyn AeroModel, releases: &[Release], env: &Environment) -
 }
 
 /// The range and first contact of each release (`None`: it cannot be thrown or flown), on this thread: as
-/// one batch when there are [`LOCKSTEP_BATCH_MIN`] or more, else one by one (a batch of a few costs as much
+/// one batch when there are `LOCKSTEP_BATCH_MIN` or more, else one by one (a batch of a few costs as much
 /// as one of sixteen). The same answers either way, where the batch and the single flight agree.
 pub fn ranges_and_ends(model: &dyn AeroModel, releases: &[Release], env: &Environment) -> Vec<Option<(f64, End)>> {
     if releases.len() < LOCKSTEP_BATCH_MIN {
@@ -354,7 +354,7 @@ const LOCKSTEP_SEARCHES_MIN: usize = 3;
 /// [`search`] from each `(start, flight budget)`, the searches stepped together: each round, every search
 /// that has not finished asks for its next point (the DSC search as a resumable value), and the points of all
 /// of them, with the points each may ask for after it, fly as one batch on this thread (a round of
-/// fewer than [`LOCKSTEP_SEARCHES_MIN`] searches flies only the points asked for, one by one). Each search asks
+/// fewer than `LOCKSTEP_SEARCHES_MIN` searches flies only the points asked for, one by one). Each search asks
 /// for the same points as [`search`] alone (a point flown ahead is kept for when it is asked for, and is not
 /// counted), so it gives the same release, count and path where the batch and the single flight agree (to
 /// the bit: `tests/suite/batch.rs`).

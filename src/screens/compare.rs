@@ -18,7 +18,7 @@ const SHOWN: usize = 7;
 /// One javelin's name and its flight (or why it could not fly).
 type Entry = (String, Result<Flight, crate::flight::FlightError>);
 
-/// The compare screen: every javelin of the session with the session's release, up to [`SHOWN`]; of more,
+/// The compare screen: every javelin of the session with the session's release, up to `SHOWN`; of more,
 /// the chosen one and those after it in the title screen's list, the screen saying how many of how many.
 #[derive(Default)]
 pub struct CompareScreen {
