@@ -190,12 +190,15 @@ pub struct Spread {
     /// screen's colour bands, found once here instead of by a sort on every frame.
     #[serde(skip)]
     pub valid_quintiles_m: [f64; 4],
+    /// [`Spread::p10_m`], found once here (the SPREAD screen and the panel show it on every frame).
+    #[serde(skip)]
+    p10_m: f64,
 }
 
 impl Spread {
     /// The 10th percentile of the score (range when tip first, else 0) over all n draws, m.
     pub fn p10_m(&self) -> f64 {
-        quantile_unsorted(&mut scores(&self.draws), 0.1)
+        self.p10_m
     }
 }
 
@@ -329,7 +332,9 @@ pub fn summarise(draws: Vec<Draw>, sd: &PerVar, seed: u64) -> Spread {
     let valid_quintiles_m = [1, 2, 3, 4].map(|q| quantile(&sorted, f64::from(q) / 5.0));
     let refused = draws.iter().filter(|d| d.outcome == Outcome::Refused).count();
     let failed = draws.iter().filter(|d| d.outcome == Outcome::Failed).count();
-    let score = scores(&draws).iter().sum::<f64>() / n.max(1) as f64;
+    let mut scores = scores(&draws);
+    let score = scores.iter().sum::<f64>() / n.max(1) as f64;
+    let p10_m = quantile_unsorted(&mut scores, 0.1);
     Spread {
         n,
         seed,
@@ -344,6 +349,7 @@ pub fn summarise(draws: Vec<Draw>, sd: &PerVar, seed: u64) -> Spread {
         score_m: score,
         draws,
         valid_quintiles_m,
+        p10_m,
     }
 }
 
