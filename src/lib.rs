@@ -38,6 +38,8 @@ macro_rules! fma_dispatch {
 pub mod aero;
 pub mod batch;
 pub mod catalog;
+// The command line (the binary's words), crate-private: the binary reaches it through `run_binary`.
+mod cli;
 pub mod design;
 pub mod driver;
 // Internals: public only to the tests, through `testing` (below).
@@ -81,6 +83,17 @@ pub mod table;
 pub mod text;
 pub mod throws;
 pub mod track;
+// The window (feature `gui`): the only macroquad code, crate-private.
+#[cfg(feature = "gui")]
+mod window;
+
+/// The `javelin` binary's whole program (src/main.rs calls it): the command line read, a subcommand run or the
+/// window opened, an error on stderr with its exit code (docs/command-line.md). Not part of the library's
+/// interface.
+#[doc(hidden)]
+pub fn run_binary() -> std::process::ExitCode {
+    cli::main()
+}
 
 /// Internals only the tests reach (feature `testing`, which `cargo test` turns on through the crate's
 /// dev-dependency on itself): the direct search and the inline table lookup, which a library user meets only

@@ -3,15 +3,15 @@
 //! app's events, advances it by real elapsed time, and draws the egui workshop panel beside it.
 //!
 //! This is the only module that knows macroquad. It owns the real clock, the keyboard, the dump folder and
-//! the settings file; everything it shows comes from `javelin::screens::App`.
+//! the settings file; everything it shows comes from `crate::screens::App`.
 
-use javelin::driver::{Driver, Tick};
-use javelin::fb::{H, W};
-use javelin::headless;
-use javelin::panel::{PANEL_W, Panel};
-use javelin::prefs::Prefs;
-use javelin::screens::{App, Compute, Event, Key, Session};
-use javelin::script::{self, FRAME_S, Script};
+use crate::driver::{Driver, Tick};
+use crate::fb::{H, W};
+use crate::headless;
+use crate::panel::{PANEL_W, Panel};
+use crate::prefs::Prefs;
+use crate::screens::{App, Compute, Event, Key, Session};
+use crate::script::{self, FRAME_S, Script};
 use macroquad::prelude::*;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -34,15 +34,14 @@ pub struct Options {
 /// replay's folder with the files its `dump NAME` steps write (a run that fails writes nothing).
 fn check_outputs(opts: &Options, replay: Option<&Script>) -> Result<(), String> {
     if let Some(path) = &opts.frame_log {
-        javelin::files::check_extension(path, &["csv"], "the frame log").map_err(|e| format!("--frame-log {e}"))?;
-        javelin::files::check_writable(path, javelin::files::Overwrite::Never)
-            .map_err(|e| format!("--frame-log {e}"))?;
+        crate::files::check_extension(path, &["csv"], "the frame log").map_err(|e| format!("--frame-log {e}"))?;
+        crate::files::check_writable(path, crate::files::Overwrite::Never).map_err(|e| format!("--frame-log {e}"))?;
     }
     if let Some(script) = replay {
         let out = opts.replay_out.clone().unwrap_or_else(|| PathBuf::from("replay"));
         let names = script.dump_files();
         let names: Vec<&str> = names.iter().map(String::as_str).collect();
-        javelin::files::check_folder(&out, &names).map_err(|e| format!("--replay-out {e}"))?;
+        crate::files::check_folder(&out, &names).map_err(|e| format!("--replay-out {e}"))?;
     }
     Ok(())
 }
@@ -51,7 +50,7 @@ fn check_outputs(opts: &Options, replay: Option<&Script>) -> Result<(), String> 
 pub fn run(opts: Options) -> Result<(), String> {
     let replay = match &opts.replay {
         Some(p) => {
-            let text = javelin::files::read_text(p).map_err(|e| e.to_string())?;
+            let text = crate::files::read_text(p).map_err(|e| e.to_string())?;
             Some(script::parse(&text).map_err(|e| format!("{}: {e}", p.display()))?)
         }
         None => None,
@@ -62,7 +61,7 @@ pub fn run(opts: Options) -> Result<(), String> {
     let (window_width, window_height) = match (&replay, opts.replay_size) {
         (Some(_), Some((w, h))) => (w as i32, h as i32),
         (Some(_), None) => (2 * W as i32, 2 * H as i32),
-        (None, _) => javelin::fb::start_size((prefs.window_width, prefs.window_height)),
+        (None, _) => crate::fb::start_size((prefs.window_width, prefs.window_height)),
     };
     let conf = Conf {
         window_title: "Javelin flight simulation".into(),
@@ -129,7 +128,7 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
     let mut app = App::new(start_session(start, &prefs, note));
     let out = opts.replay_out.clone().unwrap_or_else(|| PathBuf::from("replay"));
     if replaying {
-        javelin::files::make_folder(&out).map_err(|e| format!("--replay-out: {e}"))?;
+        crate::files::make_folder(&out).map_err(|e| format!("--replay-out: {e}"))?;
     }
     let texture = Texture2D::from_rgba8(W as u16, H as u16, &app.render().to_rgba(0));
     texture.set_filter(FilterMode::Nearest);
@@ -178,8 +177,8 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
             // A replay's dump shows the screen in the dump's own flash phase, as the headless dump writes it.
             Some((_, ink)) => {
                 let phase = match ink.ink() {
-                    javelin::fb::Ink::Colour { phase } => phase,
-                    javelin::fb::Ink::BlackAndWhite => driver.app().session.phase(),
+                    crate::fb::Ink::Colour { phase } => phase,
+                    crate::fb::Ink::BlackAndWhite => driver.app().session.phase(),
                 };
                 texture.update_from_bytes(W as u32, H as u32, &driver.screen().to_rgba(phase));
             }
@@ -230,7 +229,7 @@ fn start_session(start: Start, prefs: &Prefs, note: Option<String>) -> Session {
         let (s, failed) = headless::with_user_models(session);
         session = s;
         if let Some(m) = failed {
-            eprintln!("javelin: {}", javelin::text::printable(&m));
+            eprintln!("javelin: {}", crate::text::printable(&m));
         }
         if let Err(e) = headless::select_model(&mut session, &prefs.model) {
             session.say_also(format!("The last javelin '{}' did not load ({e}); using the first", prefs.model));
@@ -239,7 +238,7 @@ fn start_session(start: Start, prefs: &Prefs, note: Option<String>) -> Session {
         session.remember_throws_path(&prefs.throws_file);
     }
     if let Some(n) = note {
-        eprintln!("javelin: {}", javelin::text::printable(&n));
+        eprintln!("javelin: {}", crate::text::printable(&n));
         session.say_also(n);
     }
     session
@@ -331,7 +330,7 @@ impl Presenter {
 
     fn present(&mut self, texture: &Texture2D, panel_w: f32) {
         clear_background(BLACK);
-        let (x, y, w, h, s) = javelin::fb::fit_box(((screen_width() - panel_w).max(1.0), screen_height()));
+        let (x, y, w, h, s) = crate::fb::fit_box(((screen_width() - panel_w).max(1.0), screen_height()));
         let whole = (s - s.round()).abs() < 1e-4 && s >= 1.0;
         let params = DrawTextureParams { dest_size: Some(vec2(w, h)), ..Default::default() };
         if whole || s < 1.0 {
@@ -414,7 +413,7 @@ fn save_read_back(path: &Path) -> Result<(), String> {
     let mut bytes = Vec::new();
     img.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
         .map_err(|e| format!("{}: cannot encode PNG: {e}", path.display()))?;
-    javelin::files::write_file(path, &bytes, javelin::files::Overwrite::Never).map_err(|e| e.to_string())
+    crate::files::write_file(path, &bytes, crate::files::Overwrite::Never).map_err(|e| e.to_string())
 }
 
 fn write_frame_log(path: &Path, log: &[(f32, f32)]) -> Result<(), String> {
@@ -422,6 +421,6 @@ fn write_frame_log(path: &Path, log: &[(f32, f32)]) -> Result<(), String> {
     for (i, (dt, work)) in log.iter().enumerate() {
         text += &format!("{i},{dt:.3},{work:.3}\n");
     }
-    javelin::files::write_file(path, text.as_bytes(), javelin::files::Overwrite::Never)
+    crate::files::write_file(path, text.as_bytes(), crate::files::Overwrite::Never)
         .map_err(|e| format!("the frame log: {e}"))
 }

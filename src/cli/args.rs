@@ -4,10 +4,10 @@
 
 use super::parse::{parse_axis, parse_topic, parse_var, parse_whole, parse_window_size};
 use super::{design, evaluate, spread, throws, track};
+use crate::catalog;
+use crate::inputs::Var;
+use crate::optimise::Axis;
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use javelin::catalog;
-use javelin::inputs::Var;
-use javelin::optimise::Axis;
 use std::path::PathBuf;
 
 /// Javelin flight simulator. Without a subcommand it opens the window.
@@ -169,7 +169,7 @@ pub struct MapArgs {
 #[derive(Args, Debug)]
 pub struct ShotArgs {
     /// The screen.
-    #[arg(long, value_parser = clap::builder::PossibleValuesParser::new(javelin::headless::SHOT_SCREENS))]
+    #[arg(long, value_parser = clap::builder::PossibleValuesParser::new(crate::headless::SHOT_SCREENS))]
     pub screen: String,
     #[command(flatten)]
     pub release: ReleaseArgs,

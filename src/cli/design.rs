@@ -2,10 +2,10 @@
 //! numbers, the calibration where the javelin has a bundled table, the optima at the evaluate VNs, the rules.
 
 use super::{ReportFormat, out, write_or_fail};
-use javelin::aero::{AeroModel, ModelSource};
-use javelin::catalog;
-use javelin::flight::Environment;
-use javelin::profile::{self, Profile};
+use crate::aero::{AeroModel, ModelSource};
+use crate::catalog;
+use crate::flight::Environment;
+use crate::profile::{self, Profile};
 use serde::Serialize;
 use std::io::Write;
 use std::path::PathBuf;
@@ -54,7 +54,7 @@ fn design(p: &Profile) -> Result<DesignReport, String> {
     let bar = super::progress_bar(MAX_DESIGNS as u64, "design");
     bar.set_message("designs scored");
     let progress = |done: usize, _total: usize| bar.set_position(done as u64);
-    let d = javelin::design::optimise_design(p, &profile::CALIBRATED, &SPEEDS, MAX_DESIGNS, &progress)
+    let d = crate::design::optimise_design(p, &profile::CALIBRATED, &SPEEDS, MAX_DESIGNS, &progress)
         .map_err(|e| format!("--optimise: {e}"))?;
     bar.finish_and_clear();
     let mut toml = format!(
@@ -66,7 +66,7 @@ fn design(p: &Profile) -> Result<DesignReport, String> {
     );
     let mut designed = d.profile.clone();
     let named = format!("{} (optimised design)", p.name);
-    if named.chars().count() <= javelin::text::MAX_TEXT_CHARS {
+    if named.chars().count() <= crate::text::MAX_TEXT_CHARS {
         designed.name = named;
     }
     toml += &designed.to_toml();
@@ -88,7 +88,7 @@ fn design(p: &Profile) -> Result<DesignReport, String> {
             &d.profile.model(&profile::CALIBRATED, ModelSource::Made { origin: format!("the design from {}", p.name) }),
         ),
         designs: d.designs,
-        draws_per_speed: javelin::design::DESIGN_DRAWS,
+        draws_per_speed: crate::design::DESIGN_DRAWS,
         profile_toml: toml,
     })
 }
@@ -142,7 +142,7 @@ struct Report {
     drag: Drag,
     calibration: Option<Calibration>,
     optima: Vec<Optimum>,
-    rules: javelin::rules::RulesReport,
+    rules: crate::rules::RulesReport,
     #[serde(skip_serializing_if = "Option::is_none")]
     design: Option<DesignReport>,
 }
@@ -161,7 +161,7 @@ fn read(name: &str) -> Result<(Profile, String, Option<String>), String> {
         return Ok((p, format!("bundled:{name}"), Some(name.to_string())));
     }
     let path = catalog::resolve_file(std::path::Path::new(name));
-    let text = javelin::files::read_text(&path).map_err(|e| e.to_string())?;
+    let text = crate::files::read_text(&path).map_err(|e| e.to_string())?;
     if !profile::is_profile(&text) {
         return Err(format!("{}: not a profile (a profile has a [profile] table: docs/design.md)", path.display()));
     }
@@ -181,13 +181,13 @@ fn bundled_profiles() -> Vec<&'static str> {
 }
 
 /// The optimum range at each of the evaluate VNs, or why there is no flight.
-fn optima_of(model: &dyn javelin::aero::AeroModel) -> Vec<Optimum> {
+fn optima_of(model: &dyn crate::aero::AeroModel) -> Vec<Optimum> {
     let env = Environment::default();
     SPEEDS
         .iter()
         .map(|&vn| {
-            let start = javelin::evaluate::start(vn, 1.8);
-            match javelin::optimise::optimise(model, &start, &env, &javelin::optimise::OptimiseOptions::default()) {
+            let start = crate::evaluate::start(vn, 1.8);
+            match crate::optimise::optimise(model, &start, &env, &crate::optimise::OptimiseOptions::default()) {
                 Ok(o) => Optimum {
                     speed_mps: vn,
                     range_m: Some(o.optimum.range_m),
@@ -201,8 +201,8 @@ fn optima_of(model: &dyn javelin::aero::AeroModel) -> Vec<Optimum> {
 }
 
 /// The rule set's fields and the profile's rules of shape, one report.
-fn rules_of(j: &javelin::aero::Javelin, p: &Profile) -> javelin::rules::RulesReport {
-    let mut r = javelin::rules::check(j);
+fn rules_of(j: &crate::aero::Javelin, p: &Profile) -> crate::rules::RulesReport {
+    let mut r = crate::rules::check(j);
     r.violations.extend(p.shape_violations());
     if r.conforms.is_some() {
         r.conforms = Some(r.violations.is_empty());
@@ -261,7 +261,7 @@ pub fn run(a: DesignArgs) -> Result<(), super::CliError> {
     }
     let mut written: Vec<&std::path::Path> = Vec::new();
     for (flag, path, text) in &writes {
-        if let Err(e) = javelin::files::write_file(path, text.as_bytes(), javelin::files::Overwrite::Never) {
+        if let Err(e) = crate::files::write_file(path, text.as_bytes(), crate::files::Overwrite::Never) {
             for w in &written {
                 let _ = std::fs::remove_file(w);
             }

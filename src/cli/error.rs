@@ -6,8 +6,8 @@
 //! command line itself: an unknown command or flag, a value of the wrong form, flags that do not go together or
 //! do not apply to what was asked).
 
-use javelin::catalog::ModelError;
-use javelin::files::{FileError, WriteError};
+use crate::catalog::ModelError;
+use crate::files::{FileError, WriteError};
 use std::fmt;
 
 /// The exit code of bad input or a file.
@@ -53,7 +53,7 @@ pub enum CliError {
     /// A flag's value outside its range, or flags whose values do not go together (exit 1).
     Flag(super::release::FlagProblem),
     /// A report's figure that could not be drawn (exit 1).
-    Figure(javelin::report::FigureError),
+    Figure(crate::report::FigureError),
     /// The standard output could not be written (exit 1).
     Output(std::io::Error),
     /// Bad input, worded by the command that found it: a value outside its range, a file's problem (exit 1).

@@ -1,11 +1,11 @@
 //! `javelin evaluate`: a prototype against a reference, thrower by thrower, and the rules (docs/bench.md);
-//! `--format html|md --out-dir DIR` writes the report of docs/reports.md (`javelin::report`).
+//! `--format html|md --out-dir DIR` writes the report of docs/reports.md (`crate::report`).
 
 use super::{out, write_or_fail};
+use crate::catalog;
+use crate::evaluate::{self, Evaluation, Speeds};
+use crate::report::evaluate::{Entrant, EvaluateReport, OPTIMUM_HEADS, optimum_rows};
 use clap::ValueEnum;
-use javelin::catalog;
-use javelin::evaluate::{self, Evaluation, Speeds};
-use javelin::report::evaluate::{Entrant, EvaluateReport, OPTIMUM_HEADS, optimum_rows};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -73,7 +73,7 @@ pub fn run(a: EvaluateArgs) -> Result<(), super::CliError> {
     let against = catalog::find(&a.against)?;
     let bar = super::progress_bar(1, "evaluate");
     bar.set_message(format!("{} speeds x 2 javelins", speeds.n));
-    let env = javelin::flight::Environment::default();
+    let env = crate::flight::Environment::default();
     let e = evaluate::evaluate(&*model, &*against, &speeds, a.height, &env).map_err(|e| match e {
         evaluate::EvaluateError::Height(p) => format!("--height: {p}"),
         other => other.to_string(),
@@ -83,10 +83,10 @@ pub fn run(a: EvaluateArgs) -> Result<(), super::CliError> {
     match a.format {
         EvaluateFormat::Json => {
             let mut meta = super::meta::Meta::new(&*model, &env, None)
-                .with("dt_s", javelin::flight::DT_DEFAULT_S)
+                .with("dt_s", crate::flight::DT_DEFAULT_S)
                 .with("speeds_mps", speeds)
                 .with("height_m", a.height)
-                .with("sd", super::meta::sds(&javelin::spread::DEFAULT_SD))
+                .with("sd", super::meta::sds(&crate::spread::DEFAULT_SD))
                 .with("draws", evaluate::DRAWS)
                 .with("seed", evaluate::SEED);
             meta.against = Some(catalog::provenance(&*against));
@@ -110,18 +110,18 @@ pub fn run(a: EvaluateArgs) -> Result<(), super::CliError> {
 /// before the first is written, and nothing is overwritten.
 fn report(
     e: &Evaluation,
-    models: [&dyn javelin::aero::AeroModel; 2],
-    env: &javelin::flight::Environment,
+    models: [&dyn crate::aero::AeroModel; 2],
+    env: &crate::flight::Environment,
     made: String,
     (format, browser): (EvaluateFormat, Option<&Path>),
     dir: &Path,
 ) -> Result<Vec<PathBuf>, String> {
     if format == EvaluateFormat::Pdf {
-        javelin::files::report_folder(dir, &["report.pdf"]).map_err(|e| e.to_string())?;
+        crate::files::report_folder(dir, &["report.pdf"]).map_err(|e| e.to_string())?;
     }
     let vn = e.rows.get(e.rows.len() / 2).map_or(28.0, |r| r.speed_mps);
-    let angles = javelin::optimise::Axis { var: javelin::inputs::Var::Angle, from: 15.0, to: 55.0, n: 81 };
-    let attacks = javelin::optimise::Axis { var: javelin::inputs::Var::Attack, from: -20.0, to: 30.0, n: 51 };
+    let angles = crate::optimise::Axis { var: crate::inputs::Var::Angle, from: 15.0, to: 55.0, n: 81 };
+    let attacks = crate::optimise::Axis { var: crate::inputs::Var::Attack, from: -20.0, to: 30.0, n: 51 };
     let grids = models.map(|m| evaluate::landing_grid(m, vn, e.height_m, env, angles, attacks));
     let provenance = models.map(catalog::provenance);
     let [a, b] = [0, 1].map(|k| Entrant { model: models[k], provenance: &provenance[k], grid: &grids[k] });
@@ -131,7 +131,7 @@ fn report(
             let html = doc.html().map_err(|e| e.to_string())?;
             let bytes = pdf::print(browser, &html)?;
             let path = dir.join("report.pdf");
-            javelin::headless::write_new_file(&path, &bytes).map_err(|e| e.to_string())?;
+            crate::headless::write_new_file(&path, &bytes).map_err(|e| e.to_string())?;
             Ok(vec![path])
         }
         (EvaluateFormat::Html, _) => {
@@ -160,7 +160,7 @@ pub mod pdf {
         for name in BROWSERS {
             for dir in std::env::split_paths(&path) {
                 let candidate = dir.join(name);
-                if javelin::files::not_a_regular_file(&candidate).is_none() {
+                if crate::files::not_a_regular_file(&candidate).is_none() {
                     return Ok(candidate);
                 }
             }
@@ -249,7 +249,7 @@ pub mod pdf {
             return Err(format!(
                 "{} did not print the report ({status}: {}); nothing written",
                 browser.display(),
-                javelin::text::printable(&why)
+                crate::text::printable(&why)
             ));
         }
         Ok(bytes)
@@ -267,7 +267,7 @@ pub fn text(e: &Evaluation) -> String {
         e.height_m,
         evaluate::DRAWS
     );
-    t += &wrapped(javelin::report::evaluate::MARGINS_MEANING, 110);
+    t += &wrapped(crate::report::evaluate::MARGINS_MEANING, 110);
     t += "\n";
     let widths: Vec<usize> = OPTIMUM_HEADS
         .iter()

@@ -2,10 +2,10 @@
 
 use super::meta::Meta;
 use super::{Format, Held, ReleaseArgs, ReportFormat, out, progress_bar, write_or_fail};
-use javelin::catalog::Model;
-use javelin::flight::{self, Flight, Release, SAMPLE_COLUMNS};
-use javelin::inputs::Var;
-use javelin::optimise::{self, Axis, OptimiseOptions};
+use crate::catalog::Model;
+use crate::flight::{self, Flight, Release, SAMPLE_COLUMNS};
+use crate::inputs::Var;
+use crate::optimise::{self, Axis, OptimiseOptions};
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -106,11 +106,11 @@ struct Sensitivities<'a> {
 }
 
 /// A header and rows as CSV text (the csv crate: quoting where a field needs it), every cell made inert
-/// to a spreadsheet ([`javelin::report::csv_inert`]).
+/// to a spreadsheet ([`crate::report::csv_inert`]).
 pub fn csv_table(header: &[String], rows: &[Vec<String>]) -> Result<String, String> {
     let mut w = csv::Writer::from_writer(Vec::new());
     let fail = |e: csv::Error| format!("cannot write CSV: {e}");
-    let inert = |r: &[String]| r.iter().map(|c| javelin::report::csv_inert(c).into_owned()).collect::<Vec<_>>();
+    let inert = |r: &[String]| r.iter().map(|c| crate::report::csv_inert(c).into_owned()).collect::<Vec<_>>();
     w.write_record(inert(header)).map_err(fail)?;
     for r in rows {
         w.write_record(inert(r)).map_err(fail)?;
@@ -160,7 +160,7 @@ pub fn optimise_cmd(args: &ReleaseArgs, opts: &OptimiseOptions, format: ReportFo
                 sensitivity: Sensitivities { input: &o.input.sensitivity, optimum: &o.optimum.sensitivity },
             };
             let meta = Meta::new(&*model, &env, Some(release))
-                .with("dt_s", javelin::flight::DT_DEFAULT_S)
+                .with("dt_s", crate::flight::DT_DEFAULT_S)
                 .with("max_flights", opts.max_flights)
                 .with("valid_only", opts.valid_only)
                 .with("hold", opts.hold.iter().map(|v| v.key()).collect::<Vec<_>>());
@@ -201,7 +201,7 @@ pub fn map_cmd(
     y: Axis,
     args: &ReleaseArgs,
     opt_q: bool,
-    out: Option<(PathBuf, javelin::files::Overwrite)>,
+    out: Option<(PathBuf, crate::files::Overwrite)>,
 ) -> Result<(), super::CliError> {
     let out_path = out.as_ref().map(|(p, _)| p.clone());
     let json = match out_path.as_ref().map(|p| p.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase)) {
@@ -229,20 +229,18 @@ pub fn map_cmd(
     bar.finish_and_clear();
     let text = if json {
         Meta::new(&*model, &env, Some(release))
-            .with("dt_s", javelin::flight::DT_DEFAULT_S)
+            .with("dt_s", crate::flight::DT_DEFAULT_S)
             .with("optimise_pitch_rate", opt_q)
             .json(&MapJson::of(&map))
     } else {
         map_csv(&map, x, y, opt_q)?
     };
     match out_path {
-        Some(p) => {
-            javelin::files::write_file(&p, text.as_bytes(), out.map_or(javelin::files::Overwrite::Never, |o| o.1))
-                .map_err(|e| match e {
-                    javelin::files::WriteError::Exists(_) => format!("--out {e} (--force overwrites it)"),
-                    other => format!("--out {other}"),
-                })?
-        }
+        Some(p) => crate::files::write_file(&p, text.as_bytes(), out.map_or(crate::files::Overwrite::Never, |o| o.1))
+            .map_err(|e| match e {
+            crate::files::WriteError::Exists(_) => format!("--out {e} (--force overwrites it)"),
+            other => format!("--out {other}"),
+        })?,
         None => write_or_fail(super::out().write_all(text.as_bytes()))?,
     }
     if let Some((i, j, r)) = map.best() {

@@ -3,9 +3,9 @@
 //! of the bytes it was read from), the data file read (its path and SHA-256), the air, the centre release
 //! where there is one, and the settings that shaped the numbers.
 
-use javelin::catalog::{self, Provenance};
-use javelin::flight::{Environment, Release, WindProfile};
-use javelin::inputs::Var;
+use crate::catalog::{self, Provenance};
+use crate::flight::{Environment, Release, WindProfile};
+use crate::inputs::Var;
 use serde::Serialize;
 use serde_json::{Map, Value};
 use std::path::Path;
@@ -68,12 +68,12 @@ pub struct Input {
 /// The `meta.input` of the data file at `path` whose bytes were `bytes` (hash what was read, not the file
 /// again: it may have changed since).
 pub fn input_of(path: &Path, bytes: &[u8]) -> Input {
-    Input { path: path.display().to_string(), sha256: javelin::sha256::hex(bytes) }
+    Input { path: path.display().to_string(), sha256: crate::sha256::hex(bytes) }
 }
 
 /// The `meta.input` of the data file at `path`, read again to hash it; the file's error in words.
 pub fn input(path: &Path) -> Result<Input, String> {
-    let bytes = javelin::files::read_bytes(path).map_err(|e| format!("{}: cannot be read: {e}", path.display()))?;
+    let bytes = crate::files::read_bytes(path).map_err(|e| format!("{}: cannot be read: {e}", path.display()))?;
     Ok(input_of(path, &bytes))
 }
 
@@ -87,12 +87,12 @@ pub fn now_seconds() -> i64 {
 
 /// `meta.created`: [`now_seconds`] in RFC 3339, UTC (`2026-12-23T18:22:05Z`).
 pub fn created() -> String {
-    javelin::report::rfc3339(now_seconds())
+    crate::report::rfc3339(now_seconds())
 }
 
 impl Meta {
     /// The meta of a command that flew `model` in `env`, from `release` (the wind is the release's).
-    pub fn new(model: &dyn javelin::aero::AeroModel, env: &Environment, release: Option<Release>) -> Meta {
+    pub fn new(model: &dyn crate::aero::AeroModel, env: &Environment, release: Option<Release>) -> Meta {
         let wind_exponent = match env.wind_profile {
             WindProfile::Uniform => None,
             WindProfile::PowerLaw { exponent } => Some(exponent),
@@ -107,7 +107,7 @@ impl Meta {
     }
 
     /// The meta of a command about a model alone (`models show`): no air, no release.
-    pub fn of_model(model: &dyn javelin::aero::AeroModel) -> Meta {
+    pub fn of_model(model: &dyn crate::aero::AeroModel) -> Meta {
         Meta {
             program: "javelin",
             version: env!("CARGO_PKG_VERSION"),
@@ -166,6 +166,6 @@ pub fn var_key(v: Var) -> &'static str {
 }
 
 /// Standard deviations as a JSON object, variable by variable, each key with its unit ([`var_key`]).
-pub fn sds(sd: &javelin::inputs::PerVar) -> Map<String, Value> {
+pub fn sds(sd: &crate::inputs::PerVar) -> Map<String, Value> {
     sd.iter().map(|(v, s)| (var_key(v).to_string(), Value::from(s))).collect()
 }

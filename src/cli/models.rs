@@ -1,17 +1,17 @@
 //! `models` and `help`: the javelins that can be found, shown and checked, and the inputs' HELP.
 
 use super::{ModelsAction, ReportFormat, out, write_or_fail};
-use javelin::catalog::{self, Model};
-use javelin::inputs::{self, Var};
-use javelin::text::printable;
+use crate::catalog::{self, Model};
+use crate::inputs::{self, Var};
+use crate::text::printable;
 use std::io::Write;
 
 /// `models show --format json`: the model as it was read.
 #[derive(serde::Serialize)]
 struct ModelShow<'a> {
     kind: &'static str,
-    javelin: &'a javelin::aero::Javelin,
-    reference: &'a javelin::aero::AeroReference,
+    javelin: &'a crate::aero::Javelin,
+    reference: &'a crate::aero::AeroReference,
     notes: Vec<String>,
     rules: String,
 }
@@ -65,7 +65,7 @@ pub fn models(action: ModelsAction) -> Result<(), super::CliError> {
                 javelin: m.javelin(),
                 reference: m.reference(),
                 notes: m.notes(),
-                rules: javelin::rules::check(m.javelin()).summary(),
+                rules: crate::rules::check(m.javelin()).summary(),
             };
             let meta = super::meta::Meta::of_model(&*m);
             write_or_fail(writeln!(o, "{}", meta.json(&show)))
@@ -96,7 +96,7 @@ fn check_one(o: &mut impl Write, f: &std::path::Path, m: &Model, started: std::t
     let head = if broken == 0 { "ok".to_string() } else { format!("read, but it breaks {broken} rule(s) of shape") };
     let _ = writeln!(o, "{}", printable(&format!("{}: {head}: {}", f.display(), describe_short(m))));
     // The rules: reported, not an error (a non-conforming prototype still flies).
-    let rules = javelin::rules::check(m.javelin());
+    let rules = crate::rules::check(m.javelin());
     let _ = writeln!(o, "{}", printable(&format!("{}: rules: {}", f.display(), rules.summary())));
     if let Some(checks) = &shape {
         let kept = checks.len() - broken;
@@ -113,7 +113,7 @@ fn check_one(o: &mut impl Write, f: &std::path::Path, m: &Model, started: std::t
             );
             let _ = writeln!(o, "{}", printable(&line));
         }
-        let _ = writeln!(o, "{}: rules of shape: {}", f.display(), javelin::profile::NOT_CHECKED);
+        let _ = writeln!(o, "{}: rules of shape: {}", f.display(), crate::profile::NOT_CHECKED);
     }
     if m.kind() == "plugin" {
         // The probe is 365 calls; a flight makes about 350. Timed here, in the binary: the
@@ -185,9 +185,7 @@ pub fn columns() -> Result<(), super::CliError> {
     let mut t =
         String::from("The columns of `javelin fly --format csv` (one row per RK4 step, the last at contact):\n\n");
     t += &format!("{:<14} {:<6} {:<6} meaning\n", "column", "unit", "frame");
-    for ((name, unit, _), (_, frame, meaning)) in
-        javelin::flight::SAMPLE_COLUMNS.iter().zip(javelin::flight::COLUMN_HELP)
-    {
+    for ((name, unit, _), (_, frame, meaning)) in crate::flight::SAMPLE_COLUMNS.iter().zip(crate::flight::COLUMN_HELP) {
         let unit = if unit.is_empty() { "-" } else { unit };
         t += &format!("{:<14} {:<6} {:<6} {meaning}\n", super::flights::column_name(name, unit), unit, frame);
     }
@@ -237,10 +235,10 @@ pub fn help(var: Option<Var>) -> Result<(), super::CliError> {
 }
 
 /// The rules of shape tried on a profile file (None for a model file or one that cannot be read).
-fn shape_checks(path: &std::path::Path) -> Option<Vec<javelin::profile::ShapeCheck>> {
-    let text = javelin::files::read_text(path).ok()?;
-    if !javelin::profile::is_profile(&text) {
+fn shape_checks(path: &std::path::Path) -> Option<Vec<crate::profile::ShapeCheck>> {
+    let text = crate::files::read_text(path).ok()?;
+    if !crate::profile::is_profile(&text) {
         return None;
     }
-    javelin::profile::Profile::from_toml(&text, &path.display().to_string()).ok().map(|p| p.shape_checks())
+    crate::profile::Profile::from_toml(&text, &path.display().to_string()).ok().map(|p| p.shape_checks())
 }

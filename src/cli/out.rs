@@ -3,7 +3,7 @@
 //! and the progress bar on stderr.
 
 use super::CliError;
-use javelin::files::WriteError;
+use crate::files::WriteError;
 
 /// A report's line under its title: when (UTC; `SOURCE_DATE_EPOCH` when set, for a reproducible report),
 /// the program and its version, and the command line that made it (to make it again).
@@ -20,7 +20,7 @@ pub fn made_line() -> String {
         .collect();
     format!(
         "Made {} by javelin {} with: javelin {}",
-        javelin::report::utc(now),
+        crate::report::utc(now),
         env!("CARGO_PKG_VERSION"),
         args.join(" ")
     )
@@ -40,7 +40,7 @@ pub enum ReportForms {
 /// Writes `doc` into `dir` in `forms`; returns the files written. The folder is checked for every file
 /// before the first is written (a refused report writes nothing), and nothing is overwritten.
 pub fn write_report(
-    doc: &javelin::report::Document,
+    doc: &crate::report::Document,
     dir: &std::path::Path,
     forms: ReportForms,
 ) -> Result<Vec<std::path::PathBuf>, CliError> {
@@ -51,7 +51,7 @@ pub fn write_report(
         names.insert(0, "report.html".into());
     }
     let names_ref: Vec<&str> = names.iter().map(String::as_str).collect();
-    javelin::files::report_folder(dir, &names_ref)?;
+    crate::files::report_folder(dir, &names_ref)?;
     let mut files = Vec::new();
     if html {
         files.push(("report.html".to_string(), doc.html().map_err(CliError::Figure)?.into_bytes()));
@@ -62,7 +62,7 @@ pub fn write_report(
     let mut written = Vec::new();
     for (name, bytes) in files {
         let path = dir.join(name);
-        javelin::headless::write_new_file(&path, &bytes)?;
+        crate::headless::write_new_file(&path, &bytes)?;
         written.push(path);
     }
     Ok(written)
@@ -80,7 +80,7 @@ pub struct OutFile<'a> {
     /// The extensions it may have.
     pub extensions: &'static [&'static str],
     /// Whether it may replace a file (`--force`); the hint names the flag that allows it, when there is one.
-    pub overwrite: javelin::files::Overwrite,
+    pub overwrite: crate::files::Overwrite,
     /// The flag that allows overwriting (`--force`), for the hint; `None` when nothing does.
     pub force: Option<&'static str>,
 }
@@ -93,7 +93,7 @@ impl<'a> OutFile<'a> {
         what: &'static str,
         extensions: &'static [&'static str],
     ) -> OutFile<'a> {
-        OutFile { flag, path, what, extensions, overwrite: javelin::files::Overwrite::Never, force: None }
+        OutFile { flag, path, what, extensions, overwrite: crate::files::Overwrite::Never, force: None }
     }
 
     /// An output that `--force` lets replace a file.
@@ -102,7 +102,7 @@ impl<'a> OutFile<'a> {
         path: &'a std::path::Path,
         what: &'static str,
         extensions: &'static [&'static str],
-        overwrite: javelin::files::Overwrite,
+        overwrite: crate::files::Overwrite,
     ) -> OutFile<'a> {
         OutFile { flag, path, what, extensions, overwrite, force: Some("--force") }
     }
@@ -112,10 +112,10 @@ impl<'a> OutFile<'a> {
 /// path (no symbolic link on the way, a folder that is there, no file unless overwriting is asked for), and
 /// that no two outputs name one file.
 pub fn check_out_files(files: &[OutFile<'_>]) -> Result<(), CliError> {
-    use javelin::files::Overwrite;
+    use crate::files::Overwrite;
     for (i, f) in files.iter().enumerate() {
-        javelin::files::check_extension(f.path, f.extensions, f.what).map_err(|e| CliError::write(f.flag, e))?;
-        javelin::files::check_writable(f.path, f.overwrite).map_err(|error| match (&error, f.force) {
+        crate::files::check_extension(f.path, f.extensions, f.what).map_err(|e| CliError::write(f.flag, e))?;
+        crate::files::check_writable(f.path, f.overwrite).map_err(|error| match (&error, f.force) {
             (WriteError::Exists(_), Some(force)) if f.overwrite == Overwrite::Never => {
                 CliError::Exists { flag: f.flag, error, force: Some(force) }
             }
@@ -132,7 +132,7 @@ pub fn check_out_files(files: &[OutFile<'_>]) -> Result<(), CliError> {
 /// Checks a folder a command writes into (a report's, a script's) before any work, as [`check_out_files`]
 /// checks files: no symbolic link on the way, a folder or nothing there, none of `files` in it already.
 pub fn check_out_folder(flag: &'static str, dir: &std::path::Path, files: &[&str]) -> Result<(), CliError> {
-    javelin::files::check_folder(dir, files).map_err(|e| CliError::write(flag, e))
+    crate::files::check_folder(dir, files).map_err(|e| CliError::write(flag, e))
 }
 
 /// Whether two paths name one file: the same name in the same folder, however the folder is spelt.
@@ -142,7 +142,7 @@ fn same_file(a: &std::path::Path, b: &std::path::Path) -> bool {
             Some(f) if !f.as_os_str().is_empty() => f.to_path_buf(),
             _ => std::path::PathBuf::from("."),
         };
-        (javelin::files::canonical(folder), p.file_name().map(|n| n.to_os_string()))
+        (crate::files::canonical(folder), p.file_name().map(|n| n.to_os_string()))
     };
     place(a) == place(b)
 }

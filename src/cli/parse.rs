@@ -3,9 +3,9 @@
 //! (clap puts them after the flag: `invalid value 'X' for '--x <X>': ...`, exit 2).
 
 use super::args::HelpTopic;
-use javelin::evaluate::Speeds;
-use javelin::inputs::{GridError, UnknownVar, Var};
-use javelin::optimise::Axis;
+use crate::evaluate::Speeds;
+use crate::inputs::{GridError, UnknownVar, Var};
+use crate::optimise::Axis;
 use std::fmt;
 
 /// Why the text of a flag's value is not a value of its kind.
@@ -102,7 +102,7 @@ impl fmt::Display for ValueError {
                 GridError::Outside(p) => write!(
                     f,
                     "'{text}': {} is outside the limits of {} ({})",
-                    javelin::text::num(p.value),
+                    crate::text::num(p.value),
                     p.var.spec().name.to_lowercase(),
                     p.var.spec().limits_text()
                 ),

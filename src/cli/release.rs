@@ -3,10 +3,10 @@
 
 use super::CliError;
 use super::args::ReleaseArgs;
+use crate::catalog::{self, Model};
+use crate::flight::{self, Environment, Release, Settings, WindProfile};
+use crate::inputs;
 use clap::Parser;
-use javelin::catalog::{self, Model};
-use javelin::flight::{self, Environment, Release, Settings, WindProfile};
-use javelin::inputs;
 
 /// A value of the shared release and air flags that cannot be used (exit 1, docs/bad-input.md).
 #[derive(Debug, Clone, PartialEq)]
@@ -43,7 +43,7 @@ pub enum FlagProblem {
 
 impl std::fmt::Display for FlagProblem {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        use javelin::text::num;
+        use crate::text::num;
         let [lo, hi] = RHO_LIMITS;
         match *self {
             FlagProblem::Rho(r) => {

@@ -7,10 +7,10 @@ use super::out::{OutFile, check_out_files};
 
 /// The session of `shot` and `script`: the bundled and user models, as the window has them. Models that do not
 /// load are said on stderr, and kept off the screen's message line (a shot is of the screen, not of the folder).
-fn user_session() -> javelin::screens::Session {
-    let (mut session, failed) = javelin::headless::with_user_models(javelin::screens::Session::bundled());
+fn user_session() -> crate::screens::Session {
+    let (mut session, failed) = crate::headless::with_user_models(crate::screens::Session::bundled());
     if let Some(m) = failed {
-        eprintln!("javelin: {}", javelin::text::printable(&m));
+        eprintln!("javelin: {}", crate::text::printable(&m));
     }
     session.take_message();
     session
@@ -20,7 +20,7 @@ fn user_session() -> javelin::screens::Session {
 pub fn shot(a: ShotArgs) -> Result<(), CliError> {
     let ShotArgs { screen, release, time, graph, var, throws, bw, flash_phase, scale, out, force, texts } = a;
     release.no_dt("shot")?;
-    let overwrite = if force { javelin::files::Overwrite::Allowed } else { javelin::files::Overwrite::Never };
+    let overwrite = if force { crate::files::Overwrite::Allowed } else { crate::files::Overwrite::Never };
     let mut outputs = vec![OutFile {
         flag: "--out",
         path: &out,
@@ -60,41 +60,41 @@ pub fn shot(a: ShotArgs) -> Result<(), CliError> {
     check_out_files(&outputs)?;
     let (_, r, env) = release.resolve()?;
     let mut session = user_session();
-    javelin::headless::select_model(&mut session, &release.model)?;
+    crate::headless::select_model(&mut session, &release.model)?;
     session.set_release(r);
     session.set_env(env);
-    let opts = javelin::headless::ShotOptions { time_s: time, graph, var, throws };
-    let app = javelin::headless::shot(session, &screen, &opts).map_err(|e| match e {
-        javelin::headless::ShotError::DesignNeedsProfile(_) => format!("{e}: --model NAME"),
-        javelin::headless::ShotError::ThrowsNeedsFile => format!("{e}: --throws FILE"),
+    let opts = crate::headless::ShotOptions { time_s: time, graph, var, throws };
+    let app = crate::headless::shot(session, &screen, &opts).map_err(|e| match e {
+        crate::headless::ShotError::DesignNeedsProfile(_) => format!("{e}: --model NAME"),
+        crate::headless::ShotError::ThrowsNeedsFile => format!("{e}: --throws FILE"),
         other => other.to_string(),
     })?;
-    let ink = if bw { javelin::fb::Ink::BlackAndWhite } else { javelin::fb::Ink::Colour { phase: flash_phase.into() } };
+    let ink = if bw { crate::fb::Ink::BlackAndWhite } else { crate::fb::Ink::Colour { phase: flash_phase.into() } };
     let frame = app.render();
     if let Some(t) = &texts {
-        let json = javelin::headless::texts_json(&frame, ink);
-        javelin::files::write_file(t, json.as_bytes(), overwrite).map_err(|e| CliError::write("--texts", e))?;
+        let json = crate::headless::texts_json(&frame, ink);
+        crate::files::write_file(t, json.as_bytes(), overwrite).map_err(|e| CliError::write("--texts", e))?;
     }
-    javelin::headless::save_png(&frame, &out, ink, scale.into(), overwrite).map_err(|e| match e {
-        javelin::headless::SaveError::Write(javelin::files::WriteError::Exists(_)) if !force => {
+    crate::headless::save_png(&frame, &out, ink, scale.into(), overwrite).map_err(|e| match e {
+        crate::headless::SaveError::Write(crate::files::WriteError::Exists(_)) if !force => {
             CliError::Input(format!("--out {e} (--force overwrites it)"))
         }
-        javelin::headless::SaveError::Write(e) => CliError::write("--out", e),
+        crate::headless::SaveError::Write(e) => CliError::write("--out", e),
         e => CliError::Input(format!("--out {e}")),
     })
 }
 
 /// `javelin script`: runs a keystroke script headless and prints the files it wrote.
 pub fn script(a: ScriptArgs) -> Result<(), CliError> {
-    let text = javelin::files::read_text(&a.file)?;
-    let steps = javelin::script::parse(&text).map_err(|e| format!("{}: {e}", a.file.display()))?;
+    let text = crate::files::read_text(&a.file)?;
+    let steps = crate::script::parse(&text).map_err(|e| format!("{}: {e}", a.file.display()))?;
     let mut session = user_session();
     if let Some(m) = a.model {
-        javelin::headless::select_model(&mut session, &m)?;
+        crate::headless::select_model(&mut session, &m)?;
     }
-    let mut app = javelin::screens::App::new(session);
-    let written = javelin::headless::run(&mut app, &steps, &a.out_dir).map_err(|e| match e {
-        javelin::headless::ScriptError::Folder(e) => CliError::write("--out-dir", e),
+    let mut app = crate::screens::App::new(session);
+    let written = crate::headless::run(&mut app, &steps, &a.out_dir).map_err(|e| match e {
+        crate::headless::ScriptError::Folder(e) => CliError::write("--out-dir", e),
         // The script's own words name its line; the file is named here.
         e => CliError::Input(format!("{}: {e}", a.file.display())),
     })?;

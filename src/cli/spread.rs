@@ -1,10 +1,10 @@
 //! `javelin spread` and `javelin optimise --robust` (docs/variability.md).
 
 use super::{ReleaseArgs, ReportFormat, out, write_or_fail};
-use javelin::batch::Outcome;
-use javelin::inputs::{PerVar, Var};
-use javelin::optimise::OptimiseOptions;
-use javelin::spread::{self, Objective, RobustOptimum, Spread};
+use crate::batch::Outcome;
+use crate::inputs::{PerVar, Var};
+use crate::optimise::OptimiseOptions;
+use crate::spread::{self, Objective, RobustOptimum, Spread};
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -22,8 +22,8 @@ pub fn worded(e: &spread::SpreadError) -> String {
     match e {
         E::BadSd { var, sd, most } => format!(
             "--sd {var}={}: a standard deviation of 0 to {} {} is expected",
-            javelin::text::num(*sd),
-            javelin::text::num(*most),
+            crate::text::num(*sd),
+            crate::text::num(*most),
             var.spec().unit
         ),
         E::BadDraws { n, allowed: [lo, hi] } if *lo > 1 => {
@@ -37,9 +37,9 @@ pub fn worded(e: &spread::SpreadError) -> String {
 /// An athlete's measured throws as the centre of a spread: the release, the javelin, and a line saying so.
 pub struct Centre {
     /// The athlete's mean release.
-    pub release: javelin::flight::Release,
+    pub release: crate::flight::Release,
     /// The athlete's javelin.
-    pub model: javelin::catalog::Model,
+    pub model: crate::catalog::Model,
     /// What the spread is centred on, in words.
     pub words: String,
 }
@@ -57,13 +57,13 @@ pub fn sds(
     let mut centre = None;
     match (from_throws, athlete) {
         (Some(file), Some(a)) => {
-            let opts = javelin::throws::ReadOptions { skip_bad: true, ..Default::default() };
+            let opts = crate::throws::ReadOptions { skip_bad: true, ..Default::default() };
             let (list, javelins, warnings) = super::throws::load(file, model, Some(a), &opts)?;
             warnings.print();
             let name = file.display().to_string();
             // Only the scatter: the throws flown (to leave out those that cannot be), not optimised or fitted.
             let scatter =
-                javelin::throws::athlete_scatter(&list, &javelins, model, &name, a, javelin::throws::BadRows::Skip)
+                crate::throws::athlete_scatter(&list, &javelins, model, &name, a, crate::throws::BadRows::Skip)
                     .map_err(|e| e.to_string())?
                     .ok_or_else(|| format!("{name}: no throws by '{a}' could be flown"))?;
             if scatter.throws < 2 {
@@ -194,7 +194,7 @@ pub fn draws_csv(s: &Spread) -> String {
             contact.to_string(),
             status.to_string(),
         ];
-        t += &cells.iter().map(|c| javelin::report::csv_inert(c)).collect::<Vec<_>>().join(",");
+        t += &cells.iter().map(|c| crate::report::csv_inert(c)).collect::<Vec<_>>().join(",");
         t.push('\n');
     }
     t
@@ -202,7 +202,7 @@ pub fn draws_csv(s: &Spread) -> String {
 
 pub fn run(a: SpreadArgs) -> Result<(), super::CliError> {
     a.release.no_dt("spread")?;
-    let never = javelin::files::Overwrite::Never;
+    let never = crate::files::Overwrite::Never;
     let mut outputs = Vec::new();
     if let Some(h) = &a.hist {
         outputs.push(super::OutFile {
@@ -239,7 +239,7 @@ pub fn run(a: SpreadArgs) -> Result<(), super::CliError> {
                 )));
             }
             eprintln!("{}", c.words);
-            let release = javelin::flight::Release { wind_mps: a.release.wind, ..c.release };
+            let release = crate::flight::Release { wind_mps: a.release.wind, ..c.release };
             (c.model, release, a.release.environment()?)
         }
     };
@@ -255,7 +255,7 @@ pub fn run(a: SpreadArgs) -> Result<(), super::CliError> {
     match a.format {
         ReportFormat::Json => {
             let mut meta = super::meta::Meta::new(&*model, &env, Some(release))
-                .with("dt_s", javelin::flight::DT_DEFAULT_S)
+                .with("dt_s", crate::flight::DT_DEFAULT_S)
                 .with("n", a.n)
                 .with("seed", a.seed)
                 .with("sd", super::meta::sds(&sd));
@@ -274,18 +274,18 @@ pub fn run(a: SpreadArgs) -> Result<(), super::CliError> {
         ReportFormat::Text => write_or_fail(o.write_all(text(&s, &model.javelin().name).as_bytes()))?,
     }
     if let Some(d) = &a.draws {
-        javelin::headless::write_new_file(d, draws_csv(&s).as_bytes()).map_err(|e| e.to_string())?;
+        crate::headless::write_new_file(d, draws_csv(&s).as_bytes()).map_err(|e| e.to_string())?;
     }
     if let Some(h) = &a.hist {
-        let mut session = javelin::screens::Session::bundled();
+        let mut session = crate::screens::Session::bundled();
         session.select_loaded(&model);
         session.set_release(release);
         session.set_env(env);
         session.set_sd(Var::ALL.iter().map(|v| (*v, sd.get_or_zero(*v))).collect());
         session.show_spread(s);
-        let app = javelin::screens::App::with_screen(session, Box::new(javelin::screens::SpreadScreen::new()));
-        let png = app.render().png(javelin::fb::Ink::Colour { phase: 0 }, 1).map_err(|e| e.to_string())?;
-        javelin::headless::write_new_file(h, &png).map_err(|e| e.to_string())?;
+        let app = crate::screens::App::with_screen(session, Box::new(crate::screens::SpreadScreen::new()));
+        let png = app.render().png(crate::fb::Ink::Colour { phase: 0 }, 1).map_err(|e| e.to_string())?;
+        crate::headless::write_new_file(h, &png).map_err(|e| e.to_string())?;
         eprintln!("wrote {}", h.display());
     }
     Ok(())
@@ -302,7 +302,7 @@ fn stats_line(label: &str, s: &Option<spread::Stats>) -> String {
 }
 
 /// The line that says how many draws failed in the model and why the first did; `None` when none did.
-pub fn failures(p_failed: f64, n: usize, first: Option<&javelin::flight::FlightError>) -> Option<String> {
+pub fn failures(p_failed: f64, n: usize, first: Option<&crate::flight::FlightError>) -> Option<String> {
     if p_failed <= 0.0 {
         return None;
     }
@@ -388,7 +388,7 @@ pub fn robust(
                 candidates: r.candidates,
             };
             let meta = super::meta::Meta::new(&*model, &env, Some(release))
-                .with("dt_s", javelin::flight::DT_DEFAULT_S)
+                .with("dt_s", crate::flight::DT_DEFAULT_S)
                 .with("n", n)
                 .with("seed", seed)
                 .with("sd", super::meta::sds(sd))

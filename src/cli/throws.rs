@@ -1,8 +1,8 @@
 //! `javelin throws FILE`: measured throws flown, compared, summed up and fitted (docs/throws.md).
 
 use super::{TableFormat, out, write_or_fail};
-use javelin::catalog;
-use javelin::throws::{self, BadRowList, Javelins, ReadOptions, Report};
+use crate::catalog;
+use crate::throws::{self, BadRowList, Javelins, ReadOptions, Report};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -96,7 +96,7 @@ pub fn load(
     athlete: Option<&str>,
     opts: &ReadOptions,
 ) -> Result<(Vec<throws::Throw>, Javelins, Warnings), String> {
-    let text = javelin::files::read_text(file).map_err(|e| e.to_string())?;
+    let text = crate::files::read_text(file).map_err(|e| e.to_string())?;
     let name = file.display().to_string();
     let parsed = throws::parse(&text, &name, opts).map_err(|e| worded_rows(&e))?;
     let mut warnings = Warnings::default();
@@ -141,14 +141,14 @@ pub fn load(
 /// folder can take the report.
 fn check_outputs(a: &ThrowsArgs) -> Result<(), super::CliError> {
     if let Some(path) = &a.write_corrected {
-        javelin::files::check_extension(path, &["toml"], "the corrected javelin (a TOML table)")
+        crate::files::check_extension(path, &["toml"], "the corrected javelin (a TOML table)")
             .map_err(|e| format!("--write-corrected {e}"))?;
         if std::fs::symlink_metadata(path).is_ok_and(|m| m.is_dir()) {
             return Err(
                 format!("--write-corrected {}: is a folder; name the new TOML file to write", path.display()).into()
             );
         }
-        javelin::files::check_writable(path, javelin::files::Overwrite::Never).map_err(corrected_write_error)?;
+        crate::files::check_writable(path, crate::files::Overwrite::Never).map_err(corrected_write_error)?;
     }
     // A report folder that cannot take the report is refused before the throws are flown.
     if let Some(dir) = &a.report {
@@ -204,10 +204,10 @@ pub fn run(a: ThrowsArgs) -> Result<(), super::CliError> {
                 Some(m) => m.clone(),
                 None => catalog::find(&model).map_err(|e| e.to_string())?,
             };
-            let meta = super::meta::Meta::new(&*model, &javelin::flight::Environment::default(), None)
+            let meta = super::meta::Meta::new(&*model, &crate::flight::Environment::default(), None)
                 .with_input(super::meta::input(&a.file)?)
                 .with("file", &name)
-                .with("dt_s", javelin::flight::DT_DEFAULT_S)
+                .with("dt_s", crate::flight::DT_DEFAULT_S)
                 .with("delimiter", a.delimiter.to_string())
                 .with("decimal_comma", a.decimal_comma)
                 .with("skip_bad", a.skip_bad)
@@ -222,7 +222,7 @@ pub fn run(a: ThrowsArgs) -> Result<(), super::CliError> {
         eprintln!("{written}");
     }
     if let Some(dir) = &a.report {
-        let doc = javelin::report::throws::document(&report, &list, &name, super::made_line());
+        let doc = crate::report::throws::document(&report, &list, &name, super::made_line());
         for p in super::write_report(&doc, dir, super::ReportForms::Both)? {
             eprintln!("wrote {}", p.display());
         }
@@ -306,7 +306,7 @@ pub fn text(r: &Report, file: &str) -> String {
                     "  best change  {} by {:+.2} {} (one sd): {:+.2} m\n",
                     c.var,
                     c.by,
-                    javelin::optimise::unit_of(c.var),
+                    crate::optimise::unit_of(c.var),
                     c.gain_m
                 )
             }
@@ -334,12 +334,12 @@ pub fn text(r: &Report, file: &str) -> String {
 }
 
 /// The most characters a model file's texts (`name`, `source`) may have.
-const MAX_TEXT: usize = javelin::text::MAX_TEXT_CHARS;
+const MAX_TEXT: usize = crate::text::MAX_TEXT_CHARS;
 
 /// Why the corrected javelin's file cannot be written, in the flag's words.
-fn corrected_write_error(e: javelin::files::WriteError) -> String {
+fn corrected_write_error(e: crate::files::WriteError) -> String {
     match e {
-        javelin::files::WriteError::Exists(_) => format!("--write-corrected {e} (choose a new name)"),
+        crate::files::WriteError::Exists(_) => format!("--write-corrected {e} (choose a new name)"),
         other => format!("--write-corrected {other}"),
     }
 }
@@ -359,7 +359,7 @@ fn corrected_source(old: &str, file: &str, fit: &throws::Fit, throws: usize) -> 
     let name = Path::new(file).file_name().map_or_else(|| file.to_string(), |n| n.to_string_lossy().into_owned());
     let what = format!(
         "corrected to the throws of {}: CL x {:.4} (se {:.4}), CD x {:.4} (se {:.4}), RMS {:.2} m over {throws} throws",
-        cut(&javelin::text::printable(&name), 40),
+        cut(&crate::text::printable(&name), 40),
         fit.lift_factor,
         fit.lift_factor_se,
         fit.drag_factor,
@@ -390,7 +390,7 @@ fn corrected_name(name: &str) -> String {
 
 /// The tables with CL and CD to 6 significant digits: the fit's factors are known to about 4, and a file of
 /// 0.003319358785847655 reads worse than one of 0.00331936 for nothing.
-fn rounded(t: &javelin::aero::Tables) -> javelin::aero::Tables {
+fn rounded(t: &crate::aero::Tables) -> crate::aero::Tables {
     let six = |v: f64| {
         if v == 0.0 || !v.is_finite() {
             return v;
@@ -402,18 +402,17 @@ fn rounded(t: &javelin::aero::Tables) -> javelin::aero::Tables {
         .tables()
         .iter()
         .map(|s| {
-            let c =
-                s.coefficients.iter().map(|c| javelin::aero::Coefficients { cl: six(c.cl), cd: six(c.cd), cm: c.cm });
-            javelin::aero::SpeedTable::new(s.airspeed_mps, s.alpha_rad.clone(), c.collect())
+            let c = s.coefficients.iter().map(|c| crate::aero::Coefficients { cl: six(c.cl), cd: six(c.cd), cm: c.cm });
+            crate::aero::SpeedTable::new(s.airspeed_mps, s.alpha_rad.clone(), c.collect())
         })
         .collect();
-    javelin::aero::Tables::new(t.symmetric, tables)
+    crate::aero::Tables::new(t.symmetric, tables)
 }
 
 /// Coefficients no javelin of this size can have are refused with words, before anything is written.
 fn within_bounds(
-    scaled: &javelin::aero::Tables,
-    m: &dyn javelin::aero::AeroModel,
+    scaled: &crate::aero::Tables,
+    m: &dyn crate::aero::AeroModel,
     fit: &throws::Fit,
 ) -> Result<(), String> {
     let bounds = m.javelin().coefficient_bounds(m.reference());
@@ -425,7 +424,7 @@ fn within_bounds(
                         do not fit this javelin's tables; nothing written",
                     fit.lift_factor,
                     fit.drag_factor,
-                    javelin::text::num(javelin::table::degrees_as_typed(*a))
+                    crate::text::num(crate::table::degrees_as_typed(*a))
                 ));
             }
         }
@@ -479,35 +478,35 @@ fn write_corrected(
     let source = corrected_source(m.source_note().unwrap_or(""), file, &fit, chosen.throws);
     let mut javelin_spec = m.javelin().clone();
     javelin_spec.name = corrected_name(&javelin_spec.name);
-    let corrected = javelin::table::TableModel::from_parts(
+    let corrected = crate::table::TableModel::from_parts(
         javelin_spec,
         m.reference().clone(),
         scaled,
         &source,
-        javelin::aero::ModelSource::Made { origin: format!("{} corrected to {file}", m.javelin().name) },
+        crate::aero::ModelSource::Made { origin: format!("{} corrected to {file}", m.javelin().name) },
     );
     // The whole story in comments, which have no length limit: the throws file's path as given, and the
     // note of the javelin corrected in full.
     let mut toml_text = format!(
         "# {} corrected to measured throws by `javelin throws` (javelin {}).\n# throws file: {}\n",
-        javelin::text::printable(&m.javelin().name),
+        crate::text::printable(&m.javelin().name),
         env!("CARGO_PKG_VERSION"),
-        javelin::text::printable(file),
+        crate::text::printable(file),
     );
     if let Some(note) = m.source_note().filter(|n| !n.is_empty()) {
-        toml_text += &format!("# the corrected javelin's source: {}\n", javelin::text::printable(note));
+        toml_text += &format!("# the corrected javelin's source: {}\n", crate::text::printable(note));
     }
     toml_text += &corrected.to_toml();
-    javelin::table::TableModel::from_toml(&toml_text, &path.display().to_string())
+    crate::table::TableModel::from_toml(&toml_text, &path.display().to_string())
         .map_err(|e| format!("the corrected table does not load back (a bug): {e}"))?;
-    javelin::files::write_file(path, toml_text.as_bytes(), javelin::files::Overwrite::Never)
+    crate::files::write_file(path, toml_text.as_bytes(), crate::files::Overwrite::Never)
         .map_err(corrected_write_error)?;
     let back = catalog::load_path(path).map_err(|e| e.to_string())?;
-    javelin::flight::simulate(
+    crate::flight::simulate(
         &*back,
-        &javelin::flight::Release::default(),
-        &javelin::flight::Environment::default(),
-        &javelin::flight::Settings::summary_only(),
+        &crate::flight::Release::default(),
+        &crate::flight::Environment::default(),
+        &crate::flight::Settings::summary_only(),
     )
     .map_err(|e| format!("{}: the corrected javelin does not fly a typical release: {e}", path.display()))?;
     Ok(format!("wrote {} (loads and flies)", path.display()))

@@ -4,9 +4,9 @@
 
 use super::meta::Meta;
 use super::{ReportFormat, out, write_or_fail};
-use javelin::catalog::{self, Model};
-use javelin::flight::{self, Environment, Settings};
-use javelin::track::{self, Fitted, Names, Pixels, Problem, ReadOptions, Track, TrackError};
+use crate::catalog::{self, Model};
+use crate::flight::{self, Environment, Settings};
+use crate::track::{self, Fitted, Names, Pixels, Problem, ReadOptions, Track, TrackError};
 use serde_json::Value;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -82,7 +82,7 @@ fn options(a: &TrackArgs) -> Result<ReadOptions, String> {
         (None, None) => None,
         (Some(s), Some(o)) if s.is_finite() && s > 0.0 => Some(Pixels { scale_px_per_m: s, origin_px: o }),
         (Some(s), Some(_)) => {
-            return Err(format!("--scale {}: expected pixels per metre above 0", javelin::text::num(s)));
+            return Err(format!("--scale {}: expected pixels per metre above 0", crate::text::num(s)));
         }
         (Some(_), None) => {
             return Err("--scale needs --origin X_PX,Y_PX (the pixel of the ground under the release)".into());
@@ -111,17 +111,17 @@ fn options(a: &TrackArgs) -> Result<ReadOptions, String> {
 /// Reads the track file: C3D by its extension or its first bytes, else the CSV.
 pub fn read(path: &Path, opts: &ReadOptions) -> Result<(Track, Vec<u8>), String> {
     let name = path.display().to_string();
-    if let Some(why) = javelin::files::not_a_regular_file(path) {
+    if let Some(why) = crate::files::not_a_regular_file(path) {
         return Err(format!("{name}: {why}"));
     }
-    let size = javelin::files::size(path).map_err(|e| format!("{name}: cannot read: {e}"))?;
-    if size > javelin::files::MAX_TEXT_BYTES * 8 {
+    let size = crate::files::size(path).map_err(|e| format!("{name}: cannot read: {e}"))?;
+    if size > crate::files::MAX_TEXT_BYTES * 8 {
         return Err(format!(
             "{name}: larger than {} MB: not a track this program reads",
-            javelin::files::MAX_TEXT_BYTES >> 17
+            crate::files::MAX_TEXT_BYTES >> 17
         ));
     }
-    let bytes = javelin::files::read_bytes(path).map_err(|e| format!("{name}: cannot read: {e}"))?;
+    let bytes = crate::files::read_bytes(path).map_err(|e| format!("{name}: cannot read: {e}"))?;
     // A damaged file can make the C3D reader panic; the reader catches it and words it, and the panic's own
     // report is kept off the terminal meanwhile.
     let hook = std::panic::take_hook();
@@ -161,7 +161,7 @@ pub fn run(a: TrackArgs) -> Result<(), super::CliError> {
             let report = Report::of(&fitted, &flown);
             let mut v: Value = serde_json::from_str(&meta.json(&report)).map_err(|e| e.to_string())?;
             v["meta"]["input"] =
-                serde_json::json!({"path": a.file.display().to_string(), "sha256": javelin::sha256::hex(&bytes)});
+                serde_json::json!({"path": a.file.display().to_string(), "sha256": crate::sha256::hex(&bytes)});
             write_or_fail(writeln!(o, "{}", serde_json::to_string_pretty(&v).unwrap_or_default()))
         }
     }
@@ -275,7 +275,7 @@ impl ThrowsRow {
             return Err(format!("--date '{date}': expected YYYY-MM-DD"));
         }
         if !(distance_m.is_finite() && (0.0..=200.0).contains(&distance_m)) {
-            return Err(format!("--distance {}: expected 0 to 200 m", javelin::text::num(distance_m)));
+            return Err(format!("--distance {}: expected 0 to 200 m", crate::text::num(distance_m)));
         }
         Ok(ThrowsRow { athlete, date, distance_m })
     }
