@@ -1,9 +1,9 @@
 //! Rendering each screen headless into the framebuffer (docs/performance.md: at most 5 ms), with the flight,
 //! optimisation and map computed beforehand. Run with `cargo bench --no-default-features --bench render`.
 use criterion::{Criterion, criterion_group, criterion_main};
-use javelin::fb::{Frame, Ink};
-use javelin::headless::{self, ShotOptions};
-use javelin::screens::Session;
+use javelin::testing::fb::{Frame, Ink};
+use javelin::testing::headless::{self, ShotOptions};
+use javelin::testing::screens::Session;
 use std::hint::black_box;
 
 fn screens(c: &mut Criterion) {

@@ -3,7 +3,7 @@
 //! side of the single flight (RK4 steps without the landing, from `propagate`). Best of five rounds.
 use javelin::catalog;
 use javelin::flight::{Environment, Release, propagate};
-use javelin::lanes::{self, LANES, Lanes};
+use javelin::testing::lanes::{self, LANES, Lanes};
 use std::hint::black_box;
 
 fn best(f: impl Fn() -> f64) -> f64 {

@@ -54,7 +54,7 @@ pub struct AeroReference {
 }
 
 /// Lift, drag and pitching-moment coefficients at one angle of attack and air speed: of one flight (`f64`),
-/// or of every lane of a batch (a lane type of [`crate::lanes`]), in the flight's inner loop.
+/// or of every lane of a batch (a lane type of `crate::lanes`), in the flight's inner loop.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct Coefficients<T: Real = f64> {
     /// Lift coefficient (perpendicular to the air-relative velocity).

@@ -1,11 +1,11 @@
-//! The batch path (docs/performance.md): many independent releases flown together, [`LANES`] at a time in
+//! The batch path (docs/performance.md): many independent releases flown together, `LANES` at a time in
 //! structure-of-arrays lanes, for maps, sensitivities and everything else that flies many flights.
 //!
 //! The right-hand side of one flight is a chain of dependent operations (air velocity, `atan2`, table,
 //! forces, next stage): one flight cannot keep the machine busy. Sixteen flights side by side can: the
-//! right-hand side is the single flight's own code on a lane type ([`crate::lanes::Wide`]: AVX2 registers
+//! right-hand side is the single flight's own code on a lane type (`crate::lanes::Wide`: AVX2 registers
 //! where the CPU has them), every operation vector instructions over all the lanes, `atan2` and `sin_cos` the
-//! branch-free polynomials of [`crate::lanes`], a uniform table looked up inline and any other model asked
+//! branch-free polynomials of `crate::lanes`, a uniform table looked up inline and any other model asked
 //! for all the lanes in one call ([`crate::aero::AeroModel::coefficients_lanes`]). A lane whose flight has
 //! landed (or failed) is refilled with the next release at once, so the lanes stay full.
 //!
@@ -332,10 +332,10 @@ struct Slots {
 #[cfg(target_arch = "x86_64")]
 use lanes::avx::Avx as Fast;
 
-/// Flies every release on this thread, [`LANES`] at a time; one result per release, in order, each the
+/// Flies every release on this thread, `LANES` at a time; one result per release, in order, each the
 /// single flight's range and first contact or its error. The lanes are `lanes::avx512::Avx512` (two
 /// AVX-512 registers) where the CPU has AVX-512 F and DQ, `lanes::avx::Avx` (four AVX2 registers) where it
-/// has AVX2 and FMA, the portable [`Lanes`] elsewhere: the same bits on each (tests: [`fly_many_on`]).
+/// has AVX2 and FMA, the portable `Lanes` elsewhere: the same bits on each (tests: [`fly_many_on`]).
 pub fn fly_many(
     model: &dyn AeroModel,
     releases: &[Release],

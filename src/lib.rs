@@ -1,8 +1,16 @@
-//! Javelin flight simulator: the pure core.
+//! Javelin flight simulator: the core as a library.
 //!
-//! The flight model ([`flight`]), the aerodynamic models ([`aero`], [`table`], [`plugin`]), model lookup
-//! ([`catalog`]) and the release inputs ([`inputs`]). Nothing here imports macroquad: the window lives in the
-//! binary behind the `gui` feature, so `cargo test --no-default-features` proves the core stands alone.
+//! The flight model ([`flight`], and many flights at once: [`batch`]), the aerodynamic models ([`aero`],
+//! [`table`], [`plugin`] and its C ABI), model lookup ([`catalog`]), the release inputs and the implement rules
+//! ([`inputs`], [`rules`]); the questions asked of them: the best release ([`optimise`]), release variability
+//! ([`spread`]), the manufacturer's bench ([`evaluate`]), measured throws ([`throws`]), a javelin from its
+//! outline ([`profile`]) and the best the rules allow ([`design`]), the release from a tracked flight
+//! ([`track`]); the reports of their answers ([`report`]), and a screen of the program rendered to PNG
+//! ([`screenshot`]). [`files`] and [`progress`] are there for the types those take and give.
+//!
+//! The screens, the command line and the window are the program's, not the library's interface (they are
+//! private; the `javelin` binary runs them through `run_binary`). Only the window imports macroquad, behind
+//! the `gui` feature, so `cargo test --no-default-features` proves the rest stands without it.
 #![warn(missing_docs)]
 
 /// Defines `fn $name(args) -> R` that runs `$generic(args)` compiled for AVX2 and FMA when the CPU has them
@@ -35,55 +43,58 @@ macro_rules! fma_dispatch {
     };
 }
 
+// The library's interface: public and documented (ARCHITECTURE.md, the public surface).
 pub mod aero;
 pub mod batch;
 pub mod catalog;
-// The command line (the binary's words), crate-private: the binary reaches it through `run_binary`.
-mod cli;
 pub mod design;
-pub mod driver;
-// Internals: public only to the tests, through `testing` (below).
-#[cfg(not(feature = "testing"))]
-mod dsc;
-#[cfg(feature = "testing")]
-#[doc(hidden)]
-pub mod dsc;
 pub mod evaluate;
-pub mod fb;
 pub mod files;
 pub mod flight;
-pub mod headless;
 pub mod inputs;
-// Some of its functions only the tests call (`row_of`).
-#[cfg(not(feature = "testing"))]
-#[allow(dead_code)]
-mod kernel;
-#[cfg(feature = "testing")]
-#[doc(hidden)]
-pub mod kernel;
-pub mod lanes;
 pub mod optimise;
-#[cfg(feature = "gui")]
-#[doc(hidden)]
-pub mod panel;
 pub mod plugin;
-#[doc(hidden)]
-pub mod prefs;
 pub mod profile;
 pub mod progress;
 pub mod report;
 pub mod rules;
-pub mod screens;
-pub mod script;
-#[doc(hidden)]
-pub mod sha256;
+pub mod screenshot;
 pub mod spread;
 pub mod table;
-#[doc(hidden)]
-pub mod text;
 pub mod throws;
 pub mod track;
-// The window (feature `gui`): the only macroquad code, crate-private.
+
+// Internals, private to the crate: the binary's command line and window, the screens and their host, and the
+// parts a library user meets only through the modules above. The tests reach them through `testing`; a test
+// (tests/suite/architecture.rs) fails if one of them is declared `pub` again. Some of their items only the tests
+// use (through `testing`), so they are dead code in a build without it.
+mod cli;
+#[cfg_attr(not(feature = "testing"), allow(dead_code))]
+mod driver;
+#[cfg_attr(not(feature = "testing"), allow(dead_code))]
+mod dsc;
+#[cfg_attr(not(feature = "testing"), allow(dead_code))]
+mod fb;
+#[cfg_attr(not(feature = "testing"), allow(dead_code))]
+mod headless;
+#[cfg_attr(not(feature = "testing"), allow(dead_code))]
+mod kernel;
+#[cfg_attr(not(feature = "testing"), allow(dead_code))]
+mod lanes;
+#[cfg(feature = "gui")]
+#[cfg_attr(not(feature = "testing"), allow(dead_code))]
+mod panel;
+#[cfg_attr(not(feature = "testing"), allow(dead_code))]
+mod prefs;
+#[cfg_attr(not(feature = "testing"), allow(dead_code, unused_imports))]
+mod screens;
+#[cfg_attr(not(feature = "testing"), allow(dead_code))]
+mod script;
+#[cfg_attr(not(feature = "testing"), allow(dead_code))]
+mod sha256;
+#[cfg_attr(not(feature = "testing"), allow(dead_code))]
+mod text;
+// The window (feature `gui`): the only macroquad code.
 #[cfg(feature = "gui")]
 mod window;
 
@@ -96,10 +107,58 @@ pub fn run_binary() -> std::process::ExitCode {
 }
 
 /// Internals only the tests reach (feature `testing`, which `cargo test` turns on through the crate's
-/// dev-dependency on itself): the direct search and the inline table lookup, which a library user meets only
-/// through `optimise`, `design` and `flight`. Not part of the library's interface.
+/// dev-dependency on itself, and the benchmarks through the feature `bench`): each a re-export of a private
+/// module's public items. Not part of the library's interface.
 #[cfg(feature = "testing")]
 #[doc(hidden)]
 pub mod testing {
-    pub use crate::{dsc, kernel};
+    /// The screens as a state machine (`crate::screens`).
+    pub mod screens {
+        pub use crate::screens::*;
+    }
+    /// The host without a window (`crate::headless`).
+    pub mod headless {
+        pub use crate::headless::*;
+    }
+    /// One frame of the program (`crate::driver`).
+    pub mod driver {
+        pub use crate::driver::*;
+    }
+    /// Keystroke scripts (`crate::script`).
+    pub mod script {
+        pub use crate::script::*;
+    }
+    /// The framebuffer (`crate::fb`).
+    pub mod fb {
+        pub use crate::fb::*;
+    }
+    /// The number types of the right-hand side (`crate::lanes`).
+    pub mod lanes {
+        pub use crate::lanes::*;
+    }
+    /// The direct search (`crate::dsc`).
+    pub mod dsc {
+        pub use crate::dsc::*;
+    }
+    /// The inline table lookup (`crate::kernel`).
+    pub mod kernel {
+        pub use crate::kernel::*;
+    }
+    /// The settings file (`crate::prefs`).
+    pub mod prefs {
+        pub use crate::prefs::*;
+    }
+    /// SHA-256 (`crate::sha256`).
+    pub mod sha256 {
+        pub use crate::sha256::*;
+    }
+    /// Names and numbers for messages (`crate::text`).
+    pub mod text {
+        pub use crate::text::*;
+    }
+    /// The window's egui workshop panel (`crate::panel`), laid out headless by the tests.
+    #[cfg(feature = "gui")]
+    pub mod panel {
+        pub use crate::panel::*;
+    }
 }

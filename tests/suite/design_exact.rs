@@ -2,9 +2,9 @@
 //! is the one on the screen, a diameter is taken as typed or refused, an outline that gives no number or no
 //! flight says why, the outputs are written all or none, and a design search keeps the mass and the rules
 //! every javelin keeps, and writes a design that reads back as itself.
-use javelin::headless::{self, ShotOptions};
 use javelin::profile::{self, Mass, Profile};
-use javelin::screens::{App, Event, Key, Session};
+use javelin::testing::headless::{self, ShotOptions};
+use javelin::testing::screens::{App, Event, Key, Session};
 use std::path::PathBuf;
 
 /// The women's 600 g on the DESIGN screen, its largest-diameter station (0.84 m, 23.0 mm) chosen.

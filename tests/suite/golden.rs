@@ -14,8 +14,8 @@
 //! - each update prints on stderr what changed: how many pixels, and the texts gone (`-`) and new (`+`);
 //! - a mismatch fails with the same account and writes `NAME.actual.png` and `NAME.diff.png` beside the golden
 //!   (the changed pixels magenta on the picture dimmed), which git ignores.
-use javelin::fb::{Frame, H, Ink, W};
-use javelin::headless;
+use javelin::testing::fb::{Frame, H, Ink, W};
+use javelin::testing::headless;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 

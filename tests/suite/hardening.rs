@@ -80,21 +80,21 @@ fn models_that_would_hang_a_flight_are_refused_and_flights_end() {
     assert!(e.unwrap_err().to_string().contains("pitch rate reached"));
     assert!(started.elapsed() < Duration::from_secs(5));
     // Drawing costs bounded work whatever the numbers.
-    let mut f = javelin::fb::Frame::new();
-    f.arc(320, 256, 1e300, 0.0, 1e300, javelin::fb::colour::WHITE);
-    f.arc(320, 256, 50.0, -1e300, 1e300, javelin::fb::colour::WHITE);
-    f.arc(320, 256, f64::NAN, 0.0, 1.0, javelin::fb::colour::WHITE);
+    let mut f = javelin::testing::fb::Frame::new();
+    f.arc(320, 256, 1e300, 0.0, 1e300, javelin::testing::fb::colour::WHITE);
+    f.arc(320, 256, 50.0, -1e300, 1e300, javelin::testing::fb::colour::WHITE);
+    f.arc(320, 256, f64::NAN, 0.0, 1.0, javelin::testing::fb::colour::WHITE);
     std::fs::remove_dir_all(&d).ok();
 }
 
 #[test]
 fn a_message_with_non_ascii_letters_is_drawn_not_a_panic() {
-    let mut s = javelin::screens::Session::bundled();
+    let mut s = javelin::testing::screens::Session::bundled();
     s.say_problem(
         "Some models did not load: prototype-légère: models/prototype-légère.toml:12: javelin.mass_kg: -8 kg \
         is not plausible for a javelin: expected 0.1 to 5 kg ✓ 日本",
     );
-    let app = javelin::screens::App::new(s);
+    let app = javelin::testing::screens::App::new(s);
     let f = app.render();
     // The characters the font lacks are boxes (drawn, so the row has ink), not a panic or nothing.
     assert!(f.pixels().iter().any(|&c| c != 0));
@@ -121,9 +121,13 @@ fn script_dumps_never_overwrite_and_never_follow_a_link() {
         let elsewhere = d.join("elsewhere");
         std::fs::create_dir_all(&elsewhere).unwrap();
         std::os::unix::fs::symlink(&elsewhere, out.join("dumps")).unwrap();
-        let shot = javelin::fb::Frame::new();
-        let e = javelin::headless::dump_to_dir(&shot, &out.join("dumps"), javelin::fb::Ink::Colour { phase: 0 })
-            .unwrap_err();
+        let shot = javelin::testing::fb::Frame::new();
+        let e = javelin::testing::headless::dump_to_dir(
+            &shot,
+            &out.join("dumps"),
+            javelin::testing::fb::Ink::Colour { phase: 0 },
+        )
+        .unwrap_err();
         assert!(e.to_string().contains("dumps: is a symbolic link"), "{e}");
         assert_eq!(std::fs::read_dir(&elsewhere).unwrap().count(), 0);
     }
@@ -449,10 +453,12 @@ fn a_dump_takes_the_number_after_the_highest_in_its_folder() {
     std::fs::write(d.join("javelin-0007.png"), "old").unwrap();
     std::fs::write(d.join("javelin-0002.png"), "old").unwrap();
     let shot =
-        javelin::headless::shot(javelin::screens::Session::bundled(), "title", &Default::default()).unwrap().render();
-    let colour = javelin::fb::Ink::Colour { phase: 0 };
-    let first = javelin::headless::dump_to_dir(&shot, &d, colour).unwrap();
-    let second = javelin::headless::dump_to_dir(&shot, &d, colour).unwrap();
+        javelin::testing::headless::shot(javelin::testing::screens::Session::bundled(), "title", &Default::default())
+            .unwrap()
+            .render();
+    let colour = javelin::testing::fb::Ink::Colour { phase: 0 };
+    let first = javelin::testing::headless::dump_to_dir(&shot, &d, colour).unwrap();
+    let second = javelin::testing::headless::dump_to_dir(&shot, &d, colour).unwrap();
     assert_eq!(first.file_name().unwrap(), "javelin-0008.png");
     assert_eq!(second.file_name().unwrap(), "javelin-0009.png");
     assert_eq!(std::fs::read_to_string(d.join("javelin-0007.png")).unwrap(), "old");

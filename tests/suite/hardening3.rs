@@ -215,15 +215,19 @@ fn a_chosen_models_folder_that_is_not_one_is_said() {
 }
 
 /// The texts a screen set up as `javelin shot` sets it up draws.
-fn texts_of(session: javelin::screens::Session, screen: &str, var: Option<javelin::inputs::Var>) -> Vec<String> {
-    let opts = javelin::headless::ShotOptions { time_s: None, graph: None, var, throws: None };
-    let app = javelin::headless::shot(session, screen, &opts).unwrap_or_else(|e| panic!("{screen}: {e}"));
+fn texts_of(
+    session: javelin::testing::screens::Session,
+    screen: &str,
+    var: Option<javelin::inputs::Var>,
+) -> Vec<String> {
+    let opts = javelin::testing::headless::ShotOptions { time_s: None, graph: None, var, throws: None };
+    let app = javelin::testing::headless::shot(session, screen, &opts).unwrap_or_else(|e| panic!("{screen}: {e}"));
     app.render().texts().map(|(s, _)| s.to_string()).collect()
 }
 
 #[test]
 fn scripts_are_bounded_and_their_words_say_where() {
-    use javelin::script::{DumpInk, MAX_STEPS, ScriptProblem, Step, parse};
+    use javelin::testing::script::{DumpInk, MAX_STEPS, ScriptProblem, Step, parse};
     let many = "key Enter\n".repeat(MAX_STEPS + 1);
     let e = parse(&many).unwrap_err();
     assert_eq!((e.line, &e.problem), (MAX_STEPS + 1, &ScriptProblem::TooManySteps));
@@ -250,7 +254,7 @@ fn scripts_are_bounded_and_their_words_say_where() {
         })
         .collect();
     assert_eq!(inks, [DumpInk::Phase0, DumpInk::Phase0, DumpInk::Phase1, DumpInk::BlackAndWhite]);
-    assert_eq!(DumpInk::Phase0.ink(), javelin::fb::Ink::Colour { phase: 0 });
+    assert_eq!(DumpInk::Phase0.ink(), javelin::testing::fb::Ink::Colour { phase: 0 });
     assert!(matches!(parse("dump a phase0 phase1\n").unwrap_err().problem, ScriptProblem::DumpOptions));
     // The binary: a script too long is refused at once, and a failed expect names the file and the line.
     let d = scratch("scripts");
@@ -268,7 +272,7 @@ fn scripts_are_bounded_and_their_words_say_where() {
 #[test]
 fn the_screens_say_what_they_use() {
     use javelin::flight::{Release, SpeedKind};
-    use javelin::screens::Session;
+    use javelin::testing::screens::Session;
     // A measured throw's fixed VK(0), as the settings bring it back after a restart: not called VN.
     let mut s = Session::bundled();
     s.set_release(Release { speed_mps: 28.4, speed_kind: SpeedKind::AtRelease, ..Release::default() });
@@ -323,7 +327,7 @@ fn no_type_name_of_the_program_reaches_a_user() {
 #[test]
 fn file_and_settings_errors_have_kinds_to_match() {
     use javelin::files::{FileProblem, read_text};
-    use javelin::prefs::{Prefs, PrefsKind};
+    use javelin::testing::prefs::{Prefs, PrefsKind};
     let d = scratch("kinds");
     assert_eq!(read_text(&d.join("none.toml")).unwrap_err().kind, FileProblem::Missing);
     assert_eq!(read_text(&d).unwrap_err().kind, FileProblem::NotRegular);

@@ -383,7 +383,7 @@ fn maps_and_spreads_stop_when_they_are_no_longer_wanted() {
     // A screen's job cancels its work when it is dropped: a new map request replaces the old one.
     let done = std::sync::Arc::new(std::sync::Mutex::new(None));
     let seen = done.clone();
-    let job = javelin::screens::Job::start(javelin::screens::Compute::Background, 101, move |p| {
+    let job = javelin::testing::screens::Job::start(javelin::testing::screens::Compute::Background, 101, move |p| {
         let r = optimise::range_map(
             &*catalog::bundled("apollo-men-800").unwrap(),
             &Environment::default(),

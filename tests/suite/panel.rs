@@ -2,8 +2,8 @@
 //! out, read and clicked as a person would use it, and what it changes in the session is checked.
 use egui_macroquad::egui;
 use javelin::flight::{Settings, simulate};
-use javelin::panel::Panel;
-use javelin::screens::{App, ScreenId, Session};
+use javelin::testing::panel::Panel;
+use javelin::testing::screens::{App, ScreenId, Session};
 
 /// The panel beside a 1280 x 800 window, and what a frame of it shows.
 struct Headless {

@@ -5,8 +5,8 @@
 //! `cargo test` stays within its three minutes.)
 use javelin::catalog;
 use javelin::flight::{Environment, Release, Settings, simulate};
-use javelin::screens::{App, Event, Key, Session};
 use javelin::table::TableModel;
+use javelin::testing::screens::{App, Event, Key, Session};
 
 /// A small deterministic generator (SplitMix64), so a failure can be replayed.
 struct Rng(u64);
@@ -180,7 +180,7 @@ fn a_monkey_on_the_keyboard_cannot_crash_the_program() {
         }
         // The requests are served as the window serves them (dumps into a scratch folder, throws files read).
         let requests = app.take_requests();
-        let _ = javelin::headless::serve_requests(&mut app, requests, &dir);
+        let _ = javelin::testing::headless::serve_requests(&mut app, requests, &dir);
         let _ = app.render();
         screens.insert(app.screen_name());
         // Every so often, and at the end: the program still answers a key (F9 asks for a dump from anywhere).
@@ -188,7 +188,7 @@ fn a_monkey_on_the_keyboard_cannot_crash_the_program() {
             app.event(Event::Key(Key::F(9)));
             let asked = app.take_requests();
             assert!(
-                asked.iter().any(|r| matches!(r, javelin::screens::Request::Dump { .. })),
+                asked.iter().any(|r| matches!(r, javelin::testing::screens::Request::Dump { .. })),
                 "step {step}: F9 unanswered on {}",
                 app.screen_name()
             );

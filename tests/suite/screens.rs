@@ -2,13 +2,13 @@
 //! keystroke scripts that walk the whole program as a person would. How the goldens are compared and updated
 //! (`UPDATE_SNAPSHOTS=NAME,...`) is in `golden.rs`.
 use crate::golden::{self, Update};
-use javelin::driver::{Driver, Tick};
-use javelin::fb::{Frame, Ink, W};
 use javelin::flight::Release;
-use javelin::headless::{self, ShotOptions};
 use javelin::inputs::Var;
-use javelin::screens::{App, Session};
-use javelin::script;
+use javelin::testing::driver::{Driver, Tick};
+use javelin::testing::fb::{Frame, Ink, W};
+use javelin::testing::headless::{self, ShotOptions};
+use javelin::testing::screens::{App, Session};
+use javelin::testing::script;
 use std::path::Path;
 
 /// Compares a frame and its texts with the golden `NAME` (see `golden.rs`).
@@ -90,7 +90,7 @@ goldens! {
 fn every_graph_has_its_golden_test() {
     // The list above names each graph; a new graph needs its golden too.
     let text = include_str!("screens.rs");
-    for g in javelin::screens::GRAPHS.iter().map(|g| g.key) {
+    for g in javelin::testing::screens::GRAPHS.iter().map(|g| g.key) {
         assert!(text.contains(&format!("graph(\"{g}\")")), "no golden test for the graph {g}");
     }
 }
@@ -161,7 +161,7 @@ fn update_snapshots_names_goldens() {
 #[test]
 fn a_golden_is_compared_by_pixels_and_texts_and_updated_only_by_name() {
     use image::ImageEncoder;
-    use javelin::fb::colour::{WHITE, YELLOW};
+    use javelin::testing::fb::colour::{WHITE, YELLOW};
     let dir = crate::common::tmp().join(format!("javelin-goldens-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
@@ -451,7 +451,7 @@ fn scripts_with_mistakes_are_refused_with_the_line() {
 #[test]
 fn a_dump_to_an_unwritable_folder_is_a_message_not_a_crash() {
     let mut app = App::new(Session::bundled());
-    app.event(javelin::screens::Event::Key(javelin::screens::Key::F(9)));
+    app.event(javelin::testing::screens::Event::Key(javelin::testing::screens::Key::F(9)));
     let requests = app.take_requests();
     let quit = headless::serve_requests(&mut app, requests, Path::new("/proc/javelin-cannot-write-here"));
     assert!(!quit);
@@ -621,7 +621,7 @@ fn every_text_on_every_screen_reads_at_four_and_a_half_to_one() {
 /// The three kinds of message each have their colours, all readable (docs/workshop.md).
 #[test]
 fn each_kind_of_message_has_its_colours_and_reads_at_four_and_a_half_to_one() {
-    use javelin::screens::MessageKind;
+    use javelin::testing::screens::MessageKind;
     let kinds = [MessageKind::Done, MessageKind::Note, MessageKind::Problem];
     let papers: Vec<_> = kinds.iter().map(|k| k.colours().0).collect();
     assert!(papers[0] != papers[1] && papers[1] != papers[2] && papers[0] != papers[2], "{papers:?}");
@@ -667,17 +667,17 @@ fn a_message_goes_with_its_screen_and_dumps_hold_no_message() {
 /// nothing.
 #[test]
 fn quitting_asks_once() {
-    use javelin::screens::Request;
+    use javelin::testing::screens::Request;
     let mut app = App::new(Session::bundled());
     let quits = |app: &mut App| app.take_requests().contains(&Request::Quit);
-    app.event(javelin::screens::Event::Char('q'));
+    app.event(javelin::testing::screens::Event::Char('q'));
     assert!(!quits(&mut app), "one Q does not quit");
     assert!(app.session.message().unwrap().text.contains("Q again to quit"));
-    app.event(javelin::screens::Event::Key(javelin::screens::Key::Down));
+    app.event(javelin::testing::screens::Event::Key(javelin::testing::screens::Key::Down));
     assert!(app.session.message().is_none(), "another key takes the question back");
-    app.event(javelin::screens::Event::Char('q'));
+    app.event(javelin::testing::screens::Event::Char('q'));
     assert!(!quits(&mut app), "the question is asked again");
-    app.event(javelin::screens::Event::Char('Q'));
+    app.event(javelin::testing::screens::Event::Char('Q'));
     assert!(quits(&mut app), "Q twice quits");
 }
 
@@ -703,8 +703,8 @@ fn summary_key_4_edits_the_first_value_and_no_typed_character_vanishes() {
 #[test]
 fn black_and_white_prints_text_on_bars_on_solid_paper() {
     let mut f = Frame::new();
-    f.fill_rect(0, 100, 639, 120, javelin::fb::colour::BLUE);
-    f.text(20, 106, "ON A BAR", javelin::fb::colour::CYAN, 1);
+    f.fill_rect(0, 100, 639, 120, javelin::testing::fb::colour::BLUE);
+    f.text(20, 106, "ON A BAR", javelin::testing::fb::colour::CYAN, 1);
     let rgb = f.to_rgb(Ink::BlackAndWhite, 1);
     let at = |x: usize, y: usize| [rgb[(y * W + x) * 3], rgb[(y * W + x) * 3 + 1], rgb[(y * W + x) * 3 + 2]];
     let (_, t) = f.texts().next().unwrap();
@@ -713,7 +713,7 @@ fn black_and_white_prints_text_on_bars_on_solid_paper() {
         for x in t.x as usize..(t.x + t.w) as usize {
             let p = at(x, y);
             assert!(p == [0, 0, 0] || p == [255, 255, 255], "{p:?} at {x},{y}");
-            let is_ink = f.get(x, y) == javelin::fb::colour::CYAN;
+            let is_ink = f.get(x, y) == javelin::testing::fb::colour::CYAN;
             assert_eq!(p == [0, 0, 0], is_ink, "ink black, paper white at {x},{y}");
             ink += usize::from(is_ink);
         }
@@ -731,7 +731,7 @@ fn the_throws_screen_reads_on_a_worker_and_esc_cancels() {
     let out = crate::common::tmp().join(format!("javelin-throws-worker-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     let mut session = Session::bundled();
-    session.set_compute(javelin::screens::Compute::Background);
+    session.set_compute(javelin::testing::screens::Compute::Background);
     let mut app = App::new(session);
     let run = |app: &mut App, text: &str| headless::run(app, &step_file(text), &out).unwrap();
     run(&mut app, "type T\ntype examples/throws/workshop.csv\nkey Enter\nwait 0.02");
@@ -761,7 +761,7 @@ fn the_throws_screen_reads_on_a_worker_and_esc_cancels() {
 /// and the rules follow; a bad number is a message; F flies the design.
 #[test]
 fn the_design_screen_edits_a_station_and_flies_the_design() {
-    use javelin::screens::{Event, Key};
+    use javelin::testing::screens::{Event, Key};
     let mut app = App::new(Session::bundled());
     app.event(Event::Char('d'));
     assert_eq!(app.screen_name(), "title", "the Apollo table has no profile");
@@ -798,7 +798,7 @@ fn the_design_screen_edits_a_station_and_flies_the_design() {
 /// slid down the series on one that spans much, the best always in the top band, no band empty at the top.
 #[test]
 fn map_bands_are_metres_short_of_the_best() {
-    use javelin::screens::map::{shortfall_band, shortfalls};
+    use javelin::testing::screens::map::{shortfall_band, shortfalls};
     assert_eq!(shortfalls(12.0), [0.1, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0]);
     let wide = shortfalls(85.0);
     assert!(wide[6] >= 42.5 && wide[5] < 42.5, "{wide:?}");

@@ -471,9 +471,9 @@ fn ten_thousand_samples_are_fitted_and_their_hand_found() {
     hold(&f, &r, 8300.0 / 500.0, 1.0 / 500.0, "500 Hz");
 }
 
-fn check_golden(name: &str, frame: &javelin::fb::Frame) {
+fn check_golden(name: &str, frame: &javelin::testing::fb::Frame) {
     // The shared golden check: the pixels and the texts, updated by name (tests/suite/golden.rs).
-    crate::golden::check(name, frame, javelin::fb::Ink::Colour { phase: 0 });
+    crate::golden::check(name, frame, javelin::testing::fb::Ink::Colour { phase: 0 });
 }
 
 /// A coach's 240 Hz video of a throw with the hand tracked, written for the screen.
@@ -490,13 +490,13 @@ fn coach_video(d: &std::path::Path) -> (PathBuf, Release) {
 fn golden_track_screen_draws_the_tracked_points_over_the_flight_from_their_release() {
     let d = dir("golden");
     let (path, r) = coach_video(&d);
-    let mut session = javelin::screens::Session::bundled();
-    javelin::headless::open_track(&mut session, path.to_str().unwrap());
+    let mut session = javelin::testing::screens::Session::bundled();
+    javelin::testing::headless::open_track(&mut session, path.to_str().unwrap());
     let shown = session.track().cloned().expect("read");
     assert!((shown.fitted.release.vk_mps - r.speed_mps).abs() < 0.1);
     session.take_message();
-    let screen = javelin::screens::TrackScreen::new(&session);
-    let mut app = javelin::screens::App::with_screen(session, Box::new(screen));
+    let screen = javelin::testing::screens::TrackScreen::new(&session);
+    let mut app = javelin::testing::screens::App::with_screen(session, Box::new(screen));
     app.advance(0.0);
     assert_eq!(app.screen_name(), "track");
     check_golden("track", &app.render());
@@ -506,9 +506,9 @@ fn golden_track_screen_draws_the_tracked_points_over_the_flight_from_their_relea
 fn a_script_opens_a_track_from_the_title_and_flies_its_release() {
     let d = dir("walk");
     let (path, r) = coach_video(&d);
-    let mut app = javelin::screens::App::new(javelin::screens::Session::bundled());
-    let run = |app: &mut javelin::screens::App, text: &str| {
-        javelin::headless::run(app, &javelin::script::parse(text).unwrap(), &d.join("out")).unwrap()
+    let mut app = javelin::testing::screens::App::new(javelin::testing::screens::Session::bundled());
+    let run = |app: &mut javelin::testing::screens::App, text: &str| {
+        javelin::testing::headless::run(app, &javelin::testing::script::parse(text).unwrap(), &d.join("out")).unwrap()
     };
     run(&mut app, "type K");
     assert_eq!(app.screen_name(), "track");

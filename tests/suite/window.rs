@@ -57,9 +57,9 @@ fn walk_in_window_and_headless(dir: &Path, extra: &[&std::ffi::OsStr]) -> Vec<st
         .status()
         .unwrap();
     assert!(st.success(), "the window run failed");
-    let steps = javelin::script::parse(&std::fs::read_to_string(script_path).unwrap()).unwrap();
-    let mut app = javelin::screens::App::new(javelin::screens::Session::bundled());
-    javelin::headless::run(&mut app, &steps, &dir.join("headless")).unwrap()
+    let steps = javelin::testing::script::parse(&std::fs::read_to_string(script_path).unwrap()).unwrap();
+    let mut app = javelin::testing::screens::App::new(javelin::testing::screens::Session::bundled());
+    javelin::testing::headless::run(&mut app, &steps, &dir.join("headless")).unwrap()
 }
 
 fn display_or_skip() -> bool {
@@ -161,7 +161,8 @@ fn the_window_survives_bad_settings_and_a_broken_non_ascii_model() {
     assert!(!String::from_utf8_lossy(&out.stderr).contains("panicked"), "{}", String::from_utf8_lossy(&out.stderr));
     // The bad settings were kept beside, byte for byte, and replaced by checked ones.
     assert_eq!(std::fs::read_to_string(config.join("javelin").join("settings.toml.bad")).unwrap(), bad_settings);
-    let (now, problems) = javelin::prefs::Prefs::from_toml_checked(&std::fs::read_to_string(&settings).unwrap());
+    let (now, problems) =
+        javelin::testing::prefs::Prefs::from_toml_checked(&std::fs::read_to_string(&settings).unwrap());
     assert!(problems.is_empty(), "{problems:?}");
     assert_eq!(now.release, javelin::flight::Release::default());
     // The first dump is the title screen; a dump holds the screen without the message line (the message about

@@ -3,7 +3,7 @@
 use javelin::aero::AeroModel;
 use javelin::batch::*;
 use javelin::flight::{Environment, FlightError, Release, Settings, WindProfile};
-use javelin::lanes::LANES;
+use javelin::testing::lanes::LANES;
 
 /// A model that hides its tables (the batch asks it through `coefficients_lanes`) and refuses air speeds
 /// above `refuse_above_mps`.

@@ -1,6 +1,6 @@
 //! `fb`'s own tests.
 
-use javelin::fb::*;
+use javelin::testing::fb::*;
 
 /// The frame fills the largest 5:4 box at projector sizes, whole and centred.
 #[test]

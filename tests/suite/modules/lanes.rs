@@ -3,7 +3,7 @@
 // Loops over lane indices, as in the module (several arrays indexed alike).
 #![allow(clippy::needless_range_loop)]
 
-use javelin::lanes::*;
+use javelin::testing::lanes::*;
 use std::f64::consts::PI;
 
 fn ulps(a: f64, b: f64) -> f64 {

@@ -1,7 +1,7 @@
 //! `prefs`'s own tests.
 
 use javelin::flight::Release;
-use javelin::prefs::*;
+use javelin::testing::prefs::*;
 
 #[test]
 fn the_speed_kind_is_read_and_so_is_the_older_flag() {

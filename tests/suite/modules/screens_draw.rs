@@ -1,7 +1,7 @@
 //! `screens::draw`'s own tests.
 
-use javelin::fb::{Frame, colour as c};
-use javelin::screens::draw::*;
+use javelin::testing::fb::{Frame, colour as c};
+use javelin::testing::screens::draw::*;
 
 #[test]
 fn five_points_cover_the_data_with_a_nice_step() {

@@ -1,6 +1,6 @@
 //! `screens::title`'s own tests.
 
-use javelin::screens::title::*;
+use javelin::testing::screens::title::*;
 
 #[test]
 fn the_list_window_keeps_the_selection_in_view() {

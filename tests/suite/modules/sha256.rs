@@ -1,6 +1,6 @@
 //! `sha256`'s own tests.
 
-use javelin::sha256::hex;
+use javelin::testing::sha256::hex;
 
 /// The test vectors of FIPS 180-4 (via NIST's examples) and a message over several blocks.
 #[test]

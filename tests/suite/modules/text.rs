@@ -1,6 +1,6 @@
 //! `text`'s own tests.
 
-use javelin::text::*;
+use javelin::testing::text::*;
 
 #[test]
 fn control_characters_are_escaped_for_printing() {
