@@ -378,7 +378,7 @@ impl fmt::Display for FieldProblem {
 /// numbers of a javelin's size, so that a typo (a diameter of 100 m, a moment point 1e300 m away) is an error
 /// at load time and not a flight that never ends. The moment reference is checked against the javelin's own
 /// length instead (within one length of the javelin: [`AeroReference::problems`]).
-pub const PLAUSIBLE: [(&str, f64, f64, &str); 7] = [
+pub(crate) const PLAUSIBLE: [(&str, f64, f64, &str); 7] = [
     ("javelin.mass_kg", 0.1, 5.0, "kg"),
     ("javelin.length_m", 0.5, 4.0, "m"),
     ("javelin.diameter_m", 0.005, 0.1, "m"),
@@ -391,7 +391,7 @@ pub const PLAUSIBLE: [(&str, f64, f64, &str); 7] = [
 /// How large a coefficient may be: |CL| and CD times the reference area, and |CM| times area and length,
 /// at most this many times the javelin's planform (length x diameter, and times length for CM). A body in air
 /// has force coefficients of a few units on its planform; the bundled javelins stay below 1.5.
-pub const MAX_PLANFORM_COEFFICIENT: f64 = 5.0;
+pub(crate) const MAX_PLANFORM_COEFFICIENT: f64 = 5.0;
 
 fn range_problem(field: &str, value: f64, lo: f64, hi: f64, unit: &'static str) -> Option<FieldProblem> {
     if value.is_finite() && value >= lo && value <= hi {
@@ -458,7 +458,7 @@ impl Javelin {
     }
 
     /// The largest |CL|, CD and |CM| this javelin's reference values allow (see [`MAX_PLANFORM_COEFFICIENT`]).
-    pub fn coefficient_bounds(&self, r: &AeroReference) -> Coefficients {
+    pub(crate) fn coefficient_bounds(&self, r: &AeroReference) -> Coefficients {
         let planform = self.length_m * self.diameter_m;
         let force = MAX_PLANFORM_COEFFICIENT * planform / r.reference_area_m2;
         Coefficients { cl: force, cd: force, cm: force * self.length_m / r.reference_length_m }
@@ -478,7 +478,7 @@ impl Javelin {
 impl AeroReference {
     /// Checks the reference numbers: of a javelin's size, a moment point within one length of the javelin
     /// of `length_m`.
-    pub fn problems(&self, length_m: f64) -> Vec<FieldProblem> {
+    pub(crate) fn problems(&self, length_m: f64) -> Vec<FieldProblem> {
         let mut out = Vec::new();
         for (field, v) in [
             ("aero.reference_area_m2", self.reference_area_m2),
@@ -542,7 +542,7 @@ impl std::error::Error for CoefProblem {}
 
 impl Coefficients {
     /// Checks one answer of a model: finite, CD not negative, and every coefficient within `bounds`.
-    pub fn problem(&self, bounds: &Coefficients) -> Option<CoefProblem> {
+    pub(crate) fn problem(&self, bounds: &Coefficients) -> Option<CoefProblem> {
         for (what, value, limit) in [("cl", self.cl, bounds.cl), ("cd", self.cd, bounds.cd), ("cm", self.cm, bounds.cm)]
         {
             if !value.is_finite() {

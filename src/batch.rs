@@ -62,7 +62,7 @@ pub enum Outcome {
 
 impl Outcome {
     /// The outcome of a flight's result.
-    pub fn of(result: &Result<Landing, FlightError>) -> Outcome {
+    pub(crate) fn of(result: &Result<Landing, FlightError>) -> Outcome {
         match result {
             Ok(l) => Outcome::Landed(*l),
             Err(e) if e.is_refusal() => Outcome::Refused,
@@ -749,11 +749,11 @@ fn land<V: Split>(
 /// The stack a thread that flies batches is given, bytes: an unoptimised build (`cargo build`) keeps every
 /// temporary of the thousands of inlined lane operations on the stack, far past the 2 MiB of a default
 /// thread (an optimised build needs a few KiB). Reserved address space, not memory: only what is touched is.
-pub const WORKER_STACK_BYTES: usize = 256 << 20;
+pub(crate) const WORKER_STACK_BYTES: usize = 256 << 20;
 
 /// Sets up the global thread pool of [`fly_many_par`] with threads of [`WORKER_STACK_BYTES`]; the binary
 /// calls it at start. Without it (a library user's own pool) optimised builds need nothing more.
-pub fn init_thread_pool() {
+pub(crate) fn init_thread_pool() {
     let _ = rayon::ThreadPoolBuilder::new().stack_size(WORKER_STACK_BYTES).build_global();
 }
 

@@ -44,7 +44,7 @@ pub fn model_from_toml(text: &str, file: &str, source: ModelSource) -> Result<Ta
 }
 
 /// The default model's short name.
-pub const DEFAULT_MODEL: &str = "apollo-men-800";
+pub(crate) const DEFAULT_MODEL: &str = "apollo-men-800";
 
 /// A model ready to fly, shared between threads and screens.
 pub type Model = Arc<dyn AeroModel>;
@@ -123,7 +123,7 @@ pub fn model_dirs() -> Vec<PathBuf> {
 
 /// Who chose the user model folder: a flag of the command line or the environment.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ChosenBy {
+pub(crate) enum ChosenBy {
     /// [`set_model_dirs`] (the command line's flag).
     Setting,
     /// The environment variable `JAVELIN_MODELS_DIR`.
@@ -133,7 +133,7 @@ pub enum ChosenBy {
 /// What is wrong with the model folder chosen on purpose ([`set_model_dirs`] or `JAVELIN_MODELS_DIR`): who
 /// chose it, the folder, and in words what is there instead (`None` when nothing was chosen, or it is a
 /// folder). A missing folder, a file or a link loop is said, not taken as a folder without models.
-pub fn chosen_dir_problem() -> Option<(ChosenBy, PathBuf, String)> {
+pub(crate) fn chosen_dir_problem() -> Option<(ChosenBy, PathBuf, String)> {
     let (by, dir) = match (MODEL_DIRS.get(), std::env::var_os("JAVELIN_MODELS_DIR")) {
         (Some(d), _) => (ChosenBy::Setting, d.first()?.clone()),
         (None, Some(d)) if !d.is_empty() => (ChosenBy::Environment, PathBuf::from(d)),
@@ -143,7 +143,7 @@ pub fn chosen_dir_problem() -> Option<(ChosenBy, PathBuf, String)> {
 }
 
 /// True when a path names a shared library by its extension.
-pub fn is_library(path: &Path) -> bool {
+pub(crate) fn is_library(path: &Path) -> bool {
     matches!(path.extension().and_then(|e| e.to_str()), Some("so" | "dylib" | "dll"))
 }
 
@@ -165,7 +165,7 @@ pub fn load_path(path: &Path) -> Result<Model, ModelError> {
 
 /// Finds a model: a file in the model directories named by its stem (`my-prototype`) or its file name
 /// (`my-prototype.toml`), a bundled short name, or a path. A user's file with a bundled model's name wins
-/// over the bundled one unless it is a copy of it ([`shadowing`] names it, for a note); a copy of a bundled
+/// over the bundled one unless it is a copy of it (`shadowing` names it, for a note); a copy of a bundled
 /// file is the bundled model.
 pub fn find(name: &str) -> Result<Model, ModelError> {
     match locate(name)? {
@@ -209,7 +209,7 @@ fn locate(name: &str) -> Result<Located, ModelError> {
 /// directory; a bare file name with a model's extension (`proto.toml`) is looked for there first, then as
 /// [`find`] would; a short name (`apollo-men-800`, `proto`) is found as [`find`] finds it. The path of a file
 /// found is made canonical before it is read, so that one file named in several ways is one source.
-pub fn find_beside(name: &str, folder: &Path) -> Result<Model, ModelError> {
+pub(crate) fn find_beside(name: &str, folder: &Path) -> Result<Model, ModelError> {
     let path = Path::new(name);
     let has_folder = path.components().count() > 1 || path.is_absolute();
     let has_extension = name.ends_with(".toml") || is_library(path);
@@ -235,7 +235,7 @@ fn in_folder(dir: &Path, name: &str) -> Option<PathBuf> {
 
 /// A file in the model directories that goes by a bundled model's name and is not a copy of it: the file a
 /// lookup of that name loads instead of the bundled model (the command line says so).
-pub fn shadowing(name: &str) -> Option<PathBuf> {
+pub(crate) fn shadowing(name: &str) -> Option<PathBuf> {
     let text = bundled_text(name)?;
     model_dirs().into_iter().find_map(|dir| {
         let p = dir.join(format!("{name}.toml"));
@@ -253,7 +253,7 @@ pub fn shadowing(name: &str) -> Option<PathBuf> {
 
 /// A model file named on the command line (`models check FILE`): the path itself, or, when nothing is
 /// there and it is a bare file name, the file of that name in the model directories.
-pub fn resolve_file(path: &Path) -> PathBuf {
+pub(crate) fn resolve_file(path: &Path) -> PathBuf {
     if crate::files::is_there(path) || path.components().count() != 1 {
         return path.to_path_buf();
     }
@@ -278,7 +278,7 @@ pub fn list() -> Vec<Entry> {
 /// [`list`], and a line for each file in the model directories that looks like a model but cannot be
 /// listed (a file name that is not UTF-8 cannot be typed as a model's name): what `models list` and the
 /// window report instead of leaving it out without a word.
-pub fn list_with_problems() -> (Vec<Entry>, Vec<String>) {
+pub(crate) fn list_with_problems() -> (Vec<Entry>, Vec<String>) {
     let mut problems = Vec::new();
     let mut out: Vec<Entry> = BUNDLED
         .iter()
@@ -319,7 +319,7 @@ pub fn list_with_problems() -> (Vec<Entry>, Vec<String>) {
 
 /// A name on one line: every control character (a newline, a tab, ESC, BEL) and bidirectional control
 /// escaped as `\u{a}`.
-pub fn one_line(s: &str) -> String {
+pub(crate) fn one_line(s: &str) -> String {
     s.chars()
         .map(|c| {
             if c.is_control() || crate::text::is_bidi_control(c) {

@@ -16,11 +16,11 @@ use std::fmt;
 
 /// Draws per VN of a design's score (fewer than evaluate's 2 000: the search compares hundreds of designs;
 /// the same draws for each, so the comparison is fair).
-pub const DESIGN_DRAWS: usize = 600;
+pub(crate) const DESIGN_DRAWS: usize = 600;
 /// The seed of those draws.
-pub const DESIGN_SEED: u64 = 1;
+pub(crate) const DESIGN_SEED: u64 = 1;
 /// The release height of the search, m.
-pub const HEIGHT_M: f64 = 1.8;
+pub(crate) const HEIGHT_M: f64 = 1.8;
 
 /// What the search may change.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -184,7 +184,7 @@ fn move_cg(p: &mut Profile, start: &Profile, cg: f64) -> Option<()> {
 /// universal ones) are among them whatever the rule set: every design search keeps them, even on a rule set
 /// with few rules (the grip over the CG, no station behind the grip under the least tail diameter, the grip
 /// at most 8 mm over the shaft, ...).
-pub fn violations(p: &Profile) -> Vec<crate::rules::Violation> {
+pub(crate) fn violations(p: &Profile) -> Vec<crate::rules::Violation> {
     let mut v = crate::rules::check(&p.javelin()).violations;
     v.extend(p.shape_violations());
     v

@@ -12,9 +12,9 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 /// Draws for the score and P(valid) at each optimum.
-pub const DRAWS: usize = 2000;
+pub(crate) const DRAWS: usize = 2000;
 /// Their seed (the same draws for both javelins: common random numbers).
-pub const SEED: u64 = 1;
+pub(crate) const SEED: u64 = 1;
 /// The attack margins are found to this, deg.
 pub const MARGIN_TOLERANCE_DEG: f64 = 0.01;
 
@@ -103,7 +103,7 @@ pub struct Row {
 
 /// One of the two javelins an evaluation compares.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Side {
+pub(crate) enum Side {
     /// The javelin evaluated.
     Prototype,
     /// The javelin it is compared with.
@@ -112,7 +112,7 @@ pub enum Side {
 
 impl Row {
     /// The figures of one side at this VN.
-    pub fn at(&self, side: Side) -> &AtSpeed {
+    pub(crate) fn at(&self, side: Side) -> &AtSpeed {
         match side {
             Side::Prototype => &self.model,
             Side::Reference => &self.against,
@@ -431,7 +431,7 @@ pub fn landing_grid(
 
 /// Which end lands first over a grid of psi(0) and alpha_K(0) at one VN (q(0) 0): the tip-first region of a
 /// javelin. Row-major (alpha outer, psi inner); `None` where the release cannot be thrown.
-pub fn tip_first_region(
+pub(crate) fn tip_first_region(
     model: &dyn AeroModel,
     vn: f64,
     height_m: f64,

@@ -2,7 +2,7 @@
 //! only regular files, at most [`MAX_TEXT_BYTES`], UTF-8 with the line of the first bad byte named. A FIFO
 //! would block, `/dev/zero` would grow without end, a directory or a dangling link deserves its own words.
 //!
-//! And the one writer of every file the program writes ([`write_file`]): never through a symbolic link,
+//! And the one writer of every file the program writes (`write_file`): never through a symbolic link,
 //! never over an existing file unless asked, never half a result (a temporary file in the same folder, then
 //! renamed into place).
 //!
@@ -55,12 +55,12 @@ impl fmt::Display for FileError {
 impl std::error::Error for FileError {}
 
 /// What kind of thing is at `path`, in words, when it is not a regular file (`None` when it is one).
-pub fn not_a_regular_file(path: &Path) -> Option<String> {
+pub(crate) fn not_a_regular_file(path: &Path) -> Option<String> {
     regular_file_problem(path).map(|(_, words)| words)
 }
 
 /// [`not_a_regular_file`] with the kind of problem.
-pub fn regular_file_problem(path: &Path) -> Option<(FileProblem, String)> {
+pub(crate) fn regular_file_problem(path: &Path) -> Option<(FileProblem, String)> {
     let words = not_regular_words(path)?;
     let missing = std::fs::metadata(path).is_err_and(|e| e.kind() == std::io::ErrorKind::NotFound);
     Some((if missing { FileProblem::Missing } else { FileProblem::NotRegular }, words))
@@ -85,7 +85,7 @@ fn not_regular_words(path: &Path) -> Option<String> {
 
 /// What is at `path`, in words, when it is not a folder that can be listed (`None` when it is one): no such
 /// folder, a file, a link that leads nowhere or round in a loop.
-pub fn not_a_folder(path: &Path) -> Option<String> {
+pub(crate) fn not_a_folder(path: &Path) -> Option<String> {
     let link = std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
     match std::fs::metadata(path) {
         Ok(m) if m.is_dir() => std::fs::read_dir(path).err().map(|e| format!("cannot be read: {e}")),
@@ -102,12 +102,12 @@ pub fn not_a_folder(path: &Path) -> Option<String> {
 }
 
 /// Whether `path` is a regular file or a link to one.
-pub fn is_file(path: &Path) -> bool {
+pub(crate) fn is_file(path: &Path) -> bool {
     path.is_file()
 }
 
 /// Whether anything is at `path`, following links (a link that leads nowhere is nothing).
-pub fn exists(path: &Path) -> bool {
+pub(crate) fn exists(path: &Path) -> bool {
     path.exists()
 }
 
@@ -237,7 +237,7 @@ impl std::error::Error for WriteError {}
 /// allows it, and never half a result. The bytes go to a temporary file in the same folder, which is then
 /// linked into place without replacing anything (`Overwrite::Never`: a file that appeared meanwhile is not
 /// clobbered) or renamed over the old file (`Overwrite::Allowed`: readers see the old file or the new one).
-pub fn write_file(path: &Path, bytes: &[u8], overwrite: Overwrite) -> Result<(), WriteError> {
+pub(crate) fn write_file(path: &Path, bytes: &[u8], overwrite: Overwrite) -> Result<(), WriteError> {
     check_writable(path, overwrite)?;
     place(path, bytes, overwrite)
 }
@@ -245,7 +245,7 @@ pub fn write_file(path: &Path, bytes: &[u8], overwrite: Overwrite) -> Result<(),
 /// Writes the program's own file (the settings) over the one that is there: as [`write_file`] with
 /// `Overwrite::Allowed`, except that the folders on the way may be links (a settings folder kept elsewhere
 /// and linked in is the user's own arrangement; the file itself is still never written through a link).
-pub fn write_own_file(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
+pub(crate) fn write_own_file(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
     check_target(path, Overwrite::Allowed)?;
     place(path, bytes, Overwrite::Allowed)
 }
@@ -304,7 +304,7 @@ fn folder_of(path: &Path) -> PathBuf {
 /// The first symbolic link on the way to `path` as it is written, `path` itself included: `link` of
 /// `link/`, `link/sub` and `link/sub/x.png` (the system would follow it, so a folder spelt with a trailing
 /// slash or a file below a link would be written into the link's target).
-pub fn link_on_path(path: &Path) -> Option<PathBuf> {
+pub(crate) fn link_on_path(path: &Path) -> Option<PathBuf> {
     let mut prefix = PathBuf::new();
     for c in path.components() {
         prefix.push(c);
@@ -320,7 +320,7 @@ pub fn link_on_path(path: &Path) -> Option<PathBuf> {
 /// What [`write_file`] would refuse at `path` before writing: a symbolic link on the way to it, something
 /// that is not a file, an existing file unless `overwrite` allows it, a folder that is not there. A command
 /// checks every output so before its first flight and its first write: a command that fails writes nothing.
-pub fn check_writable(path: &Path, overwrite: Overwrite) -> Result<(), WriteError> {
+pub(crate) fn check_writable(path: &Path, overwrite: Overwrite) -> Result<(), WriteError> {
     if let Some(link) = link_on_path(path) {
         return Err(WriteError::Symlink(link));
     }
@@ -353,7 +353,7 @@ fn check_target(path: &Path, overwrite: Overwrite) -> Result<(), WriteError> {
 /// What [`make_folder`] or [`report_folder`] would refuse at `dir`, without making anything: a symbolic
 /// link on the way to it (`link/`, `link/sub`), something that is not a folder, a folder that holds any of
 /// `files` already, or a missing folder below something that is not one.
-pub fn check_folder(dir: &Path, files: &[&str]) -> Result<(), WriteError> {
+pub(crate) fn check_folder(dir: &Path, files: &[&str]) -> Result<(), WriteError> {
     if dir.as_os_str().is_empty() {
         return Err(WriteError::NotAFolder(dir.to_path_buf()));
     }
@@ -382,7 +382,7 @@ pub fn check_folder(dir: &Path, files: &[&str]) -> Result<(), WriteError> {
 }
 
 /// Refuses a path whose extension is not one of `allowed`; `what` names what the program writes there.
-pub fn check_extension(path: &Path, allowed: &'static [&'static str], what: &'static str) -> Result<(), WriteError> {
+pub(crate) fn check_extension(path: &Path, allowed: &'static [&'static str], what: &'static str) -> Result<(), WriteError> {
     let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
     if ext.as_deref().is_some_and(|e| allowed.contains(&e)) {
         return Ok(());
@@ -392,27 +392,27 @@ pub fn check_extension(path: &Path, allowed: &'static [&'static str], what: &'st
 
 /// Whether anything is at `path`: a file, a folder, or a link, even one that leads nowhere (the link itself
 /// is not followed).
-pub fn is_there(path: &Path) -> bool {
+pub(crate) fn is_there(path: &Path) -> bool {
     std::fs::symlink_metadata(path).is_ok()
 }
 
 /// `path` with every link resolved and made absolute, or `path` as given when that cannot be done.
-pub fn canonical(path: PathBuf) -> PathBuf {
+pub(crate) fn canonical(path: PathBuf) -> PathBuf {
     std::fs::canonicalize(&path).unwrap_or(path)
 }
 
 /// The whole of the file at `path`, as bytes (a model file to hash, a settings file to keep).
-pub fn read_bytes(path: &Path) -> std::io::Result<Vec<u8>> {
+pub(crate) fn read_bytes(path: &Path) -> std::io::Result<Vec<u8>> {
     std::fs::read(path)
 }
 
 /// The size of the file at `path`, bytes.
-pub fn size(path: &Path) -> std::io::Result<u64> {
+pub(crate) fn size(path: &Path) -> std::io::Result<u64> {
     std::fs::metadata(path).map(|m| m.len())
 }
 
 /// The first `max` bytes of the file at `path` (a library's header).
-pub fn read_head(path: &Path, max: u64) -> std::io::Result<Vec<u8>> {
+pub(crate) fn read_head(path: &Path, max: u64) -> std::io::Result<Vec<u8>> {
     use std::io::Read;
     let mut head = Vec::new();
     std::fs::File::open(path)?.take(max).read_to_end(&mut head)?;
@@ -421,13 +421,13 @@ pub fn read_head(path: &Path, max: u64) -> std::io::Result<Vec<u8>> {
 
 /// Makes the folder `dir` and any folder above it that is missing (the settings' folder), following links
 /// as the system does.
-pub fn create_folders(dir: &Path) -> Result<(), WriteError> {
+pub(crate) fn create_folders(dir: &Path) -> Result<(), WriteError> {
     std::fs::create_dir_all(dir).map_err(|e| WriteError::Io(dir.to_path_buf(), e))
 }
 
 /// The entries of the folder `dir`, sorted; none when it cannot be read (a missing model folder is no
 /// error).
-pub fn entries(dir: &Path) -> Vec<PathBuf> {
+pub(crate) fn entries(dir: &Path) -> Vec<PathBuf> {
     let Ok(rd) = std::fs::read_dir(dir) else { return Vec::new() };
     let mut out: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).collect();
     out.sort();
@@ -437,13 +437,13 @@ pub fn entries(dir: &Path) -> Vec<PathBuf> {
 /// Makes the folder `dir` when missing, or takes the folder that is there: refused when a symbolic link is
 /// on the way to it (it would send the files out of their folder) or it is not a folder. Dumps and reports
 /// are written there.
-pub fn make_folder(dir: &Path) -> Result<(), WriteError> {
+pub(crate) fn make_folder(dir: &Path) -> Result<(), WriteError> {
     report_folder(dir, &[])
 }
 
 /// Makes the folder `dir` for a report (or takes one): refused as [`check_folder`] refuses it (checked
 /// before the first file is written, so a refused report writes nothing).
-pub fn report_folder(dir: &Path, files: &[&str]) -> Result<(), WriteError> {
+pub(crate) fn report_folder(dir: &Path, files: &[&str]) -> Result<(), WriteError> {
     check_folder(dir, files)?;
     std::fs::create_dir_all(dir).map_err(|e| WriteError::Io(dir.to_path_buf(), e))
 }
@@ -451,7 +451,7 @@ pub fn report_folder(dir: &Path, files: &[&str]) -> Result<(), WriteError> {
 /// Writes `bytes` to the first of `names` that does not exist yet, with an exclusive create: never over an
 /// existing file and never through a symbolic link (a link is an existing name). `Ok(None)` when every name
 /// is taken; on a failure, the file it was writing and why. Dumps and the copy of a bad settings file use it.
-pub fn write_first_free(
+pub(crate) fn write_first_free(
     names: impl IntoIterator<Item = PathBuf>,
     bytes: &[u8],
 ) -> Result<Option<PathBuf>, (PathBuf, std::io::Error)> {

@@ -67,7 +67,7 @@ impl Var {
     }
 
     /// Its place in [`Var::ALL`].
-    pub const fn index(self) -> usize {
+    pub(crate) const fn index(self) -> usize {
         self as usize
     }
 
@@ -225,7 +225,7 @@ impl fmt::Display for GridError {
 impl std::error::Error for GridError {}
 
 /// Checks that `v` is inside `var`'s hard limits, as a grid's end.
-pub fn grid_end(var: Var, v: f64) -> Result<(), GridError> {
+pub(crate) fn grid_end(var: Var, v: f64) -> Result<(), GridError> {
     match check(var, v) {
         Verdict::Refused(p) => Err(GridError::Outside(p)),
         _ => Ok(()),
@@ -262,7 +262,7 @@ pub struct InputSpec {
 impl InputSpec {
     /// The hard limits in words, as every message and screen gives them: `-10 to 80 deg`,
     /// `above 0 to 50 m/s`.
-    pub fn limits_text(&self) -> String {
+    pub(crate) fn limits_text(&self) -> String {
         let [lo, hi] = self.limits;
         let low = if self.lower_exclusive { format!("above {lo}") } else { format!("{lo}") };
         format!("{low} to {hi} {}", self.unit)

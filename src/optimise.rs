@@ -139,7 +139,7 @@ impl std::fmt::Display for MapError {
 impl std::error::Error for MapError {}
 
 /// The unit of a release variable (from `help/inputs.toml`).
-pub fn unit_of(v: Var) -> &'static str {
+pub(crate) fn unit_of(v: Var) -> &'static str {
     v.spec().unit.as_str()
 }
 
@@ -209,7 +209,7 @@ fn landings_of(model: &dyn AeroModel, releases: &[Release], env: &Environment) -
 /// The range and first contact of each release (`None`: it cannot be thrown or flown), on this thread: as
 /// one batch when there are `LOCKSTEP_BATCH_MIN` or more, else one by one (a batch of a few costs as much
 /// as one of sixteen). The same answers either way, where the batch and the single flight agree.
-pub fn ranges_and_ends(model: &dyn AeroModel, releases: &[Release], env: &Environment) -> Vec<Option<(f64, End)>> {
+pub(crate) fn ranges_and_ends(model: &dyn AeroModel, releases: &[Release], env: &Environment) -> Vec<Option<(f64, End)>> {
     if releases.len() < LOCKSTEP_BATCH_MIN {
         return releases.iter().map(|r| range_of(model, r, env)).collect();
     }
@@ -236,7 +236,7 @@ pub enum Accept {
 
 /// What became of many releases through the batch path, in order (a release that breaks a hard limit is
 /// refused without flying), with the first failed flight's error.
-pub fn outcomes(
+pub(crate) fn outcomes(
     model: &dyn AeroModel,
     releases: &[Release],
     env: &Environment,
@@ -648,7 +648,7 @@ impl RangeMap {
 }
 
 /// How many independent chains of rows a q-optimised map is cut into (see [`range_map`]).
-pub const MAP_BLOCKS: usize = 4;
+pub(crate) const MAP_BLOCKS: usize = 4;
 
 /// One grid point: the range and first contact (None: cannot be thrown), and the q(0) used.
 type Cell = (Option<(f64, End)>, f64);

@@ -25,7 +25,7 @@ pub const ABI_VERSION: u32 = 1;
 /// The symbol a plugin exports.
 pub const SYMBOL: &str = "javelin_model_v1";
 /// The shared-library extension of this platform.
-pub const LIB_EXT: &str = std::env::consts::DLL_EXTENSION;
+pub(crate) const LIB_EXT: &str = std::env::consts::DLL_EXTENSION;
 
 /// Coefficients as the C ABI passes them.
 #[repr(C)]
@@ -109,7 +109,7 @@ pub enum PluginError {
     },
 }
 
-/// Why a file is not a shared library this program can open ([`check_library_file`]).
+/// Why a file is not a shared library this program can open (`check_library_file`).
 #[derive(Debug, Clone, PartialEq)]
 pub enum LibraryProblem {
     /// Not a regular file: what is there, in words.
@@ -286,7 +286,7 @@ pub const MAX_LIBRARY_BYTES: u64 = 1 << 30;
 /// Checks that `path` is a regular file holding a complete shared library for this platform before the
 /// dynamic loader sees it: on ELF systems the header (class, byte order, machine, a shared object) and that
 /// every segment and the section table lie inside the file. Elsewhere only that it is a regular file.
-pub fn check_library_file(path: &Path) -> Result<(), LibraryProblem> {
+pub(crate) fn check_library_file(path: &Path) -> Result<(), LibraryProblem> {
     if let Some(why) = crate::files::not_a_regular_file(path) {
         return Err(LibraryProblem::NotAFile(why));
     }
@@ -369,7 +369,7 @@ unsafe fn c_string(p: *const c_char, field: &'static str) -> Result<String, Desc
 }
 
 /// The alphas (deg) and air speeds (m/s) a plugin is probed at before it is accepted.
-pub fn probe_grid() -> impl Iterator<Item = (f64, f64)> {
+pub(crate) fn probe_grid() -> impl Iterator<Item = (f64, f64)> {
     let alphas = (-36..=36).map(|i| f64::from(i) * 5.0);
     alphas.flat_map(|a| [5.0, 15.0, 25.0, 35.0, 45.0].into_iter().map(move |v| (a, v)))
 }

@@ -151,7 +151,7 @@ impl Document {
     }
 
     /// The names of the files [`Document::markdown`] writes, known before any is drawn (to check the folder).
-    pub fn markdown_names(&self) -> Vec<String> {
+    pub(crate) fn markdown_names(&self) -> Vec<String> {
         let figures = self.flat().filter_map(|b| match b {
             Block::Figure { name, .. } => Some(format!("{name}.png")),
             _ => None,
@@ -257,7 +257,7 @@ pub fn csv_inert(cell: &str) -> std::borrow::Cow<'_, str> {
 }
 
 /// Text made safe inside HTML.
-pub fn escape(s: &str) -> String {
+pub(crate) fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
@@ -269,7 +269,7 @@ pub fn utc(seconds: i64) -> String {
 }
 
 /// A moment as RFC 3339 in UTC, to the second (`2026-12-23T18:22:05Z`), from seconds since 1970.
-pub fn rfc3339(seconds: i64) -> String {
+pub(crate) fn rfc3339(seconds: i64) -> String {
     let ((year, month, day), secs) = civil(seconds);
     format!("{year:04}-{month:02}-{day:02}T{:02}:{:02}:{:02}Z", secs / 3600, secs % 3600 / 60, secs % 60)
 }

@@ -51,7 +51,7 @@ pub struct ShapeRules {
 /// The rules of construction every javelin keeps, whatever its mass.
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
-pub struct Construction {
+pub(crate) struct Construction {
     /// The most the grip's cord may exceed the shaft's diameter, m.
     pub grip_over_shaft_max_m: f64,
     /// The most the diameter may fall from immediately in front of the grip to immediately behind it, m.
@@ -80,7 +80,7 @@ pub struct Construction {
 /// Where each rule of construction is in the rules.
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
-pub struct Citations {
+pub(crate) struct Citations {
     /// The grip covers the CG.
     pub grip_covers_cg: String,
     /// The grip over the shaft.
@@ -117,7 +117,7 @@ fn file() -> Option<&'static RulesFile> {
 }
 
 /// The rules of construction every javelin keeps.
-pub fn construction() -> Option<&'static Construction> {
+pub(crate) fn construction() -> Option<&'static Construction> {
     file().map(|f| &f.construction)
 }
 
@@ -132,12 +132,12 @@ pub fn find(key: &str) -> Option<&'static RuleSet> {
 }
 
 /// The keys, for messages.
-pub fn keys() -> String {
+pub(crate) fn keys() -> String {
     all().iter().map(|r| r.key.as_str()).collect::<Vec<_>>().join(", ")
 }
 
 /// What is wrong with a file's `rule_set` value, when it names no rule set: the words of the message.
-pub fn unknown(rule_set: &str) -> Option<String> {
+pub(crate) fn unknown(rule_set: &str) -> Option<String> {
     find(rule_set).is_none().then(|| {
         format!(
             "'{}' is not a rule set of help/rules.toml; expected one of {}",

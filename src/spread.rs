@@ -22,7 +22,7 @@ pub const DEFAULT_SD: PerVar =
 /// The most draws a spread takes (every draw is kept for the screens: about 100 bytes each).
 pub const MAX_DRAWS: usize = 1_000_000;
 /// The most draws a candidate of the robust search takes (each candidate flies them all).
-pub const MAX_ROBUST_DRAWS: usize = 100_000;
+pub(crate) const MAX_ROBUST_DRAWS: usize = 100_000;
 
 /// SplitMix64's finaliser: a bijective mix of 64 bits (Steele, Lea and Flood 2014).
 fn mix(mut z: u64) -> u64 {
@@ -256,7 +256,7 @@ impl std::error::Error for SpreadError {}
 
 /// Checks the standard deviations: finite, 0 or more, at most a quarter of the variable's hard-limit span
 /// (a wider spread is not a scatter around a release).
-pub fn check_sd(sd: &PerVar) -> Result<(), SpreadError> {
+pub(crate) fn check_sd(sd: &PerVar) -> Result<(), SpreadError> {
     for (var, s) in sd.iter() {
         let spec = var.spec();
         let most = (spec.limits[1] - spec.limits[0]) / 4.0;
@@ -268,7 +268,7 @@ pub fn check_sd(sd: &PerVar) -> Result<(), SpreadError> {
 }
 
 /// Flies the draws (on all cores): what became of each, and the first failed flight's error.
-pub fn fly_draws(
+pub(crate) fn fly_draws(
     model: &dyn AeroModel,
     releases: &[Release],
     env: &Environment,

@@ -355,7 +355,7 @@ impl TableModel {
 
     /// A model of `javelin` and `reference` with these `tables` (a corrected copy, a table computed from a
     /// profile), from `from`; `source` is its note of where the data came from.
-    pub fn from_parts(
+    pub(crate) fn from_parts(
         javelin: Javelin,
         reference: AeroReference,
         tables: Tables,
@@ -366,12 +366,12 @@ impl TableModel {
     }
 
     /// This model, said to come from `from` (a bundled model is read from its text, then named so).
-    pub fn with_source(self, from: ModelSource) -> Self {
+    pub(crate) fn with_source(self, from: ModelSource) -> Self {
         TableModel { from, ..self }
     }
 
     /// This model, computed from the profile of this text.
-    pub fn with_profile_text(self, text: String) -> Self {
+    pub(crate) fn with_profile_text(self, text: String) -> Self {
         TableModel { profile_text: Some(text), ..self }
     }
 }
@@ -379,7 +379,7 @@ impl TableModel {
 /// An angle read in degrees and kept in radians, in degrees again as it was typed: the shortest decimal
 /// whose conversion gives these radians back (6.0, not the 6.000000000000001 of a plain conversion), so a
 /// file written from a table reads back to the same table and shows the angles it was made with.
-pub fn degrees_as_typed(rad: f64) -> f64 {
+pub(crate) fn degrees_as_typed(rad: f64) -> f64 {
     let plain = rad.to_degrees();
     (0..=15)
         .map(|digits| {

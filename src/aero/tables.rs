@@ -29,7 +29,7 @@ impl Tables {
     }
 
     /// A copy with CL and CD multiplied by `lift` and `drag` (CM unchanged).
-    pub fn scaled(&self, lift: f64, drag: f64) -> Tables {
+    pub(crate) fn scaled(&self, lift: f64, drag: f64) -> Tables {
         let tables = self
             .tables
             .iter()
@@ -42,7 +42,7 @@ impl Tables {
     }
 
     /// The smallest and largest alpha the data cover, in radians (mirrored for a symmetric model).
-    pub fn alpha_range_rad(&self) -> (f64, f64) {
+    pub(crate) fn alpha_range_rad(&self) -> (f64, f64) {
         let Some(t) = self.tables.first() else { return (0.0, 0.0) };
         let hi = *t.alpha_rad.last().unwrap_or(&0.0);
         if self.symmetric { (-hi, hi) } else { (t.alpha_rad.first().copied().unwrap_or(0.0), hi) }

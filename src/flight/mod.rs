@@ -10,7 +10,7 @@
 /// Standard gravity used by the program, m/s^2.
 pub const G_MPS2: f64 = 9.81;
 /// Default air density, kg/m^3.
-pub const RHO_DEFAULT: f64 = 1.20;
+pub(crate) const RHO_DEFAULT: f64 = 1.20;
 /// Default RK4 step in seconds: at most 0.2 mm range error on the bundled models and presets
 /// (test `default_step_is_within_a_millimetre`, benchmark `flight`).
 pub const DT_DEFAULT_S: f64 = 0.05;
@@ -18,7 +18,7 @@ pub const DT_DEFAULT_S: f64 = 0.05;
 pub const MAX_TIME_S: f64 = 60.0;
 /// The smallest and largest RK4 step accepted, s (docs/bad-input.md): below 0.1 ms a flight is millions of
 /// steps for nothing; above 0.2 s RK4 no longer follows the pitching of a javelin.
-pub const DT_LIMITS_S: [f64; 2] = [1e-4, 0.2];
+pub(crate) const DT_LIMITS_S: [f64; 2] = [1e-4, 0.2];
 /// A flight whose CG speed passes this is unphysical (a javelin is thrown at about 30 m/s), m/s.
 pub const MAX_SPEED_MPS: f64 = 200.0;
 /// A flight whose pitch rate passes this is unphysical, deg/s.

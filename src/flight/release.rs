@@ -77,7 +77,7 @@ impl Release {
 
     /// The release in one line, as the command line and the screens give it: `VN 30.00 m/s -> VK(0) 30.00
     /// m/s, psi(0) 35.0 deg, ...`, or `VK(0) given 28.00 m/s, ...` with the speed/angle relation off.
-    pub fn describe(&self) -> String {
+    pub(crate) fn describe(&self) -> String {
         let speed = if self.speed_kind == SpeedKind::Nominal {
             format!("VN {:.2} m/s -> VK(0) {:.2} m/s", self.speed_mps, self.release_speed_mps())
         } else {

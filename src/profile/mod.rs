@@ -3,11 +3,11 @@
 //! of shape.
 //!
 //! The outline is piecewise linear between its stations, and every quantity (mass properties, areas, loads,
-//! moments) is an integral over it computed exactly on each segment ([`outline`]), so that two descriptions of
+//! moments) is an integral over it computed exactly on each segment (`outline`), so that two descriptions of
 //! the same shape (one station more on a straight segment, or four hundred) are the same javelin.
 
 mod aero;
-pub mod outline;
+pub(crate) mod outline;
 mod parse;
 mod shape;
 mod write;
@@ -84,7 +84,7 @@ pub struct Profile {
 }
 
 /// True when a TOML text is a profile (it has a `[profile]` table) rather than a model.
-pub fn is_profile(text: &str) -> bool {
+pub(crate) fn is_profile(text: &str) -> bool {
     text.lines().any(|l| {
         let t = l.trim();
         t == "[profile]" || t.starts_with("[profile.")
@@ -117,13 +117,13 @@ impl Profile {
     }
 
     /// The shaft's segments, from the tip to the tail.
-    pub fn shaft(&self) -> Vec<Segment> {
+    pub(crate) fn shaft(&self) -> Vec<Segment> {
         outline::segments(&self.stations)
     }
 
     /// The outline the air sees: the shaft with the grip's cord over it (its front and rear steps included as
     /// vertical segments).
-    pub fn outer(&self) -> Vec<Segment> {
+    pub(crate) fn outer(&self) -> Vec<Segment> {
         outline::with_sleeve(&self.stations, self.grip.from_tip_m, self.grip.to_tip_m, self.grip.over_shaft_m)
     }
 

@@ -10,7 +10,7 @@ use std::f64::consts::PI;
 
 /// One piece of the outline.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Segment {
+pub(crate) struct Segment {
     /// Its front end from the tip, m.
     pub x0: f64,
     /// Its rear end from the tip, m (equal to `x0` for a step).
@@ -23,18 +23,18 @@ pub struct Segment {
 
 impl Segment {
     /// The change of the cross-section's area along it (positive where the outline widens), m^2.
-    pub fn area_change(&self) -> f64 {
+    pub(crate) fn area_change(&self) -> f64 {
         PI / 4.0 * (self.d1 * self.d1 - self.d0 * self.d0)
     }
 
     /// Its lateral (wetted) area: a frustum's, m^2 (an annulus's for a step).
-    pub fn wetted_area(&self) -> f64 {
+    pub(crate) fn wetted_area(&self) -> f64 {
         let slant = (self.x1 - self.x0).hypot(0.5 * (self.d1 - self.d0));
         PI * 0.5 * (self.d0 + self.d1) * slant
     }
 
     /// The half-angle of its surface to the axis, rad (pi/2 for a step; negative where it narrows).
-    pub fn half_angle(&self) -> f64 {
+    pub(crate) fn half_angle(&self) -> f64 {
         (0.5 * (self.d1 - self.d0)).atan2(self.x1 - self.x0)
     }
 }
@@ -54,7 +54,7 @@ pub fn segments(stations: &[[f64; 2]]) -> Vec<Segment> {
 
 /// The segments of the shaft with a sleeve `over` thicker in diameter from `from` to `to` (the grip's cord),
 /// its front and rear faces as steps.
-pub fn with_sleeve(stations: &[[f64; 2]], from: f64, to: f64, over: f64) -> Vec<Segment> {
+pub(crate) fn with_sleeve(stations: &[[f64; 2]], from: f64, to: f64, over: f64) -> Vec<Segment> {
     let shaft = segments(stations);
     if over <= 0.0 || to <= from {
         return shaft;
@@ -98,7 +98,7 @@ fn lerp(s: &Segment, x: f64) -> f64 {
 }
 
 /// The diameter of an outline at `x` (the rear value at a step; 0 outside).
-pub fn diameter(segs: &[Segment], x: f64) -> f64 {
+pub(crate) fn diameter(segs: &[Segment], x: f64) -> f64 {
     segs.iter().rev().find(|s| s.x0 <= x && x <= s.x1 && s.x1 > s.x0).map_or(0.0, |s| lerp(s, x))
 }
 
@@ -108,7 +108,7 @@ const GAUSS: [(f64, f64); 3] =
 
 /// The integral of `f(x, d)` along the outline (steps add nothing): exact for polynomials of degree five or
 /// less in x and d.
-pub fn integral(segs: &[Segment], f: impl Fn(f64, f64) -> f64) -> f64 {
+pub(crate) fn integral(segs: &[Segment], f: impl Fn(f64, f64) -> f64) -> f64 {
     segs.iter()
         .filter(|s| s.x1 > s.x0)
         .map(|s| {
@@ -127,7 +127,7 @@ pub fn integral(segs: &[Segment], f: impl Fn(f64, f64) -> f64) -> f64 {
 
 /// The integral of `g(x) dA/dx` along the outline, each segment weighted by `w(segment)`, the steps' area
 /// changes counted at their place: exact for `g` a polynomial of degree three or less.
-pub fn area_change_integral(segs: &[Segment], w: impl Fn(&Segment) -> f64, g: impl Fn(f64) -> f64) -> f64 {
+pub(crate) fn area_change_integral(segs: &[Segment], w: impl Fn(&Segment) -> f64, g: impl Fn(f64) -> f64) -> f64 {
     segs.iter()
         .map(|s| {
             let weight = w(s);

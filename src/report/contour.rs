@@ -3,7 +3,7 @@
 //! A saddle (opposite corners on the same side) is split by the cell's mean, as is usual.
 
 /// A line segment in the grid's own units.
-pub type Segment = ((f64, f64), (f64, f64));
+pub(crate) type Segment = ((f64, f64), (f64, f64));
 
 /// The segments where `values` crosses `level` over the grid `xs` by `ys` (`values[j * xs.len() + i]` at
 /// `(xs[i], ys[j])`). Cells with a corner missing have none.
@@ -70,7 +70,7 @@ impl Cell {
 
 /// Where a level's label goes: the midpoint of its segment nearest the grid's centre, kept away from the
 /// edges (a tenth of each axis) so that the text stays inside the plot.
-pub fn label_point(segments: &[Segment], xs: &[f64], ys: &[f64]) -> Option<(f64, f64)> {
+pub(crate) fn label_point(segments: &[Segment], xs: &[f64], ys: &[f64]) -> Option<(f64, f64)> {
     let (x0, x1) = (*xs.first()?, *xs.last()?);
     let (y0, y1) = (*ys.first()?, *ys.last()?);
     let (mx, my) = ((x1 - x0) * 0.1, (y1 - y0) * 0.1);

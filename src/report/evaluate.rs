@@ -12,7 +12,7 @@ use crate::profile::{Profile, ShapeCheck};
 use crate::rules::RulesReport;
 
 /// The columns of the table of optima.
-pub const OPTIMUM_HEADS: [&str; 11] = [
+pub(crate) const OPTIMUM_HEADS: [&str; 11] = [
     "VN m/s",
     "javelin",
     "psi(0) deg",
@@ -27,7 +27,7 @@ pub const OPTIMUM_HEADS: [&str; 11] = [
 ];
 
 /// One VN's two lines of the table of optima (the prototype's, the reference's).
-pub fn optimum_rows(r: &Row) -> [[String; 11]; 2] {
+pub(crate) fn optimum_rows(r: &Row) -> [[String; 11]; 2] {
     [("prototype", &r.model), ("reference", &r.against)].map(|(label, a)| {
         [
             format!("{:.1}", r.speed_mps),
@@ -47,7 +47,7 @@ pub fn optimum_rows(r: &Row) -> [[String; 11]; 2] {
 
 /// An attack margin in words: "never" when the landing stays tip first to the hard limit, and "(at the
 /// limit)" when the first tail-first release is the hard limit itself.
-pub fn margin(attack_deg: f64, direction: f64, m: Option<f64>) -> String {
+pub(crate) fn margin(attack_deg: f64, direction: f64, m: Option<f64>) -> String {
     let [lo, hi] = Var::Attack.spec().limits;
     match m {
         None => "never".into(),
@@ -59,7 +59,7 @@ pub fn margin(attack_deg: f64, direction: f64, m: Option<f64>) -> String {
 }
 
 /// What the attack margins mean, said where they first appear (the text report and the page alike).
-pub const MARGINS_MEANING: &str = "The attack margins are how far the angle of attack alpha_K(0) can move down \
+pub(crate) const MARGINS_MEANING: &str = "The attack margins are how far the angle of attack alpha_K(0) can move down \
      (nose lower) or up (nose higher) from the optimum, the other inputs held, before the javelin lands tail first \
      (a foul), to 0.01 deg: \"attack margin down 5.20\" means alpha_K(0) 5.20 deg below the optimum's is the first \
      tail-first release below it. \"never\" means it stays tip first all the way to the hard limit of alpha_K(0) \

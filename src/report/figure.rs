@@ -11,11 +11,11 @@ use std::fmt;
 pub const PNG_WIDTH: u32 = 1600;
 
 /// The width of an SVG figure in its own units (the page scales it to the column).
-pub const SVG_WIDTH: u32 = 640;
+pub(crate) const SVG_WIDTH: u32 = 640;
 
 /// The width of an SVG figure printed at half the column's width beside another: its text in the same units
 /// prints a little smaller than a full figure's, and as clear.
-pub const SVG_HALF: u32 = 400;
+pub(crate) const SVG_HALF: u32 = 400;
 
 /// The font every figure's text is drawn in (DejaVu Sans, Bitstream Vera licence: fonts/DejaVu-LICENSE).
 static FONT: &[u8] = include_bytes!("fonts/DejaVuSans.ttf");
@@ -162,7 +162,7 @@ impl Figure {
     }
 
     /// The figure as an SVG document `width` units wide (its text the same size in units whatever the width).
-    pub fn svg_width(&self, width: u32) -> Result<String, FigureError> {
+    pub(crate) fn svg_width(&self, width: u32) -> Result<String, FigureError> {
         register_font();
         let mut out = String::new();
         {

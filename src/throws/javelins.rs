@@ -41,7 +41,7 @@ impl Javelins {
 
     /// As [`Javelins::resolve`] with `--skip-bad`: the throws whose javelin cannot be found are taken out of
     /// `throws` and returned as bad rows (each javelin is looked for once).
-    pub fn resolve_skipping(
+    pub(crate) fn resolve_skipping(
         throws: &mut Vec<Throw>,
         default: &str,
         file: &str,
@@ -97,12 +97,12 @@ impl Javelins {
     }
 
     /// The javelin a key names (its first name or another).
-    pub fn by_key(&self, key: &str) -> Option<&Model> {
+    pub(crate) fn by_key(&self, key: &str) -> Option<&Model> {
         self.index(key).map(|j| &self.models[j].1)
     }
 
     /// The index in `models` of the javelin a key names.
-    pub fn index(&self, key: &str) -> Option<usize> {
+    pub(crate) fn index(&self, key: &str) -> Option<usize> {
         self.models
             .iter()
             .position(|(k, _)| k == key)
@@ -110,7 +110,7 @@ impl Javelins {
     }
 
     /// The names each javelin went by when it had more than one: (its first name, the others).
-    pub fn other_names(&self) -> Vec<(&str, Vec<&str>)> {
+    pub(crate) fn other_names(&self) -> Vec<(&str, Vec<&str>)> {
         self.models
             .iter()
             .enumerate()

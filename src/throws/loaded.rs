@@ -38,7 +38,7 @@ impl Loaded {
     }
 
     /// [`Loaded::from_text`], telling `stage` what it is doing (an athlete's optimum, a javelin's fit).
-    pub fn from_text_with(
+    pub(crate) fn from_text_with(
         text: &str,
         file: &str,
         default_model: &str,
@@ -93,12 +93,12 @@ impl Loaded {
     }
 
     /// The javelin a throw was flown with.
-    pub fn model_of(&self, t: &Throw) -> Option<&Model> {
+    pub(crate) fn model_of(&self, t: &Throw) -> Option<&Model> {
         self.javelins.of(t, &self.default_model).map(|k| &self.javelins.models[k].1)
     }
 
     /// The report of the javelin named `name`.
-    pub fn model_report(&self, name: &str) -> Option<&ModelReport> {
+    pub(crate) fn model_report(&self, name: &str) -> Option<&ModelReport> {
         self.report.models.iter().find(|m| m.javelin == name)
     }
 }

@@ -31,7 +31,7 @@ pub use row::DateProblem;
 pub use rows::{BadRow, BadRowKind, BadRowList, LoadError, MAX_ROWS_SHOWN, ReadHint, ThrowsError};
 
 /// Every column a throws file may have, in the order of docs/throws.md.
-pub const COLUMNS: [&str; 13] = [
+pub(crate) const COLUMNS: [&str; 13] = [
     "athlete",
     "date",
     "javelin",
@@ -48,18 +48,18 @@ pub const COLUMNS: [&str; 13] = [
 ];
 
 /// The columns every file must have (and one of `attack_deg`, `attitude_deg`).
-pub const REQUIRED: [&str; 4] = ["release_speed_mps", "angle_deg", "height_m", "distance_m"];
+pub(crate) const REQUIRED: [&str; 4] = ["release_speed_mps", "angle_deg", "height_m", "distance_m"];
 
 /// attack_deg and attitude_deg both given may differ by this much (rounding of the two), deg.
-pub const ATTACK_ATTITUDE_TOLERANCE_DEG: f64 = 0.05;
+pub(crate) const ATTACK_ATTITUDE_TOLERANCE_DEG: f64 = 0.05;
 /// The official distances accepted, m (the world record is 98.48 m; old-rules javelins flew 104.80 m).
-pub const DISTANCE_LIMITS_M: [f64; 2] = [0.0, 150.0];
+pub(crate) const DISTANCE_LIMITS_M: [f64; 2] = [0.0, 150.0];
 /// How far behind the foul line the CG may be at release, m.
-pub const BEHIND_LINE_LIMITS_M: [f64; 2] = [0.0, 10.0];
+pub(crate) const BEHIND_LINE_LIMITS_M: [f64; 2] = [0.0, 10.0];
 /// The most throws a file may have (each is flown, and each athlete optimised).
 pub const MAX_THROWS: usize = 100_000;
 /// A javelin needs this many throws for the fit of its lift and drag.
-pub const MIN_THROWS_FOR_FIT: usize = 3;
+pub(crate) const MIN_THROWS_FOR_FIT: usize = 3;
 
 /// VN from a measured VK(0) and psi(0): the speed/angle relation of docs/flight-model.md inverted (the
 /// relation is VN less a function of psi alone, so VN is VK(0) plus that function).

@@ -232,7 +232,7 @@ pub struct ThrowsError(pub BadRowList);
 
 impl ThrowsError {
     /// The error of these bad rows (at most [`MAX_ROWS_SHOWN`] kept, the rest counted).
-    pub fn of(rows: Vec<BadRow>) -> ThrowsError {
+    pub(crate) fn of(rows: Vec<BadRow>) -> ThrowsError {
         let mut list = BadRowList::default();
         rows.into_iter().for_each(|r| list.push(r));
         ThrowsError(list)
@@ -286,12 +286,12 @@ impl<T> Default for BadRowList<T> {
 
 impl<T> BadRowList<T> {
     /// Keeps `row`, or counts it when the list is full.
-    pub fn push(&mut self, row: T) {
+    pub(crate) fn push(&mut self, row: T) {
         if self.rows.len() < MAX_ROWS_SHOWN { self.rows.push(row) } else { self.more += 1 }
     }
 
     /// True when there is none.
-    pub fn is_empty(&self) -> bool {
+    pub(crate) fn is_empty(&self) -> bool {
         self.rows.is_empty() && self.more == 0
     }
 

@@ -35,12 +35,12 @@ pub use shown::{LoadError, Shown};
 /// noise at 240 Hz this reaches 0.1 m/s, 0.3 deg and 8 deg/s; a tenth of a second does not.
 pub const WINDOW_S: f64 = 0.2;
 /// The fewest samples after release that the fit takes (three coefficients, and residuals to judge them).
-pub const MIN_SAMPLES: usize = 8;
+pub(crate) const MIN_SAMPLES: usize = 8;
 /// The most samples a track may have (a minute at 1000 Hz and more): bounded work for any file.
-pub const MAX_SAMPLES: usize = 200_000;
+pub(crate) const MAX_SAMPLES: usize = 200_000;
 
 /// A point in the lab or the throwing plane, m: x and y horizontal, z up.
-pub type P3 = [f64; 3];
+pub(crate) type P3 = [f64; 3];
 
 /// Where a sample came from in its file, for messages.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]

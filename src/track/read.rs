@@ -61,7 +61,7 @@ pub fn is_c3d(bytes: &[u8]) -> bool {
 
 /// Reads a track from a file's bytes: C3D when the name ends in `.c3d` or the bytes are a C3D file's (and
 /// not text), else the CSV.
-pub fn from_bytes(bytes: &[u8], file: &str, opts: &ReadOptions) -> Result<Track, TrackError> {
+pub(crate) fn from_bytes(bytes: &[u8], file: &str, opts: &ReadOptions) -> Result<Track, TrackError> {
     let named_c3d = std::path::Path::new(file).extension().is_some_and(|e| e.eq_ignore_ascii_case("c3d"));
     let text = std::str::from_utf8(bytes);
     if named_c3d || (is_c3d(bytes) && text.is_err()) {

@@ -20,7 +20,7 @@ pub struct Shown {
 
 impl Shown {
     /// Fits `track` for `model` and flies the release found.
-    pub fn of(track: &Track, model: &dyn crate::aero::AeroModel, name: &str) -> Result<Shown, TrackError> {
+    pub(crate) fn of(track: &Track, model: &dyn crate::aero::AeroModel, name: &str) -> Result<Shown, TrackError> {
         let fitted = fit(track, Geometry::of(model.javelin()), None)?;
         let settings = crate::flight::Settings::default();
         let env = crate::flight::Environment::default();
