@@ -382,7 +382,11 @@ pub(crate) fn check_folder(dir: &Path, files: &[&str]) -> Result<(), WriteError>
 }
 
 /// Refuses a path whose extension is not one of `allowed`; `what` names what the program writes there.
-pub(crate) fn check_extension(path: &Path, allowed: &'static [&'static str], what: &'static str) -> Result<(), WriteError> {
+pub(crate) fn check_extension(
+    path: &Path,
+    allowed: &'static [&'static str],
+    what: &'static str,
+) -> Result<(), WriteError> {
     let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
     if ext.as_deref().is_some_and(|e| allowed.contains(&e)) {
         return Ok(());

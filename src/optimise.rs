@@ -209,7 +209,11 @@ fn landings_of(model: &dyn AeroModel, releases: &[Release], env: &Environment) -
 /// The range and first contact of each release (`None`: it cannot be thrown or flown), on this thread: as
 /// one batch when there are `LOCKSTEP_BATCH_MIN` or more, else one by one (a batch of a few costs as much
 /// as one of sixteen). The same answers either way, where the batch and the single flight agree.
-pub(crate) fn ranges_and_ends(model: &dyn AeroModel, releases: &[Release], env: &Environment) -> Vec<Option<(f64, End)>> {
+pub(crate) fn ranges_and_ends(
+    model: &dyn AeroModel,
+    releases: &[Release],
+    env: &Environment,
+) -> Vec<Option<(f64, End)>> {
     if releases.len() < LOCKSTEP_BATCH_MIN {
         return releases.iter().map(|r| range_of(model, r, env)).collect();
     }

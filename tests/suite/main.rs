@@ -24,6 +24,7 @@ mod readme;
 mod reports;
 mod robustness;
 mod screens;
+mod screenshot;
 mod spread;
 mod throws;
 mod toml_models;
