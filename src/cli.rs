@@ -115,7 +115,7 @@ pub(crate) fn main() -> ExitCode {
         (None, _) if args.replay_size.is_some() && args.replay.is_none() => Err(CliError::usage(
             "--replay-size applies with --replay SCRIPT (a window opened for use takes its saved size)",
         )),
-        (None, _) => open_window(&args).map_err(CliError::Input),
+        (None, _) => open_window(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -128,12 +128,12 @@ pub(crate) fn main() -> ExitCode {
 }
 
 #[cfg(not(feature = "gui"))]
-fn open_window(_args: &Cli) -> Result<(), String> {
-    Err("this build has no window (built without the `gui` feature); see `javelin --help` for the commands".into())
+fn open_window(_args: &Cli) -> Result<(), CliError> {
+    Err(CliError::NoWindow)
 }
 
 #[cfg(feature = "gui")]
-fn open_window(args: &Cli) -> Result<(), String> {
+fn open_window(args: &Cli) -> Result<(), CliError> {
     crate::window::run(crate::window::Options {
         frame_log: args.frame_log.clone(),
         replay: args.replay.clone(),
@@ -141,4 +141,5 @@ fn open_window(args: &Cli) -> Result<(), String> {
         replay_threads: args.replay_threads,
         replay_size: args.replay_size,
     })
+    .map_err(CliError::Window)
 }

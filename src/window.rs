@@ -7,6 +7,7 @@
 
 use crate::driver::{Driver, Tick};
 use crate::fb::{H, W};
+use crate::files::{FileError, WriteError};
 use crate::headless;
 use crate::panel::{PANEL_W, Panel};
 use crate::prefs::Prefs;
@@ -30,28 +31,123 @@ pub struct Options {
     pub replay_size: Option<(u32, u32)>,
 }
 
+/// Why the window did not open, or did not run to the end: worded here, once (the command line prints it with
+/// exit 1).
+#[derive(Debug)]
+pub enum WindowError {
+    /// The frame log cannot be written where `--frame-log` names it (checked before the window opens).
+    FrameLog(WriteError),
+    /// The frame log could not be written at the end.
+    FrameLogWrite(WriteError),
+    /// The replay's folder, or a file its dumps write, cannot be written (`--replay-out`).
+    ReplayOut(WriteError),
+    /// The replay's folder could not be made.
+    ReplayFolder(WriteError),
+    /// A replay's dump: the window's read-back could not be written.
+    ReadBack(ReadBackError),
+    /// The replayed script could not be read.
+    ReplayFile(FileError),
+    /// The replayed script does not parse.
+    ReplayScript {
+        /// The script's file.
+        path: PathBuf,
+        /// Where and why.
+        error: crate::script::ScriptError,
+    },
+    /// The replayed script stopped at a step: an `expect` that failed.
+    Replay {
+        /// The script's file, for the message.
+        script: String,
+        /// The step's line and what went wrong.
+        error: headless::ScriptError,
+    },
+    /// The program quit at a line of the replayed script before its end.
+    QuitEarly {
+        /// The script's file, for the message.
+        script: String,
+        /// The line of the step that quit.
+        line: usize,
+        /// The steps after it, not run.
+        steps_left: usize,
+    },
+    /// There is no display to open the window on.
+    NoDisplay,
+    /// The window could not start (no OpenGL or X11 at run time).
+    NoOpenGl,
+}
+
+/// Why the window's read-back was not written as a PNG file.
+#[derive(Debug)]
+pub enum ReadBackError {
+    /// The read-back's pixels do not fill its size.
+    Size,
+    /// The PNG encoder's error, and the file it was for.
+    Encode(PathBuf, image::ImageError),
+    /// The file could not be written.
+    Write(WriteError),
+}
+
+impl std::fmt::Display for WindowError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            WindowError::FrameLog(e) => write!(f, "--frame-log {e}"),
+            WindowError::FrameLogWrite(e) => write!(f, "the frame log: {e}"),
+            WindowError::ReplayOut(e) => write!(f, "--replay-out {e}"),
+            WindowError::ReplayFolder(e) => write!(f, "--replay-out: {e}"),
+            WindowError::ReadBack(e) => write!(f, "--replay-out {e}"),
+            WindowError::ReplayFile(e) => e.fmt(f),
+            WindowError::ReplayScript { path, error } => write!(f, "{}: {error}", path.display()),
+            WindowError::Replay { script, error } => write!(f, "{script}: {error}"),
+            WindowError::QuitEarly { script, line, steps_left } => write!(
+                f,
+                "{script}: replay line {line}: the program quit here; the {steps_left} steps after it were not run"
+            ),
+            WindowError::NoDisplay => f.write_str(
+                "no display to open the window on (DISPLAY is not set): run it on a desktop, or under \
+                 `xvfb-run -a -s \"-screen 0 1280x1024x24\" javelin`; the subcommands need no display",
+            ),
+            WindowError::NoOpenGl => f.write_str(
+                "the window could not start: it needs OpenGL and X11 at run time \
+                 (Debian/Ubuntu: apt-get install libgl1 libgl1-mesa-dri libx11-6 libxi6 libxcursor1)",
+            ),
+        }
+    }
+}
+
+impl std::fmt::Display for ReadBackError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ReadBackError::Size => f.write_str("read-back size mismatch"),
+            ReadBackError::Encode(path, e) => write!(f, "{}: cannot encode PNG: {e}", path.display()),
+            ReadBackError::Write(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for WindowError {}
+
 /// Every file the window run writes, checked before it opens: the frame log (a new CSV file) and the
 /// replay's folder with the files its `dump NAME` steps write (a run that fails writes nothing).
-fn check_outputs(opts: &Options, replay: Option<&Script>) -> Result<(), String> {
+fn check_outputs(opts: &Options, replay: Option<&Script>) -> Result<(), WindowError> {
     if let Some(path) = &opts.frame_log {
-        crate::files::check_extension(path, &["csv"], "the frame log").map_err(|e| format!("--frame-log {e}"))?;
-        crate::files::check_writable(path, crate::files::Overwrite::Never).map_err(|e| format!("--frame-log {e}"))?;
+        crate::files::check_extension(path, &["csv"], "the frame log").map_err(WindowError::FrameLog)?;
+        crate::files::check_writable(path, crate::files::Overwrite::Never).map_err(WindowError::FrameLog)?;
     }
     if let Some(script) = replay {
         let out = opts.replay_out.clone().unwrap_or_else(|| PathBuf::from("replay"));
         let names = script.dump_files();
         let names: Vec<&str> = names.iter().map(String::as_str).collect();
-        crate::files::check_folder(&out, &names).map_err(|e| format!("--replay-out {e}"))?;
+        crate::files::check_folder(&out, &names).map_err(WindowError::ReplayOut)?;
     }
     Ok(())
 }
 
 /// Opens the window and runs until the user quits.
-pub fn run(opts: Options) -> Result<(), String> {
+pub fn run(opts: Options) -> Result<(), WindowError> {
     let replay = match &opts.replay {
         Some(p) => {
-            let text = crate::files::read_text(p).map_err(|e| e.to_string())?;
-            Some(script::parse(&text).map_err(|e| format!("{}: {e}", p.display()))?)
+            let text = crate::files::read_text(p).map_err(WindowError::ReplayFile)?;
+            Some(script::parse(&text).map_err(|error| WindowError::ReplayScript { path: p.clone(), error })?)
         }
         None => None,
     };
@@ -73,9 +169,7 @@ pub fn run(opts: Options) -> Result<(), String> {
     };
     #[cfg(all(unix, not(target_os = "macos")))]
     if std::env::var_os("DISPLAY").is_none() && std::env::var_os("WAYLAND_DISPLAY").is_none() {
-        return Err("no display to open the window on (DISPLAY is not set): run it on a desktop, or under \
-                    `xvfb-run -a -s \"-screen 0 1280x1024x24\" javelin`; the subcommands need no display"
-            .into());
+        return Err(WindowError::NoDisplay);
     }
     let result = std::rc::Rc::new(std::cell::RefCell::new(Ok(())));
     let out = result.clone();
@@ -86,9 +180,7 @@ pub fn run(opts: Options) -> Result<(), String> {
         });
     }));
     if started.is_err() {
-        return Err("the window could not start: it needs OpenGL and X11 at run time \
-                    (Debian/Ubuntu: apt-get install libgl1 libgl1-mesa-dri libx11-6 libxi6 libxcursor1)"
-            .into());
+        return Err(WindowError::NoOpenGl);
     }
     result.replace(Ok(()))
 }
@@ -117,7 +209,12 @@ fn key_of(k: KeyCode) -> Option<Key> {
     })
 }
 
-async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Option<String>) -> Result<(), String> {
+async fn main_loop(
+    opts: Options,
+    replay: Option<Script>,
+    prefs: Prefs,
+    note: Option<String>,
+) -> Result<(), WindowError> {
     prevent_quit();
     let replaying = replay.is_some();
     let start = match (replaying, opts.replay_threads) {
@@ -128,7 +225,7 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
     let mut app = App::new(start_session(start, &prefs, note));
     let out = opts.replay_out.clone().unwrap_or_else(|| PathBuf::from("replay"));
     if replaying {
-        crate::files::make_folder(&out).map_err(|e| format!("--replay-out: {e}"))?;
+        crate::files::make_folder(&out).map_err(WindowError::ReplayFolder)?;
     }
     let texture = Texture2D::from_rgba8(W as u16, H as u16, &app.render().to_rgba(0));
     texture.set_filter(FilterMode::Nearest);
@@ -153,14 +250,11 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
         }
         let dump = match tick {
             Tick::ExpectFailed { line, text, want, on_screen } => {
-                let e = headless::ScriptError::Expect { line, text, want, on_screen };
-                return Err(format!("{}: {e}", script_name(&opts)));
+                let error = headless::ScriptError::Expect { line, text, want, on_screen };
+                return Err(WindowError::Replay { script: script_name(&opts), error });
             }
             Tick::Quit { line, steps_left } if steps_left > 0 => {
-                return Err(format!(
-                    "{}: replay line {line}: the program quit here; the {steps_left} steps after it were not run",
-                    script_name(&opts)
-                ));
+                return Err(WindowError::QuitEarly { script: script_name(&opts), line, steps_left });
             }
             Tick::Quit { .. } | Tick::Done => break,
             Tick::Dump { name, ink, .. } => Some((name, ink)),
@@ -193,7 +287,7 @@ async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Op
         }
         // A replay's dump: read back what this frame drew (get_screen_data flushes the batched draws).
         if let Some((name, _)) = dump {
-            save_read_back(&out.join(format!("{name}.png"))).map_err(|e| format!("--replay-out {e}"))?;
+            save_read_back(&out.join(format!("{name}.png"))).map_err(WindowError::ReadBack)?;
         }
         log.push((get_frame_time() * 1000.0, started.elapsed().as_secs_f32() * 1000.0));
         next_frame().await;
@@ -400,7 +494,7 @@ fn script_name(opts: &Options) -> String {
 }
 
 /// Saves the window's contents (rows come bottom-up from `get_screen_data`) as a PNG.
-fn save_read_back(path: &Path) -> Result<(), String> {
+fn save_read_back(path: &Path) -> Result<(), ReadBackError> {
     let img = get_screen_data();
     let (w, h) = (img.width as usize, img.height as usize);
     let mut rgb = Vec::with_capacity(w * h * 3);
@@ -409,18 +503,17 @@ fn save_read_back(path: &Path) -> Result<(), String> {
             rgb.extend_from_slice(&px[..3]);
         }
     }
-    let img = image::RgbImage::from_raw(w as u32, h as u32, rgb).ok_or("read-back size mismatch")?;
+    let img = image::RgbImage::from_raw(w as u32, h as u32, rgb).ok_or(ReadBackError::Size)?;
     let mut bytes = Vec::new();
     img.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
-        .map_err(|e| format!("{}: cannot encode PNG: {e}", path.display()))?;
-    crate::files::write_file(path, &bytes, crate::files::Overwrite::Never).map_err(|e| e.to_string())
+        .map_err(|e| ReadBackError::Encode(path.to_path_buf(), e))?;
+    crate::files::write_file(path, &bytes, crate::files::Overwrite::Never).map_err(ReadBackError::Write)
 }
 
-fn write_frame_log(path: &Path, log: &[(f32, f32)]) -> Result<(), String> {
+fn write_frame_log(path: &Path, log: &[(f32, f32)]) -> Result<(), WindowError> {
     let mut text = String::from("frame,dt_ms,work_ms\n");
     for (i, (dt, work)) in log.iter().enumerate() {
         text += &format!("{i},{dt:.3},{work:.3}\n");
     }
-    crate::files::write_file(path, text.as_bytes(), crate::files::Overwrite::Never)
-        .map_err(|e| format!("the frame log: {e}"))
+    crate::files::write_file(path, text.as_bytes(), crate::files::Overwrite::Never).map_err(WindowError::FrameLogWrite)
 }

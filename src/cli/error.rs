@@ -8,7 +8,10 @@
 
 use crate::catalog::ModelError;
 use crate::files::{FileError, WriteError};
+use crate::headless::{SaveError, ScriptError, ShotError};
+use crate::inputs::ReleaseProblems;
 use std::fmt;
+use std::path::PathBuf;
 
 /// The exit code of bad input or a file.
 pub const EXIT_INPUT: u8 = 1;
@@ -56,6 +59,37 @@ pub enum CliError {
     Figure(crate::report::FigureError),
     /// The standard output could not be written (exit 1).
     Output(std::io::Error),
+    /// Release values outside their hard limits, each with the flag that gave it (exit 1).
+    Refused(ReleaseProblems),
+    /// A screen that could not be set up for `shot`, with the flag that would set it up where one does (exit 1).
+    Shot(ShotError),
+    /// A screen that could not be written as a PNG file, and the flag that named it (exit 1).
+    Save {
+        /// The flag that named the file.
+        flag: &'static str,
+        /// What the writer or the encoder said.
+        error: SaveError,
+    },
+    /// A keystroke script that does not parse (exit 1).
+    ScriptFile {
+        /// The script's file.
+        file: PathBuf,
+        /// Where and why.
+        error: crate::script::ScriptError,
+    },
+    /// A keystroke script that ran and failed: a step's file, or an `expect` (exit 1).
+    Script {
+        /// The script's file.
+        file: PathBuf,
+        /// The step's line and what went wrong.
+        error: ScriptError,
+    },
+    /// The window did not open or did not run to the end (exit 1).
+    #[cfg(feature = "gui")]
+    Window(crate::window::WindowError),
+    /// This build has no window (built without the feature `gui`; exit 1).
+    #[cfg(not(feature = "gui"))]
+    NoWindow,
     /// Bad input, worded by the command that found it: a value outside its range, a file's problem (exit 1).
     Input(String),
 }
@@ -73,7 +107,16 @@ impl CliError {
             | CliError::Flag(_)
             | CliError::Figure(_)
             | CliError::Output(_)
+            | CliError::Refused(_)
+            | CliError::Shot(_)
+            | CliError::Save { .. }
+            | CliError::ScriptFile { .. }
+            | CliError::Script { .. }
             | CliError::Input(_) => EXIT_INPUT,
+            #[cfg(feature = "gui")]
+            CliError::Window(_) => EXIT_INPUT,
+            #[cfg(not(feature = "gui"))]
+            CliError::NoWindow => EXIT_INPUT,
         }
     }
 
@@ -105,6 +148,24 @@ impl fmt::Display for CliError {
             CliError::Flag(p) => p.fmt(f),
             CliError::Figure(e) => e.fmt(f),
             CliError::Output(e) => write!(f, "cannot write the output: {e}"),
+            CliError::Refused(p) => {
+                let lines: Vec<String> = p.refused.iter().map(|p| format!("--{}: {p}", p.var.key())).collect();
+                f.write_str(&lines.join("\n"))
+            }
+            // The screens that need a flag say which.
+            CliError::Shot(e @ ShotError::DesignNeedsProfile(_)) => write!(f, "{e}: --model NAME"),
+            CliError::Shot(e @ ShotError::ThrowsNeedsFile) => write!(f, "{e}: --throws FILE"),
+            CliError::Shot(e) => e.fmt(f),
+            CliError::Save { flag, error } => write!(f, "{flag} {error}"),
+            // The script's own words name its line; the file is named here.
+            CliError::ScriptFile { file, error } => write!(f, "{}: {error}", file.display()),
+            CliError::Script { file, error } => write!(f, "{}: {error}", file.display()),
+            #[cfg(feature = "gui")]
+            CliError::Window(e) => e.fmt(f),
+            #[cfg(not(feature = "gui"))]
+            CliError::NoWindow => f.write_str(
+                "this build has no window (built without the `gui` feature); see `javelin --help` for the commands",
+            ),
         }
     }
 }

@@ -157,10 +157,7 @@ impl ReleaseArgs {
                     eprintln!("caution: {c}");
                 }
             }
-            Err(refusals) => {
-                let lines: Vec<String> = refusals.refused.iter().map(|p| format!("--{}: {p}", p.var.key())).collect();
-                return Err(CliError::Input(lines.join("\n")));
-            }
+            Err(refusals) => return Err(CliError::Refused(refusals)),
         }
         Ok((model, release, self.environment()?))
     }

@@ -64,11 +64,7 @@ pub fn shot(a: ShotArgs) -> Result<(), CliError> {
     session.set_release(r);
     session.set_env(env);
     let opts = crate::headless::ShotOptions { time_s: time, graph, var, throws };
-    let app = crate::headless::shot(session, &screen, &opts).map_err(|e| match e {
-        crate::headless::ShotError::DesignNeedsProfile(_) => format!("{e}: --model NAME"),
-        crate::headless::ShotError::ThrowsNeedsFile => format!("{e}: --throws FILE"),
-        other => other.to_string(),
-    })?;
+    let app = crate::headless::shot(session, &screen, &opts).map_err(CliError::Shot)?;
     let ink = if bw { crate::fb::Ink::BlackAndWhite } else { crate::fb::Ink::Colour { phase: flash_phase.into() } };
     let frame = app.render();
     if let Some(t) = &texts {
@@ -76,18 +72,18 @@ pub fn shot(a: ShotArgs) -> Result<(), CliError> {
         crate::files::write_file(t, json.as_bytes(), overwrite).map_err(|e| CliError::write("--texts", e))?;
     }
     crate::headless::save_png(&frame, &out, ink, scale.into(), overwrite).map_err(|e| match e {
-        crate::headless::SaveError::Write(crate::files::WriteError::Exists(_)) if !force => {
-            CliError::Input(format!("--out {e} (--force overwrites it)"))
+        crate::headless::SaveError::Write(error @ crate::files::WriteError::Exists(_)) if !force => {
+            CliError::Exists { flag: "--out", error, force: Some("--force") }
         }
         crate::headless::SaveError::Write(e) => CliError::write("--out", e),
-        e => CliError::Input(format!("--out {e}")),
+        error => CliError::Save { flag: "--out", error },
     })
 }
 
 /// `javelin script`: runs a keystroke script headless and prints the files it wrote.
 pub fn script(a: ScriptArgs) -> Result<(), CliError> {
     let text = crate::files::read_text(&a.file)?;
-    let steps = crate::script::parse(&text).map_err(|e| format!("{}: {e}", a.file.display()))?;
+    let steps = crate::script::parse(&text).map_err(|error| CliError::ScriptFile { file: a.file.clone(), error })?;
     let mut session = user_session();
     if let Some(m) = a.model {
         crate::headless::select_model(&mut session, &m)?;
@@ -95,8 +91,7 @@ pub fn script(a: ScriptArgs) -> Result<(), CliError> {
     let mut app = crate::screens::App::new(session);
     let written = crate::headless::run(&mut app, &steps, &a.out_dir).map_err(|e| match e {
         crate::headless::ScriptError::Folder(e) => CliError::write("--out-dir", e),
-        // The script's own words name its line; the file is named here.
-        e => CliError::Input(format!("{}: {e}", a.file.display())),
+        error => CliError::Script { file: a.file.clone(), error },
     })?;
     for p in written {
         println!("{}", p.display());
