@@ -35,7 +35,8 @@ fn modules() -> BTreeMap<String, String> {
         let top = rel.components().next().unwrap().as_os_str().to_string_lossy().trim_end_matches(".rs").to_string();
         out.entry(top).or_default().push_str(&text);
     }
-    // The binary's modules are the edge, not the library.
+    // The edge, not the core: the binary's entry (`main`), the crate root (`lib`), and the command line and the
+    // window, crate-private modules of the library that only the binary runs (with the window's panel).
     for bin in ["main", "lib", "cli", "window", "panel"] {
         out.remove(bin);
     }
@@ -281,5 +282,65 @@ fn architecture_md_is_a_map_of_at_most_250_lines() {
     assert!(text.lines().count() <= 250, "ARCHITECTURE.md has {} lines", text.lines().count());
     for m in modules().keys() {
         assert!(text.contains(&format!("src/{m}")), "ARCHITECTURE.md's code map lacks src/{m}");
+    }
+}
+
+/// The library's interface (ARCHITECTURE.md, the public surface): the modules a user reaches from the crate root.
+const PUBLIC: [&str; 19] = [
+    "aero",
+    "batch",
+    "catalog",
+    "design",
+    "evaluate",
+    "files",
+    "flight",
+    "inputs",
+    "optimise",
+    "plugin",
+    "profile",
+    "progress",
+    "report",
+    "rules",
+    "screenshot",
+    "spread",
+    "table",
+    "throws",
+    "track",
+];
+
+/// The internals: private to the crate, reached by the tests only through `javelin::testing`.
+const INTERNAL: [&str; 14] = [
+    "cli", "driver", "dsc", "fb", "headless", "kernel", "lanes", "panel", "prefs", "screens", "script", "sha256",
+    "text", "window",
+];
+
+/// The crate root declares the public modules `pub mod` and the internals plain `mod`, never public again (nor
+/// re-exported whole, `pub use`): a module made public by a keyword would widen the library's interface unseen.
+#[test]
+fn the_internal_modules_stay_private_and_the_public_ones_are_the_interface() {
+    let lib = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("src/lib.rs")).unwrap();
+    let lib = code(&lib);
+    let declared = |prefix: &str| -> BTreeSet<String> {
+        lib.lines().filter_map(|l| l.trim().strip_prefix(prefix)?.strip_suffix(';').map(str::to_string)).collect()
+    };
+    let public = declared("pub mod ");
+    assert_eq!(public, PUBLIC.iter().map(|m| m.to_string()).collect(), "the crate root's public modules");
+    let private = declared("mod ");
+    for m in INTERNAL {
+        assert!(private.contains(m), "the internal module {m} is not declared `mod {m};` in src/lib.rs");
+        for widened in [format!("pub use {m};"), format!("pub use crate::{m};")] {
+            assert!(!lib.contains(&widened), "src/lib.rs has `{widened}`: {m} is internal");
+        }
+        assert!(
+            !lib.contains(&format!("pub use self::{m}")) && !lib.contains(&format!("pub use {m}::")),
+            "src/lib.rs re-exports from the internal module {m} at the crate root"
+        );
+    }
+    // Every module of src/ is one or the other.
+    for m in modules().keys().chain(["cli", "window", "panel"].map(String::from).iter()) {
+        assert!(
+            PUBLIC.contains(&m.as_str()) || INTERNAL.contains(&m.as_str()),
+            "src/{m} is neither public nor internal"
+        );
     }
 }
