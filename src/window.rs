@@ -209,12 +209,10 @@ fn key_of(k: KeyCode) -> Option<Key> {
     })
 }
 
-async fn main_loop(
-    opts: Options,
-    replay: Option<Script>,
-    prefs: Prefs,
-    note: Option<String>,
-) -> Result<(), WindowError> {
+/// What a run of the window gives.
+type Ran = Result<(), WindowError>;
+
+async fn main_loop(opts: Options, replay: Option<Script>, prefs: Prefs, note: Option<String>) -> Ran {
     prevent_quit();
     let replaying = replay.is_some();
     let start = match (replaying, opts.replay_threads) {
