@@ -377,7 +377,7 @@ pub const SHOT_SCREENS: [&str; 16] = [
 pub struct ShotOptions {
     /// Flight time for the flight screen (None: at landing).
     pub time_s: Option<f64>,
-    /// Graph key (see [`crate::screens::GRAPHS`], or `any:COLUMN[:x]`).
+    /// Graph key (see `screens::GRAPHS`, or `any:COLUMN[:x]`).
     pub graph: Option<String>,
     /// The variable flashing on the input screen or explained on the help screen.
     pub var: Option<Var>,

@@ -40,7 +40,7 @@ impl Segment {
 }
 
 /// The segments between consecutive stations.
-pub fn segments(stations: &[[f64; 2]]) -> Vec<Segment> {
+pub(crate) fn segments(stations: &[[f64; 2]]) -> Vec<Segment> {
     let mut out: Vec<Segment> = Vec::with_capacity(stations.len());
     if let Some(first) = stations.first()
         && first[1] > 0.0
