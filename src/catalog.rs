@@ -151,9 +151,8 @@ pub fn is_library(path: &Path) -> bool {
 pub fn load_path(path: &Path) -> Result<Model, ModelError> {
     if is_library(path) {
         // Said as a file problem (`lib.so: no such file`), before the plugin loader would say it as its own.
-        if let Some((kind, why)) = crate::files::regular_file_problem(path) {
-            let e = crate::files::FileError { path: path.to_path_buf(), line: None, kind, message: why };
-            return Err(ModelError::File(e));
+        if let Some(kind) = crate::files::regular_file_problem(path) {
+            return Err(ModelError::File(crate::files::FileError::new(path, kind)));
         }
         return plugin::load(path).map(|m| Arc::new(m) as Model).map_err(ModelError::Plugin);
     }

@@ -15,71 +15,177 @@ use std::path::{Path, PathBuf};
 /// The largest text file read, bytes.
 pub const MAX_TEXT_BYTES: u64 = 16 << 20;
 
-/// Why a file could not be read as text.
-#[derive(Debug, Clone, PartialEq)]
+/// Why a file could not be read as text: the file, the line when the problem has one, and what is wrong (its
+/// details as data; the words are made once, by `Display`).
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct FileError {
     /// The file.
     pub path: PathBuf,
     /// The line, when the problem has one (a byte that is not UTF-8).
     pub line: Option<usize>,
-    /// What kind of problem it is (for a program, and for tests to match).
+    /// What is wrong (for a program, and for tests to match).
     pub kind: FileProblem,
-    /// What is wrong, in words.
-    pub message: String,
 }
 
-/// The kinds of [`FileError`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// The kinds of [`FileError`], each with its details (docs/bad-input.md).
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum FileProblem {
-    /// Nothing is there (or a link leads nowhere).
-    Missing,
-    /// Something other than a regular file: a folder, a device, a FIFO, a socket.
-    NotRegular,
-    /// Larger than [`MAX_TEXT_BYTES`].
-    TooLarge,
+    /// Nothing is there, or a symbolic link leads nowhere (to nothing, or round in a loop).
+    Missing {
+        /// The link's target as the link reads, when the name is a link that cannot be followed.
+        link_to: Option<PathBuf>,
+    },
+    /// Something other than a regular file: a folder, a device, a FIFO, a socket, itself or at the end of a
+    /// symbolic link.
+    NotRegular {
+        /// What is there.
+        thing: Thing,
+        /// Whether the name is a symbolic link to it.
+        through_link: bool,
+    },
+    /// Larger than the reader takes ([`MAX_TEXT_BYTES`] for text).
+    TooLarge {
+        /// The most the reader takes, bytes.
+        most_bytes: u64,
+        /// What the reader reads, in a word with its article ("a file", "a track").
+        what: &'static str,
+    },
     /// A byte that is not UTF-8 (the error's line is where).
-    NotUtf8,
+    NotUtf8 {
+        /// The byte.
+        byte: u8,
+    },
     /// The system refused to read it (permissions, ...).
-    Unreadable,
+    Unreadable(IoCause),
+}
+
+/// What is at a name instead of a regular file (or a folder).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Thing {
+    /// A folder.
+    Folder,
+    /// A named pipe (FIFO).
+    Fifo,
+    /// A character or block device.
+    Device,
+    /// A socket.
+    Socket,
+    /// Anything else that is not a regular file.
+    Other,
+}
+
+/// Why the system refused, as data: its [`std::io::ErrorKind`], and the system's own error number when it
+/// gave one (its words are the system's: "Permission denied (os error 13)").
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct IoCause {
+    /// The kind of error.
+    pub kind: std::io::ErrorKind,
+    /// The system's error number, when the error came from the system.
+    pub os_code: Option<i32>,
+}
+
+impl From<&std::io::Error> for IoCause {
+    fn from(e: &std::io::Error) -> IoCause {
+        IoCause { kind: e.kind(), os_code: e.raw_os_error() }
+    }
+}
+
+impl fmt::Display for IoCause {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.os_code {
+            Some(code) => std::io::Error::from_raw_os_error(code).fmt(f),
+            None => self.kind.fmt(f),
+        }
+    }
+}
+
+impl Thing {
+    fn of(m: &std::fs::Metadata) -> Thing {
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::FileTypeExt;
+            let t = m.file_type();
+            if t.is_fifo() {
+                return Thing::Fifo;
+            }
+            if t.is_char_device() || t.is_block_device() {
+                return Thing::Device;
+            }
+            if t.is_socket() {
+                return Thing::Socket;
+            }
+        }
+        if m.is_dir() { Thing::Folder } else { Thing::Other }
+    }
+}
+
+impl fmt::Display for Thing {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Thing::Fifo => "a named pipe (FIFO), not a regular file",
+            Thing::Device => "a device, not a regular file",
+            Thing::Socket => "a socket, not a regular file",
+            Thing::Folder => "a directory, not a file",
+            Thing::Other => "not a regular file",
+        })
+    }
+}
+
+impl fmt::Display for FileProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FileProblem::Missing { link_to: None } => f.write_str("no such file"),
+            FileProblem::Missing { link_to: Some(target) } => {
+                write!(f, "a symbolic link to {}, which does not exist", target.display())
+            }
+            FileProblem::NotRegular { thing, through_link: false } => thing.fmt(f),
+            FileProblem::NotRegular { thing, through_link: true } => write!(f, "a symbolic link to {thing}"),
+            FileProblem::TooLarge { most_bytes, what } => {
+                write!(f, "larger than {} MB: not {what} this program reads", most_bytes >> 20)
+            }
+            FileProblem::NotUtf8 { byte } => write!(f, "byte {byte:#04x} is not UTF-8 text (save the file as UTF-8)"),
+            FileProblem::Unreadable(cause) => write!(f, "cannot read: {cause}"),
+        }
+    }
 }
 
 impl fmt::Display for FileError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self.line {
-            Some(l) => write!(f, "{}:{l}: {}", self.path.display(), self.message),
-            None => write!(f, "{}: {}", self.path.display(), self.message),
+            Some(l) => write!(f, "{}:{l}: {}", self.path.display(), self.kind),
+            None => write!(f, "{}: {}", self.path.display(), self.kind),
         }
     }
 }
 
 impl std::error::Error for FileError {}
 
+impl FileError {
+    /// A problem of the whole file (no line).
+    pub fn new(path: &Path, kind: FileProblem) -> FileError {
+        FileError { path: path.to_path_buf(), line: None, kind }
+    }
+}
+
 /// What kind of thing is at `path`, in words, when it is not a regular file (`None` when it is one).
 pub fn not_a_regular_file(path: &Path) -> Option<String> {
-    regular_file_problem(path).map(|(_, words)| words)
+    regular_file_problem(path).map(|p| p.to_string())
 }
 
-/// [`not_a_regular_file`] with the kind of problem.
-pub fn regular_file_problem(path: &Path) -> Option<(FileProblem, String)> {
-    let words = not_regular_words(path)?;
-    let missing = std::fs::metadata(path).is_err_and(|e| e.kind() == std::io::ErrorKind::NotFound);
-    Some((if missing { FileProblem::Missing } else { FileProblem::NotRegular }, words))
-}
-
-fn not_regular_words(path: &Path) -> Option<String> {
+/// What is at `path` when it is not a regular file or a link to one (`None` when it is one).
+pub fn regular_file_problem(path: &Path) -> Option<FileProblem> {
     match std::fs::symlink_metadata(path) {
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Some("no such file".into()),
-        Err(e) => Some(format!("cannot read: {e}")),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Some(FileProblem::Missing { link_to: None }),
+        Err(e) => Some(FileProblem::Unreadable(IoCause::from(&e))),
         Ok(m) if m.file_type().is_symlink() => match std::fs::metadata(path) {
-            Err(_) => Some(format!(
-                "a symbolic link to {}, which does not exist",
-                std::fs::read_link(path).map_or_else(|_| "?".into(), |t| t.display().to_string())
-            )),
+            Err(_) => Some(FileProblem::Missing { link_to: std::fs::read_link(path).ok() }),
             Ok(t) if t.is_file() => None,
-            Ok(t) => Some(format!("a symbolic link to {}", kind(&t))),
+            Ok(t) => Some(FileProblem::NotRegular { thing: Thing::of(&t), through_link: true }),
         },
         Ok(m) if m.is_file() => None,
-        Ok(m) => Some(kind(&m)),
+        Ok(m) => Some(FileProblem::NotRegular { thing: Thing::of(&m), through_link: false }),
     }
 }
 
@@ -112,51 +218,34 @@ pub fn exists(path: &Path) -> bool {
 }
 
 fn kind(m: &std::fs::Metadata) -> String {
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::FileTypeExt;
-        let t = m.file_type();
-        if t.is_fifo() {
-            return "a named pipe (FIFO), not a regular file".into();
-        }
-        if t.is_char_device() || t.is_block_device() {
-            return "a device, not a regular file".into();
-        }
-        if t.is_socket() {
-            return "a socket, not a regular file".into();
-        }
+    Thing::of(m).to_string()
+}
+
+/// Reads at most `most_bytes` of a regular file (`what` says what it is to the user: "a track"), or says why
+/// not.
+pub fn read_bytes_at_most(path: &Path, most_bytes: u64, what: &'static str) -> Result<Vec<u8>, FileError> {
+    let fail = |kind: FileProblem| FileError::new(path, kind);
+    if let Some(kind) = regular_file_problem(path) {
+        return Err(fail(kind));
     }
-    if m.is_dir() { "a directory, not a file".into() } else { "not a regular file".into() }
+    let unreadable = |e: std::io::Error| fail(FileProblem::Unreadable(IoCause::from(&e)));
+    let file = std::fs::File::open(path).map_err(unreadable)?;
+    let mut bytes = Vec::new();
+    file.take(most_bytes + 1).read_to_end(&mut bytes).map_err(unreadable)?;
+    if bytes.len() as u64 > most_bytes {
+        return Err(fail(FileProblem::TooLarge { most_bytes, what }));
+    }
+    Ok(bytes)
 }
 
 /// Reads a regular file of at most [`MAX_TEXT_BYTES`] as UTF-8 text (a BOM is kept for the caller).
 pub fn read_text(path: &Path) -> Result<String, FileError> {
-    let fail = |line: Option<usize>, kind: FileProblem, message: String| FileError {
-        path: path.to_path_buf(),
-        line,
-        kind,
-        message,
-    };
-    if let Some((kind, why)) = regular_file_problem(path) {
-        return Err(fail(None, kind, why));
-    }
-    let unreadable = |e: std::io::Error| fail(None, FileProblem::Unreadable, format!("cannot read: {e}"));
-    let file = std::fs::File::open(path).map_err(unreadable)?;
-    let mut bytes = Vec::new();
-    file.take(MAX_TEXT_BYTES + 1).read_to_end(&mut bytes).map_err(unreadable)?;
-    if bytes.len() as u64 > MAX_TEXT_BYTES {
-        let words = format!("larger than {} MB: not a file this program reads", MAX_TEXT_BYTES >> 20);
-        return Err(fail(None, FileProblem::TooLarge, words));
-    }
+    let bytes = read_bytes_at_most(path, MAX_TEXT_BYTES, "a file")?;
     String::from_utf8(bytes).map_err(|e| {
         let at = e.utf8_error().valid_up_to();
         let bytes = e.as_bytes();
         let line = bytes[..at].iter().filter(|&&b| b == b'\n').count() + 1;
-        fail(
-            Some(line),
-            FileProblem::NotUtf8,
-            format!("byte {:#04x} is not UTF-8 text (save the file as UTF-8)", bytes[at]),
-        )
+        FileError { path: path.to_path_buf(), line: Some(line), kind: FileProblem::NotUtf8 { byte: bytes[at] } }
     })
 }
 

@@ -196,19 +196,8 @@ pub fn read_track(
 ) -> Result<crate::track::Shown, crate::track::LoadError> {
     use crate::track::LoadError;
     let p = Path::new(path);
-    use crate::files::FileProblem;
-    let fail = |kind: FileProblem, message: String| {
-        LoadError::File(crate::files::FileError { path: p.to_path_buf(), line: None, kind, message })
-    };
-    if let Some((kind, why)) = crate::files::regular_file_problem(p) {
-        return Err(fail(kind, why));
-    }
-    match crate::files::size(p) {
-        Ok(n) if n <= 8 * crate::files::MAX_TEXT_BYTES => {}
-        Ok(_) => return Err(fail(FileProblem::TooLarge, "too large: not a track this program reads".into())),
-        Err(e) => return Err(fail(FileProblem::Unreadable, format!("cannot read: {e}"))),
-    }
-    let bytes = crate::files::read_bytes(p).map_err(|e| fail(FileProblem::Unreadable, format!("cannot read: {e}")))?;
+    let most = 8 * crate::files::MAX_TEXT_BYTES;
+    let bytes = crate::files::read_bytes_at_most(p, most, "a track").map_err(LoadError::File)?;
     let track = crate::track::read::from_bytes(&bytes, path, &crate::track::ReadOptions::default())
         .map_err(LoadError::Track)?;
     let name = p.file_name().map_or_else(|| path.to_string(), |n| n.to_string_lossy().into_owned());

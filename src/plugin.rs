@@ -112,10 +112,10 @@ pub enum PluginError {
 /// Why a file is not a shared library this program can open ([`check_library_file`]).
 #[derive(Debug, Clone, PartialEq)]
 pub enum LibraryProblem {
-    /// Not a regular file: what is there, in words.
-    NotAFile(String),
+    /// Not a regular file: what is there.
+    NotAFile(crate::files::FileProblem),
     /// The system could not read it.
-    Unreadable(String),
+    Unreadable(crate::files::IoCause),
     /// Larger than [`MAX_LIBRARY_BYTES`].
     TooLarge(u64),
     /// No ELF header.
@@ -146,7 +146,7 @@ impl fmt::Display for LibraryProblem {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let not = "not a shared library of this platform";
         match self {
-            LibraryProblem::NotAFile(why) => f.write_str(why),
+            LibraryProblem::NotAFile(why) => why.fmt(f),
             LibraryProblem::Unreadable(e) => write!(f, "cannot read: {e}"),
             LibraryProblem::TooLarge(n) => {
                 write!(f, "{n} bytes is larger than a plugin can be (at most {MAX_LIBRARY_BYTES})")
@@ -287,16 +287,17 @@ pub const MAX_LIBRARY_BYTES: u64 = 1 << 30;
 /// dynamic loader sees it: on ELF systems the header (class, byte order, machine, a shared object) and that
 /// every segment and the section table lie inside the file. Elsewhere only that it is a regular file.
 pub fn check_library_file(path: &Path) -> Result<(), LibraryProblem> {
-    if let Some(why) = crate::files::not_a_regular_file(path) {
+    if let Some(why) = crate::files::regular_file_problem(path) {
         return Err(LibraryProblem::NotAFile(why));
     }
-    let len = crate::files::size(path).map_err(|e| LibraryProblem::Unreadable(e.to_string()))?;
+    let unreadable = |e: std::io::Error| LibraryProblem::Unreadable(crate::files::IoCause::from(&e));
+    let len = crate::files::size(path).map_err(unreadable)?;
     if len > MAX_LIBRARY_BYTES {
         return Err(LibraryProblem::TooLarge(len));
     }
     #[cfg(all(unix, not(target_vendor = "apple"), target_pointer_width = "64"))]
     {
-        let head = crate::files::read_head(path, 64 * 1024).map_err(|e| LibraryProblem::Unreadable(e.to_string()))?;
+        let head = crate::files::read_head(path, 64 * 1024).map_err(unreadable)?;
         check_elf(&head, len)?;
     }
     Ok(())

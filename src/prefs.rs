@@ -9,20 +9,18 @@ use serde::Serialize;
 
 /// Checks one `[release]` value of a settings file as the input screen checks a typed value (hard limits
 /// of `help/inputs.toml`); a bad one is reported through `say` and the default kept.
-fn check_release_value(r: &mut Release, key: &str, v: &toml::Value, say: &mut dyn FnMut(String)) {
+fn check_release_value(r: &mut Release, key: &str, v: &toml::Value, say: &mut dyn FnMut(PrefsKind)) {
     use crate::flight::SpeedKind;
     use crate::inputs::{Var, Verdict, check};
     match (key, v) {
         ("speed_kind", toml::Value::String(s)) if s == "nominal" => return r.speed_kind = SpeedKind::Nominal,
         ("speed_kind", toml::Value::String(s)) if s == "at_release" => return r.speed_kind = SpeedKind::AtRelease,
-        ("speed_kind", _) => {
-            return say(format!("release.{key} must be \"nominal\" or \"at_release\"; the default is used"));
-        }
+        ("speed_kind", _) => return say(PrefsKind::NotOneOf { expected: "\"nominal\" or \"at_release\"" }),
         // Settings saved before the speed had a kind of its own.
         ("speed_is_nominal", toml::Value::Boolean(b)) => {
             return r.speed_kind = if *b { SpeedKind::Nominal } else { SpeedKind::AtRelease };
         }
-        ("speed_is_nominal", _) => return say(format!("release.{key} must be true or false; the default is used")),
+        ("speed_is_nominal", _) => return say(PrefsKind::NotOneOf { expected: "true or false" }),
         _ => {}
     }
     let var = match key {
@@ -32,22 +30,15 @@ fn check_release_value(r: &mut Release, key: &str, v: &toml::Value, say: &mut dy
         "pitch_rate_dps" => Var::PitchRate,
         "height_m" => Var::Height,
         "wind_mps" => Var::Wind,
-        _ => return say(format!("unknown setting 'release.{key}' (ignored)")),
+        _ => return say(PrefsKind::Unknown),
     };
     let value = match v {
         toml::Value::Float(f) => *f,
         toml::Value::Integer(i) => *i as f64,
-        other => {
-            return say(format!("release.{key} must be a number, found {}; the default is used", other.type_str()));
-        }
+        other => return say(PrefsKind::NotANumber { found: other.type_str() }),
     };
     match check(var, value) {
-        Verdict::Refused(_) => say(format!(
-            "release.{key} = {} is outside the limits ({}); the default {} is used",
-            crate::text::num(value),
-            var.spec().limits_text(),
-            crate::text::num(var.get(r))
-        )),
+        Verdict::Refused(_) => say(PrefsKind::OutsideLimits { var, value, default: var.get(r) }),
         Verdict::Fine | Verdict::Caution(_) => var.set(r, value),
     }
 }
@@ -100,34 +91,101 @@ impl Default for Prefs {
     }
 }
 
-/// One problem found in a settings file, with its line when it has one.
+/// One problem found in a settings file: where it is (its line, its setting) and what is wrong (its details as
+/// data; the words, with what was used instead, are made once by `Display`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PrefsProblem {
     /// 1-based line in the file.
     pub line: Option<usize>,
-    /// What kind of problem it is (for tests to match).
+    /// The setting, by its dotted key (`release.speed_mps`, `format`), when the problem is one setting's.
+    pub key: Option<String>,
+    /// What is wrong (for tests to match).
     pub kind: PrefsKind,
-    /// What was wrong and what was used instead.
-    pub message: String,
 }
 
 /// The kinds of [`PrefsProblem`].
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum PrefsKind {
     /// The file could not be read (the defaults are used).
     File(crate::files::FileProblem),
-    /// The file is not TOML (the defaults are used).
-    Syntax,
-    /// One setting, by its dotted key (`release.speed_mps`, `format`): a bad value replaced by the default, or
-    /// a setting this program does not have.
-    Setting(String),
+    /// The file is not TOML, in the TOML reader's words (the defaults are used).
+    Syntax(String),
+    /// Another settings format than 1, or none (the defaults are used).
+    Format {
+        /// The format the file gives, when it gives a number.
+        found: Option<i64>,
+    },
+    /// A setting this program does not have (ignored).
+    Unknown,
+    /// A value that is not one of those the setting takes (the default is used).
+    NotOneOf {
+        /// The values it takes, in words (`true or false`).
+        expected: &'static str,
+    },
+    /// A release value that is not a number (the default is used).
+    NotANumber {
+        /// The TOML type found (`string`).
+        found: &'static str,
+    },
+    /// A release value outside the hard limits of `help/inputs.toml` (the default is used).
+    OutsideLimits {
+        /// The release variable.
+        var: crate::inputs::Var,
+        /// The value found.
+        value: f64,
+        /// The default used instead.
+        default: f64,
+    },
+    /// A window size outside its range (the default is used).
+    OutsideRange {
+        /// The value found.
+        value: i64,
+        /// The least allowed.
+        lo: u32,
+        /// The most allowed.
+        hi: u32,
+        /// Its unit.
+        unit: &'static str,
+    },
+    /// A name a screen or a terminal cannot show as it is (`text::text_problem`'s words; the default is used).
+    Text(String),
+    /// A setting of another TOML type than its own (the default is used).
+    WrongType {
+        /// The TOML type found (`array`).
+        found: &'static str,
+    },
 }
 
 impl std::fmt::Display for PrefsProblem {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self.line {
-            Some(l) => write!(f, "line {l}: {}", self.message),
-            None => f.write_str(&self.message),
+        use crate::text::num;
+        if let Some(l) = self.line {
+            write!(f, "line {l}: ")?;
+        }
+        let key = self.key.as_deref().unwrap_or("?");
+        match &self.kind {
+            PrefsKind::File(problem) => write!(f, "{problem}; the defaults are used"),
+            PrefsKind::Syntax(words) => write!(f, "{words}; the defaults are used"),
+            PrefsKind::Format { found } => {
+                let found = found.map_or_else(|| "none".to_string(), |n| n.to_string());
+                write!(f, "settings format {found}, this program reads format 1; the defaults are used")
+            }
+            PrefsKind::Unknown => write!(f, "unknown setting '{key}' (ignored)"),
+            PrefsKind::NotOneOf { expected } => write!(f, "{key} must be {expected}; the default is used"),
+            PrefsKind::NotANumber { found } => write!(f, "{key} must be a number, found {found}; the default is used"),
+            PrefsKind::OutsideLimits { var, value, default } => write!(
+                f,
+                "{key} = {} is outside the limits ({}); the default {} is used",
+                num(*value),
+                var.spec().limits_text(),
+                num(*default)
+            ),
+            PrefsKind::OutsideRange { value, lo, hi, unit } => {
+                write!(f, "{key} = {value} is outside {lo} to {hi} {unit}; the default is used")
+            }
+            PrefsKind::Text(why) => write!(f, "{key} {why}; the default is used"),
+            PrefsKind::WrongType { found } => write!(f, "{key} has the wrong type ({found}); the default is used"),
         }
     }
 }
@@ -163,29 +221,24 @@ impl Prefs {
             Ok(t) => t,
             Err(e) => {
                 let line = e.span().map(|s| line_of(text, s.start));
-                let message = format!("{}; the defaults are used", e.message().trim());
-                problems.push(PrefsProblem { line, kind: PrefsKind::Syntax, message });
+                let kind = PrefsKind::Syntax(e.message().trim().to_string());
+                problems.push(PrefsProblem { line, key: None, kind });
                 return (Prefs::default(), problems);
             }
         };
         let mut p = Prefs::default();
         // The keys' lines only when there is a problem to place (a second parse, with spans).
         let lines = std::cell::OnceCell::new();
-        let mut say = |section: Option<&str>, key: &str, message: String| {
+        let mut say = |section: Option<&str>, key: &str, kind: PrefsKind| {
             let lines = lines.get_or_init(|| key_lines(text));
             let line = lines.get(&(section.map(str::to_string), key.to_string())).copied();
             let dotted = section.map_or_else(|| key.to_string(), |s| format!("{s}.{key}"));
-            problems.push(PrefsProblem { line, kind: PrefsKind::Setting(dotted), message });
+            problems.push(PrefsProblem { line, key: Some(dotted), kind });
         };
         match table.get("format").and_then(toml::Value::as_integer) {
             Some(1) => {}
-            other => {
-                let found = other.map_or_else(|| "none".to_string(), |f| f.to_string());
-                say(
-                    None,
-                    "format",
-                    format!("settings format {found}, this program reads format 1; the defaults are used"),
-                );
+            found => {
+                say(None, "format", PrefsKind::Format { found });
                 return (Prefs::default(), problems);
             }
         }
@@ -194,7 +247,7 @@ impl Prefs {
             match (full, value) {
                 ("format", _) => {}
                 ("model" | "dump_dir" | "throws_file", toml::Value::String(v)) => match crate::text::text_problem(v) {
-                    Some(why) => say(None, full, format!("{full} {why}; the default is used")),
+                    Some(why) => say(None, full, PrefsKind::Text(why)),
                     None if full == "model" => p.model = v.clone(),
                     None if full == "throws_file" => p.throws_file = v.clone(),
                     None => p.dump_dir = v.clone(),
@@ -209,9 +262,7 @@ impl Prefs {
                                 p.window_height = n
                             }
                         }
-                        _ => {
-                            say(None, full, format!("{full} = {v} is outside {lo} to {hi} pixels; the default is used"))
-                        }
+                        _ => say(None, full, PrefsKind::OutsideRange { value: *v, lo, hi, unit: "pixels" }),
                     }
                 }
                 ("release", toml::Value::Table(r)) => {
@@ -223,9 +274,9 @@ impl Prefs {
                     if ["model", "dump_dir", "throws_file", "window_width", "window_height", "release"]
                         .contains(&full) =>
                 {
-                    say(None, full, format!("{full} has the wrong type ({}); the default is used", v.type_str()))
+                    say(None, full, PrefsKind::WrongType { found: v.type_str() })
                 }
-                _ => say(None, full, format!("unknown setting '{full}' (ignored)")),
+                _ => say(None, full, PrefsKind::Unknown),
             }
         }
         (p, problems)
@@ -256,14 +307,7 @@ impl Prefs {
         }
         let (prefs, problems) = match crate::files::read_text(path) {
             Ok(text) => Prefs::from_toml_checked(&text),
-            Err(e) => (
-                Prefs::default(),
-                vec![PrefsProblem {
-                    line: e.line,
-                    kind: PrefsKind::File(e.kind),
-                    message: format!("{}; the defaults are used", e.message),
-                }],
-            ),
+            Err(e) => (Prefs::default(), vec![PrefsProblem { line: e.line, key: None, kind: PrefsKind::File(e.kind) }]),
         };
         if problems.is_empty() {
             return (prefs, None);

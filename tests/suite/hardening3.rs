@@ -322,18 +322,20 @@ fn no_type_name_of_the_program_reaches_a_user() {
 
 #[test]
 fn file_and_settings_errors_have_kinds_to_match() {
-    use javelin::files::{FileProblem, read_text};
+    use javelin::files::{FileProblem, Thing, read_text};
+    use javelin::inputs::Var;
     use javelin::prefs::{Prefs, PrefsKind};
     let d = scratch("kinds");
-    assert_eq!(read_text(&d.join("none.toml")).unwrap_err().kind, FileProblem::Missing);
-    assert_eq!(read_text(&d).unwrap_err().kind, FileProblem::NotRegular);
+    assert_eq!(read_text(&d.join("none.toml")).unwrap_err().kind, FileProblem::Missing { link_to: None });
+    assert_eq!(read_text(&d).unwrap_err().kind, FileProblem::NotRegular { thing: Thing::Folder, through_link: false });
     std::fs::write(d.join("latin1.toml"), b"a = 1\nname = \"caf\xe9\"\n").unwrap();
     let e = read_text(&d.join("latin1.toml")).unwrap_err();
-    assert_eq!((e.kind, e.line), (FileProblem::NotUtf8, Some(2)));
+    assert_eq!((e.kind, e.line), (FileProblem::NotUtf8 { byte: 0xe9 }, Some(2)));
     let (_, problems) = Prefs::from_toml_checked("format = 1\n[release]\nspeed_mps = 99\nshoe = 3\n");
-    let kinds: Vec<&PrefsKind> = problems.iter().map(|p| &p.kind).collect();
-    assert_eq!(kinds, [&PrefsKind::Setting("release.shoe".into()), &PrefsKind::Setting("release.speed_mps".into())]);
-    assert_eq!(Prefs::from_toml_checked("format = [").1[0].kind, PrefsKind::Syntax);
+    let found: Vec<(Option<&str>, &PrefsKind)> = problems.iter().map(|p| (p.key.as_deref(), &p.kind)).collect();
+    let speed = PrefsKind::OutsideLimits { var: Var::Speed, value: 99.0, default: 30.0 };
+    assert_eq!(found, [(Some("release.shoe"), &PrefsKind::Unknown), (Some("release.speed_mps"), &speed)]);
+    assert!(matches!(Prefs::from_toml_checked("format = [").1[0].kind, PrefsKind::Syntax(_)));
 }
 
 #[test]

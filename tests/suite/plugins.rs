@@ -136,7 +136,10 @@ fn each_broken_plugin_gets_its_own_clear_error() {
     let e = broken("ERROR_RETURN").err().unwrap().to_string();
     assert!(e.contains("alpha") && e.contains("air speed") && e.contains("returned error code 7"), "{e}");
     let e = catalog::load_path(Path::new("/nonexistent/libnothing.so")).err().unwrap();
-    assert!(matches!(&e, catalog::ModelError::File(f) if f.kind == javelin::files::FileProblem::Missing), "{e:?}");
+    assert!(
+        matches!(&e, catalog::ModelError::File(f) if f.kind == javelin::files::FileProblem::Missing { link_to: None }),
+        "{e:?}"
+    );
     assert!(e.to_string().contains("libnothing.so: no such file"), "{e}");
 }
 

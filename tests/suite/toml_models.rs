@@ -177,7 +177,10 @@ fn unknown_models_and_unreadable_files_are_clear_errors() {
     let e = catalog::find("no-such-javelin").err().unwrap().to_string();
     assert!(e.contains("no-such-javelin") && e.contains("models list"), "{e}");
     let e = catalog::load_path(std::path::Path::new("/nonexistent/x.toml")).err().unwrap();
-    assert!(matches!(&e, catalog::ModelError::File(f) if f.kind == javelin::files::FileProblem::Missing), "{e:?}");
+    assert!(
+        matches!(&e, catalog::ModelError::File(f) if f.kind == javelin::files::FileProblem::Missing { link_to: None }),
+        "{e:?}"
+    );
     let e = e.to_string();
     assert!(e.contains("/nonexistent/x.toml") && e.contains("no such file"), "{e}");
 }
