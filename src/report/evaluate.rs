@@ -370,7 +370,7 @@ impl EvaluateReport<'_> {
     fn specification(&self) -> Vec<Block> {
         let [a, b] = [self.entrants[0].javelin(), self.entrants[1].javelin()];
         let rules = [&self.evaluation.rules.model, &self.evaluation.rules.against];
-        let rows: Vec<Vec<String>> = SPEC_ROWS
+        let rows: Vec<Vec<String>> = SHEET_ROWS
             .iter()
             .map(|(name, unit, get, digits)| {
                 let cell = |j: &Javelin| format!("{:.*}", *digits, get(j));
@@ -396,7 +396,7 @@ impl EvaluateReport<'_> {
                 text_row("SHA-256", |k| self.entrants[k].provenance.sha256.clone().unwrap_or_else(|| "-".into())),
             ])
             .collect();
-        let differs: Vec<String> = SPEC_ROWS
+        let differs: Vec<String> = SHEET_ROWS
             .iter()
             .filter(|(_, _, get, digits)| (get(a) - get(b)).abs() >= 0.5 * 10f64.powi(-(*digits as i32)))
             .map(|(name, unit, get, digits)| {
@@ -569,8 +569,8 @@ fn rules_said(role: &str, p: &Profile) -> String {
 }
 
 /// The rows of the specification: name, unit, value, decimals.
-type SpecRow = (&'static str, &'static str, fn(&Javelin) -> f64, usize);
-const SPEC_ROWS: [SpecRow; 5] = [
+type SheetRow = (&'static str, &'static str, fn(&Javelin) -> f64, usize);
+const SHEET_ROWS: [SheetRow; 5] = [
     ("mass", "g", |j| j.mass_kg * 1000.0, 0),
     ("length", "m", |j| j.length_m, 3),
     ("largest diameter", "mm", |j| j.diameter_m * 1000.0, 1),

@@ -11,7 +11,8 @@
 //!   those (the others are compared as always; a name that is no golden fails the test
 //!   `screens::update_snapshots_names_goldens`);
 //! - `UPDATE_SNAPSHOTS=1` (or `all`) updates every golden that changed;
-//! - each update prints on stderr what changed: how many pixels, and the texts gone (`-`) and new (`+`);
+//! - each update prints on stderr what changed: how many pixels, and the texts gone (`-`) and new (`+`), or that
+//!   nothing did (`NAME: unchanged`);
 //! - a mismatch fails with the same account and writes `NAME.actual.png` and `NAME.diff.png` beside the golden
 //!   (the changed pixels magenta on the picture dimmed), which git ignores.
 use javelin::fb::{Frame, H, Ink, W};
@@ -173,6 +174,9 @@ pub fn check_in(dir: &Path, name: &str, frame: &Frame, ink: Ink, update: &Update
     };
     // A texts file equal in its texts but not in its bytes (written by another serializer) is left alone too.
     if change.is_none() {
+        if update.covers(name) {
+            tell(&format!("{name}: unchanged (pixels and texts)"));
+        }
         return;
     }
     if update.covers(name) {

@@ -139,3 +139,63 @@ fn the_example_reader_finds_commands_and_their_lines_and_skips_prose() {
     );
     assert_eq!(words("throws a.csv --athlete \"Ben Sample\""), ["throws", "a.csv", "--athlete", "Ben Sample"]);
 }
+
+/// The text of a page without its fenced blocks and inline code (where `](...)` is an example, not a link).
+fn prose(text: &str) -> String {
+    let mut out = String::new();
+    let mut in_block = false;
+    for line in text.lines() {
+        if line.trim_start().starts_with("```") {
+            in_block = !in_block;
+            continue;
+        }
+        if !in_block {
+            // Every other piece between backticks is code.
+            out.extend(line.split('`').step_by(2));
+            out.push('\n');
+        }
+    }
+    out
+}
+
+/// Every relative link of the front page, CONTRIBUTING.md, ARCHITECTURE.md and the guide leads to a file of the
+/// repository, and the project stands on its own: the licences Cargo.toml names are there, the citation gives the
+/// package's version, and the README is a front page (at most 250 lines, none over 120 characters).
+#[test]
+fn the_documents_links_licences_and_citation_hold() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut pages = pages();
+    pages.extend(["CONTRIBUTING.md", "ARCHITECTURE.md"].map(|n| (n.to_string(), root.join(n))));
+    let mut broken = Vec::new();
+    for (name, path) in &pages {
+        let text = prose(&std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{name}: {e}")));
+        for (i, _) in text.match_indices("](") {
+            let link: String = text[i + 2..].chars().take_while(|&c| c != ')' && !c.is_whitespace()).collect();
+            let file = link.split('#').next().unwrap_or_default();
+            if file.is_empty() || file.contains(':') {
+                continue;
+            }
+            if !path.parent().unwrap().join(file).exists() {
+                broken.push(format!("{name}: ({link})"));
+            }
+        }
+    }
+    assert!(broken.is_empty(), "links to nothing:\n{}", broken.join("\n"));
+
+    assert_eq!(env!("CARGO_PKG_LICENSE"), "MIT OR Apache-2.0");
+    let read = |n: &str| std::fs::read_to_string(root.join(n)).unwrap_or_else(|e| panic!("{n}: {e}"));
+    assert!(read("LICENSE-MIT").starts_with("MIT License"));
+    assert!(read("LICENSE-APACHE").contains("Apache License\n                        Version 2.0, January 2004"));
+    let cff = read("CITATION.cff");
+    assert!(cff.contains(&format!("\nversion: {}\n", env!("CARGO_PKG_VERSION"))), "CITATION.cff's version");
+    for key in ["cff-version: 1.2.0", "\ntitle: ", "\nauthors:", "\nreferences:"] {
+        assert!(cff.contains(key), "CITATION.cff lacks {key:?}");
+    }
+    for name in ["Best", "Bartlett", "Sawyer"] {
+        assert!(cff.contains(&format!("family-names: {name}\n")), "CITATION.cff's reference lacks {name}");
+    }
+    let readme = read("README.md");
+    assert!(readme.lines().count() <= 250, "the README has {} lines", readme.lines().count());
+    let long: Vec<&str> = readme.lines().filter(|l| l.chars().count() > 120).collect();
+    assert!(long.is_empty(), "README lines over 120 characters:\n{}", long.join("\n"));
+}

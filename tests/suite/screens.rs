@@ -116,8 +116,6 @@ fn every_golden_has_its_texts_and_its_test() {
     }
 }
 
-/// `UPDATE_SNAPSHOTS` is read as the names of goldens, `1` or `all`; a name that is no golden's (a typo) fails
-/// here instead of updating nothing without a word.
 /// A golden is what the command line shows: `javelin shot --texts` writes the golden's texts file byte for
 /// byte, and its picture pixel for pixel.
 #[test]
@@ -136,6 +134,8 @@ fn a_goldens_texts_are_what_shot_texts_writes() {
     std::fs::remove_dir_all(&d).ok();
 }
 
+/// `UPDATE_SNAPSHOTS` is read as the names of goldens, `1` or `all`; a name that is no golden's (a typo) fails
+/// here instead of updating nothing without a word.
 #[test]
 fn update_snapshots_names_goldens() {
     assert_eq!(Update::parse(None), Update::Nothing);
