@@ -223,7 +223,7 @@ fn kind(m: &std::fs::Metadata) -> String {
 
 /// Reads at most `most_bytes` of a regular file (`what` says what it is to the user: "a track"), or says why
 /// not.
-pub fn read_bytes_at_most(path: &Path, most_bytes: u64, what: &'static str) -> Result<Vec<u8>, FileError> {
+pub(crate) fn read_bytes_at_most(path: &Path, most_bytes: u64, what: &'static str) -> Result<Vec<u8>, FileError> {
     let fail = |kind: FileProblem| FileError::new(path, kind);
     if let Some(kind) = regular_file_problem(path) {
         return Err(fail(kind));
