@@ -220,7 +220,10 @@ impl fmt::Display for NoScore {
 pub fn expected_score(model: &dyn AeroModel, speeds: &[f64], env: &Environment) -> Result<f64, NoScore> {
     // The optima of every VN searched together through the batch, then each VN's draws.
     let starts: Vec<_> = speeds.iter().map(|&vn| crate::evaluate::start(vn, HEIGHT_M)).collect();
-    let optima = crate::optimise::optimise_many(model, &starts, env, &crate::optimise::OptimiseOptions::default());
+    // (Only the optima's releases count: they are found without the sensitivities.)
+    let opts = crate::optimise::OptimiseOptions::default();
+    let optima =
+        crate::optimise::optimise_many_with(model, &starts, env, &opts, crate::optimise::Sensitivities::Skipped);
     let scores: Vec<Result<f64, NoScore>> = speeds
         .par_iter()
         .zip(starts)

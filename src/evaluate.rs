@@ -293,7 +293,9 @@ pub fn at_speeds(
 ) -> Vec<Result<AtSpeed, EvaluateError>> {
     let javelin = || model.javelin().name.clone();
     let starts: Vec<Release> = vns.iter().map(|&vn| start(vn, height_m)).collect();
-    let optima = optimise::optimise_many(model, &starts, env, &OptimiseOptions::default());
+    // (A row shows no sensitivities: the optima are found without them.)
+    let opts = OptimiseOptions::default();
+    let optima = optimise::optimise_many_with(model, &starts, env, &opts, optimise::Sensitivities::Skipped);
     let best: Vec<Result<Optimal, EvaluateError>> = vns
         .iter()
         .zip(optima)

@@ -18,28 +18,50 @@ pub fn range_of(model: &dyn AeroModel, release: &Release, env: &Environment) -> 
 /// dR/dv for every input, by central differences (falls back to one side at a limit). The twelve
 /// neighbours (and the release itself, when a one-sided difference needs it) fly as one batch.
 pub fn sensitivities(model: &dyn AeroModel, release: &Release, env: &Environment) -> Vec<Sensitivity> {
-    let step = |var: Var| match var {
+    sensitivities_of_many(model, std::slice::from_ref(release), env).pop().unwrap_or_default()
+}
+
+/// [`sensitivities`] of every release, their neighbours all one batch: the same numbers as one at a time
+/// (a flight's lanes do not depend on the others').
+pub(super) fn sensitivities_of_many(
+    model: &dyn AeroModel,
+    releases: &[Release],
+    env: &Environment,
+) -> Vec<Vec<Sensitivity>> {
+    // [v1+, v1-, v2+, v2-, ..., centre] of each release
+    const EACH: usize = 2 * Var::ALL.len() + 1;
+    let mut around = Vec::with_capacity(EACH * releases.len());
+    for release in releases {
+        for var in Var::ALL {
+            for sign in [1.0, -1.0] {
+                let mut r = *release;
+                var.set(&mut r, var.get(release) + sign * sensitivity_step(var));
+                around.push(r);
+            }
+        }
+        around.push(*release);
+    }
+    let ranges = ranges_of(model, &around, env);
+    ranges.chunks(EACH).map(sensitivities_from).collect()
+}
+
+/// The step of each input's difference.
+fn sensitivity_step(var: Var) -> f64 {
+    match var {
         Var::PitchRate => 1.0,
         Var::Height => 0.01,
         _ => 0.1,
-    };
-    // [v1+, v1-, v2+, v2-, ..., centre]
-    let mut releases = Vec::with_capacity(13);
-    for var in Var::ALL {
-        for sign in [1.0, -1.0] {
-            let mut r = *release;
-            var.set(&mut r, var.get(release) + sign * step(var));
-            releases.push(r);
-        }
     }
-    releases.push(*release);
-    let ranges = ranges_of(model, &releases, env);
-    let centre = ranges[12];
+}
+
+/// The sensitivities from the ranges of one release's neighbours and of itself (`[v1+, v1-, ..., centre]`).
+fn sensitivities_from(ranges: &[Option<f64>]) -> Vec<Sensitivity> {
+    let centre = ranges[2 * Var::ALL.len()];
     Var::ALL
         .iter()
         .enumerate()
         .map(|(k, &var)| {
-            let h = step(var);
+            let h = sensitivity_step(var);
             let m_per_unit = match (ranges[2 * k], ranges[2 * k + 1]) {
                 (Some(p), Some(m)) => (p - m) / (2.0 * h),
                 (Some(p), None) => centre.map_or(f64::NAN, |c| (p - c) / h),

@@ -15,6 +15,7 @@ mod search;
 
 pub use flights::{Accept, Threads, landings, outcomes, range_of, ranges_and_ends, ranges_of, sensitivities};
 pub use map::{Axis, MAP_BLOCKS, MapError, MapGrid, MapPitchRate, RangeMap, range_map};
+pub(crate) use optimum::{Sensitivities, optimise_many_with};
 pub use optimum::{optimise, optimise_many};
 pub use search::{search, search_many};
 

@@ -84,8 +84,11 @@ fn athletes_javelin(own: &[&Throw], javelins: &Javelins, default: &str) -> usize
     (0..counts.len()).max_by_key(|&i| (counts[i], usize::MAX - i)).unwrap_or(0)
 }
 
-/// Each athlete's report, in order of first appearance: grouped in one pass, each athlete's optimum on its
-/// own core; and the flights they took.
+/// Each athlete's report, in order of first appearance, and the flights they took: grouped in one pass; the
+/// optima of one javelin's athletes searched together through the batch ([`optimise::optimise_many`]), a
+/// share of them a core; each athlete's single changes one batch with the others' of the group. The same
+/// reports and flights as each athlete's optimum searched alone ([`optimise::optimise`]), where the batch
+/// and the single flight agree (to the bit: `tests/suite/batch.rs`).
 pub(super) fn athlete_reports(
     flown: &Flown<'_>,
     javelins: &Javelins,
@@ -102,20 +105,43 @@ pub(super) fn athlete_reports(
         });
         athletes[k].1.push(*t);
     }
+    let started: Vec<Started> = athletes.iter().map(|(name, own)| started(name, own, javelins, default)).collect();
+    // The groups: each javelin's athletes (in order), cut into about one share a core (at least
+    // `GROUP_LEAST` athletes a share, so that each round of the stepped searches fills the lanes).
+    let threads = rayon::current_num_threads().max(1);
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    for j in 0..javelins.models.len() {
+        let own: Vec<usize> = (0..started.len()).filter(|&i| started[i].javelin == j).collect();
+        let per = own.len().div_ceil(threads).max(GROUP_LEAST);
+        groups.extend(own.chunks(per).map(<[usize]>::to_vec));
+    }
     use rayon::prelude::*;
-    let started = std::sync::atomic::AtomicUsize::new(0);
+    let ticked = std::sync::atomic::AtomicUsize::new(0);
     let total = athletes.len();
-    let done: Vec<(AthleteReport, usize)> = athletes
+    let done: Vec<Vec<(usize, AthleteReport, usize)>> = groups
         .par_iter()
-        .map(|(name, own)| {
-            let k = started.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-            progress(&format!("athlete {k} of {total}: {name}'s optimum"));
-            athlete_report(name, own, javelins, default, env)
+        .map(|group| {
+            let of: Vec<&Started> = group.iter().map(|&i| &started[i]).collect();
+            let finished = group_reports(&of, javelins, env);
+            for &i in group {
+                let k = ticked.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                progress(&format!("athlete {k} of {total}: {}'s optimum", athletes[i].0));
+            }
+            group.iter().copied().zip(finished).map(|(i, (report, flights))| (i, report, flights)).collect()
         })
         .collect();
-    let flights = done.iter().map(|d| d.1).sum();
-    (done.into_iter().map(|d| d.0).collect(), flights)
+    let mut reports: Vec<Option<(AthleteReport, usize)>> = vec![None; total];
+    for (i, report, flights) in done.into_iter().flatten() {
+        reports[i] = Some((report, flights));
+    }
+    let reports: Vec<(AthleteReport, usize)> = reports.into_iter().flatten().collect();
+    let flights = reports.iter().map(|r| r.1).sum();
+    (reports.into_iter().map(|r| r.0).collect(), flights)
 }
+
+/// The fewest athletes a group of [`athlete_reports`] has (unless the javelin has fewer): a round of the
+/// stepped searches flies as one batch only when three or more ask (`optimise::search_many`).
+const GROUP_LEAST: usize = 8;
 
 fn mean_sd(values: &[f64]) -> (f64, f64) {
     let n = values.len() as f64;
@@ -155,21 +181,22 @@ fn release_stats(own: &[&Throw]) -> (ReleaseStats, ReleaseStats) {
     (mean, sd)
 }
 
-/// The statistics of one athlete's throws, and the flights used for the optimum and the changes.
-fn athlete_report(
-    name: &str,
-    own: &[&Throw],
-    javelins: &Javelins,
-    default: &str,
-    env: &Environment,
-) -> (AthleteReport, usize) {
+/// One athlete's statistics and the release its optimum is searched from, before the search.
+struct Started {
+    report: AthleteReport,
+    /// The mean release.
+    base: Release,
+    /// The javelin, an index into [`Javelins::models`].
+    javelin: usize,
+}
+
+/// The statistics of one athlete's throws, without the optimum.
+fn started(name: &str, own: &[&Throw], javelins: &Javelins, default: &str) -> Started {
     let vns: Vec<f64> = own.iter().map(|t| nominal_speed(t.release.speed_mps, t.release.angle_deg)).collect();
     let (mean, sd) = release_stats(own);
     let vn_mean = mean_sd(&vns).0;
     let j = athletes_javelin(own, javelins, default);
-    let model = &*javelins.models[j].1;
-    let base = mean_release(vn_mean, &mean);
-    let mut report = AthleteReport {
+    let report = AthleteReport {
         athlete: name.to_string(),
         throws: own.len(),
         vn_mean_mps: vn_mean,
@@ -179,13 +206,56 @@ fn athlete_report(
         optimum: None,
         gain_over_mean_m: None,
         best_single_change: None,
-        javelin: model.javelin().name.clone(),
+        javelin: javelins.models[j].1.javelin().name.clone(),
         note: None,
     };
-    let mut flights = 0;
-    match optimise::optimise(model, &base, env, &OptimiseOptions::default()) {
-        Ok(o) => {
-            flights += o.evaluations;
+    Started { report, base: mean_release(vn_mean, &mean), javelin: j }
+}
+
+/// The reports of athletes of one javelin, with the flights each used for its optimum and its single changes:
+/// the optima searched together ([`optimise::optimise_many`], on this thread), then every athlete's single
+/// changes (one standard deviation of each technique variable, up and down) as one batch.
+fn group_reports(group: &[&Started], javelins: &Javelins, env: &Environment) -> Vec<(AthleteReport, usize)> {
+    let Some(first) = group.first() else { return Vec::new() };
+    let model = &*javelins.models[first.javelin].1;
+    let bases: Vec<Release> = group.iter().map(|a| a.base).collect();
+    // (The reports show no sensitivities: the optima are found without them.)
+    let optima =
+        optimise::optimise_many_with(model, &bases, env, &OptimiseOptions::default(), optimise::Sensitivities::Skipped);
+    // (athlete in the group, variable, by, release)
+    let mut tried = Vec::new();
+    for (k, (a, o)) in group.iter().zip(&optima).enumerate() {
+        if o.is_err() {
+            continue;
+        }
+        for var in optimise::FREE {
+            let s = a.report.sd.get(var);
+            if s > 0.0 {
+                for by in [s, -s] {
+                    let mut r = a.base;
+                    var.set(&mut r, var.get(&a.base) + by);
+                    tried.push((k, var, by, r));
+                }
+            }
+        }
+    }
+    let releases: Vec<Release> = tried.iter().map(|t| t.3).collect();
+    let mut ranges = optimise::ranges_of(model, &releases, env).into_iter();
+    let mut tried = tried.into_iter().peekable();
+    group
+        .iter()
+        .zip(optima)
+        .enumerate()
+        .map(|(k, (a, o))| {
+            let mut report = a.report.clone();
+            let o = match o {
+                Ok(o) => o,
+                Err(e) => {
+                    report.note = Some(format!("no optimum: the mean release {e}"));
+                    return (report, 0);
+                }
+            };
+            let mut flights = o.evaluations;
             let t = o.optimum.technique();
             report.optimum = Some(AthleteOptimum {
                 angle_deg: t.angle_deg,
@@ -194,30 +264,18 @@ fn athlete_report(
                 range_m: o.optimum.range_m,
             });
             report.gain_over_mean_m = Some(o.gain_m);
-            // One standard deviation of each technique variable, up and down, as one batch.
-            let mut tried = Vec::new();
-            for var in optimise::FREE {
-                let s = sd.get(var);
-                if s > 0.0 {
-                    for by in [s, -s] {
-                        let mut r = base;
-                        var.set(&mut r, var.get(&base) + by);
-                        tried.push((var, by, r));
+            let mut best: Option<SingleChange> = None;
+            while let Some((_, var, by, _)) = tried.next_if(|t| t.0 == k) {
+                flights += 1;
+                if let Some(r) = ranges.next().flatten() {
+                    let change = SingleChange { var, by, gain_m: r - o.input.range_m };
+                    if best.as_ref().is_none_or(|b| change.gain_m.total_cmp(&b.gain_m).is_ge()) {
+                        best = Some(change);
                     }
                 }
             }
-            let releases: Vec<Release> = tried.iter().map(|t| t.2).collect();
-            flights += releases.len();
-            let ranges = optimise::ranges_of(model, &releases, env);
-            report.best_single_change = tried
-                .iter()
-                .zip(ranges)
-                .filter_map(|((var, by, _), r)| {
-                    r.map(|r| SingleChange { var: *var, by: *by, gain_m: r - o.input.range_m })
-                })
-                .max_by(|a, b| a.gain_m.total_cmp(&b.gain_m));
-        }
-        Err(e) => report.note = Some(format!("no optimum: the mean release {e}")),
-    }
-    (report, flights)
+            report.best_single_change = best;
+            (report, flights)
+        })
+        .collect()
 }
