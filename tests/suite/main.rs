@@ -12,6 +12,7 @@ mod flight_physics;
 mod golden;
 mod hardening;
 mod hardening3;
+mod jobs;
 mod modules;
 mod optimiser;
 mod outputs;
