@@ -1,7 +1,8 @@
 //! Benchmarks for the questions users bring (docs/performance.md): `throws` with the fit on 100 and on
 //! 100 000 throws (the documented maximum, docs/bad-input.md), a spread of 10 000 draws, a robust
 //! optimisation with 2 000 draws, `evaluate` over 6 speeds.
-//! Run with `cargo bench --no-default-features --bench questions`; figures go in docs/performance.md.
+//! Run with `cargo bench --no-default-features --features bench --bench questions`; figures go in
+//! docs/performance.md.
 use criterion::{Criterion, criterion_group, criterion_main};
 use javelin::aero::Scaled;
 use javelin::catalog;
