@@ -67,7 +67,7 @@ impl Var {
     }
 
     /// Its place in [`Var::ALL`].
-    pub(crate) const fn index(self) -> usize {
+    pub const fn index(self) -> usize {
         self as usize
     }
 

@@ -16,6 +16,7 @@ mod search;
 pub use flights::{Accept, Threads, landings, range_of, ranges_of, sensitivities};
 pub(crate) use flights::{outcomes, ranges_and_ends};
 pub use map::{Axis, MapError, MapGrid, MapPitchRate, RangeMap, range_map};
+pub(crate) use optimum::{Sensitivities, optimise_many_with};
 pub use optimum::{optimise, optimise_many};
 pub use search::{search, search_many};
 

@@ -97,7 +97,7 @@ impl Javelins {
     }
 
     /// The javelin a key names (its first name or another).
-    pub(crate) fn by_key(&self, key: &str) -> Option<&Model> {
+    pub fn by_key(&self, key: &str) -> Option<&Model> {
         self.index(key).map(|j| &self.models[j].1)
     }
 
