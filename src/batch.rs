@@ -533,11 +533,7 @@ fn fly_many_generic<V: Split>(
 fn step_checks<V: Wide>(tk: V::Token, y1: &Soa, to_tip: f64, to_tail: f64) -> (u32, u32) {
     let [x1, z1, theta1] = [V::load(tk, &y1[0]), V::load(tk, &y1[1]), V::load(tk, &y1[2])];
     let [u1, w1, q1] = [V::load(tk, &y1[3]), V::load(tk, &y1[4]), V::load(tk, &y1[5])];
-    let (max_v2, max_q) = (flight::MAX_SPEED_MPS * flight::MAX_SPEED_MPS, flight::MAX_PITCH_RATE_DPS.to_radians());
-    let suspect = (!lanes::all_finite(&[x1, z1, theta1, u1, w1, q1])
-        | u1.mul_add(u1, w1 * w1).gt(V::splat(tk, max_v2 * (1.0 - 1e-9)))
-        | q1.abs().gt(V::splat(tk, max_q * (1.0 - 1e-9))))
-    .bits();
+    let suspect = flight::maybe_unphysical([x1, z1, theta1, u1, w1, q1]).bits();
     // Far enough up, neither end can touch whatever theta is: the sine only when some lane is within an
     // arm's length of the ground (elsewhere 0, so that the "lowest end" is z, above an arm).
     let zero = V::splat(tk, 0.0);

@@ -160,7 +160,9 @@ impl Segment<f64> for RowGuess {
         let k = self.0.get();
         // For pos in [k, k + 1), pos - k is exact (Sterbenz, or k = 0), and it is what `segment` gives: the
         // truncation of pos is k, within the rows (k came from `segment`, or is 0). A NaN fails both tests.
-        let t = pos - k as f64;
+        // (k through `i64`: one conversion instruction, where `usize` to `f64` is five without AVX-512; a k
+        // past `i64` becomes negative, and t then fails the test.)
+        let t = pos - k as i64 as f64;
         if (0.0..1.0).contains(&t) {
             return (k, t);
         }

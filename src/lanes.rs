@@ -183,7 +183,9 @@ pub(crate) fn at_segments<T: Fused>(t: T, s: T, r: [T; 12]) -> [T; 3] {
 #[inline(always)]
 pub(crate) fn float_segment<T: Real>(pos: T, rows: usize) -> (T, T) {
     let c = Splat::like(pos);
-    let k = pos.floor().max(c.of(0.0)).min(c.of(rows.saturating_sub(1) as f64));
+    // (The last row's number through `i64`: one conversion instruction, where `usize` to `f64` is five without
+    // AVX-512; the same number, rows being far fewer than 2^53.)
+    let k = pos.floor().max(c.of(0.0)).min(c.of(rows.saturating_sub(1) as i64 as f64));
     (k, pos - k)
 }
 
@@ -340,15 +342,15 @@ pub trait WideMask: Copy + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Ou
 }
 
 /// Where every one of `xs` is finite (neither infinite nor NaN), for one flight or lane by lane: each
-/// times 0 is then a zero and so is their sum, which is NaN otherwise (two operations a value, and one
-/// comparison for them all).
+/// times 0 is then a zero and so is their sum, which is NaN otherwise (one fused multiply-add a value, and
+/// one comparison for them all).
 #[inline(always)]
 pub fn all_finite<T: Real, const N: usize>(xs: &[T; N]) -> T::Mask {
     const { assert!(N > 0, "all_finite of no values") };
     let zero = Splat::like(xs[0]).of(0.0);
     let mut probe = zero;
     for &x in xs {
-        probe = probe + x * zero;
+        probe = x.mul_add(zero, probe);
     }
     probe.eq(zero)
 }

@@ -6,7 +6,7 @@ use super::record::sample;
 use super::rhs::{Aux, Dynamics};
 use super::{
     BadSetting, Contact, Environment, Flight, FlightError, MAX_TIME_S, Release, Settings, State, StepError, Summary,
-    check_physical, end_heights, initial_state, landed_ahead, lowest_end, start, wrap_deg,
+    check_physical, end_heights, initial_state, landed_ahead, lowest_end, maybe_unphysical, start, wrap_deg,
 };
 use crate::aero::AeroModel;
 use crate::kernel::RowGuess;
@@ -132,6 +132,9 @@ fn simulate_generic(
     let mut steps = 0usize;
     let mut clamped_steps = 0usize;
     let max_steps = (settings.max_time_s / dt).ceil() as usize;
+    // Above an arm's length neither end can touch, whatever theta is (|sin theta| <= 1): the ends' heights,
+    // a sine, only below it (the batch's habit, `batch::step_checks`; the same steps end the loop).
+    let arm = to_tip.max(to_tail);
     // Step until the lower end is at or below the ground after a step; `y1` is the state after that step.
     let y1 = loop {
         if steps >= max_steps {
@@ -142,9 +145,12 @@ fn simulate_generic(
         if settings.record_samples {
             samples.push(sample(t, &y, &aux));
         }
-        check_physical(&y1, t + dt)?;
+        // The check, which gives the error, only where a few operations find the state may fail it.
+        if maybe_unphysical(y1) {
+            check_physical(&y1, t + dt)?;
+        }
         clamped_steps += usize::from(clamped);
-        if lowest_end(end_heights(&y1, to_tip, to_tail)) <= 0.0 {
+        if y1[1] <= arm && lowest_end(end_heights(&y1, to_tip, to_tail)) <= 0.0 {
             break y1;
         }
         apex.update(&y, &y1, dt);

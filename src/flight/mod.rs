@@ -44,4 +44,4 @@ pub use rhs::wrap_angle;
 pub(crate) use rhs::{Air, Dynamics, Wrap};
 pub use setup::{Environment, Settings, WindProfile, air_density};
 pub use state::{State, initial_state, start, wrap_deg};
-pub(crate) use state::{check_physical, end_heights, end_heights_at, lowest_end};
+pub(crate) use state::{check_physical, end_heights, end_heights_at, lowest_end, maybe_unphysical};

@@ -111,35 +111,38 @@ pub(crate) struct Dynamics<'a> {
     pub(crate) model: &'a dyn AeroModel,
     /// A table model's tables, looked up inline instead of through the trait (same answers, to rounding).
     pub(crate) table: Option<crate::kernel::UniformTables<'a>>,
-    pub(crate) inv_mass: f64,
     pub(crate) inv_inertia: f64,
-    pub(crate) area: f64,
     pub(crate) ref_len: f64,
     pub(crate) cg_minus_ref: f64,
-    pub(crate) cmq: f64,
-    pub(crate) rho: f64,
     pub(crate) g: f64,
     pub(crate) wind_1m: f64,
     pub(crate) profile: WindProfile,
+    /// The rates' constant factors, formed once here (the same expressions, so the same bits): rho S / 2,
+    /// the damping's rho S l Cmq l / 4, and rho S / 2m. Formed in the right-hand side, they were scalar
+    /// multiplications a stage that the compiler did not hoist.
+    half_rho_s: f64,
+    damping_k: f64,
+    half_rho_s_per_m: f64,
 }
 
 impl<'a> Dynamics<'a> {
     pub(crate) fn new(model: &'a dyn AeroModel, wind_1m: f64, env: &Environment) -> Self {
         let j = model.javelin();
         let r = model.reference();
+        let (rho, area, ref_len, cmq, inv_mass) =
+            (env.rho_kgm3, r.reference_area_m2, r.reference_length_m, r.pitch_damping_cmq, 1.0 / j.mass_kg);
         Dynamics {
             model,
             table: crate::kernel::UniformTables::new(model),
-            inv_mass: 1.0 / j.mass_kg,
             inv_inertia: 1.0 / j.pitch_inertia_kgm2,
-            area: r.reference_area_m2,
             ref_len: r.reference_length_m,
             cg_minus_ref: j.cg_from_tip_m - r.moment_reference_from_tip_m,
-            cmq: r.pitch_damping_cmq,
-            rho: env.rho_kgm3,
             g: env.g_mps2,
             wind_1m,
             profile: env.wind_profile,
+            half_rho_s: 0.5 * rho * area,
+            damping_k: 0.5 * rho * area * ref_len * cmq * 0.5 * ref_len,
+            half_rho_s_per_m: 0.5 * rho * area * inv_mass,
         }
     }
 
@@ -185,14 +188,14 @@ impl<'a> Dynamics<'a> {
         let slow = air.slow();
         let zero = k.of(0.0);
         let vf = T::select(slow, zero, v);
-        let qs = T::select(slow, zero, k.of(0.5 * self.rho * self.area) * v2);
+        let qs = T::select(slow, zero, k.of(self.half_rho_s) * v2);
         let lift = qs * c.cl;
         let drag = qs * c.cd;
         // The normal force L cos alpha + D sin alpha is q S V (CL V cos alpha + CD V sin alpha) / V^2 = rho S V / 2
         // (CL V cos alpha + CD V sin alpha): no sin_cos of alpha, no division.
-        let half_rho_s_v = k.of(0.5 * self.rho * self.area) * vf;
+        let half_rho_s_v = k.of(self.half_rho_s) * vf;
         // The damping q S l Cmq (q l / 2V) with q S / V = rho S V / 2: no division by V.
-        let damping = k.of(0.5 * self.rho * self.area * self.ref_len * self.cmq * 0.5 * self.ref_len) * vf;
+        let damping = k.of(self.damping_k) * vf;
         let normal = c.cl.mul_add(half_rho_s_v * v_cos, c.cd * (half_rho_s_v * v_sin));
         let moment = qs * k.of(self.ref_len) * c.cm + normal * k.of(self.cg_minus_ref) + damping * q;
         // The pitch rate's derivative is the moment over the inertia: written as three fused multiply-adds from
@@ -210,7 +213,7 @@ impl<'a> Dynamics<'a> {
         // ua / V and sin psi_a = w / V: q S / m times them is rho S V / 2m times ua and w, no division by V
         // either. Those factors do not wait for the model: the rates are then two fused multiply-adds from
         // the coefficients, on the step's chain of dependent operations.
-        let qm = k.of(0.5 * self.rho * self.area * self.inv_mass) * vf;
+        let qm = k.of(self.half_rho_s_per_m) * vf;
         let (fc, fs) = (qm * ua, qm * w);
         Rates {
             du: (-c.cd).mul_add(fc, -(c.cl * fs)),

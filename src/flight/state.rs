@@ -2,7 +2,7 @@
 
 use super::{BadRelease, End, FlightError, MAX_PITCH_RATE_DPS, MAX_SPEED_MPS, Release, Unphysical};
 use crate::aero::AeroModel;
-use crate::lanes;
+use crate::lanes::{self, Real, Splat};
 
 /// The state vector (x, z, theta, u, w, q), SI units and radians.
 pub type State = [f64; 6];
@@ -57,6 +57,18 @@ pub(crate) fn check_physical(y: &State, t_s: f64) -> Result<(), FlightError> {
         return Err(FlightError::Unphysical { t_s, quantity: Unphysical::PitchRate, value: q });
     }
     Ok(())
+}
+
+/// Where a state after a step may not pass [`check_physical`] (not finite, or a speed or pitch rate within a
+/// hair of its limit or past it), for one flight or lane by lane: a few vector operations, so that both paths
+/// call the check, which gives the error, only there (it decides every case near the limits).
+#[inline(always)]
+pub(crate) fn maybe_unphysical<T: Real>([x, z, theta, u, w, q]: [T; 6]) -> T::Mask {
+    let c = Splat::like(x);
+    let (max_v2, max_q) = (MAX_SPEED_MPS * MAX_SPEED_MPS, MAX_PITCH_RATE_DPS.to_radians());
+    !lanes::all_finite(&[x, z, theta, u, w, q])
+        | u.mul_add(u, w * w).gt(c.of(max_v2 * (1.0 - 1e-9)))
+        | q.abs().gt(c.of(max_q * (1.0 - 1e-9)))
 }
 
 /// Heights of the tip and tail for a state.
