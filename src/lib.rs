@@ -79,7 +79,7 @@ mod fb;
 mod headless;
 #[cfg_attr(not(feature = "testing"), allow(dead_code))]
 mod kernel;
-#[cfg_attr(not(feature = "testing"), allow(dead_code))]
+#[cfg_attr(not(feature = "testing"), allow(dead_code, unused_imports))]
 mod lanes;
 #[cfg(feature = "gui")]
 #[cfg_attr(not(feature = "testing"), allow(dead_code))]
