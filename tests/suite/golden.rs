@@ -7,14 +7,18 @@
 //! today's render pixel for pixel though not byte for byte. So an update rewrites a golden's PNG only when its
 //! pixels changed, and its texts only when they changed: a golden's bytes never churn.
 //!
-//! - `UPDATE_SNAPSHOTS=map,isometric cargo test --test suite screens::` updates the goldens named, and only
+//! - `UPDATE_SNAPSHOTS=map,isometric cargo test --test suite screens_golden::` updates the goldens named, and only
 //!   those (the others are compared as always; a name that is no golden fails the test
-//!   `screens::update_snapshots_names_goldens`);
+//!   `screens_golden::update_snapshots_names_goldens`);
 //! - `UPDATE_SNAPSHOTS=1` (or `all`) updates every golden that changed;
 //! - each update prints on stderr what changed: how many pixels, and the texts gone (`-`) and new (`+`), or that
 //!   nothing did (`NAME: unchanged`);
 //! - a mismatch fails with the same account and writes `NAME.actual.png` and `NAME.diff.png` beside the golden
 //!   (the changed pixels magenta on the picture dimmed), which git ignores.
+//!
+//! The README and the docs show no picture from `screenshots/`: a golden they show is copied, same bytes, to
+//! `docs/images/NAME.png` (its name the golden's). An update of a golden rewrites its copy there too, and the test
+//! `golden::every_docs_copy_of_a_golden_is_the_golden` fails when a copy differs from its golden in pixels.
 use javelin::fb::{Frame, H, Ink, W};
 use javelin::headless;
 use std::io::Write;
@@ -23,6 +27,12 @@ use std::path::{Path, PathBuf};
 /// The folder of the goldens.
 pub fn golden_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("screenshots")
+}
+
+/// The folder of the pictures the README and the docs show: the copies of goldens among them are named as
+/// their goldens.
+pub fn docs_images_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("docs").join("images")
 }
 
 /// What `UPDATE_SNAPSHOTS` asks for.
@@ -144,11 +154,12 @@ fn tell(text: &str) {
 /// `screenshots/NAME.texts.json`; updates both when `UPDATE_SNAPSHOTS` names the golden (see the module's
 /// words), else panics on a difference with its account.
 pub fn check(name: &str, frame: &Frame, ink: Ink) {
-    check_in(&golden_dir(), name, frame, ink, &Update::from_env());
+    check_in(&golden_dir(), &docs_images_dir(), name, frame, ink, &Update::from_env());
 }
 
-/// [`check`] against the goldens in `dir`, updating as `update` says.
-pub fn check_in(dir: &Path, name: &str, frame: &Frame, ink: Ink, update: &Update) {
+/// [`check`] against the goldens in `dir`, updating as `update` says; an update also makes `copies/NAME.png`, if
+/// there is one, the golden's bytes again.
+pub fn check_in(dir: &Path, copies: &Path, name: &str, frame: &Frame, ink: Ink, update: &Update) {
     let png = dir.join(format!("{name}.png"));
     let texts = dir.join(format!("{name}.texts.json"));
     let actual = frame.to_rgb(ink, 1);
@@ -176,6 +187,7 @@ pub fn check_in(dir: &Path, name: &str, frame: &Frame, ink: Ink, update: &Update
     if change.is_none() {
         if update.covers(name) {
             tell(&format!("{name}: unchanged (pixels and texts)"));
+            renew_copy(&png, copies, name);
         }
         return;
     }
@@ -187,6 +199,7 @@ pub fn check_in(dir: &Path, name: &str, frame: &Frame, ink: Ink, update: &Update
             std::fs::write(&texts, &actual_texts).unwrap();
         }
         tell(&format!("updated {}", change.account(name)));
+        renew_copy(&png, copies, name);
         return;
     }
     let mut account = change.account(name);
@@ -197,6 +210,77 @@ pub fn check_in(dir: &Path, name: &str, frame: &Frame, ink: Ink, update: &Update
         account += &write_actual_and_diff(dir, name, frame, ink, &actual, g.as_raw());
     }
     panic!("{account}\n(UPDATE_SNAPSHOTS={name} updates this golden after you have looked at it)");
+}
+
+/// Makes `copies/NAME.png`, when there is one, the golden `png`'s bytes (a copy is never made where there was
+/// none: which goldens the docs show is the docs' choice), and says so when it changed.
+fn renew_copy(png: &Path, copies: &Path, name: &str) {
+    let copy = copies.join(format!("{name}.png"));
+    if !copy.is_file() {
+        return;
+    }
+    let golden = std::fs::read(png).unwrap();
+    if std::fs::read(&copy).ok().as_deref() != Some(&golden[..]) {
+        std::fs::write(&copy, &golden).unwrap();
+        tell(&format!("{name}: its copy {} rewritten", copy.display()));
+    }
+}
+
+/// The copies in `copies` of the goldens in `dir` (the PNGs named as a golden) that differ from their golden in
+/// pixels, each with how; and how many copies there are.
+pub fn stale_copies(dir: &Path, copies: &Path) -> (Vec<String>, usize) {
+    let names = golden_names(dir);
+    let mut stale = Vec::new();
+    let mut count = 0;
+    for n in golden_names(copies).into_iter().filter(|n| names.contains(n)) {
+        count += 1;
+        let rgb = |p: PathBuf| image::open(&p).map(|i| i.to_rgb8());
+        match (rgb(dir.join(format!("{n}.png"))), rgb(copies.join(format!("{n}.png")))) {
+            (Ok(g), Ok(c)) if g == c => {}
+            (Ok(g), Ok(c)) if g.dimensions() == c.dimensions() => {
+                let differ = g.as_raw().chunks(3).zip(c.as_raw().chunks(3)).filter(|(a, b)| a != b).count();
+                stale.push(format!("{n}: {differ} pixels differ"));
+            }
+            (Ok(g), Ok(c)) => stale.push(format!("{n}: {:?} pixels, the golden {:?}", c.dimensions(), g.dimensions())),
+            (g, c) => stale.push(format!("{n}: unreadable ({:?}, {:?})", g.err(), c.err())),
+        }
+    }
+    (stale, count)
+}
+
+/// Every picture in docs/images named as a golden is a copy of it, pixel for pixel (`UPDATE_SNAPSHOTS=NAME`
+/// rewrites both); and the comparison sees a copy that differs.
+#[test]
+fn every_docs_copy_of_a_golden_is_the_golden() {
+    let (stale, count) = stale_copies(&golden_dir(), &docs_images_dir());
+    assert!(
+        stale.is_empty(),
+        "docs/images copies that are not their golden in screenshots/:\n{}\n(UPDATE_SNAPSHOTS=NAME rewrites a copy)",
+        stale.join("\n")
+    );
+    assert!(count >= 10, "only {count} copies of goldens in docs/images (the README shows ten)");
+
+    let scratch = crate::common::tmp().join(format!("javelin-golden-copies-{}", std::process::id()));
+    let (goldens, copies) = (scratch.join("goldens"), scratch.join("copies"));
+    let _ = std::fs::remove_dir_all(&scratch);
+    std::fs::create_dir_all(&goldens).unwrap();
+    std::fs::create_dir_all(&copies).unwrap();
+    let mut f = Frame::new();
+    f.text(8, 8, "COPY", javelin::fb::colour::WHITE, 1);
+    let ink = Ink::Colour { phase: 0 };
+    let named = Update::Named(vec!["c".into()]);
+    check_in(&goldens, &copies, "c", &f, ink, &named);
+    assert!(!copies.join("c.png").exists(), "an update makes no copy where there was none");
+    std::fs::copy(goldens.join("c.png"), copies.join("c.png")).unwrap();
+    assert_eq!(stale_copies(&goldens, &copies), (vec![], 1));
+    f.text(8, 24, "MORE", javelin::fb::colour::WHITE, 1);
+    check_in(&goldens, &scratch, "c", &f, ink, &named);
+    let (stale, _) = stale_copies(&goldens, &copies);
+    assert!(stale.len() == 1 && stale[0].starts_with("c: ") && stale[0].ends_with(" pixels differ"), "{stale:?}");
+    check_in(&goldens, &copies, "c", &f, ink, &named);
+    assert_eq!(std::fs::read(copies.join("c.png")).unwrap(), std::fs::read(goldens.join("c.png")).unwrap());
+    assert_eq!(stale_copies(&goldens, &copies), (vec![], 1));
+    std::fs::remove_dir_all(&scratch).ok();
 }
 
 /// Writes NAME.actual.png and NAME.diff.png beside the golden; says where (or why not).

@@ -1,6 +1,6 @@
 //! The integration tests, as modules of one test crate: one binary to link instead of eight, which is most
 //! of what a fresh `cargo test` costs on a small machine (docs/performance.md). Run one part with a filter,
-//! e.g. `cargo test --test suite screens::`.
+//! e.g. `cargo test --test suite screens_golden::`.
 
 mod architecture;
 mod batch;
@@ -23,7 +23,8 @@ mod profiles;
 mod readme;
 mod reports;
 mod robustness;
-mod screens;
+mod screens_behaviour;
+mod screens_golden;
 mod spread;
 mod throws;
 mod toml_models;

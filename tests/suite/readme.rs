@@ -159,28 +159,53 @@ fn prose(text: &str) -> String {
 }
 
 /// Every relative link of the front page, CONTRIBUTING.md, ARCHITECTURE.md and the guide leads to a file of the
-/// repository, and the project stands on its own: the licences Cargo.toml names are there, the citation gives the
-/// package's version, and the README is a front page (at most 250 lines, none over 120 characters).
+/// repository, none into screenshots/ (the goldens), and every picture they show is in docs/images/; the project
+/// stands on its own: the licences Cargo.toml names are there, the citation gives the package's version, and the
+/// README is a front page (at most 250 lines, none over 120 characters).
 #[test]
 fn the_documents_links_licences_and_citation_hold() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut pages = pages();
     pages.extend(["CONTRIBUTING.md", "ARCHITECTURE.md"].map(|n| (n.to_string(), root.join(n))));
     let mut broken = Vec::new();
+    let (screenshots, images) = (root.join("screenshots"), root.join("docs").join("images"));
+    let (mut to_goldens, mut pictures_elsewhere, mut pictures) = (Vec::new(), Vec::new(), 0);
     for (name, path) in &pages {
         let text = prose(&std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{name}: {e}")));
-        for (i, _) in text.match_indices("](") {
-            let link: String = text[i + 2..].chars().take_while(|&c| c != ')' && !c.is_whitespace()).collect();
+        // Each link's start, and whether it is a picture: `![...](...)` or `<img src="...">`.
+        let links = text
+            .match_indices("](")
+            .map(|(i, _)| (i + 2, text[..i].rfind('[').is_some_and(|o| text[..o].ends_with('!'))));
+        let imgs = text.match_indices("<img src=\"").map(|(i, _)| (i + 10, true));
+        for (at, picture) in links.chain(imgs) {
+            let link: String = text[at..].chars().take_while(|&c| c != ')' && c != '"' && !c.is_whitespace()).collect();
             let file = link.split('#').next().unwrap_or_default();
             if file.is_empty() || file.contains(':') {
+                if picture {
+                    pictures_elsewhere.push(format!("{name}: ({link})"));
+                }
                 continue;
             }
-            if !path.parent().unwrap().join(file).exists() {
+            let Ok(target) = path.parent().unwrap().join(file).canonicalize() else {
                 broken.push(format!("{name}: ({link})"));
+                continue;
+            };
+            if target.starts_with(screenshots.canonicalize().unwrap()) {
+                to_goldens.push(format!("{name}: ({link})"));
+            }
+            if picture {
+                pictures += 1;
+                if !target.starts_with(images.canonicalize().unwrap()) {
+                    pictures_elsewhere.push(format!("{name}: ({link})"));
+                }
             }
         }
     }
     assert!(broken.is_empty(), "links to nothing:\n{}", broken.join("\n"));
+    // The goldens are the tests'; a document shows their copies in docs/images (see tests/suite/golden.rs).
+    assert!(to_goldens.is_empty(), "links into screenshots/ (link docs/images/ instead):\n{}", to_goldens.join("\n"));
+    assert!(pictures_elsewhere.is_empty(), "pictures not in docs/images/:\n{}", pictures_elsewhere.join("\n"));
+    assert!(pictures >= 15, "only {pictures} pictures found in the documents");
 
     assert_eq!(env!("CARGO_PKG_LICENSE"), "MIT OR Apache-2.0");
     let read = |n: &str| std::fs::read_to_string(root.join(n)).unwrap_or_else(|e| panic!("{n}: {e}"));
