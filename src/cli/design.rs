@@ -50,12 +50,39 @@ struct DesignReport {
     profile_toml: String,
 }
 
-fn design(p: &Profile) -> Result<DesignReport, String> {
+/// Why `design --optimise` wrote nothing (exit 1), worded in its `Display`.
+#[derive(Debug)]
+pub enum OptimiseError {
+    /// The search itself failed.
+    Search(crate::design::DesignError),
+    /// The design found reads back, but not as itself.
+    NotItself,
+    /// The design found does not read back.
+    ReadBack(crate::table::DataErrors),
+}
+
+impl std::fmt::Display for OptimiseError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            OptimiseError::Search(e) => write!(f, "--optimise: {e}"),
+            OptimiseError::NotItself => {
+                f.write_str("--optimise: the design found does not read back as itself; nothing written")
+            }
+            OptimiseError::ReadBack(e) => {
+                write!(f, "--optimise: the design found does not read back ({e}); nothing written")
+            }
+        }
+    }
+}
+
+impl std::error::Error for OptimiseError {}
+
+fn design(p: &Profile) -> Result<DesignReport, OptimiseError> {
     let bar = super::progress_bar(MAX_DESIGNS as u64, "design");
     bar.set_message("designs scored");
     let progress = |done: usize, _total: usize| bar.set_position(done as u64);
     let d = crate::design::optimise_design(p, &profile::CALIBRATED, &SPEEDS, MAX_DESIGNS, &progress)
-        .map_err(|e| format!("--optimise: {e}"))?;
+        .map_err(OptimiseError::Search)?;
     bar.finish_and_clear();
     let mut toml = format!(
         "# The best design found by `javelin design --optimise` from {}: expected score {:.2} m over VN 24 to 32 \
@@ -73,8 +100,8 @@ fn design(p: &Profile) -> Result<DesignReport, String> {
     // What is written reads back as the design, or nothing is written.
     match Profile::from_toml(&toml, "the design") {
         Ok(back) if back == designed => {}
-        Ok(_) => return Err("--optimise: the design found does not read back as itself; nothing written".into()),
-        Err(e) => return Err(format!("--optimise: the design found does not read back ({e}); nothing written")),
+        Ok(_) => return Err(OptimiseError::NotItself),
+        Err(e) => return Err(OptimiseError::ReadBack(e)),
     }
     Ok(DesignReport {
         start_score_m: d.start_score_m,

@@ -90,6 +90,19 @@ pub enum CliError {
     /// This build has no window (built without the feature `gui`; exit 1).
     #[cfg(not(feature = "gui"))]
     NoWindow,
+    /// A CSV text that could not be made (exit 1).
+    Csv(super::flights::CsvError),
+    /// A flag of `javelin track` whose value cannot be used (exit 1).
+    TrackFlag(super::track::TrackFlagError),
+    /// A report that could not be printed to PDF (exit 1).
+    Pdf(super::evaluate::pdf::PdfError),
+    /// `design --optimise` that found no design to write (exit 1).
+    Optimise(super::design::OptimiseError),
+    /// `throws --write-corrected` that could not write the corrected javelin, or wrote one that does not load
+    /// and fly (exit 1).
+    Corrected(super::throws::CorrectedError),
+    /// A data file that could not be read again to hash it for the JSON's `meta.input` (exit 1).
+    Hash(super::meta::InputError),
     /// Bad input, worded by the command that found it: a value outside its range, a file's problem (exit 1).
     Input(String),
 }
@@ -112,6 +125,12 @@ impl CliError {
             | CliError::Save { .. }
             | CliError::ScriptFile { .. }
             | CliError::Script { .. }
+            | CliError::Csv(_)
+            | CliError::TrackFlag(_)
+            | CliError::Pdf(_)
+            | CliError::Optimise(_)
+            | CliError::Corrected(_)
+            | CliError::Hash(_)
             | CliError::Input(_) => EXIT_INPUT,
             #[cfg(feature = "gui")]
             CliError::Window(_) => EXIT_INPUT,
@@ -160,6 +179,12 @@ impl fmt::Display for CliError {
             // The script's own words name its line; the file is named here.
             CliError::ScriptFile { file, error } => write!(f, "{}: {error}", file.display()),
             CliError::Script { file, error } => write!(f, "{}: {error}", file.display()),
+            CliError::Csv(e) => e.fmt(f),
+            CliError::TrackFlag(e) => e.fmt(f),
+            CliError::Pdf(e) => e.fmt(f),
+            CliError::Optimise(e) => e.fmt(f),
+            CliError::Corrected(e) => e.fmt(f),
+            CliError::Hash(e) => e.fmt(f),
             #[cfg(feature = "gui")]
             CliError::Window(e) => e.fmt(f),
             #[cfg(not(feature = "gui"))]
@@ -172,6 +197,10 @@ impl fmt::Display for CliError {
 
 impl std::error::Error for CliError {}
 
+/// Words already made, as bad input (exit 1). Kept for the command line's code that still words its own
+/// errors in place (the value parsers' words, which clap wants as a `String`, and the remaining checks in the
+/// commands' `run`s and readers that return `Result<_, String>`); the typed errors above each have their own
+/// variant and `From`.
 impl From<String> for CliError {
     fn from(words: String) -> CliError {
         CliError::Input(words)
@@ -199,6 +228,42 @@ impl From<FileError> for CliError {
 impl From<WriteError> for CliError {
     fn from(error: WriteError) -> CliError {
         CliError::Write { flag: None, error }
+    }
+}
+
+impl From<super::flights::CsvError> for CliError {
+    fn from(e: super::flights::CsvError) -> CliError {
+        CliError::Csv(e)
+    }
+}
+
+impl From<super::track::TrackFlagError> for CliError {
+    fn from(e: super::track::TrackFlagError) -> CliError {
+        CliError::TrackFlag(e)
+    }
+}
+
+impl From<super::evaluate::pdf::PdfError> for CliError {
+    fn from(e: super::evaluate::pdf::PdfError) -> CliError {
+        CliError::Pdf(e)
+    }
+}
+
+impl From<super::design::OptimiseError> for CliError {
+    fn from(e: super::design::OptimiseError) -> CliError {
+        CliError::Optimise(e)
+    }
+}
+
+impl From<super::throws::CorrectedError> for CliError {
+    fn from(e: super::throws::CorrectedError) -> CliError {
+        CliError::Corrected(e)
+    }
+}
+
+impl From<super::meta::InputError> for CliError {
+    fn from(e: super::meta::InputError) -> CliError {
+        CliError::Hash(e)
     }
 }
 

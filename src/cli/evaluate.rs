@@ -115,9 +115,9 @@ fn report(
     made: String,
     (format, browser): (EvaluateFormat, Option<&Path>),
     dir: &Path,
-) -> Result<Vec<PathBuf>, String> {
+) -> Result<Vec<PathBuf>, super::CliError> {
     if format == EvaluateFormat::Pdf {
-        crate::files::report_folder(dir, &["report.pdf"]).map_err(|e| e.to_string())?;
+        crate::files::report_folder(dir, &["report.pdf"])?;
     }
     let vn = e.rows.get(e.rows.len() / 2).map_or(28.0, |r| r.speed_mps);
     let angles = crate::optimise::Axis { var: crate::inputs::Var::Angle, from: 15.0, to: 55.0, n: 81 };
@@ -128,16 +128,14 @@ fn report(
     let doc = EvaluateReport { evaluation: e, entrants: [a, b], made }.document();
     match (format, browser) {
         (EvaluateFormat::Pdf, Some(browser)) => {
-            let html = doc.html().map_err(|e| e.to_string())?;
+            let html = doc.html().map_err(super::CliError::Figure)?;
             let bytes = pdf::print(browser, &html)?;
             let path = dir.join("report.pdf");
-            crate::headless::write_new_file(&path, &bytes).map_err(|e| e.to_string())?;
+            crate::headless::write_new_file(&path, &bytes)?;
             Ok(vec![path])
         }
-        (EvaluateFormat::Html, _) => {
-            super::write_report(&doc, dir, super::ReportForms::Html).map_err(|e| e.to_string())
-        }
-        _ => super::write_report(&doc, dir, super::ReportForms::Markdown).map_err(|e| e.to_string()),
+        (EvaluateFormat::Html, _) => super::write_report(&doc, dir, super::ReportForms::Html),
+        _ => super::write_report(&doc, dir, super::ReportForms::Markdown),
     }
 }
 
@@ -155,7 +153,7 @@ pub mod pdf {
     const TIMEOUT: Duration = Duration::from_secs(120);
 
     /// The first of [`BROWSERS`] on `PATH`, or the words that say which package to install.
-    pub fn browser() -> Result<PathBuf, String> {
+    pub fn browser() -> Result<PathBuf, PdfError> {
         let path = std::env::var_os("PATH").unwrap_or_default();
         for name in BROWSERS {
             for dir in std::env::split_paths(&path) {
@@ -165,13 +163,94 @@ pub mod pdf {
                 }
             }
         }
-        Err(format!(
-            "--format pdf prints the report through a headless Chromium, and none is on PATH (looked for {}): install \
-             the Debian package chromium-headless-shell (apt-get install chromium-headless-shell) or chromium; \
-             nothing written",
-            BROWSERS.join(", ")
-        ))
+        Err(PdfError::NoBrowser)
     }
+
+    /// Why a PDF could not be printed (exit 1), worded in its `Display`.
+    #[derive(Debug)]
+    pub enum PdfError {
+        /// None of [`BROWSERS`] is on `PATH`.
+        NoBrowser,
+        /// No private folder could be made under the temporary folder (the system's error, when it gave one).
+        Scratch {
+            /// The temporary folder.
+            base: PathBuf,
+            /// What the system said.
+            error: Option<std::io::Error>,
+        },
+        /// The page could not be written to the private folder.
+        Page {
+            /// The page's file.
+            path: PathBuf,
+            /// What the system said.
+            error: std::io::Error,
+        },
+        /// The browser could not be started.
+        Start {
+            /// The browser.
+            browser: PathBuf,
+            /// What the system said.
+            error: std::io::Error,
+        },
+        /// The browser did not finish within [`TIMEOUT`].
+        Timeout {
+            /// The browser.
+            browser: PathBuf,
+        },
+        /// The browser could not be waited for.
+        Wait {
+            /// The browser.
+            browser: PathBuf,
+            /// What the system said.
+            error: std::io::Error,
+        },
+        /// The browser finished without a PDF.
+        Failed {
+            /// The browser.
+            browser: PathBuf,
+            /// How it ended.
+            status: std::process::ExitStatus,
+            /// Its last line on its standard error (as it wrote it).
+            why: String,
+        },
+    }
+
+    impl std::fmt::Display for PdfError {
+        fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            match self {
+                PdfError::NoBrowser => write!(
+                    f,
+                    "--format pdf prints the report through a headless Chromium, and none is on PATH (looked for {}): \
+                     install the Debian package chromium-headless-shell (apt-get install chromium-headless-shell) or \
+                     chromium; nothing written",
+                    BROWSERS.join(", ")
+                ),
+                PdfError::Scratch { base, error: Some(e) } => {
+                    write!(f, "cannot make a folder to print in under {}: {e}", base.display())
+                }
+                PdfError::Scratch { base, error: None } => {
+                    write!(f, "cannot make a folder to print in under {}", base.display())
+                }
+                PdfError::Page { path, error } => write!(f, "cannot write {}: {error}", path.display()),
+                PdfError::Start { browser, error } => write!(f, "{} cannot be started: {error}", browser.display()),
+                PdfError::Timeout { browser } => write!(
+                    f,
+                    "{} did not print the report within {} s; nothing written",
+                    browser.display(),
+                    TIMEOUT.as_secs()
+                ),
+                PdfError::Wait { browser, error } => write!(f, "{}: {error}", browser.display()),
+                PdfError::Failed { browser, status, why } => write!(
+                    f,
+                    "{} did not print the report ({status}: {}); nothing written",
+                    browser.display(),
+                    crate::text::printable(why)
+                ),
+            }
+        }
+    }
+
+    impl std::error::Error for PdfError {}
 
     /// True when this process runs as root (Chromium then needs `--no-sandbox`).
     fn as_root() -> bool {
@@ -189,7 +268,7 @@ pub mod pdf {
         }
     }
 
-    fn scratch() -> Result<Scratch, String> {
+    fn scratch() -> Result<Scratch, PdfError> {
         let base = std::env::temp_dir();
         let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos());
         for k in 0..100u32 {
@@ -197,18 +276,18 @@ pub mod pdf {
             match std::fs::create_dir(&dir) {
                 Ok(()) => return Ok(Scratch(dir)),
                 Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
-                Err(e) => return Err(format!("cannot make a folder to print in under {}: {e}", base.display())),
+                Err(e) => return Err(PdfError::Scratch { base, error: Some(e) }),
             }
         }
-        Err(format!("cannot make a folder to print in under {}", base.display()))
+        Err(PdfError::Scratch { base, error: None })
     }
 
     /// `html` printed to PDF by `browser`: the PDF's bytes.
-    pub fn print(browser: &Path, html: &str) -> Result<Vec<u8>, String> {
+    pub fn print(browser: &Path, html: &str) -> Result<Vec<u8>, PdfError> {
         let dir = scratch()?;
         let page = dir.0.join("report.html");
         let out = dir.0.join("report.pdf");
-        std::fs::write(&page, html).map_err(|e| format!("cannot write {}: {e}", page.display()))?;
+        std::fs::write(&page, html).map_err(|error| PdfError::Page { path: page.clone(), error })?;
         let mut cmd = std::process::Command::new(browser);
         cmd.arg("--headless").arg("--disable-gpu").arg("--no-first-run").arg("--no-pdf-header-footer");
         if as_root() {
@@ -224,7 +303,7 @@ pub mod pdf {
         if let Ok(f) = std::fs::File::create(&words) {
             cmd.stderr(f);
         }
-        let mut child = cmd.spawn().map_err(|e| format!("{} cannot be started: {e}", browser.display()))?;
+        let mut child = cmd.spawn().map_err(|error| PdfError::Start { browser: browser.to_path_buf(), error })?;
         let until = Instant::now() + TIMEOUT;
         let status = loop {
             match child.try_wait() {
@@ -233,24 +312,16 @@ pub mod pdf {
                 Ok(None) => {
                     let _ = child.kill();
                     let _ = child.wait();
-                    return Err(format!(
-                        "{} did not print the report within {} s; nothing written",
-                        browser.display(),
-                        TIMEOUT.as_secs()
-                    ));
+                    return Err(PdfError::Timeout { browser: browser.to_path_buf() });
                 }
-                Err(e) => return Err(format!("{}: {e}", browser.display())),
+                Err(error) => return Err(PdfError::Wait { browser: browser.to_path_buf(), error }),
             }
         };
         let bytes = std::fs::read(&out).unwrap_or_default();
         if !status.success() || !bytes.starts_with(b"%PDF") {
             let why = std::fs::read_to_string(&words).unwrap_or_default();
             let why = why.lines().rev().find(|l| !l.trim().is_empty()).unwrap_or("no word from it").to_string();
-            return Err(format!(
-                "{} did not print the report ({status}: {}); nothing written",
-                browser.display(),
-                crate::text::printable(&why)
-            ));
+            return Err(PdfError::Failed { browser: browser.to_path_buf(), status, why });
         }
         Ok(bytes)
     }

@@ -107,15 +107,49 @@ struct Sensitivities<'a> {
 
 /// A header and rows as CSV text (the csv crate: quoting where a field needs it), every cell made inert
 /// to a spreadsheet ([`crate::report::csv_inert`]).
-pub fn csv_table(header: &[String], rows: &[Vec<String>]) -> Result<String, String> {
+pub fn csv_table(header: &[String], rows: &[Vec<String>]) -> Result<String, CsvError> {
     let mut w = csv::Writer::from_writer(Vec::new());
-    let fail = |e: csv::Error| format!("cannot write CSV: {e}");
     let inert = |r: &[String]| r.iter().map(|c| crate::report::csv_inert(c).into_owned()).collect::<Vec<_>>();
-    w.write_record(inert(header)).map_err(fail)?;
+    w.write_record(inert(header))?;
     for r in rows {
-        w.write_record(inert(r)).map_err(fail)?;
+        w.write_record(inert(r))?;
     }
-    String::from_utf8(w.into_inner().map_err(|e| format!("cannot write CSV: {e}"))?).map_err(|e| e.to_string())
+    Ok(String::from_utf8(w.into_inner().map_err(|e| CsvError::Flush(e.into_error()))?)?)
+}
+
+/// A CSV text that could not be made (the csv crate's error, worded in [`CsvError`]'s `Display`).
+#[derive(Debug)]
+pub enum CsvError {
+    /// A record the writer or the reader refused.
+    Record(csv::Error),
+    /// The writer's buffer that could not be flushed.
+    Flush(std::io::Error),
+    /// Text that is not UTF-8.
+    Utf8(std::string::FromUtf8Error),
+}
+
+impl std::fmt::Display for CsvError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CsvError::Record(e) => write!(f, "cannot write CSV: {e}"),
+            CsvError::Flush(e) => write!(f, "cannot write CSV: {e}"),
+            CsvError::Utf8(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for CsvError {}
+
+impl From<csv::Error> for CsvError {
+    fn from(e: csv::Error) -> CsvError {
+        CsvError::Record(e)
+    }
+}
+
+impl From<std::string::FromUtf8Error> for CsvError {
+    fn from(e: std::string::FromUtf8Error) -> CsvError {
+        CsvError::Utf8(e)
+    }
 }
 
 /// A unit as it appears in a CSV column name: `m/s` -> `mps`, `deg/s` -> `dps`.
@@ -257,7 +291,7 @@ pub fn map_cmd(
 }
 
 /// The map as CSV: a row a cell, the axes' values, the range, the first contact (and q(0) when optimised).
-fn map_csv(map: &optimise::RangeMap, x: Axis, y: Axis, opt_q: bool) -> Result<String, String> {
+fn map_csv(map: &optimise::RangeMap, x: Axis, y: Axis, opt_q: bool) -> Result<String, CsvError> {
     let mut header = vec![
         format!("{}_{}", x.var, unit_key(optimise::unit_of(x.var))),
         format!("{}_{}", y.var, unit_key(optimise::unit_of(y.var))),

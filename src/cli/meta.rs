@@ -71,11 +71,28 @@ pub fn input_of(path: &Path, bytes: &[u8]) -> Input {
     Input { path: path.display().to_string(), sha256: crate::sha256::hex(bytes) }
 }
 
-/// The `meta.input` of the data file at `path`, read again to hash it; the file's error in words.
-pub fn input(path: &Path) -> Result<Input, String> {
-    let bytes = crate::files::read_bytes(path).map_err(|e| format!("{}: cannot be read: {e}", path.display()))?;
+/// The `meta.input` of the data file at `path`, read again to hash it.
+pub fn input(path: &Path) -> Result<Input, InputError> {
+    let bytes = crate::files::read_bytes(path).map_err(|error| InputError { path: path.to_path_buf(), error })?;
     Ok(input_of(path, &bytes))
 }
+
+/// A data file that could not be read again to hash it (exit 1), worded in its `Display`.
+#[derive(Debug)]
+pub struct InputError {
+    /// The file.
+    pub path: std::path::PathBuf,
+    /// What the system said.
+    pub error: std::io::Error,
+}
+
+impl std::fmt::Display for InputError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: cannot be read: {}", self.path.display(), self.error)
+    }
+}
+
+impl std::error::Error for InputError {}
 
 /// Seconds since 1970 of this output: `SOURCE_DATE_EPOCH` when it is set to a whole number (a reproducible
 /// output), else the clock.

@@ -148,7 +148,7 @@ fn check_outputs(a: &ThrowsArgs) -> Result<(), super::CliError> {
                 format!("--write-corrected {}: is a folder; name the new TOML file to write", path.display()).into()
             );
         }
-        crate::files::check_writable(path, crate::files::Overwrite::Never).map_err(corrected_write_error)?;
+        crate::files::check_writable(path, crate::files::Overwrite::Never).map_err(CorrectedError::Write)?;
     }
     // A report folder that cannot take the report is refused before the throws are flown.
     if let Some(dir) = &a.report {
@@ -231,19 +231,18 @@ pub fn run(a: ThrowsArgs) -> Result<(), super::CliError> {
 }
 
 /// One row per throw, every cell made inert to a spreadsheet (an athlete named `=HYPERLINK(...)` is text).
-fn csv_text(r: &Report) -> Result<String, String> {
+fn csv_text(r: &Report) -> Result<String, super::flights::CsvError> {
     let mut w = csv::Writer::from_writer(Vec::new());
-    let fail = |e: csv::Error| format!("cannot write CSV: {e}");
     for t in &r.throws {
-        w.serialize(t).map_err(fail)?;
+        w.serialize(t)?;
     }
-    let raw = w.into_inner().map_err(|e| format!("cannot write CSV: {e}"))?;
+    let raw = w.into_inner().map_err(|e| super::flights::CsvError::Flush(e.into_error()))?;
     // The rows as the serializer laid them out (header and all), read back cell by cell.
     let mut records = csv::ReaderBuilder::new().has_headers(false).from_reader(raw.as_slice());
     let (header, rows): (Vec<String>, Vec<Vec<String>>) = {
         let mut all = records.records().map(|r| r.map(|r| r.iter().map(String::from).collect::<Vec<_>>()));
-        let header = all.next().transpose().map_err(fail)?.unwrap_or_default();
-        (header, all.collect::<Result<_, _>>().map_err(fail)?)
+        let header = all.next().transpose()?.unwrap_or_default();
+        (header, all.collect::<Result<_, _>>()?)
     };
     if header.is_empty() {
         return Ok(String::new());
@@ -336,13 +335,87 @@ pub fn text(r: &Report, file: &str) -> String {
 /// The most characters a model file's texts (`name`, `source`) may have.
 const MAX_TEXT: usize = crate::text::MAX_TEXT_CHARS;
 
-/// Why the corrected javelin's file cannot be written, in the flag's words.
-fn corrected_write_error(e: crate::files::WriteError) -> String {
-    match e {
-        crate::files::WriteError::Exists(_) => format!("--write-corrected {e} (choose a new name)"),
-        other => format!("--write-corrected {other}"),
+/// Why `--write-corrected` wrote nothing, or wrote a file that does not load and fly (exit 1), worded in its
+/// `Display`.
+#[derive(Debug)]
+pub enum CorrectedError {
+    /// No javelin has a fit: the notes that say why.
+    NoFit(Vec<String>),
+    /// Several javelins have a fit and `--model` named none of them: their keys.
+    SeveralFits(Vec<String>),
+    /// The fitted javelin (its key) is not among those loaded.
+    NotLoaded(String),
+    /// The fitted javelin is not a table model.
+    NotTables {
+        /// The javelin's name.
+        javelin: String,
+        /// Its kind ("plugin", ...).
+        kind: &'static str,
+        /// The fit.
+        fit: throws::Fit,
+    },
+    /// The scaled tables give a coefficient no javelin of this size can have.
+    Bounds {
+        /// The fit.
+        fit: throws::Fit,
+        /// The angle of attack, in degrees as typed.
+        alpha_deg: f64,
+        /// What is wrong there.
+        problem: crate::aero::CoefProblem,
+    },
+    /// The corrected table does not load back (a bug).
+    LoadBack(crate::table::DataErrors),
+    /// The file could not be written (or is there already), in the flag's words.
+    Write(crate::files::WriteError),
+    /// The written file does not load as a model.
+    Load(crate::catalog::ModelError),
+    /// The written javelin does not fly a typical release.
+    Fly {
+        /// The file written.
+        path: PathBuf,
+        /// Why it does not fly.
+        error: crate::flight::FlightError,
+    },
+}
+
+impl std::fmt::Display for CorrectedError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CorrectedError::NoFit(notes) => write!(f, "--write-corrected: no javelin has a fit ({})", notes.join("; ")),
+            CorrectedError::SeveralFits(keys) => write!(
+                f,
+                "--write-corrected: several javelins have a fit ({}); name the one to write with --model NAME",
+                keys.join(", ")
+            ),
+            CorrectedError::NotLoaded(key) => write!(f, "--write-corrected: javelin '{key}' is not loaded"),
+            CorrectedError::NotTables { javelin, kind, fit } => write!(
+                f,
+                "--write-corrected: '{javelin}' is a {kind} model; only a table model can be written with its tables \
+                    scaled (apply lift_factor {:.4} and drag_factor {:.4} in the plugin)",
+                fit.lift_factor, fit.drag_factor
+            ),
+            CorrectedError::Bounds { fit, alpha_deg, problem } => write!(
+                f,
+                "--write-corrected: lift_factor {:.4} and drag_factor {:.4} give, at alpha {} deg, {problem}: the \
+                    throws do not fit this javelin's tables; nothing written",
+                fit.lift_factor,
+                fit.drag_factor,
+                crate::text::num(*alpha_deg)
+            ),
+            CorrectedError::LoadBack(e) => write!(f, "the corrected table does not load back (a bug): {e}"),
+            CorrectedError::Write(e @ crate::files::WriteError::Exists(_)) => {
+                write!(f, "--write-corrected {e} (choose a new name)")
+            }
+            CorrectedError::Write(e) => write!(f, "--write-corrected {e}"),
+            CorrectedError::Load(e) => e.fmt(f),
+            CorrectedError::Fly { path, error } => {
+                write!(f, "{}: the corrected javelin does not fly a typical release: {error}", path.display())
+            }
+        }
     }
 }
+
+impl std::error::Error for CorrectedError {}
 
 /// `text` cut to `most` characters, with "..." at the cut.
 fn cut(text: &str, most: usize) -> String {
@@ -414,18 +487,16 @@ fn within_bounds(
     scaled: &crate::aero::Tables,
     m: &dyn crate::aero::AeroModel,
     fit: &throws::Fit,
-) -> Result<(), String> {
+) -> Result<(), CorrectedError> {
     let bounds = m.javelin().coefficient_bounds(m.reference());
     for t in scaled.tables() {
         for (a, c) in t.alpha_rad.iter().zip(&t.coefficients) {
             if let Some(p) = c.problem(&bounds) {
-                return Err(format!(
-                    "--write-corrected: lift_factor {:.4} and drag_factor {:.4} give, at alpha {} deg, {p}: the throws \
-                        do not fit this javelin's tables; nothing written",
-                    fit.lift_factor,
-                    fit.drag_factor,
-                    crate::text::num(crate::table::degrees_as_typed(*a))
-                ));
+                return Err(CorrectedError::Bounds {
+                    fit: *fit,
+                    alpha_deg: crate::table::degrees_as_typed(*a),
+                    problem: p,
+                });
             }
         }
     }
@@ -439,40 +510,25 @@ fn write_corrected(
     model: Option<&str>,
     path: &Path,
     file: &str,
-) -> Result<String, String> {
-    let fitted: Vec<&throws::ModelReport> = r.models.iter().filter(|m| m.fit.is_some()).collect();
-    let chosen = match fitted.as_slice() {
-        [] => {
-            return Err(format!(
-                "--write-corrected: no javelin has a fit ({})",
-                r.models.iter().filter_map(|m| m.note.clone()).collect::<Vec<_>>().join("; ")
-            ));
-        }
+) -> Result<String, CorrectedError> {
+    let fitted: Vec<(&throws::ModelReport, throws::Fit)> =
+        r.models.iter().filter_map(|m| m.fit.map(|fit| (m, fit))).collect();
+    let (chosen, fit) = match fitted.as_slice() {
+        [] => return Err(CorrectedError::NoFit(r.models.iter().filter_map(|m| m.note.clone()).collect())),
         [one] => *one,
         many => {
             let asked = model.and_then(|k| javelins.index(k));
-            many.iter().copied().find(|m| asked.is_some() && javelins.index(&m.key) == asked).ok_or_else(|| {
-                format!(
-                    "--write-corrected: several javelins have a fit ({}); name the one to write with --model NAME",
-                    many.iter().map(|m| m.key.as_str()).collect::<Vec<_>>().join(", ")
-                )
-            })?
+            many.iter()
+                .copied()
+                .find(|(m, _)| asked.is_some() && javelins.index(&m.key) == asked)
+                .ok_or_else(|| CorrectedError::SeveralFits(many.iter().map(|(m, _)| m.key.clone()).collect()))?
         }
     };
-    let Some(fit) = chosen.fit else { return Err("no fit".into()) };
     let Some(m) = javelins.by_key(&chosen.key) else {
-        return Err(format!("--write-corrected: javelin '{}' is not loaded", chosen.key));
+        return Err(CorrectedError::NotLoaded(chosen.key.clone()));
     };
-    let tables = m.tables().ok_or_else(|| {
-        format!(
-            "--write-corrected: '{}' is a {} model; only a table model can be written with its tables scaled (apply \
-                lift_factor {:.4} and drag_factor {:.4} in the plugin)",
-            chosen.javelin,
-            m.kind(),
-            fit.lift_factor,
-            fit.drag_factor
-        )
-    })?;
+    let tables =
+        m.tables().ok_or_else(|| CorrectedError::NotTables { javelin: chosen.javelin.clone(), kind: m.kind(), fit })?;
     let scaled = rounded(&tables.scaled(fit.lift_factor, fit.drag_factor));
     within_bounds(&scaled, &**m, &fit)?;
     let source = corrected_source(m.source_note().unwrap_or(""), file, &fit, chosen.throws);
@@ -497,17 +553,16 @@ fn write_corrected(
         toml_text += &format!("# the corrected javelin's source: {}\n", crate::text::printable(note));
     }
     toml_text += &corrected.to_toml();
-    crate::table::TableModel::from_toml(&toml_text, &path.display().to_string())
-        .map_err(|e| format!("the corrected table does not load back (a bug): {e}"))?;
+    crate::table::TableModel::from_toml(&toml_text, &path.display().to_string()).map_err(CorrectedError::LoadBack)?;
     crate::files::write_file(path, toml_text.as_bytes(), crate::files::Overwrite::Never)
-        .map_err(corrected_write_error)?;
-    let back = catalog::load_path(path).map_err(|e| e.to_string())?;
+        .map_err(CorrectedError::Write)?;
+    let back = catalog::load_path(path).map_err(CorrectedError::Load)?;
     crate::flight::simulate(
         &*back,
         &crate::flight::Release::default(),
         &crate::flight::Environment::default(),
         &crate::flight::Settings::summary_only(),
     )
-    .map_err(|e| format!("{}: the corrected javelin does not fly a typical release: {e}", path.display()))?;
+    .map_err(|error| CorrectedError::Fly { path: path.to_path_buf(), error })?;
     Ok(format!("wrote {} (loads and flies)", path.display()))
 }

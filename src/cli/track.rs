@@ -76,18 +76,58 @@ pub fn worded(e: &TrackError) -> String {
     }
 }
 
+/// A flag of `javelin track` whose value cannot be used (exit 1), worded in its `Display`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TrackFlagError {
+    /// `--scale` not above 0 (or not finite).
+    Scale(f64),
+    /// `--scale` without `--origin`.
+    ScaleNeedsOrigin,
+    /// `--origin` without `--scale`.
+    OriginNeedsScale,
+    /// `--tip`, `--tail` or `--hand` (the flag's name) given an empty name.
+    EmptyName(&'static str),
+    /// `--release-at` not a finite time.
+    ReleaseAt,
+    /// `--athlete` empty, too long or with control characters.
+    Athlete,
+    /// `--date` not `YYYY-MM-DD`.
+    Date(String),
+    /// `--distance` outside 0 to 200 m.
+    Distance(f64),
+}
+
+impl std::fmt::Display for TrackFlagError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            TrackFlagError::Scale(s) => {
+                write!(f, "--scale {}: expected pixels per metre above 0", crate::text::num(*s))
+            }
+            TrackFlagError::ScaleNeedsOrigin => {
+                f.write_str("--scale needs --origin X_PX,Y_PX (the pixel of the ground under the release)")
+            }
+            TrackFlagError::OriginNeedsScale => f.write_str("--origin needs --scale PX_PER_M"),
+            TrackFlagError::EmptyName(flag) => write!(f, "--{flag}: the name is empty"),
+            TrackFlagError::ReleaseAt => f.write_str("--release-at: expected a time in seconds"),
+            TrackFlagError::Athlete => {
+                f.write_str("--athlete: expected a name of 1 to 200 characters without control characters")
+            }
+            TrackFlagError::Date(date) => write!(f, "--date '{date}': expected YYYY-MM-DD"),
+            TrackFlagError::Distance(d) => write!(f, "--distance {}: expected 0 to 200 m", crate::text::num(*d)),
+        }
+    }
+}
+
+impl std::error::Error for TrackFlagError {}
+
 /// The reading options from the flags, checked.
-fn options(a: &TrackArgs) -> Result<ReadOptions, String> {
+fn options(a: &TrackArgs) -> Result<ReadOptions, TrackFlagError> {
     let pixels = match (a.scale, a.origin) {
         (None, None) => None,
         (Some(s), Some(o)) if s.is_finite() && s > 0.0 => Some(Pixels { scale_px_per_m: s, origin_px: o }),
-        (Some(s), Some(_)) => {
-            return Err(format!("--scale {}: expected pixels per metre above 0", crate::text::num(s)));
-        }
-        (Some(_), None) => {
-            return Err("--scale needs --origin X_PX,Y_PX (the pixel of the ground under the release)".into());
-        }
-        (None, Some(_)) => return Err("--origin needs --scale PX_PER_M".into()),
+        (Some(s), Some(_)) => return Err(TrackFlagError::Scale(s)),
+        (Some(_), None) => return Err(TrackFlagError::ScaleNeedsOrigin),
+        (None, Some(_)) => return Err(TrackFlagError::OriginNeedsScale),
     };
     let d = Names::default();
     let names = Names {
@@ -97,13 +137,13 @@ fn options(a: &TrackArgs) -> Result<ReadOptions, String> {
     };
     for (flag, n) in [("tip", &names.tip), ("tail", &names.tail), ("hand", &names.hand)] {
         if n.trim().is_empty() {
-            return Err(format!("--{flag}: the name is empty"));
+            return Err(TrackFlagError::EmptyName(flag));
         }
     }
     if let Some(t) = a.release_at
         && !t.is_finite()
     {
-        return Err("--release-at: expected a time in seconds".into());
+        return Err(TrackFlagError::ReleaseAt);
     }
     Ok(ReadOptions { names, pixels })
 }
@@ -262,20 +302,20 @@ struct ThrowsRow {
 }
 
 impl ThrowsRow {
-    fn checked(athlete: Option<&str>, date: Option<&str>, distance_m: f64) -> Result<ThrowsRow, String> {
+    fn checked(athlete: Option<&str>, date: Option<&str>, distance_m: f64) -> Result<ThrowsRow, TrackFlagError> {
         let athlete = athlete.unwrap_or("athlete").trim().to_string();
         if athlete.is_empty() || athlete.chars().count() > 200 || athlete.chars().any(char::is_control) {
-            return Err("--athlete: expected a name of 1 to 200 characters without control characters".into());
+            return Err(TrackFlagError::Athlete);
         }
         let date = date.unwrap_or("").trim().to_string();
         let ok_date = date.is_empty()
             || (date.len() == 10
                 && date.char_indices().all(|(i, c)| if i == 4 || i == 7 { c == '-' } else { c.is_ascii_digit() }));
         if !ok_date {
-            return Err(format!("--date '{date}': expected YYYY-MM-DD"));
+            return Err(TrackFlagError::Date(date));
         }
         if !(distance_m.is_finite() && (0.0..=200.0).contains(&distance_m)) {
-            return Err(format!("--distance {}: expected 0 to 200 m", crate::text::num(distance_m)));
+            return Err(TrackFlagError::Distance(distance_m));
         }
         Ok(ThrowsRow { athlete, date, distance_m })
     }
