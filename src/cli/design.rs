@@ -77,6 +77,60 @@ impl std::fmt::Display for OptimiseError {
 
 impl std::error::Error for OptimiseError {}
 
+/// A profile that `design` cannot read, or flags and outputs of `design` that cannot be used (exit 1), worded
+/// in its `Display`.
+#[derive(Debug)]
+pub enum DesignCliError {
+    /// `--write-design` without `--optimise`.
+    WriteDesignNeedsOptimise,
+    /// A bundled name that is a table model, not a profile: the name, and the bundled profiles.
+    TableNotProfile {
+        /// The name given.
+        name: String,
+        /// The bundled profiles.
+        profiles: Vec<&'static str>,
+    },
+    /// A file that is not a profile (no `[profile]` table).
+    NotProfile(PathBuf),
+    /// A profile that does not read.
+    Profile(crate::table::DataErrors),
+    /// An output that could not be written: its flag, what the writer said, and whether an output written
+    /// before it was taken back.
+    Write {
+        /// The flag that named the file.
+        flag: &'static str,
+        /// What the writer said.
+        error: crate::files::WriteError,
+        /// Whether an output written before it was removed again.
+        taken_back: bool,
+    },
+}
+
+impl std::fmt::Display for DesignCliError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            DesignCliError::WriteDesignNeedsOptimise => {
+                f.write_str("--write-design writes what --optimise finds: give --optimise")
+            }
+            DesignCliError::TableNotProfile { name, profiles } => write!(
+                f,
+                "{name} is a bundled table model, not a profile: design reads a javelin's outline (docs/design.md); \
+                    the bundled profiles are {}",
+                profiles.join(", ")
+            ),
+            DesignCliError::NotProfile(path) => {
+                write!(f, "{}: not a profile (a profile has a [profile] table: docs/design.md)", path.display())
+            }
+            DesignCliError::Profile(e) => e.fmt(f),
+            DesignCliError::Write { flag, error, taken_back } => {
+                write!(f, "{flag} {error}{}", if *taken_back { " (nothing written)" } else { "" })
+            }
+        }
+    }
+}
+
+impl std::error::Error for DesignCliError {}
+
 fn design(p: &Profile) -> Result<DesignReport, OptimiseError> {
     let bar = super::progress_bar(MAX_DESIGNS as u64, "design");
     bar.set_message("designs scored");
@@ -175,25 +229,22 @@ struct Report {
 }
 
 /// Reads the profile: a bundled one by name, else a file (in the model folders by its name, or a path).
-fn read(name: &str) -> Result<(Profile, String, Option<String>), String> {
+fn read(name: &str) -> Result<(Profile, String, Option<String>), super::CliError> {
     if let Some(text) = catalog::bundled_text(name) {
         if !profile::is_profile(text) {
-            return Err(format!(
-                "{name} is a bundled table model, not a profile: design reads a javelin's outline (docs/design.md); \
-                    the bundled profiles are {}",
-                bundled_profiles().join(", ")
-            ));
+            let profiles = bundled_profiles();
+            return Err(DesignCliError::TableNotProfile { name: name.to_string(), profiles }.into());
         }
-        let p = Profile::from_toml(text, &format!("bundled:{name}")).map_err(|e| e.to_string())?;
+        let p = Profile::from_toml(text, &format!("bundled:{name}")).map_err(DesignCliError::Profile)?;
         return Ok((p, format!("bundled:{name}"), Some(name.to_string())));
     }
     let path = catalog::resolve_file(std::path::Path::new(name));
-    let text = crate::files::read_text(&path).map_err(|e| e.to_string())?;
+    let text = crate::files::read_text(&path)?;
     if !profile::is_profile(&text) {
-        return Err(format!("{}: not a profile (a profile has a [profile] table: docs/design.md)", path.display()));
+        return Err(DesignCliError::NotProfile(path).into());
     }
     let stem = path.file_stem().and_then(|s| s.to_str()).map(str::to_string);
-    let p = Profile::from_toml(&text, &path.display().to_string()).map_err(|e| e.to_string())?;
+    let p = Profile::from_toml(&text, &path.display().to_string()).map_err(DesignCliError::Profile)?;
     Ok((p, path.display().to_string(), stem))
 }
 
@@ -240,7 +291,7 @@ fn rules_of(j: &crate::aero::Javelin, p: &Profile) -> crate::rules::RulesReport 
 pub fn run(a: DesignArgs) -> Result<(), super::CliError> {
     // Every output is checked before the first is written: a refused --write-design leaves no table behind.
     if a.write_design.is_some() && !a.optimise {
-        return Err("--write-design writes what --optimise finds: give --optimise".into());
+        return Err(DesignCliError::WriteDesignNeedsOptimise.into());
     }
     let new = |flag, path, what| super::OutFile::new(flag, path, what, &["toml"]);
     let table = a.write_table.as_deref().map(|p| new("--write-table", p, "the table (a format-1 model)"));
@@ -288,12 +339,11 @@ pub fn run(a: DesignArgs) -> Result<(), super::CliError> {
     }
     let mut written: Vec<&std::path::Path> = Vec::new();
     for (flag, path, text) in &writes {
-        if let Err(e) = crate::files::write_file(path, text.as_bytes(), crate::files::Overwrite::Never) {
+        if let Err(error) = crate::files::write_file(path, text.as_bytes(), crate::files::Overwrite::Never) {
             for w in &written {
                 let _ = std::fs::remove_file(w);
             }
-            let taken_back = if written.is_empty() { "" } else { " (nothing written)" };
-            return Err(format!("{flag} {e}{taken_back}").into());
+            return Err(DesignCliError::Write { flag, error, taken_back: !written.is_empty() }.into());
         }
         written.push(path);
     }

@@ -103,8 +103,37 @@ pub enum CliError {
     Corrected(super::throws::CorrectedError),
     /// A data file that could not be read again to hash it for the JSON's `meta.input` (exit 1).
     Hash(super::meta::InputError),
-    /// Bad input, worded by the command that found it: a value outside its range, a file's problem (exit 1).
-    Input(String),
+    /// A flight that the model could not fly (exit 1).
+    Flight(crate::flight::FlightError),
+    /// `optimise` that found no optimum (exit 1): with `--valid-only`, the flag that asked for a tip landing.
+    Search(crate::optimise::OptimiseError),
+    /// `map` whose grid could not be flown (exit 1).
+    Map(crate::optimise::MapError),
+    /// `map --out` naming a file that is neither CSV nor JSON (exit 1).
+    MapOut(PathBuf),
+    /// `shot --time` not a time of 0 s or more (exit 1).
+    Time(f64),
+    /// `evaluate` that could not judge the javelin (exit 1): `--height`'s problem named after the flag.
+    Evaluate(crate::evaluate::EvaluateError),
+    /// A screen that could not be made into a PNG (exit 1).
+    Png(crate::fb::PngError),
+    /// A JSON report that could not be made (exit 1).
+    Json(serde_json::Error),
+    /// `models check`: some of the files are not valid models (each said on stderr already; exit 1).
+    InvalidModels {
+        /// The files that are not.
+        failed: usize,
+        /// The files checked.
+        files: usize,
+    },
+    /// A track file that could not be read (exit 1).
+    Track(super::track::TrackFileError),
+    /// A throws file whose throws could not be flown as asked (exit 1).
+    Throws(super::throws::ThrowsFileError),
+    /// The variability of `spread` or `optimise --robust` that cannot be used (exit 1).
+    Variability(super::spread::VariabilityError),
+    /// A profile that `design` cannot read, or a `design` output that cannot be written (exit 1).
+    Design(super::design::DesignCliError),
 }
 
 impl CliError {
@@ -131,7 +160,19 @@ impl CliError {
             | CliError::Optimise(_)
             | CliError::Corrected(_)
             | CliError::Hash(_)
-            | CliError::Input(_) => EXIT_INPUT,
+            | CliError::Flight(_)
+            | CliError::Search(_)
+            | CliError::Map(_)
+            | CliError::MapOut(_)
+            | CliError::Time(_)
+            | CliError::Evaluate(_)
+            | CliError::Png(_)
+            | CliError::Json(_)
+            | CliError::InvalidModels { .. }
+            | CliError::Track(_)
+            | CliError::Throws(_)
+            | CliError::Variability(_)
+            | CliError::Design(_) => EXIT_INPUT,
             #[cfg(feature = "gui")]
             CliError::Window(_) => EXIT_INPUT,
             #[cfg(not(feature = "gui"))]
@@ -153,7 +194,7 @@ impl CliError {
 impl fmt::Display for CliError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            CliError::Usage(m) | CliError::Input(m) => f.write_str(m),
+            CliError::Usage(m) => f.write_str(m),
             CliError::Model(e) => e.fmt(f),
             CliError::File(e) => e.fmt(f),
             CliError::Write { flag: Some(flag), error: e @ WriteError::Exists(_) } => write!(f, "{flag} {e}"),
@@ -185,6 +226,29 @@ impl fmt::Display for CliError {
             CliError::Optimise(e) => e.fmt(f),
             CliError::Corrected(e) => e.fmt(f),
             CliError::Hash(e) => e.fmt(f),
+            CliError::Flight(e) => e.fmt(f),
+            CliError::Search(e @ crate::optimise::OptimiseError::NoValidLanding { .. }) => {
+                write!(f, "{e} (or without --valid-only)")
+            }
+            CliError::Search(e) => e.fmt(f),
+            CliError::Map(e) => e.fmt(f),
+            CliError::MapOut(path) => write!(
+                f,
+                "--out {}: the map is written as FILE.csv or FILE.json (pictures: `javelin shot --screen map`)",
+                path.display()
+            ),
+            CliError::Time(t) => {
+                write!(f, "--time {t}: expected a time of 0 s or more (a time past the landing shows the landing)")
+            }
+            CliError::Evaluate(crate::evaluate::EvaluateError::Height(p)) => write!(f, "--height: {p}"),
+            CliError::Evaluate(e) => e.fmt(f),
+            CliError::Png(e) => e.fmt(f),
+            CliError::Json(e) => e.fmt(f),
+            CliError::InvalidModels { failed, files } => write!(f, "{failed} of {files} model files are invalid"),
+            CliError::Track(e) => e.fmt(f),
+            CliError::Throws(e) => e.fmt(f),
+            CliError::Variability(e) => e.fmt(f),
+            CliError::Design(e) => e.fmt(f),
             #[cfg(feature = "gui")]
             CliError::Window(e) => e.fmt(f),
             #[cfg(not(feature = "gui"))]
@@ -196,22 +260,6 @@ impl fmt::Display for CliError {
 }
 
 impl std::error::Error for CliError {}
-
-/// Words already made, as bad input (exit 1). Kept for the command line's code that still words its own
-/// errors in place (the value parsers' words, which clap wants as a `String`, and the remaining checks in the
-/// commands' `run`s and readers that return `Result<_, String>`); the typed errors above each have their own
-/// variant and `From`.
-impl From<String> for CliError {
-    fn from(words: String) -> CliError {
-        CliError::Input(words)
-    }
-}
-
-impl From<&str> for CliError {
-    fn from(words: &str) -> CliError {
-        CliError::Input(words.to_string())
-    }
-}
 
 impl From<ModelError> for CliError {
     fn from(e: ModelError) -> CliError {
@@ -264,6 +312,60 @@ impl From<super::throws::CorrectedError> for CliError {
 impl From<super::meta::InputError> for CliError {
     fn from(e: super::meta::InputError) -> CliError {
         CliError::Hash(e)
+    }
+}
+
+impl From<crate::flight::FlightError> for CliError {
+    fn from(e: crate::flight::FlightError) -> CliError {
+        CliError::Flight(e)
+    }
+}
+
+impl From<crate::optimise::MapError> for CliError {
+    fn from(e: crate::optimise::MapError) -> CliError {
+        CliError::Map(e)
+    }
+}
+
+impl From<crate::evaluate::EvaluateError> for CliError {
+    fn from(e: crate::evaluate::EvaluateError) -> CliError {
+        CliError::Evaluate(e)
+    }
+}
+
+impl From<crate::fb::PngError> for CliError {
+    fn from(e: crate::fb::PngError) -> CliError {
+        CliError::Png(e)
+    }
+}
+
+impl From<serde_json::Error> for CliError {
+    fn from(e: serde_json::Error) -> CliError {
+        CliError::Json(e)
+    }
+}
+
+impl From<super::track::TrackFileError> for CliError {
+    fn from(e: super::track::TrackFileError) -> CliError {
+        CliError::Track(e)
+    }
+}
+
+impl From<super::throws::ThrowsFileError> for CliError {
+    fn from(e: super::throws::ThrowsFileError) -> CliError {
+        CliError::Throws(e)
+    }
+}
+
+impl From<super::spread::VariabilityError> for CliError {
+    fn from(e: super::spread::VariabilityError) -> CliError {
+        CliError::Variability(e)
+    }
+}
+
+impl From<super::design::DesignCliError> for CliError {
+    fn from(e: super::design::DesignCliError) -> CliError {
+        CliError::Design(e)
     }
 }
 

@@ -74,10 +74,7 @@ pub fn run(a: EvaluateArgs) -> Result<(), super::CliError> {
     let bar = super::progress_bar(1, "evaluate");
     bar.set_message(format!("{} speeds x 2 javelins", speeds.n));
     let env = crate::flight::Environment::default();
-    let e = evaluate::evaluate(&*model, &*against, &speeds, a.height, &env).map_err(|e| match e {
-        evaluate::EvaluateError::Height(p) => format!("--height: {p}"),
-        other => other.to_string(),
-    })?;
+    let e = evaluate::evaluate(&*model, &*against, &speeds, a.height, &env)?;
     bar.finish_and_clear();
     let mut o = out();
     match a.format {

@@ -42,7 +42,7 @@ pub fn column_name(name: &str, unit: &str) -> String {
 pub fn fly(args: &ReleaseArgs, format: Format) -> Result<(), super::CliError> {
     let (model, release, env) = args.resolve()?;
     let settings = args.settings()?;
-    let f = flight::simulate(&*model, &release, &env, &settings).map_err(|e| e.to_string())?;
+    let f = flight::simulate(&*model, &release, &env, &settings)?;
     let mut o = out();
     match format {
         Format::Text => write_or_fail(write!(o, "{}", summary_text(&model, &f))),
@@ -173,10 +173,7 @@ pub fn held_var(h: Held) -> Var {
 pub fn optimise_cmd(args: &ReleaseArgs, opts: &OptimiseOptions, format: ReportFormat) -> Result<(), super::CliError> {
     let (model, release, env) = args.resolve()?;
     let valid_only = opts.valid_only;
-    let o = optimise::optimise(&*model, &release, &env, opts).map_err(|e| match e {
-        optimise::OptimiseError::NoValidLanding { .. } => format!("{e} (or without --valid-only)"),
-        other => other.to_string(),
-    })?;
+    let o = optimise::optimise(&*model, &release, &env, opts).map_err(super::CliError::Search)?;
     let mut w = out();
     match format {
         ReportFormat::Json => {
@@ -242,13 +239,7 @@ pub fn map_cmd(
         None => false,
         Some(Some(e)) if e == "csv" => false,
         Some(Some(e)) if e == "json" => true,
-        Some(_) => {
-            return Err(format!(
-                "--out {}: the map is written as FILE.csv or FILE.json (pictures: `javelin shot --screen map`)",
-                out_path.as_ref().map_or_else(String::new, |p| p.display().to_string())
-            )
-            .into());
-        }
+        Some(_) => return Err(super::CliError::MapOut(out_path.unwrap_or_default())),
     };
     if let Some((path, overwrite)) = &out {
         super::check_out_files(&[super::OutFile::forced("--out", path, "the map", &["csv", "json"], *overwrite)])?;
@@ -258,8 +249,7 @@ pub fn map_cmd(
     bar.set_message("rows");
     let progress = |done: usize, _total: usize| bar.set_position(done as u64);
     let q = if opt_q { optimise::MapPitchRate::Optimised } else { optimise::MapPitchRate::AsGiven };
-    let map = optimise::range_map(&*model, &env, &optimise::MapGrid { base: release, x, y }, q, &progress)
-        .map_err(|e| e.to_string())?;
+    let map = optimise::range_map(&*model, &env, &optimise::MapGrid { base: release, x, y }, q, &progress)?;
     bar.finish_and_clear();
     let text = if json {
         Meta::new(&*model, &env, Some(release))
@@ -271,9 +261,11 @@ pub fn map_cmd(
     };
     match out_path {
         Some(p) => crate::files::write_file(&p, text.as_bytes(), out.map_or(crate::files::Overwrite::Never, |o| o.1))
-            .map_err(|e| match e {
-            crate::files::WriteError::Exists(_) => format!("--out {e} (--force overwrites it)"),
-            other => format!("--out {other}"),
+            .map_err(|error| match error {
+            crate::files::WriteError::Exists(_) => {
+                super::CliError::Exists { flag: "--out", error, force: Some("--force") }
+            }
+            error => super::CliError::write("--out", error),
         })?,
         None => write_or_fail(super::out().write_all(text.as_bytes()))?,
     }

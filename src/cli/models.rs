@@ -55,11 +55,11 @@ pub fn models(action: ModelsAction) -> Result<(), super::CliError> {
             write_or_fail(o.write_all(printable(&t).as_bytes()))
         }
         ModelsAction::Show { name, format: ReportFormat::Text } => {
-            let m = catalog::find(&name).map_err(|e| e.to_string())?;
+            let m = catalog::find(&name)?;
             write_or_fail(o.write_all(printable(&describe(&m)).as_bytes()))
         }
         ModelsAction::Show { name, format: ReportFormat::Json } => {
-            let m = catalog::find(&name).map_err(|e| e.to_string())?;
+            let m = catalog::find(&name)?;
             let show = ModelShow {
                 kind: m.kind(),
                 javelin: m.javelin(),
@@ -82,7 +82,7 @@ pub fn models(action: ModelsAction) -> Result<(), super::CliError> {
                     }
                 }
             }
-            if failed > 0 { Err(format!("{failed} of {} model files are invalid", files.len()).into()) } else { Ok(()) }
+            if failed > 0 { Err(super::CliError::InvalidModels { failed, files: files.len() }) } else { Ok(()) }
         }
     }
 }

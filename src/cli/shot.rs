@@ -53,9 +53,7 @@ pub fn shot(a: ShotArgs) -> Result<(), CliError> {
     if let Some(t) = time
         && !(t.is_finite() && t >= 0.0)
     {
-        return Err(
-            format!("--time {t}: expected a time of 0 s or more (a time past the landing shows the landing)").into()
-        );
+        return Err(CliError::Time(t));
     }
     check_out_files(&outputs)?;
     let (_, r, env) = release.resolve()?;

@@ -16,23 +16,74 @@ pub fn parse_sd(s: &str) -> Result<(Var, f64), String> {
     Ok((var, sd))
 }
 
-/// A spread's error in the command line's words: the flag that gave the value.
-pub fn worded(e: &spread::SpreadError) -> String {
-    use spread::SpreadError as E;
-    match e {
-        E::BadSd { var, sd, most } => format!(
-            "--sd {var}={}: a standard deviation of 0 to {} {} is expected",
-            crate::text::num(*sd),
-            crate::text::num(*most),
-            var.spec().unit
-        ),
-        E::BadDraws { n, allowed: [lo, hi] } if *lo > 1 => {
-            format!("--n {n}: the robust search needs {lo} to {hi} draws")
+/// The variability of `spread` or `optimise --robust` that cannot be used, or a spread that could not be
+/// drawn (exit 1), worded in its `Display`: the flag that gave the value.
+#[derive(Debug)]
+pub enum VariabilityError {
+    /// `--from-throws` without `--athlete`.
+    NeedsAthlete,
+    /// `--athlete` without `--from-throws`.
+    NeedsThrows,
+    /// The athlete's throws in the file could none of them be flown.
+    NoneFlown {
+        /// The throws file as named.
+        file: String,
+        /// The athlete.
+        athlete: String,
+    },
+    /// The athlete has too few throws for a standard deviation.
+    TooFew {
+        /// The throws file as named.
+        file: String,
+        /// The athlete.
+        athlete: String,
+        /// The throws flown.
+        throws: usize,
+    },
+    /// The athlete's throws could not be flown.
+    Scatter(crate::throws::ThrowsError),
+    /// `--sd` given twice for one variable.
+    Twice(Var),
+    /// Neither `--sd` nor `--from-throws`.
+    None,
+    /// The spread refused its standard deviations, its draws or its centre.
+    Spread(spread::SpreadError),
+}
+
+impl std::fmt::Display for VariabilityError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        use spread::SpreadError as E;
+        match self {
+            VariabilityError::NeedsAthlete => f.write_str("--from-throws needs --athlete NAME (whose scatter to take)"),
+            VariabilityError::NeedsThrows => f.write_str("--athlete applies with --from-throws FILE"),
+            VariabilityError::NoneFlown { file, athlete } => write!(f, "{file}: no throws by '{athlete}' could be flown"),
+            VariabilityError::TooFew { file, athlete, throws } => {
+                write!(f, "{file}: '{athlete}' has {throws} throw; a standard deviation needs 2 or more")
+            }
+            VariabilityError::Scatter(e) => e.fmt(f),
+            VariabilityError::Twice(var) => write!(f, "--sd {var} is given twice"),
+            VariabilityError::None => f.write_str(
+                "no variability given: --sd VAR=SD (e.g. --sd angle=2 --sd attack=3) or --from-throws FILE --athlete NAME",
+            ),
+            VariabilityError::Spread(E::BadSd { var, sd, most }) => write!(
+                f,
+                "--sd {var}={}: a standard deviation of 0 to {} {} is expected",
+                crate::text::num(*sd),
+                crate::text::num(*most),
+                var.spec().unit
+            ),
+            VariabilityError::Spread(E::BadDraws { n, allowed: [lo, hi] }) if *lo > 1 => {
+                write!(f, "--n {n}: the robust search needs {lo} to {hi} draws")
+            }
+            VariabilityError::Spread(E::BadDraws { n, allowed: [lo, hi] }) => {
+                write!(f, "--n {n}: expected {lo} to {hi} draws")
+            }
+            VariabilityError::Spread(other) => other.fmt(f),
         }
-        E::BadDraws { n, allowed: [lo, hi] } => format!("--n {n}: expected {lo} to {hi} draws"),
-        other => other.to_string(),
     }
 }
+
+impl std::error::Error for VariabilityError {}
 
 /// An athlete's measured throws as the centre of a spread: the release, the javelin, and a line saying so.
 pub struct Centre {
@@ -52,7 +103,7 @@ pub fn sds(
     from_throws: Option<&PathBuf>,
     athlete: Option<&str>,
     model: &str,
-) -> Result<(PerVar, Option<Centre>), String> {
+) -> Result<(PerVar, Option<Centre>), super::CliError> {
     let mut sd = PerVar::new();
     let mut centre = None;
     match (from_throws, athlete) {
@@ -64,13 +115,11 @@ pub fn sds(
             // Only the scatter: the throws flown (to leave out those that cannot be), not optimised or fitted.
             let scatter =
                 crate::throws::athlete_scatter(&list, &javelins, model, &name, a, crate::throws::BadRows::Skip)
-                    .map_err(|e| e.to_string())?
-                    .ok_or_else(|| format!("{name}: no throws by '{a}' could be flown"))?;
+                    .map_err(VariabilityError::Scatter)?
+                    .ok_or_else(|| VariabilityError::NoneFlown { file: name.clone(), athlete: a.to_string() })?;
             if scatter.throws < 2 {
-                return Err(format!(
-                    "{name}: '{a}' has {} throw; a standard deviation needs 2 or more",
-                    scatter.throws
-                ));
+                let throws = scatter.throws;
+                return Err(VariabilityError::TooFew { file: name, athlete: a.to_string(), throws }.into());
             }
             for v in [Var::Speed, Var::Angle, Var::Attack, Var::PitchRate, Var::Height] {
                 // To a thousandth, as measured numbers are worth (not 1.2454918707081155).
@@ -91,24 +140,21 @@ pub fn sds(
             );
             centre = Some(Centre { release: r, model: m, words });
         }
-        (Some(_), None) => return Err("--from-throws needs --athlete NAME (whose scatter to take)".into()),
-        (None, Some(_)) => return Err("--athlete applies with --from-throws FILE".into()),
+        (Some(_), None) => return Err(VariabilityError::NeedsAthlete.into()),
+        (None, Some(_)) => return Err(VariabilityError::NeedsThrows.into()),
         (None, None) => {}
     }
     let mut seen = PerVar::new();
     for &(var, s) in given {
         if seen.insert(var, s).is_some() {
-            return Err(format!("--sd {var} is given twice"));
+            return Err(VariabilityError::Twice(var).into());
         }
         sd.insert(var, s);
     }
     if sd.is_empty() {
-        return Err(
-            "no variability given: --sd VAR=SD (e.g. --sd angle=2 --sd attack=3) or --from-throws FILE --athlete NAME"
-                .into(),
-        );
+        return Err(VariabilityError::None.into());
     }
-    spread::check_sd(&sd).map_err(|e| worded(&e))?;
+    spread::check_sd(&sd).map_err(VariabilityError::Spread)?;
     Ok((sd, centre))
 }
 
@@ -246,7 +292,7 @@ pub fn run(a: SpreadArgs) -> Result<(), super::CliError> {
     let bar = super::progress_bar(a.n as u64, "spread");
     let show = |done: usize, _total: usize| bar.set_position(done as u64);
     let s = spread::spread(&*model, &release, &env, spread::Draws { sd: &sd, n: a.n, seed: a.seed }, &show)
-        .map_err(|e| worded(&e))?;
+        .map_err(VariabilityError::Spread)?;
     bar.finish_and_clear();
     if let Some(f) = failures(s.p_failed, s.n, s.first_failure.as_ref()) {
         eprintln!("javelin: {f}");
@@ -274,7 +320,7 @@ pub fn run(a: SpreadArgs) -> Result<(), super::CliError> {
         ReportFormat::Text => write_or_fail(o.write_all(text(&s, &model.javelin().name).as_bytes()))?,
     }
     if let Some(d) = &a.draws {
-        crate::headless::write_new_file(d, draws_csv(&s).as_bytes()).map_err(|e| e.to_string())?;
+        crate::headless::write_new_file(d, draws_csv(&s).as_bytes())?;
     }
     if let Some(h) = &a.hist {
         let mut session = crate::screens::Session::bundled();
@@ -284,8 +330,8 @@ pub fn run(a: SpreadArgs) -> Result<(), super::CliError> {
         session.set_sd(Var::ALL.iter().map(|v| (*v, sd.get_or_zero(*v))).collect());
         session.show_spread(s);
         let app = crate::screens::App::with_screen(session, Box::new(crate::screens::SpreadScreen::new()));
-        let png = app.render().png(crate::fb::Ink::Colour { phase: 0 }, 1).map_err(|e| e.to_string())?;
-        crate::headless::write_new_file(h, &png).map_err(|e| e.to_string())?;
+        let png = app.render().png(crate::fb::Ink::Colour { phase: 0 }, 1)?;
+        crate::headless::write_new_file(h, &png)?;
         eprintln!("wrote {}", h.display());
     }
     Ok(())
@@ -365,7 +411,7 @@ pub fn robust(
     let (model, release, env) = args.resolve()?;
     let r: RobustOptimum =
         spread::robust_optimum(&*model, &release, &env, &spread::RobustSearch { sd, n, seed, objective }, opts)
-            .map_err(|e| worded(&e))?;
+            .map_err(VariabilityError::Spread)?;
     for (which, j) in [("nominal", &r.nominal), ("robust", &r.robust)] {
         if let Some(f) = failures(j.p_failed, n, j.first_failure.as_ref()) {
             eprintln!("javelin: the {which} release: {f}");

@@ -48,16 +48,55 @@ pub fn worded(b: &throws::BadRow) -> String {
     }
 }
 
-/// Bad rows in the command line's words, one a line: the first [`throws::MAX_ROWS_SHOWN`], then how many more.
-pub fn worded_rows(e: &throws::ThrowsError) -> String {
-    let shown: Vec<String> = e.0.rows.iter().take(throws::MAX_ROWS_SHOWN).map(worded).collect();
-    let more = e.0.count() - shown.len();
-    let mut text = shown.join("\n");
-    if more > 0 {
-        text += &format!("\nand {more} more problems (the first {} are shown)", shown.len());
-    }
-    text
+/// Why the throws of a file could not be flown as asked (exit 1), worded in its `Display`.
+#[derive(Debug)]
+pub enum ThrowsFileError {
+    /// `--delimiter` not one ASCII punctuation character (other than `#`) or a tab.
+    Delimiter(char),
+    /// The reader refused the file's rows or columns: each bad row with the flags that read a file written
+    /// for another locale, one a line, the first [`throws::MAX_ROWS_SHOWN`], then how many more.
+    Rows(throws::ThrowsError),
+    /// Rows refused once read: javelins that cannot be found, throws that cannot be flown.
+    Refused(throws::ThrowsError),
+    /// `--athlete` names no one in the file.
+    NoAthlete {
+        /// The file as named.
+        file: String,
+        /// The athlete asked for.
+        athlete: String,
+        /// The athletes in the file, sorted, each once.
+        athletes: Vec<String>,
+    },
+    /// `--skip-bad` skipped every throw (the file as named).
+    NoneLeft(String),
 }
+
+impl std::fmt::Display for ThrowsFileError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ThrowsFileError::Delimiter(d) => write!(
+                f,
+                "--delimiter '{d}': expected one ASCII character such as , ; or a tab (not #, which starts a comment)"
+            ),
+            ThrowsFileError::Rows(e) => {
+                let shown: Vec<String> = e.0.rows.iter().take(throws::MAX_ROWS_SHOWN).map(worded).collect();
+                f.write_str(&shown.join("\n"))?;
+                let more = e.0.count() - shown.len();
+                if more > 0 {
+                    write!(f, "\nand {more} more problems (the first {} are shown)", shown.len())?;
+                }
+                Ok(())
+            }
+            ThrowsFileError::Refused(e) => e.fmt(f),
+            ThrowsFileError::NoAthlete { file, athlete, athletes } => {
+                write!(f, "{file}: no throws by '{athlete}'; the athletes are {}", athletes.join(", "))
+            }
+            ThrowsFileError::NoneLeft(file) => write!(f, "{file}: no throw is left to fly"),
+        }
+    }
+}
+
+impl std::error::Error for ThrowsFileError {}
 
 /// What reading a throws file has to say on stderr: the rows skipped (the first
 /// [`throws::MAX_ROWS_SHOWN`], then how many more), then notes.
@@ -95,20 +134,20 @@ pub fn load(
     model: &str,
     athlete: Option<&str>,
     opts: &ReadOptions,
-) -> Result<(Vec<throws::Throw>, Javelins, Warnings), String> {
-    let text = crate::files::read_text(file).map_err(|e| e.to_string())?;
+) -> Result<(Vec<throws::Throw>, Javelins, Warnings), super::CliError> {
+    let text = crate::files::read_text(file)?;
     let name = file.display().to_string();
-    let parsed = throws::parse(&text, &name, opts).map_err(|e| worded_rows(&e))?;
+    let parsed = throws::parse(&text, &name, opts).map_err(ThrowsFileError::Rows)?;
     let mut warnings = Warnings::default();
     parsed.skipped.rows.iter().for_each(|b| warnings.skipped.push(format!("skipped: {}", worded(b))));
     warnings.skipped.more += parsed.skipped.more;
     let mut list = parsed.throws;
     if let Some(a) = athlete {
         if !list.iter().any(|t| t.athlete == a) {
-            let mut names: Vec<&str> = list.iter().map(|t| t.athlete.as_str()).collect();
-            names.sort_unstable();
-            names.dedup();
-            return Err(format!("{name}: no throws by '{a}'; the athletes are {}", names.join(", ")));
+            let mut athletes: Vec<String> = list.iter().map(|t| t.athlete.clone()).collect();
+            athletes.sort_unstable();
+            athletes.dedup();
+            return Err(ThrowsFileError::NoAthlete { file: name, athlete: a.to_string(), athletes }.into());
         }
         list.retain(|t| t.athlete == a);
     }
@@ -123,11 +162,11 @@ pub fn load(
         let (javelins, bad) = Javelins::resolve_skipping(&mut list, model, &name, &find);
         bad.iter().for_each(|b| warnings.skipped.push(format!("skipped: {b}")));
         if list.is_empty() {
-            return Err(format!("{name}: no throw is left to fly"));
+            return Err(ThrowsFileError::NoneLeft(name).into());
         }
         javelins
     } else {
-        Javelins::resolve(&list, model, &name, &find).map_err(|e| e.to_string())?
+        Javelins::resolve(&list, model, &name, &find).map_err(ThrowsFileError::Refused)?
     };
     for (first, others) in javelins.other_names() {
         warnings
@@ -142,11 +181,9 @@ pub fn load(
 fn check_outputs(a: &ThrowsArgs) -> Result<(), super::CliError> {
     if let Some(path) = &a.write_corrected {
         crate::files::check_extension(path, &["toml"], "the corrected javelin (a TOML table)")
-            .map_err(|e| format!("--write-corrected {e}"))?;
+            .map_err(CorrectedError::Write)?;
         if std::fs::symlink_metadata(path).is_ok_and(|m| m.is_dir()) {
-            return Err(
-                format!("--write-corrected {}: is a folder; name the new TOML file to write", path.display()).into()
-            );
+            return Err(CorrectedError::Folder(path.clone()).into());
         }
         crate::files::check_writable(path, crate::files::Overwrite::Never).map_err(CorrectedError::Write)?;
     }
@@ -161,12 +198,7 @@ pub fn run(a: ThrowsArgs) -> Result<(), super::CliError> {
     let delimiter = u8::try_from(a.delimiter)
         .ok()
         .filter(|d| (d.is_ascii_punctuation() && *d != b'#') || *d == b'\t')
-        .ok_or_else(|| {
-            format!(
-                "--delimiter '{}': expected one ASCII character such as , ; or a tab (not #, which starts a comment)",
-                a.delimiter
-            )
-        })?;
+        .ok_or(ThrowsFileError::Delimiter(a.delimiter))?;
     check_outputs(&a)?;
     let opts = ReadOptions { delimiter, decimal_comma: a.decimal_comma, skip_bad: a.skip_bad };
     let model = a.model.clone().unwrap_or_else(|| catalog::DEFAULT_MODEL.to_string());
@@ -192,7 +224,7 @@ pub fn run(a: ThrowsArgs) -> Result<(), super::CliError> {
         if a.skip_bad { throws::BadRows::Skip } else { throws::BadRows::Refuse },
         &tick,
     )
-    .map_err(|e| e.to_string())?;
+    .map_err(ThrowsFileError::Refused)?;
     bar.finish_and_clear();
     report.skipped.iter().for_each(|b| warnings.skipped.push(format!("skipped: {b}")));
     warnings.print();
@@ -202,7 +234,7 @@ pub fn run(a: ThrowsArgs) -> Result<(), super::CliError> {
             // The default javelin as flown (loaded already when a row used it).
             let model = match javelins.by_key(&model) {
                 Some(m) => m.clone(),
-                None => catalog::find(&model).map_err(|e| e.to_string())?,
+                None => catalog::find(&model)?,
             };
             let meta = super::meta::Meta::new(&*model, &crate::flight::Environment::default(), None)
                 .with_input(super::meta::input(&a.file)?)
@@ -367,6 +399,8 @@ pub enum CorrectedError {
     LoadBack(crate::table::DataErrors),
     /// The file could not be written (or is there already), in the flag's words.
     Write(crate::files::WriteError),
+    /// A folder is there.
+    Folder(PathBuf),
     /// The written file does not load as a model.
     Load(crate::catalog::ModelError),
     /// The written javelin does not fly a typical release.
@@ -407,6 +441,9 @@ impl std::fmt::Display for CorrectedError {
                 write!(f, "--write-corrected {e} (choose a new name)")
             }
             CorrectedError::Write(e) => write!(f, "--write-corrected {e}"),
+            CorrectedError::Folder(path) => {
+                write!(f, "--write-corrected {}: is a folder; name the new TOML file to write", path.display())
+            }
             CorrectedError::Load(e) => e.fmt(f),
             CorrectedError::Fly { path, error } => {
                 write!(f, "{}: the corrected javelin does not fly a typical release: {error}", path.display())

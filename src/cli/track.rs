@@ -65,16 +65,44 @@ fn parse_origin(s: &str) -> Result<[f64; 2], String> {
     }
 }
 
-/// A track's problem in the command line's words: the flags that mend it.
-pub fn worded(e: &TrackError) -> String {
-    match &e.problem {
-        Problem::PixelsNeedScale => format!("{e} [--scale PX_PER_M --origin X_PX,Y_PX]"),
-        Problem::ScaleForMetres => format!("{e} [drop --scale and --origin]"),
-        Problem::NoSuchPoint { role, .. } => format!("{e} [--{role} NAME]"),
-        Problem::ReleaseOutside { .. } => format!("{e} [--release-at S]"),
-        _ => e.to_string(),
+/// A track file that could not be read, or a track whose release could not be fitted (exit 1), worded in its
+/// `Display`: a track's problem with the flags that mend it.
+#[derive(Debug)]
+pub enum TrackFileError {
+    /// The file could not be read to the end (its name, and what the system said).
+    Unreadable {
+        /// The file as named.
+        name: String,
+        /// What the system said.
+        error: std::io::Error,
+    },
+    /// Larger than any track this program reads (the file as named).
+    TooLarge(String),
+    /// What is in the file, or the fit of its release, refused.
+    Track(TrackError),
+}
+
+impl std::fmt::Display for TrackFileError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            TrackFileError::Unreadable { name, error } => write!(f, "{name}: cannot read: {error}"),
+            TrackFileError::TooLarge(name) => write!(
+                f,
+                "{name}: larger than {} MB: not a track this program reads",
+                crate::files::MAX_TEXT_BYTES >> 17
+            ),
+            TrackFileError::Track(e) => match &e.problem {
+                Problem::PixelsNeedScale => write!(f, "{e} [--scale PX_PER_M --origin X_PX,Y_PX]"),
+                Problem::ScaleForMetres => write!(f, "{e} [drop --scale and --origin]"),
+                Problem::NoSuchPoint { role, .. } => write!(f, "{e} [--{role} NAME]"),
+                Problem::ReleaseOutside { .. } => write!(f, "{e} [--release-at S]"),
+                _ => e.fmt(f),
+            },
+        }
     }
 }
+
+impl std::error::Error for TrackFileError {}
 
 /// A flag of `javelin track` whose value cannot be used (exit 1), worded in its `Display`.
 #[derive(Debug, Clone, PartialEq)]
@@ -95,6 +123,8 @@ pub enum TrackFlagError {
     Date(String),
     /// `--distance` outside 0 to 200 m.
     Distance(f64),
+    /// `--throws-row` with `--format json`.
+    ThrowsRowJson,
 }
 
 impl std::fmt::Display for TrackFlagError {
@@ -114,6 +144,9 @@ impl std::fmt::Display for TrackFlagError {
             }
             TrackFlagError::Date(date) => write!(f, "--date '{date}': expected YYYY-MM-DD"),
             TrackFlagError::Distance(d) => write!(f, "--distance {}: expected 0 to 200 m", crate::text::num(*d)),
+            TrackFlagError::ThrowsRowJson => {
+                f.write_str("--throws-row prints a throws file (CSV): it does not go with --format json")
+            }
         }
     }
 }
@@ -149,42 +182,41 @@ fn options(a: &TrackArgs) -> Result<ReadOptions, TrackFlagError> {
 }
 
 /// Reads the track file: C3D by its extension or its first bytes, else the CSV.
-pub fn read(path: &Path, opts: &ReadOptions) -> Result<(Track, Vec<u8>), String> {
+pub fn read(path: &Path, opts: &ReadOptions) -> Result<(Track, Vec<u8>), super::CliError> {
     let name = path.display().to_string();
-    if let Some(why) = crate::files::not_a_regular_file(path) {
-        return Err(format!("{name}: {why}"));
+    if let Some(problem) = crate::files::regular_file_problem(path) {
+        return Err(crate::files::FileError::new(path, problem).into());
     }
-    let size = crate::files::size(path).map_err(|e| format!("{name}: cannot read: {e}"))?;
+    let unreadable = |error| TrackFileError::Unreadable { name: name.clone(), error };
+    let size = crate::files::size(path).map_err(unreadable)?;
     if size > crate::files::MAX_TEXT_BYTES * 8 {
-        return Err(format!(
-            "{name}: larger than {} MB: not a track this program reads",
-            crate::files::MAX_TEXT_BYTES >> 17
-        ));
+        return Err(TrackFileError::TooLarge(name).into());
     }
-    let bytes = crate::files::read_bytes(path).map_err(|e| format!("{name}: cannot read: {e}"))?;
+    let bytes = crate::files::read_bytes(path).map_err(unreadable)?;
     // A damaged file can make the C3D reader panic; the reader catches it and words it, and the panic's own
     // report is kept off the terminal meanwhile.
     let hook = std::panic::take_hook();
     std::panic::set_hook(Box::new(|_| {}));
     let track = track::read::from_bytes(&bytes, &name, opts);
     std::panic::set_hook(hook);
-    let track = track.map_err(|e| worded(&e))?;
+    let track = track.map_err(TrackFileError::Track)?;
     Ok((track, bytes))
 }
 
 /// `javelin track`.
 pub fn run(a: TrackArgs) -> Result<(), super::CliError> {
     if a.throws_row && a.format == ReportFormat::Json {
-        return Err("--throws-row prints a throws file (CSV): it does not go with --format json".into());
+        return Err(TrackFlagError::ThrowsRowJson.into());
     }
     let row = match (a.throws_row, a.distance) {
         (true, Some(d)) => Some(ThrowsRow::checked(a.athlete.as_deref(), a.date.as_deref(), d)?),
         _ => None,
     };
     let opts = options(&a)?;
-    let model = catalog::find(&a.model).map_err(|e| e.to_string())?;
+    let model = catalog::find(&a.model)?;
     let (track, bytes) = read(&a.file, &opts)?;
-    let fitted = track::fit(&track, track::Geometry::of(model.javelin()), a.release_at).map_err(|e| worded(&e))?;
+    let fitted =
+        track::fit(&track, track::Geometry::of(model.javelin()), a.release_at).map_err(TrackFileError::Track)?;
     let env = Environment::default();
     let flown = flight::simulate(&*model, &fitted.flight_release(), &env, &Settings::summary_only());
     let mut o = out();
@@ -199,7 +231,7 @@ pub fn run(a: TrackArgs) -> Result<(), super::CliError> {
         ReportFormat::Json => {
             let meta = Meta::new(&*model, &env, Some(fitted.flight_release())).with("window_s", track::WINDOW_S);
             let report = Report::of(&fitted, &flown);
-            let mut v: Value = serde_json::from_str(&meta.json(&report)).map_err(|e| e.to_string())?;
+            let mut v: Value = serde_json::from_str(&meta.json(&report))?;
             v["meta"]["input"] =
                 serde_json::json!({"path": a.file.display().to_string(), "sha256": crate::sha256::hex(&bytes)});
             write_or_fail(writeln!(o, "{}", serde_json::to_string_pretty(&v).unwrap_or_default()))
