@@ -5,6 +5,7 @@
 mod architecture;
 mod batch;
 mod cli;
+mod cli_errors;
 mod common;
 mod design_exact;
 mod evaluate;
