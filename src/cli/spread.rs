@@ -56,14 +56,17 @@ impl std::fmt::Display for VariabilityError {
         match self {
             VariabilityError::NeedsAthlete => f.write_str("--from-throws needs --athlete NAME (whose scatter to take)"),
             VariabilityError::NeedsThrows => f.write_str("--athlete applies with --from-throws FILE"),
-            VariabilityError::NoneFlown { file, athlete } => write!(f, "{file}: no throws by '{athlete}' could be flown"),
+            VariabilityError::NoneFlown { file, athlete } => {
+                write!(f, "{file}: no throws by '{athlete}' could be flown")
+            }
             VariabilityError::TooFew { file, athlete, throws } => {
                 write!(f, "{file}: '{athlete}' has {throws} throw; a standard deviation needs 2 or more")
             }
             VariabilityError::Scatter(e) => e.fmt(f),
             VariabilityError::Twice(var) => write!(f, "--sd {var} is given twice"),
             VariabilityError::None => f.write_str(
-                "no variability given: --sd VAR=SD (e.g. --sd angle=2 --sd attack=3) or --from-throws FILE --athlete NAME",
+                "no variability given: --sd VAR=SD (e.g. --sd angle=2 --sd attack=3) or --from-throws FILE --athlete \
+                 NAME",
             ),
             VariabilityError::Spread(E::BadSd { var, sd, most }) => write!(
                 f,

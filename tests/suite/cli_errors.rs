@@ -45,7 +45,8 @@ fn flags_of_their_own_keep_their_words() {
     says_exactly(
         &["map", "--x", "angle:30:40:2", "--y", "attack:0:2:2", "--out", &txt],
         &format!(
-            "javelin: --out {txt}: the map is written as FILE.csv or FILE.json (pictures: `javelin shot --screen map`)\n"
+            "javelin: --out {txt}: the map is written as FILE.csv or FILE.json (pictures: `javelin shot --screen \
+             map`)\n"
         ),
         EXIT_INPUT,
     );
