@@ -156,7 +156,7 @@ fn the_bundled_javelins_name_their_rule_sets() {
 }
 
 #[test]
-fn the_command_gives_the_json_keys_of_the_spec() {
+fn the_command_gives_the_json_keys_of_docs_json_md() {
     let o = run_javelin(
         &[
             "evaluate",

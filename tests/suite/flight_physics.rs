@@ -97,7 +97,7 @@ fn rk4_error_falls_sixteen_fold_when_the_step_halves() {
 }
 
 #[test]
-fn bundled_models_throw_the_ranges_of_spec_section_7() {
+fn bundled_models_throw_the_ranges_of_docs_models_md() {
     // (model, VN, z(0), range by an independent high-order integration)
     let cases = [
         ("apollo-men-800", 30.0, 1.8, 90.614),
@@ -108,7 +108,7 @@ fn bundled_models_throw_the_ranges_of_spec_section_7() {
         let m = catalog::bundled(name).unwrap();
         let r = Release { speed_mps: vn, height_m: z0, ..Release::default() };
         let s = simulate(&*m, &r, &Environment::default(), &Settings::default()).unwrap().summary;
-        // The spec gives 3 decimals: within 1 mm plus the half-millimetre of rounding.
+        // docs/models.md gives 3 decimals: within 1 mm plus the half-millimetre of rounding.
         assert!((s.range_m - want).abs() < 1.5e-3, "{name}: {} vs {want}", s.range_m);
         assert_eq!(s.first_contact, End::Tip, "{name}");
         assert_eq!(s.clamped_steps, 0);

@@ -284,7 +284,7 @@ fn the_robust_optimum_scores_at_least_the_nominal_under_new_draws() {
 }
 
 #[test]
-fn the_spread_command_gives_the_json_keys_of_the_spec() {
+fn the_spread_command_gives_the_json_keys_of_docs_json_md() {
     let o = run_javelin(&["spread", "--sd", "angle=2", "--sd", "attack=3", "--n", "2000", "--format", "json"], 60);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();

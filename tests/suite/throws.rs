@@ -390,7 +390,7 @@ fn fewer_than_three_throws_give_no_fit_and_say_why() {
 }
 
 #[test]
-fn the_command_gives_the_json_keys_of_the_spec_and_a_corrected_table_that_flies() {
+fn the_command_gives_the_json_keys_of_docs_json_md_and_a_corrected_table_that_flies() {
     let dir = crate::common::tmp().join(format!("javelin-throws-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();

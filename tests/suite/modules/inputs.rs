@@ -17,7 +17,7 @@ fn every_variable_has_help_and_sane_ranges() {
 }
 
 #[test]
-fn limits_follow_the_spec_table() {
+fn limits_follow_docs_inputs_md() {
     let cases = [
         (Var::Speed, 0.0, 'R'),
         (Var::Speed, 0.1, 'C'),
