@@ -11,6 +11,7 @@ mod tables;
 pub use tables::{SpeedTable, Tables};
 
 use crate::lanes::Real;
+pub use crate::text::TextProblem;
 use crate::text::{num, text_problem};
 use serde::Serialize;
 use std::fmt;
@@ -106,7 +107,8 @@ pub enum AeroKind {
         /// What is wrong with the answer.
         problem: CoefProblem,
     },
-    /// A model outside the crate refused, in its own words (a test model, a library user's model).
+    /// A model outside the crate (a library user's `AeroModel`, a test model) refused: the text is that model's
+    /// own message, kept as it gave it, not words this crate makes (a plugin's refusal is a `PluginCode`).
     Refused(String),
 }
 
@@ -321,8 +323,8 @@ pub enum FieldKind {
     },
     /// The name is empty.
     EmptyName,
-    /// A text a screen or a terminal cannot show as it is (`text::text_problem`'s words).
-    Text(String),
+    /// A text a screen or a terminal cannot show as it is.
+    Text(TextProblem),
 }
 
 impl fmt::Display for FieldKind {
@@ -363,7 +365,7 @@ impl fmt::Display for FieldKind {
                 num(*most_kgm2)
             ),
             FieldKind::EmptyName => f.write_str("is empty; name the javelin as the lists and screens should show it"),
-            FieldKind::Text(why) => f.write_str(why),
+            FieldKind::Text(why) => why.fmt(f),
         }
     }
 }

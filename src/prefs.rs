@@ -148,8 +148,8 @@ pub enum PrefsKind {
         /// Its unit.
         unit: &'static str,
     },
-    /// A name a screen or a terminal cannot show as it is (`text::text_problem`'s words; the default is used).
-    Text(String),
+    /// A name a screen or a terminal cannot show as it is (the default is used).
+    Text(crate::text::TextProblem),
     /// A setting of another TOML type than its own (the default is used).
     WrongType {
         /// The TOML type found (`array`).

@@ -16,21 +16,50 @@ pub fn num(v: f64) -> String {
 /// The most characters a text from a file or a plugin (a name, a maker, a source note) may have.
 pub const MAX_TEXT_CHARS: usize = 200;
 
-/// What is wrong with a text from a file or a plugin (a name, a maker): control characters, which would be
-/// printed raw to a terminal, or a length no screen can show.
-pub fn text_problem(s: &str) -> Option<String> {
+/// What is wrong with a text from a file or a plugin (a name, a maker, a source note): its details as data,
+/// its words (what is wrong, and what is expected instead) made once by `Display`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TextProblem {
+    /// A control character, which would be printed raw to a terminal.
+    Control(char),
+    /// A bidirectional control, which reorders the text around it on a terminal.
+    Bidi(char),
+    /// Longer than [`MAX_TEXT_CHARS`].
+    TooLong {
+        /// How many characters it has.
+        chars: usize,
+    },
+}
+
+impl std::fmt::Display for TextProblem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            TextProblem::Control(c) => {
+                write!(f, "contains the control character U+{:04X}; names are printable text", *c as u32)
+            }
+            TextProblem::Bidi(c) => write!(
+                f,
+                "contains the bidirectional control U+{:04X}, which reorders the text around it on a terminal; names \
+                    are printable text",
+                *c as u32
+            ),
+            TextProblem::TooLong { chars } => write!(f, "is {chars} characters long; at most {MAX_TEXT_CHARS}"),
+        }
+    }
+}
+
+/// What is wrong with a text from a file or a plugin (a name, a maker), if anything: control characters, which
+/// would be printed raw to a terminal, or a length no screen can show.
+pub fn text_problem(s: &str) -> Option<TextProblem> {
     if let Some(c) = s.chars().find(|c| c.is_control()) {
-        return Some(format!("contains the control character U+{:04X}; names are printable text", c as u32));
+        return Some(TextProblem::Control(c));
     }
     if let Some(c) = s.chars().find(|&c| is_bidi_control(c)) {
-        return Some(format!(
-            "contains the bidirectional control U+{:04X}, which reorders the text around it on a terminal; names are \
-                printable text",
-            c as u32
-        ));
+        return Some(TextProblem::Bidi(c));
     }
-    if s.chars().count() > MAX_TEXT_CHARS {
-        return Some(format!("is {} characters long; at most {MAX_TEXT_CHARS}", s.chars().count()));
+    let chars = s.chars().count();
+    if chars > MAX_TEXT_CHARS {
+        return Some(TextProblem::TooLong { chars });
     }
     None
 }

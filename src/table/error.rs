@@ -2,7 +2,7 @@
 //! words made once by `Display`.
 
 use super::{FORMAT, RowProblem};
-use crate::aero::FieldKind;
+use crate::aero::{FieldKind, TextProblem};
 use std::fmt;
 
 /// One problem in a model file: where it is and what is wrong.
@@ -33,8 +33,8 @@ pub enum DataKind {
     Field(FieldKind),
     /// A rule set that `help/rules.toml` does not have (its words, with the ones it has).
     RuleSet(String),
-    /// A text a screen or a terminal cannot show as it is (`text::text_problem`'s words).
-    Text(String),
+    /// A text a screen or a terminal cannot show as it is.
+    Text(TextProblem),
     /// A row of a coefficient table.
     Row(RowProblem),
     /// A number outside its range (or not finite).
@@ -107,7 +107,8 @@ impl fmt::Display for DataKind {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         use crate::text::num;
         match self {
-            DataKind::Syntax(words) | DataKind::RuleSet(words) | DataKind::Text(words) => f.write_str(words),
+            DataKind::Syntax(words) | DataKind::RuleSet(words) => f.write_str(words),
+            DataKind::Text(p) => p.fmt(f),
             DataKind::Format { found } => write!(f, "this program reads format {FORMAT}, the file says {found}"),
             DataKind::Field(k) => k.fmt(f),
             DataKind::Row(p) => p.fmt(f),

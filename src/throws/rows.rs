@@ -106,8 +106,8 @@ pub enum BadRowKind {
     },
     /// A landing that is not tip, tail or blank (as written).
     NotALanding(String),
-    /// A name a screen or a terminal cannot show as it is (`text::text_problem`'s words).
-    Text(String),
+    /// A name a screen or a terminal cannot show as it is.
+    Text(crate::aero::TextProblem),
     /// The throw's flight failed.
     Flight(crate::flight::FlightError),
     /// The javelin of the row could not be had (the words of why); `named` when the row names it.
@@ -198,7 +198,7 @@ impl fmt::Display for BadRowKind {
             BadRowKind::AttackMissing => f.write_str("is empty, and so is attitude_deg: one of them is needed"),
             BadRowKind::NotADate { text, why } => write!(f, "'{}' is not a date: {why}", printable(text)),
             BadRowKind::NotALanding(t) => write!(f, "'{}' is not a landing: expected tip, tail or blank", printable(t)),
-            BadRowKind::Text(why) => f.write_str(why),
+            BadRowKind::Text(why) => why.fmt(f),
             BadRowKind::Flight(e) => e.fmt(f),
             BadRowKind::Javelin { why, named: true } => f.write_str(why),
             BadRowKind::Javelin { why, named: false } => write!(f, "the javelin of rows that name none: {why}"),

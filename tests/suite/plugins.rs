@@ -87,7 +87,7 @@ fn the_c_and_rust_example_plugins_load_and_fly() {
 
 #[test]
 fn each_broken_plugin_gets_its_own_clear_error() {
-    use javelin::aero::{AeroKind, CoefProblem, FieldKind, FieldProblem};
+    use javelin::aero::{AeroKind, CoefProblem, FieldKind, FieldProblem, TextProblem};
     use javelin::plugin::{DescriptorProblem as D, PluginError};
     // A probe's answer refused for a reason `f` matches.
     fn answer(p: &D, f: fn(&CoefProblem) -> bool) -> bool {
@@ -111,7 +111,7 @@ fn each_broken_plugin_gets_its_own_clear_error() {
         // Issue 10: answers and numbers no body in air has, and a name that would be printed raw.
         ("HUGE_CM", &|p| answer(p, |c| matches!(c, CoefProblem::TooLarge { what: "cm", value: 1e300, .. }))),
         ("NEG_CD", &|p| answer(p, |c| matches!(c, CoefProblem::NegativeDrag(-0.5)))),
-        ("ESC_NAME", &|p| field(p, "javelin.name", |k| matches!(k, FieldKind::Text(w) if w.contains("U+001B")))),
+        ("ESC_NAME", &|p| field(p, "javelin.name", |k| *k == FieldKind::Text(TextProblem::Control('\u{1b}')))),
         ("HUGE_DIAMETER", &|p| {
             field(p, "javelin.diameter_m", |k| matches!(k, FieldKind::Implausible { value: 100.0, lo: 0.005, .. }))
         }),

@@ -257,6 +257,9 @@ fn each_class_of_bad_row_is_named_with_line_and_column() {
         Some("date"),
         |k| matches!(k, K::NotADate { why: DateProblem::Month(13), .. }),
     );
+    check_bad(&row("A\u{202e}B,apollo-men-800,28,35,0,0,1.8,0,0.5,80,tip"), 2, Some("athlete"), |k| {
+        *k == K::Text(javelin::aero::TextProblem::Bidi('\u{202e}'))
+    });
     check_bad("athlete;release_speed_mps;angle_deg\nA;28;35\n", 1, None, |k| matches!(k, K::HeaderSemicolons(_)));
     check_bad("", 1, None, |k| matches!(k, K::Empty));
     check_bad(&format!("{HEADER}\n"), 1, None, |k| matches!(k, K::NothingToFly { every_row_bad: false }));

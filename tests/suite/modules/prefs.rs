@@ -112,3 +112,15 @@ fn each_kind_of_problem_is_worded_as_the_user_reads_it() {
     let e = Prefs::from_toml("model = 'x'\n").unwrap_err();
     assert_eq!(e.to_string(), "settings format none, this program reads format 1; the defaults are used");
 }
+
+#[test]
+fn a_name_a_terminal_cannot_show_is_a_text_problem_and_the_default_is_kept() {
+    use javelin::testing::text::TextProblem;
+    let (p, problems) = Prefs::from_toml_checked("format = 1\nmodel = \"apollo\\u001b[31m\"\n");
+    assert_eq!(p.model, Prefs::default().model);
+    assert_eq!(problems.len(), 1, "{problems:?}");
+    assert_eq!(problems[0].key.as_deref(), Some("model"));
+    assert_eq!(problems[0].kind, PrefsKind::Text(TextProblem::Control('\u{1b}')));
+    let words = "model contains the control character U+001B; names are printable text; the default is used";
+    assert!(problems[0].to_string().ends_with(words), "{}", problems[0]);
+}
