@@ -12,7 +12,7 @@ use clap::Parser;
 use std::process::ExitCode;
 
 pub use args::*;
-pub use error::CliError;
+pub use error::{CliError, UsageError};
 pub use out::*;
 pub use parse::*;
 
@@ -108,13 +108,11 @@ pub(crate) fn main() -> ExitCode {
     ];
     let result = match (args.command.take(), window_only.iter().find(|(_, given)| *given)) {
         // Flags that do not apply to what was asked are refused, not ignored (docs/bad-input.md).
-        (Some(_), Some((flag, _))) => {
-            Err(CliError::usage(format!("{flag} applies to the window only (javelin {flag} ...), not to a subcommand")))
-        }
+        (Some(_), Some((flag, _))) => Err(UsageError::WindowOnly(flag).into()),
         (Some(command), None) => run(command),
-        (None, _) if args.replay_size.is_some() && args.replay.is_none() => Err(CliError::usage(
-            "--replay-size applies with --replay SCRIPT (a window opened for use takes its saved size)",
-        )),
+        (None, _) if args.replay_size.is_some() && args.replay.is_none() => {
+            Err(UsageError::ReplaySizeWithoutReplay.into())
+        }
         (None, _) => open_window(&args),
     };
     match result {

@@ -22,7 +22,7 @@ pub const EXIT_USAGE: u8 = 2;
 #[derive(Debug)]
 pub enum CliError {
     /// The command line itself: flags that do not go together, or a flag that does not apply (exit 2).
-    Usage(String),
+    Usage(UsageError),
     /// A javelin that could not be had (exit 1).
     Model(ModelError),
     /// A file that could not be read (exit 1).
@@ -180,11 +180,6 @@ impl CliError {
         }
     }
 
-    /// A usage error: the command line itself.
-    pub fn usage(words: impl Into<String>) -> CliError {
-        CliError::Usage(words.into())
-    }
-
     /// A write refused at the path a flag named.
     pub fn write(flag: &'static str, error: WriteError) -> CliError {
         CliError::Write { flag: Some(flag), error }
@@ -194,7 +189,7 @@ impl CliError {
 impl fmt::Display for CliError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            CliError::Usage(m) => f.write_str(m),
+            CliError::Usage(e) => e.fmt(f),
             CliError::Model(e) => e.fmt(f),
             CliError::File(e) => e.fmt(f),
             CliError::Write { flag: Some(flag), error: e @ WriteError::Exists(_) } => write!(f, "{flag} {e}"),
@@ -260,6 +255,70 @@ impl fmt::Display for CliError {
 }
 
 impl std::error::Error for CliError {}
+
+/// A command line that cannot be used as given, beyond what clap refuses itself (exit 2): flags that do not go
+/// together, or a flag that does not apply to what was asked (refused, not ignored: docs/bad-input.md).
+#[derive(Debug, Clone, PartialEq)]
+pub enum UsageError {
+    /// `evaluate --format html`, `md` or `pdf` without `--out-dir`.
+    DocumentNeedsOutDir,
+    /// `evaluate --out-dir` with a format that writes no folder.
+    OutDirWithoutDocument,
+    /// `spread --from-throws` with release flags, which the athlete's mean release replaces: the flags given.
+    CentredOnThrows(Vec<&'static str>),
+    /// `--dt` on a command that flies with the default step: the command.
+    DtNotFly(&'static str),
+    /// A `shot` flag given for a screen it does not set up.
+    ShotFlag {
+        /// The flag, without its dashes (`time`).
+        flag: &'static str,
+        /// The screens it applies to.
+        screens: &'static [&'static str],
+        /// The screen asked for.
+        screen: String,
+    },
+    /// A flag of the window given with a subcommand (`--replay`).
+    WindowOnly(&'static str),
+    /// `--replay-size` without `--replay`.
+    ReplaySizeWithoutReplay,
+}
+
+impl fmt::Display for UsageError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            UsageError::DocumentNeedsOutDir => f.write_str(
+                "--format html, md and pdf write DIR/report.html, DIR/report.md or DIR/report.pdf: give --out-dir DIR",
+            ),
+            UsageError::OutDirWithoutDocument => f.write_str("--out-dir applies to --format html, md and pdf"),
+            UsageError::CentredOnThrows(given) => write!(
+                f,
+                "with --from-throws the spread is centred on the athlete's mean release: leave out {} (or use --sd \
+                    alone)",
+                given.join(", ")
+            ),
+            UsageError::DtNotFly(command) => write!(
+                f,
+                "--dt applies to `fly` only; `{command}` flies with the default step of {} s",
+                crate::flight::DT_DEFAULT_S
+            ),
+            UsageError::ShotFlag { flag, screens, screen } => {
+                write!(f, "--{flag} applies to the {} screen(s), not to '{screen}'", screens.join(", "))
+            }
+            UsageError::WindowOnly(flag) => {
+                write!(f, "{flag} applies to the window only (javelin {flag} ...), not to a subcommand")
+            }
+            UsageError::ReplaySizeWithoutReplay => {
+                f.write_str("--replay-size applies with --replay SCRIPT (a window opened for use takes its saved size)")
+            }
+        }
+    }
+}
+
+impl From<UsageError> for CliError {
+    fn from(e: UsageError) -> CliError {
+        CliError::Usage(e)
+    }
+}
 
 impl From<ModelError> for CliError {
     fn from(e: ModelError) -> CliError {

@@ -52,12 +52,10 @@ pub fn run(a: EvaluateArgs) -> Result<(), super::CliError> {
     let speeds = a.speeds;
     let document = matches!(a.format, EvaluateFormat::Html | EvaluateFormat::Md | EvaluateFormat::Pdf);
     if document && a.out_dir.is_none() {
-        return Err(super::CliError::usage(
-            "--format html, md and pdf write DIR/report.html, DIR/report.md or DIR/report.pdf: give --out-dir DIR",
-        ));
+        return Err(super::UsageError::DocumentNeedsOutDir.into());
     }
     if !document && a.out_dir.is_some() {
-        return Err(super::CliError::usage("--out-dir applies to --format html, md and pdf"));
+        return Err(super::UsageError::OutDirWithoutDocument.into());
     }
     // A PDF needs a browser: said before any work, and before the folder is made.
     let browser = if a.format == EvaluateFormat::Pdf { Some(pdf::browser()?) } else { None };

@@ -170,12 +170,9 @@ impl ReleaseArgs {
     }
 
     /// Refuses `--dt` where it does not apply (docs/bad-input.md: refused, not ignored): a usage error.
-    pub(super) fn no_dt(&self, command: &str) -> Result<(), CliError> {
+    pub(super) fn no_dt(&self, command: &'static str) -> Result<(), CliError> {
         match self.dt {
-            Some(_) => Err(CliError::usage(format!(
-                "--dt applies to `fly` only; `{command}` flies with the default step of {} s",
-                flight::DT_DEFAULT_S
-            ))),
+            Some(_) => Err(super::UsageError::DtNotFly(command).into()),
             None => Ok(()),
         }
     }

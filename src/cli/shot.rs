@@ -39,9 +39,9 @@ pub fn shot(a: ShotArgs) -> Result<(), CliError> {
             force: Some("--force"),
         });
     }
-    let uses = |flag: &str, given: bool, screens: &[&str]| {
+    let uses = |flag: &'static str, given: bool, screens: &'static [&'static str]| {
         if given && !screens.contains(&screen.as_str()) {
-            Err(CliError::usage(format!("--{flag} applies to the {} screen(s), not to '{screen}'", screens.join(", "))))
+            Err(CliError::from(super::UsageError::ShotFlag { flag, screens, screen: screen.clone() }))
         } else {
             Ok(())
         }

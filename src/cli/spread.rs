@@ -281,11 +281,7 @@ pub fn run(a: SpreadArgs) -> Result<(), super::CliError> {
         Some(c) => {
             let given = release_flags_given(&a.release);
             if !given.is_empty() {
-                return Err(super::CliError::usage(format!(
-                    "with --from-throws the spread is centred on the athlete's mean release: leave out {} (or use --sd \
-                        alone)",
-                    given.join(", ")
-                )));
+                return Err(super::UsageError::CentredOnThrows(given).into());
             }
             eprintln!("{}", c.words);
             let release = crate::flight::Release { wind_mps: a.release.wind, ..c.release };

@@ -1,7 +1,7 @@
 //! The command line's errors, each typed and worded once at the edge (docs/bad-input.md): every error that
 //! was worded in place before it had a type of its own keeps its exact words and its exit code. Each case
 //! compares the whole of stderr, not a part of it.
-use crate::common::{EXIT_INPUT, run_javelin};
+use crate::common::{EXIT_INPUT, EXIT_USAGE, run_javelin};
 use std::path::PathBuf;
 
 /// A fresh folder for one test's files.
@@ -209,4 +209,51 @@ fn design_errors_keep_their_words() {
         "javelin: --write-design writes what --optimise finds: give --optimise\n",
         EXIT_INPUT,
     );
+}
+
+/// The command line's own usage errors (a `UsageError` each): their whole words and exit code 2.
+#[test]
+fn usage_errors_keep_their_words() {
+    let d = scratch("usage");
+    let png = d.join("s.png").display().to_string();
+    let never = d.join("never").display().to_string();
+    let javelins = ["evaluate", "--model", "apollo-men-800", "--against", "apollo-men-800"];
+    says_exactly(
+        &[&javelins[..], &["--format", "md"][..]].concat(),
+        "javelin: --format html, md and pdf write DIR/report.html, DIR/report.md or DIR/report.pdf: give --out-dir \
+         DIR\n",
+        EXIT_USAGE,
+    );
+    says_exactly(
+        &[&javelins[..], &["--out-dir", never.as_str()][..]].concat(),
+        "javelin: --out-dir applies to --format html, md and pdf\n",
+        EXIT_USAGE,
+    );
+    says_exactly(
+        &["spread", "--from-throws", "examples/throws/workshop.csv", "--athlete", "Ben Sample", "--angle", "30"],
+        "javelin: with --from-throws the spread is centred on the athlete's mean release: leave out --angle (or use \
+         --sd alone)\n",
+        EXIT_USAGE,
+    );
+    says_exactly(
+        &["optimise", "--dt", "0.01"],
+        "javelin: --dt applies to `fly` only; `optimise` flies with the default step of 0.05 s\n",
+        EXIT_USAGE,
+    );
+    says_exactly(
+        &["shot", "--screen", "map", "--var", "angle", "--out", &png],
+        "javelin: --var applies to the input, help, caution screen(s), not to 'map'\n",
+        EXIT_USAGE,
+    );
+    says_exactly(
+        &["--replay", "x.script", "fly"],
+        "javelin: --replay applies to the window only (javelin --replay ...), not to a subcommand\n",
+        EXIT_USAGE,
+    );
+    says_exactly(
+        &["--replay-size", "1000x800"],
+        "javelin: --replay-size applies with --replay SCRIPT (a window opened for use takes its saved size)\n",
+        EXIT_USAGE,
+    );
+    assert!(!std::path::Path::new(&png).exists() && !std::path::Path::new(&never).exists(), "nothing written");
 }
