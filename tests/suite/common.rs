@@ -170,3 +170,53 @@ pub fn scratch(group: &str, name: &str) -> std::path::PathBuf {
 pub fn men_toml() -> String {
     std::fs::read_to_string(bundled_file("apollo-men-800")).unwrap()
 }
+
+/// The keys of a JSON output that docs/json.md does not name: every key of `v` at every depth (array elements'
+/// keys as `key[].inner`), those under `meta` looked up in the page's `meta` section and the rest in the section
+/// headed `` ## `section` ``. A key is named when each of its names (`stability`, `margins`, `alpha_deg`) is a
+/// word of something the section writes in backticks (`stability.margins[].alpha_deg`, or `alpha_deg` in a list).
+pub fn keys_not_in_docs_json_md(v: &serde_json::Value, section: &str) -> Vec<String> {
+    let page = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/json.md")).unwrap();
+    let words_of = |heading: &str| -> std::collections::BTreeSet<String> {
+        let start = format!("## `{heading}`");
+        let body = page.split("\n## ").find(|s| format!("## {s}").starts_with(&start));
+        let body = body.unwrap_or_else(|| panic!("docs/json.md has no section {start}"));
+        // Every other piece split at a backtick is inside backticks.
+        let quoted = body.split('`').skip(1).step_by(2);
+        quoted.flat_map(|q| q.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))).map(str::to_string).collect()
+    };
+    let (section_words, meta_words) = (words_of(section), words_of("meta"));
+    fn walk(v: &serde_json::Value, path: &[String], out: &mut Vec<Vec<String>>) {
+        match v {
+            serde_json::Value::Object(o) => {
+                for (k, x) in o {
+                    let mut p = path.to_vec();
+                    p.push(k.clone());
+                    out.push(p.clone());
+                    walk(x, &p, out);
+                }
+            }
+            serde_json::Value::Array(a) => {
+                let mut p = path.to_vec();
+                if let Some(last) = p.last_mut() {
+                    last.push_str("[]");
+                }
+                a.iter().for_each(|x| walk(x, &p, out))
+            }
+            _ => {}
+        }
+    }
+    let mut paths = Vec::new();
+    walk(v, &[], &mut paths);
+    let mut missing: Vec<String> = paths
+        .into_iter()
+        .filter(|p| {
+            let words = if p[0] == "meta" { &meta_words } else { &section_words };
+            !p.iter().all(|name| words.contains(name.trim_end_matches("[]")))
+        })
+        .map(|p| p.join("."))
+        .collect();
+    missing.sort();
+    missing.dedup();
+    missing
+}

@@ -232,35 +232,46 @@ fn keys(v: &Value, at: &str, out: &mut Vec<String>) {
     }
 }
 
+/// Every key of every JSON output is snake_case, and named in its section of docs/json.md (meta's in `meta`).
 #[test]
-fn every_json_key_is_snake_case() {
+fn every_json_key_is_snake_case_and_named_in_docs_json_md() {
     let d = scratch("snake");
     let map = d.join("map.json");
     let o =
         run_javelin(&["map", "--x", "angle:30:40:3", "--y", "pitch-rate:-5:5:2", "--out", map.to_str().unwrap()], 60);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let outputs = [
-        json(&["fly", "--format", "json"]),
-        json(&["optimise", "--format", "json", "--hold", "pitch-rate"]),
-        json(&["spread", "--format", "json", "--sd", "pitch-rate=5", "--sd", "speed=0.3", "--n", "200"]),
-        json(&["optimise", "--robust", "--format", "json", "--n", "100", "--sd", "pitch-rate=5"]),
-        json(&["throws", "examples/throws/workshop.csv", "--format", "json"]),
-        json(&[
-            "evaluate",
-            "--model",
-            "women-600",
-            "--against",
-            "aerodyne-ladies-600",
-            "--speeds",
-            "25:27:2",
-            "--format",
-            "json",
-        ]),
-        json(&["models", "show", "women-600", "--format", "json"]),
-        json(&["design", "models/women-600.toml", "--format", "json"]),
-        serde_json::from_str(&std::fs::read_to_string(&map).unwrap()).unwrap(),
+        ("fly --format json", json(&["fly", "--format", "json"])),
+        ("optimise --format json", json(&["optimise", "--format", "json", "--hold", "pitch-rate"])),
+        (
+            "spread --format json",
+            json(&["spread", "--format", "json", "--sd", "pitch-rate=5", "--sd", "speed=0.3", "--n", "200"]),
+        ),
+        (
+            "optimise --robust --format json",
+            json(&["optimise", "--robust", "--format", "json", "--n", "100", "--sd", "pitch-rate=5"]),
+        ),
+        ("throws FILE --format json", json(&["throws", "examples/throws/workshop.csv", "--format", "json"])),
+        (
+            "evaluate --format json",
+            json(&[
+                "evaluate",
+                "--model",
+                "women-600",
+                "--against",
+                "aerodyne-ladies-600",
+                "--speeds",
+                "25:27:2",
+                "--format",
+                "json",
+            ]),
+        ),
+        ("models show NAME --format json", json(&["models", "show", "women-600", "--format", "json"])),
+        ("design FILE --format json", json(&["design", "models/women-600.toml", "--format", "json"])),
+        ("map --out FILE.json", serde_json::from_str(&std::fs::read_to_string(&map).unwrap()).unwrap()),
     ];
-    for v in &outputs {
+    let mut undocumented = Vec::new();
+    for (section, v) in &outputs {
         let mut all = Vec::new();
         keys(v, "", &mut all);
         for k in all {
@@ -270,7 +281,10 @@ fn every_json_key_is_snake_case() {
                 && !last.starts_with('_');
             assert!(snake, "the key {k} is not snake_case");
         }
+        let missing = crate::common::keys_not_in_docs_json_md(v, section);
+        undocumented.extend(missing.into_iter().map(|k| format!("{section}: {k}")));
     }
+    assert!(undocumented.is_empty(), "keys docs/json.md does not name:\n{}", undocumented.join("\n"));
     std::fs::remove_dir_all(&d).ok();
 }
 

@@ -204,6 +204,8 @@ fn the_design_search_finds_a_legal_javelin_no_worse_than_its_start() {
     let o = crate::common::run_javelin(&args, 120);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let missing = crate::common::keys_not_in_docs_json_md(&v, "design FILE --format json");
+    assert!(missing.is_empty(), "docs/json.md's `design` does not name {missing:?}");
     let design = &v["design"];
     assert!(design["gain_m"].as_f64().unwrap() >= 0.0 && design["binding"].as_array().is_some_and(|b| !b.is_empty()));
     let written = Profile::from_toml(&std::fs::read_to_string(&out).unwrap(), "best.toml").unwrap();
