@@ -128,7 +128,7 @@ impl<V: Split> Rhs<'_, V> {
         // |theta| <= 2 pi and psi_a in (-pi, pi]: theta - psi_a is within a turn of the range, one add wraps it.
         let near = <S::P as Real>::all(theta.abs().le(Splat::like(theta).of(2.0 * PI)));
         let air = Air::new(ua, w, theta, if near { Wrap::Near } else { Wrap::Any });
-        let bad = !lanes::all_finite(&[air.v, theta]);
+        let bad = !lanes::all_finite(&[air.v2, theta]);
         if s.any(bad) {
             // The model is never asked about a non-finite state.
             return Err((s.bits(bad, p).trailing_zeros() as usize, StepError::NotFinite));
@@ -765,7 +765,7 @@ pub fn fly_many_par(
     // that a few hundred flights (a grid row, a round of a search) still keep every core busy. (64 groups a
     // chunk, for fewer chunk ends with idle lanes, measured no different on a 10 000-draw spread.)
     let threads = rayon::current_num_threads().max(1);
-    let chunk = releases.len().div_ceil(2 * threads).next_multiple_of(LANES).clamp(4 * LANES, 16 * LANES);
+    let chunk = releases.len().div_ceil(2 * threads).next_multiple_of(LANES).clamp(4 * LANES, 64 * LANES);
     if releases.len() <= chunk {
         return fly_many(model, releases, env, settings);
     }

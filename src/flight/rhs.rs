@@ -160,7 +160,7 @@ impl<'a> Dynamics<'a> {
     pub(super) fn eval_air(&self, y: &State, ua: f64, row: &RowGuess) -> Result<(State, Aux), StepError> {
         let [_, _, theta, u, w, q] = *y;
         let air = Air::new(ua, w, theta, Wrap::Any);
-        if !lanes::all_finite(&[air.v, theta]) {
+        if !lanes::all_finite(&[air.v2, theta]) {
             // Checked here so that the model is never asked about a non-finite state (and not blamed for it).
             return Err(StepError::NotFinite);
         }
