@@ -761,9 +761,10 @@ pub fn fly_many_par(
     env: &Environment,
     settings: &Settings,
 ) -> Vec<Result<Landing, FlightError>> {
-    // At most 16 lane groups a chunk, and at least two chunks a thread when there are enough flights, so
-    // that a few hundred flights (a grid row, a round of a search) still keep every core busy. (64 groups a
-    // chunk, for fewer chunk ends with idle lanes, measured no different on a 10 000-draw spread.)
+    // At least two chunks a thread when there are enough flights, so that a few hundred flights (a grid row,
+    // a round of a search) still keep every core busy, and at most 64 lane groups a chunk: each chunk ends with
+    // lanes idle while its last flights come down (docs/performance-log.md, fourth round: 1 024 flights a
+    // chunk fly 2 % faster than 256).
     let threads = rayon::current_num_threads().max(1);
     let chunk = releases.len().div_ceil(2 * threads).next_multiple_of(LANES).clamp(4 * LANES, 64 * LANES);
     if releases.len() <= chunk {
