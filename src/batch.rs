@@ -123,6 +123,33 @@ impl<V: Split> Rhs<'_, V> {
         p: usize,
         out: &mut [L; 3],
     ) -> Result<Clamped<S>, (usize, StepError)> {
+        if V::OUT_OF_LINE { self.eval_out_of_line(s, y, ua, p, out) } else { self.eval_inline(s, y, ua, p, out) }
+    }
+
+    /// [`Rhs::eval`] as a call (`lanes::Split::OUT_OF_LINE`): one copy of the right-hand side for the lane
+    /// type, instead of one inlined at each stage of each kind of step.
+    #[inline(never)]
+    fn eval_out_of_line<S: Parts>(
+        &self,
+        s: S,
+        y: &Soa,
+        ua: S::P,
+        p: usize,
+        out: &mut [L; 3],
+    ) -> Result<Clamped<S>, (usize, StepError)> {
+        self.eval_inline(s, y, ua, p, out)
+    }
+
+    /// [`Rhs::eval`] itself.
+    #[inline(always)]
+    fn eval_inline<S: Parts>(
+        &self,
+        s: S,
+        y: &Soa,
+        ua: S::P,
+        p: usize,
+        out: &mut [L; 3],
+    ) -> Result<Clamped<S>, (usize, StepError)> {
         let d = &self.d;
         let [theta, w, q] = [s.load(&y[2], p), s.load(&y[4], p), s.load(&y[5], p)];
         // |theta| <= 2 pi and psi_a in (-pi, pi]: theta - psi_a is within a turn of the range, one add wraps it.
