@@ -123,12 +123,39 @@ impl<V: Split> Rhs<'_, V> {
         p: usize,
         out: &mut [L; 3],
     ) -> Result<Clamped<S>, (usize, StepError)> {
+        if V::OUT_OF_LINE { self.eval_out_of_line(s, y, ua, p, out) } else { self.eval_inline(s, y, ua, p, out) }
+    }
+
+    /// [`Rhs::eval`] as a call (`lanes::Split::OUT_OF_LINE`): one copy of the right-hand side for the lane
+    /// type, instead of one inlined at each stage of each kind of step.
+    #[inline(never)]
+    fn eval_out_of_line<S: Parts>(
+        &self,
+        s: S,
+        y: &Soa,
+        ua: S::P,
+        p: usize,
+        out: &mut [L; 3],
+    ) -> Result<Clamped<S>, (usize, StepError)> {
+        self.eval_inline(s, y, ua, p, out)
+    }
+
+    /// [`Rhs::eval`] itself.
+    #[inline(always)]
+    fn eval_inline<S: Parts>(
+        &self,
+        s: S,
+        y: &Soa,
+        ua: S::P,
+        p: usize,
+        out: &mut [L; 3],
+    ) -> Result<Clamped<S>, (usize, StepError)> {
         let d = &self.d;
         let [theta, w, q] = [s.load(&y[2], p), s.load(&y[4], p), s.load(&y[5], p)];
         // |theta| <= 2 pi and psi_a in (-pi, pi]: theta - psi_a is within a turn of the range, one add wraps it.
         let near = <S::P as Real>::all(theta.abs().le(Splat::like(theta).of(2.0 * PI)));
         let air = Air::new(ua, w, theta, if near { Wrap::Near } else { Wrap::Any });
-        let bad = !lanes::all_finite(&[air.v, theta]);
+        let bad = !lanes::all_finite(&[air.v2, theta]);
         if s.any(bad) {
             // The model is never asked about a non-finite state.
             return Err((s.bits(bad, p).trailing_zeros() as usize, StepError::NotFinite));
@@ -761,11 +788,12 @@ pub fn fly_many_par(
     env: &Environment,
     settings: &Settings,
 ) -> Vec<Result<Landing, FlightError>> {
-    // At most 16 lane groups a chunk, and at least two chunks a thread when there are enough flights, so
-    // that a few hundred flights (a grid row, a round of a search) still keep every core busy. (64 groups a
-    // chunk, for fewer chunk ends with idle lanes, measured no different on a 10 000-draw spread.)
+    // At least two chunks a thread when there are enough flights, so that a few hundred flights (a grid row,
+    // a round of a search) still keep every core busy, and at most 64 lane groups a chunk: each chunk ends with
+    // lanes idle while its last flights come down (docs/performance-log.md, fourth round: 1 024 flights a
+    // chunk fly 2 % faster than 256).
     let threads = rayon::current_num_threads().max(1);
-    let chunk = releases.len().div_ceil(2 * threads).next_multiple_of(LANES).clamp(4 * LANES, 16 * LANES);
+    let chunk = releases.len().div_ceil(2 * threads).next_multiple_of(LANES).clamp(4 * LANES, 64 * LANES);
     if releases.len() <= chunk {
         return fly_many(model, releases, env, settings);
     }
