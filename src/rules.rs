@@ -136,15 +136,9 @@ pub(crate) fn keys() -> String {
     all().iter().map(|r| r.key.as_str()).collect::<Vec<_>>().join(", ")
 }
 
-/// What is wrong with a file's `rule_set` value, when it names no rule set: the words of the message.
+/// A file's `rule_set` value, when it names no rule set (`DataKind::RuleSet` words it with the ones there are).
 pub(crate) fn unknown(rule_set: &str) -> Option<String> {
-    find(rule_set).is_none().then(|| {
-        format!(
-            "'{}' is not a rule set of help/rules.toml; expected one of {}",
-            crate::text::printable(rule_set),
-            keys()
-        )
-    })
+    find(rule_set).is_none().then(|| rule_set.to_string())
 }
 
 /// One field outside its allowed range.

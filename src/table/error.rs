@@ -31,7 +31,8 @@ pub enum DataKind {
     },
     /// A javelin's or its reference's number or text (the checks of a model: [`FieldKind`]).
     Field(FieldKind),
-    /// A rule set that `help/rules.toml` does not have (its words, with the ones it has).
+    /// A rule set that `help/rules.toml` does not have: the name the file gives (the words list the ones it
+    /// has).
     RuleSet(String),
     /// A text a screen or a terminal cannot show as it is.
     Text(TextProblem),
@@ -107,7 +108,13 @@ impl fmt::Display for DataKind {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         use crate::text::num;
         match self {
-            DataKind::Syntax(words) | DataKind::RuleSet(words) => f.write_str(words),
+            DataKind::Syntax(words) => f.write_str(words),
+            DataKind::RuleSet(given) => write!(
+                f,
+                "'{}' is not a rule set of help/rules.toml; expected one of {}",
+                crate::text::printable(given),
+                crate::rules::keys()
+            ),
             DataKind::Text(p) => p.fmt(f),
             DataKind::Format { found } => write!(f, "this program reads format {FORMAT}, the file says {found}"),
             DataKind::Field(k) => k.fmt(f),

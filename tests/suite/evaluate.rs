@@ -135,10 +135,12 @@ fn every_rule_field_violated_one_at_a_time_is_named() {
     let e = TableModel::from_toml(&text, "x.toml").unwrap_err().0;
     assert!(
         matches!(&e[..], [d] if d.field == "javelin.rule_set"
-            && matches!(&d.kind, javelin::table::DataKind::RuleSet(w) if w.contains("'men-900' is not a rule set")
-                && w.contains("women-600"))),
+            && matches!(&d.kind, javelin::table::DataKind::RuleSet(given) if given == "men-900")),
         "{e:?}"
     );
+    let words = e[0].kind.to_string();
+    assert!(words.starts_with("'men-900' is not a rule set of help/rules.toml; expected one of "), "{words}");
+    assert!(words.contains("women-600"), "{words}");
     // No rule set: nothing to conform to, and the flight does not care.
     let none = edited("apollo-men-800", "rule_set = \"men-800\"\n", "");
     assert_eq!(rules::check(none.javelin()).conforms, None);
