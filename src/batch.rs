@@ -99,14 +99,14 @@ type Soa = [L; 6];
 
 /// The constant part of the right-hand side, the wind of each lane, and the token of the lane type `V` (proof
 /// that this CPU has its instructions: what every lane value is made with).
-struct Rhs<'a, V: Split> {
+struct Rhs<'a, V: Call> {
     d: Dynamics<'a>,
     /// Wind at 1 m, lane by lane (its profile is `d`'s).
     wind: L,
     tk: V::Token,
 }
 
-impl<V: Split> Rhs<'_, V> {
+impl<V: Call> Rhs<'_, V> {
     /// The rates of u, w and q of part `p`'s lanes (`lanes::Parts`; the rates of x, z and theta are u, w and
     /// q themselves) into those lanes of `out`, and where alpha was clamped (a mask: the step makes bits of
     /// the four stages' masks once, 0.85% of a flight's instructions against bits a stage).
@@ -123,21 +123,7 @@ impl<V: Split> Rhs<'_, V> {
         p: usize,
         out: &mut [L; 3],
     ) -> Result<Clamped<S>, (usize, StepError)> {
-        if V::OUT_OF_LINE { self.eval_out_of_line(s, y, ua, p, out) } else { self.eval_inline(s, y, ua, p, out) }
-    }
-
-    /// [`Rhs::eval`] as a call (`lanes::Split::OUT_OF_LINE`): one copy of the right-hand side for the lane
-    /// type, instead of one inlined at each stage of each kind of step.
-    #[inline(never)]
-    fn eval_out_of_line<S: Parts>(
-        &self,
-        s: S,
-        y: &Soa,
-        ua: S::P,
-        p: usize,
-        out: &mut [L; 3],
-    ) -> Result<Clamped<S>, (usize, StepError)> {
-        self.eval_inline(s, y, ua, p, out)
+        V::eval(self, s, y, ua, p, out)
     }
 
     /// [`Rhs::eval`] itself.
@@ -263,6 +249,76 @@ impl<V: Split> Rhs<'_, V> {
         Ok(bits)
     }
 }
+
+/// How a lane type's batch calls its right-hand side ([`Rhs::eval_inline`]): as one function compiled for the
+/// type (with its target features), called at each stage of each kind of step, instead of inlined into every
+/// one of them. Inlined, the portable lanes' right-hand sides were 2.4 MB of code and a third of the crate's
+/// build, and the AVX2 step's eight were more than the core's instruction cache (`docs/performance-log.md`,
+/// fourth round); a call a right-hand side of eight or sixteen lanes costs less than that.
+trait Call: Split {
+    /// [`Rhs::eval_inline`], called.
+    fn eval<S: Parts>(
+        rhs: &Rhs<'_, Self>,
+        s: S,
+        y: &Soa,
+        ua: S::P,
+        p: usize,
+        out: &mut [L; 3],
+    ) -> Result<Clamped<S>, (usize, StepError)>;
+}
+
+impl Call for Lanes {
+    #[inline(never)]
+    fn eval<S: Parts>(
+        rhs: &Rhs<'_, Lanes>,
+        s: S,
+        y: &Soa,
+        ua: S::P,
+        p: usize,
+        out: &mut [L; 3],
+    ) -> Result<Clamped<S>, (usize, StepError)> {
+        rhs.eval_inline(s, y, ua, p, out)
+    }
+}
+
+/// [`Call`] for a lane type whose instructions need target features: the called function is compiled with
+/// them (the token in `rhs` proves the CPU has them).
+macro_rules! call_with_features {
+    ($ty:ty, $features:literal) => {
+        impl Call for $ty {
+            #[inline(always)]
+            fn eval<S: Parts>(
+                rhs: &Rhs<'_, $ty>,
+                s: S,
+                y: &Soa,
+                ua: S::P,
+                p: usize,
+                out: &mut [L; 3],
+            ) -> Result<Clamped<S>, (usize, StepError)> {
+                #[target_feature(enable = $features)]
+                #[inline(never)]
+                fn called<S: Parts>(
+                    rhs: &Rhs<'_, $ty>,
+                    s: S,
+                    y: &Soa,
+                    ua: S::P,
+                    p: usize,
+                    out: &mut [L; 3],
+                ) -> Result<Clamped<S>, (usize, StepError)> {
+                    rhs.eval_inline(s, y, ua, p, out)
+                }
+                // SAFETY: `rhs.tk` is the type's token, which only its detection makes where the CPU has
+                // every one of these features.
+                unsafe { called(rhs, s, y, ua, p, out) }
+            }
+        }
+    };
+}
+
+#[cfg(target_arch = "x86_64")]
+call_with_features!(lanes::avx::Avx, "avx2,fma");
+#[cfg(target_arch = "x86_64")]
+call_with_features!(lanes::avx512::Avx512, "avx512f,avx512dq,avx2,fma");
 
 /// A part's mask of where alpha was clamped.
 type Clamped<S> = <<S as Parts>::P as Real>::Mask;
@@ -461,7 +517,7 @@ fn fly_many_portable(
 }
 
 #[inline(always)]
-fn fly_many_checked<V: Split>(
+fn fly_many_checked<V: Call>(
     model: &dyn AeroModel,
     releases: &[Release],
     env: &Environment,
@@ -478,7 +534,7 @@ fn fly_many_checked<V: Split>(
 }
 
 #[inline(always)]
-fn fly_many_generic<V: Split>(
+fn fly_many_generic<V: Call>(
     tk: V::Token,
     model: &dyn AeroModel,
     releases: &[Release],
@@ -572,7 +628,7 @@ fn step_checks<V: Wide>(tk: V::Token, y1: &Soa, to_tip: f64, to_tail: f64) -> (u
 
 /// A batch being flown: the releases and the next to start, the results so far, the lanes' right-hand side
 /// and slots, the flights waiting for their contact search, and the settings.
-struct Batch<'a, V: Split> {
+struct Batch<'a, V: Call> {
     model: &'a dyn AeroModel,
     releases: &'a [Release],
     next: usize,
@@ -589,7 +645,7 @@ struct Batch<'a, V: Split> {
     to_tail: f64,
 }
 
-impl<V: Split> Batch<'_, V> {
+impl<V: Call> Batch<'_, V> {
     /// Puts the next flyable release into lane i of `y` (releases that cannot be thrown get their error at
     /// once); the lane is idle when none is left.
     #[inline(always)]
@@ -682,7 +738,7 @@ struct Down {
 /// long as the slowest of the searches. (Measured over 200 releases: 1.44 trial steps a search, most searches
 /// done by the Hermite's root, the first trial.)
 #[inline(always)]
-fn land<V: Split>(
+fn land<V: Call>(
     tk: V::Token,
     d: &Dynamics<'_>,
     down: &mut Vec<Down>,

@@ -291,12 +291,6 @@ impl<V: Wide> Parts for Whole<V> {
 
 /// The parts a [`Wide`] type's right-hand side runs in (crate-private: the part types are).
 pub(crate) trait Split: Wide {
-    /// Whether the batch's right-hand side is compiled once for the type and called at each stage, instead
-    /// of inlined into every stage of every kind of step. The portable [`Lanes`] are: each of their
-    /// operations is sixteen written-out scalar ones, and inlined they were 2.4 MB of code that took a
-    /// third of the crate's build (`docs/performance-log.md`, "Build time"); a call a right-hand side of
-    /// sixteen lanes costs nothing measurable. The AVX types keep the right-hand side inline.
-    const OUT_OF_LINE: bool = false;
     /// The parts.
     type Parts: Parts;
     /// The parts, from the type's token.
@@ -304,7 +298,6 @@ pub(crate) trait Split: Wide {
 }
 
 impl Split for Lanes {
-    const OUT_OF_LINE: bool = true;
     type Parts = Whole<Lanes>;
     #[inline(always)]
     fn parts((): ()) -> Whole<Lanes> {
