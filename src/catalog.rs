@@ -70,10 +70,18 @@ pub enum ModelError {
 impl fmt::Display for ModelError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            // A name with a folder or a model file's extension is a file the user meant.
+            ModelError::NotFound { name, searched } if looks_like_a_file(name) => write!(
+                f,
+                "{}: no such file, nor a model of that name (looked in: {}); `javelin models list` shows them",
+                crate::text::printable(name),
+                searched.join(", ")
+            ),
             ModelError::NotFound { name, searched } => {
                 write!(
                     f,
-                    "no javelin model named '{name}' (looked in: {}); `javelin models list` shows them",
+                    "no javelin model named '{}' (looked in: {}); `javelin models list` shows them",
+                    crate::text::printable(name),
                     searched.join(", ")
                 )
             }
@@ -171,6 +179,12 @@ pub fn find(name: &str) -> Result<Model, ModelError> {
         Located::Bundled(m) => Ok(m),
         Located::File(path) => load_path(&path),
     }
+}
+
+/// Whether a model's name is written as a file's: with a folder in it, or a model file's extension.
+fn looks_like_a_file(name: &str) -> bool {
+    let path = Path::new(name);
+    path.components().count() > 1 || path.is_absolute() || name.ends_with(".toml") || is_library(path)
 }
 
 /// Where a name leads, before any file is read: a bundled model, or the file to load.

@@ -257,3 +257,22 @@ fn usage_errors_keep_their_words() {
     );
     assert!(!std::path::Path::new(&png).exists() && !std::path::Path::new(&never).exists(), "nothing written");
 }
+
+#[test]
+fn a_model_named_as_a_file_that_is_not_there_is_said_to_be_no_such_file() {
+    // A name with a folder or a model file's extension is a file the user meant: said so, not "no model named".
+    for name in ["./nosuch.toml", "nosuch.toml", "sub/proto", "/nowhere/proto.so"] {
+        let o = run_javelin(&["fly", "--model", name], 60);
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            e.starts_with(&format!("javelin: {name}: no such file, nor a model of that name (looked in: bundled")),
+            "{e}"
+        );
+        assert!(e.ends_with("; `javelin models list` shows them\n"), "{e}");
+        assert_eq!(o.status.code(), Some(EXIT_INPUT), "{e}");
+    }
+    let o = run_javelin(&["fly", "--model", "nope"], 60);
+    assert!(
+        String::from_utf8_lossy(&o.stderr).starts_with("javelin: no javelin model named 'nope' (looked in: bundled")
+    );
+}
