@@ -241,6 +241,11 @@ fn read(name: &str) -> Result<(Profile, String, Option<String>), super::CliError
     let path = catalog::resolve_file(std::path::Path::new(name));
     let text = crate::files::read_text(&path)?;
     if !profile::is_profile(&text) {
+        // A file that is not TOML at all is said to be that, at its line, rather than "not a profile".
+        if let Err(e) = text.parse::<toml::Table>() {
+            let errors = crate::table::syntax_error(&text, &path.display().to_string(), &e);
+            return Err(DesignCliError::Profile(errors).into());
+        }
         return Err(DesignCliError::NotProfile(path).into());
     }
     let stem = path.file_stem().and_then(|s| s.to_str()).map(str::to_string);

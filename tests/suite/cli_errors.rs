@@ -276,3 +276,24 @@ fn a_model_named_as_a_file_that_is_not_there_is_said_to_be_no_such_file() {
         String::from_utf8_lossy(&o.stderr).starts_with("javelin: no javelin model named 'nope' (looked in: bundled")
     );
 }
+
+#[test]
+fn design_says_a_file_that_is_not_toml_is_that_at_its_line() {
+    let d = scratch("design-not-toml");
+    let broken = d.join("broken.toml");
+    std::fs::write(&broken, "name = \"x\"\n[javelin\nmass_kg = 0.8\n").unwrap();
+    let broken = broken.display().to_string();
+    let o = run_javelin(&["design", &broken], 60);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.starts_with(&format!("javelin: {broken}:2: ")) && e.contains("unclosed table"), "{e}");
+    assert_eq!(o.status.code(), Some(EXIT_INPUT), "{e}");
+    // TOML without a [profile] table is still "not a profile".
+    let table = d.join("table.toml");
+    std::fs::write(&table, "name = \"x\"\n[javelin]\nmass_kg = 0.8\n").unwrap();
+    let table = table.display().to_string();
+    says_exactly(
+        &["design", &table],
+        &format!("javelin: {table}: not a profile (a profile has a [profile] table: docs/design.md)\n"),
+        EXIT_INPUT,
+    );
+}
