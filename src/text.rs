@@ -24,7 +24,7 @@ pub enum TextProblem {
     Control(char),
     /// A bidirectional control, which reorders the text around it on a terminal.
     Bidi(char),
-    /// Longer than [`MAX_TEXT_CHARS`].
+    /// Longer than `MAX_TEXT_CHARS` (200) characters.
     TooLong {
         /// How many characters it has.
         chars: usize,
