@@ -186,6 +186,23 @@ pub fn keys_not_in_docs_json_md(v: &serde_json::Value, section: &str) -> Vec<Str
         quoted.flat_map(|q| q.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))).map(str::to_string).collect()
     };
     let (section_words, meta_words) = (words_of(section), words_of("meta"));
+    let paths = json_key_paths(v);
+    let mut missing: Vec<String> = paths
+        .into_iter()
+        .filter(|p| {
+            let words = if p[0] == "meta" { &meta_words } else { &section_words };
+            !p.iter().all(|name| words.contains(name.trim_end_matches("[]")))
+        })
+        .map(|p| p.join("."))
+        .collect();
+    missing.sort();
+    missing.dedup();
+    missing
+}
+
+/// Every key of a JSON value (objects inside arrays too), as the path to it: the keys above it, each that holds an
+/// array marked `[]`, then the key itself.
+pub fn json_key_paths(v: &serde_json::Value) -> Vec<Vec<String>> {
     fn walk(v: &serde_json::Value, path: &[String], out: &mut Vec<Vec<String>>) {
         match v {
             serde_json::Value::Object(o) => {
@@ -208,15 +225,5 @@ pub fn keys_not_in_docs_json_md(v: &serde_json::Value, section: &str) -> Vec<Str
     }
     let mut paths = Vec::new();
     walk(v, &[], &mut paths);
-    let mut missing: Vec<String> = paths
-        .into_iter()
-        .filter(|p| {
-            let words = if p[0] == "meta" { &meta_words } else { &section_words };
-            !p.iter().all(|name| words.contains(name.trim_end_matches("[]")))
-        })
-        .map(|p| p.join("."))
-        .collect();
-    missing.sort();
-    missing.dedup();
-    missing
+    paths
 }

@@ -218,20 +218,6 @@ fn meta_created_honours_source_date_epoch() {
     assert_eq!(v["meta"]["created"], "2000-02-29T12:34:56Z");
 }
 
-/// Every key of `v` (objects inside arrays too), with where it is.
-fn keys(v: &Value, at: &str, out: &mut Vec<String>) {
-    match v {
-        Value::Object(o) => {
-            for (k, x) in o {
-                out.push(format!("{at}.{k}"));
-                keys(x, &format!("{at}.{k}"), out);
-            }
-        }
-        Value::Array(a) => a.iter().for_each(|x| keys(x, &format!("{at}[]"), out)),
-        _ => {}
-    }
-}
-
 /// Every key of every JSON output is snake_case, and named in its section of docs/json.md (meta's in `meta`).
 #[test]
 fn every_json_key_is_snake_case_and_named_in_docs_json_md() {
@@ -272,14 +258,12 @@ fn every_json_key_is_snake_case_and_named_in_docs_json_md() {
     ];
     let mut undocumented = Vec::new();
     for (section, v) in &outputs {
-        let mut all = Vec::new();
-        keys(v, "", &mut all);
-        for k in all {
-            let last = k.rsplit('.').next().unwrap_or("");
+        for path in crate::common::json_key_paths(v) {
+            let last = path.last().map_or("", String::as_str);
             let snake = !last.is_empty()
                 && last.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
                 && !last.starts_with('_');
-            assert!(snake, "the key {k} is not snake_case");
+            assert!(snake, "the key {} is not snake_case", path.join("."));
         }
         let missing = crate::common::keys_not_in_docs_json_md(v, section);
         undocumented.extend(missing.into_iter().map(|k| format!("{section}: {k}")));
