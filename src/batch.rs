@@ -114,28 +114,10 @@ impl<V: Call> Rhs<'_, V> {
     /// This is the single flight's right-hand side ([`Air::new`], the model, [`Dynamics::rates`]) on the
     /// part's lane type instead of `f64`: the same code, each operation vector instructions over the part's
     /// lanes (`docs/performance-log.md` has the measurements of the lane groups).
+    ///
+    /// Inlined only into the lane type's [`Call::eval`], which the steps call.
     #[inline(always)]
-    fn eval<S: Parts>(
-        &self,
-        s: S,
-        y: &Soa,
-        ua: S::P,
-        p: usize,
-        out: &mut [L; 3],
-    ) -> Result<Clamped<S>, (usize, StepError)> {
-        V::eval(self, s, y, ua, p, out)
-    }
-
-    /// [`Rhs::eval`] itself.
-    #[inline(always)]
-    fn eval_inline<S: Parts>(
-        &self,
-        s: S,
-        y: &Soa,
-        ua: S::P,
-        p: usize,
-        out: &mut [L; 3],
-    ) -> Result<Clamped<S>, (usize, StepError)> {
+    fn eval_inline<S: Parts>(&self, s: S, y: &Soa, ua: S::P, p: usize, out: &mut [L; 3]) -> PartRates<S> {
         let d = &self.d;
         let [theta, w, q] = [s.load(&y[2], p), s.load(&y[4], p), s.load(&y[5], p)];
         // |theta| <= 2 pi and psi_a in (-pi, pi]: theta - psi_a is within a turn of the range, one add wraps it.
@@ -221,19 +203,19 @@ impl<V: Call> Rhs<'_, V> {
         for p in 0..S::N {
             let u = self.d.air_u(s.load(&y[3], p), s.load(&y[1], p), s.load(&self.wind, p));
             s.store(u, ua, p);
-            clamped[p] = self.eval(s, y, u, p, a1)?;
+            clamped[p] = V::eval(self, s, y, u, p, a1)?;
         }
         stage(y, half, y, a1, s2);
         for p in 0..S::N {
-            clamped[p] = clamped[p] | self.eval(s, s2, self.stage_air_u(s, ua, s2, half, &a1[0], p), p, a2)?;
+            clamped[p] = clamped[p] | V::eval(self, s, s2, self.stage_air_u(s, ua, s2, half, &a1[0], p), p, a2)?;
         }
         stage(y, half, s2, a2, s3);
         for p in 0..S::N {
-            clamped[p] = clamped[p] | self.eval(s, s3, self.stage_air_u(s, ua, s3, half, &a2[0], p), p, a3)?;
+            clamped[p] = clamped[p] | V::eval(self, s, s3, self.stage_air_u(s, ua, s3, half, &a2[0], p), p, a3)?;
         }
         stage(y, h, s3, a3, s4);
         for p in 0..S::N {
-            clamped[p] = clamped[p] | self.eval(s, s4, self.stage_air_u(s, ua, s4, h, &a3[0], p), p, a4)?;
+            clamped[p] = clamped[p] | V::eval(self, s, s4, self.stage_air_u(s, ua, s4, h, &a3[0], p), p, a4)?;
         }
         for s in 0..3 {
             for i in 0..LANES {
@@ -253,30 +235,16 @@ impl<V: Call> Rhs<'_, V> {
 /// How a lane type's batch calls its right-hand side ([`Rhs::eval_inline`]): as one function compiled for the
 /// type (with its target features), called at each stage of each kind of step, instead of inlined into every
 /// one of them. Inlined, the portable lanes' right-hand sides were 2.4 MB of code and a third of the crate's
-/// build, and the AVX2 step's eight were more than the core's instruction cache (`docs/performance-log.md`,
-/// fourth round); a call a right-hand side of eight or sixteen lanes costs less than that.
+/// build, the AVX2 kernel 443 KB; called, the build takes half the time, and the two-airspeed batch is faster
+/// and the one-airspeed batch no slower (`docs/performance-log.md`, fourth round).
 trait Call: Split {
     /// [`Rhs::eval_inline`], called.
-    fn eval<S: Parts>(
-        rhs: &Rhs<'_, Self>,
-        s: S,
-        y: &Soa,
-        ua: S::P,
-        p: usize,
-        out: &mut [L; 3],
-    ) -> Result<Clamped<S>, (usize, StepError)>;
+    fn eval<S: Parts>(rhs: &Rhs<'_, Self>, s: S, y: &Soa, ua: S::P, p: usize, out: &mut [L; 3]) -> PartRates<S>;
 }
 
 impl Call for Lanes {
     #[inline(never)]
-    fn eval<S: Parts>(
-        rhs: &Rhs<'_, Lanes>,
-        s: S,
-        y: &Soa,
-        ua: S::P,
-        p: usize,
-        out: &mut [L; 3],
-    ) -> Result<Clamped<S>, (usize, StepError)> {
+    fn eval<S: Parts>(rhs: &Rhs<'_, Lanes>, s: S, y: &Soa, ua: S::P, p: usize, out: &mut [L; 3]) -> PartRates<S> {
         rhs.eval_inline(s, y, ua, p, out)
     }
 }
@@ -287,14 +255,7 @@ macro_rules! call_with_features {
     ($ty:ty, $features:literal) => {
         impl Call for $ty {
             #[inline(always)]
-            fn eval<S: Parts>(
-                rhs: &Rhs<'_, $ty>,
-                s: S,
-                y: &Soa,
-                ua: S::P,
-                p: usize,
-                out: &mut [L; 3],
-            ) -> Result<Clamped<S>, (usize, StepError)> {
+            fn eval<S: Parts>(rhs: &Rhs<'_, $ty>, s: S, y: &Soa, ua: S::P, p: usize, out: &mut [L; 3]) -> PartRates<S> {
                 #[target_feature(enable = $features)]
                 #[inline(never)]
                 fn called<S: Parts>(
@@ -304,7 +265,7 @@ macro_rules! call_with_features {
                     ua: S::P,
                     p: usize,
                     out: &mut [L; 3],
-                ) -> Result<Clamped<S>, (usize, StepError)> {
+                ) -> PartRates<S> {
                     rhs.eval_inline(s, y, ua, p, out)
                 }
                 // SAFETY: `rhs.tk` is the type's token, which only its detection makes where the CPU has
@@ -319,6 +280,9 @@ macro_rules! call_with_features {
 call_with_features!(lanes::avx::Avx, "avx2,fma");
 #[cfg(target_arch = "x86_64")]
 call_with_features!(lanes::avx512::Avx512, "avx512f,avx512dq,avx2,fma");
+
+/// What a part's right-hand side gives: where alpha was clamped, or the first lane that failed and why.
+type PartRates<S> = Result<Clamped<S>, (usize, StepError)>;
 
 /// A part's mask of where alpha was clamped.
 type Clamped<S> = <<S as Parts>::P as Real>::Mask;
