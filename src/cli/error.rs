@@ -314,122 +314,41 @@ impl fmt::Display for UsageError {
     }
 }
 
-impl From<UsageError> for CliError {
-    fn from(e: UsageError) -> CliError {
-        CliError::Usage(e)
-    }
+/// `From` each error the commands return, into the variant that holds it (so that `?` makes it a [`CliError`]).
+macro_rules! holds {
+    ($($error:ty => $variant:ident),* $(,)?) => {
+        $(impl From<$error> for CliError {
+            fn from(e: $error) -> CliError {
+                CliError::$variant(e)
+            }
+        })*
+    };
 }
 
-impl From<ModelError> for CliError {
-    fn from(e: ModelError) -> CliError {
-        CliError::Model(e)
-    }
-}
-
-impl From<FileError> for CliError {
-    fn from(e: FileError) -> CliError {
-        CliError::File(e)
-    }
+holds! {
+    UsageError => Usage,
+    ModelError => Model,
+    FileError => File,
+    super::flights::CsvError => Csv,
+    super::track::TrackFlagError => TrackFlag,
+    super::evaluate::pdf::PdfError => Pdf,
+    super::design::OptimiseError => Optimise,
+    super::throws::CorrectedError => Corrected,
+    super::meta::InputError => Hash,
+    crate::flight::FlightError => Flight,
+    crate::optimise::MapError => Map,
+    crate::evaluate::EvaluateError => Evaluate,
+    crate::fb::PngError => Png,
+    serde_json::Error => Json,
+    super::track::TrackFileError => Track,
+    super::throws::ThrowsFileError => Throws,
+    super::spread::VariabilityError => Variability,
+    super::design::DesignCliError => Design,
+    super::release::FlagProblem => Flag,
 }
 
 impl From<WriteError> for CliError {
     fn from(error: WriteError) -> CliError {
         CliError::Write { flag: None, error }
-    }
-}
-
-impl From<super::flights::CsvError> for CliError {
-    fn from(e: super::flights::CsvError) -> CliError {
-        CliError::Csv(e)
-    }
-}
-
-impl From<super::track::TrackFlagError> for CliError {
-    fn from(e: super::track::TrackFlagError) -> CliError {
-        CliError::TrackFlag(e)
-    }
-}
-
-impl From<super::evaluate::pdf::PdfError> for CliError {
-    fn from(e: super::evaluate::pdf::PdfError) -> CliError {
-        CliError::Pdf(e)
-    }
-}
-
-impl From<super::design::OptimiseError> for CliError {
-    fn from(e: super::design::OptimiseError) -> CliError {
-        CliError::Optimise(e)
-    }
-}
-
-impl From<super::throws::CorrectedError> for CliError {
-    fn from(e: super::throws::CorrectedError) -> CliError {
-        CliError::Corrected(e)
-    }
-}
-
-impl From<super::meta::InputError> for CliError {
-    fn from(e: super::meta::InputError) -> CliError {
-        CliError::Hash(e)
-    }
-}
-
-impl From<crate::flight::FlightError> for CliError {
-    fn from(e: crate::flight::FlightError) -> CliError {
-        CliError::Flight(e)
-    }
-}
-
-impl From<crate::optimise::MapError> for CliError {
-    fn from(e: crate::optimise::MapError) -> CliError {
-        CliError::Map(e)
-    }
-}
-
-impl From<crate::evaluate::EvaluateError> for CliError {
-    fn from(e: crate::evaluate::EvaluateError) -> CliError {
-        CliError::Evaluate(e)
-    }
-}
-
-impl From<crate::fb::PngError> for CliError {
-    fn from(e: crate::fb::PngError) -> CliError {
-        CliError::Png(e)
-    }
-}
-
-impl From<serde_json::Error> for CliError {
-    fn from(e: serde_json::Error) -> CliError {
-        CliError::Json(e)
-    }
-}
-
-impl From<super::track::TrackFileError> for CliError {
-    fn from(e: super::track::TrackFileError) -> CliError {
-        CliError::Track(e)
-    }
-}
-
-impl From<super::throws::ThrowsFileError> for CliError {
-    fn from(e: super::throws::ThrowsFileError) -> CliError {
-        CliError::Throws(e)
-    }
-}
-
-impl From<super::spread::VariabilityError> for CliError {
-    fn from(e: super::spread::VariabilityError) -> CliError {
-        CliError::Variability(e)
-    }
-}
-
-impl From<super::design::DesignCliError> for CliError {
-    fn from(e: super::design::DesignCliError) -> CliError {
-        CliError::Design(e)
-    }
-}
-
-impl From<super::release::FlagProblem> for CliError {
-    fn from(p: super::release::FlagProblem) -> CliError {
-        CliError::Flag(p)
     }
 }
