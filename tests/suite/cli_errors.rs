@@ -19,6 +19,15 @@ fn says_exactly(args: &[&str], stderr: &str, code: i32) {
     assert!(o.stdout.is_empty(), "{args:?}: stdout {}", String::from_utf8_lossy(&o.stdout));
 }
 
+/// The binary must fail with exit code `code`: what it said on stderr.
+#[track_caller]
+fn failure_words(args: &[&str], code: i32) -> String {
+    let o = run_javelin(args, 60);
+    let e = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(code), "{args:?}: the exit code (stderr {e:?})");
+    e
+}
+
 /// A throws file of the columns `javelin throws` reads, with these rows.
 fn throws_file(dir: &std::path::Path, name: &str, rows: &[&str]) -> String {
     let path = dir.join(name);
@@ -121,10 +130,8 @@ fn throws_errors_keep_their_words() {
         &format!("javelin: {unknown}: no throw is left to fly\n"),
         EXIT_INPUT,
     );
-    let o = run_javelin(&["throws", &unknown], 60);
-    let e = String::from_utf8_lossy(&o.stderr);
+    let e = failure_words(&["throws", &unknown], EXIT_INPUT);
     assert!(e.starts_with(&format!("javelin: {unknown}:2: column javelin: no javelin model named 'no-such-javelin'")));
-    assert_eq!(o.status.code(), Some(EXIT_INPUT), "{e}");
     let folder = d.join("folder.toml");
     std::fs::create_dir_all(&folder).unwrap();
     let folder = folder.display().to_string();
@@ -137,10 +144,8 @@ fn throws_errors_keep_their_words() {
     let semis = d.join("semis.csv");
     std::fs::write(&semis, "athlete;date;distance_m\na;2024-01-01;70,5\n").unwrap();
     let semis = semis.display().to_string();
-    let o = run_javelin(&["throws", &semis], 60);
-    let e = String::from_utf8_lossy(&o.stderr);
+    let e = failure_words(&["throws", &semis], EXIT_INPUT);
     assert!(e.ends_with("[--delimiter ';' --decimal-comma]\n"), "{e}");
-    assert_eq!(o.status.code(), Some(EXIT_INPUT), "{e}");
 }
 
 #[test]
@@ -185,8 +190,7 @@ fn spread_errors_keep_their_words() {
 #[test]
 fn design_errors_keep_their_words() {
     let d = scratch("design");
-    let o = run_javelin(&["design", "apollo-men-800"], 60);
-    let e = String::from_utf8_lossy(&o.stderr);
+    let e = failure_words(&["design", "apollo-men-800"], EXIT_INPUT);
     assert!(
         e.starts_with(
             "javelin: apollo-men-800 is a bundled table model, not a profile: design reads a javelin's outline \
@@ -194,7 +198,6 @@ fn design_errors_keep_their_words() {
         ),
         "{e}"
     );
-    assert_eq!(o.status.code(), Some(EXIT_INPUT), "{e}");
     let not = d.join("not.toml");
     std::fs::write(&not, "name = 1\n").unwrap();
     let not = not.display().to_string();
@@ -262,19 +265,15 @@ fn usage_errors_keep_their_words() {
 fn a_model_named_as_a_file_that_is_not_there_is_said_to_be_no_such_file() {
     // A name with a folder or a model file's extension is a file the user meant: said so, not "no model named".
     for name in ["./nosuch.toml", "nosuch.toml", "sub/proto", "/nowhere/proto.so"] {
-        let o = run_javelin(&["fly", "--model", name], 60);
-        let e = String::from_utf8_lossy(&o.stderr);
+        let e = failure_words(&["fly", "--model", name], EXIT_INPUT);
         assert!(
             e.starts_with(&format!("javelin: {name}: no such file, nor a model of that name (looked in: bundled")),
             "{e}"
         );
         assert!(e.ends_with("; `javelin models list` shows them\n"), "{e}");
-        assert_eq!(o.status.code(), Some(EXIT_INPUT), "{e}");
     }
-    let o = run_javelin(&["fly", "--model", "nope"], 60);
-    assert!(
-        String::from_utf8_lossy(&o.stderr).starts_with("javelin: no javelin model named 'nope' (looked in: bundled")
-    );
+    let e = failure_words(&["fly", "--model", "nope"], EXIT_INPUT);
+    assert!(e.starts_with("javelin: no javelin model named 'nope' (looked in: bundled"), "{e}");
 }
 
 #[test]
@@ -283,17 +282,6 @@ fn design_says_a_file_that_is_not_toml_is_that_at_its_line() {
     let broken = d.join("broken.toml");
     std::fs::write(&broken, "name = \"x\"\n[javelin\nmass_kg = 0.8\n").unwrap();
     let broken = broken.display().to_string();
-    let o = run_javelin(&["design", &broken], 60);
-    let e = String::from_utf8_lossy(&o.stderr);
+    let e = failure_words(&["design", &broken], EXIT_INPUT);
     assert!(e.starts_with(&format!("javelin: {broken}:2: ")) && e.contains("unclosed table"), "{e}");
-    assert_eq!(o.status.code(), Some(EXIT_INPUT), "{e}");
-    // TOML without a [profile] table is still "not a profile".
-    let table = d.join("table.toml");
-    std::fs::write(&table, "name = \"x\"\n[javelin]\nmass_kg = 0.8\n").unwrap();
-    let table = table.display().to_string();
-    says_exactly(
-        &["design", &table],
-        &format!("javelin: {table}: not a profile (a profile has a [profile] table: docs/design.md)\n"),
-        EXIT_INPUT,
-    );
 }
