@@ -183,8 +183,17 @@ pub fn find(name: &str) -> Result<Model, ModelError> {
 
 /// Whether a model's name is written as a file's: with a folder in it, or a model file's extension.
 fn looks_like_a_file(name: &str) -> bool {
-    let path = Path::new(name);
-    path.components().count() > 1 || path.is_absolute() || name.ends_with(".toml") || is_library(path)
+    has_folder(Path::new(name)) || has_model_extension(name)
+}
+
+/// Whether a name has a folder in it (`sub/proto.toml`, `../proto.so`, an absolute path).
+fn has_folder(path: &Path) -> bool {
+    path.components().count() > 1 || path.is_absolute()
+}
+
+/// Whether a name ends as a model file's does: `.toml`, or a plugin library's extension.
+fn has_model_extension(name: &str) -> bool {
+    name.ends_with(".toml") || is_library(Path::new(name))
 }
 
 /// Where a name leads, before any file is read: a bundled model, or the file to load.
@@ -224,9 +233,7 @@ fn locate(name: &str) -> Result<Located, ModelError> {
 /// found is made canonical before it is read, so that one file named in several ways is one source.
 pub(crate) fn find_beside(name: &str, folder: &Path) -> Result<Model, ModelError> {
     let path = Path::new(name);
-    let has_folder = path.components().count() > 1 || path.is_absolute();
-    let has_extension = name.ends_with(".toml") || is_library(path);
-    let file = if has_folder || (has_extension && crate::files::exists(&folder.join(path))) {
+    let file = if has_folder(path) || (has_model_extension(name) && crate::files::exists(&folder.join(path))) {
         folder.join(path)
     } else {
         match locate(name)? {
