@@ -49,10 +49,12 @@ pub fn normal(seed: u64, index: u64, k: u64) -> f64 {
 /// index and the variable, so the draws are the same on any number of threads).
 pub fn draws(base: &Release, sd: &PerVar, n: usize, seed: u64) -> Vec<Release> {
     use rayon::prelude::*;
-    (0..n as u64)
-        .into_par_iter()
-        .map(|i| shifted_by(base, sd, sd.iter().map(|(var, s)| shift(var, s, seed, i))))
-        .collect()
+    (0..n as u64).into_par_iter().map(|i| draw(base, sd, seed, i)).collect()
+}
+
+/// Draw `index` of the draws of `seed` around `base`.
+fn draw(base: &Release, sd: &PerVar, seed: u64, index: u64) -> Release {
+    shifted_by(base, sd, sd.iter().map(|(var, s)| shift(var, s, seed, index)))
 }
 
 /// The shift of each variable of `sd` in each of the `n` draws (in the order of [`Var::ALL`]): standard
@@ -128,10 +130,7 @@ impl Stats {
     /// The statistics of `values`; `None` when there are none. The mean is taken about the first value, so
     /// that equal values give exactly that value and a standard deviation of exactly 0.
     pub fn of(values: &[f64]) -> Option<Stats> {
-        let mut sorted = values.to_vec();
-        // Unstable is enough: values that total_cmp calls equal have the same bits.
-        sorted.sort_unstable_by(f64::total_cmp);
-        Stats::of_sorted(values, &sorted)
+        Stats::of_sorted(values, &sorted_by_total_cmp(values))
     }
 
     /// [`Stats::of`] with `values` already sorted into `sorted` (by `f64::total_cmp`).
@@ -147,6 +146,18 @@ impl Stats {
         let q = |p| quantile(sorted, p);
         Some(Stats { mean, sd, p05: q(0.05), p25: q(0.25), p50: q(0.5), p75: q(0.75), p95: q(0.95) })
     }
+}
+
+/// `values` in the order of `f64::total_cmp`: what `sort_unstable_by(f64::total_cmp)` gives (unstable is
+/// enough: numbers that total_cmp calls equal have the same bits), found faster. Each number becomes the
+/// integer total_cmp itself compares (its bits, the magnitude's flipped when negative), the integers are
+/// sorted on all cores, and each becomes its number again (the flip undoes itself).
+fn sorted_by_total_cmp(values: &[f64]) -> Vec<f64> {
+    use rayon::prelude::*;
+    let flip = |b: i64| b ^ (((b >> 63) as u64) >> 1) as i64;
+    let mut keys: Vec<i64> = values.iter().map(|v| flip(v.to_bits() as i64)).collect();
+    keys.par_sort_unstable();
+    keys.into_iter().map(|k| f64::from_bits(flip(k) as u64)).collect()
 }
 
 /// One draw and what became of it.
@@ -304,31 +315,65 @@ pub fn spread(
     if let Err(refusals) = inputs::check_release(base) {
         return Err(SpreadError::Refused(refusals));
     }
-    let releases = draws(base, sd, n, seed);
-    let (mut landings, mut first_failure) = (Vec::with_capacity(n), None);
-    for chunk in releases.chunks(PROGRESS_CHUNK) {
-        if progress.cancelled() {
-            return Err(SpreadError::Cancelled);
-        }
-        let (outcomes, failure) = fly_draws(model, chunk, env);
-        landings.extend(outcomes);
-        first_failure = first_failure.or(failure);
-        progress.done(landings.len(), n);
-    }
-    let draws: Vec<Draw> = releases.iter().zip(&landings).map(|(r, o)| Draw { release: *r, outcome: *o }).collect();
+    let (draws, first_failure) = draw_and_fly(model, base, env, d, progress)?;
     Ok(Spread { first_failure, ..summarise(draws, sd, seed) })
 }
 
-/// Draws flown between two calls of a spread's progress.
-pub const PROGRESS_CHUNK: usize = 16_384;
+/// Draws made and flown between two looks at the spread's progress: a chunk is drawn and flown as one batch
+/// on one thread, the chunks on all cores (64 lane groups: docs/performance-log.md).
+pub const PROGRESS_CHUNK: usize = 1024;
+
+/// The draws of `d` around `base`, each made and flown in the chunk it falls in, the chunks on all cores (no
+/// pass that waits for all the draws before the flights, nor for a group of chunks before the next): every
+/// draw and what became of it, in order, and the first failed flight's error.
+fn draw_and_fly(
+    model: &dyn AeroModel,
+    base: &Release,
+    env: &Environment,
+    Draws { sd, n, seed }: Draws<'_>,
+    progress: &dyn crate::progress::Progress,
+) -> Result<(Vec<Draw>, Option<FlightError>), SpreadError> {
+    use rayon::prelude::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let done = AtomicUsize::new(0);
+    let mut all: Vec<Draw> = Vec::with_capacity(n);
+    let failures: Vec<Result<Option<FlightError>, SpreadError>> = all.spare_capacity_mut()[..n]
+        .par_chunks_mut(PROGRESS_CHUNK)
+        .enumerate()
+        .map(|(c, out)| {
+            if progress.cancelled() {
+                return Err(SpreadError::Cancelled);
+            }
+            let first = (c * PROGRESS_CHUNK) as u64;
+            let releases: Vec<Release> = (first..first + out.len() as u64).map(|i| draw(base, sd, seed, i)).collect();
+            let (outcomes, failure) = optimise::outcomes(model, &releases, env, optimise::Threads::This);
+            for ((slot, release), outcome) in out.iter_mut().zip(releases).zip(outcomes) {
+                slot.write(Draw { release, outcome });
+            }
+            progress.done(done.fetch_add(out.len(), Ordering::Relaxed) + out.len(), n);
+            Ok(failure)
+        })
+        .collect();
+    let mut first_failure = None;
+    for f in failures {
+        first_failure = first_failure.or(f?);
+    }
+    // SAFETY: every chunk returned Ok, and each wrote every slot of its part of the first n (`outcomes` gives
+    // an outcome a release); `Draw` is `Copy`, so the slots of a cancelled spread, dropped unwritten, need no
+    // drop.
+    unsafe { all.set_len(n) };
+    Ok((all, first_failure))
+}
 
 /// The statistics of flown draws (without the first failure's error, which the flights alone know).
 pub fn summarise(draws: Vec<Draw>, sd: &PerVar, seed: u64) -> Spread {
     let n = draws.len();
     let all: Vec<f64> = draws.iter().filter_map(|d| d.outcome.range_m()).collect();
     let valid: Vec<f64> = draws.iter().filter_map(|d| d.outcome.tip_first_m()).collect();
-    let mut sorted = valid.clone();
-    sorted.sort_unstable_by(f64::total_cmp);
+    // The two samples sorted side by side; when every landed draw came down tip first (the usual case) they
+    // are the same, sorted once.
+    let (sorted, all_sorted) =
+        rayon::join(|| sorted_by_total_cmp(&valid), || (all.len() != valid.len()).then(|| sorted_by_total_cmp(&all)));
     let valid_quintiles_m = [1, 2, 3, 4].map(|q| quantile(&sorted, f64::from(q) / 5.0));
     let refused = draws.iter().filter(|d| d.outcome == Outcome::Refused).count();
     let failed = draws.iter().filter(|d| d.outcome == Outcome::Failed).count();
@@ -339,8 +384,7 @@ pub fn summarise(draws: Vec<Draw>, sd: &PerVar, seed: u64) -> Spread {
         n,
         seed,
         sd: sd.iter().map(|(v, s)| (v.key().to_string(), s)).collect(),
-        // Every landed draw tip first (the usual case): the two samples are the same, sorted once.
-        range_m: if all.len() == valid.len() { Stats::of_sorted(&all, &sorted) } else { Stats::of(&all) },
+        range_m: Stats::of_sorted(&all, all_sorted.as_ref().unwrap_or(&sorted)),
         valid_range_m: Stats::of_sorted(&valid, &sorted),
         p_valid: valid.len() as f64 / n.max(1) as f64,
         p_refused: refused as f64 / n.max(1) as f64,
