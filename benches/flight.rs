@@ -58,11 +58,15 @@ fn batch(c: &mut Criterion) {
     let summary = Settings::summary_only();
     let mut g = c.benchmark_group("batch");
     g.throughput(criterion::Throughput::Elements(releases.len() as u64));
-    for name in ["apollo-men-800", "aerodyne-ladies-600"] {
+    // Every bundled model (tables and profiles); the scalar yardstick for the two javelins of the original.
+    for name in catalog::BUNDLED.iter().chain(&catalog::BUNDLED_PROFILES).map(|(name, _)| *name) {
         let model = catalog::bundled(name).expect("bundled");
         g.bench_function(format!("{name} 1024 flights, batch, one thread"), |b| {
             b.iter(|| batch::fly_many(&*model, black_box(&releases), &env, &summary).len())
         });
+        if !["apollo-men-800", "aerodyne-ladies-600"].contains(&name) {
+            continue;
+        }
         g.bench_function(format!("{name} 1024 flights, scalar yardstick, one thread"), |b| {
             b.iter(|| {
                 black_box(&releases)

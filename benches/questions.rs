@@ -1,6 +1,6 @@
 //! Benchmarks for the questions users bring (docs/performance.md): `throws` with the fit on 100 and on
-//! 100 000 throws (the documented maximum, docs/bad-input.md), a spread of 10 000 draws, a robust
-//! optimisation with 2 000 draws, `evaluate` over 6 speeds.
+//! 100 000 throws (the documented maximum, docs/bad-input.md), spreads of 10 000 draws and the yardstick's of
+//! 100 000, a robust optimisation with 2 000 draws, `evaluate` over 6 speeds.
 //! Run with `cargo bench --no-default-features --features bench --bench questions`; figures go in
 //! docs/performance.md.
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -8,6 +8,7 @@ use javelin::aero::Scaled;
 use javelin::catalog;
 use javelin::evaluate;
 use javelin::flight::{Environment, Release, Settings};
+use javelin::inputs;
 use javelin::optimise::OptimiseOptions;
 use javelin::spread;
 use javelin::throws::{self, Javelins, ReadOptions};
@@ -84,6 +85,23 @@ fn spreads(c: &mut Criterion) {
             })
         });
     }
+    // The held-out check's spread (benches/yardstick/run.sh): 100 000 draws of docs/variability.md's example.
+    let old_rules = catalog::bundled("old-rules-men-800").expect("bundled");
+    let release = Release { angle_deg: 25.0, attack_deg: -3.0, ..Release::default() };
+    let sd = inputs::PerVar::new()
+        .with(inputs::Var::Speed, 0.3)
+        .with(inputs::Var::Angle, 2.0)
+        .with(inputs::Var::Attack, 3.0)
+        .with(inputs::Var::PitchRate, 5.0);
+    let mut g = c.benchmark_group("spread");
+    g.sample_size(10);
+    g.bench_function("old-rules-men-800 100000 draws (the yardstick's), two cores", |b| {
+        b.iter(|| {
+            spread::spread(&*old_rules, &release, &env, spread::Draws { sd: &sd, n: 100_000, seed: 1 }, &|_, _| {})
+                .expect("spread")
+        })
+    });
+    g.finish();
     let model = catalog::bundled("apollo-men-800").expect("bundled");
     let robust = || {
         let opts = OptimiseOptions::default();
