@@ -73,9 +73,8 @@ impl Var {
 
     /// Its description from `help/inputs.toml`.
     pub fn spec(self) -> &'static InputSpec {
-        let all = &data().inputs;
-        // Tested: the data file has an entry for every variable (inputs::tests).
-        all.iter().find(|s| s.key == self.key()).unwrap_or(&all[0])
+        let d = data();
+        &d.inputs[d.by_var[self.index()]]
     }
 }
 
@@ -326,6 +325,9 @@ struct PresetsFile {
 
 struct Data {
     inputs: Vec<InputSpec>,
+    /// Where each variable's entry is in `inputs`, by [`Var::index`]: found once here, not by its key on
+    /// every check (the checks of a spread's draws were 1.6% of its time).
+    by_var: [usize; 6],
     presets: Vec<Preset>,
 }
 
@@ -335,7 +337,9 @@ fn data() -> &'static Data {
         // Compiled-in data, checked by the tests below: a failure here is a build defect, not user input.
         let i: InputsFile = toml::from_str(include_str!("../help/inputs.toml")).expect("help/inputs.toml is valid");
         let p: PresetsFile = toml::from_str(include_str!("../help/presets.toml")).expect("help/presets.toml is valid");
-        Data { inputs: i.input, presets: p.preset }
+        // Tested: the data file has an entry for every variable (inputs::tests).
+        let by_var = Var::ALL.map(|v| i.input.iter().position(|s| s.key == v.key()).unwrap_or(0));
+        Data { inputs: i.input, by_var, presets: p.preset }
     })
 }
 
