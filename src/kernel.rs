@@ -109,7 +109,11 @@ impl<'a> UniformTables<'a> {
         // row is an end's, with no rise, so the fraction needs no clamp.
         let pos = a.mul_add(c.of(self.inv_step), c.of(self.pos0));
         let rows = self.pairs.map_or(self.t0.len(), <[_]>::len);
-        let (kf, t) = segment.segment(pos, rows);
+        // The fraction along the row from alpha itself, one fused multiply-add, not pos less the row: the
+        // row's number is known before alpha (the single flight's guess), so the step's chain of dependent
+        // operations does not wait for pos (docs/performance-log.md, fifth round).
+        let (kf, k) = segment.segment(pos, rows);
+        let t = a.mul_add(c.of(self.inv_step), c.of(self.pos0) - k);
         let [cl, cd, cm] = match self.pairs {
             // One table: a row of six a lane.
             None => T::interpolate6(kf, t, self.t0),
@@ -140,7 +144,7 @@ pub struct RowGuess(pub Cell<usize>);
 /// How a lookup finds its row and the fraction along it (a trait, not a closure, so that it is always
 /// inlined: a closure here was a call a right-hand side).
 trait Segment<T: Real> {
-    /// The row `pos` falls in among `rows` rows and `pos` less its number, as [`Real::segment`] gives them.
+    /// The row `pos` falls in among `rows` rows, as [`Real::segment`] gives it, and its number as a `T`.
     fn segment(&self, pos: T, rows: usize) -> (T::Row, T);
 }
 
@@ -150,7 +154,8 @@ struct Fresh;
 impl<T: Real> Segment<T> for Fresh {
     #[inline(always)]
     fn segment(&self, pos: T, rows: usize) -> (T::Row, T) {
-        T::segment(pos, rows)
+        let (k, _) = T::segment(pos, rows);
+        (k, T::row_number(k))
     }
 }
 
@@ -162,13 +167,13 @@ impl Segment<f64> for RowGuess {
         // truncation of pos is k, within the rows (k came from `segment`, or is 0). A NaN fails both tests.
         // (k through `i64`: one conversion instruction, where `usize` to `f64` is five without AVX-512; a k
         // past `i64` becomes negative, and t then fails the test.)
-        let t = pos - k as i64 as f64;
-        if (0.0..1.0).contains(&t) {
-            return (k, t);
+        let kf = k as i64 as f64;
+        if (0.0..1.0).contains(&(pos - kf)) {
+            return (k, kf);
         }
-        let (k, t) = anew(pos, rows);
+        let (k, _) = anew(pos, rows);
         self.0.set(k);
-        (k, t)
+        (k, <f64 as Real>::row_number(k))
     }
 }
 

@@ -93,6 +93,8 @@ pub trait Real:
     /// The row `pos` falls in among `rows` rows, floor(pos) clamped to them (a NaN to the first), and `pos`
     /// less that row's number.
     fn segment(pos: Self, rows: usize) -> (Self::Row, Self);
+    /// A row's number as a value of the type (exact: rows are far fewer than 2^53).
+    fn row_number(k: Self::Row) -> Self;
     /// Columns `from` to `from + 5` of `rows[k]` for each lane's row `k` (clamped to the rows, a NaN to the
     /// first; zeros when there are none): `from` is 0 or 6, the first or the second table of a pair. Panics
     /// unless `from` is one of them and `from + 6 <= N`.
@@ -427,6 +429,11 @@ impl Real for f64 {
     }
     type Row = usize;
     #[inline(always)]
+    fn row_number(k: usize) -> f64 {
+        // Through `i64`: one conversion instruction, where `usize` to `f64` is five without AVX-512.
+        k as i64 as f64
+    }
+    #[inline(always)]
     fn segment(pos: f64, rows: usize) -> (usize, f64) {
         // One saturating conversion and an integer clamp (a NaN gives 0): truncation is the floor from 0 up,
         // and below 0 both clamp to row 0. The row's number back in floating point is exact, so `pos` less it
@@ -625,6 +632,10 @@ impl Real for Lanes {
         each!(i => f64::from_bits((a.0[i].to_bits() & m.0[i]) | (b.0[i].to_bits() & !m.0[i])))
     }
     type Row = Lanes;
+    #[inline(always)]
+    fn row_number(k: Lanes) -> Lanes {
+        k
+    }
     #[inline(always)]
     fn segment(pos: Lanes, rows: usize) -> (Lanes, Lanes) {
         float_segment(pos, rows)

@@ -308,6 +308,10 @@ $(#[$doc])*
         }
         type Row = $name;
         #[inline(always)]
+        fn row_number(k: $name) -> $name {
+            k
+        }
+        #[inline(always)]
         fn segment(pos: $name, rows: usize) -> ($name, $name) {
             super::float_segment(pos, rows)
         }

@@ -189,6 +189,10 @@ impl Real for Avx512 {
     }
     type Row = Avx512;
     #[inline(always)]
+    fn row_number(k: Avx512) -> Avx512 {
+        k
+    }
+    #[inline(always)]
     fn segment(pos: Avx512, rows: usize) -> (Avx512, Avx512) {
         super::float_segment(pos, rows)
     }
