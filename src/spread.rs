@@ -336,8 +336,12 @@ fn draw_and_fly(
     use rayon::prelude::*;
     use std::sync::atomic::{AtomicUsize, Ordering};
     let done = AtomicUsize::new(0);
-    let mut all: Vec<Draw> = Vec::with_capacity(n);
-    let failures: Vec<Result<Option<FlightError>, SpreadError>> = all.spare_capacity_mut()[..n]
+    // Every slot is written by its chunk below (`outcomes` gives an outcome a release). Filled first on all
+    // cores, so that the pages are touched there and not on one thread (a fill on one thread made a spread of
+    // 100 000 about 3% slower); written in place, the chunks need no copy of them all at the end.
+    let mut all = Vec::new();
+    rayon::iter::repeat_n(Draw { release: *base, outcome: Outcome::Refused }, n).collect_into_vec(&mut all);
+    let failures: Vec<Result<Option<FlightError>, SpreadError>> = all
         .par_chunks_mut(PROGRESS_CHUNK)
         .enumerate()
         .map(|(c, out)| {
@@ -348,7 +352,7 @@ fn draw_and_fly(
             let releases: Vec<Release> = (first..first + out.len() as u64).map(|i| draw(base, sd, seed, i)).collect();
             let (outcomes, failure) = optimise::outcomes(model, &releases, env, optimise::Threads::This);
             for ((slot, release), outcome) in out.iter_mut().zip(releases).zip(outcomes) {
-                slot.write(Draw { release, outcome });
+                *slot = Draw { release, outcome };
             }
             progress.done(done.fetch_add(out.len(), Ordering::Relaxed) + out.len(), n);
             Ok(failure)
@@ -358,10 +362,6 @@ fn draw_and_fly(
     for f in failures {
         first_failure = first_failure.or(f?);
     }
-    // SAFETY: every chunk returned Ok, and each wrote every slot of its part of the first n (`outcomes` gives
-    // an outcome a release); `Draw` is `Copy`, so the slots of a cancelled spread, dropped unwritten, need no
-    // drop.
-    unsafe { all.set_len(n) };
     Ok((all, first_failure))
 }
 
