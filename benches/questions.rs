@@ -8,7 +8,6 @@ use javelin::aero::Scaled;
 use javelin::catalog;
 use javelin::evaluate;
 use javelin::flight::{Environment, Release, Settings};
-use javelin::inputs;
 use javelin::optimise::OptimiseOptions;
 use javelin::spread;
 use javelin::throws::{self, Javelins, ReadOptions};
@@ -88,11 +87,8 @@ fn spreads(c: &mut Criterion) {
     // The held-out check's spread (benches/yardstick/run.sh): 100 000 draws of docs/variability.md's example.
     let old_rules = catalog::bundled("old-rules-men-800").expect("bundled");
     let release = Release { angle_deg: 25.0, attack_deg: -3.0, ..Release::default() };
-    let sd = inputs::PerVar::new()
-        .with(inputs::Var::Speed, 0.3)
-        .with(inputs::Var::Angle, 2.0)
-        .with(inputs::Var::Attack, 3.0)
-        .with(inputs::Var::PitchRate, 5.0);
+    // (The yardstick's standard deviations are the default ones.)
+    let sd = spread::DEFAULT_SD;
     let mut g = c.benchmark_group("spread");
     g.sample_size(10);
     g.bench_function("old-rules-men-800 100000 draws (the yardstick's), two cores", |b| {

@@ -134,7 +134,8 @@ impl<'a> UniformTables<'a> {
 /// The single flight's step is one chain of dependent operations, and a row's loads that wait for its number
 /// (a conversion, a clamp, an address) put about 16 cycles a right-hand side on it. With the guess the loads
 /// do not wait: whether the guess is right is a branch, which the CPU predicts and checks beside the chain,
-/// and the fraction along the row is one subtraction. A wrong guess takes the cold path, `Real::segment`,
+/// and the row's number is known before alpha, so the fraction along the row is one fused multiply-add from
+/// alpha (`lookup_by`). A wrong guess takes the cold path, `Real::segment`,
 /// and guesses that row next time. A hint, never an answer: any guess gives the bits of no guess. (Measured,
 /// the default flight: 11.46 -> 9.95 us, best of four alternated.) The lane types gather each lane's row as
 /// before: the batch's chains are many, and a guess a lane would be a branch a lane.
@@ -163,10 +164,10 @@ impl Segment<f64> for RowGuess {
     #[inline(always)]
     fn segment(&self, pos: f64, rows: usize) -> (usize, f64) {
         let k = self.0.get();
-        // For pos in [k, k + 1), pos - k is exact (Sterbenz, or k = 0), and it is what `segment` gives: the
-        // truncation of pos is k, within the rows (k came from `segment`, or is 0). A NaN fails both tests.
-        // (k through `i64`: one conversion instruction, where `usize` to `f64` is five without AVX-512; a k
-        // past `i64` becomes negative, and t then fails the test.)
+        // For pos - k in [0, 1) (exact: Sterbenz, or k = 0) the truncation of pos is k, within the rows (k came
+        // from `segment`, or is 0): the row `segment` gives. A NaN fails both tests. (k through `i64`: one
+        // conversion instruction, where `usize` to `f64` is five without AVX-512; a k past `i64` becomes
+        // negative, and pos - k then fails the test.)
         let kf = k as i64 as f64;
         if (0.0..1.0).contains(&(pos - kf)) {
             return (k, kf);

@@ -91,7 +91,8 @@ pub trait Real:
     /// flight's guess of its row, `kernel::RowGuess`, is a `usize` its loads need not wait for).
     type Row: Copy;
     /// The row `pos` falls in among `rows` rows, floor(pos) clamped to them (a NaN to the first), and `pos`
-    /// less that row's number.
+    /// less that row's number (the table kernel takes only the row: its fraction comes from alpha itself,
+    /// `kernel::UniformTables`).
     fn segment(pos: Self, rows: usize) -> (Self::Row, Self);
     /// A row's number as a value of the type (exact: rows are far fewer than 2^53).
     fn row_number(k: Self::Row) -> Self;

@@ -4,7 +4,8 @@
 //! Each draw's random numbers depend only on the seed, the draw's index and the variable (a counter-based
 //! generator, [`normal`]), so the same seed gives the same numbers on any number of threads, and a robust
 //! search can use the same draws for every candidate (common random numbers). The draws fly through the
-//! batch path ([`crate::batch::fly_many_par`]).
+//! batch path: a spread's in chunks on all cores, each chunk drawn and flown as one batch on its thread
+//! ([`crate::batch::fly_many`]); a robust search's candidates through [`crate::batch::fly_many_par`].
 
 use crate::aero::AeroModel;
 use crate::batch::Outcome;
@@ -334,8 +335,9 @@ fn draw_and_fly(
     progress: &dyn crate::progress::Progress,
 ) -> Result<(Vec<Draw>, Option<FlightError>), SpreadError> {
     use rayon::prelude::*;
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    let done = AtomicUsize::new(0);
+    // The count of draws flown, under a lock so that the progress hears each total in order (the chunks end on
+    // different threads) and the last it hears is n.
+    let done = std::sync::Mutex::new(0usize);
     // Every slot is written by its chunk below (`outcomes` gives an outcome a release). Filled first on all
     // cores, so that the pages are touched there and not on one thread (a fill on one thread made a spread of
     // 100 000 about 3% slower); written in place, the chunks need no copy of them all at the end.
@@ -351,10 +353,13 @@ fn draw_and_fly(
             let first = (c * PROGRESS_CHUNK) as u64;
             let releases: Vec<Release> = (first..first + out.len() as u64).map(|i| draw(base, sd, seed, i)).collect();
             let (outcomes, failure) = optimise::outcomes(model, &releases, env, optimise::Threads::This);
+            debug_assert_eq!(outcomes.len(), releases.len(), "an outcome a release");
             for ((slot, release), outcome) in out.iter_mut().zip(releases).zip(outcomes) {
                 *slot = Draw { release, outcome };
             }
-            progress.done(done.fetch_add(out.len(), Ordering::Relaxed) + out.len(), n);
+            let mut done = done.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+            *done += out.len();
+            progress.done(*done, n);
             Ok(failure)
         })
         .collect();

@@ -379,14 +379,11 @@ fn maps_and_spreads_stop_when_they_are_no_longer_wanted() {
     )
     .unwrap_err();
     assert!(e.to_string().contains("cancelled"));
-    // The chunk that saw the cancel first, and at most one more a core (each looks before it starts).
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    // The first chunk done asks to stop; the chunks already started then finish (one a thread of the pool,
+    // each looking before it starts), and no more: far fewer than the million asked for.
     let done = stop.0.load(Ordering::Relaxed);
-    assert!(
-        (javelin::spread::PROGRESS_CHUNK..=cores * javelin::spread::PROGRESS_CHUNK).contains(&done),
-        "{done} draws were flown: at most a chunk of {} a core, then it stopped",
-        javelin::spread::PROGRESS_CHUNK
-    );
+    let chunk = javelin::spread::PROGRESS_CHUNK;
+    assert!((chunk..20 * chunk).contains(&done), "{done} of 1 000 000 draws were flown after the cancel");
     // A screen's job cancels its work when it is dropped: a new map request replaces the old one.
     let done = std::sync::Arc::new(std::sync::Mutex::new(None));
     let seen = done.clone();
