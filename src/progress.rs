@@ -18,3 +18,22 @@ impl<F: Fn(usize, usize) + Sync> Progress for F {
         self(done, total)
     }
 }
+
+/// A count of units done on several threads, told to a progress in order: each total is told under a lock,
+/// so that the progress never hears a smaller total after a larger one, and the last it hears is the whole
+/// (units that finish on different threads would otherwise report out of order).
+pub(crate) struct Tally(std::sync::Mutex<usize>);
+
+impl Tally {
+    /// None done.
+    pub(crate) fn new() -> Tally {
+        Tally(std::sync::Mutex::new(0))
+    }
+
+    /// `n` more units done of `total`: the new total told to `progress`.
+    pub(crate) fn add(&self, n: usize, total: usize, progress: &dyn Progress) {
+        let mut done = self.0.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        *done += n;
+        progress.done(*done, total);
+    }
+}

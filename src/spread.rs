@@ -335,9 +335,7 @@ fn draw_and_fly(
     progress: &dyn crate::progress::Progress,
 ) -> Result<(Vec<Draw>, Option<FlightError>), SpreadError> {
     use rayon::prelude::*;
-    // The count of draws flown, under a lock so that the progress hears each total in order (the chunks end on
-    // different threads) and the last it hears is n.
-    let done = std::sync::Mutex::new(0usize);
+    let done = crate::progress::Tally::new();
     // Every slot is written by its chunk below (`outcomes` gives an outcome a release). Filled first on all
     // cores, so that the pages are touched there and not on one thread (a fill on one thread made a spread of
     // 100 000 about 3% slower); written in place, the chunks need no copy of them all at the end.
@@ -357,9 +355,7 @@ fn draw_and_fly(
             for ((slot, release), outcome) in out.iter_mut().zip(releases).zip(outcomes) {
                 *slot = Draw { release, outcome };
             }
-            let mut done = done.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-            *done += out.len();
-            progress.done(*done, n);
+            done.add(out.len(), n, progress);
             Ok(failure)
         })
         .collect();

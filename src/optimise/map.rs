@@ -194,7 +194,7 @@ fn map_as_given(
     grid: &MapGrid,
     progress: &dyn crate::progress::Progress,
 ) -> (Vec<Cell>, usize) {
-    let (done, flights) = (AtomicUsize::new(0), AtomicUsize::new(0));
+    let (done, flights) = (crate::progress::Tally::new(), AtomicUsize::new(0));
     let per = (MAP_BATCH_FLIGHTS / grid.x.n.max(1)).clamp(1, grid.y.n.max(1));
     let chunks: Vec<Vec<Cell>> = (0..grid.y.n)
         .step_by(per)
@@ -213,7 +213,7 @@ fn map_as_given(
                 .zip(&releases)
                 .map(|(l, r)| (l.landing().map(|l| (l.range_m, l.first_contact)), r.pitch_rate_dps))
                 .collect();
-            progress.done(done.fetch_add(rows.len(), Ordering::Relaxed) + rows.len(), grid.y.n);
+            done.add(rows.len(), grid.y.n, progress);
             cells
         })
         .collect();
@@ -230,7 +230,7 @@ fn map_optimising_q(
     grid: &MapGrid,
     progress: &dyn crate::progress::Progress,
 ) -> (Vec<Cell>, usize) {
-    let (done, flights) = (AtomicUsize::new(0), AtomicUsize::new(0));
+    let (done, flights) = (crate::progress::Tally::new(), AtomicUsize::new(0));
     let n = grid.y.n;
     let per = n.div_ceil(MAP_BLOCKS.clamp(1, n));
     let chains: Vec<Vec<Cell>> = (0..n)
@@ -248,7 +248,7 @@ fn map_optimising_q(
                 flights.fetch_add(used, Ordering::Relaxed);
                 above = Some(row.iter().map(|c| c.1).collect());
                 cells.extend(row);
-                progress.done(done.fetch_add(1, Ordering::Relaxed) + 1, n);
+                done.add(1, n, progress);
             }
             cells
         })
