@@ -149,13 +149,13 @@ trait Segment<T: Real> {
     fn segment(&self, pos: T, rows: usize) -> (T::Row, T);
 }
 
-/// [`Real::segment`] itself.
+/// [`Real::segment`] itself, with the row's number.
 struct Fresh;
 
 impl<T: Real> Segment<T> for Fresh {
     #[inline(always)]
     fn segment(&self, pos: T, rows: usize) -> (T::Row, T) {
-        let (k, _) = T::segment(pos, rows);
+        let k = T::segment(pos, rows);
         (k, T::row_number(k))
     }
 }
@@ -172,7 +172,7 @@ impl Segment<f64> for RowGuess {
         if (0.0..1.0).contains(&(pos - kf)) {
             return (k, kf);
         }
-        let (k, _) = anew(pos, rows);
+        let k = anew(pos, rows);
         self.0.set(k);
         (k, <f64 as Real>::row_number(k))
     }
@@ -182,6 +182,6 @@ impl Segment<f64> for RowGuess {
 /// would make the loads wait for it).
 #[cold]
 #[inline(never)]
-fn anew(pos: f64, rows: usize) -> (usize, f64) {
+fn anew(pos: f64, rows: usize) -> usize {
     <f64 as Real>::segment(pos, rows)
 }

@@ -90,10 +90,9 @@ pub trait Real:
     /// `usize` for one `f64` (one conversion instead of a floor, two clamps and a conversion; and the single
     /// flight's guess of its row, `kernel::RowGuess`, is a `usize` its loads need not wait for).
     type Row: Copy;
-    /// The row `pos` falls in among `rows` rows, floor(pos) clamped to them (a NaN to the first), and `pos`
-    /// less that row's number (the table kernel takes only the row: its fraction comes from alpha itself,
-    /// `kernel::UniformTables`).
-    fn segment(pos: Self, rows: usize) -> (Self::Row, Self);
+    /// The row `pos` falls in among `rows` rows, floor(pos) clamped to them (a NaN to the first). (The fraction
+    /// along it comes from alpha itself: `kernel::UniformTables`.)
+    fn segment(pos: Self, rows: usize) -> Self::Row;
     /// A row's number as a value of the type (exact: rows are far fewer than 2^53).
     fn row_number(k: Self::Row) -> Self;
     /// Columns `from` to `from + 5` of `rows[k]` for each lane's row `k` (clamped to the rows, a NaN to the
@@ -187,12 +186,11 @@ pub(crate) fn at_segments<T: Fused>(t: T, s: T, r: [T; 12]) -> [T; 3] {
 
 /// [`Real::segment`] for the lane types, whose rows are whole numbers in floating point.
 #[inline(always)]
-pub(crate) fn float_segment<T: Real>(pos: T, rows: usize) -> (T, T) {
+pub(crate) fn float_segment<T: Real>(pos: T, rows: usize) -> T {
     let c = Splat::like(pos);
     // (The last row's number through `i64`: one conversion instruction, where `usize` to `f64` is five without
     // AVX-512; the same number, rows being far fewer than 2^53.)
-    let k = pos.floor().max(c.of(0.0)).min(c.of(rows.saturating_sub(1) as i64 as f64));
-    (k, pos - k)
+    pos.floor().max(c.of(0.0)).min(c.of(rows.saturating_sub(1) as i64 as f64))
 }
 
 /// Six numbers of a row from column `from`, which is 0 or 6 (the first or the second table of a pair): a
@@ -435,12 +433,10 @@ impl Real for f64 {
         k as i64 as f64
     }
     #[inline(always)]
-    fn segment(pos: f64, rows: usize) -> (usize, f64) {
+    fn segment(pos: f64, rows: usize) -> usize {
         // One saturating conversion and an integer clamp (a NaN gives 0): truncation is the floor from 0 up,
-        // and below 0 both clamp to row 0. The row's number back in floating point is exact, so `pos` less it
-        // has the lane types' bits.
-        let i = (pos as i64).min(rows as i64 - 1).max(0) as usize;
-        (i, pos - i as f64)
+        // and below 0 both clamp to row 0: the lane types' row.
+        (pos as i64).min(rows as i64 - 1).max(0) as usize
     }
     #[inline(always)]
     fn gather6<const N: usize>(k: usize, rows: &[[f64; N]], from: usize) -> [f64; 6] {
@@ -638,7 +634,7 @@ impl Real for Lanes {
         k
     }
     #[inline(always)]
-    fn segment(pos: Lanes, rows: usize) -> (Lanes, Lanes) {
+    fn segment(pos: Lanes, rows: usize) -> Lanes {
         float_segment(pos, rows)
     }
     #[inline(always)]

@@ -312,7 +312,7 @@ $(#[$doc])*
             k
         }
         #[inline(always)]
-        fn segment(pos: $name, rows: usize) -> ($name, $name) {
+        fn segment(pos: $name, rows: usize) -> $name {
             super::float_segment(pos, rows)
         }
         #[inline(always)]

@@ -193,7 +193,7 @@ impl Real for Avx512 {
         k
     }
     #[inline(always)]
-    fn segment(pos: Avx512, rows: usize) -> (Avx512, Avx512) {
+    fn segment(pos: Avx512, rows: usize) -> Avx512 {
         super::float_segment(pos, rows)
     }
     #[inline(always)]

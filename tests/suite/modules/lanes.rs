@@ -312,7 +312,7 @@ pub fn gathers_and_interpolation<V: Wide>(tk: V::Token) {
         same(a6[j], p6[j], "interpolate6");
         same(a12[j], p12[j], "interpolate12");
         for i in 0..LANES {
-            let row = f64::segment(k[i], six.len()).0;
+            let row = f64::segment(k[i], six.len());
             let one = f64::interpolate6(row, t[i], &six)[j];
             assert_eq!(a6[j].store()[i].to_bits(), one.to_bits(), "interpolate6 lane {i}");
             let one = f64::interpolate12(row, t[i], s[i], &twelve)[j];
