@@ -23,8 +23,7 @@ pub struct JobProgress {
 
 impl crate::progress::Progress for JobProgress {
     fn done(&self, done: usize, _total: usize) {
-        // The largest count heard: work on several threads may report its totals out of order (a map's rows).
-        self.done.fetch_max(done, Ordering::Relaxed);
+        self.done.store(done, Ordering::Relaxed);
     }
     fn cancelled(&self) -> bool {
         self.cancelled.load(Ordering::Relaxed)
