@@ -136,11 +136,6 @@ pub(crate) fn keys() -> String {
     all().iter().map(|r| r.key.as_str()).collect::<Vec<_>>().join(", ")
 }
 
-/// A file's `rule_set` value, when it names no rule set (`DataKind::RuleSet` words it with the ones there are).
-pub(crate) fn unknown(rule_set: &str) -> Option<String> {
-    find(rule_set).is_none().then(|| rule_set.to_string())
-}
-
 /// One field outside its allowed range.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Violation {

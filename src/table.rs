@@ -291,9 +291,10 @@ impl TableModel {
             ck.at(span_of(&p.field), p.field, DataKind::Field(p.kind));
         }
         if let Some(rs) = &j.rule_set
-            && let Some(why) = crate::rules::unknown(rs.get_ref())
+            && crate::rules::find(rs.get_ref()).is_none()
         {
-            ck.at(Some(rs.span()), "javelin.rule_set", DataKind::RuleSet(why));
+            // (`DataKind::RuleSet` words it with the rule sets there are.)
+            ck.at(Some(rs.span()), "javelin.rule_set", DataKind::RuleSet(rs.get_ref().clone()));
         }
         if let Some(s) = &a.source
             && let Some(p) = crate::text::text_problem(s.get_ref())

@@ -114,9 +114,10 @@ impl Profile {
             return Err(DataErrors(ck.errors));
         };
         if let Some(rs) = &raw.javelin.rule_set
-            && let Some(why) = crate::rules::unknown(rs.get_ref())
+            && crate::rules::find(rs.get_ref()).is_none()
         {
-            ck.at(Some(rs.span()), "javelin.rule_set", DataKind::RuleSet(why));
+            // (`DataKind::RuleSet` words it with the rule sets there are.)
+            ck.at(Some(rs.span()), "javelin.rule_set", DataKind::RuleSet(rs.get_ref().clone()));
         }
         let name = raw.javelin.name.get_ref().clone();
         if let Some(pr) = crate::text::text_problem(&name) {
