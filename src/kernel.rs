@@ -27,6 +27,8 @@ pub struct UniformTables<'a> {
     inv_dv: f64,
     lift: f64,
     drag: f64,
+    /// Whether both factors are 1.
+    unit_factors: bool,
 }
 
 impl<'a> UniformTables<'a> {
@@ -62,6 +64,7 @@ impl<'a> UniformTables<'a> {
             a_last: first.alpha_rad[n - 1],
             lift,
             drag,
+            unit_factors: lift == 1.0 && drag == 1.0,
         })
     }
 
@@ -98,10 +101,13 @@ impl<'a> UniformTables<'a> {
         segment: &impl Segment<T>,
     ) -> (Coefficients<T>, T::Mask) {
         let c = Splat::like(alpha_rad);
+        // A symmetric table's CL and CM change sign with alpha: the sign bit of -0 where alpha < 0 (+0 elsewhere,
+        // -0 included), flipped into them by an exclusive or (exactly the product by -1 it replaces, and one
+        // cycle on the step's chain where a product is three).
         let (a, sign) = if self.symmetric {
-            (alpha_rad.abs(), T::select(alpha_rad.lt(c.of(0.0)), c.of(-1.0), c.of(1.0)))
+            (alpha_rad.abs(), T::select(alpha_rad.lt(c.of(0.0)), c.of(-0.0), c.of(0.0)))
         } else {
-            (alpha_rad, c.of(1.0))
+            (alpha_rad, c.of(0.0))
         };
         let clamped = a.lt(c.of(self.a0)) | a.gt(c.of(self.a_last));
         // The position among the rows, whose first is for below the table (`SpeedTable::segments`): 1 + (alpha -
@@ -123,7 +129,13 @@ impl<'a> UniformTables<'a> {
                 T::interpolate12(kf, t, s, pairs)
             }
         };
-        let coef = Coefficients { cl: cl * (sign * c.of(self.lift)), cd: cd * c.of(self.drag), cm: cm * sign };
+        let (cl, cm) = if self.symmetric { (cl.flip_sign(sign), cm.flip_sign(sign)) } else { (cl, cm) };
+        // A model's factors on CL and CD; none to apply where both are 1 (x 1 is x: the same bits).
+        let coef = if self.unit_factors {
+            Coefficients { cl, cd, cm }
+        } else {
+            Coefficients { cl: cl * c.of(self.lift), cd: cd * c.of(self.drag), cm }
+        };
         (coef, clamped)
     }
 }

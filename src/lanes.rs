@@ -54,6 +54,16 @@ pub trait Real:
     type Token: Copy;
     /// `x` in every lane.
     fn splat(token: Self::Token, x: f64) -> Self;
+    /// The constants `k` as values of the type: by default each splat; the AVX2 types load each register's
+    /// copy from its own place in `k`, so that each load is one operation's memory operand.
+    #[inline(always)]
+    fn constants<const N: usize>(token: Self::Token, k: &'static Spread<N>) -> [Self; N] {
+        let mut out = [Self::splat(token, 0.0); N];
+        for i in 0..N {
+            out[i] = Self::splat(token, k.0[i][0]);
+        }
+        out
+    }
     /// The token this value was made with (every value was made from one, so it proves the CPU has them).
     fn token(self) -> Self::Token;
     /// self * a + b with one rounding.
@@ -74,6 +84,9 @@ pub trait Real:
     fn eq(self, o: Self) -> Self::Mask;
     /// The magnitude of `self` with the sign of `sign`.
     fn copysign(self, sign: Self) -> Self;
+    /// `self` with its sign bit flipped where `by`'s sign bit is set: -self there, exactly (one exclusive or;
+    /// `by` is -0 or +0 where it is made for this).
+    fn flip_sign(self, by: Self) -> Self;
     /// `a` where `m` holds, `b` elsewhere.
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
     /// `f` of each lane (for what has no lane form: the rare cases).
@@ -152,6 +165,22 @@ impl<T: Real> Splat<T> {
     #[inline(always)]
     pub fn of(self, x: f64) -> T {
         T::splat(self.0, x)
+    }
+}
+
+/// Constants each stored sixteen times, for [`Real::constants`].
+pub struct Spread<const N: usize>(pub [[f64; LANES]; N]);
+
+impl<const N: usize> Spread<N> {
+    /// Each of `k` sixteen times.
+    pub const fn of(k: [f64; N]) -> Spread<N> {
+        let mut out = [[0.0; LANES]; N];
+        let mut i = 0;
+        while i < N {
+            out[i] = [k[i]; LANES];
+            i += 1;
+        }
+        Spread(out)
     }
 }
 
@@ -419,6 +448,10 @@ impl Real for f64 {
         f64::copysign(self, sign)
     }
     #[inline(always)]
+    fn flip_sign(self, by: f64) -> f64 {
+        f64::from_bits(self.to_bits() ^ (by.to_bits() & (1 << 63)))
+    }
+    #[inline(always)]
     fn select(m: bool, a: f64, b: f64) -> f64 {
         if m { a } else { b }
     }
@@ -619,6 +652,10 @@ impl Real for Lanes {
     #[inline(always)]
     fn copysign(self, sign: Lanes) -> Lanes {
         each!(i => self.0[i].copysign(sign.0[i]))
+    }
+    #[inline(always)]
+    fn flip_sign(self, by: Lanes) -> Lanes {
+        each!(i => f64::from_bits(self.0[i].to_bits() ^ (by.0[i].to_bits() & (1 << 63))))
     }
     #[inline(always)]
     fn map_each(self, f: impl Fn(f64) -> f64) -> Lanes {

@@ -111,7 +111,6 @@ pub(crate) struct Dynamics<'a> {
     pub(crate) model: &'a dyn AeroModel,
     /// A table model's tables, looked up inline instead of through the trait (same answers, to rounding).
     pub(crate) table: Option<crate::kernel::UniformTables<'a>>,
-    pub(crate) inv_inertia: f64,
     pub(crate) ref_len: f64,
     pub(crate) cg_minus_ref: f64,
     pub(crate) g: f64,
@@ -123,6 +122,11 @@ pub(crate) struct Dynamics<'a> {
     half_rho_s: f64,
     damping_k: f64,
     half_rho_s_per_m: f64,
+    /// The pitch rate's factors (over the inertia): rho S (cg - ref) / 2I on CL V cos alpha and CD V sin alpha,
+    /// rho S l / 2I on CM V^2, and the damping's over I on V q.
+    arm_k: f64,
+    pitch_k: f64,
+    damping_i: f64,
 }
 
 impl<'a> Dynamics<'a> {
@@ -131,18 +135,23 @@ impl<'a> Dynamics<'a> {
         let r = model.reference();
         let (rho, area, ref_len, cmq, inv_mass) =
             (env.rho_kgm3, r.reference_area_m2, r.reference_length_m, r.pitch_damping_cmq, 1.0 / j.mass_kg);
+        let inv_inertia = 1.0 / j.pitch_inertia_kgm2;
+        let cg_minus_ref = j.cg_from_tip_m - r.moment_reference_from_tip_m;
+        let damping_k = 0.5 * rho * area * ref_len * cmq * 0.5 * ref_len;
         Dynamics {
             model,
             table: crate::kernel::UniformTables::new(model),
-            inv_inertia: 1.0 / j.pitch_inertia_kgm2,
             ref_len: r.reference_length_m,
-            cg_minus_ref: j.cg_from_tip_m - r.moment_reference_from_tip_m,
+            cg_minus_ref,
             g: env.g_mps2,
             wind_1m,
             profile: env.wind_profile,
             half_rho_s: 0.5 * rho * area,
-            damping_k: 0.5 * rho * area * ref_len * cmq * 0.5 * ref_len,
+            damping_k,
             half_rho_s_per_m: 0.5 * rho * area * inv_mass,
+            arm_k: 0.5 * rho * area * cg_minus_ref * inv_inertia,
+            pitch_k: 0.5 * rho * area * ref_len * inv_inertia,
+            damping_i: damping_k * inv_inertia,
         }
     }
 
@@ -188,7 +197,8 @@ impl<'a> Dynamics<'a> {
         let slow = air.slow();
         let zero = k.of(0.0);
         let vf = T::select(slow, zero, v);
-        let qs = T::select(slow, zero, k.of(self.half_rho_s) * v2);
+        let v2f = T::select(slow, zero, v2);
+        let qs = k.of(self.half_rho_s) * v2f;
         let lift = qs * c.cl;
         let drag = qs * c.cd;
         // The normal force L cos alpha + D sin alpha is q S V (CL V cos alpha + CD V sin alpha) / V^2 = rho S V / 2
@@ -199,15 +209,14 @@ impl<'a> Dynamics<'a> {
         let normal = c.cl.mul_add(half_rho_s_v * v_cos, c.cd * (half_rho_s_v * v_sin));
         let moment = qs * k.of(self.ref_len) * c.cm + normal * k.of(self.cg_minus_ref) + damping * q;
         // The pitch rate's derivative is the moment over the inertia: written as three fused multiply-adds from
-        // the coefficients, each of CM, CD and CL times its factor (all known before the model answers), on
-        // the step's chain of dependent operations.
-        let inv_i = k.of(self.inv_inertia);
+        // the coefficients, each of CM, CD and CL times its factor (all known before the model answers, each
+        // one product of V, V^2 or V q by a constant formed once, `Dynamics::new`), on the step's chain of
+        // dependent operations. (The moment and the forces above are the samples'; the batch does not use
+        // them, and the compiler leaves them out of its right-hand side.)
+        let arm = k.of(self.arm_k) * vf;
         let dq = c.cl.mul_add(
-            half_rho_s_v * v_cos * k.of(self.cg_minus_ref) * inv_i,
-            c.cd.mul_add(
-                half_rho_s_v * v_sin * k.of(self.cg_minus_ref) * inv_i,
-                c.cm.mul_add(qs * k.of(self.ref_len) * inv_i, damping * q * inv_i),
-            ),
+            arm * v_cos,
+            c.cd.mul_add(arm * v_sin, c.cm.mul_add(k.of(self.pitch_k) * v2f, k.of(self.damping_i) * vf * q)),
         );
         // du = (-D cos psi_a - L sin psi_a) / m and dw = (L cos psi_a - D sin psi_a) / m - g, with cos psi_a =
         // ua / V and sin psi_a = w / V: q S / m times them is rho S V / 2m times ua and w, no division by V

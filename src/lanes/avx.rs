@@ -219,6 +219,16 @@ $(#[$doc])*
             AvxToken(())
         }
         #[inline(always)]
+        fn constants<const N: usize>(_: AvxToken, k: &'static super::Spread<N>) -> [$name; N] {
+            let p: *const super::Spread<N> = std::hint::black_box(k);
+            let mut out = [$name(each!([$($idx),*], _k => _mm256_setzero_pd())); N];
+            for i in 0..N {
+                // SAFETY: the type's invariant; each row of `k` has sixteen numbers.
+                out[i] = $name(each!([$($idx),*], r => _mm256_loadu_pd((*p).0[i].as_ptr().add(4 * r))));
+            }
+            out
+        }
+        #[inline(always)]
         fn mul_add(self, a: $name, b: $name) -> $name {
             $name(each!([$($idx),*], k => _mm256_fmadd_pd(self.0[k], a.0[k], b.0[k])))
         }
@@ -257,6 +267,10 @@ $(#[$doc])*
                 _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0[k]),
                 _mm256_and_pd(_mm256_set1_pd(-0.0), sign.0[k])
             )))
+        }
+        #[inline(always)]
+        fn flip_sign(self, by: $name) -> $name {
+            $name(each!([$($idx),*], k => _mm256_xor_pd(self.0[k], _mm256_and_pd(_mm256_set1_pd(-0.0), by.0[k]))))
         }
         #[inline(always)]
         fn to_quadrant(j: $name, sin_r: $name, cos_r: $name) -> ($name, $name) {

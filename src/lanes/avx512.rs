@@ -172,6 +172,13 @@ impl Real for Avx512 {
         }))
     }
     #[inline(always)]
+    fn flip_sign(self, by: Avx512) -> Avx512 {
+        Avx512(two!(k => {
+            let s = _mm512_set1_epi64(i64::MIN);
+            pd(_mm512_xor_si512(si(self.0[k]), _mm512_and_si512(s, si(by.0[k]))))
+        }))
+    }
+    #[inline(always)]
     fn map_each(self, f: impl Fn(f64) -> f64) -> Avx512 {
         Avx512::load(self.token(), &self.store().map(f))
     }

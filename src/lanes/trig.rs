@@ -1,7 +1,7 @@
 //! The branch-free `atan2` and `sin_cos` of [`Real`] values (the module docs of `lanes` say how they are
 //! built and how close to libm they are): one code for the single flight's `f64` and every lane type.
 
-use super::{Real, Splat};
+use super::{Real, Splat, Spread};
 
 const PI: f64 = std::f64::consts::PI;
 /// tan(pi / 8): atan2 reduces its argument to |u| <= this.
@@ -24,6 +24,9 @@ const AT_G: [f64; 11] = [
     0.039_201_518_733_558_92,
     -0.019_140_021_905_694_565,
 ];
+
+/// g's coefficients as [`Real::constants`] takes them.
+static AT_G_K: Spread<11> = Spread::of(AT_G);
 
 /// atan2(y, x) in (-pi, pi], lane by lane; atan2(0, 0) = 0 (the flight never asks: it checks the speed).
 ///
@@ -76,10 +79,11 @@ fn atan2_parts<T: Real>(y: T, x: T) -> (T, T) {
     let base_lo = n.mul_add(c.of(PI_4.1), n.mul_add(c.of(PI_4.0), -base_hi));
     let u = s * u0;
     let z = u0 * u0;
-    // g by Estrin's scheme on fused multiply-adds: z, z^2, z^4 and z^8 beside four levels.
+    // g by Estrin's scheme on fused multiply-adds: z, z^2, z^4 and z^8 beside c.of(4.0) levels.
     let (z2, z4) = (z * z, z * z * (z * z));
     let z8 = z4 * z4;
-    let k = |i: usize| c.of(AT_G[i]);
+    let kk = T::constants(y.token(), &AT_G_K);
+    let k = |i: usize| kk[i];
     let l1 = [
         k(1).mul_add(z, k(0)),
         k(3).mul_add(z, k(2)),
@@ -112,14 +116,20 @@ const COS_C: [f64; 6] = [
     4.166_666_666_666_659e-2,
 ];
 
+/// sin_cos's constants as [`Real::constants`] takes them: the sine's and the cosine's coefficients, then
+/// 2 / pi, 0.5, pi/2's three parts, -0.5 and 1.
+static SIN_COS_K: Spread<14> = Spread::of([
+    SIN_C[0], SIN_C[1], SIN_C[2], SIN_C[3], SIN_C[4], SIN_C[5], COS_C[0], COS_C[1], COS_C[2], COS_C[3], COS_C[4],
+    COS_C[5], -0.5, 1.0,
+]);
+
 /// The polynomial k0 z^5 + ... + k5 by Estrin's scheme, from z, z^2 and z^4 (a function, not a closure, so
 /// that it is always inlined into its caller and compiled with its caller's FMA).
 #[inline(always)]
-fn estrin<T: Real>(k: &[f64; 6], z: T, z2: T, z4: T) -> T {
-    let c = Splat::like(z);
-    let hi = c.of(k[0]).mul_add(z, c.of(k[1]));
-    let mid = c.of(k[2]).mul_add(z, c.of(k[3]));
-    let lo = c.of(k[4]).mul_add(z, c.of(k[5]));
+fn estrin<T: Real>(k: &[T], z: T, z2: T, z4: T) -> T {
+    let hi = k[0].mul_add(z, k[1]);
+    let mid = k[2].mul_add(z, k[3]);
+    let lo = k[4].mul_add(z, k[5]);
     hi.mul_add(z4, mid.mul_add(z2, lo))
 }
 
@@ -143,12 +153,12 @@ pub fn sin_cos<T: Real>(x: T) -> (T, T) {
 /// sin r and cos r for |r| <= pi/4.
 #[inline(always)]
 fn sin_cos_kernel<T: Real>(r: T) -> (T, T) {
-    let c = Splat::like(r);
+    let k = T::constants(r.token(), &SIN_COS_K);
     let z = r * r;
     let (z2, z4) = (z * z, z * z * (z * z));
-    let (sp, cp) = (estrin(&SIN_C, z, z2, z4), estrin(&COS_C, z, z2, z4));
+    let (sp, cp) = (estrin(&k[0..6], z, z2, z4), estrin(&k[6..12], z, z2, z4));
     let sr = (r * z).mul_add(sp, r);
-    let cr = z2.mul_add(cp, c.of(-0.5).mul_add(z, c.of(1.0)));
+    let cr = z2.mul_add(cp, k[12].mul_add(z, k[13]));
     (sr, cr)
 }
 
