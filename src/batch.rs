@@ -97,6 +97,13 @@ impl Outcome {
 /// The six states of every lane, structure of arrays.
 type Soa = [L; 6];
 
+/// A value that starts a cache line (64 bytes): the lanes' states, for the steps' 32-byte loads and stores.
+/// On 8-byte boundaries (the arrays' own), a quarter of those straddle two lines, and a load of the rates a
+/// right-hand side has just stored there waited for the store to be written instead of taking it from the
+/// store buffer (`docs/performance-log.md`, sixth round).
+#[repr(align(64))]
+struct Lines<T>(T);
+
 /// The constant part of the right-hand side, the wind of each lane, and the token of the lane type `V` (proof
 /// that this CPU has its instructions: what every lane value is made with).
 struct Rhs<'a, V: Call> {
@@ -290,6 +297,8 @@ type Clamped<S> = <<S as Parts>::P as Real>::Mask;
 /// The scratch of an RK4 step: y's air-relative u, the four stages' rates and the states of stages 2 to 4.
 /// Kept from step to step, so that no step zeroes or copies arrays (a stage's state returned by value was a
 /// call to `memcpy` a stage).
+/// (On a cache line's boundary, as [`Lines`].)
+#[repr(align(64))]
 struct Work {
     ua: L,
     a: [[L; 3]; 4],
@@ -524,8 +533,8 @@ fn fly_many_generic<V: Call>(
     };
     // The state before a step (`y`) and after it (`y1`): two buffers whose roles swap after each step, so
     // the state is never copied.
-    let (mut y_a, mut y_b): (Soa, Soa) = ([[0.0; LANES]; 6], [[0.0; LANES]; 6]);
-    let (mut y, mut y1) = (&mut y_a, &mut y_b);
+    let (mut y_a, mut y_b) = (Lines([[0.0; LANES]; 6]), Lines([[0.0; LANES]; 6]));
+    let (mut y, mut y1) = (&mut y_a.0, &mut y_b.0);
     for i in 0..LANES {
         b.fill(i, y);
     }
@@ -719,7 +728,8 @@ fn land<V: Call>(
     let mut open = [false; LANES];
     open[..n].fill(true);
     let mut failed: [Option<StepError>; LANES] = std::array::from_fn(|_| None);
-    let (mut start, mut end): (Soa, Soa) = ([[0.0; LANES]; 6], [[0.0; LANES]; 6]);
+    let (mut start_line, mut end_line) = (Lines([[0.0; LANES]; 6]), Lines([[0.0; LANES]; 6]));
+    let (start, end) = (&mut start_line.0, &mut end_line.0);
     let mut trial = [0.0; LANES];
     'rounds: loop {
         // Each open search's next trial step.
@@ -748,10 +758,10 @@ fn land<V: Call>(
         let mut h = [0.0; LANES];
         loop {
             for i in 0..LANES {
-                set_lane(&mut start, i, &down[source[i]].start);
+                set_lane(start, i, &down[source[i]].start);
                 (rhs.wind[i], h[i]) = (down[source[i]].wind, trial[source[i]]);
             }
-            match rhs.rk4::<L>(&start, h, &mut end, work) {
+            match rhs.rk4::<L>(start, h, end, work) {
                 Ok(_) => break,
                 Err((i, e)) => {
                     (open[source[i]], failed[source[i]]) = (false, Some(e));
@@ -765,7 +775,7 @@ fn land<V: Call>(
         for i in 0..n {
             if open[i] {
                 let lowest = flight::lowest_end(flight::end_heights_at(end[1][i], sin[i], to_tip, to_tail));
-                if let Err(e) = down[i].search.told(h[i], &lane(&end, i), lowest) {
+                if let Err(e) = down[i].search.told(h[i], &lane(end, i), lowest) {
                     (open[i], failed[i]) = (false, Some(e));
                 }
             }
