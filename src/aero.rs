@@ -8,6 +8,7 @@
 
 mod tables;
 
+pub(crate) use tables::Row;
 pub use tables::{SpeedTable, Tables};
 
 use crate::lanes::Real;

@@ -3,7 +3,8 @@
 //! and the single flight's guess of its next row. Built from what [`AeroModel::scaled_tables`] offers, so it
 //! never names a model type.
 
-use crate::aero::{AeroModel, Coefficients, Tables};
+use crate::aero::{AeroModel, Coefficients, Row, Tables};
+
 use crate::lanes::{Real, Splat};
 use std::cell::Cell;
 
@@ -14,8 +15,8 @@ use std::cell::Cell;
 #[derive(Debug, Clone, Copy)]
 pub struct UniformTables<'a> {
     /// The segments of the only table, or of both tables side by side (`Tables::pairs`).
-    t0: &'a [[f64; 6]],
-    pairs: Option<&'a [[f64; 12]]>,
+    t0: &'a [[f64; 8]],
+    pairs: Option<&'a [[f64; 16]]>,
     symmetric: bool,
     a0: f64,
     inv_step: f64,
@@ -46,6 +47,7 @@ impl<'a> UniformTables<'a> {
         let n = first.alpha_rad.len();
         // The same grid, and a row for every angle: `lookup` relies on it.
         let same_grid = t.tables().iter().all(|s| s.alpha_rad == first.alpha_rad && s.coefficients.len() == n)
+            && t.rows.len() == n + 1
             && (t.tables().len() == 1 || t.pairs.len() == n + 1);
         if !same_grid || t.tables().len() > 2 || n < 2 {
             return None;
@@ -53,8 +55,8 @@ impl<'a> UniformTables<'a> {
         let t1 = t.tables().get(1);
         let inv_dv = t1.map_or(0.0, |t1| 1.0 / (t1.airspeed_mps - first.airspeed_mps));
         Some(UniformTables {
-            t0: &first.segments,
-            pairs: t1.map(|_| &t.pairs[..]),
+            t0: Row::arrays(&t.rows),
+            pairs: t1.map(|_| Row::arrays(&t.pairs)),
             v0: first.airspeed_mps,
             inv_dv,
             symmetric: t.symmetric,

@@ -115,7 +115,7 @@ pub trait Real:
     /// All twelve columns of `rows[k]` for each lane's whole number `k`, clamped as [`Real::gather6`] (the
     /// two speed tables' segments side by side).
     #[inline(always)]
-    fn gather12(k: Self::Row, rows: &[[f64; 12]]) -> [Self; 12] {
+    fn gather12<const N: usize>(k: Self::Row, rows: &[[f64; N]]) -> [Self; 12] {
         let (a, b) = (Self::gather6(k, rows, 0), Self::gather6(k, rows, 6));
         std::array::from_fn(|j| if j < 6 { a[j] } else { b[j - 6] })
     }
@@ -124,13 +124,13 @@ pub trait Real:
     /// register's lanes as soon as they are loaded (`avx`: not all sixteen lanes' rows are live at once, which
     /// spilled them); the same operations, so the same bits.
     #[inline(always)]
-    fn interpolate6(k: Self::Row, t: Self, rows: &[[f64; 6]]) -> [Self; 3] {
+    fn interpolate6<const N: usize>(k: Self::Row, t: Self, rows: &[[f64; N]]) -> [Self; 3] {
         at_segment(t, Self::gather6(k, rows, 0))
     }
     /// CL, CD and CM at `t` in the segments `rows[k]` of two speed tables side by side, and at `s` between
     /// the tables (`at_segments`); as [`Real::interpolate6`].
     #[inline(always)]
-    fn interpolate12(k: Self::Row, t: Self, s: Self, rows: &[[f64; 12]]) -> [Self; 3] {
+    fn interpolate12<const N: usize>(k: Self::Row, t: Self, s: Self, rows: &[[f64; N]]) -> [Self; 3] {
         at_segments(t, s, Self::gather12(k, rows))
     }
     /// self > o.

@@ -12,15 +12,44 @@ pub struct Tables {
     pub symmetric: bool,
     /// The tables, in increasing air speed.
     tables: Vec<SpeedTable>,
+    /// The first table's segments as the inline lookup's rows ([`Row`]).
+    pub(crate) rows: Vec<Row<8>>,
     /// With exactly two tables of one length, each segment of both side by side (the slower first): the
     /// inline lookup's one contiguous row a lane. Empty otherwise.
-    pub(crate) pairs: Vec<[f64; 12]>,
+    pub(crate) pairs: Vec<Row<16>>,
+}
+
+/// A row of the inline lookup's tables (`crate::kernel`) on cache lines of its own: a segment's six numbers,
+/// or two tables' twelve side by side, then zeros to a whole number of 64-byte lines, so that none of a lane's
+/// 32-byte loads straddles two lines (rows of 48 bytes end to end put a quarter of them across a line's end,
+/// on the step's chain of dependent operations: `docs/performance-log.md`, sixth round).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C, align(64))]
+pub(crate) struct Row<const N: usize>(pub(crate) [f64; N]);
+
+impl<const N: usize> Row<N> {
+    /// A row of `first` and zeros after them.
+    fn of(first: &[f64]) -> Row<N> {
+        let mut r = [0.0; N];
+        r[..first.len()].copy_from_slice(first);
+        Row(r)
+    }
+
+    /// The rows as the arrays they are.
+    pub(crate) fn arrays(rows: &[Row<N>]) -> &[[f64; N]] {
+        // With N a multiple of eight a row is exactly its array: no padding after it.
+        const { assert!(N % 8 == 0 && size_of::<Row<N>>() == size_of::<[f64; N]>(), "a row is its array") };
+        // SAFETY: `Row<N>` is `repr(C)` around one `[f64; N]` and no larger (above), so `rows.len()` rows are
+        // as many arrays, end to end and more aligned than an array needs.
+        unsafe { std::slice::from_raw_parts(rows.as_ptr().cast::<[f64; N]>(), rows.len()) }
+    }
 }
 
 impl Tables {
     /// Tables in increasing air speed (the caller checks the order and the grids).
     pub fn new(symmetric: bool, tables: Vec<SpeedTable>) -> Tables {
-        Tables { symmetric, pairs: pairs_of(&tables), tables }
+        let rows = tables.first().map_or_else(Vec::new, |t| t.segments.iter().map(|r| Row::of(r)).collect());
+        Tables { symmetric, rows, pairs: pairs_of(&tables), tables }
     }
 
     /// The tables, in increasing air speed.
@@ -159,13 +188,13 @@ impl SpeedTable {
 }
 
 /// [`Tables::pairs`] of these tables.
-fn pairs_of(tables: &[SpeedTable]) -> Vec<[f64; 12]> {
+fn pairs_of(tables: &[SpeedTable]) -> Vec<Row<16>> {
     match tables {
         [lo, hi] if lo.segments.len() == hi.segments.len() => lo
             .segments
             .iter()
             .zip(&hi.segments)
-            .map(|(a, b)| [a[0], a[1], a[2], a[3], a[4], a[5], b[0], b[1], b[2], b[3], b[4], b[5]])
+            .map(|(a, b)| Row::of(&[a[0], a[1], a[2], a[3], a[4], a[5], b[0], b[1], b[2], b[3], b[4], b[5]]))
             .collect(),
         _ => Vec::new(),
     }

@@ -347,7 +347,8 @@ $(#[$doc])*
             [$name(out[0]), $name(out[1]), $name(out[2]), $name(out[3]), $name(out[4]), $name(out[5])]
         }
         #[inline(always)]
-        fn interpolate6(k: $name, t: $name, rows: &[[f64; 6]]) -> [$name; 3] {
+        fn interpolate6<const N: usize>(k: $name, t: $name, rows: &[[f64; N]]) -> [$name; 3] {
+            assert!(N >= 6, "rows of {N}");
             let zero = $name::splat(k.token(), 0.0);
             let Some(index) = k.row_indices(rows.len()) else { return at_segment(t, [zero; 6]) };
             let base = rows.as_ptr().cast::<f64>();
@@ -358,14 +359,15 @@ $(#[$doc])*
                 // its intrinsics would be calls.)
                 // SAFETY: the type's invariant; every index is at most the last row, so each row's six numbers
                 // lie inside `rows`.
-                let c = unsafe { six_columns(&row_pointers(base, &index, r, 6), 0) };
+                let c = unsafe { six_columns(&row_pointers(base, &index, r, N), 0) };
                 let [cl, cd, cm] = at_segment(Quad(t.0[r]), c);
                 (out[0][r], out[1][r], out[2][r]) = (cl.0, cd.0, cm.0);
             }
             [$name(out[0]), $name(out[1]), $name(out[2])]
         }
         #[inline(always)]
-        fn interpolate12(k: $name, t: $name, s: $name, rows: &[[f64; 12]]) -> [$name; 3] {
+        fn interpolate12<const N: usize>(k: $name, t: $name, s: $name, rows: &[[f64; N]]) -> [$name; 3] {
+            assert!(N >= 12, "rows of {N}");
             let zero = $name::splat(k.token(), 0.0);
             let Some(index) = k.row_indices(rows.len()) else { return at_segments(t, s, [zero; 12]) };
             let base = rows.as_ptr().cast::<f64>();
@@ -375,7 +377,7 @@ $(#[$doc])*
                 // SAFETY: the type's invariant; every index is at most the last row, so each row's twelve numbers
                 // lie inside `rows`.
                 let (a, b, c) = unsafe {
-                    let p = row_pointers(base, &index, r, 12);
+                    let p = row_pointers(base, &index, r, N);
                     (four_columns(&p, 0), four_columns(&p, 4), four_columns(&p, 8))
                 };
                 let q = [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c[0], c[1], c[2], c[3]];

@@ -319,10 +319,21 @@ pub fn gathers_and_interpolation<V: Wide>(tk: V::Token) {
             assert_eq!(a12[j].store()[i].to_bits(), one.to_bits(), "interpolate12 lane {i}");
         }
     }
-    assert!(V::interpolate6(ak, at, &[]).iter().all(|c| c.store() == [0.0; LANES]), "no rows: zeros");
-    assert!(V::interpolate12(ak, at, as_, &[]).iter().all(|c| c.store() == [0.0; LANES]), "no rows: zeros");
+    // The kernel's rows are padded to whole cache lines (`aero::Row`: eight and sixteen numbers): the same
+    // numbers read from them.
+    let pad8: Vec<[f64; 8]> =
+        six.iter().map(|r| std::array::from_fn(|c| if c < 6 { r[c] } else { f64::NAN })).collect();
+    let pad16: Vec<[f64; 16]> =
+        twelve.iter().map(|r| std::array::from_fn(|c| if c < 12 { r[c] } else { f64::NAN })).collect();
+    let (b6, b12) = (V::interpolate6(ak, at, &pad8), V::interpolate12(ak, at, as_, &pad16));
+    for j in 0..3 {
+        same(b6[j], p6[j], "interpolate6, rows of eight");
+        same(b12[j], p12[j], "interpolate12, rows of sixteen");
+    }
+    assert!(V::interpolate6::<6>(ak, at, &[]).iter().all(|c| c.store() == [0.0; LANES]), "no rows: zeros");
+    assert!(V::interpolate12::<12>(ak, at, as_, &[]).iter().all(|c| c.store() == [0.0; LANES]), "no rows: zeros");
     assert!(V::gather6::<6>(V::splat(tk, 1.0), &[], 0).iter().all(|c| c.store() == [0.0; LANES]));
-    assert!(V::gather12(V::splat(tk, 1.0), &[]).iter().all(|c| c.store() == [0.0; LANES]));
+    assert!(V::gather12::<12>(V::splat(tk, 1.0), &[]).iter().all(|c| c.store() == [0.0; LANES]));
 }
 
 /// Runs the two comparisons with each wide lane type this CPU has.
