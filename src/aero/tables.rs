@@ -38,7 +38,7 @@ impl<const N: usize> Row<N> {
     /// The rows as the arrays they are.
     pub(crate) fn arrays(rows: &[Row<N>]) -> &[[f64; N]] {
         // With N a multiple of eight a row is exactly its array: no padding after it.
-        const { assert!(N % 8 == 0 && size_of::<Row<N>>() == size_of::<[f64; N]>(), "a row is its array") };
+        const { assert!(N.is_multiple_of(8) && size_of::<Row<N>>() == size_of::<[f64; N]>(), "a row is its array") };
         // SAFETY: `Row<N>` is `repr(C)` around one `[f64; N]` and no larger (above), so `rows.len()` rows are
         // as many arrays, end to end and more aligned than an array needs.
         unsafe { std::slice::from_raw_parts(rows.as_ptr().cast::<[f64; N]>(), rows.len()) }
