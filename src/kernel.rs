@@ -30,6 +30,8 @@ pub struct UniformTables<'a> {
     drag: f64,
     /// Whether both factors are 1.
     unit_factors: bool,
+    /// Whether a symmetric table starts at alpha 0 or below, so that |alpha| is never below it.
+    from_zero: bool,
 }
 
 impl<'a> UniformTables<'a> {
@@ -67,6 +69,7 @@ impl<'a> UniformTables<'a> {
             lift,
             drag,
             unit_factors: lift == 1.0 && drag == 1.0,
+            from_zero: t.symmetric && first.alpha_rad[0] <= 0.0,
         })
     }
 
@@ -103,15 +106,9 @@ impl<'a> UniformTables<'a> {
         segment: &impl Segment<T>,
     ) -> (Coefficients<T>, T::Mask) {
         let c = Splat::like(alpha_rad);
-        // A symmetric table's CL and CM change sign with alpha: the sign bit of -0 where alpha < 0 (+0 elsewhere,
-        // -0 included), flipped into them by an exclusive or (exactly the product by -1 it replaces, and one
-        // cycle on the step's chain where a product is three).
-        let (a, sign) = if self.symmetric {
-            (alpha_rad.abs(), T::select(alpha_rad.lt(c.of(0.0)), c.of(-0.0), c.of(0.0)))
-        } else {
-            (alpha_rad, c.of(0.0))
-        };
-        let clamped = a.lt(c.of(self.a0)) | a.gt(c.of(self.a_last));
+        let a = if self.symmetric { alpha_rad.abs() } else { alpha_rad };
+        // Below the table only where it can be: not for |alpha| when the table starts at 0 or below.
+        let clamped = if self.from_zero { a.gt(c.of(self.a_last)) } else { a.lt(c.of(self.a0)) | a.gt(c.of(self.a_last)) };
         // The position among the rows, whose first is for below the table (`SpeedTable::segments`): 1 + (alpha -
         // alpha 0) / step, one fused multiply-add. Its row and the fraction along it: outside the table the
         // row is an end's, with no rise, so the fraction needs no clamp.
@@ -131,7 +128,10 @@ impl<'a> UniformTables<'a> {
                 T::interpolate12(kf, t, s, pairs)
             }
         };
-        let (cl, cm) = if self.symmetric { (cl.flip_sign(sign), cm.flip_sign(sign)) } else { (cl, cm) };
+        // A symmetric table's CL and CM are odd in alpha: alpha's sign bit flipped into them, an exclusive or
+        // (exactly the product by -1 for alpha < 0, and one cycle on the step's chain where a product is
+        // three; -0 counts as below 0, as an odd function's f(-0) = -f(0)).
+        let (cl, cm) = if self.symmetric { (cl.flip_sign(alpha_rad), cm.flip_sign(alpha_rad)) } else { (cl, cm) };
         // A model's factors on CL and CD; none to apply where both are 1 (x 1 is x: the same bits).
         let coef = if self.unit_factors {
             Coefficients { cl, cd, cm }

@@ -89,6 +89,12 @@ pub trait Real:
     fn flip_sign(self, by: Self) -> Self;
     /// `a` where `m` holds, `b` elsewhere.
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
+    /// +0 where `m` holds, `self` elsewhere: `select(m, 0, self)`, which the vector types do as a bitwise
+    /// and-not (any of the core's vector pipes) instead of a blend (only the two that multiply).
+    #[inline(always)]
+    fn zero_where(self, m: Self::Mask) -> Self {
+        Self::select(m, Splat::like(self).of(0.0), self)
+    }
     /// `f` of each lane (for what has no lane form: the rare cases).
     fn map_each(self, f: impl Fn(f64) -> f64) -> Self;
     /// Whether `m` holds in every lane (a branch for all the lanes at once).
@@ -103,8 +109,10 @@ pub trait Real:
     /// `usize` for one `f64` (one conversion instead of a floor, two clamps and a conversion; and the single
     /// flight's guess of its row, `kernel::RowGuess`, is a `usize` its loads need not wait for).
     type Row: Copy;
-    /// The row `pos` falls in among `rows` rows, floor(pos) clamped to them (a NaN to the first). (The fraction
-    /// along it comes from alpha itself: `kernel::UniformTables`.)
+    /// The row `pos` falls in among `rows` rows: floor(pos), clamped to them (a NaN to the first) for `f64`;
+    /// the lane types leave the clamp to their gathers, which clamp every row they read (the fraction along
+    /// the row comes from alpha itself, `kernel::UniformTables`, and where a row is clamped to an end's,
+    /// which has no rise, the fraction changes nothing).
     fn segment(pos: Self, rows: usize) -> Self::Row;
     /// A row's number as a value of the type (exact: rows are far fewer than 2^53).
     fn row_number(k: Self::Row) -> Self;
@@ -215,11 +223,8 @@ pub(crate) fn at_segments<T: Fused>(t: T, s: T, r: [T; 12]) -> [T; 3] {
 
 /// [`Real::segment`] for the lane types, whose rows are whole numbers in floating point.
 #[inline(always)]
-pub(crate) fn float_segment<T: Real>(pos: T, rows: usize) -> T {
-    let c = Splat::like(pos);
-    // (The last row's number through `i64`: one conversion instruction, where `usize` to `f64` is five without
-    // AVX-512; the same number, rows being far fewer than 2^53.)
-    pos.floor().max(c.of(0.0)).min(c.of(rows.saturating_sub(1) as i64 as f64))
+pub(crate) fn float_segment<T: Real>(pos: T, _rows: usize) -> T {
+    pos.floor()
 }
 
 /// Six numbers of a row from column `from`, which is 0 or 6 (the first or the second table of a pair): a
@@ -660,6 +665,10 @@ impl Real for Lanes {
     #[inline(always)]
     fn map_each(self, f: impl Fn(f64) -> f64) -> Lanes {
         each!(i => f(self.0[i]))
+    }
+    #[inline(always)]
+    fn zero_where(self, m: Mask) -> Lanes {
+        each!(i => f64::from_bits(self.0[i].to_bits() & !m.0[i]))
     }
     #[inline(always)]
     fn select(m: Mask, a: Lanes, b: Lanes) -> Lanes {

@@ -195,9 +195,7 @@ impl<'a> Dynamics<'a> {
         let Air { ua, v2, v, v_sin, v_cos, .. } = *air;
         // Below 1e-9 m/s the air exerts nothing: the dynamic pressure and the speed the forces see are 0.
         let slow = air.slow();
-        let zero = k.of(0.0);
-        let vf = T::select(slow, zero, v);
-        let v2f = T::select(slow, zero, v2);
+        let (vf, v2f) = (v.zero_where(slow), v2.zero_where(slow));
         let qs = k.of(self.half_rho_s) * v2f;
         let lift = qs * c.cl;
         let drag = qs * c.cd;

@@ -308,6 +308,10 @@ $(#[$doc])*
             $name(each!([$($idx),*], k => _mm256_loadu_pd(a.as_ptr().add(4 * k))))
         }
         #[inline(always)]
+        fn zero_where(self, m: $mask) -> $name {
+            $name(each!([$($idx),*], k => _mm256_andnot_pd(m.0[k], self.0[k])))
+        }
+        #[inline(always)]
         fn select(m: $mask, a: $name, b: $name) -> $name {
             $name(each!([$($idx),*], k => _mm256_blendv_pd(b.0[k], a.0[k], m.0[k])))
         }
