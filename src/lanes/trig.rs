@@ -79,7 +79,7 @@ fn atan2_parts<T: Real>(y: T, x: T) -> (T, T) {
     let base_lo = n.mul_add(c.of(PI_4.1), n.mul_add(c.of(PI_4.0), -base_hi));
     let u = s * u0;
     let z = u0 * u0;
-    // g by Estrin's scheme on fused multiply-adds: z, z^2, z^4 and z^8 beside c.of(4.0) levels.
+    // g by Estrin's scheme on fused multiply-adds: z, z^2, z^4 and z^8 beside four levels.
     let (z2, z4) = (z * z, z * z * (z * z));
     let z8 = z4 * z4;
     let kk = T::constants(y.token(), &AT_G_K);
@@ -116,8 +116,8 @@ const COS_C: [f64; 6] = [
     4.166_666_666_666_659e-2,
 ];
 
-/// sin_cos's constants as [`Real::constants`] takes them: the sine's and the cosine's coefficients, then
-/// 2 / pi, 0.5, pi/2's three parts, -0.5 and 1.
+/// sin_cos's kernel's constants as [`Real::constants`] takes them: the sine's and the cosine's coefficients,
+/// then -0.5 and 1.
 static SIN_COS_K: Spread<14> = Spread::of([
     SIN_C[0], SIN_C[1], SIN_C[2], SIN_C[3], SIN_C[4], SIN_C[5], COS_C[0], COS_C[1], COS_C[2], COS_C[3], COS_C[4],
     COS_C[5], -0.5, 1.0,
