@@ -124,9 +124,39 @@ impl<V: Call> Rhs<'_, V> {
     ///
     /// Inlined only into the lane type's [`Call::eval`], which the steps call.
     #[inline(always)]
-    fn eval_inline<S: Parts>(&self, s: S, y: &Soa, ua: S::P, p: usize, out: &mut [L; 3]) -> PartRates<S> {
+    fn eval_inline<S: Parts, H: Steps>(
+        &self,
+        s: S,
+        y: &Soa,
+        st: &mut Stage<'_, H>,
+        p: usize,
+        out: &mut [L; 3],
+    ) -> PartRates<S> {
         let d = &self.d;
-        let [theta, w, q] = [s.load(&y[2], p), s.load(&y[4], p), s.load(&y[5], p)];
+        let wind = s.load(&self.wind, p);
+        let (theta, w, q, ua) = match st {
+            Stage::First { ua: ua_out } => {
+                let ua = d.air_u(s.load(&y[3], p), s.load(&y[1], p), wind);
+                s.store(ua, ua_out, p);
+                (s.load(&y[2], p), s.load(&y[4], p), s.load(&y[5], p), ua)
+            }
+            Stage::Next { h, from, a, ua, into } => {
+                // The stage's state y + h k, k = (u, w, q of `from`, the rates `a`), one rounding a component
+                // as the single flight's stages; x is not needed (nothing depends on it, and the step's update
+                // takes the stages' velocities).
+                let hp = h.part(s, p);
+                let z = hp.mul_add(s.load(&from[4], p), s.load(&y[1], p));
+                let theta = hp.mul_add(s.load(&from[5], p), s.load(&y[2], p));
+                let du = s.load(&a[0], p);
+                let u = hp.mul_add(du, s.load(&y[3], p));
+                let w = hp.mul_add(s.load(&a[1], p), s.load(&y[4], p));
+                let q = hp.mul_add(s.load(&a[2], p), s.load(&y[5], p));
+                for (i, v) in [(1, z), (2, theta), (3, u), (4, w), (5, q)] {
+                    s.store(v, &mut into[i], p);
+                }
+                (theta, w, q, d.stage_air_u(s.load(ua, p), hp, du, (u, z, wind)))
+            }
+        };
         // |theta| <= 2 pi and psi_a in (-pi, pi]: theta - psi_a is within a turn of the range, one add wraps it.
         let near = <S::P as Real>::all(theta.abs().le(Splat::like(theta).of(2.0 * PI)));
         let air = Air::new(ua, w, theta, if near { Wrap::Near } else { Wrap::Any });
@@ -168,15 +198,6 @@ impl<V: Call> Rhs<'_, V> {
         Ok(look_clamped & !air.slow())
     }
 
-    /// [`Dynamics::stage_air_u`] of part `p`'s lanes at the stage `st` = y + h k, from `ua`, y's air-relative
-    /// u, `du`, the rate of u in k, and the lanes' wind. (A method, not a closure: a closure is compiled
-    /// without the batch's target features, and its fused multiply-adds were calls, 30% slower.)
-    #[inline(always)]
-    fn stage_air_u<S: Parts, H: Steps>(&self, s: S, ua: &L, st: &Soa, h: H, du: &L, p: usize) -> S::P {
-        let wind = s.load(&self.wind, p);
-        self.d.stage_air_u(s.load(ua, p), h.part(s, p), s.load(du, p), (s.load(&st[3], p), s.load(&st[1], p), wind))
-    }
-
     /// One RK4 step for every lane, of size `h[i]` in lane i, as [`flight`] takes it, into `out`; and where
     /// any stage clamped alpha (lane i at bit i). (`out` is written in place: a step returned by value was two
     /// copies of the state.) A table model's right-hand side runs on the lane type's parts (`lanes::Split`:
@@ -202,27 +223,28 @@ impl<V: Call> Rhs<'_, V> {
         let half = h.half();
         let Work { ua, a: [a1, a2, a3, a4], s: [s2, s3, s4] } = w;
         // Stage i's derivative is (u, w, q of its state, a_i): the state's own velocities are not copied.
-        // Each stage's air-relative u as the single flight's (`Dynamics::stage_air_u`).
+        // Each stage's state made by its right-hand side (`Stage`), and its air-relative u as the single
+        // flight's (`Dynamics::stage_air_u`).
         // Each part's clamping masks or-ed as registers, and made bits once a step.
         const { assert!(S::N <= 2, "at most two parts") };
         let none = s.mask_of(&[false; LANES], 0);
         let mut clamped = [none; 2];
+        let mut st: Stage<'_, H> = Stage::First { ua };
         for p in 0..S::N {
-            let u = self.d.air_u(s.load(&y[3], p), s.load(&y[1], p), s.load(&self.wind, p));
-            s.store(u, ua, p);
-            clamped[p] = V::eval(self, s, y, u, p, a1)?;
+            clamped[p] = V::eval(self, s, y, &mut st, p, a1)?;
         }
-        stage(y, half, y, a1, s2);
+        let ua = &*ua;
+        let mut st = Stage::Next { h: half, from: y, a: a1, ua, into: s2 };
         for p in 0..S::N {
-            clamped[p] = clamped[p] | V::eval(self, s, s2, self.stage_air_u(s, ua, s2, half, &a1[0], p), p, a2)?;
+            clamped[p] = clamped[p] | V::eval(self, s, y, &mut st, p, a2)?;
         }
-        stage(y, half, s2, a2, s3);
+        let mut st = Stage::Next { h: half, from: s2, a: a2, ua, into: s3 };
         for p in 0..S::N {
-            clamped[p] = clamped[p] | V::eval(self, s, s3, self.stage_air_u(s, ua, s3, half, &a2[0], p), p, a3)?;
+            clamped[p] = clamped[p] | V::eval(self, s, y, &mut st, p, a3)?;
         }
-        stage(y, h, s3, a3, s4);
+        let mut st = Stage::Next { h, from: s3, a: a3, ua, into: s4 };
         for p in 0..S::N {
-            clamped[p] = clamped[p] | V::eval(self, s, s4, self.stage_air_u(s, ua, s4, h, &a3[0], p), p, a4)?;
+            clamped[p] = clamped[p] | V::eval(self, s, y, &mut st, p, a4)?;
         }
         for s in 0..3 {
             for i in 0..LANES {
@@ -246,13 +268,36 @@ impl<V: Call> Rhs<'_, V> {
 /// and the one-airspeed batch no slower (`docs/performance-log.md`, fourth round).
 trait Call: Split {
     /// [`Rhs::eval_inline`], called.
-    fn eval<S: Parts>(rhs: &Rhs<'_, Self>, s: S, y: &Soa, ua: S::P, p: usize, out: &mut [L; 3]) -> PartRates<S>;
+    fn eval<S: Parts, H: Steps>(
+        rhs: &Rhs<'_, Self>,
+        s: S,
+        y: &Soa,
+        st: &mut Stage<'_, H>,
+        p: usize,
+        out: &mut [L; 3],
+    ) -> PartRates<S>;
+}
+
+/// Where a right-hand side's state comes from: the step's own (the first stage, whose air-relative u it
+/// writes into `ua` for the later stages), or y + h k from the stage before (`from`, with its rates `a`),
+/// which the right-hand side makes itself and writes into `into` (the step's update and the next stage read
+/// it): so a stage's state is not stored and loaded again on its way in (docs/performance-log.md, sixth round).
+enum Stage<'b, H> {
+    First { ua: &'b mut L },
+    Next { h: H, from: &'b Soa, a: &'b [L; 3], ua: &'b L, into: &'b mut Soa },
 }
 
 impl Call for Lanes {
     #[inline(never)]
-    fn eval<S: Parts>(rhs: &Rhs<'_, Lanes>, s: S, y: &Soa, ua: S::P, p: usize, out: &mut [L; 3]) -> PartRates<S> {
-        rhs.eval_inline(s, y, ua, p, out)
+    fn eval<S: Parts, H: Steps>(
+        rhs: &Rhs<'_, Lanes>,
+        s: S,
+        y: &Soa,
+        st: &mut Stage<'_, H>,
+        p: usize,
+        out: &mut [L; 3],
+    ) -> PartRates<S> {
+        rhs.eval_inline(s, y, st, p, out)
     }
 }
 
@@ -262,22 +307,29 @@ macro_rules! call_with_features {
     ($ty:ty, $features:literal) => {
         impl Call for $ty {
             #[inline(always)]
-            fn eval<S: Parts>(rhs: &Rhs<'_, $ty>, s: S, y: &Soa, ua: S::P, p: usize, out: &mut [L; 3]) -> PartRates<S> {
+            fn eval<S: Parts, H: Steps>(
+                rhs: &Rhs<'_, $ty>,
+                s: S,
+                y: &Soa,
+                st: &mut Stage<'_, H>,
+                p: usize,
+                out: &mut [L; 3],
+            ) -> PartRates<S> {
                 #[target_feature(enable = $features)]
                 #[inline(never)]
-                fn called<S: Parts>(
+                fn called<S: Parts, H: Steps>(
                     rhs: &Rhs<'_, $ty>,
                     s: S,
                     y: &Soa,
-                    ua: S::P,
+                    st: &mut Stage<'_, H>,
                     p: usize,
                     out: &mut [L; 3],
                 ) -> PartRates<S> {
-                    rhs.eval_inline(s, y, ua, p, out)
+                    rhs.eval_inline(s, y, st, p, out)
                 }
                 // SAFETY: `rhs.tk` is the type's token, which only its detection makes where the CPU has
                 // every one of these features.
-                unsafe { called(rhs, s, y, ua, p, out) }
+                unsafe { called(rhs, s, y, st, p, out) }
             }
         }
     };
@@ -308,21 +360,6 @@ struct Work {
 impl Work {
     fn new() -> Work {
         Work { ua: [0.0; LANES], a: [[[0.0; LANES]; 3]; 4], s: [[[0.0; LANES]; 6]; 3] }
-    }
-}
-
-/// The state y + h k of a stage (h[i] in lane i) into `out`, where k is (u, w, q of `from`, the rates `a`);
-/// one rounding a component, as the single flight's stages. Its x is not written: no stage reads it (the
-/// right-hand side does not depend on x, and the step's update takes the stages' velocities).
-#[inline(always)]
-fn stage<H: Steps>(y: &Soa, h: H, from: &Soa, a: &[L; 3], out: &mut Soa) {
-    for i in 0..LANES {
-        for s in 1..3 {
-            out[s][i] = h.at(i).mul_add(from[s + 3][i], y[s][i]);
-        }
-        for s in 0..3 {
-            out[s + 3][i] = h.at(i).mul_add(a[s][i], y[s + 3][i]);
-        }
     }
 }
 

@@ -108,7 +108,8 @@ impl<'a> UniformTables<'a> {
         let c = Splat::like(alpha_rad);
         let a = if self.symmetric { alpha_rad.abs() } else { alpha_rad };
         // Below the table only where it can be: not for |alpha| when the table starts at 0 or below.
-        let clamped = if self.from_zero { a.gt(c.of(self.a_last)) } else { a.lt(c.of(self.a0)) | a.gt(c.of(self.a_last)) };
+        let clamped =
+            if self.from_zero { a.gt(c.of(self.a_last)) } else { a.lt(c.of(self.a0)) | a.gt(c.of(self.a_last)) };
         // The position among the rows, whose first is for below the table (`SpeedTable::segments`): 1 + (alpha -
         // alpha 0) / step, one fused multiply-add. Its row and the fraction along it: outside the table the
         // row is an end's, with no rise, so the fraction needs no clamp.
