@@ -151,7 +151,9 @@ impl<V: Call> Rhs<'_, V> {
                 let u = hp.mul_add(du, s.load(&y[3], p));
                 let w = hp.mul_add(s.load(&a[1], p), s.load(&y[4], p));
                 let q = hp.mul_add(s.load(&a[2], p), s.load(&y[5], p));
-                for (i, v) in [(1, z), (2, theta), (3, u), (4, w), (5, q)] {
+                // Only the velocities are read again: by the next stage (w and q, for its z and theta) and by
+                // the step's update (u, w and q).
+                for (i, v) in [(3, u), (4, w), (5, q)] {
                     s.store(v, &mut into[i], p);
                 }
                 (theta, w, q, d.stage_air_u(s.load(ua, p), hp, du, (u, z, wind)))
