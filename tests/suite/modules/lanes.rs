@@ -239,6 +239,19 @@ pub fn every_operation<V: Wide>(tk: V::Token) {
         same(ax.copysign(ay), px.copysign(py), "copysign");
         same(ax.map_each(|v| v * 3.0), px.map_each(|v| v * 3.0), "map_each");
         same(V::splat(tk, 2.5), Lanes::splat(2.5), "splat");
+        same(ax.flip_sign(ay), px.flip_sign(py), "flip_sign");
+        for i in 0..LANES {
+            // -x exactly where y's sign bit is set (-0 and a negative NaN included), x elsewhere.
+            let want = if y[i].is_sign_negative() { -x[i] } else { x[i] };
+            assert_eq!(px.flip_sign(py).0[i].to_bits(), want.to_bits(), "flip_sign lane {i}");
+            assert_eq!(x[i].flip_sign(y[i]).to_bits(), want.to_bits(), "f64 flip_sign lane {i}");
+        }
+        static K: Spread<3> = Spread::of([1.5, -0.0, f64::NAN]);
+        let (ak, pk) = (V::constants(tk, &K), Lanes::constants((), &K));
+        for j in 0..3 {
+            same(ak[j], pk[j], "constants");
+            assert_eq!(pk[j].0.map(f64::to_bits), [K.0[j][0].to_bits(); LANES], "constants {j}");
+        }
         for (m, n, what) in [
             (ax.lt(ay), px.lt(py), "lt"),
             (ax.le(ay), px.le(py), "le"),
@@ -250,6 +263,8 @@ pub fn every_operation<V: Wide>(tk: V::Token) {
             assert_eq!(m.bits(), n.bits(), "{what}");
             assert_eq!((m.any(), m.all()), (WideMask::any(n), WideMask::all(n)), "{what}");
             same(V::select(m, ax, ay), Lanes::select(n, px, py), what);
+            same(ax.zero_where(m), px.zero_where(n), what);
+            same(px.zero_where(n), Lanes::select(n, Lanes::splat(0.0), px), "zero_where is select of +0");
         }
         let b: [bool; LANES] = std::array::from_fn(|i| (i * 7 + k) % 3 == 0);
         assert_eq!(V::from_bools(tk, &b).bits(), Mask::from_bools(&b).bits());
