@@ -14,7 +14,8 @@ use std::cell::Cell;
 /// and [`AeroModel::coefficients_lanes`].
 #[derive(Debug, Clone, Copy)]
 pub struct UniformTables<'a> {
-    /// The segments of the only table, or of both tables side by side (`Tables::pairs`).
+    /// The first table's segments (`Tables::rows`), and with two tables both side by side (`Tables::pairs`):
+    /// rows padded to whole cache lines (`aero::Row`), six or twelve numbers of each read.
     t0: &'a [[f64; 8]],
     pairs: Option<&'a [[f64; 16]]>,
     symmetric: bool,
