@@ -84,8 +84,8 @@ pub trait Real:
     fn eq(self, o: Self) -> Self::Mask;
     /// The magnitude of `self` with the sign of `sign`.
     fn copysign(self, sign: Self) -> Self;
-    /// `self` with its sign bit flipped where `by`'s sign bit is set: -self there, exactly (one exclusive or;
-    /// `by` is -0 or +0 where it is made for this).
+    /// `self` with its sign bit flipped where `by`'s sign bit is set (-0 included): -self there, exactly (a
+    /// bitwise and and an exclusive or, where a product by -1 or 1 would be three cycles).
     fn flip_sign(self, by: Self) -> Self;
     /// `a` where `m` holds, `b` elsewhere.
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
@@ -221,9 +221,10 @@ pub(crate) fn at_segments<T: Fused>(t: T, s: T, r: [T; 12]) -> [T; 3] {
     [s.fma(hi[0] - lo[0], lo[0]), s.fma(hi[1] - lo[1], lo[1]), s.fma(hi[2] - lo[2], lo[2])]
 }
 
-/// [`Real::segment`] for the lane types, whose rows are whole numbers in floating point.
+/// [`Real::segment`] for the lane types, whose rows are whole numbers in floating point: the floor (their gathers
+/// clamp it to the rows).
 #[inline(always)]
-pub(crate) fn float_segment<T: Real>(pos: T, _rows: usize) -> T {
+pub(crate) fn float_segment<T: Real>(pos: T) -> T {
     pos.floor()
 }
 
@@ -680,8 +681,8 @@ impl Real for Lanes {
         k
     }
     #[inline(always)]
-    fn segment(pos: Lanes, rows: usize) -> Lanes {
-        float_segment(pos, rows)
+    fn segment(pos: Lanes, _rows: usize) -> Lanes {
+        float_segment(pos)
     }
     #[inline(always)]
     fn gather6<const N: usize>(k: Lanes, rows: &[[f64; N]], from: usize) -> [Lanes; 6] {

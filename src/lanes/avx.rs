@@ -37,7 +37,7 @@ fn row_indices(k: &[__m256d], len: usize) -> Option<[u64; LANES]> {
         // SAFETY: the type's invariant; `index` has room for the four lanes at 4 r.
         unsafe {
             let two_52 = _mm256_set1_pd(4_503_599_627_370_496.0);
-            // (`last` through `i64`, one conversion: as `super::float_segment`.)
+            // (`last` through `i64`, one conversion instruction, where `usize` to `f64` is five without AVX-512.)
             let kr = _mm256_min_pd(_mm256_max_pd(k[r], _mm256_set1_pd(0.0)), _mm256_set1_pd(last as i64 as f64));
             let bits = _mm256_sub_epi64(bits_of(_mm256_add_pd(kr, two_52)), bits_of(two_52));
             _mm256_storeu_si256(index.as_mut_ptr().add(4 * r).cast(), bits);
@@ -330,8 +330,8 @@ $(#[$doc])*
             k
         }
         #[inline(always)]
-        fn segment(pos: $name, rows: usize) -> $name {
-            super::float_segment(pos, rows)
+        fn segment(pos: $name, _rows: usize) -> $name {
+            super::float_segment(pos)
         }
         #[inline(always)]
         fn gather6<const N: usize>(k: $name, rows: &[[f64; N]], from: usize) -> [$name; 6] {

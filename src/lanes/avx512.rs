@@ -200,8 +200,8 @@ impl Real for Avx512 {
         k
     }
     #[inline(always)]
-    fn segment(pos: Avx512, rows: usize) -> Avx512 {
-        super::float_segment(pos, rows)
+    fn segment(pos: Avx512, _rows: usize) -> Avx512 {
+        super::float_segment(pos)
     }
     #[inline(always)]
     fn gather6<const N: usize>(k: Avx512, rows: &[[f64; N]], from: usize) -> [Avx512; 6] {
