@@ -563,7 +563,10 @@ fn fly_many_generic<V: Call>(
         rhs: Rhs::<V> { d: Dynamics::new(model, 0.0, env), wind: [0.0; LANES], tk },
         slots: Slots { index: [None; LANES], steps: [0; LANES], clamped_steps: [0; LANES] },
         coming_down: Vec::with_capacity(LANES),
-        work: Work::new(),
+        // On the heap: on the stack its place against the right-hand side's own frame moved with the caller's
+        // depth, and on one caller's path (the q-optimised map) the same steps ran 15% slower
+        // (docs/performance-log.md, sixth round).
+        work: Box::new(Work::new()),
         dt,
         max_steps: (settings.max_time_s / dt).ceil() as usize,
         max_time_s: settings.max_time_s,
@@ -649,7 +652,7 @@ struct Batch<'a, V: Call> {
     slots: Slots,
     coming_down: Vec<Down>,
     /// The RK4 steps' scratch, the flights' and the contact searches'.
-    work: Work,
+    work: Box<Work>,
     dt: f64,
     max_steps: usize,
     max_time_s: f64,
