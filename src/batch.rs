@@ -348,7 +348,8 @@ type PartRates<S> = Result<Clamped<S>, (usize, StepError)>;
 /// A part's mask of where alpha was clamped.
 type Clamped<S> = <<S as Parts>::P as Real>::Mask;
 
-/// The scratch of an RK4 step: y's air-relative u, the four stages' rates and the states of stages 2 to 4.
+/// The scratch of an RK4 step: y's air-relative u, the four stages' rates and the velocities of stages 2 to 4
+/// (their other components are not written: `Stage`).
 /// Kept from step to step, so that no step zeroes or copies arrays (a stage's state returned by value was a
 /// call to `memcpy` a stage).
 /// (On a cache line's boundary, as [`Lines`].)

@@ -4,7 +4,6 @@
 //! never names a model type.
 
 use crate::aero::{AeroModel, Coefficients, Row, Tables};
-
 use crate::lanes::{Real, Splat};
 use std::cell::Cell;
 
@@ -14,7 +13,7 @@ use std::cell::Cell;
 /// and [`AeroModel::coefficients_lanes`].
 #[derive(Debug, Clone, Copy)]
 pub struct UniformTables<'a> {
-    /// The first table's segments (`Tables::rows`), and with two tables both side by side (`Tables::pairs`):
+    /// The first table's segments (`SpeedTable::segments`), and with two tables both side by side (`Tables::pairs`):
     /// rows padded to whole cache lines (`aero::Row`), six or twelve numbers of each read.
     t0: &'a [[f64; 8]],
     pairs: Option<&'a [[f64; 16]]>,
@@ -50,7 +49,6 @@ impl<'a> UniformTables<'a> {
         let n = first.alpha_rad.len();
         // The same grid, and a row for every angle: `lookup` relies on it.
         let same_grid = t.tables().iter().all(|s| s.alpha_rad == first.alpha_rad && s.coefficients.len() == n)
-            && t.rows.len() == n + 1
             && (t.tables().len() == 1 || t.pairs.len() == n + 1);
         if !same_grid || t.tables().len() > 2 || n < 2 {
             return None;
@@ -58,7 +56,7 @@ impl<'a> UniformTables<'a> {
         let t1 = t.tables().get(1);
         let inv_dv = t1.map_or(0.0, |t1| 1.0 / (t1.airspeed_mps - first.airspeed_mps));
         Some(UniformTables {
-            t0: Row::arrays(&t.rows),
+            t0: Row::arrays(&first.segments),
             pairs: t1.map(|_| Row::arrays(&t.pairs)),
             v0: first.airspeed_mps,
             inv_dv,

@@ -12,8 +12,6 @@ pub struct Tables {
     pub symmetric: bool,
     /// The tables, in increasing air speed.
     tables: Vec<SpeedTable>,
-    /// The first table's segments as the inline lookup's rows ([`Row`]).
-    pub(crate) rows: Vec<Row<8>>,
     /// With exactly two tables of one length, each segment of both side by side (the slower first): the
     /// inline lookup's one contiguous row a lane. Empty otherwise.
     pub(crate) pairs: Vec<Row<16>>,
@@ -48,8 +46,7 @@ impl<const N: usize> Row<N> {
 impl Tables {
     /// Tables in increasing air speed (the caller checks the order and the grids).
     pub fn new(symmetric: bool, tables: Vec<SpeedTable>) -> Tables {
-        let rows = tables.first().map_or_else(Vec::new, |t| t.segments.iter().map(|r| Row::of(r)).collect());
-        Tables { symmetric, rows, pairs: pairs_of(&tables), tables }
+        Tables { symmetric, pairs: pairs_of(&tables), tables }
     }
 
     /// The tables, in increasing air speed.
@@ -122,8 +119,9 @@ pub struct SpeedTable {
     pub inv_uniform_step: Option<f64>,
     /// Segment k (alpha k to k + 1) as CL, its rise, CD, its rise, CM, its rise: the inline lookup's one
     /// contiguous row a segment (the rises are the differences the interpolation takes), after a row of the
-    /// first angle's values with no rise and before one of the last angle's.
-    pub(crate) segments: Vec<[f64; 6]>,
+    /// first angle's values with no rise and before one of the last angle's; each padded to a cache line
+    /// ([`Row`]).
+    pub(crate) segments: Vec<Row<8>>,
 }
 
 impl SpeedTable {
@@ -135,14 +133,14 @@ impl SpeedTable {
         // Between a row for below the first angle and one for above the last, each with no rise: the inline
         // lookup clamps alpha by clamping the row (no clamp of the fraction along it, on the single flight's
         // chain), and gives the ends' values exactly.
-        let flat = |c: &Coefficients| [c.cl, 0.0, c.cd, 0.0, c.cm, 0.0];
+        let flat = |c: &Coefficients| Row::of(&[c.cl, 0.0, c.cd, 0.0, c.cm, 0.0]);
         let segments = coefficients
             .first()
             .map(flat)
             .into_iter()
             .chain(coefficients.windows(2).map(|w| {
                 let (lo, hi) = (w[0], w[1]);
-                [lo.cl, hi.cl - lo.cl, lo.cd, hi.cd - lo.cd, lo.cm, hi.cm - lo.cm]
+                Row::of(&[lo.cl, hi.cl - lo.cl, lo.cd, hi.cd - lo.cd, lo.cm, hi.cm - lo.cm])
             }))
             .chain(coefficients.last().map(flat))
             .collect();
@@ -194,7 +192,12 @@ fn pairs_of(tables: &[SpeedTable]) -> Vec<Row<16>> {
             .segments
             .iter()
             .zip(&hi.segments)
-            .map(|(a, b)| Row::of(&[a[0], a[1], a[2], a[3], a[4], a[5], b[0], b[1], b[2], b[3], b[4], b[5]]))
+            .map(|(a, b)| {
+                let mut r = [0.0; 16];
+                r[..6].copy_from_slice(&a.0[..6]);
+                r[6..12].copy_from_slice(&b.0[..6]);
+                Row(r)
+            })
             .collect(),
         _ => Vec::new(),
     }
