@@ -99,6 +99,15 @@ pub trait Real:
     fn map_each(self, f: impl Fn(f64) -> f64) -> Self;
     /// Whether `m` holds in every lane (a branch for all the lanes at once).
     fn all(m: Self::Mask) -> bool;
+    /// atan2's quotient for its octant (`trig`): |y| / |x| where `low`, -|x| / |y| where `high` (and not
+    /// `low`), (|y| - |x|) / (|y| + |x|) elsewhere. By default one division of selected operands, which wait
+    /// for the octant's tests; `f64` divides all three at once and selects the quotient, so that the single
+    /// flight's chain does not wait for the tests (the same quotients, so the same bits; in the lanes the three
+    /// divisions a register were 5% slower: the divider is shared, `docs/performance-log.md`, eighth round).
+    #[inline(always)]
+    fn octant_quotient(low: Self::Mask, high: Self::Mask, ax: Self, ay: Self) -> Self {
+        Self::select(low, ay, Self::select(high, -ax, ay - ax)) / Self::select(low, ax, Self::select(high, ay, ay + ax))
+    }
     /// (sin x, cos x) from x's quadrant `j` (a whole number, |j| < 2^51: x = j pi/2 + r) and sin r, cos r:
     /// odd quadrants swap them, quadrants 2 and 3 (mod 4) negate the sine, 1 and 2 the cosine.
     #[inline(always)]
@@ -407,6 +416,17 @@ pub fn whole_to_index(k: f64) -> usize {
 impl Real for f64 {
     type Mask = bool;
     type Token = ();
+    #[inline(always)]
+    fn octant_quotient(low: bool, high: bool, ax: f64, ay: f64) -> f64 {
+        let (q_low, q_mid, q_high) = (ay / ax, (ay - ax) / (ay + ax), -ax / ay);
+        if low {
+            q_low
+        } else if high {
+            q_high
+        } else {
+            q_mid
+        }
+    }
     #[inline(always)]
     fn all(m: bool) -> bool {
         m

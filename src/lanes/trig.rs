@@ -37,7 +37,8 @@ static AT_G_K: Spread<11> = Spread::of(AT_G);
 /// pi/2 - atan 1/t); between, u = (|y| - |x|) / (|y| + |x|) and the base pi/4. For x < 0 the result is pi less
 /// that, which is (pi - base) + atan(-u): the base is chosen before the division too, and u's sign after it,
 /// an exact multiplication beside u^2 (so the division's operands wait only for |x| and |y|, shortening the
-/// single flight's chain: `docs/performance-log.md`, tenth round).
+/// single flight's chain: `docs/performance-log.md`, tenth round). One `f64` divides for all three octants at
+/// once and keeps its octant's quotient ([`Real::octant_quotient`]), so that it waits for no test either.
 #[inline(always)]
 pub fn atan2<T: Real>(y: T, x: T) -> T {
     let (base, rest) = atan2_parts(y, x);
@@ -66,10 +67,8 @@ fn atan2_parts<T: Real>(y: T, x: T) -> (T, T) {
     let high = ax.le(c.of(TAN_PI_8) * ay);
     // The division's operands wait only for |x| and |y|: u0 is u for x >= 0 and -u for x < 0, and u = s u0 is
     // exact, the very quotient of the numerator negated for x < 0 (-a / b is -(a / b) in IEEE arithmetic).
-    let num = T::select(low, ay, T::select(high, -ax, ay - ax));
-    let den = T::select(low, ax, T::select(high, ay, ay + ax));
     // 0 / 0 only at x = y = 0 (both lines hold there).
-    let u0 = T::select(low & high, c.of(0.0), num / den);
+    let u0 = T::select(low & high, c.of(0.0), T::octant_quotient(low, high, ax, ay));
     let s = T::select(neg, c.of(-1.0), c.of(1.0));
     // The base is n pi/4, n = 0, 1 or 2 by the octant and 4 - n for x < 0: n times pi/4 as the double nearest
     // and its rest, the product's rounding error recovered by a fused multiply-add (n is a small whole number).
