@@ -27,10 +27,10 @@ use crate::flight::{
 };
 use crate::lanes::{self, L, LANES, Lanes, Parts, Real, Splat, Split, Whole, Wide, WideMask};
 use rayon::prelude::*;
+use std::f64::consts::PI;
 
 mod outcome;
 pub use outcome::{Landing, LanePath, Outcome};
-use std::f64::consts::PI;
 
 /// The six states of every lane, structure of arrays.
 type Soa = [L; 6];
