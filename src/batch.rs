@@ -358,6 +358,8 @@ fn set_lane(y: &mut Soa, i: usize, s: &State) {
 /// far, as arrays so that a step counts them for every lane at once.
 struct Slots {
     index: [Option<usize>; LANES],
+    /// The lanes whose `index` is `Some`, lane i at bit i: what a step tests instead of the sixteen options.
+    busy: u32,
     steps: [usize; LANES],
     clamped_steps: [usize; LANES],
 }
@@ -471,7 +473,7 @@ fn fly_many_generic<V: Call>(
         next: 0,
         results: vec![None; releases.len()],
         rhs: Rhs::<V> { d: Dynamics::new(model, 0.0, env), wind: [0.0; LANES], tk },
-        slots: Slots { index: [None; LANES], steps: [0; LANES], clamped_steps: [0; LANES] },
+        slots: Slots { index: [None; LANES], busy: 0, steps: [0; LANES], clamped_steps: [0; LANES] },
         coming_down: Vec::with_capacity(LANES),
         // On the heap: on the stack its place against the right-hand side's own frame moved with the caller's
         // depth, and on one caller's path (the q-optimised map) the same steps ran 15% slower
@@ -491,9 +493,11 @@ fn fly_many_generic<V: Call>(
         b.fill(i, y);
     }
     // Idle lanes fly a copy of the first busy lane (harmless, ignored), so they never fail on their own.
-    while let Some(src) = (0..LANES).find(|&i| b.slots.index[i].is_some()) {
+    while b.slots.busy != 0 {
+        let src = b.slots.busy.trailing_zeros() as usize;
+        let idle = !b.slots.busy & (u32::MAX >> (32 - LANES));
         for i in 0..LANES {
-            if b.slots.index[i].is_none() {
+            if idle != 0 && (idle >> i) & 1 != 0 {
                 let s = lane(y, src);
                 set_lane(y, i, &s);
                 b.rhs.wind[i] = b.rhs.wind[src];
@@ -576,6 +580,7 @@ impl<V: Call> Batch<'_, V> {
     #[inline(always)]
     fn fill(&mut self, i: usize, y: &mut Soa) {
         (self.slots.index[i], self.slots.steps[i], self.slots.clamped_steps[i]) = (None, 0, 0);
+        self.slots.busy &= !(1 << i);
         while self.next < self.releases.len() {
             let index = self.next;
             self.next += 1;
@@ -584,6 +589,7 @@ impl<V: Call> Batch<'_, V> {
                     set_lane(y, i, &s);
                     self.rhs.wind[i] = self.releases[index].wind_mps;
                     self.slots.index[i] = Some(index);
+                    self.slots.busy |= 1 << i;
                     return;
                 }
                 Err(e) => self.results[index] = Some(Err(e)),
