@@ -4,7 +4,10 @@ use javelin::{batch, catalog};
 
 fn main() {
     let name = std::env::args().nth(1).unwrap_or_else(|| "apollo-men-800".into());
-    let model = catalog::bundled(&name).expect("bundled");
+    // A bundled model's name, or a model file's path (a model of one's own, or a variant to compare).
+    let model = catalog::bundled(&name)
+        .or_else(|| catalog::load_path(std::path::Path::new(&name)).ok())
+        .expect("a bundled model's name or a model file");
     let mut releases = Vec::new();
     for a in 0..16 {
         for k in 0..16 {
