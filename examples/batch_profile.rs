@@ -1,4 +1,5 @@
-//! Flies 1024 typical releases through the batch path many times: a target for `perf record`.
+//! Flies 1024 typical releases through the batch path many times: a target for `perf record`. The argument is a
+//! bundled model's name (`apollo-men-800` by default) or a model file's path.
 use javelin::flight::{Environment, Release, Settings};
 use javelin::{batch, catalog};
 
