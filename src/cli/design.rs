@@ -263,22 +263,23 @@ fn bundled_profiles() -> Vec<&'static str> {
         .collect()
 }
 
-/// The optimum range at each of the evaluate VNs, or why there is no flight.
+/// The optimum range at each of the evaluate VNs, or why there is no flight: the searches stepped together
+/// through the batch (`optimise_many`: the optima of a search each).
 fn optima_of(model: &dyn crate::aero::AeroModel) -> Vec<Optimum> {
     let env = Environment::default();
+    let starts: Vec<_> = SPEEDS.iter().map(|&vn| crate::evaluate::start(vn, 1.8)).collect();
+    let found = crate::optimise::optimise_many(model, &starts, &env, &crate::optimise::OptimiseOptions::default());
     SPEEDS
         .iter()
-        .map(|&vn| {
-            let start = crate::evaluate::start(vn, 1.8);
-            match crate::optimise::optimise(model, &start, &env, &crate::optimise::OptimiseOptions::default()) {
-                Ok(o) => Optimum {
-                    speed_mps: vn,
-                    range_m: Some(o.optimum.range_m),
-                    first_contact: Some(o.optimum.first_contact.as_str()),
-                    no_flight: None,
-                },
-                Err(e) => Optimum { speed_mps: vn, range_m: None, first_contact: None, no_flight: Some(e.to_string()) },
-            }
+        .zip(found)
+        .map(|(&vn, found)| match found {
+            Ok(o) => Optimum {
+                speed_mps: vn,
+                range_m: Some(o.optimum.range_m),
+                first_contact: Some(o.optimum.first_contact.as_str()),
+                no_flight: None,
+            },
+            Err(e) => Optimum { speed_mps: vn, range_m: None, first_contact: None, no_flight: Some(e.to_string()) },
         })
         .collect()
 }
