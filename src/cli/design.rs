@@ -264,11 +264,13 @@ fn bundled_profiles() -> Vec<&'static str> {
 }
 
 /// The optimum range at each of the evaluate VNs, or why there is no flight: the searches stepped together
-/// through the batch (`optimise_many`: the optima of a search each).
+/// through the batch (`optimise_many`: the optima of a search each), without the sensitivities (the report
+/// shows none).
 fn optima_of(model: &dyn crate::aero::AeroModel) -> Vec<Optimum> {
+    use crate::optimise::{self, OptimiseOptions, Sensitivities};
     let env = Environment::default();
     let starts: Vec<_> = SPEEDS.iter().map(|&vn| crate::evaluate::start(vn, 1.8)).collect();
-    let found = crate::optimise::optimise_many(model, &starts, &env, &crate::optimise::OptimiseOptions::default());
+    let found = optimise::optimise_many_with(model, &starts, &env, &OptimiseOptions::default(), Sensitivities::Skipped);
     SPEEDS
         .iter()
         .zip(found)
