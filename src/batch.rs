@@ -495,14 +495,15 @@ fn fly_many_generic<V: Call>(
     // Idle lanes fly a copy of the first busy lane (harmless, ignored), so they never fail on their own.
     while b.slots.busy != 0 {
         let src = b.slots.busy.trailing_zeros() as usize;
-        let idle = !b.slots.busy & (u32::MAX >> (32 - LANES));
-        for i in 0..LANES {
-            if idle != 0 && (idle >> i) & 1 != 0 {
-                let s = lane(y, src);
-                set_lane(y, i, &s);
-                b.rhs.wind[i] = b.rhs.wind[src];
-                b.slots.steps[i] = 0;
-            }
+        // The idle lanes' bits, lowest first (none, and no work, in all but a batch's last steps).
+        let mut idle = !b.slots.busy & lanes::ALL_LANE_BITS;
+        while idle != 0 {
+            let i = idle.trailing_zeros() as usize;
+            idle &= idle - 1;
+            let s = lane(y, src);
+            set_lane(y, i, &s);
+            b.rhs.wind[i] = b.rhs.wind[src];
+            b.slots.steps[i] = 0;
         }
         let clamped = match b.rhs.rk4::<f64>(y, dt, y1, &mut b.work) {
             Ok(c) => c,

@@ -38,6 +38,9 @@ pub(crate) mod avx512;
 /// value is two of the sixteen registers, and the out-of-order core overlaps the halves.
 pub const LANES: usize = 16;
 
+/// Every lane's bit set (lane i at bit i), as the lanes' masks give their bits.
+pub(crate) const ALL_LANE_BITS: u32 = u32::MAX >> (32 - LANES);
+
 /// One value per lane, as plain arrays (the batch path's state, the models' lane interface).
 pub type L = [f64; LANES];
 
@@ -385,7 +388,7 @@ pub trait WideMask: Copy + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Ou
     /// Whether it holds in every lane.
     #[inline(always)]
     fn all(self) -> bool {
-        self.bits() == u32::MAX >> (32 - LANES)
+        self.bits() == ALL_LANE_BITS
     }
 }
 
